@@ -36,6 +36,7 @@ venv: $(STAMP)
 $(MATHJAX): package.json package-lock.json
 	npm ci --no-audit --no-fund --loglevel=error
 	rm -rf book/_static/mathjax
+	mkdir -p book/_static
 	cp -r node_modules/mathjax/es5 book/_static/mathjax
 	touch $@
 
