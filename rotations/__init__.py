@@ -1,0 +1,340 @@
+"""Rotations for computer vision and robotics: NumPy kernels generated from SymPy derivations.
+
+Conventions (see ``DESIGN.md``):
+
+* vectors are the last axis — rotation vector ``(..., 3)``, matrix ``(..., 3, 3)``, quaternion
+  ``(..., 4)`` scalar-first ``(w, x, y, z)`` with ``w >= 0`` on output of conversions;
+* leading dimensions broadcast; a single input gives a single output;
+* Euler angles ``(alpha, beta, gamma)`` about X, Y, Z with ``R = Rz(gamma) @ Ry(beta) @ Rx(alpha)``;
+* radians; :func:`log_map` returns ``|w|`` in ``[0, pi]``;
+* bad input raises ``ValueError`` (``TypeError`` for non-numeric input) naming the argument.
+
+>>> import numpy as np, rotations as rot
+>>> R = rot.exp_map([0.0, 0.0, np.pi / 2])
+>>> np.round(R @ [1.0, 0.0, 0.0], 12)
+array([0., 1., 0.])
+"""
+from __future__ import annotations
+
+import math
+import sys
+
+import numpy as np
+
+from . import _api
+from ._api import ATOL, MAX_MAGNITUDE
+from .generated import axis_angle as _axis_angle
+from .generated import euler as _euler
+from .generated import quaternion as _quat
+from .generated import so3 as _so3
+
+__all__ = [
+    "ATOL",
+    "hat",
+    "vee",
+    "exp_map",
+    "log_map",
+    "rot_x",
+    "rot_y",
+    "rot_z",
+    "euler_to_matrix",
+    "matrix_to_euler",
+    "axis_angle_to_matrix",
+    "matrix_to_axis_angle",
+    "quat_to_matrix",
+    "matrix_to_quat",
+    "quat_multiply",
+    "rotvec_to_quat",
+    "quat_to_rotvec",
+    "is_rotation",
+]
+
+_VEC, _MAT, _QUAT, _SCALAR = (3,), (3, 3), (4,), ()
+_BIG = MAX_MAGNITUDE
+_ANY = math.inf
+
+
+def _apply(kernel, args, out_shapes, *, rotation=None, atol=ATOL, nonzero=()):
+    """Validate ``args`` — ``(value, name, trailing shape, magnitude bound)`` — and run ``kernel``.
+
+    ``rotation`` names the argument that must be a rotation matrix within ``atol``; ``nonzero``
+    names arguments whose last axis must not be all zeros (quaternions, axes).
+    """
+    arrays = [_api.as_real(x, name, t) for x, name, t, _ in args]
+    trailing = [t for _, _, t, _ in args]
+    if len(arrays) == 1:
+        batch = arrays[0].shape[: arrays[0].ndim - len(trailing[0])]
+    else:
+        arrays, batch = _api.broadcast(arrays, [a[1] for a in args], trailing)
+    scalar = getattr(sys.modules[kernel.__module__], kernel.__name__ + "_scalar")
+    if batch == ():
+        values = []
+        for a, (_, name, _, bound) in zip(arrays, args):
+            vals = a.tolist() if a.ndim == 1 else a.ravel().tolist() if a.ndim else [float(a)]
+            _api.check_floats(vals, name, bound)
+            if name in nonzero and not any(vals):
+                raise ValueError(f"{name} must be non-zero, got all zeros")
+            if name == rotation:
+                (err,), (det,) = _so3.rotation_residual_scalar(*vals)
+                if not (err <= atol and det > 0):
+                    raise _api.rotation_failure(err, det, name, atol)
+            values += vals
+        results = scalar(*values)
+        outs = [np.array(r, dtype=np.float64).reshape(s) if s else np.float64(r[0]) for r, s in zip(results, out_shapes)]
+    else:
+        n = math.prod(batch)
+        flat = []
+        for a, t, (_, name, _, bound) in zip(arrays, trailing, args):
+            f = np.ascontiguousarray(a).reshape((n, math.prod(t)) if t else (n,))
+            _api.check_finite(f, name, bound)
+            if name in nonzero and not np.all(np.any(f != 0, axis=1)):
+                raise ValueError(f"{name} must be non-zero, got an all-zero entry at index {_first_zero(f, batch)}")
+            if name == rotation:
+                _check_rotations(f, name, atol, batch)
+            flat.append(f)
+        out_arrays = [np.empty((n, math.prod(s)) if s else (n,)) for s in out_shapes]
+        kernel(*flat, *out_arrays)
+        outs = [o.reshape(batch + s) for o, s in zip(out_arrays, out_shapes)]
+    return outs[0] if len(outs) == 1 else tuple(outs)
+
+
+def _first_zero(f, batch):
+    return np.unravel_index(int(np.argmin(np.any(f != 0, axis=1))), batch)
+
+
+def _residual(f):
+    n = f.shape[0]
+    err, det = np.empty(n), np.empty(n)
+    _so3.rotation_residual(f, err, det)
+    return err, det
+
+
+def _check_rotations(f, name, atol, batch):
+    err, det = _residual(f)
+    ok = (err <= atol) & (det > 0)
+    if not ok.all():
+        i = int(np.argmin(ok))
+        exc = _api.rotation_failure(float(err[i]), float(det[i]), name, atol)
+        raise ValueError(f"{exc} (at index {np.unravel_index(i, batch)})")
+
+
+def hat(w):
+    """Skew-symmetric matrix ``[w]x`` with ``hat(w) @ v == cross(w, v)``.
+
+    ``w``: ``(..., 3)`` -> ``(..., 3, 3)``.
+
+    >>> hat([1.0, 2.0, 3.0])
+    array([[ 0., -3.,  2.],
+           [ 3.,  0., -1.],
+           [-2.,  1.,  0.]])
+    """
+    return _apply(_so3.hat, [(w, "w", _VEC, _ANY)], [_MAT])
+
+
+def vee(S, *, atol=ATOL):
+    """Inverse of :func:`hat`: ``(S[2,1], S[0,2], S[1,0])``.
+
+    ``S``: ``(..., 3, 3)`` skew-symmetric within ``atol`` (``max |S + S^T| <= atol``) -> ``(..., 3)``.
+
+    >>> vee(hat([1.0, 2.0, 3.0]))
+    array([1., 2., 3.])
+    """
+    atol = _api.check_atol(atol)
+    S = _api.as_real(S, "S", _MAT)
+    _api.check_finite(S, "S")
+    asym = np.abs(S + np.swapaxes(S, -1, -2)).max(axis=(-1, -2))
+    if np.any(asym > atol):
+        raise ValueError(f"S is not skew-symmetric: max |S + S^T| = {float(np.max(asym)):.3g} exceeds atol = {atol:g}")
+    return np.stack([S[..., 2, 1], S[..., 0, 2], S[..., 1, 0]], axis=-1)
+
+
+def exp_map(w):
+    """Rotation matrix ``exp(hat(w))`` by Rodrigues' formula (Taylor branch for ``|w| < 1e-4``).
+
+    ``w``: rotation vector ``(..., 3)`` (axis times angle, radians, ``|w_i| <= 1e150``) -> ``(..., 3, 3)``.
+
+    >>> exp_map([0.0, 0.0, 0.0])
+    array([[1., 0., 0.],
+           [0., 1., 0.],
+           [0., 0., 1.]])
+    """
+    return _apply(_so3.exp_map, [(w, "w", _VEC, _BIG)], [_MAT])
+
+
+def log_map(R, *, atol=ATOL):
+    """Rotation vector ``w`` with ``exp_map(w) == R`` and ``|w|`` in ``[0, pi]``.
+
+    ``R``: ``(..., 3, 3)`` rotation (``|R R^T - I|_F <= atol``, ``det R > 0``) -> ``(..., 3)``.
+    At ``|w| = pi`` both ``w`` and ``-w`` are logarithms; either may be returned.
+
+    >>> log_map(rot_z(0.5))
+    array([0. , 0. , 0.5])
+    """
+    return _apply(_so3.log_map, [(R, "R", _MAT, _ANY)], [_VEC], rotation="R", atol=_api.check_atol(atol))
+
+
+def rot_x(a):
+    """Elementary rotation about X. ``a``: angle(s) ``(...)`` in radians -> ``(..., 3, 3)``.
+
+    >>> rot_x(0.0).shape
+    (3, 3)
+    """
+    return _apply(_euler.rot_x, [(a, "a", _SCALAR, _BIG)], [_MAT])
+
+
+def rot_y(b):
+    """Elementary rotation about Y. ``b``: angle(s) ``(...)`` in radians -> ``(..., 3, 3)``.
+
+    >>> rot_y([0.0, 1.0]).shape
+    (2, 3, 3)
+    """
+    return _apply(_euler.rot_y, [(b, "b", _SCALAR, _BIG)], [_MAT])
+
+
+def rot_z(g):
+    """Elementary rotation about Z. ``g``: angle(s) ``(...)`` in radians -> ``(..., 3, 3)``.
+
+    >>> np.round(rot_z(np.pi / 2) @ [1.0, 0.0, 0.0], 12)
+    array([0., 1., 0.])
+    """
+    return _apply(_euler.rot_z, [(g, "g", _SCALAR, _BIG)], [_MAT])
+
+
+def euler_to_matrix(angles):
+    """``R = Rz(gamma) @ Ry(beta) @ Rx(alpha)``.
+
+    ``angles``: ``(..., 3)`` holding ``(alpha, beta, gamma)`` in radians -> ``(..., 3, 3)``.
+
+    >>> np.allclose(euler_to_matrix([0.1, 0.2, 0.3]), rot_z(0.3) @ rot_y(0.2) @ rot_x(0.1))
+    True
+    """
+    return _apply(_euler.euler_to_matrix, [(angles, "angles", _VEC, _BIG)], [_MAT])
+
+
+def matrix_to_euler(R, *, atol=ATOL):
+    """Angles ``(alpha, beta, gamma)`` with ``euler_to_matrix(angles) == R``.
+
+    ``R``: ``(..., 3, 3)`` rotation -> ``(..., 3)``; ``beta`` in ``[-pi/2, pi/2]``, ``alpha``,
+    ``gamma`` in ``[-pi, pi]``.  At gimbal lock (``|beta| = pi/2``) only ``alpha -+ gamma`` is
+    determined; the angles returned recompose ``R`` to rounding there and nearby.
+
+    >>> np.round(matrix_to_euler(euler_to_matrix([0.1, 0.2, 0.3])), 12)
+    array([0.1, 0.2, 0.3])
+    """
+    return _apply(_euler.matrix_to_euler, [(R, "R", _MAT, _ANY)], [_VEC], rotation="R", atol=_api.check_atol(atol))
+
+
+def axis_angle_to_matrix(axis, angle):
+    """``R = cos(t) I + sin(t) [v]x + (1 - cos t) v v^T`` with ``v = axis / |axis|``.
+
+    ``axis``: ``(..., 3)``, non-zero, need not be unit; ``angle``: ``(...)`` radians; batch shapes
+    broadcast -> ``(..., 3, 3)``.
+
+    >>> np.allclose(axis_angle_to_matrix([0, 0, 2.0], 0.5), rot_z(0.5))
+    True
+    """
+    return _apply(
+        _axis_angle.axis_angle_to_matrix,
+        [(axis, "axis", _VEC, _ANY), (angle, "angle", _SCALAR, _BIG)],
+        [_MAT],
+        nonzero=("axis",),
+    )
+
+
+def matrix_to_axis_angle(R, *, atol=ATOL):
+    """Unit axis and angle in ``[0, pi]`` of a rotation matrix.
+
+    ``R``: ``(..., 3, 3)`` -> ``(axis (..., 3), angle (...))``.  At the identity the axis is
+    undefined and ``(1, 0, 0)`` is returned; at ``angle = pi`` either sign of the axis is right.
+
+    >>> axis, angle = matrix_to_axis_angle(rot_y(0.25))
+    >>> axis, round(float(angle), 12)
+    (array([0., 1., 0.]), 0.25)
+    """
+    return _apply(_axis_angle.matrix_to_axis_angle, [(R, "R", _MAT, _ANY)], [_VEC, _SCALAR], rotation="R", atol=_api.check_atol(atol))
+
+
+def _quat_arg(q, name):
+    """Rescale quaternions whose squared norm would under- or overflow (rare; homogeneous use only)."""
+    q = _api.as_real(q, name, _QUAT)
+    if q.size and q.ndim and np.isfinite(q).all():
+        m = np.abs(q).max(axis=-1, keepdims=True)
+        if np.any((m > 1e150) | ((m < 1e-150) & (m > 0))):
+            q = q / np.where(m > 0, m, 1.0)
+    return q
+
+
+def quat_to_matrix(q):
+    """Rotation matrix of a quaternion ``(w, x, y, z)``; ``q`` need not be unit (``R x = q x q* / |q|^2``).
+
+    ``q``: ``(..., 4)``, non-zero -> ``(..., 3, 3)``.
+
+    >>> np.allclose(quat_to_matrix([np.cos(0.25), 0, 0, np.sin(0.25)]), rot_z(0.5))
+    True
+    """
+    return _apply(_quat.quat_to_matrix, [(_quat_arg(q, "q"), "q", _QUAT, _ANY)], [_MAT], nonzero=("q",))
+
+
+def matrix_to_quat(R, *, atol=ATOL):
+    """Unit quaternion ``(w, x, y, z)`` with ``w >= 0`` by largest-pivot extraction.
+
+    ``R``: ``(..., 3, 3)`` rotation -> ``(..., 4)``.
+
+    >>> np.round(matrix_to_quat(rot_x(np.pi)), 12)
+    array([0., 1., 0., 0.])
+    """
+    return _apply(_quat.matrix_to_quat, [(R, "R", _MAT, _ANY)], [_QUAT], rotation="R", atol=_api.check_atol(atol))
+
+
+def quat_multiply(p, q):
+    """Hamilton product ``p q`` (scalar first); ``quat_to_matrix(p q) == quat_to_matrix(p) @ quat_to_matrix(q)``.
+
+    ``p``, ``q``: ``(..., 4)``, non-zero, batch shapes broadcast -> ``(..., 4)``.  The product is
+    returned as computed (not renormalised, sign not flipped): it is an algebraic operation.
+
+    >>> quat_multiply([0, 1.0, 0, 0], [0, 0, 1.0, 0])
+    array([0., 0., 0., 1.])
+    """
+    return _apply(_quat.quat_multiply, [(p, "p", _QUAT, _BIG), (q, "q", _QUAT, _BIG)], [_QUAT], nonzero=("p", "q"))
+
+
+def rotvec_to_quat(w):
+    """Unit quaternion ``(cos(t/2), sin(t/2) w/t)``, ``t = |w|``, sign chosen so that ``w >= 0``.
+
+    ``w``: ``(..., 3)`` -> ``(..., 4)``.
+
+    >>> rotvec_to_quat([0.0, 0.0, 0.0])
+    array([1., 0., 0., 0.])
+    """
+    return _apply(_quat.rotvec_to_quat, [(w, "w", _VEC, _BIG)], [_QUAT])
+
+
+def quat_to_rotvec(q):
+    """Rotation vector (``|w| <= pi``) of a quaternion ``(w, x, y, z)``; ``q`` need not be unit.
+
+    ``q``: ``(..., 4)``, non-zero -> ``(..., 3)``.
+
+    >>> np.round(quat_to_rotvec([np.cos(0.25), 0, 0, np.sin(0.25)]), 12)
+    array([0. , 0. , 0.5])
+    """
+    return _apply(_quat.quat_to_rotvec, [(_quat_arg(q, "q"), "q", _QUAT, _ANY)], [_VEC], nonzero=("q",))
+
+
+def is_rotation(R, atol=ATOL):
+    """Whether ``R`` is a rotation: ``|R R^T - I|_F <= atol`` and ``det R > 0``.
+
+    ``R``: ``(..., 3, 3)`` -> ``bool`` for a single matrix, a bool array for a batch.  NaN or inf
+    entries give ``False``.
+
+    >>> is_rotation(np.eye(3)), is_rotation(np.diag([1.0, 1.0, -1.0]))
+    (True, False)
+    """
+    atol = _api.check_atol(atol)
+    R = _api.as_real(R, "R", _MAT)
+    batch = R.shape[:-2]
+    f = np.ascontiguousarray(R).reshape(-1, 9)
+    finite = np.isfinite(f).all(axis=1)
+    with np.errstate(all="ignore"):  # non-finite rows are reported False below, not as warnings
+        err, det = _residual(np.where(finite[:, None], f, 0.0))
+    ok = finite & (err <= atol) & (det > 0)
+    return bool(ok[0]) if batch == () else ok.reshape(batch)

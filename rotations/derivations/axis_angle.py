@@ -1,0 +1,122 @@
+"""Axis–angle: ``R = cos(t) I + sin(t) [v]x + (1 - cos(t)) v v^T`` for a unit axis ``v``.
+
+The slides write the matrix out entry by entry; :func:`slide_matrix` is that matrix and
+:func:`equals_rodrigues` proves it, and the outer-product form, equal to Rodrigues' formula with
+``S = t [v]x``.  Back from ``R``: ``R - R^T = 2 sin(t) [v]x`` gives the axis except near
+``t = pi``, where the symmetric part ``(R + R^T)/2 - cos(t) I = (1 - cos t) v v^T`` does.
+"""
+from __future__ import annotations
+
+from functools import cache
+
+import sympy as sp
+
+from .kernel import Branch, Kernel, Let, Maximum
+from .so3 import R_SYMBOLS, _near_pi_axis_steps, antisymmetric_part, cos_from_trace, half_angle_B, hat, rodrigues_from_series, theta
+
+u0, u1, u2 = U = sp.symbols("u0 u1 u2", real=True)
+v0, v1, v2 = V = sp.symbols("v0 v1 v2", real=True)
+t = sp.Symbol("t", real=True)  # the angle
+
+
+def outer_form(v=V, t=theta) -> sp.Matrix:
+    """``cos t I + sin t [v]x + (1 - cos t) v v^T``."""
+    v = sp.Matrix(v)
+    return sp.cos(t) * sp.eye(3) + sp.sin(t) * hat(v) + (1 - sp.cos(t)) * v * v.T
+
+
+def slide_matrix(v=V, t=theta) -> sp.Matrix:
+    """The explicit matrix of the slides, written with the unit axis ``v`` and ``C = 1 - cos t``."""
+    x, y, z = v
+    c, s = sp.cos(t), sp.sin(t)
+    C = 1 - c
+    return sp.Matrix(
+        [
+            [c + x * x * C, x * y * C - z * s, x * z * C + y * s],
+            [y * x * C + z * s, c + y * y * C, y * z * C - x * s],
+            [z * x * C - y * s, z * y * C + x * s, c + z * z * C],
+        ]
+    )
+
+
+def unit_axis_substitution(v=V):
+    """``v0**2 -> 1 - v1**2 - v2**2``: how ``|v| = 1`` enters a symbolic comparison."""
+    return {v[0] ** 2: 1 - v[1] ** 2 - v[2] ** 2}
+
+
+def equals_rodrigues(v=V) -> bool:
+    """Outer-product form == slide matrix == Rodrigues ``exp(t [v]x)`` for ``|v| = 1``."""
+    rod = rodrigues_from_series([theta * vi for vi in v]).subs(sp.sqrt(theta**2 * (v[0] ** 2 + v[1] ** 2 + v[2] ** 2)), theta)
+    one = unit_axis_substitution(v)
+
+    def zero(M):
+        return sp.simplify(sp.expand(M).subs(one)) == sp.zeros(3)
+
+    return zero(outer_form(v) - slide_matrix(v)) and zero(outer_form(v) - rod)
+
+
+def antisymmetric_identity(v=V) -> sp.Matrix:
+    """``R - R^T - 2 sin(t) [v]x`` for the outer-product ``R``: identically zero."""
+    R = outer_form(v)
+    return sp.simplify(R - R.T - 2 * sp.sin(theta) * hat(v))
+
+
+@cache
+def to_matrix_kernel() -> Kernel:
+    m, nrm, c, s, h = sp.symbols("m n c s h")
+    uh = sp.symbols("uh0 uh1 uh2")
+    R = c * sp.eye(3) + s * hat(V) + h * sp.Matrix(V) * sp.Matrix(V).T
+    B = half_angle_B()  # (1 - cos t) = t**2 * B(t) = 2 sin(t/2)**2, free of cancellation
+    return Kernel(
+        name="axis_angle_to_matrix",
+        summary="R = cos(t) I + sin(t) [v]x + 2 sin(t/2)^2 v v^T, v = axis/|axis|.",
+        inputs=(("axis", (3,), U), ("angle", (), (t,))),
+        steps=(
+            # Scale by the largest component first, so |axis| neither overflows nor underflows.
+            Let(m, Maximum(Maximum(sp.Abs(u0), sp.Abs(u1)), sp.Abs(u2))),
+            *(Let(a, b / m) for a, b in zip(uh, U)),
+            Let(nrm, sp.sqrt(sum(a**2 for a in uh))),
+            *(Let(a, b / nrm) for a, b in zip(V, uh)),
+            Let(c, sp.cos(t)),
+            Let(s, sp.sin(t)),
+            Let(h, sp.simplify(theta**2 * B).subs(theta, t)),
+        ),
+        outputs=(("R", (3, 3), tuple(R)),),
+        derivation="rotations.derivations.axis_angle.to_matrix_kernel",
+    )
+
+
+@cache
+def from_matrix_kernel() -> Kernel:
+    a_syms = sp.symbols("a0 a1 a2")
+    c, m, sh, s, th = sp.symbols("c m s_hat s theta_")
+    ax = sp.symbols("e0 e1 e2")
+    pi_steps, axis_pi, nrm = _near_pi_axis_steps(a_syms, c)
+    # UnevaluatedExpr keeps (a/m)**2 from being rewritten as a**2/m**2, which would underflow.
+    scaled = [sp.UnevaluatedExpr(ai / m) for ai in a_syms]
+    return Kernel(
+        name="matrix_to_axis_angle",
+        summary="Unit axis from vee(R - R^T) (from the symmetric part near pi) and t = atan2(|vee|/2, (tr R - 1)/2).",
+        inputs=(("R", (3, 3), R_SYMBOLS),),
+        steps=(
+            *(Let(ai, ei) for ai, ei in zip(a_syms, antisymmetric_part())),
+            Let(c, cos_from_trace()),
+            Let(m, Maximum(Maximum(sp.Abs(a_syms[0]), sp.Abs(a_syms[1])), sp.Abs(a_syms[2]))),
+            # At the identity (m == 0) every axis is right; report e_x.
+            Branch(
+                (*ax, s),
+                sp.Gt(m, 0),
+                (*(e / sp.sqrt(sum(x**2 for x in scaled)) for e in scaled), m * sp.sqrt(sum(x**2 for x in scaled))),
+                (sp.Integer(1), sp.Integer(0), sp.Integer(0), sp.Integer(0)),
+                guard_then=((m, sp.Integer(1)),),
+            ),
+            Let(th, sp.atan2(s, c)),
+            *pi_steps,
+            Branch(V, c < sp.Rational(-1, 2), axis_pi, ax, guard_then=((nrm, sp.Integer(1)),)),
+        ),
+        outputs=(("axis", (3,), V), ("angle", (), (th,))),
+        derivation="rotations.derivations.axis_angle.from_matrix_kernel",
+    )
+
+
+KERNELS = (to_matrix_kernel, from_matrix_kernel)
