@@ -108,7 +108,7 @@ def from_matrix_kernel() -> Kernel:
                 sp.Gt(m, 0),
                 (*(e / sp.sqrt(sum(x**2 for x in scaled)) for e in scaled), m * sp.sqrt(sum(x**2 for x in scaled))),
                 (sp.Integer(1), sp.Integer(0), sp.Integer(0), sp.Integer(0)),
-                guard_then=((m, sp.Integer(1)),),
+                guard_then=((m, sp.Integer(1)), (a_syms[0], sp.Integer(1))),  # a = (1, 0, 0) where a = 0
             ),
             Let(th, sp.atan2(s, c)),
             *pi_steps,

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/axis_angle.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 7cb3375bb2e6e306345017b2bbe553caeac4fd33171301c1ca1127cb5643fb43
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: d6ed54096b9280b3672657c001b804e84afb73b61e54859f2ec7ea04521b80a8
 """Generated kernels: axis_angle_to_matrix, matrix_to_axis_angle."""
 import math
 
@@ -100,7 +100,8 @@ def matrix_to_axis_angle(R, axis, angle):
             m = np.maximum(np.maximum(abs(a0), abs(a1)), abs(a2))
             _c1 = (m > 0)
             m_t = np.where(_c1, m, 1)
-            _2 = a0/m_t
+            a0_t = np.where(_c1, a0, 1)
+            _2 = a0_t/m_t
             _3 = a1/m_t
             _4 = a2/m_t
             _5 = np.sqrt(_2**2 + _3**2 + _4**2)
