@@ -185,8 +185,8 @@ def test_page_renders(rel, server, browser_context):
     try:
         has_math = 'class="math' in source
         n_math = page.evaluate("document.querySelectorAll('mjx-container').length")
-        if has_math:
-            assert n_math > 0, f"{rel}: the page has math but MathJax typeset nothing"
+        if has_math and n_math == 0:
+            problems.append("the page has math but MathJax typeset nothing (no mjx-container)")
         # Visible prose, with code blocks (which may legitimately print LaTeX source) left out.
         text = page.evaluate(
             """() => {
@@ -204,16 +204,18 @@ def test_page_renders(rel, server, browser_context):
             }"""
         )
         for raw in ("$$", "\\begin{"):
-            assert raw not in text, f"{rel}: raw {raw!r} left untypeset in the page text"
+            if raw in text:
+                problems.append(f"raw {raw!r} left untypeset in the page text")
         broken = page.evaluate(
             """() => [...document.images]
                 .filter(img => !(img.complete && img.naturalWidth > 0))
                 .map(img => img.currentSrc || img.src)"""
         )
-        assert not broken, f"{rel}: images did not load: {broken}"
+        if broken:
+            problems.append(f"images did not load: {broken}")
         SCREENSHOTS.mkdir(parents=True, exist_ok=True)
         page.screenshot(path=str(SCREENSHOTS / _screenshot_name(rel)), full_page=True)
-        assert not problems, f"{rel}:\n" + "\n".join(problems)
+        assert not problems, f"{rel}:\n  " + "\n  ".join(problems)
     finally:
         page.close()
 
