@@ -98,8 +98,12 @@ def _apply(kernel, args, out_shapes, *, rotation=None, atol=ATOL, nonzero=()):
     return outs[0] if len(outs) == 1 else tuple(outs)
 
 
+def _index(i, batch):
+    return tuple(int(j) for j in np.unravel_index(i, batch))
+
+
 def _first_zero(f, batch):
-    return np.unravel_index(int(np.argmin(np.any(f != 0, axis=1))), batch)
+    return _index(int(np.argmin(np.any(f != 0, axis=1))), batch)
 
 
 def _residual(f):
@@ -115,7 +119,7 @@ def _check_rotations(f, name, atol, batch):
     if not ok.all():
         i = int(np.argmin(ok))
         exc = _api.rotation_failure(float(err[i]), float(det[i]), name, atol)
-        raise ValueError(f"{exc} (at index {np.unravel_index(i, batch)})")
+        raise ValueError(f"{exc} (at index {_index(i, batch)})")
 
 
 def hat(w):

@@ -48,15 +48,15 @@ def _bad_values(values, name: str, bound: float) -> ValueError:
 
 
 def check_finite(arr: np.ndarray, name: str, bound: float = math.inf) -> None:
-    """Raise ``ValueError`` unless every entry is finite with ``|x| <= bound``."""
-    if arr.size and not (-bound <= arr.min() and arr.max() <= bound):  # NaN fails both
+    """Raise ``ValueError`` unless every entry is finite with ``|x| < bound``."""
+    if arr.size and not (-bound < arr.min() and arr.max() < bound):  # NaN fails both, inf fails at bound=inf
         raise _bad_values(arr, name, bound)
 
 
 def check_floats(values: list, name: str, bound: float = math.inf) -> None:
     """:func:`check_finite` for the single-input path's list of Python floats."""
     for v in values:
-        if not -bound <= v <= bound:
+        if not -bound < v < bound:
             raise _bad_values(values, name, bound)
 
 

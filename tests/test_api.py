@@ -1,0 +1,324 @@
+"""Unit tests of every public function: values, shapes, broadcasting, both code paths, bad input."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+import rotations as rot
+
+EPS = np.finfo(float).eps
+
+
+def random_rotvecs(rng, n):
+    axes = rng.normal(size=(n, 3))
+    axes /= np.linalg.norm(axes, axis=1, keepdims=True)
+    return axes * rng.uniform(0, np.pi, size=(n, 1))
+
+
+# ---------------------------------------------------------------- values against scipy
+def test_exp_map_matches_scipy(rng):
+    w = random_rotvecs(rng, 200)
+    np.testing.assert_allclose(rot.exp_map(w), Rotation.from_rotvec(w).as_matrix(), atol=4 * EPS)
+
+
+def test_log_map_inverts_exp(rng):
+    w = random_rotvecs(rng, 200)
+    np.testing.assert_allclose(rot.log_map(rot.exp_map(w)), w, atol=8 * EPS)
+
+
+def test_euler_matches_scipy_extrinsic_xyz(rng):
+    angles = rng.uniform(-np.pi, np.pi, size=(100, 3))
+    angles[:, 1] /= 2
+    R = Rotation.from_euler("xyz", angles).as_matrix()
+    np.testing.assert_allclose(rot.euler_to_matrix(angles), R, atol=4 * EPS)
+    np.testing.assert_allclose(rot.matrix_to_euler(R), angles, atol=1e-12)
+
+
+def test_elementary_rotations():
+    a = 0.3
+    c, s = math.cos(a), math.sin(a)
+    np.testing.assert_array_equal(rot.rot_x(a), [[1, 0, 0], [0, c, -s], [0, s, c]])
+    np.testing.assert_array_equal(rot.rot_y(a), [[c, 0, s], [0, 1, 0], [-s, 0, c]])
+    np.testing.assert_array_equal(rot.rot_z(a), [[c, -s, 0], [s, c, 0], [0, 0, 1]])
+    np.testing.assert_allclose(rot.euler_to_matrix([0.1, 0.2, 0.3]), rot.rot_z(0.3) @ rot.rot_y(0.2) @ rot.rot_x(0.1), atol=4 * EPS)
+
+
+def test_hat_vee():
+    w = np.array([1.0, -2.0, 3.0])
+    v = np.array([0.5, 0.25, -1.0])
+    np.testing.assert_allclose(rot.hat(w) @ v, np.cross(w, v))
+    np.testing.assert_array_equal(rot.vee(rot.hat(w)), w)
+    assert rot.hat(np.zeros((2, 5, 3))).shape == (2, 5, 3, 3)
+
+
+def test_quaternion_conversions_match_scipy(rng):
+    q = rng.normal(size=(100, 4))
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    R = Rotation.from_quat(q, scalar_first=True).as_matrix()
+    np.testing.assert_allclose(rot.quat_to_matrix(q), R, atol=4 * EPS)
+    q_ours = rot.matrix_to_quat(R)
+    assert np.all(q_ours[:, 0] >= 0)
+    np.testing.assert_allclose(q_ours, q * np.sign(q[:, :1]), atol=4 * EPS)
+    np.testing.assert_allclose(rot.quat_to_matrix(3.0 * q), R, atol=4 * EPS)  # homogeneous
+
+
+def test_quat_multiply_is_composition(rng):
+    p, q = rng.normal(size=(2, 50, 4))
+    lhs = rot.quat_to_matrix(rot.quat_multiply(p, q))
+    np.testing.assert_allclose(lhs, rot.quat_to_matrix(p) @ rot.quat_to_matrix(q), atol=1e-14)
+    np.testing.assert_array_equal(rot.quat_multiply([0, 1.0, 0, 0], [0, 0, 1.0, 0]), [0, 0, 0, 1.0])  # i j = k
+
+
+def test_rotvec_quat_round_trip(rng):
+    w = random_rotvecs(rng, 100)
+    q = rot.rotvec_to_quat(w)
+    assert np.all(q[:, 0] >= 0)
+    np.testing.assert_allclose(rot.quat_to_rotvec(q), w, atol=8 * EPS)
+    np.testing.assert_allclose(rot.quat_to_matrix(q), rot.exp_map(w), atol=4 * EPS)
+
+
+def test_axis_angle_round_trip(rng):
+    w = random_rotvecs(rng, 100)
+    angle = np.linalg.norm(w, axis=1)
+    axis = w / angle[:, None]
+    R = rot.axis_angle_to_matrix(5 * axis, angle)  # axis need not be unit
+    np.testing.assert_allclose(R, rot.exp_map(w), atol=4 * EPS)
+    axis2, angle2 = rot.matrix_to_axis_angle(R)
+    np.testing.assert_allclose(angle2, angle, atol=4 * EPS)
+    np.testing.assert_allclose(axis2, axis, atol=1e-14)
+
+
+def test_axis_angle_at_identity_and_pi():
+    axis, angle = rot.matrix_to_axis_angle(np.eye(3))
+    assert angle == 0.0 and np.linalg.norm(axis) == 1.0
+    axis, angle = rot.matrix_to_axis_angle(np.diag([-1.0, 1.0, -1.0]))
+    assert angle == pytest.approx(np.pi) and abs(axis[1]) == pytest.approx(1.0)
+
+
+def test_is_rotation():
+    assert rot.is_rotation(np.eye(3)) is True
+    assert rot.is_rotation(np.diag([1.0, 1.0, -1.0])) is False
+    assert rot.is_rotation(2 * np.eye(3)) is False
+    assert rot.is_rotation(np.full((3, 3), np.nan)) is False
+    batch = np.stack([np.eye(3), -np.eye(3), rot.exp_map([0.1, 0.2, 0.3])])
+    np.testing.assert_array_equal(rot.is_rotation(batch), [True, False, True])
+    near = np.eye(3) + 1e-7
+    assert rot.is_rotation(near) and not rot.is_rotation(near, atol=1e-9)
+
+
+# ---------------------------------------------------------------- shapes and both code paths
+CASES = [
+    ("hat", lambda r: (r.normal(size=3),)),
+    ("exp_map", lambda r: (r.normal(size=3),)),
+    ("log_map", lambda r: (rot.exp_map(r.normal(size=3)),)),
+    ("rot_x", lambda r: (r.normal(),)),
+    ("rot_y", lambda r: (r.normal(),)),
+    ("rot_z", lambda r: (r.normal(),)),
+    ("euler_to_matrix", lambda r: (r.normal(size=3),)),
+    ("matrix_to_euler", lambda r: (rot.exp_map(r.normal(size=3)),)),
+    ("axis_angle_to_matrix", lambda r: (r.normal(size=3), r.normal())),
+    ("matrix_to_axis_angle", lambda r: (rot.exp_map(r.normal(size=3)),)),
+    ("quat_to_matrix", lambda r: (r.normal(size=4),)),
+    ("matrix_to_quat", lambda r: (rot.exp_map(r.normal(size=3)),)),
+    ("quat_multiply", lambda r: (r.normal(size=4), r.normal(size=4))),
+    ("rotvec_to_quat", lambda r: (r.normal(size=3),)),
+    ("quat_to_rotvec", lambda r: (r.normal(size=4),)),
+]
+
+
+def _as_tuple(x):
+    return x if isinstance(x, tuple) else (x,)
+
+
+@pytest.mark.parametrize("name,make", CASES, ids=[c[0] for c in CASES])
+def test_single_and_batch_paths_agree(name, make, rng):
+    fn = getattr(rot, name)
+    singles = [make(rng) for _ in range(7)]
+    outs = [_as_tuple(fn(*args)) for args in singles]
+    batch_args = [np.stack([np.asarray(a[i]) for a in singles]).reshape((7,) + np.shape(singles[0][i])) for i in range(len(singles[0]))]
+    batch = _as_tuple(fn(*batch_args))
+    for k, b in enumerate(batch):
+        single_stack = np.stack([np.asarray(o[k]) for o in outs])
+        assert b.shape == single_stack.shape
+        np.testing.assert_allclose(b, single_stack, rtol=0, atol=4 * EPS * max(1.0, float(np.abs(single_stack).max())))
+    # leading dimensions broadcast and are preserved, including a 2-D batch and an empty batch
+    grid = [np.broadcast_to(np.asarray(a), (2, 3) + np.shape(a)) for a in singles[0]]
+    assert _as_tuple(fn(*grid))[0].shape[:2] == (2, 3)
+    empty = [np.zeros((0,) + np.shape(a)) for a in singles[0]]
+    if name in ("log_map", "matrix_to_euler", "matrix_to_axis_angle", "matrix_to_quat"):
+        empty = [np.zeros((0, 3, 3))]
+    assert _as_tuple(fn(*empty))[0].shape[0] == 0
+
+
+def test_single_input_outputs_are_unbatched():
+    assert rot.exp_map([0.1, 0.2, 0.3]).shape == (3, 3)
+    assert rot.log_map(np.eye(3)).shape == (3,)
+    axis, angle = rot.matrix_to_axis_angle(np.eye(3))
+    assert axis.shape == (3,) and np.ndim(angle) == 0
+    assert rot.matrix_to_quat(np.eye(3)).shape == (4,)
+
+
+def test_broadcasting_two_arguments(rng):
+    axes = rng.normal(size=(4, 1, 3))
+    angles = rng.normal(size=(5,))
+    assert rot.axis_angle_to_matrix(axes, angles).shape == (4, 5, 3, 3)
+    assert rot.quat_multiply(rng.normal(size=(4, 1, 4)), rng.normal(size=(3, 4))).shape == (4, 3, 4)
+    with pytest.raises(ValueError, match="broadcast"):
+        rot.quat_multiply(rng.normal(size=(2, 4)), rng.normal(size=(3, 4)))
+
+
+def test_inputs_are_not_modified(rng):
+    R = rot.exp_map(rng.normal(size=(10, 3)))
+    before = R.copy()
+    rot.log_map(R), rot.matrix_to_quat(R), rot.matrix_to_euler(R), rot.matrix_to_axis_angle(R)
+    np.testing.assert_array_equal(R, before)
+
+
+def test_accepts_lists_ints_float32_and_non_contiguous(rng):
+    np.testing.assert_allclose(rot.exp_map([0, 0, 1]), rot.exp_map(np.array([0.0, 0.0, 1.0])))
+    w = rng.normal(size=(6, 3))
+    np.testing.assert_allclose(rot.exp_map(w.astype(np.float32)), rot.exp_map(w.astype(np.float32).astype(float)))
+    Rs = rot.exp_map(w)
+    np.testing.assert_allclose(rot.log_map(Rs[::2]), rot.log_map(Rs)[::2])
+    np.testing.assert_allclose(rot.log_map(np.swapaxes(np.swapaxes(Rs, 1, 2).copy(), 1, 2)), rot.log_map(Rs))
+
+
+# ---------------------------------------------------------------- bad input
+VECTOR_FUNCS = ["hat", "exp_map", "euler_to_matrix", "rotvec_to_quat"]
+MATRIX_FUNCS = ["log_map", "matrix_to_euler", "matrix_to_axis_angle", "matrix_to_quat", "vee"]
+QUAT_FUNCS = ["quat_to_matrix", "quat_to_rotvec"]
+ANGLE_FUNCS = ["rot_x", "rot_y", "rot_z"]
+
+
+def _call(name, x):
+    fn = getattr(rot, name)
+    if name == "axis_angle_to_matrix":
+        return fn(x, 0.5)
+    if name == "quat_multiply":
+        return fn(x, [1.0, 0, 0, 0])
+    return fn(x)
+
+
+BAD_SHAPES = {
+    3: [(), (2,), (4,), (5, 2), (3, 4)],
+    4: [(), (3,), (5,), (2, 3), (4, 3)],
+    (3, 3): [(), (3,), (3, 4), (4, 3), (2, 3, 2), (9,)],
+}
+
+
+def _family(name):
+    if name in QUAT_FUNCS + ["quat_multiply"]:
+        return 4
+    return (3, 3) if name in MATRIX_FUNCS else 3
+
+
+@pytest.mark.parametrize("name", VECTOR_FUNCS + MATRIX_FUNCS + QUAT_FUNCS + ["axis_angle_to_matrix", "quat_multiply"])
+@pytest.mark.parametrize("k", range(5))
+def test_wrong_trailing_shape(name, k):
+    shape = BAD_SHAPES[_family(name)][k]
+    with pytest.raises(ValueError, match=r"must have shape"):
+        _call(name, np.ones(shape))
+
+
+@pytest.mark.parametrize("name", VECTOR_FUNCS + MATRIX_FUNCS + QUAT_FUNCS + ANGLE_FUNCS + ["axis_angle_to_matrix", "quat_multiply"])
+@pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
+@pytest.mark.parametrize("batched", [False, True])
+def test_non_finite(name, bad, batched):
+    if name in MATRIX_FUNCS:
+        x = np.eye(3)
+    elif name in QUAT_FUNCS + ["quat_multiply"]:
+        x = np.array([1.0, 0, 0, 0])
+    elif name in ANGLE_FUNCS:
+        x = np.array(0.5)
+    else:
+        x = np.array([0.1, 0.2, 0.3])
+    x = x.copy()
+    x.flat[-1] = bad
+    if batched:
+        x = np.stack([x, x])
+    with pytest.raises(ValueError, match=r"NaN or inf"):
+        _call(name, x)
+
+
+@pytest.mark.parametrize("name", VECTOR_FUNCS + MATRIX_FUNCS + QUAT_FUNCS + ANGLE_FUNCS + ["axis_angle_to_matrix", "quat_multiply"])
+@pytest.mark.parametrize("bad", ["abc", None, [["a", "b", "c"]], [1 + 2j, 0, 0], {"x": 1}])
+def test_non_numeric_raises_type_error(name, bad):
+    with pytest.raises(TypeError):
+        _call(name, bad)
+
+
+@pytest.mark.parametrize("name", MATRIX_FUNCS[:-1])
+@pytest.mark.parametrize(
+    "matrix,why",
+    [
+        (np.diag([1.0, 1.0, -1.0]), "det"),
+        (-np.eye(3), "det"),
+        (2 * np.eye(3), "exceeds atol"),
+        (np.eye(3) + 1e-3, "exceeds atol"),
+        (np.zeros((3, 3)), "det"),
+    ],
+)
+@pytest.mark.parametrize("batched", [False, True])
+def test_not_a_rotation(name, matrix, why, batched):
+    x = np.stack([np.eye(3), matrix]) if batched else matrix
+    with pytest.raises(ValueError, match=rf"R is not a rotation.*{why}"):
+        getattr(rot, name)(x)
+
+
+@pytest.mark.parametrize("name", MATRIX_FUNCS[:-1])
+def test_rotation_tolerance_is_a_keyword(name):
+    R = rot.exp_map([0.3, 0.2, 0.1]) + 1e-5
+    with pytest.raises(ValueError, match="exceeds atol = 1e-06"):
+        getattr(rot, name)(R)
+    getattr(rot, name)(R, atol=1e-3)  # accepted with a looser tolerance
+    for bad_atol in (-1.0, np.nan, "x"):
+        with pytest.raises(ValueError, match="atol"):
+            getattr(rot, name)(np.eye(3), atol=bad_atol)
+
+
+@pytest.mark.parametrize("name", ["quat_to_matrix", "quat_to_rotvec", "quat_multiply"])
+@pytest.mark.parametrize("batched", [False, True])
+def test_zero_quaternion(name, batched):
+    q = np.zeros(4)
+    if batched:
+        q = np.stack([[1.0, 0, 0, 0], q])
+    with pytest.raises(ValueError, match=r"q|p.*non-zero|must be non-zero"):
+        _call(name, q)
+
+
+@pytest.mark.parametrize("batched", [False, True])
+def test_zero_axis(batched):
+    axis = np.zeros((2, 3)) if batched else np.zeros(3)
+    with pytest.raises(ValueError, match="axis must be non-zero"):
+        rot.axis_angle_to_matrix(axis, 0.5)
+
+
+def test_vee_rejects_non_skew():
+    with pytest.raises(ValueError, match="S is not skew-symmetric"):
+        rot.vee(np.eye(3))
+
+
+def test_error_messages_name_the_argument():
+    with pytest.raises(ValueError, match=r"^angles must have shape \(\.\.\., 3\), got \(2,\)$"):
+        rot.euler_to_matrix([1.0, 2.0])
+    with pytest.raises(ValueError, match=r"^w contains NaN or inf$"):
+        rot.exp_map([[0.0, np.nan, 0.0]])
+    with pytest.raises(TypeError, match=r"^q must hold real numbers"):
+        rot.quat_to_matrix(["1", "0", "0", "0"])
+    with pytest.raises(ValueError, match=r"index \(1,\)"):
+        rot.log_map(np.stack([np.eye(3), 2 * np.eye(3)]))
+
+
+def test_huge_rotation_vectors_are_rejected():
+    with pytest.raises(ValueError, match="magnitude"):
+        rot.exp_map([1e200, 0.0, 0.0])
+
+
+def test_tiny_and_huge_quaternions_are_rescaled():
+    q = np.array([np.cos(0.25), 0.0, 0.0, np.sin(0.25)])
+    for scale in (1e-200, 1e200):
+        np.testing.assert_allclose(rot.quat_to_matrix(scale * q), rot.rot_z(0.5), atol=4 * EPS)
+        np.testing.assert_allclose(rot.quat_to_rotvec(scale * q), [0, 0, 0.5], atol=4 * EPS)

@@ -1,0 +1,99 @@
+"""Drift and determinism of the generated code: it must be exactly what the derivations print."""
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import rotations.codegen as codegen
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def _run(*args, cwd=ROOT, env=None):
+    return subprocess.run([sys.executable, "-m", "rotations.codegen", *args], cwd=cwd, env=env, capture_output=True, text=True)
+
+
+def test_check_passes_on_committed_files():
+    result = _run("--check")
+    assert result.returncode == 0, result.stdout + result.stderr
+
+
+def test_check_fails_after_hand_edit(tmp_path):
+    out = tmp_path / "generated"
+    shutil.copytree(codegen.GENERATED, out)
+    target = out / "so3.py"
+    text = target.read_text()
+    edited = text.replace("def exp_map(w, R):", "def exp_map(w, R):  # tweaked by hand", 1)
+    assert edited != text
+    target.write_text(edited)
+    result = _run("--check", "--out", str(out))
+    assert result.returncode == 1
+    assert "tweaked by hand" in result.stdout  # the unified diff shows the edit
+    assert "stale" in result.stderr
+
+
+def test_check_fails_when_a_file_is_missing(tmp_path):
+    out = tmp_path / "generated"
+    shutil.copytree(codegen.GENERATED, out)
+    (out / "euler.py").unlink()
+    assert _run("--check", "--out", str(out)).returncode == 1
+
+
+def test_update_writes_what_check_accepts(tmp_path):
+    out = tmp_path / "gen"
+    assert _run("--update", "--out", str(out)).returncode == 0
+    for name in codegen.generate():
+        assert (out / name).read_text() == (codegen.GENERATED / name).read_text()
+
+
+@pytest.mark.parametrize("seeds", [("0", "12345")])
+def test_output_is_identical_across_hash_seeds(tmp_path, seeds):
+    texts = []
+    for seed in seeds:
+        out = tmp_path / f"seed{seed}"
+        env = dict(os.environ, PYTHONHASHSEED=seed)
+        result = _run("--out", str(out), env=env)
+        assert result.returncode == 0, result.stderr
+        texts.append({p.name: p.read_bytes() for p in sorted(out.glob("*.py"))})
+    assert texts[0] == texts[1]
+    assert set(texts[0]) == set(codegen.generate())
+
+
+def test_header_names_sympy_version_and_source_hash():
+    import sympy
+
+    for name, text in codegen.generate().items():
+        first = text.splitlines()[0]
+        assert "GENERATED" in first and "do not edit" in first, name
+        if name != "__init__.py":
+            assert f"SymPy {sympy.__version__}" in text
+            assert codegen.source_hash() in text
+
+
+def test_source_hash_tracks_derivations(tmp_path, monkeypatch):
+    before = codegen.source_hash()
+    fake = tmp_path / "rotations"
+    shutil.copytree(codegen.PACKAGE / "derivations", fake / "derivations")
+    shutil.copytree(codegen.PACKAGE / "codegen", fake / "codegen")
+    monkeypatch.setattr(codegen, "PACKAGE", fake)
+    assert codegen.source_hash() == before
+    with open(fake / "derivations" / "so3.py", "a") as fh:
+        fh.write("\n# a change\n")
+    assert codegen.source_hash() != before
+
+
+def test_sympy_is_pinned_exactly():
+    text = (ROOT / "pyproject.toml").read_text()
+    import sympy
+
+    assert f'"sympy=={sympy.__version__}"' in text
+
+
+def test_generated_code_has_no_piecewise_or_select():
+    for text in codegen.generate().values():
+        assert "select(" not in text and "Piecewise" not in text
