@@ -2,19 +2,24 @@
 # Only files listed here are built (only_build_toc_files: true in _config.yml).
 format: jb-book
 root: book/intro
-chapters:
-  # Placeholder that proves the pipeline (math, code output, a figure); replaced by the chapters below.
-  - file: book/00_placeholder
-  # Add each chapter here once its file exists (a listed file that is missing fails the build):
-  # - file: book/01_how_to_use
-  # - file: book/02_matrix_exponential
-  # - file: book/03_rotation_matrices
-  # - file: book/04_rodrigues
-  # - file: book/05_so3_exp_log
-  # - file: book/06_euler_angles
-  # - file: book/07_axis_angle
-  # - file: book/08_quaternions
-  # - file: book/09_verified_numerics
-  # - file: book/10_errata
-  # - file: book/11_api_reference
-  # - file: book/12_speed
+parts:
+  - caption: Reading this book
+    chapters:
+      - file: book/01_how_to_use
+  - caption: From the slides
+    chapters:
+      - file: book/02_matrix_exponential
+      - file: book/03_rotation_matrices
+      - file: book/04_rodrigues
+      - file: book/05_so3_exp_log
+      - file: book/06_euler_angles
+      - file: book/07_axis_angle
+      - file: book/08_quaternions
+  - caption: Verification and reference
+    chapters:
+      - file: book/09_verified_numerics
+      - file: book/10_errata
+      - file: book/11_api_reference
+  - caption: Teaching
+    chapters:
+      - file: book/13_instructors
