@@ -54,19 +54,164 @@ _BIG = MAX_MAGNITUDE
 _ANY = math.inf
 
 
-def _apply(kernel, args, out_shapes, *, rotation=None, atol=ATOL, nonzero=()):
+_SCALARS: dict = {}
+_F64 = np.float64
+#: Rows validated and converted per step of the batch path: the chunk is checked (finite, bounds,
+#: non-zero, rotation residual) and converted while it is still in cache.
+_CHUNK = _so3.BLOCK
+#: Quaternions whose largest component lies outside this range are rescaled (see _quat_arg).
+_Q_HUGE, _Q_TINY = 1e150, 1e-150
+
+
+def _scalar_kernel(kernel):
+    fn = _SCALARS.get(kernel)
+    if fn is None:
+        fn = _SCALARS[kernel] = getattr(sys.modules[kernel.__module__], kernel.__name__ + "_scalar")
+    return fn
+
+
+def _apply(kernel, args, out_shapes, *, rotation=None, atol=ATOL, nonzero=(), rescale=()):
     """Validate ``args`` — ``(value, name, trailing shape, magnitude bound)`` — and run ``kernel``.
 
     ``rotation`` names the argument that must be a rotation matrix within ``atol``; ``nonzero``
-    names arguments whose last axis must not be all zeros (quaternions, axes).
+    names arguments whose last axis must not be all zeros (quaternions, axes); ``rescale`` names
+    quaternion arguments first passed through :func:`_quat_arg`.
+
+    Two fast paths handle valid input: one plain-float single input, and a batch validated and
+    converted chunk by chunk.  Whenever either meets anything unusual (another input type, a bad
+    or extreme value), the call is redone by :func:`_apply_checked`, which raises the error.
     """
+    values = _single_values(args)
+    if values is not None:
+        out = _apply_single(kernel, values, args, out_shapes, rotation, atol, nonzero, rescale)
+    else:
+        out = _apply_batch(kernel, args, out_shapes, rotation, atol, nonzero, rescale)
+    if out is None:
+        return _apply_checked(kernel, args, out_shapes, rotation=rotation, atol=atol, nonzero=nonzero, rescale=rescale)
+    return out
+
+
+def _floats(x, size):
+    """``x`` as a list of ``size`` Python floats if it is one plain single input, else None."""
+    if type(x) is np.ndarray:
+        if x.dtype == _F64 and x.size == size and x.ndim <= 2:
+            return x.ravel().tolist()
+        return None
+    if type(x) is list or type(x) is tuple:
+        if len(x) == 3 and size == 9:
+            rows = [_floats(r, 3) for r in x]
+            return None if None in rows else rows[0] + rows[1] + rows[2]
+        if len(x) != size:
+            return None
+        vals = []
+        for v in x:
+            if type(v) is float or type(v) is _F64:
+                vals.append(float(v))
+            elif type(v) is int and -(2**62) < v < 2**62:
+                vals.append(float(v))
+            else:
+                return None
+        return vals
+    if size == 1 and (type(x) is float or type(x) is _F64 or (type(x) is int and -(2**62) < x < 2**62)):
+        return [float(x)]
+    return None
+
+
+_SIZES = {_VEC: 3, _MAT: 9, _QUAT: 4, _SCALAR: 1}
+
+
+def _single_values(args):
+    """Per argument, its list of floats when every argument is one plain single input."""
+    out = []
+    for x, _name, t, _bound in args:
+        vals = _floats(x, _SIZES[t])
+        if vals is None or (t == _MAT and type(x) is np.ndarray and x.shape != _MAT) or (
+            type(x) is np.ndarray and x.shape != t
+        ):
+            return None
+        out.append(vals)
+    return out
+
+
+def _apply_single(kernel, values, args, out_shapes, rotation, atol, nonzero, rescale):
+    """Happy path of a single input given as floats; None when anything needs the checked path."""
+    flat = []
+    for vals, (_, name, _, bound) in zip(values, args):
+        for v in vals:
+            if not -bound < v < bound:  # NaN fails too, inf fails at bound = inf
+                return None
+        if name in rescale:
+            m = max(abs(v) for v in vals)
+            if not _Q_TINY <= m <= _Q_HUGE:  # zero, extreme or non-finite: checked path
+                return None
+        elif name in nonzero and not any(vals):
+            return None
+        if name == rotation:
+            (err,), (det,) = _so3.rotation_residual_scalar(*vals)
+            if not (err <= atol and det > 0):
+                return None
+        flat += vals
+    results = _scalar_kernel(kernel)(*flat)
+    if len(out_shapes) == 1:
+        s = out_shapes[0]
+        return np.array(results[0], dtype=_F64).reshape(s) if s else _F64(results[0][0])
+    return tuple(np.array(r, dtype=_F64).reshape(s) if s else _F64(r[0]) for r, s in zip(results, out_shapes))
+
+
+def _apply_batch(kernel, args, out_shapes, rotation, atol, nonzero, rescale):
+    """Batch happy path: validate and convert chunk by chunk; None when anything is unusual."""
     arrays = [_api.as_real(x, name, t) for x, name, t, _ in args]
     trailing = [t for _, _, t, _ in args]
     if len(arrays) == 1:
         batch = arrays[0].shape[: arrays[0].ndim - len(trailing[0])]
     else:
         arrays, batch = _api.broadcast(arrays, [a[1] for a in args], trailing)
-    scalar = getattr(sys.modules[kernel.__module__], kernel.__name__ + "_scalar")
+    if batch == ():
+        return None
+    n = math.prod(batch)
+    flat = [np.ascontiguousarray(a).reshape((n, math.prod(t)) if t else (n,)) for a, t in zip(arrays, trailing)]
+    out_arrays = [np.empty((n, math.prod(s)) if s else (n,)) for s in out_shapes]
+    if rotation is not None:
+        err_buf, det_buf = np.empty(min(n, _CHUNK)), np.empty(min(n, _CHUNK))
+    checks = [(name, bound, name in rescale, name in nonzero, name == rotation) for _, name, _, bound in args]
+    for lo in range(0, n, _CHUNK):
+        hi = lo + _CHUNK
+        chunks = [f[lo:hi] for f in flat]
+        for c, (name, bound, resc, nonz, is_rot) in zip(chunks, checks):
+            if c.size == 0:
+                continue
+            if resc:
+                a = np.abs(c)
+                if not a.max() <= _Q_HUGE:  # NaN fails too
+                    return None
+                if not a.min() >= _Q_TINY and not a.max(axis=1).min() >= _Q_TINY:  # zero or tiny row
+                    return None
+                continue
+            if not (-bound < c.min() and c.max() < bound):  # NaN fails both, inf fails at bound = inf
+                return None
+            if nonz and not np.abs(c).min() > 0 and not np.all(np.any(c != 0, axis=1)):
+                return None
+            if is_rot:
+                m = c.shape[0]
+                err, det = err_buf[:m], det_buf[:m]
+                _so3.rotation_residual(c, err, det)
+                if np.count_nonzero((err <= atol) & (det > 0)) != m:
+                    return None
+        kernel(*chunks, *[o[lo:hi] for o in out_arrays])
+    outs = [o.reshape(batch + s) for o, s in zip(out_arrays, out_shapes)]
+    return outs[0] if len(outs) == 1 else tuple(outs)
+
+
+def _apply_checked(kernel, args, out_shapes, *, rotation=None, atol=ATOL, nonzero=(), rescale=()):
+    """The reference path: every check over the whole input, raising the error that names it."""
+    args = [(_quat_arg(x, name) if name in rescale else x, name, t, b) for x, name, t, b in args]
+    arrays = [_api.as_real(x, name, t) for x, name, t, _ in args]
+    trailing = [t for _, _, t, _ in args]
+    if len(arrays) == 1:
+        batch = arrays[0].shape[: arrays[0].ndim - len(trailing[0])]
+    else:
+        arrays, batch = _api.broadcast(arrays, [a[1] for a in args], trailing)
+    scalar = _scalar_kernel(kernel)
     if batch == ():
         values = []
         for a, (_, name, _, bound) in zip(arrays, args):
@@ -276,7 +421,7 @@ def quat_to_matrix(q):
     >>> np.allclose(quat_to_matrix([np.cos(0.25), 0, 0, np.sin(0.25)]), rot_z(0.5))
     True
     """
-    return _apply(_quat.quat_to_matrix, [(_quat_arg(q, "q"), "q", _QUAT, _ANY)], [_MAT], nonzero=("q",))
+    return _apply(_quat.quat_to_matrix, [(q, "q", _QUAT, _ANY)], [_MAT], nonzero=("q",), rescale=("q",))
 
 
 def matrix_to_quat(R, *, atol=ATOL):
@@ -321,7 +466,7 @@ def quat_to_rotvec(q):
     >>> np.round(quat_to_rotvec([np.cos(0.25), 0, 0, np.sin(0.25)]), 12)
     array([0. , 0. , 0.5])
     """
-    return _apply(_quat.quat_to_rotvec, [(_quat_arg(q, "q"), "q", _QUAT, _ANY)], [_VEC], nonzero=("q",))
+    return _apply(_quat.quat_to_rotvec, [(q, "q", _QUAT, _ANY)], [_VEC], nonzero=("q",), rescale=("q",))
 
 
 def is_rotation(R, atol=ATOL):

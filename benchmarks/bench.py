@@ -1,0 +1,289 @@
+"""Benchmark every public conversion of ``rotations`` against ``scipy.spatial.transform.Rotation``.
+
+``make bench`` (``.venv/bin/python benchmarks/bench.py``) times ours and scipy's **in the same
+run, interleaved** (each repeat times one, then the other, alternating which goes first), takes
+the median of the repeats, and prints the ratio ours/scipy with PASS/FAIL against the floors of
+issue 5:
+
+* N = 1 (one call; many calls per repeat): ratio <= 0.5;
+* N = 10^3: ratio < 1;
+* N = 10^6: ratio <= 0.8, and peak memory during the call (``tracemalloc``, which tracks NumPy's
+  allocations) at most 1.5x the bytes of input + output.
+
+Options: ``--quick`` (N up to 10^5, fewer repeats; memory at the largest N), ``--json PATH``
+(save the results, read by ``book/12_speed.ipynb``).  The exit status is always 0.
+"""
+from __future__ import annotations
+
+import argparse
+import gc
+import json
+import math
+import platform
+import statistics
+import sys
+import time
+import tracemalloc
+from pathlib import Path
+
+import numpy as np
+import scipy
+from scipy.spatial.transform import Rotation
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+import rotations as rot  # noqa: E402
+
+FULL_SIZES = (1, 1_000, 1_000_000)
+QUICK_SIZES = (1, 1_000, 100_000)
+
+
+def floor_for(n: int) -> tuple[float, bool]:
+    """(ratio floor, strict) for batch size ``n``: ratio <= floor, or < floor when strict."""
+    if n == 1:
+        return 0.5, False
+    if n >= 1_000_000:
+        return 0.8, False
+    return 1.0, True
+
+
+MEMORY_FLOOR = 1.5
+
+
+def _sp_axis_angle(R):
+    w = Rotation.from_matrix(R).as_rotvec()
+    angle = np.linalg.norm(w, axis=-1)
+    return w / angle[..., None], angle
+
+
+#: name -> (ours, scipy, input kind); each callable takes the tuple of inputs.
+CASES = {
+    "exp_map": (lambda w: rot.exp_map(w), lambda w: Rotation.from_rotvec(w).as_matrix(), "rotvec"),
+    "log_map": (lambda R: rot.log_map(R), lambda R: Rotation.from_matrix(R).as_rotvec(), "matrix"),
+    "euler_to_matrix": (
+        lambda a: rot.euler_to_matrix(a),
+        lambda a: Rotation.from_euler("xyz", a).as_matrix(),
+        "euler",
+    ),
+    "matrix_to_euler": (lambda R: rot.matrix_to_euler(R), lambda R: Rotation.from_matrix(R).as_euler("xyz"), "matrix"),
+    "quat_to_matrix": (
+        lambda q: rot.quat_to_matrix(q),
+        lambda q: Rotation.from_quat(q, scalar_first=True).as_matrix(),
+        "quat",
+    ),
+    "matrix_to_quat": (
+        lambda R: rot.matrix_to_quat(R),
+        lambda R: Rotation.from_matrix(R).as_quat(scalar_first=True),
+        "matrix",
+    ),
+    "axis_angle_to_matrix": (
+        lambda ax, t: rot.axis_angle_to_matrix(ax, t),
+        lambda ax, t: Rotation.from_rotvec(ax * np.asarray(t)[..., None]).as_matrix(),
+        "axis_angle",
+    ),
+    "matrix_to_axis_angle": (lambda R: rot.matrix_to_axis_angle(R), _sp_axis_angle, "matrix"),
+}
+
+
+def make_inputs(kind: str, n: int, seed: int = 5):
+    """Random valid inputs: uniform random rotations (``n == 1``: a single, unbatched input)."""
+    rng = np.random.default_rng(seed)
+    m = max(n, 1)
+    q = rng.normal(size=(m, 4))
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    q[q[:, 0] < 0] *= -1
+    r = Rotation.from_quat(q, scalar_first=True)
+    if kind == "rotvec":
+        x = (r.as_rotvec(),)
+    elif kind == "matrix":
+        x = (np.ascontiguousarray(r.as_matrix()),)
+    elif kind == "euler":
+        x = (r.as_euler("xyz"),)
+    elif kind == "quat":
+        x = (q,)
+    elif kind == "axis_angle":
+        w = r.as_rotvec()
+        t = np.linalg.norm(w, axis=1)
+        x = (w / t[:, None], t)
+    else:  # pragma: no cover
+        raise ValueError(kind)
+    if n == 1:
+        x = tuple(a[0] if a.ndim > 1 else float(a[0]) for a in x)
+    return x
+
+
+def _nbytes(obj) -> int:
+    if isinstance(obj, tuple):
+        return sum(_nbytes(o) for o in obj)
+    return np.asarray(obj).nbytes
+
+
+def _time_calls(fn, args, loops: int) -> float:
+    t0 = time.perf_counter()
+    for _ in range(loops):
+        fn(*args)
+    return (time.perf_counter() - t0) / loops
+
+
+def plan(n: int, quick: bool) -> tuple[int, int]:
+    """(repeats, calls per repeat) for batch size ``n``: about the same work per repeat."""
+    if n == 1:
+        return (9, 1000) if quick else (15, 3000)
+    if n <= 10_000:
+        return (9, max(1, 20_000 // n)) if quick else (15, max(1, 100_000 // n))
+    if n <= 100_000:
+        return (5, 2) if quick else (7, 3)
+    return (5, 1) if quick else (7, 1)
+
+
+def time_pair(ours, theirs, args, n: int, quick: bool) -> tuple[float, float]:
+    """Median seconds per call of ours and scipy's, timed interleaved in the same loop."""
+    repeats, loops = plan(n, quick)
+    ours(*args), theirs(*args)  # warm-up (imports, caches)
+    t_ours, t_sp = [], []
+    for r in range(repeats):
+        gc.collect()
+        if r % 2 == 0:
+            t_ours.append(_time_calls(ours, args, loops))
+            t_sp.append(_time_calls(theirs, args, loops))
+        else:
+            t_sp.append(_time_calls(theirs, args, loops))
+            t_ours.append(_time_calls(ours, args, loops))
+    return statistics.median(t_ours), statistics.median(t_sp)
+
+
+def peak_memory(fn, args) -> int:
+    """Peak bytes allocated during one call (tracemalloc; includes the returned output)."""
+    gc.collect()
+    tracemalloc.start()
+    try:
+        base = tracemalloc.get_traced_memory()[0]
+        tracemalloc.reset_peak()
+        out = fn(*args)
+        peak = tracemalloc.get_traced_memory()[1] - base
+    finally:
+        tracemalloc.stop()
+    del out
+    return peak
+
+
+def check_agreement(name, ours, theirs, args) -> float:
+    """Max abs difference between our result and scipy's (sanity check of the comparison)."""
+    a, b = ours(*args), theirs(*args)
+    if name == "matrix_to_quat":  # q and -q are the same rotation
+        a, b = np.asarray(a), np.asarray(b)
+        b = np.where(np.sum(a * b, axis=-1, keepdims=True) < 0, -b, b)
+    if name == "matrix_to_euler":  # compare the matrices the angles compose to
+        a, b = rot.euler_to_matrix(a), rot.euler_to_matrix(b)
+    if isinstance(a, tuple):
+        return max(float(np.max(np.abs(np.asarray(x) - np.asarray(y)))) for x, y in zip(a, b))
+    return float(np.max(np.abs(np.asarray(a) - np.asarray(b))))
+
+
+def run(sizes=FULL_SIZES, quick: bool = False, names=None, memory: bool = True, log=print) -> dict:
+    """Time every case at every size; returns a JSON-able dict of results."""
+    rows = []
+    mem_n = max(sizes)
+    for n in sizes:
+        for name, (ours, theirs, kind) in CASES.items():
+            if names and name not in names:
+                continue
+            args = make_inputs(kind, n)
+            diff = check_agreement(name, ours, theirs, args)
+            t_ours, t_sp = time_pair(ours, theirs, args, n, quick)
+            floor, strict = floor_for(n)
+            ratio = t_ours / t_sp
+            row = {
+                "name": name,
+                "n": n,
+                "ours_s": t_ours,
+                "scipy_s": t_sp,
+                "ratio": ratio,
+                "floor": floor,
+                "strict": strict,
+                "ok": bool(ratio < floor if strict else ratio <= floor),
+                "max_abs_diff": diff,
+            }
+            if memory and n == mem_n and n > 1:
+                io = _nbytes(args) + _nbytes(ours(*args))
+                row["io_bytes"] = io
+                row["peak_bytes"] = peak_memory(ours, args)
+                row["scipy_peak_bytes"] = peak_memory(theirs, args)
+                row["mem_ratio"] = row["peak_bytes"] / io
+                row["mem_ok"] = bool(row["mem_ratio"] <= MEMORY_FLOOR)
+            rows.append(row)
+            if log:
+                log(format_row(row))
+    return {
+        "sizes": list(sizes),
+        "quick": quick,
+        "python": platform.python_version(),
+        "numpy": np.__version__,
+        "scipy": scipy.__version__,
+        "machine": platform.machine(),
+        "rows": rows,
+    }
+
+
+def _fmt_t(s: float) -> str:
+    if s < 1e-3:
+        return f"{s * 1e6:8.2f} µs"
+    if s < 1:
+        return f"{s * 1e3:8.2f} ms"
+    return f"{s:8.3f} s "
+
+
+HEADER = f"{'conversion':<22} {'N':>9} {'ours':>11} {'scipy':>11} {'ours/scipy':>10}  {'floor':<7} {'time':<4}  {'peak/(in+out)':>13}  {'mem':<4}"
+
+
+def format_row(r: dict) -> str:
+    floor = ("< " if r["strict"] else "<= ") + f"{r['floor']:g}"
+    mem = f"{r['mem_ratio']:13.2f}  {'PASS' if r['mem_ok'] else 'FAIL':<4}" if "mem_ratio" in r else f"{'':13}  {'':4}"
+    return (
+        f"{r['name']:<22} {r['n']:>9,} {_fmt_t(r['ours_s'])} {_fmt_t(r['scipy_s'])} {r['ratio']:10.3f}  "
+        f"{floor:<7} {'PASS' if r['ok'] else 'FAIL':<4}  {mem}"
+    )
+
+
+def summary(results: dict) -> str:
+    rows = results["rows"]
+    t_fail = [r for r in rows if not r["ok"]]
+    m_rows = [r for r in rows if "mem_ratio" in r]
+    m_fail = [r for r in m_rows if not r["mem_ok"]]
+    lines = [
+        f"time:   {len(rows) - len(t_fail)}/{len(rows)} rows PASS"
+        + ("" if not t_fail else "; FAIL: " + ", ".join(f"{r['name']}@N={r['n']:,} ({r['ratio']:.2f})" for r in t_fail)),
+        f"memory: {len(m_rows) - len(m_fail)}/{len(m_rows)} rows PASS (peak during the call <= {MEMORY_FLOOR}x input+output bytes)"
+        + ("" if not m_fail else "; FAIL: " + ", ".join(f"{r['name']} ({r['mem_ratio']:.2f}x)" for r in m_fail)),
+        "OVERALL: " + ("PASS" if not t_fail and not m_fail else "FAIL"),
+    ]
+    return "\n".join(lines)
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--quick", action="store_true", help="N in (1, 1e3, 1e5) with fewer repeats")
+    p.add_argument("--json", type=Path, help="save the results as JSON to this path")
+    p.add_argument("--only", nargs="*", help="run only these conversions")
+    p.add_argument("--sizes", type=int, nargs="*", help="override the batch sizes")
+    args = p.parse_args(argv)
+    sizes = tuple(args.sizes) if args.sizes else QUICK_SIZES if args.quick else FULL_SIZES
+    print(f"rotations vs scipy {scipy.__version__} Rotation (numpy {np.__version__}, Python {platform.python_version()})")
+    print("median of interleaved repeats; time per call; ratio = ours/scipy (lower is better)")
+    print(HEADER)
+    print("-" * len(HEADER))
+    results = run(sizes, quick=args.quick, names=args.only)
+    print("-" * len(HEADER))
+    print(summary(results))
+    bad = [r for r in results["rows"] if r["max_abs_diff"] > 1e-9]
+    for r in bad:
+        print(f"WARNING: {r['name']} at N={r['n']} differs from scipy by {r['max_abs_diff']:.3g}")
+    if args.json:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps(results, indent=1) + "\n", encoding="utf-8")
+        print(f"results saved to {args.json}")
+    return 0
+
+
+if __name__ == "__main__":
+    main()
+    sys.exit(0)
