@@ -24,8 +24,9 @@ Rm = sp.Matrix(3, 3, R_SYMBOLS)
 #: Below these squared arguments the exact coefficient is replaced by its Taylor polynomial.
 SMALL_T2 = sp.Rational(1, 10**8)
 #: Below this cosine the log map takes its axis from the symmetric part: it balances the
-#: antisymmetric branch's ``1/sin(theta)`` against the symmetric branch's ``1/(1 - cos(theta))``
-#: (both ``2/sqrt(3)`` at ``theta = 2*pi/3``).
+#: antisymmetric branch's error factor ``1/sin(theta)`` against the pivoted symmetric branch's
+#: ``sqrt(3)/(1 - cos(theta))`` (the pivot column has norm at least ``(1 - cos theta)/sqrt(3)``);
+#: both are ``2/sqrt(3)`` at ``theta = 2*pi/3``.
 NEAR_PI_COS = sp.Rational(-1, 2)
 
 

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/so3.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 8ca8b91aa090536ce86e97cfec55a36b02ad5641418a8e97ae83864616a8b14c
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 56dc907105248baa69d45638aca6f1d214ac3c7cbbd51396203cd3156b29e60e
 """Generated kernels: hat, exp_map, log_map, rotation_residual."""
 import math
 
