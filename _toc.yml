@@ -20,6 +20,7 @@ parts:
       - file: book/09_verified_numerics
       - file: book/10_errata
       - file: book/11_api_reference
+      - file: book/12_speed
   - caption: Teaching
     chapters:
       - file: book/13_instructors
