@@ -125,9 +125,7 @@ def _single_values(args):
     out = []
     for x, _name, t, _bound in args:
         vals = _floats(x, _SIZES[t])
-        if vals is None or (t == _MAT and type(x) is np.ndarray and x.shape != _MAT) or (
-            type(x) is np.ndarray and x.shape != t
-        ):
+        if vals is None or (type(x) is np.ndarray and x.shape != t):
             return None
         out.append(vals)
     return out
@@ -151,21 +149,29 @@ def _apply_single(kernel, values, args, out_shapes, rotation, atol, nonzero, res
             if not (err <= atol and det > 0):
                 return None
         flat += vals
-    results = _scalar_kernel(kernel)(*flat)
-    if len(out_shapes) == 1:
-        s = out_shapes[0]
-        return np.array(results[0], dtype=_F64).reshape(s) if s else _F64(results[0][0])
-    return tuple(np.array(r, dtype=_F64).reshape(s) if s else _F64(r[0]) for r, s in zip(results, out_shapes))
+    return _pack(_scalar_kernel(kernel)(*flat), out_shapes)
 
 
-def _apply_batch(kernel, args, out_shapes, rotation, atol, nonzero, rescale):
-    """Batch happy path: validate and convert chunk by chunk; None when anything is unusual."""
+def _arrays(args):
+    """Validated float arrays of ``args``, their trailing shapes and the broadcast batch shape."""
     arrays = [_api.as_real(x, name, t) for x, name, t, _ in args]
     trailing = [t for _, _, t, _ in args]
     if len(arrays) == 1:
         batch = arrays[0].shape[: arrays[0].ndim - len(trailing[0])]
     else:
         arrays, batch = _api.broadcast(arrays, [a[1] for a in args], trailing)
+    return arrays, trailing, batch
+
+
+def _pack(results, out_shapes):
+    """Single-path results (one tuple of floats per output) as arrays / scalars, unwrapped if one."""
+    outs = [np.array(r, dtype=_F64).reshape(s) if s else _F64(r[0]) for r, s in zip(results, out_shapes)]
+    return outs[0] if len(outs) == 1 else tuple(outs)
+
+
+def _apply_batch(kernel, args, out_shapes, rotation, atol, nonzero, rescale):
+    """Batch happy path: validate and convert chunk by chunk; None when anything is unusual."""
+    arrays, trailing, batch = _arrays(args)
     if batch == ():
         return None
     n = math.prod(batch)
@@ -205,12 +211,7 @@ def _apply_batch(kernel, args, out_shapes, rotation, atol, nonzero, rescale):
 def _apply_checked(kernel, args, out_shapes, *, rotation=None, atol=ATOL, nonzero=(), rescale=()):
     """The reference path: every check over the whole input, raising the error that names it."""
     args = [(_quat_arg(x, name) if name in rescale else x, name, t, b) for x, name, t, b in args]
-    arrays = [_api.as_real(x, name, t) for x, name, t, _ in args]
-    trailing = [t for _, _, t, _ in args]
-    if len(arrays) == 1:
-        batch = arrays[0].shape[: arrays[0].ndim - len(trailing[0])]
-    else:
-        arrays, batch = _api.broadcast(arrays, [a[1] for a in args], trailing)
+    arrays, trailing, batch = _arrays(args)
     scalar = _scalar_kernel(kernel)
     if batch == ():
         values = []
@@ -224,22 +225,20 @@ def _apply_checked(kernel, args, out_shapes, *, rotation=None, atol=ATOL, nonzer
                 if not (err <= atol and det > 0):
                     raise _api.rotation_failure(err, det, name, atol)
             values += vals
-        results = scalar(*values)
-        outs = [np.array(r, dtype=np.float64).reshape(s) if s else np.float64(r[0]) for r, s in zip(results, out_shapes)]
-    else:
-        n = math.prod(batch)
-        flat = []
-        for a, t, (_, name, _, bound) in zip(arrays, trailing, args):
-            f = np.ascontiguousarray(a).reshape((n, math.prod(t)) if t else (n,))
-            _api.check_finite(f, name, bound)
-            if name in nonzero and not np.all(np.any(f != 0, axis=1)):
-                raise ValueError(f"{name} must be non-zero, got an all-zero entry at index {_first_zero(f, batch)}")
-            if name == rotation:
-                _check_rotations(f, name, atol, batch)
-            flat.append(f)
-        out_arrays = [np.empty((n, math.prod(s)) if s else (n,)) for s in out_shapes]
-        kernel(*flat, *out_arrays)
-        outs = [o.reshape(batch + s) for o, s in zip(out_arrays, out_shapes)]
+        return _pack(scalar(*values), out_shapes)
+    n = math.prod(batch)
+    flat = []
+    for a, t, (_, name, _, bound) in zip(arrays, trailing, args):
+        f = np.ascontiguousarray(a).reshape((n, math.prod(t)) if t else (n,))
+        _api.check_finite(f, name, bound)
+        if name in nonzero and not np.all(np.any(f != 0, axis=1)):
+            raise ValueError(f"{name} must be non-zero, got an all-zero entry at index {_first_zero(f, batch)}")
+        if name == rotation:
+            _check_rotations(f, name, atol, batch)
+        flat.append(f)
+    out_arrays = [np.empty((n, math.prod(s)) if s else (n,)) for s in out_shapes]
+    kernel(*flat, *out_arrays)
+    outs = [o.reshape(batch + s) for o, s in zip(out_arrays, out_shapes)]
     return outs[0] if len(outs) == 1 else tuple(outs)
 
 
@@ -408,7 +407,7 @@ def _quat_arg(q, name):
     q = _api.as_real(q, name, _QUAT)
     if q.size and q.ndim and np.isfinite(q).all():
         m = np.abs(q).max(axis=-1, keepdims=True)
-        if np.any((m > 1e150) | ((m < 1e-150) & (m > 0))):
+        if np.any((m > _Q_HUGE) | ((m < _Q_TINY) & (m > 0))):
             q = q / np.where(m > 0, m, 1.0)
     return q
 

@@ -11,6 +11,7 @@ Both are printed from the same SymPy expressions after the same ``cse``.
 from __future__ import annotations
 
 import ast
+import math
 import operator
 import re
 
@@ -25,9 +26,14 @@ BLOCK = 8192
 INDENT = "    "
 
 
-class _VectorPrinter(NumPyPrinter):
-    def _print_Relational(self, expr):  # plain operators: elementwise on arrays
-        return f"({self._print(expr.lhs)} {expr.rel_op} {self._print(expr.rhs)})"
+class _Literals:
+    """Literal printing shared by both printers: ``a/b`` for reciprocals (one rounding), exact
+    rationals, and float spelling of integers beyond 2."""
+
+    def _print_Pow(self, expr, rational=False):
+        if expr.exp == -1:
+            return f"1/{self.parenthesize(expr.base, 200)}"
+        return super()._print_Pow(expr, rational=rational)
 
     def _print_Rational(self, expr):
         return f"{expr.p}/{expr.q}" if expr.q != 1 else f"{expr.p}.0"
@@ -35,25 +41,19 @@ class _VectorPrinter(NumPyPrinter):
     def _print_Integer(self, expr):
         return f"{int(expr)}.0" if abs(int(expr)) > 2 else str(int(expr))
 
+
+class _VectorPrinter(_Literals, NumPyPrinter):
+    def _print_Relational(self, expr):  # plain operators: elementwise on arrays
+        return f"({self._print(expr.lhs)} {expr.rel_op} {self._print(expr.rhs)})"
+
     def _print_Pow(self, expr, rational=False):
-        if expr.exp == -1:
-            return f"1/{self.parenthesize(expr.base, 200)}"
         if expr.exp == 2:
             return f"{self.parenthesize(expr.base, 200)}**2" if not expr.base.is_Symbol else f"{self._print(expr.base)}**2"
         return super()._print_Pow(expr, rational=rational)
 
 
-class _ScalarPrinter(PythonCodePrinter):
-    def _print_Pow(self, expr, rational=False):
-        if expr.exp == -1:
-            return f"1/{self.parenthesize(expr.base, 200)}"
-        return super()._print_Pow(expr, rational=rational)
-
-    def _print_Rational(self, expr):
-        return f"{expr.p}/{expr.q}" if expr.q != 1 else f"{expr.p}.0"
-
-    def _print_Integer(self, expr):
-        return f"{int(expr)}.0" if abs(int(expr)) > 2 else str(int(expr))
+class _ScalarPrinter(_Literals, PythonCodePrinter):
+    pass
 
 
 _VEC = _VectorPrinter({"fully_qualified_modules": True, "standard": "python3"})
@@ -451,32 +451,20 @@ def _scalar_body(kernel: Kernel, names: _Names, ind: str) -> list[str]:
     return lines
 
 
-def _flat_outputs(kernel: Kernel):
-    targets, exprs = [], []
-    for name, _shape, elems in kernel.outputs:
-        for i, e in enumerate(elems):
-            targets.append(sp.Symbol(f"{name}_{i}"))
-            exprs.append(e)
-    return targets, exprs
+def _output_exprs(kernel: Kernel) -> list:
+    return [e for _name, _shape, elems in kernel.outputs for e in elems]
 
 
-def _width(shape) -> int:
-    size = 1
-    for d in shape:
-        size *= d
-    return size
-
-
-def render_kernel(kernel: Kernel) -> str:
-    """Both functions for one kernel, as source text."""
+def render_kernel(kernel: Kernel) -> tuple[str, dict[str, float]]:
+    """Both functions for one kernel as source text, and the module-level constants they use."""
     ins = [name for name, _, _ in kernel.inputs]
     outs = [name for name, _, _ in kernel.outputs]
     clash = {str(s) for _, _, syms in kernel.inputs for s in syms} & set(ins + outs)
     if clash:
         raise ValueError(f"kernel {kernel.name}: symbol names {sorted(clash)} shadow its array arguments")
     shapes = ", ".join(f"{n} {(('n',) + tuple(s))}".replace("'", "") for n, s, _ in kernel.inputs)
-    oshapes = ", ".join(f"{n} (n, {_width(s)})" if s else f"{n} (n,)" for n, s, _ in kernel.outputs)
-    out_t, out_e = _flat_outputs(kernel)
+    oshapes = ", ".join(f"{n} (n, {math.prod(s)})" if s else f"{n} (n,)" for n, s, _ in kernel.outputs)
+    out_e = _output_exprs(kernel)
 
     v: list[str] = [
         f"def {kernel.name}({', '.join(ins + outs)}):",
@@ -500,7 +488,6 @@ def render_kernel(kernel: Kernel) -> str:
     dests = [f"{name}[lo:hi, {i}]" if shape else f"{name}[lo:hi]" for name, shape, elems in kernel.outputs for i in range(len(elems))]
     body, consts = _vector_body(kernel, _Names(), ind, out_e, dests)
     v += body
-    v = [f"{c} = np.array({val!r})" for c, val in sorted(consts.items())] + (["", ""] if consts else []) + v
 
     args = [str(s) for _, _, syms in kernel.inputs for s in syms]
     s_lines: list[str] = [
@@ -517,4 +504,4 @@ def render_kernel(kernel: Kernel) -> str:
         k += len(elems)
         groups.append("(" + ", ".join(items) + ("," if len(items) == 1 else "") + ")")
     s_lines.append(f"{INDENT}return " + ", ".join(groups) + ("," if len(groups) == 1 else ""))
-    return "\n".join(v) + "\n\n\n" + "\n".join(s_lines) + "\n"
+    return "\n".join(v) + "\n\n\n" + "\n".join(s_lines) + "\n", consts

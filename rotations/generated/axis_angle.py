@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/axis_angle.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 56dc907105248baa69d45638aca6f1d214ac3c7cbbd51396203cd3156b29e60e
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 43682c8efc3ba9f47819fa3ccaffb465c2b4c639c4c4961be5ad7ac6941f0eda
 """Generated kernels: axis_angle_to_matrix, matrix_to_axis_angle."""
 import math
 
@@ -8,9 +8,11 @@ import numpy as np
 
 BLOCK = 8192
 
-
+_F0p0 = np.array(0.0)
 _F0p5 = np.array(0.5)
+_F1p0 = np.array(1.0)
 _F2p0 = np.array(2.0)
+_Fm0p5 = np.array(-0.5)
 
 
 def axis_angle_to_matrix(axis, angle, R):
@@ -123,12 +125,6 @@ def axis_angle_to_matrix_scalar(u0, u1, u2, t):
     _7 = h*v1*v2
     return (c + h*v0**2, -_1 + _3, _4 + _5, _1 + _3, c + h*v1**2, -_6 + _7, -_4 + _5, _6 + _7, c + h*v2**2),
 
-
-
-_F0p0 = np.array(0.0)
-_F0p5 = np.array(0.5)
-_F1p0 = np.array(1.0)
-_Fm0p5 = np.array(-0.5)
 
 
 def matrix_to_axis_angle(R, axis, angle):

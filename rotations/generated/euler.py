@@ -1,12 +1,15 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 56dc907105248baa69d45638aca6f1d214ac3c7cbbd51396203cd3156b29e60e
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 43682c8efc3ba9f47819fa3ccaffb465c2b4c639c4c4961be5ad7ac6941f0eda
 """Generated kernels: rot_x, rot_y, rot_z, euler_to_matrix, matrix_to_euler."""
 import math
 
 import numpy as np
 
 BLOCK = 8192
+
+_F0p0 = np.array(0.0)
+_F1p0 = np.array(1.0)
 
 
 def rot_x(angle, R):
@@ -166,10 +169,6 @@ def euler_to_matrix_scalar(alpha, beta, gamma):
     _9 = _2*_4
     return (_1*_2, -_3*_4 + _5*_7, _5*_9 + _8, _1*_3, _5*_8 + _9, _3*_4*_5 - _7, -_5, _1*_6, _1*_4),
 
-
-
-_F0p0 = np.array(0.0)
-_F1p0 = np.array(1.0)
 
 
 def matrix_to_euler(R, angles):

@@ -1,12 +1,19 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/quaternion.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 56dc907105248baa69d45638aca6f1d214ac3c7cbbd51396203cd3156b29e60e
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 43682c8efc3ba9f47819fa3ccaffb465c2b4c639c4c4961be5ad7ac6941f0eda
 """Generated kernels: quat_multiply, quat_to_matrix, matrix_to_quat, rotvec_to_quat, quat_to_rotvec."""
 import math
 
 import numpy as np
 
 BLOCK = 8192
+
+_F0p020833333333333332 = np.array(0.020833333333333332)
+_F0p3333333333333333 = np.array(0.3333333333333333)
+_F0p5 = np.array(0.5)
+_F1em08 = np.array(1e-08)
+_F1p0 = np.array(1.0)
+_F2p0 = np.array(2.0)
 
 
 def quat_multiply(p, q, r):
@@ -72,10 +79,6 @@ def quat_multiply_scalar(pw, px, py, pz, qw, qx, qy, qz):
     """Hamilton product p q (scalar first). Single-input path (floats in, one tuple of floats per output)."""
     return (pw*qw - px*qx - py*qy - pz*qz, pw*qx + px*qw + py*qz - pz*qy, pw*qy - px*qz + py*qw + pz*qx, pw*qz + px*qy - py*qx + pz*qw),
 
-
-
-_F1p0 = np.array(1.0)
-_F2p0 = np.array(2.0)
 
 
 def quat_to_matrix(q, R):
@@ -175,9 +178,6 @@ def quat_to_matrix_scalar(qw, qx, qy, qz):
     _12 = _7*qx
     return (n2*(_1 + _3 + _6), n2*(-_8 + 2*qx*qy), n2*(_10*qz + _9), n2*(_10*qy + _8), n2*(_11 + _2 + _6), n2*(-_12 + 2*qy*qz), n2*(-_9 + 2*qx*qz), n2*(_12 + 2*qy*qz), n2*(_11 + _3 + _4 + _5)),
 
-
-
-_F1p0 = np.array(1.0)
 
 
 def matrix_to_quat(R, q):
@@ -291,12 +291,6 @@ def matrix_to_quat_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 
 
-_F0p020833333333333332 = np.array(0.020833333333333332)
-_F0p5 = np.array(0.5)
-_F1em08 = np.array(1e-08)
-_F1p0 = np.array(1.0)
-
-
 def rotvec_to_quat(w, q):
     """q = (cos(t/2), sin(t/2)/t w), t = |w|, with w >= 0.
 
@@ -377,12 +371,6 @@ def rotvec_to_quat_scalar(w0, w1, w2):
     _2 = A*sg
     return (sg*math.cos((1/2)*math.sqrt(t2)), _2*w0, _2*w1, _2*w2),
 
-
-
-_F0p3333333333333333 = np.array(0.3333333333333333)
-_F1em08 = np.array(1e-08)
-_F1p0 = np.array(1.0)
-_F2p0 = np.array(2.0)
 
 
 def quat_to_rotvec(q, w):

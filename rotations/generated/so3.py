@@ -1,12 +1,20 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/so3.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 56dc907105248baa69d45638aca6f1d214ac3c7cbbd51396203cd3156b29e60e
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 43682c8efc3ba9f47819fa3ccaffb465c2b4c639c4c4961be5ad7ac6941f0eda
 """Generated kernels: hat, exp_map, log_map, rotation_residual."""
 import math
 
 import numpy as np
 
 BLOCK = 8192
+
+_F0p041666666666666664 = np.array(0.041666666666666664)
+_F0p16666666666666666 = np.array(0.16666666666666666)
+_F0p5 = np.array(0.5)
+_F1em08 = np.array(1e-08)
+_F1p0 = np.array(1.0)
+_F2p0 = np.array(2.0)
+_Fm0p5 = np.array(-0.5)
 
 
 def hat(w, S):
@@ -36,14 +44,6 @@ def hat_scalar(w0, w1, w2):
     """[w]x, the skew-symmetric matrix with hat(w) v = w x v. Single-input path (floats in, one tuple of floats per output)."""
     return (0, -w2, w1, w2, 0, -w0, -w1, w0, 0),
 
-
-
-_F0p041666666666666664 = np.array(0.041666666666666664)
-_F0p16666666666666666 = np.array(0.16666666666666666)
-_F0p5 = np.array(0.5)
-_F1em08 = np.array(1e-08)
-_F1p0 = np.array(1.0)
-_F2p0 = np.array(2.0)
 
 
 def exp_map(w, R):
@@ -185,13 +185,6 @@ def exp_map_scalar(w0, w1, w2):
     _8 = A*w0
     return (B*(-_2 - _3) + 1, B*w0*w1 - _4, _5 + _6*w2, _4 + _6*w1, B*(-_3 - _7) + 1, B*w1*w2 - _8, B*w0*w2 - _5, B*w1*w2 + _8, B*(-_2 - _7) + 1),
 
-
-
-_F0p16666666666666666 = np.array(0.16666666666666666)
-_F0p5 = np.array(0.5)
-_F1em08 = np.array(1e-08)
-_F1p0 = np.array(1.0)
-_Fm0p5 = np.array(-0.5)
 
 
 def log_map(R, w):
@@ -395,10 +388,6 @@ def log_map_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         w2 = a2*k
     return (w0, w1, w2),
 
-
-
-_F1p0 = np.array(1.0)
-_F2p0 = np.array(2.0)
 
 
 def rotation_residual(R, err, det):
