@@ -56,9 +56,6 @@ _ANY = math.inf
 
 _SCALARS: dict = {}
 _F64 = np.float64
-#: Rows validated and converted per step of the batch path: the chunk is checked (finite, bounds,
-#: non-zero, rotation residual) and converted while it is still in cache.
-_CHUNK = _so3.BLOCK
 #: Quaternions whose largest component lies outside this range are rescaled (see _quat_arg).
 _Q_HUGE, _Q_TINY = 1e150, 1e-150
 
@@ -169,42 +166,33 @@ def _pack(results, out_shapes):
     return outs[0] if len(outs) == 1 else tuple(outs)
 
 
+def _rows(a, n, t):
+    """``a`` as the C-contiguous ``(n, k)`` (or ``(n,)``) array a kernel takes; a view when possible."""
+    shape = (n, _SIZES[t]) if t else (n,)
+    if a.shape == shape and a.flags.c_contiguous:
+        return a
+    return np.ascontiguousarray(a).reshape(shape)
+
+
 def _apply_batch(kernel, args, out_shapes, rotation, atol, nonzero, rescale):
-    """Batch happy path: validate and convert chunk by chunk; None when anything is unusual."""
+    """Batch happy path: compiled yes/no checks, then the kernel; None when anything is unusual."""
     arrays, trailing, batch = _arrays(args)
     if batch == ():
         return None
     n = math.prod(batch)
-    flat = [np.ascontiguousarray(a).reshape((n, math.prod(t)) if t else (n,)) for a, t in zip(arrays, trailing)]
-    out_arrays = [np.empty((n, math.prod(s)) if s else (n,)) for s in out_shapes]
-    if rotation is not None:
-        err_buf, det_buf = np.empty(min(n, _CHUNK)), np.empty(min(n, _CHUNK))
-    checks = [(name, bound, name in rescale, name in nonzero, name == rotation) for _, name, _, bound in args]
-    for lo in range(0, n, _CHUNK):
-        hi = lo + _CHUNK
-        chunks = [f[lo:hi] for f in flat]
-        for c, (name, bound, resc, nonz, is_rot) in zip(chunks, checks):
-            if c.size == 0:
-                continue
-            if resc:
-                a = np.abs(c)
-                if not a.max() <= _Q_HUGE:  # NaN fails too
-                    return None
-                if not a.min() >= _Q_TINY and not a.max(axis=1).min() >= _Q_TINY:  # zero or tiny row
-                    return None
-                continue
-            if not (-bound < c.min() and c.max() < bound):  # NaN fails both, inf fails at bound = inf
+    flat = []
+    for a, t, (_, name, _, bound) in zip(arrays, trailing, args):
+        f = _rows(a, n, t)
+        if name in rescale:
+            if not _api.quats_in_range(f, _Q_TINY, _Q_HUGE):
                 return None
-            if nonz and not np.abs(c).min() > 0 and not np.all(np.any(c != 0, axis=1)):
-                return None
-            if is_rot:
-                m = c.shape[0]
-                err, det = err_buf[:m], det_buf[:m]
-                _so3.rotation_residual(c, err, det)
-                if np.count_nonzero((err <= atol) & (det > 0)) != m:
-                    return None
-        kernel(*chunks, *[o[lo:hi] for o in out_arrays])
-    outs = [o.reshape(batch + s) for o, s in zip(out_arrays, out_shapes)]
+        elif not _api.all_within(f, bound) or (name in nonzero and not _api.rows_nonzero(f)):
+            return None
+        if name == rotation and not _api.all_rotations(*_residual(f), atol):
+            return None
+        flat.append(f)
+    outs = [np.empty(batch + s) for s in out_shapes]
+    kernel(*flat, *[o.reshape((n, _SIZES[s]) if s else (n,)) for o, s in zip(outs, out_shapes)])
     return outs[0] if len(outs) == 1 else tuple(outs)
 
 

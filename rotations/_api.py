@@ -1,8 +1,13 @@
 """Validation and broadcasting around the generated kernels.
 
 Every public function is a thin layer: check and convert the arguments (naming the bad one), pick
-the single-input path (``*_scalar``: plain :mod:`math` on floats) or the batch path (blocked
-NumPy writing into preallocated outputs), and reshape.  No numerics live here.
+the single-input path (``*_scalar``: plain :mod:`math` on floats) or the batch path (compiled
+loops writing into preallocated outputs), and reshape.  No numerics live here.
+
+The batch path's checks (:func:`all_within`, :func:`rows_nonzero`, :func:`quats_in_range`,
+:func:`all_rotations`) are compiled too: each is one pass that stops at the first bad row, where a
+NumPy expression would make several passes and temporaries.  They only answer yes or no; the
+error message comes from the NumPy checks below, run when the answer is no.
 """
 from __future__ import annotations
 
@@ -10,6 +15,7 @@ import math
 import numbers
 
 import numpy as np
+from numba import njit
 
 #: Default tolerance of the rotation check: ``|R R^T - I|_F <= atol`` and ``det R > 0``.
 ATOL = 1e-6
@@ -75,6 +81,8 @@ def check_atol(atol) -> float:
 def broadcast(arrays, names, trailing):
     """Broadcast the leading (batch) dimensions of several arrays; returns arrays and batch shape."""
     batches = [a.shape[: a.ndim - len(t)] for a, t in zip(arrays, trailing)]
+    if all(b == batches[0] for b in batches):  # the common case, without broadcast_shapes' cost
+        return arrays, batches[0]
     try:
         batch = np.broadcast_shapes(*batches)
     except ValueError:
@@ -83,3 +91,56 @@ def broadcast(arrays, names, trailing):
         ) from None
     out = [a if a.shape[: a.ndim - len(t)] == batch else np.broadcast_to(a, batch + t) for a, t in zip(arrays, trailing)]
     return out, batch
+
+
+# error_model="numpy": plain IEEE comparisons, no Python exception machinery in the loops.
+_JIT = dict(cache=True, error_model="numpy", nogil=True)
+
+
+@njit(**_JIT)
+def all_within(f, bound):
+    """Whether every entry of ``f`` is finite with ``|x| < bound`` (NaN fails every comparison)."""
+    flat = f.ravel()
+    bad = 0
+    for k in range(flat.size):  # a count, not an early exit: the loop vectorises (bad input is rare)
+        bad += not ((-bound < flat[k]) & (flat[k] < bound))
+    return bad == 0
+
+
+@njit(**_JIT)
+def rows_nonzero(f):
+    """Whether no row of the 2-d array ``f`` is all zeros."""
+    for i in range(f.shape[0]):
+        zero = True
+        for k in range(f.shape[1]):
+            if f[i, k] != 0:
+                zero = False
+                break
+        if zero:
+            return False
+    return True
+
+
+@njit(**_JIT)
+def quats_in_range(f, tiny, huge):
+    """Whether every row's largest magnitude lies in ``[tiny, huge]`` (so ``|q|^2`` neither under-
+    nor overflows) and every entry is finite."""
+    for i in range(f.shape[0]):
+        big = 0.0
+        for k in range(f.shape[1]):
+            a = abs(f[i, k])
+            if not a <= huge:
+                return False
+            big = max(big, a)
+        if big < tiny:
+            return False
+    return True
+
+
+@njit(**_JIT)
+def all_rotations(err, det, atol):
+    """Whether every ``err <= atol`` and ``det > 0`` (the outputs of the residual kernel)."""
+    for i in range(err.shape[0]):
+        if not (err[i] <= atol and det[i] > 0):
+            return False
+    return True

@@ -1,11 +1,61 @@
+import functools
+
 import numpy as np
 import pytest
+
+import rotations.codegen as codegen
+from rotations import generated  # noqa: F401  (the modules wrapped below)
+
+#: Batches up to this many rows are also run through the kernel's Python source (see below).
+INTERPRETED_ROWS = 256
+
+
+def _checked(name, kernel):
+    """``kernel`` (compiled), plus, on small batches, its printed source run by the interpreter.
+
+    Compiled code does not report floating-point events to ``np.errstate``, and the compiler may
+    legally compute a guarded division on every row and discard the unguarded results (so the
+    hardware flags say nothing either).  The source as printed is what the guards are written
+    for: run as Python over NumPy scalars under ``np.errstate(all="raise")``, a division by zero,
+    a sqrt of a negative or an overflow on any row, on either side of any branch, raises.  Its
+    outputs must equal the compiled ones bit for bit: the compiler does not change the rounding.
+    """
+    source = kernel.py_func
+
+    @functools.wraps(kernel)  # keeps __module__ and __name__, by which the API finds *_scalar
+    def run(*args):
+        result = kernel(*args)
+        n = args[0].shape[0]
+        if n <= INTERPRETED_ROWS:
+            copies = [np.array(a, copy=True) for a in args]
+            with np.errstate(all="raise", under="ignore"):
+                try:
+                    source(*copies)
+                except (FloatingPointError, ZeroDivisionError, ValueError, OverflowError) as exc:
+                    raise FloatingPointError(f"generated kernel {name}, run as Python: {exc!r}") from exc
+            for compiled, interpreted in zip(args, copies):
+                np.testing.assert_array_equal(compiled, interpreted, err_msg=f"{name}: compiled and interpreted outputs differ")
+        return result
+
+    return run
+
+
+@pytest.fixture(autouse=True, scope="session")
+def _kernels_checked_as_printed():
+    mp = pytest.MonkeyPatch()
+    for module, factories in codegen.modules().items():
+        mod = getattr(generated, module)
+        for factory in factories:
+            name = factory().name
+            mp.setattr(mod, name, _checked(f"{module}.{name}", getattr(mod, name)))
+    yield
+    mp.undo()
 
 
 @pytest.fixture(autouse=True)
 def _raise_on_floating_point_events():
-    """Every test runs under np.errstate(all="raise"): a kernel that divides by zero, takes a
-    sqrt of a negative or overflows on any branch fails loudly."""
+    """Every test runs under np.errstate(all="raise"): the single-input path, the validation and
+    every NumPy step fail loudly on a floating-point event."""
     with np.errstate(all="raise"):
         yield
 

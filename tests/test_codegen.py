@@ -7,6 +7,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import rotations.codegen as codegen
@@ -97,3 +98,13 @@ def test_sympy_is_pinned_exactly():
 def test_generated_code_has_no_piecewise_or_select():
     for text in codegen.generate().values():
         assert "select(" not in text and "Piecewise" not in text
+
+
+def test_generated_kernels_are_checked_as_printed():
+    """conftest runs every small batch through the kernel's printed source too: an overflow in
+    it (here |w|^2 of 1e200, which the public API rejects before calling the kernel) fails the
+    test that caused it, although the compiled loop itself reports nothing."""
+    from rotations.generated import so3
+
+    with pytest.raises(FloatingPointError, match="so3.exp_map, run as Python"):
+        so3.exp_map(np.full((4, 3), 1e200), np.empty((4, 9)))

@@ -52,16 +52,12 @@ def render_module(name: str, factories) -> str:
         "import math",
         "",
         "import numpy as np",
+        "from numba import njit",
         "",
         f"BLOCK = {BLOCK}",
-        "",
     ]
-    rendered = [render_kernel(k) for k in kernels]
-    consts = {name: v for _, c in rendered for name, v in c.items()}
-    # Constants are module-level 0-d arrays (a Python float operand costs a conversion per call).
-    header += [f"{c} = np.array({v!r})" for c, v in sorted(consts.items())] + ([""] if consts else [])
-    body = "\n\n\n".join(text for text, _ in rendered)
-    return "\n".join(header) + "\n\n" + body
+    body = "\n\n\n".join(render_kernel(k) for k in kernels)
+    return "\n".join(header) + "\n\n\n" + body
 
 
 def generate() -> dict[str, str]:

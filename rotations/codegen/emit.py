@@ -1,38 +1,53 @@
 """Print a :class:`~rotations.derivations.kernel.Kernel` as two Python functions.
 
-* ``name(inputs..., outputs...)`` — the batch path: arguments are C-contiguous float64 arrays of
-  shape ``(n, k)``; it walks them in blocks of :data:`BLOCK` rows so that every temporary stays in
-  cache, and writes the outputs in place.
-* ``name_scalar(*floats)`` — the single-input path: the same expressions printed for :mod:`math`,
-  with plain ``if`` for branches, returning one tuple of floats per output.
+* ``name_scalar(*floats)`` — the single-input path: the expressions printed for :mod:`math`, with
+  plain ``if`` for branches, returning one tuple of floats per output.
+* ``name(inputs..., outputs...)`` — the batch path, compiled by numba: arguments are C-contiguous
+  float64 arrays of shape ``(n, k)``, outputs are written in place.  It runs the *same printed
+  lines* row by row, with two changes that let the compiler vectorise it:
 
-Both are printed from the same SymPy expressions after the same ``cse``.
+  - a branch evaluates both sides on guarded arguments and selects (``a if c else b``), so the
+    loop body has no control flow;
+  - every call into libm (``sin``, ``atan2``, ...) is hoisted into a loop of its own.  A row's
+    work is split into *phases* at those calls and each phase runs over a block of
+    :data:`BLOCK` rows, handing values to the next phase through small scratch arrays.  The
+    arithmetic phases then vectorise, and the calls no longer force every live value out of
+    registers.
+
+Both are printed from the same SymPy expressions after the same ``cse``; the batch path's lines
+are the scalar path's lines re-arranged (parsed back with :mod:`ast`, never re-derived), so both
+paths round identically on the side of a branch that is taken.
 """
 from __future__ import annotations
 
 import ast
 import math
-import operator
 import re
 
 import sympy as sp
-from sympy.printing.numpy import NumPyPrinter
+from sympy.printing.precedence import precedence
 from sympy.printing.pycode import PythonCodePrinter
 
 from ..derivations.kernel import Branch, Kernel, Let, Pivot
 
-#: Rows per block in the batch path: ~8k rows keep a kernel's temporaries inside L2.
-BLOCK = 8192
+#: Rows per block of a phased batch kernel: its scratch arrays (one per value that crosses a
+#: phase) stay in L1/L2 between the phases.
+BLOCK = 512
 INDENT = "    "
 
 
-class _Literals:
-    """Literal printing shared by both printers: ``a/b`` for reciprocals (one rounding), exact
-    rationals, and float spelling of integers beyond 2."""
+class _ScalarPrinter(PythonCodePrinter):
+    """Python's printer with ``a/b`` for reciprocals (one rounding), exact rationals, float
+    spelling of integers beyond 2, and squares as products."""
 
     def _print_Pow(self, expr, rational=False):
         if expr.exp == -1:
             return f"1/{self.parenthesize(expr.base, 200)}"
+        if expr.exp == 2:
+            # x*x is correctly rounded; Python's x**2 calls libm's pow, which is not always
+            # (glibc: < 0.52 ulp), and the compiled batch path computes x*x.
+            base = self.parenthesize(expr.base, precedence(expr), strict=True)
+            return f"{base}*{base}"
         return super()._print_Pow(expr, rational=rational)
 
     def _print_Rational(self, expr):
@@ -42,26 +57,7 @@ class _Literals:
         return f"{int(expr)}.0" if abs(int(expr)) > 2 else str(int(expr))
 
 
-class _VectorPrinter(_Literals, NumPyPrinter):
-    def _print_Relational(self, expr):  # plain operators: elementwise on arrays
-        return f"({self._print(expr.lhs)} {expr.rel_op} {self._print(expr.rhs)})"
-
-    def _print_Pow(self, expr, rational=False):
-        if expr.exp == 2:
-            return f"{self.parenthesize(expr.base, 200)}**2" if not expr.base.is_Symbol else f"{self._print(expr.base)}**2"
-        return super()._print_Pow(expr, rational=rational)
-
-
-class _ScalarPrinter(_Literals, PythonCodePrinter):
-    pass
-
-
-_VEC = _VectorPrinter({"fully_qualified_modules": True, "standard": "python3"})
 _SCA = _ScalarPrinter({"fully_qualified_modules": True, "standard": "python3"})
-
-
-def _vec(expr) -> str:
-    return _VEC.doprint(expr).replace("numpy.", "np.")
 
 
 def _sca(expr) -> str:
@@ -115,317 +111,192 @@ def _groups(steps):
         yield [step] if isinstance(step, Let) else step
 
 
-def _vector_items(kernel: Kernel, names: _Names) -> list:
-    """The batch path as a list of ``("let", target, source)`` and ``("branch", ...)`` items.
+# --- The batch path -------------------------------------------------------------------------------
+# One kernel becomes a list of lines ``(target, source, kind)``: the scalar printer's text with
+# branches and pivots flattened into selects, then every libm call hoisted into a line of its own.
+# ``kind`` is "float", "bool" (a branch condition), "int" (a pivot index), "call" (a hoisted libm
+# call) or "store" (an output element).
 
-    A branch carries its condition and three bodies: ``else`` only (no row of the block takes the
-    ``then`` side: the guards are the identity there, so they are dropped), ``then`` only, and the
-    general body (both sides on guarded arguments, merged by ``np.where``).
-    """
-    items: list = []
-    n_cond = 0
+#: Functions that are calls into libm, not single instructions: each runs in a phase of its own.
+_LIBM = frozenset({"math.sin", "math.cos", "math.tan", "math.asin", "math.acos", "math.atan", "math.atan2", "math.hypot", "math.exp", "math.log"})
+_NAME = re.compile(r"[A-Za-z_][A-Za-z_0-9]*")
+#: Names the batch function itself binds; no kernel symbol may use them.
+_RESERVED = frozenset({"i", "j", "col", "lo", "rows", "block", "np", "math", "njit", "BLOCK"})
+_DTYPE = {"bool": "np.bool_", "int": "np.int64"}
 
-    def lets(targets, exprs):
+
+def _first_max(keys: list[str]) -> str:
+    """Index of the first largest of ``keys`` (``tuple.index(max(...))``) as a select chain."""
+    choice = str(len(keys) - 1)
+    for j in range(len(keys) - 2, -1, -1):
+        test = " and ".join(f"{keys[j]} >= {other}" for other in keys[j + 1 :])
+        choice = f"{j} if {test} else {choice}"
+    return choice
+
+
+def _flat_lines(kernel: Kernel, dests: list[str]) -> list[tuple[str, str, str]]:
+    names = _Names()
+    lines: list[tuple[str, str, str]] = []
+
+    def assign(targets, exprs):
         reps, reduced = _cse(exprs, names)
-        return [("let", str(sym), _vec(e)) for sym, e in reps] + [("let", str(t), _vec(e)) for t, e in zip(targets, reduced)]
+        lines.extend((str(s), _sca(e), "float") for s, e in reps)
+        lines.extend((str(t), _sca(e), "float") for t, e in zip(targets, reduced))
 
+    n = 0
     for group in _groups(kernel.steps):
         if isinstance(group, list):
-            items += lets([s.target for s in group], [s.expr for s in group])
+            assign([s.target for s in group], [s.expr for s in group])
         elif isinstance(group, Branch):
-            n_cond += 1
-            cond = f"_c{n_cond}"
+            n += 1
+            c = f"_c{n}"
+            lines.append((c, _sca(group.cond), "bool"))
             then, tmap = _guarded(group.then, group.guard_then, "_t")
             other, emap = _guarded(group.otherwise, group.guard_else, "_e")
-            general = []
-            for (g, safe), gs in zip(group.guard_then, tmap.values()):
-                general.append(("let", str(gs), f"np.where({cond}, {g}, {_vec(safe)})"))
-            for (g, safe), gs in zip(group.guard_else, emap.values()):
-                general.append(("let", str(gs), f"np.where({cond}, {_vec(safe)}, {g})"))
+            lines += [(str(gs), f"{g} if {c} else {_sca(safe)}", "float") for (g, safe), gs in zip(group.guard_then, tmap.values())]
+            lines += [(str(gs), f"{_sca(safe)} if {c} else {g}", "float") for (g, safe), gs in zip(group.guard_else, emap.values())]
             t_names = [sp.Symbol(f"{t}_then") for t in group.targets]
             e_names = [sp.Symbol(f"{t}_else") for t in group.targets]
-            then_lets, else_lets = lets(t_names, then), lets(e_names, other)
-            general += then_lets + else_lets
-            general += [("let", str(t), f"np.where({cond}, {a}, {b})") for t, a, b in zip(group.targets, t_names, e_names)]
-            # The one-sided bodies reuse the very same printed lines (the order of a printed sum
-            # depends on symbol names), with each guarded symbol bound to the unguarded one.
-            only_else = [("let", str(gs), str(g)) for (g, _), gs in zip(group.guard_else, emap.values())] + else_lets
-            only_else += [("let", str(t), str(e)) for t, e in zip(group.targets, e_names)]
-            only_then = [("let", str(gs), str(g)) for (g, _), gs in zip(group.guard_then, tmap.values())] + then_lets
-            only_then += [("let", str(t), str(e)) for t, e in zip(group.targets, t_names)]
-            targets = [str(t) for t in group.targets]
-            items.append(("branch", cond, _vec(group.cond), targets, only_else, only_then, general))
+            assign(t_names, then)
+            assign(e_names, other)
+            lines += [(str(t), f"{a} if {c} else {b}", "float") for t, a, b in zip(group.targets, t_names, e_names)]
         elif isinstance(group, Pivot):
-            n_cond += 1
-            idx = f"_k{n_cond}"
-            keys = ", ".join(_vec(k) for k in group.keys)
-            items.append(("let", idx, f"np.argmax(np.stack(({keys})), axis=0)"))
+            n += 1
+            k = f"_k{n}"
+            keys = [f"{k}_{j}" for j in range(len(group.keys))]
+            lines += [(key, _sca(e), "float") for key, e in zip(keys, group.keys)]
+            lines.append((k, _first_max(keys), "int"))
+            options = []
+            for j, option in enumerate(group.options):
+                options.append([sp.Symbol(f"{t}_o{j}") for t in group.targets])
+                assign(options[-1], option)
             for i, t in enumerate(group.targets):
-                opts = ", ".join(_vec(o[i]) for o in group.options)
-                items.append(("let", str(t), f"np.choose({idx}, ({opts}))"))
+                choice = str(options[-1][i])
+                for j in range(len(options) - 2, -1, -1):
+                    choice = f"{options[j][i]} if {k} == {j} else {choice}"
+                lines.append((str(t), choice, "float"))
         else:  # pragma: no cover - the spec types are closed
             raise TypeError(group)
-    return items
+    reps, reduced = _cse(_output_exprs(kernel), names)
+    lines += [(str(s), _sca(e), "float") for s, e in reps]
+    lines += [(d, _sca(e), "store") for d, e in zip(dests, reduced)]
+    return _hoist_calls(lines)
 
 
-# --- Lowering to three-address code -------------------------------------------------------------
-# Each printed expression is parsed back (``ast``) and flattened into one NumPy operation per line,
-# in exactly the order Python would evaluate the printed expression, so results are bit-for-bit
-# those of the printed expression.  Identical operations on identical operands are computed once
-# per kernel (value numbering), constants are module-level 0-d arrays (a Python float operand costs
-# a conversion on every call), and an output element's last operation writes straight into the
-# output column (``out=``) instead of through a temporary.
+def _hoist_calls(lines):
+    """Every libm call on a line of its own (innermost first), named ``_f1, _f2, ...``."""
+    out: list[tuple[str, str, str]] = []
+    count = 0
 
-_BINOPS = {ast.Add: ("+", "add"), ast.Sub: ("-", "subtract"), ast.Mult: ("*", "multiply"), ast.Div: ("/", "divide")}
-_FOLD = {ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul, ast.Div: operator.truediv}
-_CMPOPS = {ast.Lt: ("<", "less"), ast.Gt: (">", "greater"), ast.LtE: ("<=", "less_equal"), ast.GtE: (">=", "greater_equal")}
-_UFUNCS = {"sqrt", "sin", "cos", "tan", "arctan2", "arcsin", "arccos", "arctan", "copysign", "maximum", "minimum", "exp", "log", "absolute", "hypot"}
+    seen: dict[str, str] = {}  # call text -> its name: a call printed twice runs once
+
+    class Hoist(ast.NodeTransformer):
+        def visit_Call(self, node):
+            nonlocal count
+            self.generic_visit(node)
+            if ast.unparse(node.func) not in _LIBM:
+                return node
+            text = ast.unparse(node)
+            if text not in seen:
+                count += 1
+                seen[text] = f"_f{count}"
+                self.hoisted.append((seen[text], text, "call"))
+            return ast.Name(seen[text], ast.Load())
+
+    for target, source, kind in lines:
+        hoist = Hoist()
+        hoist.hoisted = []
+        body = hoist.visit(ast.parse(source, mode="eval")).body
+        if not hoist.hoisted:
+            out.append((target, source, kind))
+        elif kind == "float" and isinstance(body, ast.Name) and body.id == hoist.hoisted[-1][0]:
+            out += hoist.hoisted[:-1] + [(target, hoist.hoisted[-1][1], "call")]  # a line that is one call
+        else:
+            out += hoist.hoisted + [(target, ast.unparse(body), kind)]
+    return out
 
 
-def _const_name(v: float) -> str:
-    text = repr(float(v)).replace("-", "m").replace(".", "p").replace("+", "")
-    return "_F" + text
+def _phase_of(lines) -> list[int]:
+    """Loop number of every line.  The calls of round ``s`` (those that depend on ``s - 1``
+    earlier rounds of calls) form loop ``2s - 1``; arithmetic goes to an even loop, as late as its
+    users allow, so that few values have to be handed from one loop to the next."""
+    stage: dict[str, int] = {}
+    earliest = []
+    for target, source, kind in lines:
+        s = max((stage[d] for d in _NAME.findall(source) if d in stage), default=0) + (kind == "call")
+        if kind != "store":
+            stage[target] = s
+        earliest.append(2 * s - (kind == "call"))
+    loops = list(earliest)
+    latest: dict[str, int] = {}
+    for k in range(len(lines) - 1, -1, -1):
+        target, source, kind = lines[k]
+        if kind != "call":
+            loops[k] = max(earliest[k], latest.get(target, earliest[k]))
+        need = loops[k] - 1 if kind == "call" else loops[k]
+        for d in set(_NAME.findall(source)):
+            latest[d] = min(latest.get(d, need), need)
+    return loops
 
 
-class _Op:
-    """``dest = text``; ``ufunc``/``args`` when the operation can write into ``out=``."""
+def _batch_function(kernel: Kernel, ins: list[str], outs: list[str]) -> list[str]:
+    """The batch function's body.  Without libm calls it is one loop over the rows.  With them it
+    walks blocks of rows; within a block, the phases run one after another, and the rows of
+    ``(n, k)`` inputs and outputs are copied to and from ``(k, BLOCK)`` scratch first and last:
+    the compiler vectorises loops over unit-stride columns, not over interleaved rows."""
+    dests = [f"{name}[i, {k}]" if shape else f"{name}[i]" for name, shape, elems in kernel.outputs for k in range(len(elems))]
+    lines = _flat_lines(kernel, dests)
+    loops = _phase_of(lines)
+    order = sorted(set(loops))
+    phased = len(order) > 1
+    rows_of = [(name, shape) for name, shape, _ in kernel.inputs + kernel.outputs if shape]  # the interleaved ones
+    if phased:  # row-interleaved inputs and outputs go through the (k, BLOCK) scratch
+        moved = {f"{name}[i, {k}]": f"{name}_b[{k}, j]" for name, shape in rows_of for k in range(math.prod(shape))}
+        lines = [(moved.get(t, t), s, kind) for t, s, kind in lines]
+    at = (lambda name, k: f"{name}_b[{k}, j]") if phased else (lambda name, k: f"{name}[i, {k}]")
+    loads = {str(s): at(name, k) if shape else f"{name}[i]" for name, shape, syms in kernel.inputs for k, s in enumerate(syms)}
+    home = {t: lp for (t, _, kind), lp in zip(lines, loops) if kind != "store"}
+    kinds = {t: kind for t, _, kind in lines}
+    defined_at = {t: k for k, (t, _, _) in enumerate(lines)}
+    # in order of definition: the printed text must not depend on set (hash) order
+    crossing = sorted({d for (_, src, _), lp in zip(lines, loops) for d in _NAME.findall(src) if d in home and home[d] != lp}, key=defined_at.get)
+    v = [f"{INDENT}rows = {ins[0]}.shape[0]"]
+    if not phased:
+        v.append(f"{INDENT}for i in range(rows):")
+        used = {d for _, src, _ in lines for d in _NAME.findall(src)}
+        v += [f"{INDENT * 2}{s} = {src}" for s, src in loads.items() if s in used]
+        return v + [f"{INDENT * 2}{t} = {src}" for t, src, _ in lines]
+    used_inputs = {d for _, src, _ in lines for d in _NAME.findall(src)}
+    gather = [(name, math.prod(shape)) for name, shape, syms in kernel.inputs if shape and used_inputs & {str(s) for s in syms}]
+    scatter = [(name, math.prod(shape)) for name, shape, _ in kernel.outputs if shape]
+    v += [f"{INDENT}{name}_b = np.empty(({k}, BLOCK))" for name, k in gather + scatter]
+    v += [f"{INDENT}{d}_b = np.empty(BLOCK{', ' + _DTYPE[kinds[d]] if kinds[d] in _DTYPE else ''})" for d in crossing]
+    v += [f"{INDENT}for lo in range(0, rows, BLOCK):", f"{INDENT * 2}block = min(BLOCK, rows - lo)"]
+    ind = INDENT * 3
 
-    def __init__(self, dest, text, ufunc=None, args=()):
-        self.dest, self.text, self.ufunc, self.args = dest, text, ufunc, tuple(args)
-
-
-class _Lowering:
-    def __init__(self) -> None:
-        self.count = 0
-        self.consts: dict[str, float] = {}
-        self.neg_of: dict[str, str] = {}
-
-    def fresh(self) -> str:
-        self.count += 1
-        return f"_v{self.count}"
-
-    def const(self, v) -> str:
-        name = _const_name(v)
-        self.consts[name] = float(v)
-        return name
-
-    # lower(node) -> ("const", value) | ("name", text), appending operations to self.ops
-    def lower(self, node, want=None):
-        if isinstance(node, ast.Constant):
-            return ("const", node.value)
-        if isinstance(node, ast.Name):
-            return ("name", self.env.get(node.id, node.id))
-        if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
-            x = self.lower(node.operand)
-            if x[0] == "const":
-                return ("const", -x[1])
-            r = self.emit(("neg", x[1]), f"-{x[1]}", "negative", (x[1],), want)
-            self.neg_of[r[1]] = x[1]
-            return r
-        if isinstance(node, ast.BinOp) and type(node.op) in _BINOPS:
-            a, b = self.lower(node.left), self.lower(node.right)
-            if a[0] == b[0] == "const":
-                return ("const", _FOLD[type(node.op)](a[1], b[1]))
-            op = type(node.op)
-            x, y = self.operand(a), self.operand(b)
-            # Negations folded into the sum, exactly: (-p) + y is y - p, x + (-p) is x - p and
-            # x - (-p) is x + p in IEEE arithmetic (signed zeros included).  (-p) - y is kept.
-            if op is ast.Add and x in self.neg_of:
-                op, x, y = ast.Sub, y, self.neg_of[x]
-            elif op in (ast.Add, ast.Sub) and y in self.neg_of:
-                op, y = (ast.Sub if op is ast.Add else ast.Add), self.neg_of[y]
-            sym, uf = _BINOPS[op]
-            return self.emit((uf, x, y), f"{x} {sym} {y}", uf, (x, y), want)
-        if isinstance(node, ast.BinOp) and isinstance(node.op, ast.Pow):
-            a, b = self.lower(node.left), self.lower(node.right)
-            if b == ("const", 2) and a[0] == "name":  # numpy's x**2 is x*x
-                return self.emit(("square", a[1]), f"{a[1]} * {a[1]}", "multiply", (a[1], a[1]), want)
-            x = self.operand(a)
-            y = repr(b[1]) if b[0] == "const" else b[1]
-            return self.emit(("pow", x, y), f"{x}**{y}", None, (), want)
-        if isinstance(node, ast.Compare) and len(node.ops) == 1 and type(node.ops[0]) in _CMPOPS:
-            x, y = self.operand(self.lower(node.left)), self.operand(self.lower(node.comparators[0]))
-            sym, uf = _CMPOPS[type(node.ops[0])]
-            return self.emit((uf, x, y), f"{x} {sym} {y}", uf, (x, y), want)
-        if isinstance(node, ast.Call):
-            func = ast.unparse(node.func)
-            if func == "np.logical_or.reduce" and isinstance(node.args[0], ast.Tuple):
-                parts = [self.operand(self.lower(e)) for e in node.args[0].elts]
-                acc = parts[0]
-                for k, p in enumerate(parts[1:]):
-                    last = k == len(parts) - 2
-                    acc = self.emit(("or", acc, p), f"{acc} | {p}", "logical_or", (acc, p), want if last else None)[1]
-                return ("name", acc)
-            if func == "abs":
-                func = "np.absolute"
-            args = []
-            for a in node.args:
-                if isinstance(a, ast.Tuple):
-                    args.append("(" + ", ".join(self.operand(self.lower(e)) for e in a.elts) + ")")
-                else:
-                    args.append(self.operand(self.lower(a)))
-            args += [f"{k.arg}={ast.unparse(k.value)}" for k in node.keywords]
-            uf = func[3:] if func.startswith("np.") and func[3:] in _UFUNCS and not node.keywords else None
-            text = f"{func}({', '.join(args)})"
-            return self.emit(("call", text), text, uf, args if uf else (), want)
-        raise NotImplementedError(ast.dump(node))
-
-    def operand(self, x) -> str:
-        return self.const(x[1]) if x[0] == "const" else x[1]
-
-    def emit(self, key, text, ufunc, args, want):
-        if key in self.memo:
-            return ("name", self.memo[key])
-        dest = want or self.fresh()
-        self.ops.append(_Op(dest, text, ufunc, args))
-        self.memo[key] = dest
-        return ("name", dest)
-
-    def let(self, target: str, source: str) -> None:
-        x = self.lower(ast.parse(source, mode="eval").body, want=target)
-        name = self.operand(x)
-        if name != target:
-            self.env[target] = name
-
-    def body(self, items) -> list:
-        """Lower items into a list of _Op and ("if", ...) entries."""
-        out = []
-        self.ops = out
-        for item in items:
-            if item[0] == "let":
-                self.let(item[1], item[2])
-            else:
-                _, cond, cond_src, targets, only_else, only_then, general = item
-                self.let(cond, cond_src)
-                count = cond.replace("_c", "_n")
-                cond = self.env.get(cond, cond)
-                out.append(_Op(count, f"np.count_nonzero({cond})"))
-                paths = []
-                for path in (only_else, only_then, general):
-                    memo, env = dict(self.memo), dict(self.env)
-                    ops = self.body(path)
-                    for t in targets:
-                        name = self.env.get(t, t)
-                        if name != t:
-                            ops.append(_Op(t, name))
-                    paths.append(ops)
-                    self.memo, self.env, self.ops = memo, env, out
-                for t in targets:
-                    self.env.pop(t, None)
-                out.append(("if", count, cond, paths, tuple(targets)))
+    def copy_loop(pairs, read):
+        out = [f"{ind[:-4]}for j in range(block):", f"{ind}i = lo + j"]
+        for name, k in pairs:
+            out += [f"{ind}for col in range({k}):", f"{ind}{INDENT}" + read(name)]
         return out
 
-
-_NAME = re.compile(r"[A-Za-z_][A-Za-z_0-9]*")
-
-
-def _drop_dead(ops, counts) -> bool:
-    changed = False
-    for i in range(len(ops) - 1, -1, -1):
-        op = ops[i]
-        if isinstance(op, tuple):
-            for path in op[3]:
-                changed |= _drop_dead(path, counts)
-        elif op.dest not in counts:
-            del ops[i]
-            changed = True
-    return changed
-
-
-def _names_in(op) -> set:
-    if isinstance(op, tuple):
-        used = {op[1], op[2]}
-        for path in op[3]:
-            for inner in path:
-                used |= _names_in(inner)
-        return used
-    return set(_NAME.findall(op.text))
-
-
-def _uses(ops, counts) -> None:
-    for op in ops:
-        if isinstance(op, tuple):
-            for name in op[1:3]:
-                counts[name] = counts.get(name, 0) + 1
-            for path in op[3]:
-                _uses(path, counts)
-        else:
-            for name in _NAME.findall(op.text):
-                counts[name] = counts.get(name, 0) + 1
-
-
-def _emit_ops(ops, ind: str, into: dict, keep=frozenset()) -> list[str]:
-    """Print ops; a temporary is deleted after its last use, so the next one reuses its memory
-    while it is still in cache (otherwise every block would touch a fresh buffer per operation)."""
-    defined = set()
-    for op in ops:
-        if isinstance(op, tuple):
-            defined |= set(op[4])
-        elif op.dest not in into:
-            defined.add(op.dest)
-    defined -= keep
-    last = {}
-    for i, op in enumerate(ops):
-        for name in _names_in(op):
-            last[name] = i
-    lines = []
-    for i, op in enumerate(ops):
-        if isinstance(op, tuple):
-            _, count, cond, (only_else, only_then, general), targets = op
-            keep_t = frozenset(targets)
-            lines.append(f"{ind}if {count} == 0:")
-            lines += _emit_ops(only_else, ind + INDENT, {}, keep_t) or [f"{ind + INDENT}pass"]
-            lines.append(f"{ind}elif {count} == {cond}.shape[0]:")
-            lines += _emit_ops(only_then, ind + INDENT, {}, keep_t) or [f"{ind + INDENT}pass"]
-            lines.append(f"{ind}else:")
-            lines += _emit_ops(general, ind + INDENT, {}, keep_t) or [f"{ind + INDENT}pass"]
-            born = set(targets)
-        elif op.dest in into and op.ufunc:
-            lines.append(f"{ind}np.{op.ufunc}({', '.join(op.args)}, out={into.pop(op.dest)})")
-            born = set()
-        else:
-            lines.append(f"{ind}{op.dest} = {op.text}")
-            born = {op.dest}
-        dead = sorted(n for n in defined if last.get(n, -1) == i or (n in born and n not in last))
-        if dead:
-            lines.append(f"{ind}del {', '.join(dead)}")
-    return lines
-
-
-def _vector_body(kernel: Kernel, names: _Names, ind: str, out_e, dests) -> tuple[list[str], dict]:
-    """Lowered batch body for one block, ending with the writes of ``out_e`` into ``dests``."""
-    low = _Lowering()
-    low.memo, low.env = {}, {}
-    ops = low.body(_vector_items(kernel, names))
-    reps, reduced = _cse(out_e, names)
-    low.ops = ops
-    for s, e in reps:
-        low.let(str(s), _vec(e))
-    results = []
-    for e in reduced:
-        x = low.lower(ast.parse(_vec(e), mode="eval").body)
-        results.append(x if x[0] == "const" else ("name", low.operand(x)))
-    while True:  # drop operations whose value is never used (negations folded away)
-        counts: dict = {}
-        _uses(ops, counts)
-        for x in results:
-            if x[0] == "name":
-                counts[x[1]] = counts.get(x[1], 0) + 1
-        if not _drop_dead(ops, counts):
-            break
-    top = {op.dest for op in ops if isinstance(op, _Op) and op.ufunc}
-    into, tail = {}, []
-    for x, dest in zip(results, dests):
-        if x[0] == "name" and x[1] in top and counts.get(x[1]) == 1 and x[1] not in into:
-            into[x[1]] = dest
-        else:
-            tail.append(f"{ind}{dest} = {_num(x[1]) if x[0] == 'const' else x[1]}")
-    lines = _emit_ops(ops, ind, into, frozenset(x[1] for x in results if x[0] == "name"))
-    return lines + tail, low.consts
-
-
-def _num(v) -> str:
-    return repr(v) if not isinstance(v, float) or not v.is_integer() else repr(int(v)) if abs(v) < 1e15 else repr(v)
+    if gather:
+        v += copy_loop(gather, lambda name: f"{name}_b[col, j] = {name}[i, col]")
+    for lp in order:
+        mine = [line for line, loop in zip(lines, loops) if loop == lp]
+        used = {d for _, src, _ in mine for d in _NAME.findall(src)}
+        v.append(f"{ind[:-4]}for j in range(block):")
+        if any("[i]" in loads[s] for s in loads if s in used) or any(t.endswith("[i]") for t, _, _ in mine):
+            v.append(f"{ind}i = lo + j")
+        v += [f"{ind}{s} = {src}" for s, src in loads.items() if s in used]
+        v += [f"{ind}{d} = {d}_b[j]" for d in crossing if home[d] != lp and d in used]
+        for target, source, kind in mine:
+            v.append(f"{ind}{target} = {source}")
+            if target in crossing:
+                v.append(f"{ind}{target}_b[j] = {target}")
+    if scatter:
+        v += copy_loop(scatter, lambda name: f"{name}[i, col] = {name}_b[col, j]")
+    return v
 
 
 def _scalar_body(kernel: Kernel, names: _Names, ind: str) -> list[str]:
@@ -455,39 +326,32 @@ def _output_exprs(kernel: Kernel) -> list:
     return [e for _name, _shape, elems in kernel.outputs for e in elems]
 
 
-def render_kernel(kernel: Kernel) -> tuple[str, dict[str, float]]:
-    """Both functions for one kernel as source text, and the module-level constants they use."""
+def render_kernel(kernel: Kernel) -> str:
+    """Both functions for one kernel as source text: the batch path, then the single-input path."""
     ins = [name for name, _, _ in kernel.inputs]
     outs = [name for name, _, _ in kernel.outputs]
-    clash = {str(s) for _, _, syms in kernel.inputs for s in syms} & set(ins + outs)
+    symbols = {str(s) for _, _, syms in kernel.inputs for s in syms}
+    for step in kernel.steps:
+        symbols |= {str(step.target)} if isinstance(step, Let) else {str(t) for t in step.targets}
+    clash = (symbols & (set(ins + outs) | _RESERVED)) | (set(ins + outs) & _RESERVED)
     if clash:
-        raise ValueError(f"kernel {kernel.name}: symbol names {sorted(clash)} shadow its array arguments")
+        raise ValueError(f"kernel {kernel.name}: symbol names {sorted(clash)} shadow its array arguments or loop variables")
     shapes = ", ".join(f"{n} {(('n',) + tuple(s))}".replace("'", "") for n, s, _ in kernel.inputs)
     oshapes = ", ".join(f"{n} (n, {math.prod(s)})" if s else f"{n} (n,)" for n, s, _ in kernel.outputs)
     out_e = _output_exprs(kernel)
 
     v: list[str] = [
+        # error_model="numpy": a division yields inf/nan instead of testing for zero first (the
+        # guards already keep zero out), which would put a branch in every loop.
+        '@njit(cache=True, error_model="numpy", nogil=True)',
         f"def {kernel.name}({', '.join(ins + outs)}):",
         f'{INDENT}"""{kernel.summary}',
         "",
         f"{INDENT}Batch path. Inputs {shapes} (rows flattened C-order); outputs {oshapes}, written in place.",
         f"{INDENT}Derived in ``{kernel.derivation}``.",
         f'{INDENT}"""',
-        # Gradual underflow (e.g. squaring 1e-300) only loses digits far below the result's ulp;
-        # every other floating-point event still raises under the caller's np.errstate.
-        f'{INDENT}with np.errstate(under="ignore"):',
-        f"{INDENT * 2}for lo in range(0, {ins[0]}.shape[0], BLOCK):",
-        f"{INDENT * 3}hi = lo + BLOCK",
     ]
-    ind = INDENT * 3
-    for name, shape, syms in kernel.inputs:
-        if shape:
-            v += [f"{ind}{s} = {name}[lo:hi, {i}]" for i, s in enumerate(syms)]
-        else:
-            v.append(f"{ind}{syms[0]} = {name}[lo:hi]")
-    dests = [f"{name}[lo:hi, {i}]" if shape else f"{name}[lo:hi]" for name, shape, elems in kernel.outputs for i in range(len(elems))]
-    body, consts = _vector_body(kernel, _Names(), ind, out_e, dests)
-    v += body
+    v += _batch_function(kernel, ins, outs)
 
     args = [str(s) for _, _, syms in kernel.inputs for s in syms]
     s_lines: list[str] = [
@@ -504,4 +368,4 @@ def render_kernel(kernel: Kernel) -> tuple[str, dict[str, float]]:
         k += len(elems)
         groups.append("(" + ", ".join(items) + ("," if len(items) == 1 else "") + ")")
     s_lines.append(f"{INDENT}return " + ", ".join(groups) + ("," if len(groups) == 1 else ""))
-    return "\n".join(v) + "\n\n\n" + "\n".join(s_lines) + "\n", consts
+    return "\n".join(v) + "\n\n\n" + "\n".join(s_lines) + "\n"

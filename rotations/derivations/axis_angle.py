@@ -61,15 +61,31 @@ def antisymmetric_identity(v=V) -> sp.Matrix:
     return sp.simplify(R - R.T - 2 * sp.sin(theta) * hat(v))
 
 
+def half_angle_coefficients(t=t):
+    """``(cos t, sin t, 1 - cos t)`` in the sine ``S`` and cosine ``C`` of ``t/2``:
+    ``(1 - 2 S**2, 2 S C, 2 S**2)``, each identity checked.
+
+    ``1 - cos t = 2 S**2`` is free of cancellation at small ``t``; and one argument, ``t/2``, for
+    both libm calls is what makes the batch kernel fast (see :mod:`rotations.codegen.emit`)."""
+    S, C = sp.sin(t / 2), sp.cos(t / 2)
+    B = half_angle_B().subs(theta, t)  # (1 - cos t)/t**2
+    h = sp.simplify(t**2 * B)
+    forms = (1 - h, 2 * S * C, h)
+    x = sp.Symbol("x", real=True)  # t = 2x: expand_trig writes cos(2x), sin(2x) in cos(x), sin(x)
+    for direct, half in zip((sp.cos(t), sp.sin(t), 1 - sp.cos(t)), forms):
+        assert sp.simplify(sp.expand_trig((direct - half).subs(t, 2 * x))) == 0
+    return forms
+
+
 @cache
 def to_matrix_kernel() -> Kernel:
-    m, nrm, c, s, h = sp.symbols("m n c s h")
+    m, nrm, c, s, h, sh, ch = sp.symbols("m n c s h sh ch")
     uh = sp.symbols("uh0 uh1 uh2")
     R = c * sp.eye(3) + s * hat(V) + h * sp.Matrix(V) * sp.Matrix(V).T
-    B = half_angle_B()  # (1 - cos t) = t**2 * B(t) = 2 sin(t/2)**2, free of cancellation
+    cos_t, sin_t, one_minus_cos = half_angle_coefficients(t)
     return Kernel(
         name="axis_angle_to_matrix",
-        summary="R = cos(t) I + sin(t) [v]x + 2 sin(t/2)^2 v v^T, v = axis/|axis|.",
+        summary="R = cos(t) I + sin(t) [v]x + (1 - cos t) v v^T in half angles: 1 - cos t = 2 sin(t/2)^2, sin t = 2 sin(t/2) cos(t/2), v = axis/|axis|.",
         inputs=(("axis", (3,), U), ("angle", (), (t,))),
         steps=(
             # Scale by the largest component first, so |axis| neither overflows nor underflows.
@@ -77,9 +93,12 @@ def to_matrix_kernel() -> Kernel:
             *(Let(a, b / m) for a, b in zip(uh, U)),
             Let(nrm, sp.sqrt(sum(a**2 for a in uh))),
             *(Let(a, b / nrm) for a, b in zip(V, uh)),
-            Let(c, sp.cos(t)),
-            Let(s, sp.sin(t)),
-            Let(h, sp.simplify(theta**2 * B).subs(theta, t)),
+            # sin(t/2) and cos(t/2) once each; the three coefficients are products of them.
+            Let(sh, sp.sin(t / 2)),
+            Let(ch, sp.cos(t / 2)),
+            Let(h, one_minus_cos.subs(sp.sin(t / 2), sh)),
+            Let(s, sin_t.subs({sp.sin(t / 2): sh, sp.cos(t / 2): ch})),
+            Let(c, cos_t.subs(one_minus_cos, h)),
         ),
         outputs=(("R", (3, 3), tuple(R)),),
         derivation="rotations.derivations.axis_angle.to_matrix_kernel",

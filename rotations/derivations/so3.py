@@ -106,14 +106,23 @@ def half_angle_B() -> sp.Expr:
     return half
 
 
+def half_angle_A() -> sp.Expr:
+    """``sin(t)/t`` rewritten as ``sin(t/2)/(t/2) * cos(t/2)``: with :func:`half_angle_B`, both
+    coefficients need the sine and cosine of one argument, ``t/2`` (two libm calls that share
+    their range reduction branch, where ``sin t`` and ``sin(t/2)`` would not)."""
+    A, _ = rodrigues_coefficients()
+    half = sp.sin(theta / 2) / (theta / 2) * sp.cos(theta / 2)
+    assert sp.simplify(sp.expand_trig(sp.expand_trig(A - half))) == 0
+    return half
+
+
 def _in_t2(expr: sp.Expr) -> sp.Expr:
     return expr.subs(theta, sp.sqrt(t2))
 
 
 @cache
 def exp_kernel() -> Kernel:
-    A, _ = rodrigues_coefficients()
-    B = half_angle_B()
+    A, B = half_angle_A(), half_angle_B()
     a, b = sp.symbols("A B")
     small_A = even_taylor(A, theta, t2, SMALL_T2)
     small_B = even_taylor(B, theta, t2, SMALL_T2)
