@@ -8,7 +8,8 @@ issue 5:
 * N = 1 (one call; many calls per repeat): ratio <= 0.5;
 * N = 10^3: ratio < 1;
 * N = 10^6: ratio <= 0.8, and peak memory during the call (``tracemalloc``, which tracks NumPy's
-  allocations) at most 1.5x the bytes of input + output.
+  allocations, plus the compiled kernel's fixed scratch, see :func:`scratch_bytes`) at most 1.5x
+  the bytes of input + output.
 
 Options: ``--quick`` (N up to 10^5, fewer repeats; memory at the largest N), ``--json PATH``
 (save the results, read by ``book/12_speed.ipynb``).  The exit status is always 0.
@@ -166,6 +167,23 @@ def peak_memory(fn, args) -> int:
     return peak
 
 
+def scratch_bytes(name: str) -> int:
+    """Bytes of scratch the compiled kernel ``name`` allocates per call (numba's allocator, which
+    tracemalloc does not see): its ``np.empty(BLOCK)`` and ``np.empty((k, BLOCK))`` arrays, counted
+    at 8 bytes per element.  A constant, independent of N."""
+    import inspect
+    import re
+
+    import rotations.generated as gen
+
+    for module in (gen.so3, gen.euler, gen.axis_angle, gen.quaternion):
+        if hasattr(module, name):
+            src = inspect.getsource(getattr(module, name).py_func)
+            rows = [int(k) if k else 1 for k in re.findall(r"np\.empty\((?:\((\d+), )?BLOCK", src)]
+            return 8 * module.BLOCK * sum(rows)
+    raise KeyError(name)
+
+
 def check_agreement(name, ours, theirs, args) -> float:
     """Max abs difference between our result and scipy's (sanity check of the comparison)."""
     a, b = ours(*args), theirs(*args)
@@ -206,7 +224,8 @@ def run(sizes=FULL_SIZES, quick: bool = False, names=None, memory: bool = True, 
             if memory and n == mem_n and n > 1:
                 io = _nbytes(args) + _nbytes(ours(*args))
                 row["io_bytes"] = io
-                row["peak_bytes"] = peak_memory(ours, args)
+                row["scratch_bytes"] = scratch_bytes(name)
+                row["peak_bytes"] = peak_memory(ours, args) + row["scratch_bytes"]
                 row["scipy_peak_bytes"] = peak_memory(theirs, args)
                 row["mem_ratio"] = row["peak_bytes"] / io
                 row["mem_ok"] = bool(row["mem_ratio"] <= MEMORY_FLOOR)

@@ -74,8 +74,8 @@ def _apply(kernel, args, out_shapes, *, rotation=None, atol=ATOL, nonzero=(), re
     names arguments whose last axis must not be all zeros (quaternions, axes); ``rescale`` names
     quaternion arguments first passed through :func:`_quat_arg`.
 
-    Two fast paths handle valid input: one plain-float single input, and a batch validated and
-    converted chunk by chunk.  Whenever either meets anything unusual (another input type, a bad
+    Two fast paths handle valid input: one plain-float single input, and a batch screened by
+    compiled yes/no checks before the compiled kernel runs.  Whenever either meets anything unusual (another input type, a bad
     or extreme value), the call is redone by :func:`_apply_checked`, which raises the error.
     """
     values = _single_values(args)

@@ -17,8 +17,8 @@ settings.load_profile("ci")
 @pytest.fixture(autouse=True)
 def _raise_on_floating_point_events():
     """Overrides conftest's: the reference arithmetic here (numpy.testing included) underflows
-    harmlessly on inputs like 1e-300; the kernels ignore underflow themselves, and every other
-    floating-point event still raises."""
+    harmlessly on inputs like 1e-300 (as the kernels' printed source does, which conftest runs with
+    underflow ignored too); every other floating-point event still raises."""
     with np.errstate(all="raise", under="ignore"):
         yield
 

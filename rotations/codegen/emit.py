@@ -239,7 +239,7 @@ def _phase_of(lines) -> list[int]:
     return loops
 
 
-def _batch_function(kernel: Kernel, ins: list[str], outs: list[str]) -> list[str]:
+def _batch_function(kernel: Kernel, ins: list[str]) -> list[str]:
     """The batch function's body.  Without libm calls it is one loop over the rows.  With them it
     walks blocks of rows; within a block, the phases run one after another, and the rows of
     ``(n, k)`` inputs and outputs are copied to and from ``(k, BLOCK)`` scratch first and last:
@@ -351,7 +351,7 @@ def render_kernel(kernel: Kernel) -> str:
         f"{INDENT}Derived in ``{kernel.derivation}``.",
         f'{INDENT}"""',
     ]
-    v += _batch_function(kernel, ins, outs)
+    v += _batch_function(kernel, ins)
 
     args = [str(s) for _, _, syms in kernel.inputs for s in syms]
     s_lines: list[str] = [
