@@ -108,3 +108,51 @@ def test_generated_kernels_are_checked_as_printed():
 
     with pytest.raises(FloatingPointError, match="so3.exp_map, run as Python"):
         so3.exp_map(np.full((4, 3), 1e200), np.empty((4, 9)))
+
+
+def test_phased_batch_path_matches_the_scalar_path_on_a_synthetic_kernel():
+    """The printer's phase split on a kernel with two rounds of libm calls (one call's result is
+    another's argument), a call on one side of a guarded branch, a pivot and a scalar output:
+    over several blocks (and a partial one), the compiled batch path equals the scalar path bit
+    for bit, and every libm call sits in a loop of its own."""
+    import math
+
+    import sympy as sp
+    from numba import njit
+
+    from rotations.codegen.emit import BLOCK, render_kernel
+    from rotations.derivations.kernel import Branch, Kernel, Let, Pivot
+
+    x0, x1, t, a, b, c, k = sp.symbols("x0 x1 t a b c k")
+    kernel = Kernel(
+        name="synthetic",
+        summary="test kernel",
+        inputs=(("x", (2,), (x0, x1)), ("ang", (), (t,))),
+        steps=(
+            Let(a, sp.sin(t) * x0 + x1**2),
+            Let(b, sp.atan2(a, sp.cos(a) + 2)),  # second round: depends on a call's result
+            Branch((c,), x1**2 < sp.Rational(1, 100), (1 + x1**2 / 2,), (sp.tan(x1) / x1,), guard_else=((x1, sp.Integer(1)),)),
+            Pivot((k,), (x0, x1, -x0), ((x0 + b,), (x1 - b,), (c * b,))),
+        ),
+        outputs=(("out", (2, 2), (a, b, c, k)), ("s", (), (a * b,))),
+    )
+    text = render_kernel(kernel)
+    namespace = {"math": math, "np": np, "njit": njit, "BLOCK": BLOCK}
+    exec(text.replace("cache=True, ", ""), namespace)
+    batch, scalar = namespace["synthetic"], namespace["synthetic_scalar"]
+    src = text.split("def synthetic_scalar")[0]
+    for line in src.splitlines():
+        if "math.sin(" in line or "math.atan2(" in line or "math.tan(" in line:
+            assert line.strip().startswith("_f") or "= math." in line  # a hoisted call, alone on its line
+    assert src.count("for j in range(block)") >= 5  # copy in, arithmetic, calls, arithmetic, calls, ...
+
+    rng = np.random.default_rng(7)
+    n = 3 * BLOCK + 17
+    x = rng.normal(size=(n, 2))
+    x[::5, 1] = rng.normal(size=x[::5, 1].shape) * 1e-3  # some rows on the Taylor side
+    ang = rng.uniform(-4, 4, n)
+    out, s = np.empty((n, 4)), np.empty(n)
+    batch(x, ang, out, s)
+    for i in range(0, n, 37):
+        (o0, o1, o2, o3), (si,) = scalar(x[i, 0], x[i, 1], ang[i])
+        assert out[i].tolist() == [o0, o1, o2, o3] and s[i] == si
