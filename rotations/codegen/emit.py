@@ -4,7 +4,7 @@
   plain ``if`` for branches, returning one tuple of floats per output.
 * ``name(inputs..., outputs...)`` — the batch path, compiled by numba: arguments are C-contiguous
   float64 arrays of shape ``(n, k)``, outputs are written in place.  It runs the *same printed
-  lines* row by row, with two changes that let the compiler vectorise it:
+  lines* row by row, with three changes that let the compiler vectorise it:
 
   - a branch evaluates both sides on guarded arguments and selects (``a if c else b``), so the
     loop body has no control flow;
@@ -12,7 +12,9 @@
     work is split into *phases* at those calls and each phase runs over a block of
     :data:`BLOCK` rows, handing values to the next phase through small scratch arrays.  The
     arithmetic phases then vectorise, and the calls no longer force every live value out of
-    registers.
+    registers;
+  - in a phased kernel, ``(n, k)`` inputs and outputs are copied to and from ``(k, BLOCK)``
+    scratch columns, because loops that stride through interleaved rows do not vectorise.
 
 Both are printed from the same SymPy expressions after the same ``cse``; the batch path's lines
 are the scalar path's lines re-arranged (parsed back with :mod:`ast`, never re-derived), so both
@@ -180,6 +182,9 @@ def _flat_lines(kernel: Kernel, dests: list[str]) -> list[tuple[str, str, str]]:
     reps, reduced = _cse(_output_exprs(kernel), names)
     lines += [(str(s), _sca(e), "float") for s, e in reps]
     lines += [(d, _sca(e), "store") for d, e in zip(dests, reduced)]
+    targets = [t for t, _, _ in lines]
+    if len(set(targets)) != len(targets):  # the phase split keys values by name
+        raise ValueError(f"kernel {kernel.name}: a symbol is bound twice")
     return _hoist_calls(lines)
 
 

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/axis_angle.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: fbb7766f9f2558910eceb8511f88b50728076ad85230bb155e7d1e7416d83d6a
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 1db838b173b7c38d890c7aa9b19acc927955fae00b88078ad51e9e6a0d9fca92
 """Generated kernels: axis_angle_to_matrix, matrix_to_axis_angle."""
 import math
 
