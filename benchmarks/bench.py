@@ -18,9 +18,11 @@ from __future__ import annotations
 
 import argparse
 import gc
+import inspect
 import json
 import math
 import platform
+import re
 import statistics
 import sys
 import time
@@ -33,6 +35,7 @@ from scipy.spatial.transform import Rotation
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 import rotations as rot  # noqa: E402
+import rotations.generated as gen  # noqa: E402
 
 FULL_SIZES = (1, 1_000, 1_000_000)
 QUICK_SIZES = (1, 1_000, 100_000)
@@ -171,11 +174,6 @@ def scratch_bytes(name: str) -> int:
     """Bytes of scratch the compiled kernel ``name`` allocates per call (numba's allocator, which
     tracemalloc does not see): its ``np.empty(BLOCK)`` and ``np.empty((k, BLOCK))`` arrays, counted
     at 8 bytes per element.  A constant, independent of N."""
-    import inspect
-    import re
-
-    import rotations.generated as gen
-
     for module in (gen.so3, gen.euler, gen.axis_angle, gen.quaternion):
         if hasattr(module, name):
             src = inspect.getsource(getattr(module, name).py_func)

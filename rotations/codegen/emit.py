@@ -94,11 +94,14 @@ def _cse(exprs, names: _Names):
     return kept, [sp.sympify(r).xreplace(inline) for r in reduced]
 
 
-def _assign(targets, exprs, names, show, indent) -> list[str]:
+def _bindings(targets, exprs, names) -> list[tuple[str, str]]:
+    """``(name, printed expression)`` for ``targets = exprs`` under one cse, temporaries first."""
     reps, reduced = _cse(exprs, names)
-    lines = [f"{indent}{sym} = {show(e)}" for sym, e in reps]
-    lines += [f"{indent}{t} = {show(e)}" for t, e in zip(targets, reduced)]
-    return lines
+    return [(str(sym), _sca(e)) for sym, e in reps] + [(str(t), _sca(e)) for t, e in zip(targets, reduced)]
+
+
+def _assign(targets, exprs, names, indent) -> list[str]:
+    return [f"{indent}{t} = {src}" for t, src in _bindings(targets, exprs, names)]
 
 
 def _guarded(exprs, guards, suffix):
@@ -141,9 +144,7 @@ def _flat_lines(kernel: Kernel, dests: list[str]) -> list[tuple[str, str, str]]:
     lines: list[tuple[str, str, str]] = []
 
     def assign(targets, exprs):
-        reps, reduced = _cse(exprs, names)
-        lines.extend((str(s), _sca(e), "float") for s, e in reps)
-        lines.extend((str(t), _sca(e), "float") for t, e in zip(targets, reduced))
+        lines.extend((t, src, "float") for t, src in _bindings(targets, exprs, names))
 
     n = 0
     for group in _groups(kernel.steps):
@@ -249,17 +250,20 @@ def _batch_function(kernel: Kernel, ins: list[str]) -> list[str]:
     walks blocks of rows; within a block, the phases run one after another, and the rows of
     ``(n, k)`` inputs and outputs are copied to and from ``(k, BLOCK)`` scratch first and last:
     the compiler vectorises loops over unit-stride columns, not over interleaved rows."""
-    dests = [f"{name}[i, {k}]" if shape else f"{name}[i]" for name, shape, elems in kernel.outputs for k in range(len(elems))]
-    lines = _flat_lines(kernel, dests)
+    def element(name, shape, k, phased):
+        """Element k of a row: through the (k, BLOCK) scratch when phased, for (n, k) arrays."""
+        return f"{name}[i]" if not shape else f"{name}_b[{k}, j]" if phased else f"{name}[i, {k}]"
+
+    outputs = [(name, shape, k) for name, shape, elems in kernel.outputs for k in range(len(elems))]
+    lines = _flat_lines(kernel, [element(*o, False) for o in outputs])
     loops = _phase_of(lines)
     order = sorted(set(loops))
     phased = len(order) > 1
-    rows_of = [(name, shape) for name, shape, _ in kernel.inputs + kernel.outputs if shape]  # the interleaved ones
-    if phased:  # row-interleaved inputs and outputs go through the (k, BLOCK) scratch
-        moved = {f"{name}[i, {k}]": f"{name}_b[{k}, j]" for name, shape in rows_of for k in range(math.prod(shape))}
+    if phased:  # the store targets move to the scratch; the phases did not depend on their spelling
+        moved = {element(*o, False): element(*o, True) for o in outputs}
         lines = [(moved.get(t, t), s, kind) for t, s, kind in lines]
-    at = (lambda name, k: f"{name}_b[{k}, j]") if phased else (lambda name, k: f"{name}[i, {k}]")
-    loads = {str(s): at(name, k) if shape else f"{name}[i]" for name, shape, syms in kernel.inputs for k, s in enumerate(syms)}
+    loads = {str(s): element(name, shape, k, phased) for name, shape, syms in kernel.inputs for k, s in enumerate(syms)}
+    used = {d for _, src, _ in lines for d in _NAME.findall(src)}
     home = {t: lp for (t, _, kind), lp in zip(lines, loops) if kind != "store"}
     kinds = {t: kind for t, _, kind in lines}
     defined_at = {t: k for k, (t, _, _) in enumerate(lines)}
@@ -268,11 +272,9 @@ def _batch_function(kernel: Kernel, ins: list[str]) -> list[str]:
     v = [f"{INDENT}rows = {ins[0]}.shape[0]"]
     if not phased:
         v.append(f"{INDENT}for i in range(rows):")
-        used = {d for _, src, _ in lines for d in _NAME.findall(src)}
         v += [f"{INDENT * 2}{s} = {src}" for s, src in loads.items() if s in used]
         return v + [f"{INDENT * 2}{t} = {src}" for t, src, _ in lines]
-    used_inputs = {d for _, src, _ in lines for d in _NAME.findall(src)}
-    gather = [(name, math.prod(shape)) for name, shape, syms in kernel.inputs if shape and used_inputs & {str(s) for s in syms}]
+    gather = [(name, math.prod(shape)) for name, shape, syms in kernel.inputs if shape and used & {str(s) for s in syms}]
     scatter = [(name, math.prod(shape)) for name, shape, _ in kernel.outputs if shape]
     v += [f"{INDENT}{name}_b = np.empty(({k}, BLOCK))" for name, k in gather + scatter]
     v += [f"{INDENT}{d}_b = np.empty(BLOCK{', ' + _DTYPE[kinds[d]] if kinds[d] in _DTYPE else ''})" for d in crossing]
@@ -289,12 +291,12 @@ def _batch_function(kernel: Kernel, ins: list[str]) -> list[str]:
         v += copy_loop(gather, lambda name: f"{name}_b[col, j] = {name}[i, col]")
     for lp in order:
         mine = [line for line, loop in zip(lines, loops) if loop == lp]
-        used = {d for _, src, _ in mine for d in _NAME.findall(src)}
+        here = {d for _, src, _ in mine for d in _NAME.findall(src)}
         v.append(f"{ind[:-4]}for j in range(block):")
-        if any("[i]" in loads[s] for s in loads if s in used) or any(t.endswith("[i]") for t, _, _ in mine):
+        if any(loads[s].endswith("[i]") for s in loads if s in here) or any(t.endswith("[i]") for t, _, _ in mine):
             v.append(f"{ind}i = lo + j")
-        v += [f"{ind}{s} = {src}" for s, src in loads.items() if s in used]
-        v += [f"{ind}{d} = {d}_b[j]" for d in crossing if home[d] != lp and d in used]
+        v += [f"{ind}{s} = {src}" for s, src in loads.items() if s in here]
+        v += [f"{ind}{d} = {d}_b[j]" for d in crossing if home[d] != lp and d in here]
         for target, source, kind in mine:
             v.append(f"{ind}{target} = {source}")
             if target in crossing:
@@ -306,22 +308,26 @@ def _batch_function(kernel: Kernel, ins: list[str]) -> list[str]:
 
 def _scalar_body(kernel: Kernel, names: _Names, ind: str) -> list[str]:
     lines: list[str] = []
+    n = 0  # numbered as in _flat_lines, so both paths name a pivot's keys alike
     for group in _groups(kernel.steps):
         if isinstance(group, list):
-            lines += _assign([s.target for s in group], [s.expr for s in group], names, _sca, ind)
+            lines += _assign([s.target for s in group], [s.expr for s in group], names, ind)
         elif isinstance(group, Branch):
+            n += 1
             lines.append(f"{ind}if {_sca(group.cond)}:")
-            lines += _assign(group.targets, group.then, names, _sca, ind + INDENT)
+            lines += _assign(group.targets, group.then, names, ind + INDENT)
             lines.append(f"{ind}else:")
-            lines += _assign(group.targets, group.otherwise, names, _sca, ind + INDENT)
+            lines += _assign(group.targets, group.otherwise, names, ind + INDENT)
         elif isinstance(group, Pivot):
-            keys = ", ".join(_sca(k) for k in group.keys)
-            lines.append(f"{ind}_keys = ({keys})")
-            lines.append(f"{ind}_k = _keys.index(max(_keys))")
+            n += 1
+            k = f"_k{n}"
+            keys = [f"{k}_{j}" for j in range(len(group.keys))]
+            lines += [f"{ind}{key} = {_sca(e)}" for key, e in zip(keys, group.keys)]
+            lines.append(f"{ind}{k} = {_first_max(keys)}")
             for j, option in enumerate(group.options):
                 head = "if" if j == 0 else "elif" if j < len(group.options) - 1 else "else"
-                lines.append(f"{ind}{head} _k == {j}:" if head != "else" else f"{ind}else:")
-                lines += _assign(group.targets, option, names, _sca, ind + INDENT)
+                lines.append(f"{ind}{head} {k} == {j}:" if head != "else" else f"{ind}else:")
+                lines += _assign(group.targets, option, names, ind + INDENT)
         else:  # pragma: no cover
             raise TypeError(group)
     return lines

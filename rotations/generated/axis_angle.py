@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/axis_angle.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 1db838b173b7c38d890c7aa9b19acc927955fae00b88078ad51e9e6a0d9fca92
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 3fb4d83898195c8b1e95e5af19f67d6e624ca9592ab289fd7b9e2cffefef47c2
 """Generated kernels: axis_angle_to_matrix, matrix_to_axis_angle."""
 import math
 
@@ -228,14 +228,16 @@ def matrix_to_axis_angle_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         e2 = 0
         s = 0
     theta_ = math.atan2(s, c)
-    _keys = (-c + r00, -c + r11, -c + r22)
-    _k = _keys.index(max(_keys))
-    if _k == 0:
+    _k2_0 = -c + r00
+    _k2_1 = -c + r11
+    _k2_2 = -c + r22
+    _k2 = 0 if _k2_0 >= _k2_1 and _k2_0 >= _k2_2 else 1 if _k2_1 >= _k2_2 else 2
+    if _k2 == 0:
         p0 = -c + r00
         p1 = (1/2)*r01 + (1/2)*r10
         p2 = (1/2)*r02 + (1/2)*r20
         p_a = a0
-    elif _k == 1:
+    elif _k2 == 1:
         p0 = (1/2)*r01 + (1/2)*r10
         p1 = -c + r11
         p2 = (1/2)*r12 + (1/2)*r21

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 1db838b173b7c38d890c7aa9b19acc927955fae00b88078ad51e9e6a0d9fca92
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 3fb4d83898195c8b1e95e5af19f67d6e624ca9592ab289fd7b9e2cffefef47c2
 """Generated kernels: rot_x, rot_y, rot_z, euler_to_matrix, matrix_to_euler."""
 import math
 

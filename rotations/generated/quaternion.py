@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/quaternion.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 1db838b173b7c38d890c7aa9b19acc927955fae00b88078ad51e9e6a0d9fca92
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 3fb4d83898195c8b1e95e5af19f67d6e624ca9592ab289fd7b9e2cffefef47c2
 """Generated kernels: quat_multiply, quat_to_matrix, matrix_to_quat, rotvec_to_quat, quat_to_rotvec."""
 import math
 
@@ -147,19 +147,22 @@ def matrix_to_quat(R, q):
 
 def matrix_to_quat_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     """q = +-K[:, j]/|K[:, j]|, j = argmax diag K(R), sign chosen so that w >= 0. Single-input path (floats in, one tuple of floats per output)."""
-    _keys = (r00 + r11 + r22 + 1, r00 - r11 - r22 + 1, -r00 + r11 - r22 + 1, -r00 - r11 + r22 + 1)
-    _k = _keys.index(max(_keys))
-    if _k == 0:
+    _k1_0 = r00 + r11 + r22 + 1
+    _k1_1 = r00 - r11 - r22 + 1
+    _k1_2 = -r00 + r11 - r22 + 1
+    _k1_3 = -r00 - r11 + r22 + 1
+    _k1 = 0 if _k1_0 >= _k1_1 and _k1_0 >= _k1_2 and _k1_0 >= _k1_3 else 1 if _k1_1 >= _k1_2 and _k1_1 >= _k1_3 else 2 if _k1_2 >= _k1_3 else 3
+    if _k1 == 0:
         k0 = r00 + r11 + r22 + 1
         k1 = -r12 + r21
         k2 = r02 - r20
         k3 = -r01 + r10
-    elif _k == 1:
+    elif _k1 == 1:
         k0 = -r12 + r21
         k1 = r00 - r11 - r22 + 1
         k2 = r01 + r10
         k3 = r02 + r20
-    elif _k == 2:
+    elif _k1 == 2:
         k0 = r02 - r20
         k1 = r01 + r10
         k2 = -r00 + r11 - r22 + 1
