@@ -139,6 +139,21 @@ def _first_max(keys: list[str]) -> str:
     return choice
 
 
+def _pivot_head(group: Pivot, n: int) -> tuple[str, list[tuple[str, str]]]:
+    """A pivot's index name and its bindings: the keys ``_k{n}_j``, then the index of the first largest."""
+    k = f"_k{n}"
+    keys = [f"{k}_{j}" for j in range(len(group.keys))]
+    return k, [(key, _sca(e)) for key, e in zip(keys, group.keys)] + [(k, _first_max(keys))]
+
+
+def _outputs(kernel: Kernel, names: _Names) -> tuple[list[tuple[str, str]], list[str]]:
+    """The outputs' temporaries ``(name, printed)`` under one cse, and each output element printed."""
+    exprs = _output_exprs(kernel)
+    pairs = _bindings(range(len(exprs)), exprs, names)
+    cut = len(pairs) - len(exprs)
+    return pairs[:cut], [src for _, src in pairs[cut:]]
+
+
 def _flat_lines(kernel: Kernel, dests: list[str]) -> list[tuple[str, str, str]]:
     names = _Names()
     lines: list[tuple[str, str, str]] = []
@@ -165,10 +180,8 @@ def _flat_lines(kernel: Kernel, dests: list[str]) -> list[tuple[str, str, str]]:
             lines += [(str(t), f"{a} if {c} else {b}", "float") for t, a, b in zip(group.targets, t_names, e_names)]
         elif isinstance(group, Pivot):
             n += 1
-            k = f"_k{n}"
-            keys = [f"{k}_{j}" for j in range(len(group.keys))]
-            lines += [(key, _sca(e), "float") for key, e in zip(keys, group.keys)]
-            lines.append((k, _first_max(keys), "int"))
+            k, head = _pivot_head(group, n)
+            lines += [(t, src, "int" if t == k else "float") for t, src in head]
             options = []
             for j, option in enumerate(group.options):
                 options.append([sp.Symbol(f"{t}_o{j}") for t in group.targets])
@@ -180,9 +193,9 @@ def _flat_lines(kernel: Kernel, dests: list[str]) -> list[tuple[str, str, str]]:
                 lines.append((str(t), choice, "float"))
         else:  # pragma: no cover - the spec types are closed
             raise TypeError(group)
-    reps, reduced = _cse(_output_exprs(kernel), names)
-    lines += [(str(s), _sca(e), "float") for s, e in reps]
-    lines += [(d, _sca(e), "store") for d, e in zip(dests, reduced)]
+    temps, stored = _outputs(kernel, names)
+    lines += [(t, src, "float") for t, src in temps]
+    lines += [(d, src, "store") for d, src in zip(dests, stored)]
     targets = [t for t, _, _ in lines]
     if len(set(targets)) != len(targets):  # the phase split keys values by name
         raise ValueError(f"kernel {kernel.name}: a symbol is bound twice")
@@ -320,10 +333,8 @@ def _scalar_body(kernel: Kernel, names: _Names, ind: str) -> list[str]:
             lines += _assign(group.targets, group.otherwise, names, ind + INDENT)
         elif isinstance(group, Pivot):
             n += 1
-            k = f"_k{n}"
-            keys = [f"{k}_{j}" for j in range(len(group.keys))]
-            lines += [f"{ind}{key} = {_sca(e)}" for key, e in zip(keys, group.keys)]
-            lines.append(f"{ind}{k} = {_first_max(keys)}")
+            k, head = _pivot_head(group, n)
+            lines += [f"{ind}{t} = {src}" for t, src in head]
             for j, option in enumerate(group.options):
                 head = "if" if j == 0 else "elif" if j < len(group.options) - 1 else "else"
                 lines.append(f"{ind}{head} {k} == {j}:" if head != "else" else f"{ind}else:")
@@ -349,7 +360,6 @@ def render_kernel(kernel: Kernel) -> str:
         raise ValueError(f"kernel {kernel.name}: symbol names {sorted(clash)} shadow its array arguments or loop variables")
     shapes = ", ".join(f"{n} {(('n',) + tuple(s))}".replace("'", "") for n, s, _ in kernel.inputs)
     oshapes = ", ".join(f"{n} (n, {math.prod(s)})" if s else f"{n} (n,)" for n, s, _ in kernel.outputs)
-    out_e = _output_exprs(kernel)
 
     v: list[str] = [
         # error_model="numpy": a division yields inf/nan instead of testing for zero first (the
@@ -371,11 +381,11 @@ def render_kernel(kernel: Kernel) -> str:
     ]
     names = _Names()
     s_lines += _scalar_body(kernel, names, INDENT)
-    reps, reduced = _cse(out_e, names)
-    s_lines += [f"{INDENT}{s} = {_sca(e)}" for s, e in reps]
+    temps, printed = _outputs(kernel, names)
+    s_lines += [f"{INDENT}{t} = {src}" for t, src in temps]
     groups, k = [], 0
     for _name, _shape, elems in kernel.outputs:
-        items = [_sca(reduced[k + i]) for i in range(len(elems))]
+        items = printed[k : k + len(elems)]
         k += len(elems)
         groups.append("(" + ", ".join(items) + ("," if len(items) == 1 else "") + ")")
     s_lines.append(f"{INDENT}return " + ", ".join(groups) + ("," if len(groups) == 1 else ""))

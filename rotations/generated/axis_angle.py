@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/axis_angle.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 3fb4d83898195c8b1e95e5af19f67d6e624ca9592ab289fd7b9e2cffefef47c2
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 6d1d1ef5845b0df54ff3e9b063abbc017b8e9afc62f5f5d655bfb36f4f4b6566
 """Generated kernels: axis_angle_to_matrix, matrix_to_axis_angle."""
 import math
 
