@@ -128,23 +128,28 @@ def _single_values(args):
     return out
 
 
+def _single_error(vals, name, bound, rotation, atol, nonzero):
+    """What is wrong with one argument's list of floats, as the ``ValueError`` to raise, or None."""
+    for v in vals:
+        if not -bound < v < bound:  # NaN fails too, inf fails at bound = inf
+            return _api.bad_values(vals, name, bound)
+    if name in nonzero and not any(vals):
+        return ValueError(f"{name} must be non-zero, got all zeros")
+    if name == rotation:
+        (err,), (det,) = _so3.rotation_residual_scalar(*vals)
+        if not (err <= atol and det > 0):
+            return _api.rotation_failure(err, det, name, atol)
+    return None
+
+
 def _apply_single(kernel, values, args, out_shapes, rotation, atol, nonzero, rescale):
     """Happy path of a single input given as floats; None when anything needs the checked path."""
     flat = []
     for vals, (_, name, _, bound) in zip(values, args):
-        for v in vals:
-            if not -bound < v < bound:  # NaN fails too, inf fails at bound = inf
-                return None
-        if name in rescale:
-            m = max(abs(v) for v in vals)
-            if not _Q_TINY <= m <= _Q_HUGE:  # zero, extreme or non-finite: checked path
-                return None
-        elif name in nonzero and not any(vals):
+        if name in rescale and not _Q_TINY <= max(abs(v) for v in vals) <= _Q_HUGE:
+            return None  # zero, extreme or non-finite: the checked path rescales or raises
+        if _single_error(vals, name, bound, rotation, atol, nonzero) is not None:
             return None
-        if name == rotation:
-            (err,), (det,) = _so3.rotation_residual_scalar(*vals)
-            if not (err <= atol and det > 0):
-                return None
         flat += vals
     return _pack(_scalar_kernel(kernel)(*flat), out_shapes)
 
@@ -174,6 +179,14 @@ def _rows(a, n, t):
     return np.ascontiguousarray(a).reshape(shape)
 
 
+def _run(kernel, flat, batch, out_shapes):
+    """Run the batch kernel on the ``(n, k)`` rows ``flat`` into new outputs of shape ``batch + s``."""
+    n = math.prod(batch)
+    outs = [np.empty(batch + s) for s in out_shapes]
+    kernel(*flat, *[o.reshape((n, _SIZES[s]) if s else (n,)) for o, s in zip(outs, out_shapes)])
+    return outs[0] if len(outs) == 1 else tuple(outs)
+
+
 def _apply_batch(kernel, args, out_shapes, rotation, atol, nonzero, rescale):
     """Batch happy path: compiled yes/no checks, then the kernel; None when anything is unusual."""
     arrays, trailing, batch = _arrays(args)
@@ -191,43 +204,33 @@ def _apply_batch(kernel, args, out_shapes, rotation, atol, nonzero, rescale):
         if name == rotation and not _api.all_rotations(*_residual(f), atol):
             return None
         flat.append(f)
-    outs = [np.empty(batch + s) for s in out_shapes]
-    kernel(*flat, *[o.reshape((n, _SIZES[s]) if s else (n,)) for o, s in zip(outs, out_shapes)])
-    return outs[0] if len(outs) == 1 else tuple(outs)
+    return _run(kernel, flat, batch, out_shapes)
 
 
 def _apply_checked(kernel, args, out_shapes, *, rotation=None, atol=ATOL, nonzero=(), rescale=()):
     """The reference path: every check over the whole input, raising the error that names it."""
     args = [(_quat_arg(x, name) if name in rescale else x, name, t, b) for x, name, t, b in args]
     arrays, trailing, batch = _arrays(args)
-    scalar = _scalar_kernel(kernel)
     if batch == ():
         values = []
         for a, (_, name, _, bound) in zip(arrays, args):
             vals = a.tolist() if a.ndim == 1 else a.ravel().tolist() if a.ndim else [float(a)]
-            _api.check_floats(vals, name, bound)
-            if name in nonzero and not any(vals):
-                raise ValueError(f"{name} must be non-zero, got all zeros")
-            if name == rotation:
-                (err,), (det,) = _so3.rotation_residual_scalar(*vals)
-                if not (err <= atol and det > 0):
-                    raise _api.rotation_failure(err, det, name, atol)
+            exc = _single_error(vals, name, bound, rotation, atol, nonzero)
+            if exc is not None:
+                raise exc
             values += vals
-        return _pack(scalar(*values), out_shapes)
+        return _pack(_scalar_kernel(kernel)(*values), out_shapes)
     n = math.prod(batch)
     flat = []
     for a, t, (_, name, _, bound) in zip(arrays, trailing, args):
-        f = np.ascontiguousarray(a).reshape((n, math.prod(t)) if t else (n,))
+        f = _rows(a, n, t)
         _api.check_finite(f, name, bound)
         if name in nonzero and not np.all(np.any(f != 0, axis=1)):
             raise ValueError(f"{name} must be non-zero, got an all-zero entry at index {_first_zero(f, batch)}")
         if name == rotation:
             _check_rotations(f, name, atol, batch)
         flat.append(f)
-    out_arrays = [np.empty((n, math.prod(s)) if s else (n,)) for s in out_shapes]
-    kernel(*flat, *out_arrays)
-    outs = [o.reshape(batch + s) for o, s in zip(out_arrays, out_shapes)]
-    return outs[0] if len(outs) == 1 else tuple(outs)
+    return _run(kernel, flat, batch, out_shapes)
 
 
 def _index(i, batch):

@@ -5,8 +5,8 @@ the single-input path (``*_scalar``: plain :mod:`math` on floats) or the batch p
 loops writing into preallocated outputs), and reshape.  No numerics live here.
 
 The batch path's checks (:func:`all_within`, :func:`rows_nonzero`, :func:`quats_in_range`,
-:func:`all_rotations`) are compiled too: each is one pass that stops at the first bad row, where a
-NumPy expression would make several passes and temporaries.  They only answer yes or no; the
+:func:`all_rotations`) are compiled too: each is one pass without temporaries, where a NumPy
+expression would make several passes and temporaries.  They only answer yes or no; the
 error message comes from the NumPy checks below, run when the answer is no.
 """
 from __future__ import annotations
@@ -47,7 +47,8 @@ def as_real(x, name: str, trailing: tuple[int, ...]) -> np.ndarray:
     return arr
 
 
-def _bad_values(values, name: str, bound: float) -> ValueError:
+def bad_values(values, name: str, bound: float) -> ValueError:
+    """The error for ``values`` (an array or a list of floats) holding a non-finite or too large entry."""
     if not np.all(np.isfinite(values)):
         return ValueError(f"{name} contains NaN or inf")
     return ValueError(f"{name} has an entry of magnitude above {bound:g}")
@@ -56,14 +57,7 @@ def _bad_values(values, name: str, bound: float) -> ValueError:
 def check_finite(arr: np.ndarray, name: str, bound: float = math.inf) -> None:
     """Raise ``ValueError`` unless every entry is finite with ``|x| < bound``."""
     if arr.size and not (-bound < arr.min() and arr.max() < bound):  # NaN fails both, inf fails at bound=inf
-        raise _bad_values(arr, name, bound)
-
-
-def check_floats(values: list, name: str, bound: float = math.inf) -> None:
-    """:func:`check_finite` for the single-input path's list of Python floats."""
-    for v in values:
-        if not -bound < v < bound:
-            raise _bad_values(values, name, bound)
+        raise bad_values(arr, name, bound)
 
 
 def rotation_failure(err: float, det: float, name: str, atol: float) -> ValueError:
