@@ -10,7 +10,7 @@ from rotations import generated  # noqa: F401  (the modules wrapped below)
 INTERPRETED_ROWS = 256
 
 
-def _checked(name, kernel):
+def _checked(name, kernel, n_inputs):
     """``kernel`` (compiled), plus, on small batches, its printed source run by the interpreter.
 
     Compiled code does not report floating-point events to ``np.errstate``, and the compiler may
@@ -19,6 +19,7 @@ def _checked(name, kernel):
     for: run as Python over NumPy scalars under ``np.errstate(all="raise")``, a division by zero,
     a sqrt of a negative or an overflow on any row, on either side of any branch, raises.  Its
     outputs must equal the compiled ones bit for bit: the compiler does not change the rounding.
+    The interpreted run writes into NaN-filled outputs, so an element it skipped cannot pass.
     """
     source = kernel.py_func
 
@@ -27,7 +28,8 @@ def _checked(name, kernel):
         result = kernel(*args)
         n = args[0].shape[0]
         if n <= INTERPRETED_ROWS:
-            copies = [np.array(a, copy=True) for a in args]
+            copies = [np.array(a, copy=True) for a in args[:n_inputs]]
+            copies += [np.full_like(a, np.nan) for a in args[n_inputs:]]
             with np.errstate(all="raise", under="ignore"):
                 try:
                     source(*copies)
@@ -46,8 +48,8 @@ def _kernels_checked_as_printed():
     for module, factories in codegen.modules().items():
         mod = getattr(generated, module)
         for factory in factories:
-            name = factory().name
-            mp.setattr(mod, name, _checked(f"{module}.{name}", getattr(mod, name)))
+            kernel = factory()
+            mp.setattr(mod, kernel.name, _checked(f"{module}.{kernel.name}", getattr(mod, kernel.name), len(kernel.inputs)))
     yield
     mp.undo()
 
