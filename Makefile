@@ -2,6 +2,8 @@
 #   make test           build the book, then one pytest run: unit tests + headless-browser test + nbval
 #   make book           HTML into _build/html (every notebook executed, zero warnings)
 #   make book-student   the same book without exercise solutions, into _build/student/html
+#   make test-portable  nbval over every chapter under three CPU profiles (baseline x86-64, AVX2, AVX-512)
+#   make refresh-notebooks [NB="book/04_rodrigues.ipynb ..."]  re-execute chapters in place (after make regen)
 SHELL := /bin/bash
 .SHELLFLAGS := -eu -o pipefail -c
 .DEFAULT_GOAL := test
@@ -20,11 +22,21 @@ MATHJAX := book/_static/mathjax/tex-mml-chtml.js
 
 JB_FLAGS := -W --keep-going --all
 
-PYTEST_ARGS := tests book --nbval --nbval-current-env \
-	--nbval-sanitize-with book/nbval_sanitize.cfg \
+NBVAL_ARGS := --nbval --nbval-current-env --nbval-sanitize-with book/nbval_sanitize.cfg \
 	--ignore=book/assignments -p no:cacheprovider
+PYTEST_ARGS := tests book $(NBVAL_ARGS)
 
-.PHONY: venv book book-student test regen check-regen assignments bench clean mathjax
+# CPU profiles a reader's machine may have. Each changes the last bits of BLAS (OpenBLAS kernel),
+# NumPy's SIMD loops and numba's code; committed outputs must pass under all three. They are set
+# for the one command only (never in the tests' own environment).
+PROFILE_baseline := OPENBLAS_CORETYPE=Prescott NPY_DISABLE_CPU_FEATURES="X86_V3 X86_V4 AVX512_ICL AVX512_SPR" NUMBA_CPU_NAME=generic
+PROFILE_avx2     := OPENBLAS_CORETYPE=Haswell NPY_DISABLE_CPU_FEATURES="X86_V4 AVX512_ICL AVX512_SPR" NUMBA_CPU_NAME=haswell
+PROFILE_avx512   := OPENBLAS_CORETYPE=SkylakeX
+PROFILES ?= baseline avx2 avx512
+NB ?=
+
+.PHONY: venv book book-student test test-portable $(addprefix test-profile-,baseline avx2 avx512) refresh-notebooks \
+	regen check-regen assignments bench clean mathjax
 
 $(STAMP): pyproject.toml
 	python3 -m venv $(VENV) && $(VENV)/bin/pip install -e ".[test,book,course]" && touch $(STAMP)
@@ -58,6 +70,21 @@ book-student: $(STAMP) $(MATHJAX)
 # collects nothing; make propagates any non-zero status.
 test: $(STAMP) book
 	$(PY) -m pytest $(PYTEST_ARGS)
+
+# One nbval run per profile; every profile runs even if one fails, and the target fails if any did.
+test-portable: $(STAMP)
+	@failed=""; for p in $(PROFILES); do \
+		$(MAKE) --no-print-directory test-profile-$$p || failed="$$failed $$p"; \
+	done; \
+	if [ -n "$$failed" ]; then echo "test-portable: FAILED under:$$failed"; exit 1; fi; \
+	echo "test-portable: nbval passed under: $(PROFILES)"
+
+$(addprefix test-profile-,baseline avx2 avx512): test-profile-%: $(STAMP)
+	@echo "::: nbval under CPU profile $*: $(PROFILE_$*)"
+	env $(PROFILE_$*) $(PY) -m pytest book $(NBVAL_ARGS) -q
+
+refresh-notebooks: $(STAMP)
+	$(PY) scripts/refresh_notebooks.py $(NB)
 
 regen: $(STAMP)
 	$(PY) -m rotations.codegen

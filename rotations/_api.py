@@ -15,7 +15,8 @@ import math
 import numbers
 
 import numpy as np
-from numba import njit
+
+from ._jit import jit
 
 #: Default tolerance of the rotation check: ``|R R^T - I|_F <= atol`` and ``det R > 0``.
 ATOL = 1e-6
@@ -87,11 +88,7 @@ def broadcast(arrays, names, trailing):
     return out, batch
 
 
-# error_model="numpy": plain IEEE comparisons, no Python exception machinery in the loops.
-_JIT = dict(cache=True, error_model="numpy", nogil=True)
-
-
-@njit(**_JIT)
+@jit
 def all_within(f, bound):
     """Whether every entry of ``f`` is finite with ``|x| < bound`` (NaN fails every comparison)."""
     flat = f.ravel()
@@ -101,7 +98,7 @@ def all_within(f, bound):
     return bad == 0
 
 
-@njit(**_JIT)
+@jit
 def rows_nonzero(f):
     """Whether no row of the 2-d array ``f`` is all zeros."""
     for i in range(f.shape[0]):
@@ -115,7 +112,7 @@ def rows_nonzero(f):
     return True
 
 
-@njit(**_JIT)
+@jit
 def quats_in_range(f, tiny, huge):
     """Whether every row's largest magnitude lies in ``[tiny, huge]`` (so ``|q|^2`` neither under-
     nor overflows) and every entry is finite."""
@@ -131,7 +128,7 @@ def quats_in_range(f, tiny, huge):
     return True
 
 
-@njit(**_JIT)
+@jit
 def all_rotations(err, det, atol):
     """Whether every ``err <= atol`` and ``det > 0`` (the outputs of the residual kernel)."""
     for i in range(err.shape[0]):

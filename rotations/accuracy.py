@@ -71,6 +71,11 @@ class Case:
     data: dict = field(default_factory=dict)
 
 
+def _norm(v) -> float:
+    """Euclidean norm, the same on every CPU (np.linalg.norm's BLAS kernel is not): fsum of exact squares' sum."""
+    return math.sqrt(math.fsum(float(x) * float(x) for x in v))
+
+
 def axes():
     """(label, float64 unit axis): the coordinate axes, (1,1,1)/sqrt(3) and seeded random axes."""
     out = [("x", np.array([1.0, 0, 0])), ("y", np.array([0, 1.0, 0])), ("z", np.array([0, 0, 1.0]))]
@@ -78,7 +83,7 @@ def axes():
     rng = np.random.default_rng(SEED)
     for i in range(N_RANDOM_AXES):
         a = rng.normal(size=3)
-        out.append((f"rand{i}", a / np.linalg.norm(a)))
+        out.append((f"rand{i}", a / _norm(a)))
     return out
 
 
@@ -113,7 +118,7 @@ def random_quats(n=N_RANDOM, seed=SEED + 2, unit=True):
     rng = np.random.default_rng(seed)
     q = rng.normal(size=(n, 4))
     if unit:
-        q /= np.linalg.norm(q, axis=1, keepdims=True)
+        q /= np.array([[_norm(row)] for row in q])
     return q
 
 

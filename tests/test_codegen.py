@@ -117,8 +117,8 @@ def test_phased_batch_path_matches_the_scalar_path_on_a_synthetic_kernel():
     for bit, and every libm call sits in a loop of its own."""
     import math
 
+    import numba
     import sympy as sp
-    from numba import njit
 
     from rotations.codegen.emit import BLOCK, render_kernel
     from rotations.derivations.kernel import Branch, Kernel, Let, Pivot
@@ -137,8 +137,11 @@ def test_phased_batch_path_matches_the_scalar_path_on_a_synthetic_kernel():
         outputs=(("out", (2, 2), (a, b, c, k)), ("s", (), (a * b,))),
     )
     text = render_kernel(kernel)
-    namespace = {"math": math, "np": np, "njit": njit, "BLOCK": BLOCK}
-    exec(text.replace("cache=True, ", ""), namespace)
+    from rotations._jit import OPTIONS
+
+    # exec'd source has no file to cache beside: compile it with the package's options, uncached
+    namespace = {"math": math, "np": np, "jit": numba.njit(**OPTIONS), "BLOCK": BLOCK}
+    exec(text, namespace)
     batch, scalar = namespace["synthetic"], namespace["synthetic_scalar"]
     src = text.split("def synthetic_scalar")[0]
     for line in src.splitlines():

@@ -52,7 +52,8 @@ def render_module(name: str, factories) -> str:
         "import math",
         "",
         "import numpy as np",
-        "from numba import njit",
+        "",
+        "from .._jit import jit",
         "",
         f"BLOCK = {BLOCK}",
     ]

@@ -126,7 +126,7 @@ def _groups(steps):
 _LIBM = frozenset({"math.sin", "math.cos", "math.tan", "math.asin", "math.acos", "math.atan", "math.atan2", "math.hypot", "math.exp", "math.log"})
 _NAME = re.compile(r"[A-Za-z_][A-Za-z_0-9]*")
 #: Names the batch function itself binds; no kernel symbol may use them.
-_RESERVED = frozenset({"i", "j", "col", "lo", "rows", "block", "np", "math", "njit", "BLOCK"})
+_RESERVED = frozenset({"i", "j", "col", "lo", "rows", "block", "np", "math", "jit", "BLOCK"})
 _DTYPE = {"bool": "np.bool_", "int": "np.int64"}
 
 
@@ -362,9 +362,8 @@ def render_kernel(kernel: Kernel) -> str:
     oshapes = ", ".join(f"{n} (n, {math.prod(s)})" if s else f"{n} (n,)" for n, s, _ in kernel.outputs)
 
     v: list[str] = [
-        # error_model="numpy": a division yields inf/nan instead of testing for zero first (the
-        # guards already keep zero out), which would put a branch in every loop.
-        '@njit(cache=True, error_model="numpy", nogil=True)',
+        # rotations._jit holds the numba options and the cache fallback (read-only installs).
+        "@jit",
         f"def {kernel.name}({', '.join(ins + outs)}):",
         f'{INDENT}"""{kernel.summary}',
         "",

@@ -1,16 +1,17 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/axis_angle.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 6d1d1ef5845b0df54ff3e9b063abbc017b8e9afc62f5f5d655bfb36f4f4b6566
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 272c2a24f52015a2c8f9ed2a22733679c5372a9b5e515a29d8468dd37f17e617
 """Generated kernels: axis_angle_to_matrix, matrix_to_axis_angle."""
 import math
 
 import numpy as np
-from numba import njit
+
+from .._jit import jit
 
 BLOCK = 512
 
 
-@njit(cache=True, error_model="numpy", nogil=True)
+@jit
 def axis_angle_to_matrix(axis, angle, R):
     """R = cos(t) I + sin(t) [v]x + (1 - cos t) v v^T in half angles: 1 - cos t = 2 sin(t/2)^2, sin t = 2 sin(t/2) cos(t/2), v = axis/|axis|.
 
@@ -100,7 +101,7 @@ def axis_angle_to_matrix_scalar(u0, u1, u2, t):
 
 
 
-@njit(cache=True, error_model="numpy", nogil=True)
+@jit
 def matrix_to_axis_angle(R, axis, angle):
     """Unit axis from vee(R - R^T) (from the symmetric part near pi) and t = atan2(|vee|/2, (tr R - 1)/2).
 

@@ -1,16 +1,17 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 6d1d1ef5845b0df54ff3e9b063abbc017b8e9afc62f5f5d655bfb36f4f4b6566
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 272c2a24f52015a2c8f9ed2a22733679c5372a9b5e515a29d8468dd37f17e617
 """Generated kernels: rot_x, rot_y, rot_z, euler_to_matrix, matrix_to_euler."""
 import math
 
 import numpy as np
-from numba import njit
+
+from .._jit import jit
 
 BLOCK = 512
 
 
-@njit(cache=True, error_model="numpy", nogil=True)
+@jit
 def rot_x(angle, R):
     """The elementary rotation Rx(a) about X.
 
@@ -57,7 +58,7 @@ def rot_x_scalar(a):
 
 
 
-@njit(cache=True, error_model="numpy", nogil=True)
+@jit
 def rot_y(angle, R):
     """The elementary rotation Ry(a) about Y.
 
@@ -104,7 +105,7 @@ def rot_y_scalar(a):
 
 
 
-@njit(cache=True, error_model="numpy", nogil=True)
+@jit
 def rot_z(angle, R):
     """The elementary rotation Rz(a) about Z.
 
@@ -151,7 +152,7 @@ def rot_z_scalar(a):
 
 
 
-@njit(cache=True, error_model="numpy", nogil=True)
+@jit
 def euler_to_matrix(angles, R):
     """R = Rz(gamma) Ry(beta) Rx(alpha).
 
@@ -229,7 +230,7 @@ def euler_to_matrix_scalar(alpha, beta, gamma):
 
 
 
-@njit(cache=True, error_model="numpy", nogil=True)
+@jit
 def matrix_to_euler(R, angles):
     """(alpha, beta, gamma) with beta = atan2(-R31, hypot(R11, R21)) in [-pi/2, pi/2].
 

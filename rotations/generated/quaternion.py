@@ -1,16 +1,17 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/quaternion.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 6d1d1ef5845b0df54ff3e9b063abbc017b8e9afc62f5f5d655bfb36f4f4b6566
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 272c2a24f52015a2c8f9ed2a22733679c5372a9b5e515a29d8468dd37f17e617
 """Generated kernels: quat_multiply, quat_to_matrix, matrix_to_quat, rotvec_to_quat, quat_to_rotvec."""
 import math
 
 import numpy as np
-from numba import njit
+
+from .._jit import jit
 
 BLOCK = 512
 
 
-@njit(cache=True, error_model="numpy", nogil=True)
+@jit
 def quat_multiply(p, q, r):
     """Hamilton product p q (scalar first).
 
@@ -39,7 +40,7 @@ def quat_multiply_scalar(pw, px, py, pz, qw, qx, qy, qz):
 
 
 
-@njit(cache=True, error_model="numpy", nogil=True)
+@jit
 def quat_to_matrix(q, R):
     """R(q) = (q x q*) / |q|^2 as a matrix.
 
@@ -95,7 +96,7 @@ def quat_to_matrix_scalar(qw, qx, qy, qz):
 
 
 
-@njit(cache=True, error_model="numpy", nogil=True)
+@jit
 def matrix_to_quat(R, q):
     """q = +-K[:, j]/|K[:, j]|, j = argmax diag K(R), sign chosen so that w >= 0.
 
@@ -177,7 +178,7 @@ def matrix_to_quat_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 
 
-@njit(cache=True, error_model="numpy", nogil=True)
+@jit
 def rotvec_to_quat(w, q):
     """q = (cos(t/2), sin(t/2)/t w), t = |w|, with w >= 0.
 
@@ -254,7 +255,7 @@ def rotvec_to_quat_scalar(w0, w1, w2):
 
 
 
-@njit(cache=True, error_model="numpy", nogil=True)
+@jit
 def quat_to_rotvec(q, w):
     """w = 2 atan2(|v|, |q_w|)/|v| sign(q_w) v.
 

@@ -1,16 +1,17 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/so3.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 6d1d1ef5845b0df54ff3e9b063abbc017b8e9afc62f5f5d655bfb36f4f4b6566
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 272c2a24f52015a2c8f9ed2a22733679c5372a9b5e515a29d8468dd37f17e617
 """Generated kernels: hat, exp_map, log_map, rotation_residual."""
 import math
 
 import numpy as np
-from numba import njit
+
+from .._jit import jit
 
 BLOCK = 512
 
 
-@njit(cache=True, error_model="numpy", nogil=True)
+@jit
 def hat(w, S):
     """[w]x, the skew-symmetric matrix with hat(w) v = w x v.
 
@@ -39,7 +40,7 @@ def hat_scalar(w0, w1, w2):
 
 
 
-@njit(cache=True, error_model="numpy", nogil=True)
+@jit
 def exp_map(w, R):
     """Rodrigues: R = I + A(t) S + B(t) S^2, S = hat(w), t = |w|.
 
@@ -143,7 +144,7 @@ def exp_map_scalar(w0, w1, w2):
 
 
 
-@njit(cache=True, error_model="numpy", nogil=True)
+@jit
 def log_map(R, w):
     """w = theta/sin(theta) * vee(R - R^T)/2; near pi the axis comes from (R + R^T)/2 - cos(theta) I.
 
@@ -300,7 +301,7 @@ def log_map_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 
 
-@njit(cache=True, error_model="numpy", nogil=True)
+@jit
 def rotation_residual(R, err, det):
     """(|R R^T - I|_F, det R)
 
