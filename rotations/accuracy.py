@@ -470,10 +470,1011 @@ def failures(measurements, limit=LIMIT_EPS):
     return [(m, i, float(e)) for m in measurements for i, e in enumerate(m.errors) if e > limit]
 
 
+# ---------------------------------------------------------------------------------------------
+# adversarial search
+# ---------------------------------------------------------------------------------------------
+# The stress set above is a list; the search below samples millions of inputs weighted toward
+# every singular region, screens them against an 80-bit reference, refines the worst by a few
+# ulps, and confirms the top candidates in 50-digit mpmath (the only figures it reports).
+#
+# Screening precision: ``np.longdouble`` is the x87 80-bit format on x86-64 Linux (64-bit
+# significand, ``np.finfo(np.longdouble).nmant == 63``); :func:`screening_precision` checks it.
+# Its rounding (2**-64) is 1/4096 of float64's eps, so a screened error is right to about
+# 0.001 eps -- enough to rank candidates; mpmath decides.
+LD = np.longdouble
+PI_LD = LD("3.14159265358979323846264338327950288")
+#: Inputs within this distance of pi (angle) are ambiguous after rounding: there the antipodal
+#: representative (-q, -axis, w - 2 pi w/|w|) is accepted too (64 eps, far above the few-eps
+#: uncertainty of the rounded input's angle, far below any real error).
+TOL_PI = 64 * EPS
+CHUNK = 1 << 16
+N_REFINE = 24  # candidates refined per function and path
+REFINE_ROUNDS = 4
+REFINE_TRIES = 24  # perturbations per candidate per round
+N_CONFIRM = 8  # candidates confirmed in mpmath per function and path
+
+
+def screening_precision() -> str:
+    fi = np.finfo(LD)
+    if fi.nmant < 63:
+        raise RuntimeError(f"np.longdouble has a {fi.nmant + 1}-bit significand; the search needs x87 80-bit (64)")
+    return f"np.longdouble, {fi.nmant + 1}-bit significand (x87 80-bit), eps {float(fi.eps):.2e}"
+
+
+def _u(rng, n, lo, hi):
+    return rng.uniform(lo, hi, n)
+
+
+def _pick(rng, n, weights):
+    p = np.asarray(weights, dtype=float)
+    return rng.choice(len(p), size=n, p=p / p.sum())
+
+
+def sample_angles(rng, n, *, lo_exp=-320, beyond_pi=True):
+    """Rotation angles in [0, pi + 0.5]: uniform, toward 0 (down to 10**lo_exp), around the Taylor
+    switch (t**2 = 1e-8), around 2 pi/3 (the log's branch switch), toward pi from below (and
+    above), exactly 0 and the float64 pi."""
+    kind = _pick(rng, n, [20, 12, 4, 5, 8, 22, 10 if beyond_pi else 0, 2, 2, 5])
+    t = np.empty(n)
+    sgn = np.where(rng.random(n) < 0.5, -1.0, 1.0)
+    for k, (mask) in enumerate(kind == i for i in range(10)):
+        m = int(mask.sum())
+        if m == 0:
+            continue
+        if k == 0:
+            v = _u(rng, m, 0, math.pi)
+        elif k == 1:
+            v = 10.0 ** _u(rng, m, -20, 0)
+        elif k == 2:
+            v = 10.0 ** _u(rng, m, max(lo_exp, -320), -20)
+        elif k == 3:
+            v = 1e-4 * (1 + sgn[mask] * 10.0 ** _u(rng, m, -15, -2))
+        elif k == 4:
+            v = 2 * math.pi / 3 + sgn[mask] * 10.0 ** _u(rng, m, -16, -3)
+        elif k == 5:
+            v = math.pi - 10.0 ** _u(rng, m, -16.5, -1)
+        elif k == 6:
+            v = math.pi + 10.0 ** _u(rng, m, -16.5, np.log10(0.5))
+        elif k == 7:
+            v = np.zeros(m)
+        elif k == 8:
+            v = np.full(m, math.pi)
+        else:
+            v = math.pi * (1 - 10.0 ** _u(rng, m, -16, -6))
+        t[mask] = v
+    return t
+
+
+def sample_axes(rng, n, *, tiny_exp=-320):
+    """Unit axes (float64-normalised): uniform on the sphere, nearly coordinate-aligned (the other
+    components down to 10**tiny_exp, subnormal included), exactly aligned, in a coordinate plane."""
+    kind = _pick(rng, n, [40, 25, 8, 10, 10, 7])
+    a = rng.normal(size=(n, 3))
+    k = rng.integers(0, 3, n)
+    rows = np.arange(n)
+    sg = np.where(rng.random((n, 3)) < 0.5, -1.0, 1.0)
+    near = (kind == 1) | (kind == 4)
+    small = np.where((kind == 4)[:, None], 10.0 ** rng.uniform(tiny_exp, max(tiny_exp, -290), (n, 3)), 10.0 ** rng.uniform(-20, -1, (n, 3)))
+    small *= rng.random((n, 3)) < 0.8  # some exactly zero
+    a = np.where(near[:, None], sg * small, a)
+    a = np.where((kind == 2)[:, None], 0.0, a)
+    a[rows[near | (kind == 2)], k[near | (kind == 2)]] = sg[rows[near | (kind == 2)], 0]
+    plane = kind == 3
+    a[rows[plane], k[plane]] = 0.0
+    eq = kind == 5  # (1, 1, 1)-like diagonals: every component the same size
+    a[eq] = sg[eq] * (1 + 1e-3 * rng.normal(size=(int(eq.sum()), 3)))
+    nrm = np.sqrt(np.sum((a / np.abs(a).max(axis=1, keepdims=True)) ** 2, axis=1)) * np.abs(a).max(axis=1)
+    return a / nrm[:, None]
+
+
+def sample_rotvecs(rng, n, *, tiny_exp=-320, beyond_pi=True):
+    t = sample_angles(rng, n, lo_exp=tiny_exp, beyond_pi=beyond_pi)
+    w = t[:, None] * sample_axes(rng, n, tiny_exp=tiny_exp)
+    if tiny_exp > -300:  # matrix inputs: keep every non-zero component normal (see the docs)
+        w = np.where(np.abs(w) < 10.0**tiny_exp, 0.0, w)
+    return w
+
+
+def sample_magnitudes(rng, n, lo=-300, hi=300):
+    """Scale factors: 1 (half), a few ulps off 1, 10**U(lo, hi) (huge and tiny)."""
+    kind = _pick(rng, n, [45, 15, 40])
+    s = np.ones(n)
+    s[kind == 1] = 1 + rng.integers(-8, 9, int((kind == 1).sum())) * EPS
+    s[kind == 2] = 10.0 ** rng.uniform(lo, hi, int((kind == 2).sum()))
+    return s
+
+
+def sample_quats(rng, n, *, lo=-300, hi=300):
+    """Quaternions: q(w) for sampled rotation vectors (w -> 0 is theta -> pi), both signs, random
+    normal ones, scalar part exactly 0, all scaled by huge and tiny magnitudes."""
+    w = sample_rotvecs(rng, n)
+    ld = _ld_rotvec_quat(w)
+    q = ld.astype(np.float64)
+    kind = _pick(rng, n, [70, 20, 10])
+    q[kind == 1] = rng.normal(size=(int((kind == 1).sum()), 4))
+    q[kind == 2, 0] = 0.0
+    q *= np.where(rng.random(n) < 0.5, -1.0, 1.0)[:, None]
+    q = q * sample_magnitudes(rng, n, lo, hi)[:, None]
+    q[~np.any(q != 0, axis=1), 0] = 1.0  # never all-zero (the API rejects it)
+    return q
+
+
+def sample_euler(rng, n):
+    """(alpha, beta, gamma): alpha, gamma uniform, near 0 and near +-pi; beta uniform, toward
+    +-pi/2 from inside (and just outside), exactly the float64 +-pi/2, near 0."""
+
+    def outer(m):
+        kind = _pick(rng, m, [60, 15, 15, 5, 5])
+        s = np.where(rng.random(m) < 0.5, -1.0, 1.0)
+        v = rng.uniform(-math.pi, math.pi, m)
+        v = np.where(kind == 1, s * 10.0 ** rng.uniform(-20, -1, m), v)
+        v = np.where(kind == 2, s * (math.pi - 10.0 ** rng.uniform(-16, -1, m)), v)
+        v = np.where(kind == 3, 0.0, v)
+        return np.where(kind == 4, s * math.pi, v)
+
+    kind = _pick(rng, n, [30, 40, 10, 10, 10])
+    s = np.where(rng.random(n) < 0.5, -1.0, 1.0)
+    b = rng.uniform(-math.pi / 2, math.pi / 2, n)
+    b = np.where(kind == 1, s * (math.pi / 2 - 10.0 ** rng.uniform(-17, -1, n)), b)
+    b = np.where(kind == 2, s * (math.pi / 2), b)
+    b = np.where(kind == 3, s * 10.0 ** rng.uniform(-20, -1, n), b)
+    b = np.where(kind == 4, s * (math.pi / 2 + 10.0 ** rng.uniform(-17, -1, n)), b)
+    return np.column_stack([outer(n), b, outer(n)])
+
+
+def sample_scalar_angles(rng, n):
+    """Angles for rot_x/y/z and axis_angle_to_matrix: +- the sampled rotation angles, near +-pi/2,
+    and large ones (up to 1e6 rad)."""
+    kind = _pick(rng, n, [75, 10, 10, 5])
+    s = np.where(rng.random(n) < 0.5, -1.0, 1.0)
+    a = s * sample_angles(rng, n)
+    a = np.where(kind == 1, s * (math.pi / 2 + rng.choice([-1.0, 1.0], n) * 10.0 ** rng.uniform(-16.5, -1, n)), a)
+    a = np.where(kind == 2, rng.uniform(-2 * math.pi, 2 * math.pi, n), a)
+    return np.where(kind == 3, s * 10.0 ** rng.uniform(0, 6, n), a)
+
+
+# -- 80-bit references ---------------------------------------------------------------------------
+def _ld(x):
+    return np.asarray(x).astype(LD)
+
+
+def _ld_norm(v):
+    return np.sqrt(np.sum(v * v, axis=-1))
+
+
+def _ld_hat(w):
+    z = np.zeros_like(w[..., 0])
+    a, b, c = w[..., 0], w[..., 1], w[..., 2]
+    return np.stack([z, -c, b, c, z, -a, -b, a, z], axis=-1).reshape(w.shape[:-1] + (3, 3))
+
+
+def _ld_exp(w):
+    """Rodrigues in 80 bits: I + sin t/t S + 2 sin^2(t/2)/t^2 S^2 (t = 0: A = 1, B = 1/2)."""
+    w = _ld(w)
+    t = _ld_norm(w)
+    safe = np.where(t > 0, t, LD(1))
+    A = np.where(t > 0, np.sin(safe) / safe, LD(1))
+    B = np.where(t > 0, 2 * (np.sin(safe / 2) / safe) ** 2, LD(0.5))
+    S = _ld_hat(w)
+    return np.eye(3, dtype=LD) + A[:, None, None] * S + B[:, None, None] * (S @ S)
+
+
+def _principal(w):
+    """The principal rotation vector (|w| <= pi) of the rotation exp(w), in 80 bits."""
+    w = _ld(w)
+    t = _ld_norm(w)
+    r = np.mod(t, 2 * PI_LD)
+    r = np.where(r > PI_LD, r - 2 * PI_LD, r)
+    return w * np.where(t > 0, r / np.where(t > 0, t, LD(1)), LD(1))[:, None]
+
+
+def _ld_rx(a):
+    c, s, o, z = np.cos(a), np.sin(a), np.ones_like(a), np.zeros_like(a)
+    return np.stack([o, z, z, z, c, -s, z, s, c], -1).reshape(a.shape + (3, 3))
+
+
+def _ld_ry(b):
+    c, s, o, z = np.cos(b), np.sin(b), np.ones_like(b), np.zeros_like(b)
+    return np.stack([c, z, s, z, o, z, -s, z, c], -1).reshape(b.shape + (3, 3))
+
+
+def _ld_rz(g):
+    c, s, o, z = np.cos(g), np.sin(g), np.ones_like(g), np.zeros_like(g)
+    return np.stack([c, -s, z, s, c, z, z, z, o], -1).reshape(g.shape + (3, 3))
+
+
+def _ld_euler(ang):
+    ang = _ld(ang)
+    return _ld_rz(ang[:, 2]) @ _ld_ry(ang[:, 1]) @ _ld_rx(ang[:, 0])
+
+
+def _ld_axis_angle(axis, t):
+    axis, t = _ld(axis), _ld(t)
+    m = np.abs(axis).max(axis=1, keepdims=True)
+    v = axis / m
+    v = v / _ld_norm(v)[:, None]
+    S = _ld_hat(v)
+    c, s, h = np.cos(t), np.sin(t), 2 * np.sin(t / 2) ** 2
+    return c[:, None, None] * np.eye(3, dtype=LD) + s[:, None, None] * S + h[:, None, None] * (v[:, :, None] * v[:, None, :])
+
+
+def _ld_qmul(p, q):
+    pw, px, py, pz = np.moveaxis(p, -1, 0)
+    qw, qx, qy, qz = np.moveaxis(q, -1, 0)
+    return np.stack(
+        [
+            pw * qw - px * qx - py * qy - pz * qz,
+            pw * qx + px * qw + py * qz - pz * qy,
+            pw * qy - px * qz + py * qw + pz * qx,
+            pw * qz + px * qy - py * qx + pz * qw,
+        ],
+        axis=-1,
+    )
+
+
+def _ld_quat_matrix(q):
+    q = _ld(q)
+    q = q / np.abs(q).max(axis=1, keepdims=True)
+    w, x, y, z = np.moveaxis(q, -1, 0)
+    n2 = w * w + x * x + y * y + z * z
+    M = np.stack(
+        [
+            w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y),
+            2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x),
+            2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z,
+        ],
+        axis=-1,
+    ) / n2[:, None]
+    return M.reshape(-1, 3, 3)
+
+
+def _ld_rotvec_quat(w):
+    """(cos t/2, sin(t/2)/t w), negated where cos t/2 < 0."""
+    w = _ld(w)
+    t = _ld_norm(w)
+    safe = np.where(t > 0, t, LD(1))
+    k = np.where(t > 0, np.sin(safe / 2) / safe, LD(0.5))
+    q = np.concatenate([np.cos(t / 2)[:, None], k[:, None] * w], axis=1)
+    return np.where(q[:, :1] < 0, -q, q)
+
+
+def _ld_quat_rotvec(q):
+    """2 atan2(|v|, |q_w|)/|v| sign(q_w) v: |w| <= pi."""
+    q = _ld(q)
+    q = q / np.abs(q).max(axis=1, keepdims=True)
+    sg = np.where(np.signbit(q[:, 0]), LD(-1), LD(1))
+    s = _ld_norm(q[:, 1:])
+    safe = np.where(s > 0, s, LD(1))
+    k = np.where(s > 0, 2 * np.arctan2(s, np.abs(q[:, 0])) / safe, 2 / np.abs(q[:, 0]))
+    return (sg * k)[:, None] * q[:, 1:]
+
+
+def _abs_err(out, ref):
+    """max |out - ref| / eps per row (out float64, ref longdouble), rows flattened."""
+    n = out.shape[0]
+    return (np.abs(_ld(out).reshape(n, -1) - ref.reshape(n, -1)).max(axis=1) / LD(EPS)).astype(np.float64)
+
+
+def _angle_err(out, ref):
+    n = out.shape[0]
+    d = _ld(out).reshape(n, -1) - ref.reshape(n, -1)
+    d = np.mod(d + PI_LD, 2 * PI_LD) - PI_LD
+    return (np.abs(d).max(axis=1) / LD(EPS)).astype(np.float64)
+
+
+def _near_pi(w_principal):
+    return np.abs(_ld_norm(w_principal) - PI_LD) <= LD(TOL_PI)
+
+
+def _antipode(wp):
+    t = _ld_norm(wp)
+    return wp - (2 * PI_LD * wp / np.where(t > 0, t, LD(1))[:, None])
+
+
+# -- 50-digit references for one input (from the mathematics: see the section above) -------------
+def _mp_principal(w):
+    t = mp.sqrt(sum(x * x for x in w))
+    if t == 0:
+        return list(w)
+    r = t % (2 * mp.pi)
+    if r > mp.pi:
+        r -= 2 * mp.pi
+    return [x * r / t for x in w]
+
+
+def _mp_near_pi(wp):
+    return abs(mp.sqrt(sum(x * x for x in wp)) - mp.pi) <= TOL_PI
+
+
+def _mp_err(out, refs):
+    return min(err_eps(out, r) for r in refs)
+
+
+def _mp_neg(v):
+    return [-x for x in v]
+
+
+def _mp_antipode(wp):
+    t = mp.sqrt(sum(x * x for x in wp))
+    return [x - 2 * mp.pi * x / t for x in wp]
+
+
+def _mp_scaled(q):
+    m = max(abs(x) for x in q)
+    return [x / m for x in q]
+
+
+def _mp_unit_quat_rotvec(q):
+    return mp_quat_rotvec(_mp_scaled(q))
+
+
+# -- the families: one per public function and quantity ---------------------------------------
+@dataclass
+class Family:
+    """What the search needs for one public function.
+
+    ``sample(rng, n)`` -> dict of float64 parameter arrays (what the refinement perturbs);
+    ``build(params)`` -> (args, ctx): the float64 arguments (rows) and whatever the references need;
+    ``quantities``: {name: (ld_err(ctx, outs), mp_err(args_row, params_row, outs_row))}, ``outs`` the
+    tuple of outputs (batch arrays / one row); ``scipy(args)`` -> outputs shaped like ours, or None;
+    ``exact_inputs(params_row)`` -> the float64 arguments rebuilt from 50-digit values (inverse
+    functions: the correctly rounded exact rotation), or None when ``build``'s are already exact.
+    """
+
+    function: str
+    fn: object
+    sample: object
+    build: object
+    quantities: dict
+    scipy: object = None
+    exact_inputs: object = None
+    #: the domain, in words (docs and chapter 9)
+    domain: str = ""
+
+
+def _rotvec_family_build(params):
+    w = params["w"]
+    return (w,), {"w": w}
+
+
+def _matrix_from_w(params):
+    w = params["w"]
+    return (_ld_exp(w).astype(np.float64),), {"wp": _principal(w)}
+
+
+def _mp_matrix_from_w(p):
+    return (_round(mp_exp(_mpv(p["w"]))),)
+
+
+def _mp_log_refs(p):
+    wp = _mp_principal(_mpv(p["w"]))
+    return [wp, _mp_antipode(wp)] if _mp_near_pi(wp) else [wp]
+
+
+def _log_ld(ctx, outs):
+    e = _abs_err(outs[0], ctx["wp"])
+    alt = _near_pi(ctx["wp"])
+    if alt.any():
+        e[alt] = np.minimum(e[alt], _abs_err(outs[0][alt], _antipode(ctx["wp"][alt])))
+    return e
+
+
+def _axis_ref(wp):
+    t = _ld_norm(wp)
+    return np.where((t > 0)[:, None], wp / np.where(t > 0, t, LD(1))[:, None], np.array([1, 0, 0], dtype=LD))
+
+
+def _aa_axis_ld(ctx, outs):
+    ref = _axis_ref(ctx["wp"])
+    e = _abs_err(outs[0], ref)
+    alt = _near_pi(ctx["wp"])
+    if alt.any():
+        e[alt] = np.minimum(e[alt], _abs_err(outs[0][alt], -ref[alt]))
+    return e
+
+
+def _aa_axis_mp(args, p, outs):
+    wp = _mp_principal(_mpv(p["w"]))
+    t = mp.sqrt(sum(x * x for x in wp))
+    v = [x / t for x in wp] if t != 0 else [mp.mpf(1), mp.mpf(0), mp.mpf(0)]
+    return _mp_err(outs[0], [v, _mp_neg(v)] if _mp_near_pi(wp) else [v])
+
+
+def _aa_angle_ld(ctx, outs):
+    return _abs_err(outs[1], _ld_norm(ctx["wp"]))
+
+
+def _aa_angle_mp(args, p, outs):
+    wp = _mp_principal(_mpv(p["w"]))
+    return err_eps([outs[1]], [mp.sqrt(sum(x * x for x in wp))])
+
+
+def _quat_from_w(params):
+    return _matrix_from_w(params)
+
+
+def _mq_ld(ctx, outs):
+    ref = _ld_rotvec_quat(ctx["wp"])
+    e = _abs_err(outs[0], ref)
+    alt = _near_pi(ctx["wp"])
+    if alt.any():
+        e[alt] = np.minimum(e[alt], _abs_err(outs[0][alt], -ref[alt]))
+    return e
+
+
+def _mq_mp(args, p, outs):
+    wp = _mp_principal(_mpv(p["w"]))
+    q = mp_rotvec_quat(wp)
+    return _mp_err(outs[0], [q, _mp_neg(q)] if _mp_near_pi(wp) else [q])
+
+
+def _rq_ld(ctx, outs):
+    ref = _ld_rotvec_quat(ctx["w"])
+    e = _abs_err(outs[0], ref)
+    alt = np.abs(ref[:, 0]) <= LD(TOL_PI)  # cos(t/2) ~ (pi - t)/2: the antipodal ambiguity
+    if alt.any():
+        e[alt] = np.minimum(e[alt], _abs_err(outs[0][alt], -ref[alt]))
+    return e
+
+
+def _rq_mp(args, p, outs):
+    q = mp_rotvec_quat(_mpv(p["w"]))
+    if q[0] < 0:
+        q = _mp_neg(q)
+    return _mp_err(outs[0], [q, _mp_neg(q)] if abs(q[0]) <= TOL_PI else [q])
+
+
+def _qr_ld(ctx, outs):
+    q = ctx["q"]
+    ref = _ld_quat_rotvec(q)
+    e = _abs_err(outs[0], ref)
+    alt = q[:, 0] == 0
+    if alt.any():
+        e[alt] = np.minimum(e[alt], _abs_err(outs[0][alt], -ref[alt]))
+    return e
+
+
+def _qr_mp(args, p, outs):
+    q = _mpv(p["q"])
+    ref = _mp_unit_quat_rotvec(q)
+    return _mp_err(outs[0], [ref, _mp_neg(ref)] if q[0] == 0 else [ref])
+
+
+def _qm_scale(p, q):
+    return _ld_norm(_ld(p)) * _ld_norm(_ld(q))
+
+
+def _qmul_ld(ctx, outs):
+    p, q = ctx["p"], ctx["q"]
+    return _abs_err(outs[0] / 1.0, _ld_qmul(_ld(p), _ld(q))) / _qm_scale(p, q).astype(np.float64)
+
+
+def _qmul_mp(args, prm, outs):
+    p, q = _mpv(prm["p"]), _mpv(prm["q"])
+    s = mp.sqrt(sum(x * x for x in p)) * mp.sqrt(sum(x * x for x in q))
+    r = mp_qmul(p, q)
+    return float(max(abs(a - b) for a, b in zip(_mpv(outs[0]), r)) / s / EPS)
+
+
+def _qmul_scipy_ld(ctx, outs):
+    """scipy returns the normalised product with either sign: compare with p q / (|p||q|)."""
+    p, q = ctx["p"], ctx["q"]
+    ref = _ld_qmul(_ld(p), _ld(q)) / _qm_scale(p, q)[:, None]
+    return np.minimum(_abs_err(outs[0], ref), _abs_err(outs[0], -ref))
+
+
+def _qmul_scipy_mp(args, prm, outs):
+    p, q = _mpv(prm["p"]), _mpv(prm["q"])
+    s = mp.sqrt(sum(x * x for x in p)) * mp.sqrt(sum(x * x for x in q))
+    r = [x / s for x in mp_qmul(p, q)]
+    return _mp_err(outs[0], [r, _mp_neg(r)])
+
+
+def _euler_from_ang(params):
+    a = params["angles"]
+    R = _ld_euler(a)
+    return (R.astype(np.float64),), {"R": R, "angles": a}
+
+
+def _recomp_ld(ctx, outs):
+    """The exact matrix of the returned angles against the exact rotation the input was rounded from."""
+    return (np.abs(_ld_euler(outs[0]).reshape(-1, 9) - ctx["R"].reshape(-1, 9)).max(axis=1) / LD(EPS)).astype(np.float64)
+
+
+def _recomp_mp(args, p, outs):
+    R = mp_euler(_mpv(p["angles"]))
+    return float(max(abs(a - b) for a, b in zip(_flat(mp_euler(_mpv(outs[0]))), _flat(R))) / EPS)
+
+
+def _inside(b):
+    return np.abs(b) < math.pi / 2
+
+
+def _euler_angles_ld(ctx, outs):
+    a = ctx["angles"]
+    e = _angle_err(outs[0], _ld(a))
+    return np.where(_inside(a[:, 1]), e, np.nan)  # |beta| > pi/2 maps to other angles; = pi/2: lock
+
+
+def _euler_angles_mp(args, p, outs):
+    return angle_err_eps(outs[0], _mpv(p["angles"])) if abs(p["angles"][1]) < math.pi / 2 else math.nan
+
+
+def _elementary_family(name, fn, ld_rot, mp_rot, scipy_axis):
+    return Family(
+        name,
+        fn,
+        lambda rng, n: {"a": sample_scalar_angles(rng, n)},
+        lambda p: ((p["a"],), {"a": p["a"]}),
+        {"matrix": (lambda ctx, o: _abs_err(o[0], ld_rot(_ld(ctx["a"]))), lambda a, p, o: err_eps(o[0], mp_rot(mp.mpf(float(p["a"])))))},
+        scipy=lambda args: (_scipy().from_euler(scipy_axis, args[0][:, None]).as_matrix(),),
+        domain="+-(angles as for exp_map), near +-pi/2, uniform in [-2 pi, 2 pi], up to 1e6 rad",
+    )
+
+
+def _scipy():
+    from scipy.spatial.transform import Rotation  # a reference only; never imported by the package
+
+    return Rotation
+
+
+def _quiet(f):
+    """scipy warns at gimbal lock; the warning is not an error here."""
+
+    def run(args):
+        import warnings
+
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            return f(args)
+
+    return run
+
+
+def families() -> list[Family]:
+    """One :class:`Family` per public function (``vee`` and ``is_rotation`` are not conversions)."""
+    R = _scipy
+    out = [
+        Family(
+            "hat", rot.hat, lambda rng, n: {"w": sample_rotvecs(rng, n)}, _rotvec_family_build,
+            {"matrix": (lambda ctx, o: _abs_err(o[0], _ld_hat(_ld(ctx["w"]))), lambda a, p, o: err_eps(o[0], mp_hat(_mpv(p["w"]))))},
+            domain="rotation vectors as for exp_map",
+        ),
+        Family(
+            "exp_map", rot.exp_map, lambda rng, n: {"w": sample_rotvecs(rng, n)}, _rotvec_family_build,
+            {"matrix": (lambda ctx, o: _abs_err(o[0], _ld_exp(ctx["w"])), lambda a, p, o: err_eps(o[0], mp_exp(_mpv(p["w"]))))},
+            scipy=lambda args: (R().from_rotvec(args[0]).as_matrix(),),
+            domain="|w| in [0, pi + 0.5], theta -> 0 (down to 1e-320), near 1e-4, 2pi/3, pi (both sides); axes as sampled",
+        ),
+        Family(
+            "log_map", rot.log_map, lambda rng, n: {"w": sample_rotvecs(rng, n, tiny_exp=-150)}, _matrix_from_w,
+            {"rotvec": (_log_ld, lambda a, p, o: _mp_err(o[0], _mp_log_refs(p)))},
+            scipy=lambda args: (R().from_matrix(args[0]).as_rotvec(),),
+            exact_inputs=_mp_matrix_from_w,
+            domain="R = round(exp(w)), w as for exp_map with non-zero components >= 1e-150",
+        ),
+        _elementary_family("rot_x", rot.rot_x, _ld_rx, mp_rx, "x"),
+        _elementary_family("rot_y", rot.rot_y, _ld_ry, mp_ry, "y"),
+        _elementary_family("rot_z", rot.rot_z, _ld_rz, mp_rz, "z"),
+        Family(
+            "euler_to_matrix", rot.euler_to_matrix, lambda rng, n: {"angles": sample_euler(rng, n)},
+            lambda p: ((p["angles"],), {"angles": p["angles"]}),
+            {"matrix": (lambda ctx, o: _abs_err(o[0], _ld_euler(ctx["angles"])), lambda a, p, o: err_eps(o[0], mp_euler(_mpv(p["angles"]))))},
+            scipy=lambda args: (R().from_euler("xyz", args[0]).as_matrix(),),
+            domain="alpha, gamma uniform, near 0, near +-pi; beta uniform, toward +-pi/2 from both sides, the float64 +-pi/2",
+        ),
+        Family(
+            "matrix_to_euler", rot.matrix_to_euler, lambda rng, n: {"angles": sample_euler(rng, n)}, _euler_from_ang,
+            {"recomposition": (_recomp_ld, _recomp_mp), "angles (|beta| < pi/2)": (_euler_angles_ld, _euler_angles_mp)},
+            scipy=_quiet(lambda args: (R().from_matrix(args[0]).as_euler("xyz"),)),
+            exact_inputs=lambda p: (_round(mp_euler(_mpv(p["angles"]))),),
+            domain="R = round(Rz Ry Rx) of the euler_to_matrix angles",
+        ),
+        Family(
+            "axis_angle_to_matrix", rot.axis_angle_to_matrix,
+            lambda rng, n: {"axis": sample_axes(rng, n) * sample_magnitudes(rng, n, -320, 300)[:, None], "angle": sample_scalar_angles(rng, n)},
+            lambda p: ((p["axis"], p["angle"]), p),
+            {"matrix": (lambda ctx, o: _abs_err(o[0], _ld_axis_angle(ctx["axis"], ctx["angle"])),
+                        lambda a, p, o: err_eps(o[0], mp_axis_angle(_mpv(p["axis"]), mp.mpf(float(p["angle"])))))},
+            domain="axes as sampled times 10**U(-320, 300) (subnormal included); angles as for rot_x",
+        ),
+        Family(
+            "matrix_to_axis_angle", rot.matrix_to_axis_angle, lambda rng, n: {"w": sample_rotvecs(rng, n, tiny_exp=-150)}, _matrix_from_w,
+            {"axis": (_aa_axis_ld, _aa_axis_mp), "angle": (_aa_angle_ld, _aa_angle_mp)},
+            exact_inputs=_mp_matrix_from_w,
+            domain="as for log_map",
+        ),
+        Family(
+            "quat_to_matrix", rot.quat_to_matrix, lambda rng, n: {"q": sample_quats(rng, n)}, lambda p: ((p["q"],), p),
+            {"matrix": (lambda ctx, o: _abs_err(o[0], _ld_quat_matrix(ctx["q"])), lambda a, p, o: err_eps(o[0], mp_quat_matrix(_mpv(p["q"]))))},
+            scipy=lambda args: (R().from_quat(_pow2_scaled(args[0]), scalar_first=True).as_matrix(),),
+            domain="q(w) for sampled w, random normal q, q_w = 0, either sign, scaled by 10**U(-300, 300)",
+        ),
+        Family(
+            "matrix_to_quat", rot.matrix_to_quat, lambda rng, n: {"w": sample_rotvecs(rng, n, tiny_exp=-150)}, _matrix_from_w,
+            {"quat": (_mq_ld, _mq_mp)},
+            scipy=lambda args: (R().from_matrix(args[0]).as_quat(canonical=True, scalar_first=True),),
+            exact_inputs=_mp_matrix_from_w,
+            domain="as for log_map",
+        ),
+        Family(
+            "quat_multiply", rot.quat_multiply,
+            lambda rng, n: {"p": _quats_of_magnitude(rng, n), "q": _quats_of_magnitude(rng, n)},
+            lambda p: ((p["p"], p["q"]), p),
+            {"quat": (_qmul_ld, _qmul_mp)},
+            scipy=lambda args: (_scipy_qmul(*args),),
+            domain="pairs of sampled quaternions scaled by 10**U(-60, 60); error relative to |p||q|",
+        ),
+        Family(
+            "rotvec_to_quat", rot.rotvec_to_quat, lambda rng, n: {"w": sample_rotvecs(rng, n)}, _rotvec_family_build,
+            {"quat": (_rq_ld, _rq_mp)},
+            scipy=lambda args: (R().from_rotvec(args[0]).as_quat(canonical=True, scalar_first=True),),
+            domain="as for exp_map",
+        ),
+        Family(
+            "quat_to_rotvec", rot.quat_to_rotvec, lambda rng, n: {"q": sample_quats(rng, n)}, lambda p: ((p["q"],), p),
+            {"rotvec": (_qr_ld, _qr_mp)},
+            scipy=lambda args: (R().from_quat(_pow2_scaled(args[0]), scalar_first=True).as_rotvec(),),
+            domain="as for quat_to_matrix; reference: the exact rotation vector of the float64 q",
+        ),
+    ]
+    return out
+
+
+def _quats_of_magnitude(rng, n, lo=-60, hi=60):
+    """Sampled quaternions with the largest component scaled to 10**U(lo, hi), so that no product
+    underflows (the error is relative to |p||q|)."""
+    return _pow2_scaled(sample_quats(rng, n)) * sample_magnitudes(rng, n, lo, hi)[:, None]
+
+
+def _scipy_qmul(p, q):
+    R = _scipy()
+    return (R.from_quat(_pow2_scaled(p), scalar_first=True) * R.from_quat(_pow2_scaled(q), scalar_first=True)).as_quat(scalar_first=True)
+
+
+def _pow2_scaled(q):
+    """``q`` times the power of two that brings its largest component into [0.5, 1): exact, and it
+    spares scipy the norm's overflow and underflow (it rejects such quaternions as zero)."""
+    _, e = np.frexp(np.abs(q).max(axis=-1, keepdims=True))
+    return np.ldexp(q, -e)
+
+
+#: scipy's error on a family uses ours unless the outputs differ in kind (here: quat_multiply).
+_SCIPY_QUANTITY = {"quat_multiply": {"quat": (_qmul_scipy_ld, _qmul_scipy_mp)}}
+
+
+def _ours(fn, args, path):
+    """Outputs of ``fn`` as a tuple of arrays, on the batch path or one call per row."""
+    if path == "batch":
+        r = fn(*args)
+        return r if isinstance(r, tuple) else (r,)
+    rows = [fn(*(a[i] for a in args)) for i in range(args[0].shape[0])]
+    rows = [r if isinstance(r, tuple) else (r,) for r in rows]
+    return tuple(np.array([r[k] for r in rows]) for k in range(len(rows[0])))
+
+
+def _take(params, idx):
+    return {k: v[idx] for k, v in params.items()}
+
+
+def _concat(chunks):
+    return {k: np.concatenate([c[k] for c in chunks]) for k in chunks[0]}
+
+
+def _perturb(rng, params, m):
+    """``m`` copies of one parameter row, each component moved by up to 8 ulps (or kept)."""
+    out = {}
+    for k, v in params.items():
+        v = np.repeat(v[None], m, axis=0)
+        steps = rng.integers(-8, 9, v.shape) * (rng.random(v.shape) < 0.7)
+        out[k] = v + steps * np.spacing(v)
+    return out
+
+
+@dataclass
+class Found:
+    """The search's result for one (function, quantity, path)."""
+
+    function: str
+    quantity: str
+    path: str
+    tried: int
+    worst: float  # confirmed in mpmath
+    input: list
+    scipy_worst: float = math.nan
+    scipy_input: list = field(default_factory=list)
+    #: all screened errors of the random sample (for histograms), ours and scipy's
+    errors: np.ndarray | None = None
+    scipy_errors: np.ndarray | None = None
+
+
+def _row(params, i):
+    return {k: v[i] for k, v in params.items()}
+
+
+class _Top:
+    """The ``k`` worst parameter rows seen so far."""
+
+    def __init__(self, k):
+        self.k, self.err, self.params = k, np.empty(0), None
+
+    def add(self, err, params):
+        err = np.where(np.isnan(err), -1.0, err)
+        keep = np.argsort(err)[::-1][: self.k]
+        cand = _take(params, keep)
+        if self.params is None:
+            self.err, self.params = err[keep], cand
+        else:
+            self.err = np.concatenate([self.err, err[keep]])
+            self.params = _concat([self.params, cand])
+            order = np.argsort(self.err)[::-1][: self.k]
+            self.err, self.params = self.err[order], _take(self.params, order)
+
+
+def _screen(fam, qfun, params, path, scipy=False):
+    args, ctx = fam.build(params)
+    if scipy:
+        outs = fam.scipy(args)
+    else:
+        with np.errstate(all="ignore"):
+            outs = _ours(fam.fn, args, path)
+    with np.errstate(all="ignore"):
+        return qfun(ctx, outs), outs
+
+
+def _check_ranges(fam, args, outs):
+    """Range guarantees, exact in float64: the count of violating rows (|w| > pi, angle outside
+    [0, pi], q_w < 0).  A norm is checked in 80 bits with a margin and, near pi, in mpmath."""
+    name = fam.function
+    if name in ("log_map", "quat_to_rotvec"):
+        n = _ld_norm(_ld(outs[0]))
+        sus = np.flatnonzero(n > PI_LD - LD(1e-14))
+        bad = 0
+        for i in sus:
+            if mp.sqrt(sum(mp.mpf(float(x)) ** 2 for x in outs[0][i])) > mp.pi:
+                bad += 1
+        return bad
+    if name == "matrix_to_axis_angle":
+        a = outs[1]
+        return int(np.count_nonzero(~((a >= 0) & (a <= math.pi))))  # math.pi < pi: exact
+    if name == "matrix_to_quat":
+        return int(np.count_nonzero(~(outs[0][:, 0] >= 0)))
+    return 0
+
+
+def search_family(fam: Family, n: int, seed: int, *, paths=("batch", "single"), with_scipy=True, keep_errors=False, log=None):
+    """Search one function: ``n`` sampled inputs (both paths), refinement, mpmath confirmation.
+
+    Returns ``(list of Found, range violations)``.
+    """
+    rng = np.random.default_rng([seed, zlib_crc(fam.function)])
+    quantities = dict(fam.quantities)
+    sq = _SCIPY_QUANTITY.get(fam.function, quantities)
+    tops = {(q, p): _Top(N_REFINE) for q in quantities for p in paths}
+    stops = {q: _Top(N_REFINE) for q in sq} if (with_scipy and fam.scipy) else {}
+    tried = {(q, p): 0 for q in quantities for p in paths}
+    errs = {k: [] for k in tops}
+    serrs = {q: [] for q in stops}
+    violations = 0
+    done = 0
+    while done < n:
+        m = min(CHUNK, n - done)
+        params = fam.sample(rng, m)
+        args, ctx = fam.build(params)
+        batch_outs = None
+        for p in paths:
+            with np.errstate(all="ignore"):
+                outs = _ours(fam.fn, args, p)
+            violations += _check_ranges(fam, args, outs)
+            if p == "single" and batch_outs is not None and all(
+                np.array_equal(a, b, equal_nan=True) for a, b in zip(outs, batch_outs)
+            ):
+                same = True
+            else:
+                same = False
+            for q, (fld, _) in quantities.items():
+                if same:
+                    e = errs[(q, "batch")][-1]
+                else:
+                    with np.errstate(all="ignore"):
+                        e = fld(ctx, outs)
+                tops[(q, p)].add(e, params)
+                tried[(q, p)] += m
+                errs[(q, p)].append(e)
+            batch_outs = outs if p == "batch" else batch_outs
+        for q, stop in stops.items():
+            with np.errstate(all="ignore"):
+                souts = fam.scipy(args)
+                e = sq[q][0](ctx, souts)
+            stops[q].add(e, params)
+            serrs[q].append(e)
+        done += m
+    # refinement: around each of the worst rows, keep any perturbation that is worse
+    for (q, p), top in tops.items():
+        fld = quantities[q][0]
+        for i in range(len(top.err)):
+            best_e, best = top.err[i], _row(top.params, i)
+            for _ in range(REFINE_ROUNDS):
+                cand = _perturb(rng, best, REFINE_TRIES)
+                e, _o = _screen(fam, fld, cand, p)
+                tried[(q, p)] += REFINE_TRIES
+                e = np.where(np.isnan(e), -1.0, e)
+                j = int(np.argmax(e))
+                if e[j] > best_e:
+                    best_e, best = e[j], _row(cand, j)
+            top.err[i] = best_e
+            for k in top.params:
+                top.params[k][i] = best[k]
+    # every path's candidates are confirmed on every path (the paths should agree bit for bit)
+    pooled = {}
+    for (q, p), top in tops.items():
+        pooled.setdefault(q, _Top(N_CONFIRM * len(paths)))
+        order = np.argsort(top.err)[::-1][:N_CONFIRM]
+        pooled[q].add(top.err[order], _take(top.params, order))
+    found = []
+    for (q, p), top in tops.items():
+        worst, inp = _confirm(fam, q, quantities[q][1], pooled[q], p, k=N_CONFIRM * len(paths))
+        f = Found(fam.function, q, p, tried[(q, p)], worst, inp)
+        if keep_errors:
+            f.errors = np.concatenate(errs[(q, p)])
+        if q in stops:
+            f.scipy_worst, f.scipy_input = _confirm(fam, q, sq[q][1], stops[q], "scipy")
+            if keep_errors:
+                f.scipy_errors = np.concatenate(serrs[q])
+        found.append(f)
+        if log:
+            log(f)
+    return found, violations
+
+
+def zlib_crc(s: str) -> int:
+    import zlib
+
+    return zlib.crc32(s.encode())
+
+
+def _confirm(fam, q, fmp, top, path, k=N_CONFIRM):
+    """mpmath error of the top screened candidates (inputs rebuilt exactly); the worst, and its input."""
+    order = np.argsort(top.err)[::-1][:k]
+    worst, worst_in = -1.0, []
+    for i in order:
+        prm = _row(top.params, i)
+        args1 = exact_args(fam, prm)
+        e = evaluate(fam, q, prm, args1, path, fmp)
+        if e > worst:
+            worst, worst_in = e, {k: np.asarray(v).tolist() for k, v in prm.items()}
+    return worst, worst_in
+
+
+def exact_args(fam, prm):
+    """The float64 arguments of one parameter row (inverse functions: rounded from 50 digits)."""
+    if fam.exact_inputs:
+        return tuple(np.asarray(a, dtype=np.float64) for a in fam.exact_inputs(prm))
+    return tuple(np.asarray(a[0], dtype=np.float64) for a in fam.build({k: np.asarray(v)[None] for k, v in prm.items()})[0])
+
+
+def evaluate(fam, q, prm, args1, path, fmp=None):
+    """The 50-digit error of one input on ``path`` ("batch", "single" or "scipy")."""
+    fmp = fmp or fam.quantities[q][1]
+    with np.errstate(all="ignore"):
+        if path == "single":
+            r = fam.fn(*args1)
+            outs = r if isinstance(r, tuple) else (r,)
+        else:
+            stacked = tuple(np.asarray(a)[None] for a in args1)
+            r = fam.scipy(stacked) if path == "scipy" else fam.fn(*stacked)
+            r = r if isinstance(r, tuple) else (r,)
+            outs = tuple(np.asarray(x)[0] for x in r)
+    e = fmp(args1, prm, outs)
+    return -1.0 if e is None or (isinstance(e, float) and math.isnan(e)) else float(e)
+
+
+def search(n: int, seed: int, *, names=None, paths=("batch", "single"), with_scipy=True, keep_errors=False, log=None):
+    """Run :func:`search_family` for every family (or those in ``names``)."""
+    screening_precision()
+    results, violations = [], {}
+    for fam in families():
+        if names and fam.function not in names:
+            continue
+        f, v = search_family(fam, n, seed, paths=paths, with_scipy=with_scipy, keep_errors=keep_errors, log=log)
+        results += f
+        violations[fam.function] = v
+    return results, violations
+
+
+def format_found(found) -> str:
+    head = ("function", "quantity", "path", "tried", "worst [eps]", "scipy worst", "worst input")
+    body = []
+    for f in found:
+        sp_ = "-" if math.isnan(f.scipy_worst) else f"{f.scipy_worst:.2f}"
+        inp = "; ".join(f"{k}={_short(v)}" for k, v in f.input.items())
+        body.append((f.function, f.quantity, f.path, str(f.tried), f"{f.worst:.2f}", sp_, inp))
+    widths = [max(len(r[i]) for r in [head, *body]) for i in range(6)]
+    lines = ["  ".join(h.ljust(w) if i not in (3, 4, 5) else h.rjust(w) for i, (h, w) in enumerate(zip(head, widths))) + "  " + head[6]]
+    for r in body:
+        lines.append("  ".join(c.ljust(w) if i not in (3, 4, 5) else c.rjust(w) for i, (c, w) in enumerate(zip(r, widths))) + "  " + r[6])
+    return "\n".join(lines)
+
+
+#: The regression file: every worst input the search ever confirmed (``--record``).
+WORST_CASES = "tests/data/worst_cases.json"
+
+
+def record(found, path=WORST_CASES) -> int:
+    """Merge the confirmed worst inputs (ours and scipy's) into ``path``; returns its size."""
+    import json
+    from pathlib import Path
+
+    p = Path(path)
+    cases = json.loads(p.read_text())["cases"] if p.exists() else []
+    seen = {(c["function"], c["quantity"], json.dumps(c["params"], sort_keys=True)) for c in cases}
+    for f in found:
+        for inp, err, who in ((f.input, f.worst, f.path), (f.scipy_input, f.scipy_worst, "scipy")):
+            key = (f.function, f.quantity, json.dumps(inp, sort_keys=True))
+            if inp and key not in seen:
+                seen.add(key)
+                cases.append({"function": f.function, "quantity": f.quantity, "params": inp, "found_eps": round(err, 3), "found_on": who})
+    cases.sort(key=lambda c: (c["function"], c["quantity"], -c["found_eps"]))
+    p.parent.mkdir(parents=True, exist_ok=True)
+    p.write_text(json.dumps({"about": "worst inputs found by python -m rotations.accuracy --search; "
+                             "params are the float64 parameters of rotations.accuracy.families()", "cases": cases}, indent=1) + "\n")
+    return len(cases)
+
+
+def recheck(path=WORST_CASES):
+    """(case, error on the batch path, error on the single path) for every regression input, in mpmath."""
+    import json
+    from pathlib import Path
+
+    fams = {f.function: f for f in families()}
+    out = []
+    for c in json.loads(Path(path).read_text())["cases"]:
+        fam = fams[c["function"]]
+        prm = {k: np.asarray(v, dtype=np.float64) for k, v in c["params"].items()}
+        args1 = exact_args(fam, prm)
+        out.append((c, evaluate(fam, c["quantity"], prm, args1, "batch"), evaluate(fam, c["quantity"], prm, args1, "single")))
+    return out
+
+
+def _short(v):
+    return "[" + ", ".join(repr(float(x)) for x in np.ravel(v)) + "]" if np.ndim(v) else repr(float(v))
+
+
+def _search_cli(args) -> int:
+    import time
+
+    t0 = time.perf_counter()
+    print(f"search: N = {args.search} per function, seed {args.seed}; screening in {screening_precision()}; "
+          f"top {N_CONFIRM} per function and path confirmed in mpmath ({mp.dps} digits)", flush=True)
+    found, violations = search(args.search, args.seed, names=args.only,
+                               log=lambda f: print(f"  {f.function} [{f.quantity}, {f.path}]: {f.worst:.2f} eps", flush=True))
+    print()
+    print(format_found(found))
+    if args.record:
+        n = record(found, args.record)
+        print(f"\n{n} input(s) in {args.record}")
+    bad = [f for f in found if f.worst > args.limit]
+    worse = [f for f in found if not math.isnan(f.scipy_worst) and f.worst > f.scipy_worst]
+    broken = {k: v for k, v in violations.items() if v}
+    print(f"\nrange violations (|w| > pi, angle outside [0, pi], q_w < 0): {broken or 'none'}")
+    for f in bad:
+        print(f"FAIL {f.function} [{f.quantity}, {f.path}] {f.worst:.2f} eps > {args.limit:g}")
+    for f in worse:
+        print(f"FAIL {f.function} [{f.quantity}, {f.path}] {f.worst:.2f} eps > scipy's worst {f.scipy_worst:.2f} eps")
+    print(f"({time.perf_counter() - t0:.0f} s)")
+    return 1 if (bad or worse or broken) else 0
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m rotations.accuracy", description=__doc__.splitlines()[0])
     parser.add_argument("--limit", type=float, default=LIMIT_EPS, help="fail above this many eps (default %(default)s)")
+    parser.add_argument("--search", type=int, metavar="N", help="adversarial search: N sampled inputs per function")
+    parser.add_argument("--seed", type=int, default=0, help="seed of the search (default %(default)s)")
+    parser.add_argument("--only", nargs="*", metavar="FUNCTION", help="search these functions only")
+    parser.add_argument("--record", metavar="JSON", help="merge every confirmed worst input into this regression file")
     args = parser.parse_args(argv)
+    if args.search:
+        return _search_cli(args)
     ms = measure()
     print(format_table(table(ms)))
     bad = failures(ms, args.limit)
