@@ -34,8 +34,9 @@ _warned = False
 def _private_dir() -> str | None:
     """A directory only this user can write, under the temporary directory, or None."""
     getuid = getattr(os, "getuid", None)
-    path = os.path.join(tempfile.gettempdir(), f"rotations-numba-cache-{getuid() if getuid else 'user'}")
     try:
+        # gettempdir itself raises when no candidate directory is writable
+        path = os.path.join(tempfile.gettempdir(), f"rotations-numba-cache-{getuid() if getuid else 'user'}")
         os.makedirs(path, mode=0o700, exist_ok=True)
         st = os.lstat(path)
         if not stat.S_ISDIR(st.st_mode) or (getuid and st.st_uid != getuid()) or st.st_mode & 0o022:
