@@ -20,7 +20,6 @@ import argparse
 import gc
 import inspect
 import json
-import math
 import platform
 import re
 import statistics

@@ -1,137 +1,227 @@
-"""Validation and broadcasting around the generated kernels.
+"""The machinery behind every public function: one :class:`Runner` per generated kernel.
 
-Every public function is a thin layer: check and convert the arguments (naming the bad one), pick
-the single-input path (``*_scalar``: plain :mod:`math` on floats) or the batch path (compiled
-loops writing into preallocated outputs), and reshape.  No numerics live here.
+A runner is built from its kernel's :class:`~rotations.spec.Signature` (printed into the
+generated module from the derivation's Kernel spec).  A call converts the arguments, applies each
+argument's rules (:mod:`rotations.spec`) and runs one of the kernel's two printed paths:
 
-The batch path's checks (:func:`all_within`, :func:`rows_nonzero`, :func:`quats_in_range`,
-:func:`all_rotations`) are compiled too: each is one pass without temporaries, where a NumPy
-expression would make several passes and temporaries.  They only answer yes or no; the
-error message comes from the NumPy checks below, run when the answer is no.
+* a single input given as plain floats (or any single input) — the rules' Python predicates, then
+  the ``*_scalar`` function (plain :mod:`math`);
+* a batch — the rules' compiled screens over the rows, then the compiled batch function writing
+  into preallocated outputs.
+
+Either path raises the rule's own message, naming the argument (and the index of the first bad row
+in a batch).  No numerics live here.
 """
 from __future__ import annotations
 
 import math
 import numbers
+from types import ModuleType
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ._jit import jit
+from . import generated
+from .spec import ATOL, Arg
 
-#: Default tolerance of the rotation check: ``|R R^T - I|_F <= atol`` and ``det R > 0``.
-ATOL = 1e-6
-#: Rotation vectors and angles beyond this magnitude are rejected: their squares would overflow.
-MAX_MAGNITUDE = 1e150
+if TYPE_CHECKING:
+    from numpy.typing import NDArray
+
+_F64 = np.float64
+#: Python ints beyond this magnitude are left to NumPy's conversion (the fast path takes exact ones).
+_INT_LIMIT = 2**62
 
 
-def _shape_text(trailing) -> str:
+def _shape_text(trailing: tuple[int, ...]) -> str:
     return "(..., " + ", ".join(map(str, trailing)) + ")" if trailing else "(...)"
 
 
-def as_real(x, name: str, trailing: tuple[int, ...]) -> np.ndarray:
-    """``x`` as a float64 array whose last dimensions are ``trailing`` (no finiteness check)."""
-    if type(x) is np.ndarray and x.dtype == np.float64:
+def _real_objects(arr: NDArray[Any]) -> bool:
+    """Whether an object array holds only real numbers (Python ints too large for int64, floats)."""
+    return all(isinstance(v, (numbers.Real, np.number)) and not isinstance(v, (bool, np.bool_, np.complexfloating)) for v in arr.flat)
+
+
+def as_real(x: object, name: str, trailing: tuple[int, ...]) -> NDArray[np.float64]:
+    """``x`` as a float64 array whose last dimensions are ``trailing`` (no finiteness check).
+
+    Refuses non-numeric input and masked arrays (``TypeError``: a mask would be silently dropped)
+    and wrong shapes (``ValueError``), naming ``name``."""
+    if type(x) is np.ndarray and x.dtype == _F64:
         arr = x
     else:
+        if isinstance(x, np.ma.MaskedArray):
+            raise TypeError(f"{name} must not be a masked array (its mask would be ignored); pass x.filled(...) or x.compressed()")
         if isinstance(x, (str, bytes)) or x is None:
             raise TypeError(f"{name} must be a real numeric array, got {type(x).__name__}")
         try:
             arr = np.asarray(x)
         except ValueError as exc:  # ragged nesting
             raise ValueError(f"{name} must be a rectangular array of shape {_shape_text(trailing)}: {exc}") from None
+        if arr.dtype == object and arr.size and _real_objects(arr):
+            try:  # integers beyond int64 (10**20): exact Python ints, converted as float() would
+                arr = arr.astype(_F64)
+            except OverflowError:
+                raise ValueError(f"{name} has an entry too large for a float") from None
         if arr.dtype.kind not in "iuf":
             raise TypeError(f"{name} must hold real numbers, got dtype {arr.dtype}")
-        arr = arr.astype(np.float64, copy=False)
+        arr = arr.astype(_F64, copy=False)
     nt = len(trailing)
     if arr.ndim < nt or arr.shape[arr.ndim - nt :] != trailing:
         raise ValueError(f"{name} must have shape {_shape_text(trailing)}, got {arr.shape}")
     return arr
 
 
-def bad_values(values, name: str, bound: float) -> ValueError:
-    """The error for ``values`` (an array or a list of floats) holding a non-finite or too large entry."""
-    if not np.all(np.isfinite(values)):
-        return ValueError(f"{name} contains NaN or inf")
-    return ValueError(f"{name} has an entry of magnitude above {bound:g}")
-
-
-def check_finite(arr: np.ndarray, name: str, bound: float = math.inf) -> None:
-    """Raise ``ValueError`` unless every entry is finite with ``|x| < bound``."""
-    if arr.size and not (-bound < arr.min() and arr.max() < bound):  # NaN fails both, inf fails at bound=inf
-        raise bad_values(arr, name, bound)
-
-
-def rotation_failure(err: float, det: float, name: str, atol: float) -> ValueError:
-    if det <= 0:
-        return ValueError(f"{name} is not a rotation: det = {det:.3g} (a reflection or singular matrix)")
-    return ValueError(f"{name} is not a rotation: |R R^T - I|_F = {err:.3g} exceeds atol = {atol:g}")
-
-
-def check_atol(atol) -> float:
-    if isinstance(atol, bool) or not isinstance(atol, numbers.Real) or not math.isfinite(atol) or atol < 0:
+def check_atol(atol: object) -> float:
+    """``atol`` as a float: a real number (a 0-d array too), finite and non-negative."""
+    if type(atol) is float and 0.0 <= atol < math.inf:
+        return atol
+    if isinstance(atol, np.ndarray) and atol.ndim == 0:
+        atol = atol[()]
+    if isinstance(atol, (bool, np.bool_)) or not isinstance(atol, numbers.Real):
+        raise TypeError(f"atol must be a real number, got {type(atol).__name__}")
+    value = float(atol)
+    if not 0.0 <= value < math.inf:
         raise ValueError(f"atol must be a finite non-negative number, got {atol!r}")
-    return float(atol)
+    return value
 
 
-def broadcast(arrays, names, trailing):
-    """Broadcast the leading (batch) dimensions of several arrays; returns arrays and batch shape."""
-    batches = [a.shape[: a.ndim - len(t)] for a, t in zip(arrays, trailing)]
+def _plain(x: object, t: tuple[int, ...]) -> list[float] | None:
+    """``x`` as a list of floats if it is one plain single input of trailing shape ``t``, else None.
+
+    Plain means a float64 array of exactly that shape, or (nested) lists/tuples of Python floats or
+    small ints with exactly that nesting; anything else takes the array path, which decides."""
+    if type(x) is np.ndarray:
+        return x.ravel().tolist() if x.dtype == _F64 and x.shape == t else None
+    if not t:
+        if type(x) is float or type(x) is _F64 or (type(x) is int and -_INT_LIMIT < x < _INT_LIMIT):
+            return [float(x)]
+        return None
+    if (type(x) is not list and type(x) is not tuple) or len(x) != t[0]:
+        return None
+    if len(t) > 1:
+        vals: list[float] = []
+        for row in x:
+            r = _plain(row, t[1:])
+            if r is None:
+                return None
+            vals += r
+        return vals
+    vals = []
+    for v in x:
+        if type(v) is float or type(v) is _F64 or (type(v) is int and -_INT_LIMIT < v < _INT_LIMIT):
+            vals.append(float(v))
+        else:
+            return None
+    return vals
+
+
+def _pack(results: tuple[tuple[float, ...], ...], out_shapes: tuple[tuple[int, ...], ...]) -> Any:
+    """Single-path results (one tuple of floats per output) as arrays / scalars, unwrapped if one."""
+    outs = [np.array(r, dtype=_F64).reshape(s) if s else _F64(r[0]) for r, s in zip(results, out_shapes)]
+    return outs[0] if len(outs) == 1 else tuple(outs)
+
+
+def _rows(a: NDArray[np.float64], n: int, arg: Arg) -> NDArray[np.float64]:
+    """``a`` as the C-contiguous ``(n, k)`` (or ``(n,)``) array a kernel takes; a view when possible."""
+    shape = (n, arg.size) if arg.shape else (n,)
+    if a.shape == shape and a.flags.c_contiguous:
+        return a
+    return np.ascontiguousarray(a).reshape(shape)
+
+
+def broadcast(arrays: list[NDArray[np.float64]], args: tuple[Arg, ...]) -> tuple[list[NDArray[np.float64]], tuple[int, ...]]:
+    """Broadcast the leading (batch) dimensions of several arrays; returns the arrays and the batch shape."""
+    batches = [a.shape[: a.ndim - len(g.shape)] for a, g in zip(arrays, args)]
     if all(b == batches[0] for b in batches):  # the common case, without broadcast_shapes' cost
         return arrays, batches[0]
     try:
         batch = np.broadcast_shapes(*batches)
     except ValueError:
-        raise ValueError(
-            "cannot broadcast " + " with ".join(f"{n} batch shape {b}" for n, b in zip(names, batches))
-        ) from None
-    out = [a if a.shape[: a.ndim - len(t)] == batch else np.broadcast_to(a, batch + t) for a, t in zip(arrays, trailing)]
+        raise ValueError("cannot broadcast " + " with ".join(f"{g.name} batch shape {b}" for g, b in zip(args, batches))) from None
+    out = [a if a.shape[: a.ndim - len(g.shape)] == batch else np.broadcast_to(a, batch + g.shape) for a, g in zip(arrays, args)]
     return out, batch
 
 
-@jit
-def all_within(f, bound):
-    """Whether every entry of ``f`` is finite with ``|x| < bound`` (NaN fails every comparison)."""
-    flat = f.ravel()
-    bad = 0
-    for k in range(flat.size):  # a count, not an early exit: the loop vectorises (bad input is rare)
-        bad += not ((-bound < flat[k]) & (flat[k] < bound))
-    return bad == 0
+class Runner:
+    """Validate, convert and run one generated kernel: the body of one public function."""
+
+    __slots__ = ("module", "name", "args", "scalar", "out_shapes", "uses_atol", "singles")
+
+    def __init__(self, module: ModuleType, name: str) -> None:
+        sig = module.SIGNATURES[name]
+        self.module, self.name = module, name
+        self.args: tuple[Arg, ...] = sig.inputs
+        self.scalar = getattr(module, name + "_scalar")
+        self.out_shapes: tuple[tuple[int, ...], ...] = tuple(shape for _, shape in sig.outputs)
+        self.uses_atol: bool = sig.uses_atol
+        # the single-input path's rules as bound methods: it runs in microseconds
+        self.singles = tuple((a.name, tuple(r.single for r in a.rules)) for a in self.args)
+
+    def __call__(self, *values: object, atol: object = ATOL) -> Any:
+        tol = check_atol(atol) if self.uses_atol else ATOL
+        singles = []
+        for x, arg in zip(values, self.args):
+            vals = _plain(x, arg.shape)
+            if vals is None:
+                return self._arrays(values, tol)
+            singles.append(vals)
+        return self._single(singles, tol)
+
+    def _single(self, singles: list[list[float]], atol: float) -> Any:
+        flat: list[float] = []
+        for vals, (name, rules) in zip(singles, self.singles):
+            for rule in rules:
+                vals = rule(vals, name, atol)
+            flat += vals
+        return _pack(self.scalar(*flat), self.out_shapes)
+
+    def _arrays(self, values: tuple[object, ...], atol: float) -> Any:
+        arrays = [as_real(x, g.name, g.shape) for x, g in zip(values, self.args)]
+        if len(arrays) == 1:
+            batch = arrays[0].shape[: arrays[0].ndim - len(self.args[0].shape)]
+        else:
+            arrays, batch = broadcast(arrays, self.args)
+        if batch == ():
+            return self._single([a.ravel().tolist() for a in arrays], atol)
+        n = math.prod(batch)
+        flat = []
+        for a, arg in zip(arrays, self.args):
+            f = _rows(a, n, arg)
+            for rule in arg.rules:
+                f = rule.batch(f, arg.name, atol, batch)
+            flat.append(f)
+        outs = [np.empty(batch + s) for s in self.out_shapes]
+        # looked up per call: tests wrap the module's compiled kernels (conftest)
+        getattr(self.module, self.name)(*flat, *[o.reshape((n, math.prod(s)) if s else (n,)) for o, s in zip(outs, self.out_shapes)])
+        return outs[0] if len(outs) == 1 else tuple(outs)
 
 
-@jit
-def rows_nonzero(f):
-    """Whether no row of the 2-d array ``f`` is all zeros."""
-    for i in range(f.shape[0]):
-        zero = True
-        for k in range(f.shape[1]):
-            if f[i, k] != 0:
-                zero = False
-                break
-        if zero:
-            return False
-    return True
+def validated(x: object, arg: Arg, atol: float = ATOL) -> NDArray[np.float64]:
+    """``x`` converted and checked against ``arg``'s rules, for functions that are not one kernel."""
+    a = as_real(x, arg.name, arg.shape)
+    batch = a.shape[: a.ndim - len(arg.shape)]
+    if batch == ():
+        vals = a.ravel().tolist()
+        for rule in arg.rules:
+            vals = rule.single(vals, arg.name, atol)
+        return np.array(vals).reshape(arg.shape)
+    f = _rows(a, math.prod(batch), arg)
+    for rule in arg.rules:
+        f = rule.batch(f, arg.name, atol, batch)
+    return f.reshape(batch + arg.shape)
 
 
-@jit
-def quats_in_range(f, tiny, huge):
-    """Whether every row's largest magnitude lies in ``[tiny, huge]`` (so ``|q|^2`` neither under-
-    nor overflows) and every entry is finite."""
-    for i in range(f.shape[0]):
-        big = 0.0
-        for k in range(f.shape[1]):
-            a = abs(f[i, k])
-            if not a <= huge:
-                return False
-            big = max(big, a)
-        if big < tiny:
-            return False
-    return True
+class _Runners(dict[str, Runner]):
+    """Kernel name -> its runner, built on first use: importing the package reads no signature, so
+    ``python -m rotations.codegen`` still runs when the generated files are stale."""
+
+    def __missing__(self, name: str) -> Runner:
+        for module in generated.MODULES:
+            if name in module.SIGNATURES:
+                runner = self[name] = Runner(module, name)
+                return runner
+        raise KeyError(f"no generated kernel is named {name!r}")
 
 
-@jit
-def all_rotations(err, det, atol):
-    """Whether every ``err <= atol`` and ``det > 0`` (the outputs of the residual kernel)."""
-    for i in range(err.shape[0]):
-        if not (err[i] <= atol and det[i] > 0):
-            return False
-    return True
+#: One runner per generated kernel, by kernel name.
+RUNNERS = _Runners()

@@ -274,8 +274,15 @@ def test_rotation_tolerance_is_a_keyword(name):
     with pytest.raises(ValueError, match="exceeds atol = 1e-06"):
         getattr(rot, name)(R)
     getattr(rot, name)(R, atol=1e-3)  # accepted with a looser tolerance
-    for bad_atol in (-1.0, np.nan, "x"):
-        with pytest.raises(ValueError, match="atol"):
+    getattr(rot, name)(R, atol=np.array(1e-3))  # a 0-d array is a number
+    getattr(rot, name)(R, atol=np.float32(1e-3))
+    with pytest.raises(ValueError, match="exceeds atol"):
+        getattr(rot, name)(R, atol=np.array(1e-9))
+    for bad_atol in (-1.0, np.nan, np.inf, np.array(-1.0)):
+        with pytest.raises(ValueError, match="^atol must be a finite non-negative number"):
+            getattr(rot, name)(np.eye(3), atol=bad_atol)
+    for bad_atol in ("x", None, True, [1e-3], np.array([1e-3]), 1e-3j):
+        with pytest.raises(TypeError, match="^atol must be a real number"):
             getattr(rot, name)(np.eye(3), atol=bad_atol)
 
 
@@ -305,7 +312,11 @@ def test_error_messages_name_the_argument():
     with pytest.raises(ValueError, match=r"^angles must have shape \(\.\.\., 3\), got \(2,\)$"):
         rot.euler_to_matrix([1.0, 2.0])
     with pytest.raises(ValueError, match=r"^w contains NaN or inf$"):
-        rot.exp_map([[0.0, np.nan, 0.0]])
+        rot.exp_map([0.0, np.nan, 0.0])
+    with pytest.raises(ValueError, match=r"^w contains NaN or inf \(at index \(1, 0\)\)$"):
+        rot.exp_map([[[0.0, 0.0, 0.0]], [[0.0, np.nan, 0.0]]])
+    with pytest.raises(ValueError, match=r"^q must be non-zero, got all zeros \(at index \(2,\)\)$"):
+        rot.quat_to_matrix([[1.0, 0, 0, 0]] * 2 + [[0.0, 0, 0, 0]])
     with pytest.raises(TypeError, match=r"^q must hold real numbers"):
         rot.quat_to_matrix(["1", "0", "0", "0"])
     with pytest.raises(ValueError, match=r"index \(1,\)"):
@@ -322,3 +333,124 @@ def test_tiny_and_huge_quaternions_are_rescaled():
     for scale in (1e-200, 1e200):
         np.testing.assert_allclose(rot.quat_to_matrix(scale * q), rot.rot_z(0.5), atol=4 * EPS)
         np.testing.assert_allclose(rot.quat_to_rotvec(scale * q), [0, 0, 0.5], atol=4 * EPS)
+
+
+# ---------------------------------------------------------------- measured defects (issue 13)
+def test_flat_list_of_nine_is_not_a_matrix():
+    flat = [1.0, 0, 0, 0, 1.0, 0, 0, 0, 1.0]
+    for x in (flat, np.eye(3).ravel(), tuple(flat)):
+        with pytest.raises(ValueError, match=r"^R must have shape \(\.\.\., 3, 3\), got \(9,\)$"):
+            rot.log_map(x)
+
+
+def test_list_of_row_arrays_of_the_wrong_shape_is_refused():
+    rows = [np.array([[1.0, 0, 0]]), np.array([[0, 1.0, 0]]), np.array([[0, 0, 1.0]])]
+    with pytest.raises(ValueError, match=r"^R must have shape \(\.\.\., 3, 3\), got \(3, 1, 3\)$"):
+        rot.log_map(rows)
+    # rows that are (3,) arrays are a matrix, on the fast path as on the array path
+    np.testing.assert_array_equal(rot.log_map([r[0] for r in rows]), [0.0, 0.0, 0.0])
+
+
+@pytest.mark.parametrize("name", ["rot_x", "rot_y", "rot_z"])
+def test_a_list_of_angles_is_a_batch(name):
+    fn = getattr(rot, name)
+    assert fn([0.5]).shape == fn(np.array([0.5])).shape == (1, 3, 3)
+    assert fn((0.5,)).shape == (1, 3, 3)
+    np.testing.assert_array_equal(fn([0.5])[0], fn(0.5))
+    assert fn(np.array(0.5)).shape == fn(0.5).shape == (3, 3)
+
+
+def test_one_element_lists_follow_numpy_shapes():
+    assert rot.axis_angle_to_matrix([0, 0, 1.0], [0.5]).shape == (1, 3, 3)
+    assert rot.exp_map([[0.0, 0.0, 0.5]]).shape == (1, 3, 3)
+
+
+@pytest.mark.parametrize(
+    "name,value",
+    [
+        ("exp_map", [0.1, 0.2, 0.3]),
+        ("log_map", np.eye(3)),
+        ("rot_x", [0.1, 0.2]),
+        ("quat_to_matrix", [1.0, 0, 0, 0]),
+        ("vee", np.zeros((3, 3))),
+        ("is_rotation", np.eye(3)),
+    ],
+)
+def test_masked_arrays_are_refused_not_unmasked(name, value):
+    masked = np.ma.masked_array(value, mask=np.zeros(np.shape(value), dtype=bool))
+    arg = "angle" if name == "rot_x" else "S" if name == "vee" else "R" if name in ("log_map", "is_rotation") else "w" if name == "exp_map" else "q"
+    with pytest.raises(TypeError, match=rf"^{arg} must not be a masked array"):
+        getattr(rot, name)(masked)
+
+
+def test_python_ints_beyond_int64():
+    np.testing.assert_array_equal(rot.exp_map([10**20, 0, 0]), rot.exp_map([1e20, 0.0, 0.0]))
+    assert rot.exp_map([[10**20, 0, 0], [0, 0, 0]]).shape == (2, 3, 3)
+    with pytest.raises(ValueError, match=r"^w has an entry of magnitude above 1e\+150$"):
+        rot.exp_map([10**200, 0, 0])
+    with pytest.raises(ValueError, match=r"^w has an entry too large for a float$"):
+        rot.exp_map([10**400, 0, 0])
+    with pytest.raises(TypeError, match=r"^w must hold real numbers, got dtype object"):
+        rot.exp_map([10**20, "0", 0])
+
+
+# ---------------------------------------------------------------- every public function, bad input
+def _public_functions():
+    """The functions defined in rotations/__init__.py (the Rotation object's module tests its own)."""
+    return [f for f in (getattr(rot, n) for n in rot.__all__) if callable(f) and getattr(f, "__module__", "") == "rotations"]
+
+
+def _valid_args(fn):
+    """Valid positional arguments of fn, by its parameter names."""
+    vec, quat = [0.1, 0.2, 0.3], [1.0, 0, 0, 0]
+    valid = {"w": vec, "angles": vec, "axis": vec, "angle": 0.5, "R": np.eye(3), "S": np.zeros((3, 3)), "p": quat, "q": quat}
+    import inspect
+
+    params = [p for p in inspect.signature(fn).parameters.values() if p.default is inspect.Parameter.empty]
+    return [p.name for p in params], [valid[p.name] for p in params]
+
+
+BAD_VALUES = [
+    ("abc", TypeError),
+    (None, TypeError),
+    ([1 + 2j, 0, 0], TypeError),
+    ({"x": 1}, TypeError),
+    ([[1.0, 2.0], [3.0]], ValueError),  # ragged
+    (np.ones((2, 5)), ValueError),
+    (np.ma.masked_array([1.0, 0, 0]), TypeError),
+]
+
+
+@pytest.mark.parametrize("fn", _public_functions(), ids=lambda f: f.__name__)
+@pytest.mark.parametrize("bad,exc", BAD_VALUES, ids=[f"bad{i}" for i in range(len(BAD_VALUES))])
+def test_every_public_function_names_the_bad_argument(fn, bad, exc):
+    names, args = _valid_args(fn)
+    fn(*args)  # the valid call works
+    for k, name in enumerate(names):
+        if name == "angle" and isinstance(bad, np.ndarray) and not np.ma.isMaskedArray(bad):
+            continue  # any real array is a batch of angles
+        trial = list(args)
+        trial[k] = bad
+        with pytest.raises(exc, match=rf"^{name} "):
+            fn(*trial)
+
+
+def test_runner_argument_names_are_the_public_parameter_names():
+    """The names in the kernel specs are the public functions' parameter names (and errors say them)."""
+    import inspect
+
+    from rotations._api import RUNNERS
+
+    for fn in _public_functions():
+        if fn.__name__ in ("vee", "is_rotation"):  # not one kernel each
+            continue
+        runner = RUNNERS[fn.__name__]
+        params = list(inspect.signature(fn).parameters)
+        assert params == [a.name for a in runner.args] + (["atol"] if runner.uses_atol else []), fn.__name__
+
+
+def test_docstring_examples():
+    import doctest
+
+    result = doctest.testmod(rot, optionflags=doctest.NORMALIZE_WHITESPACE)
+    assert result.attempted >= 18 and result.failed == 0

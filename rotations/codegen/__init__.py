@@ -10,18 +10,26 @@ import argparse
 import difflib
 import hashlib
 import sys
+from collections.abc import Callable
 from pathlib import Path
 
 import sympy as sp
 
+from ..derivations.kernel import Kernel
 from .emit import BLOCK, render_kernel
 
 PACKAGE = Path(__file__).resolve().parent.parent
 GENERATED = PACKAGE / "generated"
 
 
-def modules() -> dict[str, tuple]:
-    """Generated module name -> kernel factories, in output order."""
+def modules() -> dict[str, tuple[Callable[[], Kernel], ...]]:
+    """The registry: generated module name -> its derivation module's ``KERNELS`` (factories
+    decorated with :func:`~rotations.derivations.kernel.kernel_factory`), in output order.
+
+    A kernel is registered by listing its factory in its derivation module's ``KERNELS``; a new
+    derivation module is registered by one line here.  Everything downstream (the generated module,
+    its ``SIGNATURES``, ``rotations.generated.MODULES``, the API's runners, conftest's checks)
+    follows from this table."""
     from ..derivations import axis_angle, euler, quaternion, so3
 
     return {
@@ -42,8 +50,28 @@ def source_hash() -> str:
     return h.hexdigest()
 
 
+def _signatures(kernels: list[Kernel]) -> list[str]:
+    """``SIGNATURES``: each kernel's argument records (its inputs without the symbols), for rotations._api."""
+    lines = ["#: Each kernel's inputs (name, trailing shape, rules) and outputs, from its Kernel spec; read by rotations._api.", "SIGNATURES = {"]
+    for k in kernels:
+        outputs = tuple((name, shape) for name, shape, _ in k.outputs)
+        lines.append(f"    {k.name!r}: Signature(inputs={tuple(i.arg() for i in k.inputs)!r}, outputs={outputs!r}),")
+    return lines + ["}"]
+
+
+def _build(factory: Callable[[], Kernel]) -> Kernel:
+    """The factory's kernel, refused unless its ``derivation`` names the factory (what
+    :func:`~rotations.derivations.kernel.kernel_factory` fills in)."""
+    kernel = factory()
+    where = f"{factory.__module__}.{factory.__qualname__}"
+    if kernel.derivation != where:
+        raise ValueError(f"kernel {kernel.name}: derivation is {kernel.derivation!r}, not {where!r}; decorate {where} with @kernel_factory")
+    return kernel
+
+
 def render_module(name: str, factories) -> str:
-    kernels = [f() for f in factories]
+    kernels = [_build(f) for f in factories]
+    rules = sorted({type(r).__name__ for k in kernels for i in k.inputs for r in i.rules})
     header = [
         "# GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).",
         f"# Derived in rotations/derivations/{name}.py; printed by rotations/codegen/emit.py.",
@@ -54,19 +82,24 @@ def render_module(name: str, factories) -> str:
         "import numpy as np",
         "",
         "from .._jit import jit",
+        f"from ..spec import Arg, {', '.join(rules)}, Signature",
         "",
         f"BLOCK = {BLOCK}",
     ]
     body = "\n\n\n".join(render_kernel(k) for k in kernels)
-    return "\n".join(header) + "\n\n\n" + body
+    return "\n".join(header) + "\n\n\n" + body + "\n\n" + "\n".join(_signatures(kernels)) + "\n"
 
 
 def generate() -> dict[str, str]:
     """File name -> text of every generated module."""
-    files = {name + ".py": render_module(name, f) for name, f in modules().items()}
+    registry = modules()
+    files = {name + ".py": render_module(name, f) for name, f in registry.items()}
     files["__init__.py"] = (
         "# GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).\n"
         '"""Kernels printed from rotations.derivations; see rotations.codegen."""\n'
+        f"from . import {', '.join(sorted(registry))}\n\n"
+        "#: Every generated module, in the registry's order (rotations._api builds the public functions from their SIGNATURES).\n"
+        f"MODULES = ({', '.join(registry)},)\n"
     )
     return files
 

@@ -275,7 +275,7 @@ def _batch_function(kernel: Kernel, ins: list[str]) -> list[str]:
     if phased:  # the store targets move to the scratch; the phases did not depend on their spelling
         moved = {element(*o, False): element(*o, True) for o in outputs}
         lines = [(moved.get(t, t), s, kind) for t, s, kind in lines]
-    loads = {str(s): element(name, shape, k, phased) for name, shape, syms in kernel.inputs for k, s in enumerate(syms)}
+    loads = {str(s): element(a.name, a.shape, k, phased) for a in kernel.inputs for k, s in enumerate(a.symbols)}
     used = {d for _, src, _ in lines for d in _NAME.findall(src)}
     home = {t: lp for (t, _, kind), lp in zip(lines, loops) if kind != "store"}
     kinds = {t: kind for t, _, kind in lines}
@@ -287,7 +287,7 @@ def _batch_function(kernel: Kernel, ins: list[str]) -> list[str]:
         v.append(f"{INDENT}for i in range(rows):")
         v += [f"{INDENT * 2}{s} = {src}" for s, src in loads.items() if s in used]
         return v + [f"{INDENT * 2}{t} = {src}" for t, src, _ in lines]
-    gather = [(name, math.prod(shape)) for name, shape, syms in kernel.inputs if shape and used & {str(s) for s in syms}]
+    gather = [(a.name, math.prod(a.shape)) for a in kernel.inputs if a.shape and used & {str(s) for s in a.symbols}]
     scatter = [(name, math.prod(shape)) for name, shape, _ in kernel.outputs if shape]
     v += [f"{INDENT}{name}_b = np.empty(({k}, BLOCK))" for name, k in gather + scatter]
     v += [f"{INDENT}{d}_b = np.empty(BLOCK{', ' + _DTYPE[kinds[d]] if kinds[d] in _DTYPE else ''})" for d in crossing]
@@ -350,15 +350,15 @@ def _output_exprs(kernel: Kernel) -> list:
 
 def render_kernel(kernel: Kernel) -> str:
     """Both functions for one kernel as source text: the batch path, then the single-input path."""
-    ins = [name for name, _, _ in kernel.inputs]
+    ins = [a.name for a in kernel.inputs]
     outs = [name for name, _, _ in kernel.outputs]
-    symbols = {str(s) for _, _, syms in kernel.inputs for s in syms}
+    symbols = {str(s) for a in kernel.inputs for s in a.symbols}
     for step in kernel.steps:
         symbols |= {str(step.target)} if isinstance(step, Let) else {str(t) for t in step.targets}
     clash = (symbols & (set(ins + outs) | _RESERVED)) | (set(ins + outs) & _RESERVED)
     if clash:
         raise ValueError(f"kernel {kernel.name}: symbol names {sorted(clash)} shadow its array arguments or loop variables")
-    shapes = ", ".join(f"{n} {(('n',) + tuple(s))}".replace("'", "") for n, s, _ in kernel.inputs)
+    shapes = ", ".join(f"{a.name} {(('n',) + tuple(a.shape))}".replace("'", "") for a in kernel.inputs)
     oshapes = ", ".join(f"{n} (n, {math.prod(s)})" if s else f"{n} (n,)" for n, s, _ in kernel.outputs)
 
     v: list[str] = [
@@ -373,7 +373,7 @@ def render_kernel(kernel: Kernel) -> str:
     ]
     v += _batch_function(kernel, ins)
 
-    args = [str(s) for _, _, syms in kernel.inputs for s in syms]
+    args = [str(s) for a in kernel.inputs for s in a.symbols]
     s_lines: list[str] = [
         f"def {kernel.name}_scalar({', '.join(args)}):",
         f'{INDENT}"""{kernel.summary} Single-input path (floats in, one tuple of floats per output)."""',

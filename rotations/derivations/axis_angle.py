@@ -7,12 +7,11 @@ The slides write the matrix out entry by entry; :func:`slide_matrix` is that mat
 """
 from __future__ import annotations
 
-from functools import cache
-
 import sympy as sp
 
-from .kernel import Branch, Kernel, Let, Maximum
-from .so3 import R_SYMBOLS, _near_pi_axis_steps, antisymmetric_part, cos_from_trace, half_angle_B, hat, rodrigues_from_series, theta
+from ..spec import MAX_MAGNITUDE, Finite, IsRotation, NonZero
+from .kernel import Branch, Input, Kernel, Let, Maximum, kernel_factory
+from .so3 import NEAR_PI_COS, R_SYMBOLS, _near_pi_axis_steps, antisymmetric_part, cos_from_trace, half_angle_B, hat, rodrigues_from_series, theta
 
 u0, u1, u2 = U = sp.symbols("u0 u1 u2", real=True)
 v0, v1, v2 = V = sp.symbols("v0 v1 v2", real=True)
@@ -77,7 +76,7 @@ def half_angle_coefficients(t=t):
     return forms
 
 
-@cache
+@kernel_factory
 def to_matrix_kernel() -> Kernel:
     m, nrm, c, s, h, sh, ch = sp.symbols("m n c s h sh ch")
     uh = sp.symbols("uh0 uh1 uh2")
@@ -86,7 +85,7 @@ def to_matrix_kernel() -> Kernel:
     return Kernel(
         name="axis_angle_to_matrix",
         summary="R = cos(t) I + sin(t) [v]x + (1 - cos t) v v^T in half angles: 1 - cos t = 2 sin(t/2)^2, sin t = 2 sin(t/2) cos(t/2), v = axis/|axis|.",
-        inputs=(("axis", (3,), U), ("angle", (), (t,))),
+        inputs=(Input("axis", (3,), U, (Finite(), NonZero())), Input("angle", (), (t,), (Finite(MAX_MAGNITUDE),))),
         steps=(
             # Scale by the largest component first, so |axis| neither overflows nor underflows.
             Let(m, Maximum(Maximum(sp.Abs(u0), sp.Abs(u1)), sp.Abs(u2))),
@@ -101,11 +100,10 @@ def to_matrix_kernel() -> Kernel:
             Let(c, cos_t.subs(one_minus_cos, h)),
         ),
         outputs=(("R", (3, 3), tuple(R)),),
-        derivation="rotations.derivations.axis_angle.to_matrix_kernel",
     )
 
 
-@cache
+@kernel_factory
 def from_matrix_kernel() -> Kernel:
     a_syms = sp.symbols("a0 a1 a2")
     c, m, sh, s, th = sp.symbols("c m s_hat s theta_")
@@ -116,7 +114,7 @@ def from_matrix_kernel() -> Kernel:
     return Kernel(
         name="matrix_to_axis_angle",
         summary="Unit axis from vee(R - R^T) (from the symmetric part near pi) and t = atan2(|vee|/2, (tr R - 1)/2).",
-        inputs=(("R", (3, 3), R_SYMBOLS),),
+        inputs=(Input("R", (3, 3), R_SYMBOLS, (Finite(), IsRotation())),),
         steps=(
             *(Let(ai, ei) for ai, ei in zip(a_syms, antisymmetric_part())),
             Let(c, cos_from_trace()),
@@ -131,10 +129,9 @@ def from_matrix_kernel() -> Kernel:
             ),
             Let(th, sp.atan2(s, c)),
             *pi_steps,
-            Branch(V, c < sp.Rational(-1, 2), axis_pi, ax, guard_then=((nrm, sp.Integer(1)),)),
+            Branch(V, c < NEAR_PI_COS, axis_pi, ax, guard_then=((nrm, sp.Integer(1)),)),
         ),
         outputs=(("axis", (3,), V), ("angle", (), (th,))),
-        derivation="rotations.derivations.axis_angle.from_matrix_kernel",
     )
 
 

@@ -8,11 +8,10 @@ lock, where ``gamma`` is ill-determined, ``alpha`` absorbs the error and the ang
 """
 from __future__ import annotations
 
-from functools import cache
-
 import sympy as sp
 
-from .kernel import Branch, Kernel, Let
+from ..spec import MAX_MAGNITUDE, Finite, IsRotation
+from .kernel import Branch, Input, Kernel, Let, kernel_factory
 from .so3 import R_SYMBOLS, Rm
 
 alpha, beta, gamma = ANGLES = sp.symbols("alpha beta gamma", real=True)
@@ -61,19 +60,18 @@ def gimbal_lock(sign: int) -> sp.Matrix:
     return sp.simplify(euler_matrix(alpha, sign * sp.pi / 2, gamma))
 
 
-@cache
+@kernel_factory
 def to_matrix_kernel() -> Kernel:
     return Kernel(
         name="euler_to_matrix",
         summary="R = Rz(gamma) Ry(beta) Rx(alpha).",
-        inputs=(("angles", (3,), ANGLES),),
+        inputs=(Input("angles", (3,), ANGLES, (Finite(MAX_MAGNITUDE),)),),
         steps=(),
         outputs=(("R", (3, 3), tuple(euler_matrix())),),
-        derivation="rotations.derivations.euler.to_matrix_kernel",
     )
 
 
-@cache
+@kernel_factory
 def from_matrix_kernel() -> Kernel:
     h, sg, cg = sp.symbols("h s_g c_g")
     r = Rm
@@ -82,14 +80,13 @@ def from_matrix_kernel() -> Kernel:
     return Kernel(
         name="matrix_to_euler",
         summary="(alpha, beta, gamma) with beta = atan2(-R31, hypot(R11, R21)) in [-pi/2, pi/2].",
-        inputs=(("R", (3, 3), R_SYMBOLS),),
+        inputs=(Input("R", (3, 3), R_SYMBOLS, (Finite(), IsRotation())),),
         steps=(
             Let(h, sp.sqrt(r[0, 0] ** 2 + r[1, 0] ** 2)),
             # h == 0 only at exact gimbal lock: choose gamma = 0 there.
             Branch((cg, sg), sp.Gt(h, 0), (r[0, 0] / h, r[1, 0] / h), (sp.Integer(1), sp.Integer(0)), guard_then=((h, sp.Integer(1)),)),
         ),
         outputs=(("angles", (3,), (sp.atan2(-row[2], row[1]), sp.atan2(-r[2, 0], h), sp.atan2(sg, cg))),),
-        derivation="rotations.derivations.euler.from_matrix_kernel",
     )
 
 
@@ -98,21 +95,23 @@ def _elementary(axis: str, rot) -> Kernel:
     return Kernel(
         name=f"rot_{axis}",
         summary=f"The elementary rotation R{axis}(a) about {axis.upper()}.",
-        inputs=(("angle", (), (a,)),),
+        inputs=(Input("angle", (), (a,), (Finite(MAX_MAGNITUDE),)),),
         steps=(),
         outputs=(("R", (3, 3), tuple(rot(a))),),
-        derivation=f"rotations.derivations.euler.rot_{axis}",
     )
 
 
+@kernel_factory
 def rot_x_kernel() -> Kernel:
     return _elementary("x", rot_x)
 
 
+@kernel_factory
 def rot_y_kernel() -> Kernel:
     return _elementary("y", rot_y)
 
 
+@kernel_factory
 def rot_z_kernel() -> Kernel:
     return _elementary("z", rot_z)
 

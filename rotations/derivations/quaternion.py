@@ -7,14 +7,13 @@ best-conditioned column, which normalised is ``q`` (largest-pivot extraction).
 """
 from __future__ import annotations
 
-from functools import cache
-
 import sympy as sp
 from sympy.algebras.quaternion import Quaternion
 
-from .kernel import Branch, CopySign1, Kernel, Let, Pivot
+from ..spec import MAX_MAGNITUDE, Finite, IsRotation, NonZero, Rescaled
+from .kernel import Branch, CopySign1, Input, Kernel, Let, Pivot, kernel_factory
 from .series import even_taylor
-from .so3 import NEAR_PI_COS, R_SYMBOLS, SMALL_T2, W, Rm, t2, theta  # noqa: F401
+from .so3 import R_SYMBOLS, SMALL_T2, Rm, W, t2, theta
 
 Q = sp.symbols("qw qx qy qz", real=True)
 P = sp.symbols("pw px py pz", real=True)
@@ -63,33 +62,31 @@ def K_identity_holds() -> bool:
     return sp.simplify(D.subs(unit)) == sp.zeros(4)
 
 
-@cache
+@kernel_factory
 def multiply_kernel() -> Kernel:
     return Kernel(
         name="quat_multiply",
         summary="Hamilton product p q (scalar first).",
-        inputs=(("p", (4,), P), ("q", (4,), Q)),
+        inputs=(Input("p", (4,), P, (Finite(MAX_MAGNITUDE), NonZero())), Input("q", (4,), Q, (Finite(MAX_MAGNITUDE), NonZero()))),
         steps=(),
         outputs=(("r", (4,), hamilton()),),
-        derivation="rotations.derivations.quaternion.multiply_kernel",
     )
 
 
-@cache
+@kernel_factory
 def to_matrix_kernel() -> Kernel:
     n2 = sp.Symbol("n2")
     M = rotate(Q, X).jacobian(X)
     return Kernel(
         name="quat_to_matrix",
         summary="R(q) = (q x q*) / |q|^2 as a matrix.",
-        inputs=(("q", (4,), Q),),
+        inputs=(Input("q", (4,), Q, (Rescaled(), Finite(), NonZero())),),
         steps=(Let(n2, 1 / sum(c**2 for c in Q)),),
         outputs=(("R", (3, 3), tuple(n2 * e for e in M)),),
-        derivation="rotations.derivations.quaternion.to_matrix_kernel",
     )
 
 
-@cache
+@kernel_factory
 def from_matrix_kernel() -> Kernel:
     K = K_matrix()
     col = sp.symbols("k0 k1 k2 k3")
@@ -97,17 +94,16 @@ def from_matrix_kernel() -> Kernel:
     return Kernel(
         name="matrix_to_quat",
         summary="q = +-K[:, j]/|K[:, j]|, j = argmax diag K(R), sign chosen so that w >= 0.",
-        inputs=(("R", (3, 3), R_SYMBOLS),),
+        inputs=(Input("R", (3, 3), R_SYMBOLS, (Finite(), IsRotation())),),
         steps=(
             Pivot(col, tuple(K[j, j] for j in range(4)), tuple(tuple(K[i, j] for i in range(4)) for j in range(4))),
             Let(nrm, CopySign1(col[0]) / sp.sqrt(sum(c**2 for c in col))),
         ),
         outputs=(("q", (4,), tuple(nrm * c for c in col)),),
-        derivation="rotations.derivations.quaternion.from_matrix_kernel",
     )
 
 
-@cache
+@kernel_factory
 def from_rotvec_kernel() -> Kernel:
     """``q = (cos(t/2), sin(t/2)/t w)``, sign flipped so that ``w >= 0``."""
     A, sg = sp.symbols("A sg")
@@ -117,18 +113,17 @@ def from_rotvec_kernel() -> Kernel:
     return Kernel(
         name="rotvec_to_quat",
         summary="q = (cos(t/2), sin(t/2)/t w), t = |w|, with w >= 0.",
-        inputs=(("w", (3,), W),),
+        inputs=(Input("w", (3,), W, (Finite(MAX_MAGNITUDE),)),),
         steps=(
             Let(t2, sum(c**2 for c in W)),
             Branch((A,), t2 < SMALL_T2, (small,), (half_sinc.subs(theta, th),), guard_else=((t2, sp.Integer(1)),)),
             Let(sg, CopySign1(sp.cos(th / 2))),
         ),
         outputs=(("q", (4,), (sg * sp.cos(th / 2), *(sg * A * c for c in W))),),
-        derivation="rotations.derivations.quaternion.from_rotvec_kernel",
     )
 
 
-@cache
+@kernel_factory
 def to_rotvec_kernel() -> Kernel:
     """``w = 2 atan2(|v|, |q_w|) / |v| * sign(q_w) v``: the rotation vector with ``|w| <= pi``."""
     sg, s, n, phi, p2, kk = sp.symbols("sg s n phi p2 k")
@@ -136,7 +131,7 @@ def to_rotvec_kernel() -> Kernel:
     return Kernel(
         name="quat_to_rotvec",
         summary="w = 2 atan2(|v|, |q_w|)/|v| sign(q_w) v.",
-        inputs=(("q", (4,), Q),),
+        inputs=(Input("q", (4,), Q, (Rescaled(), Finite(), NonZero())),),
         steps=(
             Let(sg, CopySign1(Q[0])),
             Let(s, sp.sqrt(Q[1] ** 2 + Q[2] ** 2 + Q[3] ** 2)),
@@ -148,7 +143,6 @@ def to_rotvec_kernel() -> Kernel:
             ),
         ),
         outputs=(("w", (3,), tuple(sg * kk * c for c in Q[1:])),),
-        derivation="rotations.derivations.quaternion.to_rotvec_kernel",
     )
 
 

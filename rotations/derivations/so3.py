@@ -6,11 +6,10 @@ identifies the two regrouped coefficient series by their general terms.
 """
 from __future__ import annotations
 
-from functools import cache
-
 import sympy as sp
 
-from .kernel import Branch, CopySign1, Kernel, Let, Pivot
+from ..spec import MAX_MAGNITUDE, Finite, IsRotation
+from .kernel import Branch, CopySign1, Input, Kernel, Let, Pivot, kernel_factory
 from .series import even_taylor, sums_to
 
 w0, w1, w2 = W = sp.symbols("w0 w1 w2", real=True)
@@ -120,7 +119,7 @@ def _in_t2(expr: sp.Expr) -> sp.Expr:
     return expr.subs(theta, sp.sqrt(t2))
 
 
-@cache
+@kernel_factory
 def exp_kernel() -> Kernel:
     A, B = half_angle_A(), half_angle_B()
     a, b = sp.symbols("A B")
@@ -131,13 +130,12 @@ def exp_kernel() -> Kernel:
     return Kernel(
         name="exp_map",
         summary="Rodrigues: R = I + A(t) S + B(t) S^2, S = hat(w), t = |w|.",
-        inputs=(("w", (3,), W),),
+        inputs=(Input("w", (3,), W, (Finite(MAX_MAGNITUDE),)),),
         steps=(
             Let(t2, w0**2 + w1**2 + w2**2),
             Branch((a, b), t2 < SMALL_T2, (small_A, small_B), (_in_t2(A), _in_t2(B)), guard_else=((t2, sp.Integer(1)),)),
         ),
         outputs=(("R", (3, 3), tuple(R)),),
-        derivation="rotations.derivations.so3.exp_kernel",
     )
 
 
@@ -156,8 +154,9 @@ def symmetric_part(R: sp.Matrix, c) -> sp.Matrix:
     return (R + R.T) / 2 - c * sp.eye(3)
 
 
-def _near_pi_axis_steps(a_syms, c) -> tuple[list, tuple]:
-    """Steps choosing the largest diagonal of the symmetric part; returns (steps, unit-axis exprs)."""
+def _near_pi_axis_steps(a_syms, c) -> tuple[list, tuple, sp.Symbol]:
+    """Steps choosing the largest diagonal of the symmetric part; returns (steps, unit-axis exprs, the
+    pivot column's norm symbol, which the caller guards)."""
     Bs = symmetric_part(Rm, c)
     p = sp.symbols("p0 p1 p2")
     pa, nrm = sp.symbols("p_a p_norm")
@@ -173,7 +172,7 @@ def _near_pi_axis_steps(a_syms, c) -> tuple[list, tuple]:
     return steps, axis, nrm
 
 
-@cache
+@kernel_factory
 def log_kernel() -> Kernel:
     a_syms = sp.symbols("a0 a1 a2")
     c, s, th, kk = sp.symbols("c s theta_ k")
@@ -184,7 +183,7 @@ def log_kernel() -> Kernel:
     return Kernel(
         name="log_map",
         summary="w = theta/sin(theta) * vee(R - R^T)/2; near pi the axis comes from (R + R^T)/2 - cos(theta) I.",
-        inputs=(("R", (3, 3), R_SYMBOLS),),
+        inputs=(Input("R", (3, 3), R_SYMBOLS, (Finite(), IsRotation())),),
         steps=(
             *(Let(ai, ei) for ai, ei in zip(a_syms, a_expr)),
             Let(c, cos_from_trace()),
@@ -197,11 +196,10 @@ def log_kernel() -> Kernel:
             Branch(w, c < NEAR_PI_COS, tuple(th * ax for ax in axis), tuple(kk * ai for ai in a_syms), guard_then=((nrm, sp.Integer(1)),)),
         ),
         outputs=(("w", (3,), w),),
-        derivation="rotations.derivations.so3.log_kernel",
     )
 
 
-@cache
+@kernel_factory
 def residual_kernel() -> Kernel:
     """Frobenius norm of ``R R^T - I`` and ``det R``: what :func:`rotations.is_rotation` tests."""
     E = Rm * Rm.T - sp.eye(3)
@@ -209,22 +207,20 @@ def residual_kernel() -> Kernel:
     return Kernel(
         name="rotation_residual",
         summary="(|R R^T - I|_F, det R)",
-        inputs=(("R", (3, 3), R_SYMBOLS),),
+        inputs=(Input("R", (3, 3), R_SYMBOLS),),
         steps=(),
         outputs=(("err", (), (err,)), ("det", (), (Rm.det(),))),
-        derivation="rotations.derivations.so3.residual_kernel",
     )
 
 
-@cache
+@kernel_factory
 def hat_kernel() -> Kernel:
     return Kernel(
         name="hat",
         summary="[w]x, the skew-symmetric matrix with hat(w) v = w x v.",
-        inputs=(("w", (3,), W),),
+        inputs=(Input("w", (3,), W),),
         steps=(),
         outputs=(("S", (3, 3), tuple(hat(W))),),
-        derivation="rotations.derivations.so3.hat_kernel",
     )
 
 

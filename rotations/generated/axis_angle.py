@@ -1,12 +1,13 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/axis_angle.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 272c2a24f52015a2c8f9ed2a22733679c5372a9b5e515a29d8468dd37f17e617
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 76da8d056e05dedb7c0278dd692774ccb5f51da4395df889751e00c0aa09a644
 """Generated kernels: axis_angle_to_matrix, matrix_to_axis_angle."""
 import math
 
 import numpy as np
 
 from .._jit import jit
+from ..spec import Arg, Finite, IsRotation, NonZero, Signature
 
 BLOCK = 512
 
@@ -259,3 +260,10 @@ def matrix_to_axis_angle_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         v1 = e1
         v2 = e2
     return (v0, v1, v2), (theta_,)
+
+
+#: Each kernel's inputs (name, trailing shape, rules) and outputs, from its Kernel spec; read by rotations._api.
+SIGNATURES = {
+    'axis_angle_to_matrix': Signature(inputs=(Arg(name='axis', shape=(3,), rules=(Finite(), NonZero())), Arg(name='angle', shape=(), rules=(Finite(1e+150),))), outputs=(('R', (3, 3)),)),
+    'matrix_to_axis_angle': Signature(inputs=(Arg(name='R', shape=(3, 3), rules=(Finite(), IsRotation())),), outputs=(('axis', (3,)), ('angle', ()))),
+}

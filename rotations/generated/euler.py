@@ -1,12 +1,13 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 272c2a24f52015a2c8f9ed2a22733679c5372a9b5e515a29d8468dd37f17e617
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 76da8d056e05dedb7c0278dd692774ccb5f51da4395df889751e00c0aa09a644
 """Generated kernels: rot_x, rot_y, rot_z, euler_to_matrix, matrix_to_euler."""
 import math
 
 import numpy as np
 
 from .._jit import jit
+from ..spec import Arg, Finite, IsRotation, Signature
 
 BLOCK = 512
 
@@ -16,7 +17,7 @@ def rot_x(angle, R):
     """The elementary rotation Rx(a) about X.
 
     Batch path. Inputs angle (n,) (rows flattened C-order); outputs R (n, 9), written in place.
-    Derived in ``rotations.derivations.euler.rot_x``.
+    Derived in ``rotations.derivations.euler.rot_x_kernel``.
     """
     rows = angle.shape[0]
     R_b = np.empty((9, BLOCK))
@@ -63,7 +64,7 @@ def rot_y(angle, R):
     """The elementary rotation Ry(a) about Y.
 
     Batch path. Inputs angle (n,) (rows flattened C-order); outputs R (n, 9), written in place.
-    Derived in ``rotations.derivations.euler.rot_y``.
+    Derived in ``rotations.derivations.euler.rot_y_kernel``.
     """
     rows = angle.shape[0]
     R_b = np.empty((9, BLOCK))
@@ -110,7 +111,7 @@ def rot_z(angle, R):
     """The elementary rotation Rz(a) about Z.
 
     Batch path. Inputs angle (n,) (rows flattened C-order); outputs R (n, 9), written in place.
-    Derived in ``rotations.derivations.euler.rot_z``.
+    Derived in ``rotations.derivations.euler.rot_z_kernel``.
     """
     rows = angle.shape[0]
     R_b = np.empty((9, BLOCK))
@@ -305,3 +306,13 @@ def matrix_to_euler_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         c_g = 1
         s_g = 0
     return (math.atan2(-c_g*r12 + r02*s_g, c_g*r11 - r01*s_g), math.atan2(-r20, h), math.atan2(s_g, c_g)),
+
+
+#: Each kernel's inputs (name, trailing shape, rules) and outputs, from its Kernel spec; read by rotations._api.
+SIGNATURES = {
+    'rot_x': Signature(inputs=(Arg(name='angle', shape=(), rules=(Finite(1e+150),)),), outputs=(('R', (3, 3)),)),
+    'rot_y': Signature(inputs=(Arg(name='angle', shape=(), rules=(Finite(1e+150),)),), outputs=(('R', (3, 3)),)),
+    'rot_z': Signature(inputs=(Arg(name='angle', shape=(), rules=(Finite(1e+150),)),), outputs=(('R', (3, 3)),)),
+    'euler_to_matrix': Signature(inputs=(Arg(name='angles', shape=(3,), rules=(Finite(1e+150),)),), outputs=(('R', (3, 3)),)),
+    'matrix_to_euler': Signature(inputs=(Arg(name='R', shape=(3, 3), rules=(Finite(), IsRotation())),), outputs=(('angles', (3,)),)),
+}

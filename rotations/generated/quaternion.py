@@ -1,12 +1,13 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/quaternion.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 272c2a24f52015a2c8f9ed2a22733679c5372a9b5e515a29d8468dd37f17e617
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 76da8d056e05dedb7c0278dd692774ccb5f51da4395df889751e00c0aa09a644
 """Generated kernels: quat_multiply, quat_to_matrix, matrix_to_quat, rotvec_to_quat, quat_to_rotvec."""
 import math
 
 import numpy as np
 
 from .._jit import jit
+from ..spec import Arg, Finite, IsRotation, NonZero, Rescaled, Signature
 
 BLOCK = 512
 
@@ -320,3 +321,13 @@ def quat_to_rotvec_scalar(qw, qx, qy, qz):
         k = 2*phi/s
     _1 = k*sg
     return (_1*qx, _1*qy, _1*qz),
+
+
+#: Each kernel's inputs (name, trailing shape, rules) and outputs, from its Kernel spec; read by rotations._api.
+SIGNATURES = {
+    'quat_multiply': Signature(inputs=(Arg(name='p', shape=(4,), rules=(Finite(1e+150), NonZero())), Arg(name='q', shape=(4,), rules=(Finite(1e+150), NonZero()))), outputs=(('r', (4,)),)),
+    'quat_to_matrix': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Rescaled(), Finite(), NonZero())),), outputs=(('R', (3, 3)),)),
+    'matrix_to_quat': Signature(inputs=(Arg(name='R', shape=(3, 3), rules=(Finite(), IsRotation())),), outputs=(('q', (4,)),)),
+    'rotvec_to_quat': Signature(inputs=(Arg(name='w', shape=(3,), rules=(Finite(1e+150),)),), outputs=(('q', (4,)),)),
+    'quat_to_rotvec': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Rescaled(), Finite(), NonZero())),), outputs=(('w', (3,)),)),
+}

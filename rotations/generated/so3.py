@@ -1,12 +1,13 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/so3.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 272c2a24f52015a2c8f9ed2a22733679c5372a9b5e515a29d8468dd37f17e617
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 76da8d056e05dedb7c0278dd692774ccb5f51da4395df889751e00c0aa09a644
 """Generated kernels: hat, exp_map, log_map, rotation_residual."""
 import math
 
 import numpy as np
 
 from .._jit import jit
+from ..spec import Arg, Finite, IsRotation, Signature
 
 BLOCK = 512
 
@@ -326,3 +327,12 @@ def rotation_residual(R, err, det):
 def rotation_residual_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     """(|R R^T - I|_F, det R) Single-input path (floats in, one tuple of floats per output)."""
     return (math.sqrt(2*(r00*r10 + r01*r11 + r02*r12)*(r00*r10 + r01*r11 + r02*r12) + 2*(r00*r20 + r01*r21 + r02*r22)*(r00*r20 + r01*r21 + r02*r22) + 2*(r10*r20 + r11*r21 + r12*r22)*(r10*r20 + r11*r21 + r12*r22) + (r00*r00 + r01*r01 + r02*r02 - 1)*(r00*r00 + r01*r01 + r02*r02 - 1) + (r10*r10 + r11*r11 + r12*r12 - 1)*(r10*r10 + r11*r11 + r12*r12 - 1) + (r20*r20 + r21*r21 + r22*r22 - 1)*(r20*r20 + r21*r21 + r22*r22 - 1)),), (r00*r11*r22 - r00*r12*r21 - r01*r10*r22 + r01*r12*r20 + r02*r10*r21 - r02*r11*r20,)
+
+
+#: Each kernel's inputs (name, trailing shape, rules) and outputs, from its Kernel spec; read by rotations._api.
+SIGNATURES = {
+    'hat': Signature(inputs=(Arg(name='w', shape=(3,), rules=(Finite(),)),), outputs=(('S', (3, 3)),)),
+    'exp_map': Signature(inputs=(Arg(name='w', shape=(3,), rules=(Finite(1e+150),)),), outputs=(('R', (3, 3)),)),
+    'log_map': Signature(inputs=(Arg(name='R', shape=(3, 3), rules=(Finite(), IsRotation())),), outputs=(('w', (3,)),)),
+    'rotation_residual': Signature(inputs=(Arg(name='R', shape=(3, 3), rules=(Finite(),)),), outputs=(('err', ()), ('det', ()))),
+}
