@@ -95,6 +95,11 @@ check-regen: $(STAMP)
 assignments: $(STAMP)
 	$(PY) scripts/build_assignments.py
 
+# make grade SUBMISSIONS=dir ASSIGNMENT=name [GRADE_ARGS="--timeout 60 --jobs 2"]: CSV gradebook in grades/<name>/
+.PHONY: grade
+grade: $(STAMP)
+	$(PY) scripts/grade.py "$(SUBMISSIONS)" "$(ASSIGNMENT)" $(GRADE_ARGS)
+
 bench: $(STAMP)
 	$(PY) benchmarks/bench.py
 

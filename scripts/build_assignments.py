@@ -1,9 +1,9 @@
-"""Build the otter-grader assignments: student editions and autograders.
+"""Build the otter-grader assignments: student editions and self-contained autograders.
 
 For every instructor notebook ``book/assignments/<name>.ipynb`` (otter assign format v1) this runs
 ``otter assign`` and writes
 
-    dist/assignments/<name>/student/<name>.ipynb              hand this out
+    dist/assignments/<name>/student/<name>.ipynb              hand this out (with grading_guard.py)
     dist/assignments/<name>/autograder/<name>.ipynb           the solution notebook
     dist/assignments/<name>/autograder/<name>-autograder.zip  grade with it: otter run -a <zip> <submission>
 
@@ -13,10 +13,19 @@ Usage (``make assignments`` runs the first form):
     .venv/bin/python scripts/build_assignments.py euler log_map   only these
     .venv/bin/python scripts/build_assignments.py --out DIR --no-run-tests
 
+The notebooks' configs name three files that otter assign must find beside the notebook; this script
+stages them there (in a temporary copy of ``book/assignments``):
+
+* ``grading_guard.py`` (``files``: students and autograder), which every test uses to run the
+  student's functions with the reference package out of reach;
+* ``rotations/`` (``autograder_files``), a copy of this checkout's package, so that the zip carries
+  the reference the hidden tests compare with (otter copies it beside the submission, where the
+  grading kernel imports it);
+* ``requirements.txt``, the package's dependencies from ``pyproject.toml``, which otter writes into
+  the zip's ``environment.yml`` for Gradescope and ``otter grade``.
+
 By default otter assign also grades the solution notebook with the new autograder and fails unless
-it earns full marks. Everything runs offline and without containers; the hidden tests import the
-reference kernels from ``rotations``, so this checkout is put first on ``PYTHONPATH`` of otter and of
-the kernels it starts.
+it earns full marks. Everything runs offline and without containers.
 """
 from __future__ import annotations
 
@@ -25,6 +34,8 @@ import os
 import shutil
 import subprocess
 import sys
+import tempfile
+import tomllib
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -38,28 +49,50 @@ def available() -> list[str]:
 
 
 def grading_env() -> dict[str, str]:
-    """Environment for otter and its kernels: this checkout's ``rotations`` is importable."""
+    """Environment for otter and its kernels: this interpreter, nothing of this checkout on the path.
+
+    The hidden tests import the copy of ``rotations`` that the autograder zip puts beside the
+    submission, so ``PYTHONPATH`` is dropped rather than pointed at this checkout.
+    """
     env = dict(os.environ)
-    env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ROOT), env.get("PYTHONPATH")]))
+    env.pop("PYTHONPATH", None)
     env.setdefault("PYDEVD_DISABLE_FILE_VALIDATION", "1")
     # kernels started by otter must be this interpreter's: put its bin directory first
     env["PATH"] = os.pathsep.join([str(Path(sys.executable).parent), env.get("PATH", "")])
     return env
 
 
-def build(name: str, out: Path, run_tests: bool = True) -> Path:
+def requirements() -> list[str]:
+    """The reference package's runtime dependencies, as pyproject.toml declares them."""
+    with open(ROOT / "pyproject.toml", "rb") as f:
+        return tomllib.load(f)["project"]["dependencies"]
+
+
+def stage(stage_dir: Path) -> None:
+    """Copy the instructor notebooks and the files their configs name into ``stage_dir``."""
+    shutil.copytree(SOURCE, stage_dir, dirs_exist_ok=True,
+                    ignore=shutil.ignore_patterns("__pycache__", ".ipynb_checkpoints"))
+    shutil.copytree(ROOT / "rotations", stage_dir / "rotations",
+                    ignore=shutil.ignore_patterns("__pycache__", "*.pyc", "*.nbi", "*.nbc"))
+    (stage_dir / "requirements.txt").write_text("\n".join(requirements()) + "\n")
+
+
+def build(name: str, out: Path, run_tests: bool = True, staged: Path | None = None) -> Path:
     """Run otter assign for one assignment; return its output directory."""
-    master = SOURCE / f"{name}.ipynb"
-    if not master.is_file():
-        raise SystemExit(f"no such assignment: {master}")
+    if not (SOURCE / f"{name}.ipynb").is_file():
+        raise SystemExit(f"no such assignment: {SOURCE / (name + '.ipynb')}")
+    if staged is None:
+        with tempfile.TemporaryDirectory(prefix="assign-stage-") as tmp:
+            stage(Path(tmp))
+            return build(name, out, run_tests, Path(tmp))
     dest = out / name
     if dest.exists():
         shutil.rmtree(dest)
     cmd = [sys.executable, "-m", "otter", "assign", "--no-pdfs"]
     if not run_tests:
         cmd.append("--no-run-tests")
-    cmd += [str(master), str(dest)]
-    proc = subprocess.run(cmd, env=grading_env(), capture_output=True, text=True)
+    cmd += [f"{name}.ipynb", str(dest)]
+    proc = subprocess.run(cmd, env=grading_env(), capture_output=True, text=True, cwd=staged)
     if proc.returncode != 0:
         sys.stderr.write(proc.stdout + proc.stderr)
         raise SystemExit(f"otter assign failed for {name} (exit {proc.returncode})")
@@ -81,13 +114,19 @@ def main(argv: list[str] | None = None) -> int:
     names = args.names or available()
     out = args.out.resolve()
     out.mkdir(parents=True, exist_ok=True)
-    for name in names:
-        dest = build(name, out, run_tests=not args.no_run_tests)
-        checked = "" if args.no_run_tests else " (solution graded: full marks)"
-        print(f"{name}: {dest}{checked}")
-        print(f"  student:    {dest / 'student' / (name + '.ipynb')}")
-        print(f"  autograder: {dest / 'autograder' / (name + '-autograder.zip')}")
+    with tempfile.TemporaryDirectory(prefix="assign-stage-") as tmp:
+        stage(Path(tmp))
+        for name in names:
+            dest = build(name, out, run_tests=not args.no_run_tests, staged=Path(tmp))
+            report(name, dest, args.no_run_tests)
     return 0
+
+
+def report(name: str, dest: Path, no_run_tests: bool) -> None:
+    checked = "" if no_run_tests else " (solution graded: full marks)"
+    print(f"{name}: {dest}{checked}")
+    print(f"  student:    {dest / 'student' / (name + '.ipynb')}")
+    print(f"  autograder: {dest / 'autograder' / (name + '-autograder.zip')}")
 
 
 if __name__ == "__main__":
