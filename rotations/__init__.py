@@ -185,13 +185,13 @@ def log_map(R: ArrayLike, *, atol: float = ATOL) -> FloatArray:
     return cast(FloatArray, _K["log_map"](R, atol=atol))
 
 
-def rot_x(angle: ArrayLike) -> FloatArray:
-    """Elementary rotation about X.
+#: The elementary rotations differ only in the axis: one docstring for the three.
+_ELEMENTARY_DOC = """Elementary rotation about {axis}.
 
     Parameters
     ----------
     angle : array_like, shape (...)
-        Angles in radians, ``|angle| < 1e150``; a list gives a batch (``rot_x([0.5])`` is ``(1, 3, 3)``).
+        Angles in radians, ``|angle| < 1e150``; a list is a batch (``rot_{name}([0.5])`` has shape ``(1, 3, 3)``).
 
     Returns
     -------
@@ -206,64 +206,27 @@ def rot_x(angle: ArrayLike) -> FloatArray:
 
     Examples
     --------
-    >>> rot_x(0.0).shape
-    (3, 3)
+    {example}
     """
+
+
+def rot_x(angle: ArrayLike) -> FloatArray:
     return cast(FloatArray, _K["rot_x"](angle))
 
 
 def rot_y(angle: ArrayLike) -> FloatArray:
-    """Elementary rotation about Y.
-
-    Parameters
-    ----------
-    angle : array_like, shape (...)
-        Angles in radians, ``|angle| < 1e150``.
-
-    Returns
-    -------
-    ndarray, shape (..., 3, 3)
-
-    Raises
-    ------
-    ValueError
-        If ``angle`` holds NaN/inf or an entry of magnitude ``>= 1e150``.
-    TypeError
-        If ``angle`` is not real numeric.
-
-    Examples
-    --------
-    >>> rot_y([0.0, 1.0]).shape
-    (2, 3, 3)
-    """
     return cast(FloatArray, _K["rot_y"](angle))
 
 
 def rot_z(angle: ArrayLike) -> FloatArray:
-    """Elementary rotation about Z.
-
-    Parameters
-    ----------
-    angle : array_like, shape (...)
-        Angles in radians, ``|angle| < 1e150``.
-
-    Returns
-    -------
-    ndarray, shape (..., 3, 3)
-
-    Raises
-    ------
-    ValueError
-        If ``angle`` holds NaN/inf or an entry of magnitude ``>= 1e150``.
-    TypeError
-        If ``angle`` is not real numeric.
-
-    Examples
-    --------
-    >>> np.round(rot_z(np.pi / 2) @ [1.0, 0.0, 0.0], 12)
-    array([0., 1., 0.])
-    """
     return cast(FloatArray, _K["rot_z"](angle))
+
+
+rot_x.__doc__ = _ELEMENTARY_DOC.format(axis="X", name="x", example=">>> rot_x(0.0).shape\n    (3, 3)")
+rot_y.__doc__ = _ELEMENTARY_DOC.format(axis="Y", name="y", example=">>> rot_y([0.0, 1.0]).shape\n    (2, 3, 3)")
+rot_z.__doc__ = _ELEMENTARY_DOC.format(
+    axis="Z", name="z", example=">>> np.round(rot_z(np.pi / 2) @ [1.0, 0.0, 0.0], 12)\n    array([0., 1., 0.])"
+)
 
 
 def euler_to_matrix(angles: ArrayLike) -> FloatArray:
