@@ -49,7 +49,7 @@ def as_real(x: object, name: str, trailing: tuple[int, ...]) -> NDArray[np.float
     if type(x) is np.ndarray and x.dtype == _F64:
         arr = x
     else:
-        if isinstance(x, np.ma.MaskedArray):
+        if isinstance(x, np.ma.MaskedArray) or (isinstance(x, (list, tuple)) and any(isinstance(v, np.ma.MaskedArray) for v in x)):
             raise TypeError(f"{name} must not be a masked array (its mask would be ignored); pass x.filled(...) or x.compressed()")
         if isinstance(x, (str, bytes)) or x is None:
             raise TypeError(f"{name} must be a real numeric array, got {type(x).__name__}")

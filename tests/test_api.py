@@ -383,6 +383,12 @@ def test_masked_arrays_are_refused_not_unmasked(name, value):
         getattr(rot, name)(masked)
 
 
+def test_lists_of_masked_arrays_are_refused():
+    rows = [np.ma.masked_array([1.0, 0, 0], mask=[0, 1, 0]), np.ma.masked_array([0, 1.0, 0]), np.ma.masked_array([0, 0, 1.0])]
+    with pytest.raises(TypeError, match=r"^R must not be a masked array"):
+        rot.log_map(rows)
+
+
 def test_python_ints_beyond_int64():
     np.testing.assert_array_equal(rot.exp_map([10**20, 0, 0]), rot.exp_map([1e20, 0.0, 0.0]))
     assert rot.exp_map([[10**20, 0, 0], [0, 0, 0]]).shape == (2, 3, 3)
