@@ -103,6 +103,13 @@ grade: $(STAMP)
 bench: $(STAMP)
 	$(PY) benchmarks/bench.py
 
+# Serve the built book on http://127.0.0.1:8000 (search snippets need HTTP: over file:// the
+# browser blocks the search page from reading the other pages).
+.PHONY: serve
+serve:
+	@test -f _build/html/index.html || { echo "no _build/html: run make book first"; exit 1; }
+	$(PY) -m http.server --bind 127.0.0.1 --directory _build/html 8000
+
 clean:
 	rm -rf _build book/_static/mathjax dist .hypothesis .pytest_cache
 	find . -path ./.venv -prune -o -path ./node_modules -prune -o \

@@ -23,6 +23,8 @@ exclude_patterns:
   - benchmarks
   - scripts
   - README.md
+  - .coord
+  - ".coord/**"
 
 execute:
   execute_notebooks: force   # every build re-runs every notebook
@@ -84,12 +86,21 @@ sphinx:
     mathjax_path: mathjax/tex-mml-chtml.js
     html_static_path:
       - book/_static
+    # Layout and behaviour fixes of the book (book/_static): wide math and outputs scroll inside
+    # their own box; a link in a folded box's title does not throw; search snippets without raw TeX.
+    html_css_files:
+      - book.css
+    html_js_files:
+      - book.js
     # Solutions are shown in the main edition; `make book-student` flips this to true.
     hide_solutions: false
     # The book theme links a few things externally by default; keep the build self-contained.
     html_show_sourcelink: false
     autodoc_typehints: description
     autodoc_member_order: bysource
+    # Show default values as written in the source (GENERATED_DIR), not their repr on the build machine
+    # (an absolute path of whoever built the book).
+    autodoc_preserve_defaults: true
     napoleon_numpy_docstring: true
     napoleon_google_docstring: false
     nb_execution_show_tb: true

@@ -3,10 +3,12 @@
 format: jb-book
 root: book/intro
 parts:
-  - caption: Reading this book
+  - numbered: true
+    caption: Reading this book
     chapters:
       - file: book/01_how_to_use
-  - caption: From the slides
+  - numbered: true
+    caption: From the slides
     chapters:
       - file: book/02_matrix_exponential
       - file: book/03_rotation_matrices
@@ -15,12 +17,14 @@ parts:
       - file: book/06_euler_angles
       - file: book/07_axis_angle
       - file: book/08_quaternions
-  - caption: Verification and reference
+  - numbered: true
+    caption: Verification and reference
     chapters:
       - file: book/09_verified_numerics
       - file: book/10_errata
       - file: book/11_api_reference
       - file: book/12_speed
-  - caption: Teaching
+  - numbered: true
+    caption: Teaching
     chapters:
       - file: book/13_instructors

@@ -7,7 +7,8 @@ gated ``solution-start``/``solution-end`` blocks) from the output.
 Jupyter Book 1 reads one ``_config.yml``; ``--config`` replaces it rather than
 merging. So this script copies the root ``_config.yml``, sets
 ``sphinx.config.hide_solutions: true`` and marks the title, and writes the
-result to the path given (default ``_build/student/_config.yml``). Relative
+result to the path given (default ``_build/student/_config.yml``). The notebooks are not executed
+again: their committed outputs (checked by nbval) are used. Relative
 paths in the config (``html_static_path``, ``mathjax_path``) are resolved by
 Sphinx against the source directory (the repository root), so they still hold;
 ``sphinx.local_extensions`` folders are resolved by Jupyter Book against the
@@ -33,6 +34,12 @@ def student_config(config: dict, out_dir: Path) -> dict:
     sphinx = dict(config.get("sphinx") or {})
     sphinx_config = dict(sphinx.get("config") or {})
     sphinx_config["hide_solutions"] = True
+    # The chapters' committed outputs are what nbval checks against a fresh run and what `make book`
+    # has just executed; the student edition reuses them instead of executing every chapter again,
+    # which halves the time of `make test` (the edition differs only in the solutions left out).
+    execute = dict(config.get("execute") or {})
+    execute["execute_notebooks"] = "off"
+    config["execute"] = execute
     # Jupyter Book resolves local extension folders against the config file's folder: re-point them.
     local = sphinx.get("local_extensions") or {}
     sphinx["local_extensions"] = {
