@@ -1,0 +1,1198 @@
+# GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
+# Derived in rotations/derivations/jacobians.py; printed by rotations/codegen/emit.py.
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 1c4c7d2c6642223b6056c7879338ecab9778f56778535043c8c0c8747b74827f
+"""Generated kernels: left_jacobian, right_jacobian, left_jacobian_inv, right_jacobian_inv, euler_rates_matrix."""
+import math
+
+import numpy as np
+
+from .._jit import jit
+from ..spec import Arg, Finite, NormBelow, Signature
+
+BLOCK = 512
+
+
+@jit
+def left_jacobian(w, J):
+    """J_l = I + a S + b S^2, a = (1 - cos t)/t^2 = 2 K^2 with exp_map's K = sin(t/2)/t, b = (t - sin t)/t^3 = (1 - 2 K cos(t/2))/t^2 (Taylor below t^2 = 1).
+
+    Batch path. Inputs w (n, 3) (rows flattened C-order); outputs J (n, 9), written in place.
+    Derived in ``rotations.derivations.jacobians.left_jacobian_kernel``.
+    """
+    rows = w.shape[0]
+    w_b = np.empty((3, BLOCK))
+    J_b = np.empty((9, BLOCK))
+    n0_p_b = np.empty(BLOCK)
+    n1_p_b = np.empty(BLOCK)
+    n2_p_b = np.empty(BLOCK)
+    ns0_s_b = np.empty(BLOCK)
+    ns1_s_b = np.empty(BLOCK)
+    t2_b = np.empty(BLOCK)
+    _c1_b = np.empty(BLOCK, np.bool_)
+    t2_g_b = np.empty(BLOCK)
+    t_r_b = np.empty(BLOCK)
+    h_b = np.empty(BLOCK)
+    s0_b = np.empty(BLOCK)
+    c0_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                w_b[col, j] = w[i, col]
+        for j in range(block):
+            w0 = w_b[0, j]
+            w1 = w_b[1, j]
+            w2 = w_b[2, j]
+            n0_p = w0*w0
+            n0_p_b[j] = n0_p
+            n1_p = w1*w1
+            n1_p_b[j] = n1_p
+            n2_p = w2*w2
+            n2_p_b[j] = n2_p
+            ns0_s = n0_p + n1_p
+            ns0_s_b[j] = ns0_s
+            ns1_s = n2_p + ns0_s
+            ns1_s_b[j] = ns1_s
+            t2 = ns1_s
+            t2_b[j] = t2
+            _c1 = (t2 < 1/100000000)
+            _c1_b[j] = _c1
+            t2_g_then = 1
+            t2_g_else = ns1_s
+            t2_g = t2_g_then if _c1 else t2_g_else
+            t2_g_b[j] = t2_g
+            t_r = math.sqrt(t2_g)
+            t_r_b[j] = t_r
+            h = (1/2)*t_r
+            h_b[j] = h
+        for j in range(block):
+            h = h_b[j]
+            s0 = math.sin(h)
+            s0_b[j] = s0
+            c0 = math.cos(h)
+            c0_b[j] = c0
+        for j in range(block):
+            w0 = w_b[0, j]
+            w1 = w_b[1, j]
+            w2 = w_b[2, j]
+            n0_p = n0_p_b[j]
+            n1_p = n1_p_b[j]
+            n2_p = n2_p_b[j]
+            ns0_s = ns0_s_b[j]
+            ns1_s = ns1_s_b[j]
+            t2 = t2_b[j]
+            _c1 = _c1_b[j]
+            t2_g = t2_g_b[j]
+            t_r = t_r_b[j]
+            s0 = s0_b[j]
+            c0 = c0_b[j]
+            n0_c = 134217729.0*w0
+            n0_d = n0_c - w0
+            n0_ah = n0_c - n0_d
+            n0_al = -n0_ah + w0
+            n0_m1 = n0_ah*n0_ah
+            n0_e1 = n0_m1 - n0_p
+            n0_m2 = 2*n0_ah*n0_al
+            n0_e2 = n0_e1 + n0_m2
+            n0_m3 = n0_al*n0_al
+            n0_e = n0_e2 + n0_m3
+            n1_c = 134217729.0*w1
+            n1_d = n1_c - w1
+            n1_ah = n1_c - n1_d
+            n1_al = -n1_ah + w1
+            n1_m1 = n1_ah*n1_ah
+            n1_e1 = n1_m1 - n1_p
+            n1_m2 = 2*n1_ah*n1_al
+            n1_e2 = n1_e1 + n1_m2
+            n1_m3 = n1_al*n1_al
+            n1_e = n1_e2 + n1_m3
+            n2_c = 134217729.0*w2
+            n2_d = n2_c - w2
+            n2_ah = n2_c - n2_d
+            n2_al = -n2_ah + w2
+            n2_m1 = n2_ah*n2_ah
+            n2_e1 = n2_m1 - n2_p
+            n2_m2 = 2*n2_ah*n2_al
+            n2_e2 = n2_e1 + n2_m2
+            n2_m3 = n2_al*n2_al
+            n2_e = n2_e2 + n2_m3
+            ns0_bb = -n0_p + ns0_s
+            ns0_t1 = -ns0_bb + ns0_s
+            ns0_t2 = n0_p - ns0_t1
+            ns0_t3 = n1_p - ns0_bb
+            ns0_e = ns0_t2 + ns0_t3
+            ns1_bb = -ns0_s + ns1_s
+            ns1_t1 = -ns1_bb + ns1_s
+            ns1_t2 = ns0_s - ns1_t1
+            ns1_t3 = n2_p - ns1_bb
+            ns1_e = ns1_t2 + ns1_t3
+            n_l0 = n0_e + n1_e
+            n_l1 = n2_e + n_l0
+            n_l2 = n_l1 + ns0_e
+            n_lo = n_l2 + ns1_e
+            t2_lg_then = 0
+            t2_lg_else = n_lo
+            t2_lg = t2_lg_then if _c1 else t2_lg_else
+            tq_c = 134217729.0*t_r
+            tq_d = -t_r + tq_c
+            tq_ah = tq_c - tq_d
+            tq_al = t_r - tq_ah
+            tq_p = t_r*t_r
+            tq_m1 = tq_ah*tq_ah
+            tq_e1 = tq_m1 - tq_p
+            tq_m2 = 2*tq_ah*tq_al
+            tq_e2 = tq_e1 + tq_m2
+            tq_m3 = tq_al*tq_al
+            tq_e = tq_e2 + tq_m3
+            t_d1 = t2_g - tq_p
+            t_d2 = t_d1 - tq_e
+            t_d3 = t2_lg + t_d2
+            t_rl = (1/2)*t_d3/t_r
+            h_lo = (1/2)*t_rl
+            s1 = c0*h_lo + s0
+            c1 = c0 - h_lo*s0
+            _c2 = (t2 < 1/100000000)
+            K_then = 1/2 - 1/48*t2
+            C_then = 1 - 1/8*t2
+            K_else = (-s0*t_rl/t_r + s1)/t_r
+            C_else = c1
+            K = K_then if _c2 else K_else
+            C = C_then if _c2 else C_else
+            a = 2*K*K
+            _c3 = (t2 < 1)
+            t2_e = 1 if _c3 else t2
+            b_then = t2*(t2*(t2*(t2*(t2*(t2*(t2*((1/121645100408832000)*t2 - 1/355687428096000) + 1/1307674368000) - 1/6227020800) + 1/39916800) - 1/362880) + 1/5040) - 1/120) + 1/6
+            b_else = (-2*C*K + 1)/t2_e
+            b = b_then if _c3 else b_else
+            _2 = w1*w1
+            _3 = w2*w2
+            _4 = a*w2
+            _5 = a*w1
+            _6 = b*w0
+            _7 = w0*w0
+            _8 = a*w0
+            J_b[0, j] = b*(-_2 - _3) + 1
+            J_b[1, j] = -_4 + b*w0*w1
+            J_b[2, j] = _5 + _6*w2
+            J_b[3, j] = _4 + _6*w1
+            J_b[4, j] = b*(-_3 - _7) + 1
+            J_b[5, j] = -_8 + b*w1*w2
+            J_b[6, j] = -_5 + b*w0*w2
+            J_b[7, j] = _8 + b*w1*w2
+            J_b[8, j] = b*(-_2 - _7) + 1
+        for j in range(block):
+            i = lo + j
+            for col in range(9):
+                J[i, col] = J_b[col, j]
+
+
+def left_jacobian_scalar(w0, w1, w2):
+    """J_l = I + a S + b S^2, a = (1 - cos t)/t^2 = 2 K^2 with exp_map's K = sin(t/2)/t, b = (t - sin t)/t^3 = (1 - 2 K cos(t/2))/t^2 (Taylor below t^2 = 1). Single-input path (floats in, one tuple of floats per output)."""
+    n0_c = 134217729.0*w0
+    n0_d = n0_c - w0
+    n0_ah = n0_c - n0_d
+    n0_al = -n0_ah + w0
+    n0_p = w0*w0
+    n0_m1 = n0_ah*n0_ah
+    n0_e1 = n0_m1 - n0_p
+    n0_m2 = 2*n0_ah*n0_al
+    n0_e2 = n0_e1 + n0_m2
+    n0_m3 = n0_al*n0_al
+    n0_e = n0_e2 + n0_m3
+    n1_c = 134217729.0*w1
+    n1_d = n1_c - w1
+    n1_ah = n1_c - n1_d
+    n1_al = -n1_ah + w1
+    n1_p = w1*w1
+    n1_m1 = n1_ah*n1_ah
+    n1_e1 = n1_m1 - n1_p
+    n1_m2 = 2*n1_ah*n1_al
+    n1_e2 = n1_e1 + n1_m2
+    n1_m3 = n1_al*n1_al
+    n1_e = n1_e2 + n1_m3
+    n2_c = 134217729.0*w2
+    n2_d = n2_c - w2
+    n2_ah = n2_c - n2_d
+    n2_al = -n2_ah + w2
+    n2_p = w2*w2
+    n2_m1 = n2_ah*n2_ah
+    n2_e1 = n2_m1 - n2_p
+    n2_m2 = 2*n2_ah*n2_al
+    n2_e2 = n2_e1 + n2_m2
+    n2_m3 = n2_al*n2_al
+    n2_e = n2_e2 + n2_m3
+    ns0_s = n0_p + n1_p
+    ns0_bb = -n0_p + ns0_s
+    ns0_t1 = -ns0_bb + ns0_s
+    ns0_t2 = n0_p - ns0_t1
+    ns0_t3 = n1_p - ns0_bb
+    ns0_e = ns0_t2 + ns0_t3
+    ns1_s = n2_p + ns0_s
+    ns1_bb = -ns0_s + ns1_s
+    ns1_t1 = -ns1_bb + ns1_s
+    ns1_t2 = ns0_s - ns1_t1
+    ns1_t3 = n2_p - ns1_bb
+    ns1_e = ns1_t2 + ns1_t3
+    n_l0 = n0_e + n1_e
+    n_l1 = n2_e + n_l0
+    n_l2 = n_l1 + ns0_e
+    n_lo = n_l2 + ns1_e
+    t2 = ns1_s
+    if (t2 < 1/100000000):
+        t2_g = 1
+        t2_lg = 0
+    else:
+        t2_g = ns1_s
+        t2_lg = n_lo
+    t_r = math.sqrt(t2_g)
+    tq_c = 134217729.0*t_r
+    tq_d = -t_r + tq_c
+    tq_ah = tq_c - tq_d
+    tq_al = t_r - tq_ah
+    tq_p = t_r*t_r
+    tq_m1 = tq_ah*tq_ah
+    tq_e1 = tq_m1 - tq_p
+    tq_m2 = 2*tq_ah*tq_al
+    tq_e2 = tq_e1 + tq_m2
+    tq_m3 = tq_al*tq_al
+    tq_e = tq_e2 + tq_m3
+    t_d1 = t2_g - tq_p
+    t_d2 = t_d1 - tq_e
+    t_d3 = t2_lg + t_d2
+    t_rl = (1/2)*t_d3/t_r
+    h = (1/2)*t_r
+    h_lo = (1/2)*t_rl
+    s0 = math.sin(h)
+    c0 = math.cos(h)
+    s1 = c0*h_lo + s0
+    c1 = c0 - h_lo*s0
+    if (t2 < 1/100000000):
+        K = 1/2 - 1/48*t2
+        C = 1 - 1/8*t2
+    else:
+        K = (-s0*t_rl/t_r + s1)/t_r
+        C = c1
+    a = 2*K*K
+    if (t2 < 1):
+        b = t2*(t2*(t2*(t2*(t2*(t2*(t2*((1/121645100408832000)*t2 - 1/355687428096000) + 1/1307674368000) - 1/6227020800) + 1/39916800) - 1/362880) + 1/5040) - 1/120) + 1/6
+    else:
+        b = (-2*C*K + 1)/t2
+    _2 = w1*w1
+    _3 = w2*w2
+    _4 = a*w2
+    _5 = a*w1
+    _6 = b*w0
+    _7 = w0*w0
+    _8 = a*w0
+    return (b*(-_2 - _3) + 1, -_4 + b*w0*w1, _5 + _6*w2, _4 + _6*w1, b*(-_3 - _7) + 1, -_8 + b*w1*w2, -_5 + b*w0*w2, _8 + b*w1*w2, b*(-_2 - _7) + 1),
+
+
+
+@jit
+def right_jacobian(w, J):
+    """J_r = I - a S + b S^2, a = (1 - cos t)/t^2 = 2 K^2 with exp_map's K = sin(t/2)/t, b = (t - sin t)/t^3 = (1 - 2 K cos(t/2))/t^2 (Taylor below t^2 = 1).
+
+    Batch path. Inputs w (n, 3) (rows flattened C-order); outputs J (n, 9), written in place.
+    Derived in ``rotations.derivations.jacobians.right_jacobian_kernel``.
+    """
+    rows = w.shape[0]
+    w_b = np.empty((3, BLOCK))
+    J_b = np.empty((9, BLOCK))
+    n0_p_b = np.empty(BLOCK)
+    n1_p_b = np.empty(BLOCK)
+    n2_p_b = np.empty(BLOCK)
+    ns0_s_b = np.empty(BLOCK)
+    ns1_s_b = np.empty(BLOCK)
+    t2_b = np.empty(BLOCK)
+    _c1_b = np.empty(BLOCK, np.bool_)
+    t2_g_b = np.empty(BLOCK)
+    t_r_b = np.empty(BLOCK)
+    h_b = np.empty(BLOCK)
+    s0_b = np.empty(BLOCK)
+    c0_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                w_b[col, j] = w[i, col]
+        for j in range(block):
+            w0 = w_b[0, j]
+            w1 = w_b[1, j]
+            w2 = w_b[2, j]
+            n0_p = w0*w0
+            n0_p_b[j] = n0_p
+            n1_p = w1*w1
+            n1_p_b[j] = n1_p
+            n2_p = w2*w2
+            n2_p_b[j] = n2_p
+            ns0_s = n0_p + n1_p
+            ns0_s_b[j] = ns0_s
+            ns1_s = n2_p + ns0_s
+            ns1_s_b[j] = ns1_s
+            t2 = ns1_s
+            t2_b[j] = t2
+            _c1 = (t2 < 1/100000000)
+            _c1_b[j] = _c1
+            t2_g_then = 1
+            t2_g_else = ns1_s
+            t2_g = t2_g_then if _c1 else t2_g_else
+            t2_g_b[j] = t2_g
+            t_r = math.sqrt(t2_g)
+            t_r_b[j] = t_r
+            h = (1/2)*t_r
+            h_b[j] = h
+        for j in range(block):
+            h = h_b[j]
+            s0 = math.sin(h)
+            s0_b[j] = s0
+            c0 = math.cos(h)
+            c0_b[j] = c0
+        for j in range(block):
+            w0 = w_b[0, j]
+            w1 = w_b[1, j]
+            w2 = w_b[2, j]
+            n0_p = n0_p_b[j]
+            n1_p = n1_p_b[j]
+            n2_p = n2_p_b[j]
+            ns0_s = ns0_s_b[j]
+            ns1_s = ns1_s_b[j]
+            t2 = t2_b[j]
+            _c1 = _c1_b[j]
+            t2_g = t2_g_b[j]
+            t_r = t_r_b[j]
+            s0 = s0_b[j]
+            c0 = c0_b[j]
+            n0_c = 134217729.0*w0
+            n0_d = n0_c - w0
+            n0_ah = n0_c - n0_d
+            n0_al = -n0_ah + w0
+            n0_m1 = n0_ah*n0_ah
+            n0_e1 = n0_m1 - n0_p
+            n0_m2 = 2*n0_ah*n0_al
+            n0_e2 = n0_e1 + n0_m2
+            n0_m3 = n0_al*n0_al
+            n0_e = n0_e2 + n0_m3
+            n1_c = 134217729.0*w1
+            n1_d = n1_c - w1
+            n1_ah = n1_c - n1_d
+            n1_al = -n1_ah + w1
+            n1_m1 = n1_ah*n1_ah
+            n1_e1 = n1_m1 - n1_p
+            n1_m2 = 2*n1_ah*n1_al
+            n1_e2 = n1_e1 + n1_m2
+            n1_m3 = n1_al*n1_al
+            n1_e = n1_e2 + n1_m3
+            n2_c = 134217729.0*w2
+            n2_d = n2_c - w2
+            n2_ah = n2_c - n2_d
+            n2_al = -n2_ah + w2
+            n2_m1 = n2_ah*n2_ah
+            n2_e1 = n2_m1 - n2_p
+            n2_m2 = 2*n2_ah*n2_al
+            n2_e2 = n2_e1 + n2_m2
+            n2_m3 = n2_al*n2_al
+            n2_e = n2_e2 + n2_m3
+            ns0_bb = -n0_p + ns0_s
+            ns0_t1 = -ns0_bb + ns0_s
+            ns0_t2 = n0_p - ns0_t1
+            ns0_t3 = n1_p - ns0_bb
+            ns0_e = ns0_t2 + ns0_t3
+            ns1_bb = -ns0_s + ns1_s
+            ns1_t1 = -ns1_bb + ns1_s
+            ns1_t2 = ns0_s - ns1_t1
+            ns1_t3 = n2_p - ns1_bb
+            ns1_e = ns1_t2 + ns1_t3
+            n_l0 = n0_e + n1_e
+            n_l1 = n2_e + n_l0
+            n_l2 = n_l1 + ns0_e
+            n_lo = n_l2 + ns1_e
+            t2_lg_then = 0
+            t2_lg_else = n_lo
+            t2_lg = t2_lg_then if _c1 else t2_lg_else
+            tq_c = 134217729.0*t_r
+            tq_d = -t_r + tq_c
+            tq_ah = tq_c - tq_d
+            tq_al = t_r - tq_ah
+            tq_p = t_r*t_r
+            tq_m1 = tq_ah*tq_ah
+            tq_e1 = tq_m1 - tq_p
+            tq_m2 = 2*tq_ah*tq_al
+            tq_e2 = tq_e1 + tq_m2
+            tq_m3 = tq_al*tq_al
+            tq_e = tq_e2 + tq_m3
+            t_d1 = t2_g - tq_p
+            t_d2 = t_d1 - tq_e
+            t_d3 = t2_lg + t_d2
+            t_rl = (1/2)*t_d3/t_r
+            h_lo = (1/2)*t_rl
+            s1 = c0*h_lo + s0
+            c1 = c0 - h_lo*s0
+            _c2 = (t2 < 1/100000000)
+            K_then = 1/2 - 1/48*t2
+            C_then = 1 - 1/8*t2
+            K_else = (-s0*t_rl/t_r + s1)/t_r
+            C_else = c1
+            K = K_then if _c2 else K_else
+            C = C_then if _c2 else C_else
+            a = 2*K*K
+            _c3 = (t2 < 1)
+            t2_e = 1 if _c3 else t2
+            b_then = t2*(t2*(t2*(t2*(t2*(t2*(t2*((1/121645100408832000)*t2 - 1/355687428096000) + 1/1307674368000) - 1/6227020800) + 1/39916800) - 1/362880) + 1/5040) - 1/120) + 1/6
+            b_else = (-2*C*K + 1)/t2_e
+            b = b_then if _c3 else b_else
+            _2 = w1*w1
+            _3 = w2*w2
+            _4 = a*w2
+            _5 = b*w0
+            _6 = a*w1
+            _7 = w0*w0
+            _8 = a*w0
+            J_b[0, j] = b*(-_2 - _3) + 1
+            J_b[1, j] = _4 + _5*w1
+            J_b[2, j] = -_6 + b*w0*w2
+            J_b[3, j] = -_4 + b*w0*w1
+            J_b[4, j] = b*(-_3 - _7) + 1
+            J_b[5, j] = _8 + b*w1*w2
+            J_b[6, j] = _5*w2 + _6
+            J_b[7, j] = -_8 + b*w1*w2
+            J_b[8, j] = b*(-_2 - _7) + 1
+        for j in range(block):
+            i = lo + j
+            for col in range(9):
+                J[i, col] = J_b[col, j]
+
+
+def right_jacobian_scalar(w0, w1, w2):
+    """J_r = I - a S + b S^2, a = (1 - cos t)/t^2 = 2 K^2 with exp_map's K = sin(t/2)/t, b = (t - sin t)/t^3 = (1 - 2 K cos(t/2))/t^2 (Taylor below t^2 = 1). Single-input path (floats in, one tuple of floats per output)."""
+    n0_c = 134217729.0*w0
+    n0_d = n0_c - w0
+    n0_ah = n0_c - n0_d
+    n0_al = -n0_ah + w0
+    n0_p = w0*w0
+    n0_m1 = n0_ah*n0_ah
+    n0_e1 = n0_m1 - n0_p
+    n0_m2 = 2*n0_ah*n0_al
+    n0_e2 = n0_e1 + n0_m2
+    n0_m3 = n0_al*n0_al
+    n0_e = n0_e2 + n0_m3
+    n1_c = 134217729.0*w1
+    n1_d = n1_c - w1
+    n1_ah = n1_c - n1_d
+    n1_al = -n1_ah + w1
+    n1_p = w1*w1
+    n1_m1 = n1_ah*n1_ah
+    n1_e1 = n1_m1 - n1_p
+    n1_m2 = 2*n1_ah*n1_al
+    n1_e2 = n1_e1 + n1_m2
+    n1_m3 = n1_al*n1_al
+    n1_e = n1_e2 + n1_m3
+    n2_c = 134217729.0*w2
+    n2_d = n2_c - w2
+    n2_ah = n2_c - n2_d
+    n2_al = -n2_ah + w2
+    n2_p = w2*w2
+    n2_m1 = n2_ah*n2_ah
+    n2_e1 = n2_m1 - n2_p
+    n2_m2 = 2*n2_ah*n2_al
+    n2_e2 = n2_e1 + n2_m2
+    n2_m3 = n2_al*n2_al
+    n2_e = n2_e2 + n2_m3
+    ns0_s = n0_p + n1_p
+    ns0_bb = -n0_p + ns0_s
+    ns0_t1 = -ns0_bb + ns0_s
+    ns0_t2 = n0_p - ns0_t1
+    ns0_t3 = n1_p - ns0_bb
+    ns0_e = ns0_t2 + ns0_t3
+    ns1_s = n2_p + ns0_s
+    ns1_bb = -ns0_s + ns1_s
+    ns1_t1 = -ns1_bb + ns1_s
+    ns1_t2 = ns0_s - ns1_t1
+    ns1_t3 = n2_p - ns1_bb
+    ns1_e = ns1_t2 + ns1_t3
+    n_l0 = n0_e + n1_e
+    n_l1 = n2_e + n_l0
+    n_l2 = n_l1 + ns0_e
+    n_lo = n_l2 + ns1_e
+    t2 = ns1_s
+    if (t2 < 1/100000000):
+        t2_g = 1
+        t2_lg = 0
+    else:
+        t2_g = ns1_s
+        t2_lg = n_lo
+    t_r = math.sqrt(t2_g)
+    tq_c = 134217729.0*t_r
+    tq_d = -t_r + tq_c
+    tq_ah = tq_c - tq_d
+    tq_al = t_r - tq_ah
+    tq_p = t_r*t_r
+    tq_m1 = tq_ah*tq_ah
+    tq_e1 = tq_m1 - tq_p
+    tq_m2 = 2*tq_ah*tq_al
+    tq_e2 = tq_e1 + tq_m2
+    tq_m3 = tq_al*tq_al
+    tq_e = tq_e2 + tq_m3
+    t_d1 = t2_g - tq_p
+    t_d2 = t_d1 - tq_e
+    t_d3 = t2_lg + t_d2
+    t_rl = (1/2)*t_d3/t_r
+    h = (1/2)*t_r
+    h_lo = (1/2)*t_rl
+    s0 = math.sin(h)
+    c0 = math.cos(h)
+    s1 = c0*h_lo + s0
+    c1 = c0 - h_lo*s0
+    if (t2 < 1/100000000):
+        K = 1/2 - 1/48*t2
+        C = 1 - 1/8*t2
+    else:
+        K = (-s0*t_rl/t_r + s1)/t_r
+        C = c1
+    a = 2*K*K
+    if (t2 < 1):
+        b = t2*(t2*(t2*(t2*(t2*(t2*(t2*((1/121645100408832000)*t2 - 1/355687428096000) + 1/1307674368000) - 1/6227020800) + 1/39916800) - 1/362880) + 1/5040) - 1/120) + 1/6
+    else:
+        b = (-2*C*K + 1)/t2
+    _2 = w1*w1
+    _3 = w2*w2
+    _4 = a*w2
+    _5 = b*w0
+    _6 = a*w1
+    _7 = w0*w0
+    _8 = a*w0
+    return (b*(-_2 - _3) + 1, _4 + _5*w1, -_6 + b*w0*w2, -_4 + b*w0*w1, b*(-_3 - _7) + 1, _8 + b*w1*w2, _5*w2 + _6, -_8 + b*w1*w2, b*(-_2 - _7) + 1),
+
+
+
+@jit
+def left_jacobian_inv(w, J):
+    """J_l^-1 = I - S/2 + c S^2, c = (1 - (t/2) cot(t/2))/t^2 = (2K - cos(t/2))/(2K t^2) with exp_map's K = sin(t/2)/t (Taylor below t^2 = 1); |w| < 2 pi.
+
+    Batch path. Inputs w (n, 3) (rows flattened C-order); outputs J (n, 9), written in place.
+    Derived in ``rotations.derivations.jacobians.left_jacobian_inv_kernel``.
+    """
+    rows = w.shape[0]
+    w_b = np.empty((3, BLOCK))
+    J_b = np.empty((9, BLOCK))
+    n0_p_b = np.empty(BLOCK)
+    n1_p_b = np.empty(BLOCK)
+    n2_p_b = np.empty(BLOCK)
+    ns0_s_b = np.empty(BLOCK)
+    ns1_s_b = np.empty(BLOCK)
+    t2_b = np.empty(BLOCK)
+    _c1_b = np.empty(BLOCK, np.bool_)
+    t2_g_b = np.empty(BLOCK)
+    t_r_b = np.empty(BLOCK)
+    h_b = np.empty(BLOCK)
+    s0_b = np.empty(BLOCK)
+    c0_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                w_b[col, j] = w[i, col]
+        for j in range(block):
+            w0 = w_b[0, j]
+            w1 = w_b[1, j]
+            w2 = w_b[2, j]
+            n0_p = w0*w0
+            n0_p_b[j] = n0_p
+            n1_p = w1*w1
+            n1_p_b[j] = n1_p
+            n2_p = w2*w2
+            n2_p_b[j] = n2_p
+            ns0_s = n0_p + n1_p
+            ns0_s_b[j] = ns0_s
+            ns1_s = n2_p + ns0_s
+            ns1_s_b[j] = ns1_s
+            t2 = ns1_s
+            t2_b[j] = t2
+            _c1 = (t2 < 1/100000000)
+            _c1_b[j] = _c1
+            t2_g_then = 1
+            t2_g_else = ns1_s
+            t2_g = t2_g_then if _c1 else t2_g_else
+            t2_g_b[j] = t2_g
+            t_r = math.sqrt(t2_g)
+            t_r_b[j] = t_r
+            h = (1/2)*t_r
+            h_b[j] = h
+        for j in range(block):
+            h = h_b[j]
+            s0 = math.sin(h)
+            s0_b[j] = s0
+            c0 = math.cos(h)
+            c0_b[j] = c0
+        for j in range(block):
+            w0 = w_b[0, j]
+            w1 = w_b[1, j]
+            w2 = w_b[2, j]
+            n0_p = n0_p_b[j]
+            n1_p = n1_p_b[j]
+            n2_p = n2_p_b[j]
+            ns0_s = ns0_s_b[j]
+            ns1_s = ns1_s_b[j]
+            t2 = t2_b[j]
+            _c1 = _c1_b[j]
+            t2_g = t2_g_b[j]
+            t_r = t_r_b[j]
+            s0 = s0_b[j]
+            c0 = c0_b[j]
+            n0_c = 134217729.0*w0
+            n0_d = n0_c - w0
+            n0_ah = n0_c - n0_d
+            n0_al = -n0_ah + w0
+            n0_m1 = n0_ah*n0_ah
+            n0_e1 = n0_m1 - n0_p
+            n0_m2 = 2*n0_ah*n0_al
+            n0_e2 = n0_e1 + n0_m2
+            n0_m3 = n0_al*n0_al
+            n0_e = n0_e2 + n0_m3
+            n1_c = 134217729.0*w1
+            n1_d = n1_c - w1
+            n1_ah = n1_c - n1_d
+            n1_al = -n1_ah + w1
+            n1_m1 = n1_ah*n1_ah
+            n1_e1 = n1_m1 - n1_p
+            n1_m2 = 2*n1_ah*n1_al
+            n1_e2 = n1_e1 + n1_m2
+            n1_m3 = n1_al*n1_al
+            n1_e = n1_e2 + n1_m3
+            n2_c = 134217729.0*w2
+            n2_d = n2_c - w2
+            n2_ah = n2_c - n2_d
+            n2_al = -n2_ah + w2
+            n2_m1 = n2_ah*n2_ah
+            n2_e1 = n2_m1 - n2_p
+            n2_m2 = 2*n2_ah*n2_al
+            n2_e2 = n2_e1 + n2_m2
+            n2_m3 = n2_al*n2_al
+            n2_e = n2_e2 + n2_m3
+            ns0_bb = -n0_p + ns0_s
+            ns0_t1 = -ns0_bb + ns0_s
+            ns0_t2 = n0_p - ns0_t1
+            ns0_t3 = n1_p - ns0_bb
+            ns0_e = ns0_t2 + ns0_t3
+            ns1_bb = -ns0_s + ns1_s
+            ns1_t1 = -ns1_bb + ns1_s
+            ns1_t2 = ns0_s - ns1_t1
+            ns1_t3 = n2_p - ns1_bb
+            ns1_e = ns1_t2 + ns1_t3
+            n_l0 = n0_e + n1_e
+            n_l1 = n2_e + n_l0
+            n_l2 = n_l1 + ns0_e
+            n_lo = n_l2 + ns1_e
+            t2_lg_then = 0
+            t2_lg_else = n_lo
+            t2_lg = t2_lg_then if _c1 else t2_lg_else
+            tq_c = 134217729.0*t_r
+            tq_d = -t_r + tq_c
+            tq_ah = tq_c - tq_d
+            tq_al = t_r - tq_ah
+            tq_p = t_r*t_r
+            tq_m1 = tq_ah*tq_ah
+            tq_e1 = tq_m1 - tq_p
+            tq_m2 = 2*tq_ah*tq_al
+            tq_e2 = tq_e1 + tq_m2
+            tq_m3 = tq_al*tq_al
+            tq_e = tq_e2 + tq_m3
+            t_d1 = t2_g - tq_p
+            t_d2 = t_d1 - tq_e
+            t_d3 = t2_lg + t_d2
+            t_rl = (1/2)*t_d3/t_r
+            h_lo = (1/2)*t_rl
+            s1 = c0*h_lo + s0
+            c1 = c0 - h_lo*s0
+            _c2 = (t2 < 1/100000000)
+            K_then = 1/2 - 1/48*t2
+            C_then = 1 - 1/8*t2
+            K_else = (-s0*t_rl/t_r + s1)/t_r
+            C_else = c1
+            K = K_then if _c2 else K_else
+            C = C_then if _c2 else C_else
+            _c3 = (t2 < 1)
+            t2_e = 1 if _c3 else t2
+            c_then = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*((77683/14101100039391805440000)*t2 + 174611/802857662698291200000) + 43867/5109094217170944000) + 3617/10670622842880000) + 1/74724249600) + 691/1307674368000) + 1/47900160) + 1/1209600) + 1/30240) + 1/720) + 1/12
+            c_else = (1/2)*(-C + 2*K)/(K*t2_e)
+            c = c_then if _c3 else c_else
+            _2 = w1*w1
+            _3 = w2*w2
+            _4 = (1/2)*w2
+            _5 = c*w0
+            _6 = _5*w1
+            _7 = (1/2)*w1
+            _8 = _5*w2
+            _9 = w0*w0
+            _10 = (1/2)*w0
+            _11 = c*w1*w2
+            J_b[0, j] = c*(-_2 - _3) + 1
+            J_b[1, j] = _4 + _6
+            J_b[2, j] = -_7 + _8
+            J_b[3, j] = -_4 + _6
+            J_b[4, j] = c*(-_3 - _9) + 1
+            J_b[5, j] = _10 + _11
+            J_b[6, j] = _7 + _8
+            J_b[7, j] = -_10 + _11
+            J_b[8, j] = c*(-_2 - _9) + 1
+        for j in range(block):
+            i = lo + j
+            for col in range(9):
+                J[i, col] = J_b[col, j]
+
+
+def left_jacobian_inv_scalar(w0, w1, w2):
+    """J_l^-1 = I - S/2 + c S^2, c = (1 - (t/2) cot(t/2))/t^2 = (2K - cos(t/2))/(2K t^2) with exp_map's K = sin(t/2)/t (Taylor below t^2 = 1); |w| < 2 pi. Single-input path (floats in, one tuple of floats per output)."""
+    n0_c = 134217729.0*w0
+    n0_d = n0_c - w0
+    n0_ah = n0_c - n0_d
+    n0_al = -n0_ah + w0
+    n0_p = w0*w0
+    n0_m1 = n0_ah*n0_ah
+    n0_e1 = n0_m1 - n0_p
+    n0_m2 = 2*n0_ah*n0_al
+    n0_e2 = n0_e1 + n0_m2
+    n0_m3 = n0_al*n0_al
+    n0_e = n0_e2 + n0_m3
+    n1_c = 134217729.0*w1
+    n1_d = n1_c - w1
+    n1_ah = n1_c - n1_d
+    n1_al = -n1_ah + w1
+    n1_p = w1*w1
+    n1_m1 = n1_ah*n1_ah
+    n1_e1 = n1_m1 - n1_p
+    n1_m2 = 2*n1_ah*n1_al
+    n1_e2 = n1_e1 + n1_m2
+    n1_m3 = n1_al*n1_al
+    n1_e = n1_e2 + n1_m3
+    n2_c = 134217729.0*w2
+    n2_d = n2_c - w2
+    n2_ah = n2_c - n2_d
+    n2_al = -n2_ah + w2
+    n2_p = w2*w2
+    n2_m1 = n2_ah*n2_ah
+    n2_e1 = n2_m1 - n2_p
+    n2_m2 = 2*n2_ah*n2_al
+    n2_e2 = n2_e1 + n2_m2
+    n2_m3 = n2_al*n2_al
+    n2_e = n2_e2 + n2_m3
+    ns0_s = n0_p + n1_p
+    ns0_bb = -n0_p + ns0_s
+    ns0_t1 = -ns0_bb + ns0_s
+    ns0_t2 = n0_p - ns0_t1
+    ns0_t3 = n1_p - ns0_bb
+    ns0_e = ns0_t2 + ns0_t3
+    ns1_s = n2_p + ns0_s
+    ns1_bb = -ns0_s + ns1_s
+    ns1_t1 = -ns1_bb + ns1_s
+    ns1_t2 = ns0_s - ns1_t1
+    ns1_t3 = n2_p - ns1_bb
+    ns1_e = ns1_t2 + ns1_t3
+    n_l0 = n0_e + n1_e
+    n_l1 = n2_e + n_l0
+    n_l2 = n_l1 + ns0_e
+    n_lo = n_l2 + ns1_e
+    t2 = ns1_s
+    if (t2 < 1/100000000):
+        t2_g = 1
+        t2_lg = 0
+    else:
+        t2_g = ns1_s
+        t2_lg = n_lo
+    t_r = math.sqrt(t2_g)
+    tq_c = 134217729.0*t_r
+    tq_d = -t_r + tq_c
+    tq_ah = tq_c - tq_d
+    tq_al = t_r - tq_ah
+    tq_p = t_r*t_r
+    tq_m1 = tq_ah*tq_ah
+    tq_e1 = tq_m1 - tq_p
+    tq_m2 = 2*tq_ah*tq_al
+    tq_e2 = tq_e1 + tq_m2
+    tq_m3 = tq_al*tq_al
+    tq_e = tq_e2 + tq_m3
+    t_d1 = t2_g - tq_p
+    t_d2 = t_d1 - tq_e
+    t_d3 = t2_lg + t_d2
+    t_rl = (1/2)*t_d3/t_r
+    h = (1/2)*t_r
+    h_lo = (1/2)*t_rl
+    s0 = math.sin(h)
+    c0 = math.cos(h)
+    s1 = c0*h_lo + s0
+    c1 = c0 - h_lo*s0
+    if (t2 < 1/100000000):
+        K = 1/2 - 1/48*t2
+        C = 1 - 1/8*t2
+    else:
+        K = (-s0*t_rl/t_r + s1)/t_r
+        C = c1
+    if (t2 < 1):
+        c = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*((77683/14101100039391805440000)*t2 + 174611/802857662698291200000) + 43867/5109094217170944000) + 3617/10670622842880000) + 1/74724249600) + 691/1307674368000) + 1/47900160) + 1/1209600) + 1/30240) + 1/720) + 1/12
+    else:
+        c = (1/2)*(-C + 2*K)/(K*t2)
+    _2 = w1*w1
+    _3 = w2*w2
+    _4 = (1/2)*w2
+    _5 = c*w0
+    _6 = _5*w1
+    _7 = (1/2)*w1
+    _8 = _5*w2
+    _9 = w0*w0
+    _10 = (1/2)*w0
+    _11 = c*w1*w2
+    return (c*(-_2 - _3) + 1, _4 + _6, -_7 + _8, -_4 + _6, c*(-_3 - _9) + 1, _10 + _11, _7 + _8, -_10 + _11, c*(-_2 - _9) + 1),
+
+
+
+@jit
+def right_jacobian_inv(w, J):
+    """J_r^-1 = I + S/2 + c S^2, c = (1 - (t/2) cot(t/2))/t^2 = (2K - cos(t/2))/(2K t^2) with exp_map's K = sin(t/2)/t (Taylor below t^2 = 1); |w| < 2 pi.
+
+    Batch path. Inputs w (n, 3) (rows flattened C-order); outputs J (n, 9), written in place.
+    Derived in ``rotations.derivations.jacobians.right_jacobian_inv_kernel``.
+    """
+    rows = w.shape[0]
+    w_b = np.empty((3, BLOCK))
+    J_b = np.empty((9, BLOCK))
+    n0_p_b = np.empty(BLOCK)
+    n1_p_b = np.empty(BLOCK)
+    n2_p_b = np.empty(BLOCK)
+    ns0_s_b = np.empty(BLOCK)
+    ns1_s_b = np.empty(BLOCK)
+    t2_b = np.empty(BLOCK)
+    _c1_b = np.empty(BLOCK, np.bool_)
+    t2_g_b = np.empty(BLOCK)
+    t_r_b = np.empty(BLOCK)
+    h_b = np.empty(BLOCK)
+    s0_b = np.empty(BLOCK)
+    c0_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                w_b[col, j] = w[i, col]
+        for j in range(block):
+            w0 = w_b[0, j]
+            w1 = w_b[1, j]
+            w2 = w_b[2, j]
+            n0_p = w0*w0
+            n0_p_b[j] = n0_p
+            n1_p = w1*w1
+            n1_p_b[j] = n1_p
+            n2_p = w2*w2
+            n2_p_b[j] = n2_p
+            ns0_s = n0_p + n1_p
+            ns0_s_b[j] = ns0_s
+            ns1_s = n2_p + ns0_s
+            ns1_s_b[j] = ns1_s
+            t2 = ns1_s
+            t2_b[j] = t2
+            _c1 = (t2 < 1/100000000)
+            _c1_b[j] = _c1
+            t2_g_then = 1
+            t2_g_else = ns1_s
+            t2_g = t2_g_then if _c1 else t2_g_else
+            t2_g_b[j] = t2_g
+            t_r = math.sqrt(t2_g)
+            t_r_b[j] = t_r
+            h = (1/2)*t_r
+            h_b[j] = h
+        for j in range(block):
+            h = h_b[j]
+            s0 = math.sin(h)
+            s0_b[j] = s0
+            c0 = math.cos(h)
+            c0_b[j] = c0
+        for j in range(block):
+            w0 = w_b[0, j]
+            w1 = w_b[1, j]
+            w2 = w_b[2, j]
+            n0_p = n0_p_b[j]
+            n1_p = n1_p_b[j]
+            n2_p = n2_p_b[j]
+            ns0_s = ns0_s_b[j]
+            ns1_s = ns1_s_b[j]
+            t2 = t2_b[j]
+            _c1 = _c1_b[j]
+            t2_g = t2_g_b[j]
+            t_r = t_r_b[j]
+            s0 = s0_b[j]
+            c0 = c0_b[j]
+            n0_c = 134217729.0*w0
+            n0_d = n0_c - w0
+            n0_ah = n0_c - n0_d
+            n0_al = -n0_ah + w0
+            n0_m1 = n0_ah*n0_ah
+            n0_e1 = n0_m1 - n0_p
+            n0_m2 = 2*n0_ah*n0_al
+            n0_e2 = n0_e1 + n0_m2
+            n0_m3 = n0_al*n0_al
+            n0_e = n0_e2 + n0_m3
+            n1_c = 134217729.0*w1
+            n1_d = n1_c - w1
+            n1_ah = n1_c - n1_d
+            n1_al = -n1_ah + w1
+            n1_m1 = n1_ah*n1_ah
+            n1_e1 = n1_m1 - n1_p
+            n1_m2 = 2*n1_ah*n1_al
+            n1_e2 = n1_e1 + n1_m2
+            n1_m3 = n1_al*n1_al
+            n1_e = n1_e2 + n1_m3
+            n2_c = 134217729.0*w2
+            n2_d = n2_c - w2
+            n2_ah = n2_c - n2_d
+            n2_al = -n2_ah + w2
+            n2_m1 = n2_ah*n2_ah
+            n2_e1 = n2_m1 - n2_p
+            n2_m2 = 2*n2_ah*n2_al
+            n2_e2 = n2_e1 + n2_m2
+            n2_m3 = n2_al*n2_al
+            n2_e = n2_e2 + n2_m3
+            ns0_bb = -n0_p + ns0_s
+            ns0_t1 = -ns0_bb + ns0_s
+            ns0_t2 = n0_p - ns0_t1
+            ns0_t3 = n1_p - ns0_bb
+            ns0_e = ns0_t2 + ns0_t3
+            ns1_bb = -ns0_s + ns1_s
+            ns1_t1 = -ns1_bb + ns1_s
+            ns1_t2 = ns0_s - ns1_t1
+            ns1_t3 = n2_p - ns1_bb
+            ns1_e = ns1_t2 + ns1_t3
+            n_l0 = n0_e + n1_e
+            n_l1 = n2_e + n_l0
+            n_l2 = n_l1 + ns0_e
+            n_lo = n_l2 + ns1_e
+            t2_lg_then = 0
+            t2_lg_else = n_lo
+            t2_lg = t2_lg_then if _c1 else t2_lg_else
+            tq_c = 134217729.0*t_r
+            tq_d = -t_r + tq_c
+            tq_ah = tq_c - tq_d
+            tq_al = t_r - tq_ah
+            tq_p = t_r*t_r
+            tq_m1 = tq_ah*tq_ah
+            tq_e1 = tq_m1 - tq_p
+            tq_m2 = 2*tq_ah*tq_al
+            tq_e2 = tq_e1 + tq_m2
+            tq_m3 = tq_al*tq_al
+            tq_e = tq_e2 + tq_m3
+            t_d1 = t2_g - tq_p
+            t_d2 = t_d1 - tq_e
+            t_d3 = t2_lg + t_d2
+            t_rl = (1/2)*t_d3/t_r
+            h_lo = (1/2)*t_rl
+            s1 = c0*h_lo + s0
+            c1 = c0 - h_lo*s0
+            _c2 = (t2 < 1/100000000)
+            K_then = 1/2 - 1/48*t2
+            C_then = 1 - 1/8*t2
+            K_else = (-s0*t_rl/t_r + s1)/t_r
+            C_else = c1
+            K = K_then if _c2 else K_else
+            C = C_then if _c2 else C_else
+            _c3 = (t2 < 1)
+            t2_e = 1 if _c3 else t2
+            c_then = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*((77683/14101100039391805440000)*t2 + 174611/802857662698291200000) + 43867/5109094217170944000) + 3617/10670622842880000) + 1/74724249600) + 691/1307674368000) + 1/47900160) + 1/1209600) + 1/30240) + 1/720) + 1/12
+            c_else = (1/2)*(-C + 2*K)/(K*t2_e)
+            c = c_then if _c3 else c_else
+            _2 = w1*w1
+            _3 = w2*w2
+            _4 = (1/2)*w2
+            _5 = c*w0
+            _6 = _5*w1
+            _7 = (1/2)*w1
+            _8 = _5*w2
+            _9 = w0*w0
+            _10 = (1/2)*w0
+            _11 = c*w1*w2
+            J_b[0, j] = c*(-_2 - _3) + 1
+            J_b[1, j] = -_4 + _6
+            J_b[2, j] = _7 + _8
+            J_b[3, j] = _4 + _6
+            J_b[4, j] = c*(-_3 - _9) + 1
+            J_b[5, j] = -_10 + _11
+            J_b[6, j] = -_7 + _8
+            J_b[7, j] = _10 + _11
+            J_b[8, j] = c*(-_2 - _9) + 1
+        for j in range(block):
+            i = lo + j
+            for col in range(9):
+                J[i, col] = J_b[col, j]
+
+
+def right_jacobian_inv_scalar(w0, w1, w2):
+    """J_r^-1 = I + S/2 + c S^2, c = (1 - (t/2) cot(t/2))/t^2 = (2K - cos(t/2))/(2K t^2) with exp_map's K = sin(t/2)/t (Taylor below t^2 = 1); |w| < 2 pi. Single-input path (floats in, one tuple of floats per output)."""
+    n0_c = 134217729.0*w0
+    n0_d = n0_c - w0
+    n0_ah = n0_c - n0_d
+    n0_al = -n0_ah + w0
+    n0_p = w0*w0
+    n0_m1 = n0_ah*n0_ah
+    n0_e1 = n0_m1 - n0_p
+    n0_m2 = 2*n0_ah*n0_al
+    n0_e2 = n0_e1 + n0_m2
+    n0_m3 = n0_al*n0_al
+    n0_e = n0_e2 + n0_m3
+    n1_c = 134217729.0*w1
+    n1_d = n1_c - w1
+    n1_ah = n1_c - n1_d
+    n1_al = -n1_ah + w1
+    n1_p = w1*w1
+    n1_m1 = n1_ah*n1_ah
+    n1_e1 = n1_m1 - n1_p
+    n1_m2 = 2*n1_ah*n1_al
+    n1_e2 = n1_e1 + n1_m2
+    n1_m3 = n1_al*n1_al
+    n1_e = n1_e2 + n1_m3
+    n2_c = 134217729.0*w2
+    n2_d = n2_c - w2
+    n2_ah = n2_c - n2_d
+    n2_al = -n2_ah + w2
+    n2_p = w2*w2
+    n2_m1 = n2_ah*n2_ah
+    n2_e1 = n2_m1 - n2_p
+    n2_m2 = 2*n2_ah*n2_al
+    n2_e2 = n2_e1 + n2_m2
+    n2_m3 = n2_al*n2_al
+    n2_e = n2_e2 + n2_m3
+    ns0_s = n0_p + n1_p
+    ns0_bb = -n0_p + ns0_s
+    ns0_t1 = -ns0_bb + ns0_s
+    ns0_t2 = n0_p - ns0_t1
+    ns0_t3 = n1_p - ns0_bb
+    ns0_e = ns0_t2 + ns0_t3
+    ns1_s = n2_p + ns0_s
+    ns1_bb = -ns0_s + ns1_s
+    ns1_t1 = -ns1_bb + ns1_s
+    ns1_t2 = ns0_s - ns1_t1
+    ns1_t3 = n2_p - ns1_bb
+    ns1_e = ns1_t2 + ns1_t3
+    n_l0 = n0_e + n1_e
+    n_l1 = n2_e + n_l0
+    n_l2 = n_l1 + ns0_e
+    n_lo = n_l2 + ns1_e
+    t2 = ns1_s
+    if (t2 < 1/100000000):
+        t2_g = 1
+        t2_lg = 0
+    else:
+        t2_g = ns1_s
+        t2_lg = n_lo
+    t_r = math.sqrt(t2_g)
+    tq_c = 134217729.0*t_r
+    tq_d = -t_r + tq_c
+    tq_ah = tq_c - tq_d
+    tq_al = t_r - tq_ah
+    tq_p = t_r*t_r
+    tq_m1 = tq_ah*tq_ah
+    tq_e1 = tq_m1 - tq_p
+    tq_m2 = 2*tq_ah*tq_al
+    tq_e2 = tq_e1 + tq_m2
+    tq_m3 = tq_al*tq_al
+    tq_e = tq_e2 + tq_m3
+    t_d1 = t2_g - tq_p
+    t_d2 = t_d1 - tq_e
+    t_d3 = t2_lg + t_d2
+    t_rl = (1/2)*t_d3/t_r
+    h = (1/2)*t_r
+    h_lo = (1/2)*t_rl
+    s0 = math.sin(h)
+    c0 = math.cos(h)
+    s1 = c0*h_lo + s0
+    c1 = c0 - h_lo*s0
+    if (t2 < 1/100000000):
+        K = 1/2 - 1/48*t2
+        C = 1 - 1/8*t2
+    else:
+        K = (-s0*t_rl/t_r + s1)/t_r
+        C = c1
+    if (t2 < 1):
+        c = t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*(t2*((77683/14101100039391805440000)*t2 + 174611/802857662698291200000) + 43867/5109094217170944000) + 3617/10670622842880000) + 1/74724249600) + 691/1307674368000) + 1/47900160) + 1/1209600) + 1/30240) + 1/720) + 1/12
+    else:
+        c = (1/2)*(-C + 2*K)/(K*t2)
+    _2 = w1*w1
+    _3 = w2*w2
+    _4 = (1/2)*w2
+    _5 = c*w0
+    _6 = _5*w1
+    _7 = (1/2)*w1
+    _8 = _5*w2
+    _9 = w0*w0
+    _10 = (1/2)*w0
+    _11 = c*w1*w2
+    return (c*(-_2 - _3) + 1, -_4 + _6, _7 + _8, _4 + _6, c*(-_3 - _9) + 1, -_10 + _11, -_7 + _8, _10 + _11, c*(-_2 - _9) + 1),
+
+
+
+@jit
+def euler_rates_matrix(angles, E):
+    """E with w = E (alpha', beta', gamma') for R = Rz(gamma) Ry(beta) Rx(alpha), [w]x = R' R^T; det E = cos(beta).
+
+    Batch path. Inputs angles (n, 3) (rows flattened C-order); outputs E (n, 9), written in place.
+    Derived in ``rotations.derivations.jacobians.euler_rates_kernel``.
+    """
+    rows = angles.shape[0]
+    angles_b = np.empty((3, BLOCK))
+    E_b = np.empty((9, BLOCK))
+    _1_b = np.empty(BLOCK)
+    _2_b = np.empty(BLOCK)
+    _3_b = np.empty(BLOCK)
+    _f4_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                angles_b[col, j] = angles[i, col]
+        for j in range(block):
+            E_b[2, j] = 0
+            E_b[5, j] = 0
+            E_b[7, j] = 0
+            E_b[8, j] = 1
+        for j in range(block):
+            beta = angles_b[1, j]
+            gamma = angles_b[2, j]
+            _1 = math.cos(beta)
+            _1_b[j] = _1
+            _2 = math.cos(gamma)
+            _2_b[j] = _2
+            _3 = math.sin(gamma)
+            _3_b[j] = _3
+            _f4 = math.sin(beta)
+            _f4_b[j] = _f4
+        for j in range(block):
+            _1 = _1_b[j]
+            _2 = _2_b[j]
+            _3 = _3_b[j]
+            _f4 = _f4_b[j]
+            E_b[0, j] = _1*_2
+            E_b[1, j] = -_3
+            E_b[3, j] = _1*_3
+            E_b[4, j] = _2
+            E_b[6, j] = -_f4
+        for j in range(block):
+            i = lo + j
+            for col in range(9):
+                E[i, col] = E_b[col, j]
+
+
+def euler_rates_matrix_scalar(alpha, beta, gamma):
+    """E with w = E (alpha', beta', gamma') for R = Rz(gamma) Ry(beta) Rx(alpha), [w]x = R' R^T; det E = cos(beta). Single-input path (floats in, one tuple of floats per output)."""
+    _1 = math.cos(beta)
+    _2 = math.cos(gamma)
+    _3 = math.sin(gamma)
+    return (_1*_2, -_3, 0, _1*_3, _2, 0, -math.sin(beta), 0, 1),
+
+
+#: Each kernel's inputs (name, trailing shape, rules) and outputs, from its Kernel spec; read by rotations._api.
+SIGNATURES = {
+    'left_jacobian': Signature(inputs=(Arg(name='w', shape=(3,), rules=(Finite(1e+150),)),), outputs=(('J', (3, 3)),)),
+    'right_jacobian': Signature(inputs=(Arg(name='w', shape=(3,), rules=(Finite(1e+150),)),), outputs=(('J', (3, 3)),)),
+    'left_jacobian_inv': Signature(inputs=(Arg(name='w', shape=(3,), rules=(Finite(1e+150), NormBelow(6.283185307179586))),), outputs=(('J', (3, 3)),)),
+    'right_jacobian_inv': Signature(inputs=(Arg(name='w', shape=(3,), rules=(Finite(1e+150), NormBelow(6.283185307179586))),), outputs=(('J', (3, 3)),)),
+    'euler_rates_matrix': Signature(inputs=(Arg(name='angles', shape=(3,), rules=(Finite(1e+150),)),), outputs=(('E', (3, 3)),)),
+}
