@@ -43,6 +43,8 @@ __all__ = [
     "rot_z",
     "euler_to_matrix",
     "matrix_to_euler",
+    "euler_to_quat",
+    "quat_to_euler",
     "axis_angle_to_matrix",
     "matrix_to_axis_angle",
     "quat_to_matrix",
@@ -229,13 +231,69 @@ rot_z.__doc__ = _ELEMENTARY_DOC.format(
 )
 
 
-def euler_to_matrix(angles: ArrayLike) -> FloatArray:
-    """``R = Rz(gamma) @ Ry(beta) @ Rx(alpha)`` (scipy's extrinsic ``'xyz'``).
+#: Extrinsic sequence (lowercase) -> itself; intrinsic (uppercase) -> the reversed lowercase one.
+_EULER_SEQS = {
+    c: c.lower()[::-1] if c.isupper() else c
+    for a in "xyz"
+    for b in "xyz"
+    for d in "xyz"
+    if a != b and b != d
+    for c in (a + b + d, (a + b + d).upper())
+}
+_EULER_SEQ_HELP = "three axes from 'xyz' (extrinsic) or 'XYZ' (intrinsic), no axis twice in a row, e.g. 'xyz', 'ZYX', 'zxz'"
+_SEQ_DOC = """seq : str, optional
+        Axis sequence in scipy's spelling: lowercase letters are rotations about the fixed axes
+        (extrinsic), uppercase about the moving axes (intrinsic); ``'xyz'`` (the default) is
+        ``Rz(gamma) @ Ry(beta) @ Rx(alpha)``, ``'ZYX'`` aerospace yaw-pitch-roll, ``'zxz'`` proper
+        Euler angles.  Intrinsic ``'IJK'`` with ``(a, b, c)`` is extrinsic ``'kji'`` with ``(c, b, a)``.
+    degrees : bool, optional
+        Angles in degrees instead of radians."""
+
+
+def _euler_seq(seq: object) -> str:
+    """The extrinsic (lowercase) sequence the kernels take; ``seq`` checked."""
+    if not isinstance(seq, str):
+        raise TypeError(f"seq must be a str ({_EULER_SEQ_HELP}), got {type(seq).__name__}")
+    ext = _EULER_SEQS.get(seq)
+    if ext is None:
+        raise ValueError(f"seq must be {_EULER_SEQ_HELP}; got {seq!r}")
+    return ext
+
+
+def _euler_in(angles: ArrayLike, seq: str, degrees: bool) -> tuple[object, str]:
+    """``angles`` in radians and in the order of the extrinsic sequence, and that sequence."""
+    ext = _euler_seq(seq)
+    if degrees or ext != seq:
+        a = _as_real(angles, "angles", (3,))
+        angles = np.deg2rad(a) if degrees else a
+        if ext != seq:
+            angles = angles[..., ::-1]
+    return angles, ext
+
+
+def _euler_out(angles: FloatArray, seq: str, ext: str, degrees: bool) -> FloatArray:
+    if ext != seq:
+        angles = angles[..., ::-1].copy()
+    return np.rad2deg(angles) if degrees else angles
+
+
+def _kernel_name(base: str, ext: str) -> str:
+    """The generated kernel: euler.py's for the slides' 'xyz' matrix kernels, euler_seq.py's otherwise."""
+    return base if ext == "xyz" and base in ("euler_to_matrix", "matrix_to_euler") else f"{base}_{ext}"
+
+
+def euler_to_matrix(angles: ArrayLike, seq: str = "xyz", degrees: bool = False) -> FloatArray:
+    """The rotation matrix of Euler angles about the axes of ``seq``.
+
+    For an extrinsic ``seq = 'ijk'``, ``R = R_k(gamma) @ R_j(beta) @ R_i(alpha)``; the default
+    ``'xyz'`` is ``Rz(gamma) @ Ry(beta) @ Rx(alpha)`` (scipy's extrinsic ``'xyz'``).
 
     Parameters
     ----------
     angles : array_like, shape (..., 3)
-        ``(alpha, beta, gamma)`` in radians, each ``< 1e150`` in magnitude.
+        ``(alpha, beta, gamma)``, the angles about the axes of ``seq`` in its order, each ``< 1e150``
+        in magnitude (in radians).
+    {seq}
 
     Returns
     -------
@@ -244,29 +302,39 @@ def euler_to_matrix(angles: ArrayLike) -> FloatArray:
     Raises
     ------
     ValueError
-        If ``angles`` has the wrong shape, a NaN/inf entry or an entry of magnitude ``>= 1e150``.
+        If ``angles`` has the wrong shape, a NaN/inf entry or an entry of magnitude ``>= 1e150``;
+        if ``seq`` is not a valid sequence.
     TypeError
-        If ``angles`` is not real numeric.
+        If ``angles`` is not real numeric or ``seq`` is not a str.
 
     Examples
     --------
     >>> np.allclose(euler_to_matrix([0.1, 0.2, 0.3]), rot_z(0.3) @ rot_y(0.2) @ rot_x(0.1))
     True
+    >>> np.allclose(euler_to_matrix([30.0, 20.0, 10.0], "ZYX", degrees=True), euler_to_matrix(np.radians([10.0, 20.0, 30.0])))
+    True
     """
-    return cast(FloatArray, _K["euler_to_matrix"](angles))
+    if type(seq) is str and seq == "xyz" and not degrees:  # the default, without the sequence's bookkeeping
+        return cast(FloatArray, _K["euler_to_matrix"](angles))
+    a, ext = _euler_in(angles, seq, degrees)
+    return cast(FloatArray, _K[_kernel_name("euler_to_matrix", ext)](a))
 
 
-def matrix_to_euler(R: ArrayLike, *, atol: float = ATOL) -> FloatArray:
-    """Angles ``(alpha, beta, gamma)`` with ``euler_to_matrix(angles) == R``.
+def matrix_to_euler(R: ArrayLike, seq: str = "xyz", degrees: bool = False, *, atol: float = ATOL) -> FloatArray:
+    """Euler angles about the axes of ``seq`` with ``euler_to_matrix(angles, seq) == R``.
 
-    ``beta`` is in ``[-pi/2, pi/2]``, ``alpha`` and ``gamma`` in ``[-pi, pi]``.  At gimbal lock
-    (``|beta| = pi/2``) only ``alpha -+ gamma`` is determined; the angles returned recompose ``R``
-    to rounding there and nearby.
+    Tait–Bryan sequences (three different axes): ``beta`` in ``[-pi/2, pi/2]``; proper Euler
+    sequences (first axis = last axis): ``beta`` in ``[0, pi]``; the other two angles in
+    ``[-pi, pi]``.  At gimbal lock (``|beta| = pi/2``, resp. ``beta`` in ``{{0, pi}}``) only
+    ``alpha +- gamma`` is determined: the angle of the *last rotation about a fixed axis* is set to
+    0 — the third angle for an extrinsic (lowercase) ``seq``, the first for an intrinsic one.  The
+    angles recompose ``R`` to rounding there and nearby.
 
     Parameters
     ----------
     R : array_like, shape (..., 3, 3)
         Rotation matrices within ``atol``.
+    {seq}
     atol : float, optional
         Tolerance of the rotation check (default :data:`ATOL`).
 
@@ -278,16 +346,89 @@ def matrix_to_euler(R: ArrayLike, *, atol: float = ATOL) -> FloatArray:
     ------
     ValueError
         If ``R`` has the wrong shape, a NaN/inf entry or is not a rotation; if ``atol`` is
-        negative or not finite.
+        negative or not finite; if ``seq`` is not a valid sequence.
     TypeError
-        If ``R`` or ``atol`` is not real numeric.
+        If ``R`` or ``atol`` is not real numeric or ``seq`` is not a str.
 
     Examples
     --------
     >>> np.round(matrix_to_euler(euler_to_matrix([0.1, 0.2, 0.3])), 12)
     array([0.1, 0.2, 0.3])
+    >>> np.round(matrix_to_euler(euler_to_matrix([10.0, 20.0, 30.0], "zxz", degrees=True), "zxz", degrees=True), 9)
+    array([10., 20., 30.])
     """
-    return cast(FloatArray, _K["matrix_to_euler"](R, atol=atol))
+    if type(seq) is str and seq == "xyz" and not degrees:
+        return cast(FloatArray, _K["matrix_to_euler"](R, atol=atol))
+    ext = _euler_seq(seq)
+    return _euler_out(_K[_kernel_name("matrix_to_euler", ext)](R, atol=atol), seq, ext, degrees)
+
+
+def euler_to_quat(angles: ArrayLike, seq: str = "xyz", degrees: bool = False) -> FloatArray:
+    """The unit quaternion ``(w, x, y, z)``, ``w >= 0``, of Euler angles about the axes of ``seq``.
+
+    For an extrinsic ``seq = 'ijk'``, ``q = q_k(gamma) q_j(beta) q_i(alpha)`` with ``q_i(t) =
+    (cos t/2, sin t/2 e_i)`` (the product of half-angle axis quaternions, no matrix in between).
+
+    Parameters
+    ----------
+    angles : array_like, shape (..., 3)
+        ``(alpha, beta, gamma)`` about the axes of ``seq``, each ``< 1e150`` in magnitude.
+    {seq}
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+
+    Raises
+    ------
+    ValueError
+        If ``angles`` has the wrong shape, a NaN/inf entry or an entry of magnitude ``>= 1e150``;
+        if ``seq`` is not a valid sequence.
+    TypeError
+        If ``angles`` is not real numeric or ``seq`` is not a str.
+
+    Examples
+    --------
+    >>> np.allclose(quat_to_matrix(euler_to_quat([0.1, 0.2, 0.3], "zyz")), euler_to_matrix([0.1, 0.2, 0.3], "zyz"))
+    True
+    """
+    a, ext = _euler_in(angles, seq, degrees)
+    return cast(FloatArray, _K[f"euler_to_quat_{ext}"](a))
+
+
+def quat_to_euler(q: ArrayLike, seq: str = "xyz", degrees: bool = False) -> FloatArray:
+    """Euler angles about the axes of ``seq`` of the rotation of a (not necessarily unit) quaternion.
+
+    Ranges and the gimbal-lock choice as in :func:`matrix_to_euler`.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Quaternions ``(w, x, y, z)``, finite, non-zero (normalised by the kernel).
+    {seq}
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+
+    Raises
+    ------
+    ValueError
+        If ``q`` has the wrong shape, a NaN/inf entry or is zero; if ``seq`` is not a valid sequence.
+    TypeError
+        If ``q`` is not real numeric or ``seq`` is not a str.
+
+    Examples
+    --------
+    >>> np.round(quat_to_euler(euler_to_quat([0.1, 0.2, 0.3], "XZX"), "XZX"), 12)
+    array([0.1, 0.2, 0.3])
+    """
+    ext = _euler_seq(seq)
+    return _euler_out(_K[f"quat_to_euler_{ext}"](q), seq, ext, degrees)
+
+
+for _f in (euler_to_matrix, matrix_to_euler, euler_to_quat, quat_to_euler):
+    _f.__doc__ = (_f.__doc__ or "").replace("{seq}", _SEQ_DOC).replace("{{", "{").replace("}}", "}")
 
 
 def axis_angle_to_matrix(axis: ArrayLike, angle: ArrayLike) -> FloatArray:

@@ -1,0 +1,350 @@
+"""Every Euler convention from one derivation, parametrised by the axis sequence.
+
+An *extrinsic* sequence ``"ijk"`` (scipy's lowercase spelling; ``i != j``, ``j != k``) rotates
+about the fixed axes ``i``, then ``j``, then ``k``:  ``R = R_k(gamma) R_j(beta) R_i(alpha)``.
+Tait–Bryan sequences have ``i != k`` (6 of them), proper Euler sequences ``i == k`` (6).  The
+slides' convention is ``"xyz"``.  An *intrinsic* sequence (uppercase, about the moving axes) is
+the reversed extrinsic one with the angles reversed — :func:`intrinsic_is_reversed_extrinsic`
+proves it from Rodrigues' formula, so only the 12 extrinsic sequences need kernels.
+
+Extraction (:func:`extraction`) rests on two facts proved here for every sequence:
+
+* column ``i`` of ``R`` is ``R_k(gamma) R_j(beta) e_i`` — it does not depend on ``alpha``.  Its
+  component along ``k`` is ``-p sin(beta)`` (Tait–Bryan, ``p`` the parity of ``(i, j, k)``) or
+  ``cos(beta)`` (proper), and its two components in the plane orthogonal to ``k`` are
+  ``h (cos gamma, sin gamma)`` up to signs, with ``h = cos(beta) >= 0`` on ``[-pi/2, pi/2]``
+  (Tait–Bryan) or ``h = sin(beta) >= 0`` on ``[0, pi]`` (proper).  So ``beta`` is one atan2 of
+  ``h`` (a hypot, never ``asin``/``acos``) and ``gamma`` is the atan2 of the in-plane pair.
+* row ``j`` of ``R_k(gamma)^T R = R_j(beta) R_i(alpha)`` is row ``j`` of ``R_i(alpha)``:
+  ``cos(alpha)`` at ``j`` and ``-p sin(alpha)`` at the third axis, whatever ``beta`` is.  So
+  ``alpha`` is read with the *computed* ``gamma``: at and near gimbal lock (``h`` tiny), where
+  ``gamma`` is ill-determined, ``alpha`` absorbs its error and the angles still recompose ``R``.
+
+At gimbal lock (``h == 0``: ``beta = +-pi/2`` Tait–Bryan, ``beta in {0, pi}`` proper) only
+``alpha +- gamma`` is determined; the kernels choose ``gamma = 0`` (the angle of the last
+extrinsic rotation, as scipy does for extrinsic sequences).
+
+The quaternion route (:func:`quat_extraction`) is the direct method of Bernardes & Viollet
+(PLOS ONE, 2022), the one scipy uses: for a proper sequence ``q = (w, q_i, q_j, p q_m)`` is
+``(cos(b/2) cos(t+), cos(b/2) sin(t+), sin(b/2) cos(t-), -sin(b/2) sin(t-))`` with
+``t+- = (alpha +- gamma)/2``; a Tait–Bryan sequence is the proper sequence ``(i, j, i)`` after a
+45-degree change of basis, with ``beta`` shifted by ``pi/2``.  Here ``beta = 2 atan2(|(c, d)|,
+|(a, b)|)`` (not ``acos``), and the gimbal branch is taken only at exact lock.
+"""
+from __future__ import annotations
+
+import itertools
+
+import sympy as sp
+
+from ..spec import MAX_MAGNITUDE, Finite, IsRotation, NonZero, Rescaled
+from .euler import ANGLES, alpha, beta, from_matrix_kernel, gamma, rot_x, rot_y, rot_z, to_matrix_kernel
+from .kernel import Branch, CopySign1, Input, Kernel, Let, kernel_factory
+from .quaternion import Q, hamilton
+from .so3 import R_SYMBOLS, Rm
+
+AXES = "xyz"
+#: The 12 extrinsic sequences, scipy's order of letters (Tait–Bryan and proper mixed, sorted).
+SEQUENCES = tuple("".join(s) for s in itertools.product(AXES, repeat=3) if s[0] != s[1] and s[1] != s[2])
+_ROT = (rot_x, rot_y, rot_z)
+
+
+def axes(seq: str) -> tuple[int, int, int]:
+    return tuple(AXES.index(c) for c in seq.lower())
+
+
+def third(i: int, j: int) -> int:
+    """The axis that is neither ``i`` nor ``j``."""
+    return 3 - i - j
+
+
+def parity(i: int, j: int, k: int) -> int:
+    """+1 if ``(i, j, k)`` is an even permutation of ``(0, 1, 2)``, -1 if odd (Levi-Civita)."""
+    return int(sp.LeviCivita(i, j, k))
+
+
+def elementary(axis: int, angle) -> sp.Matrix:
+    return _ROT[axis](angle)
+
+
+def extrinsic_matrix(seq: str, a=alpha, b=beta, g=gamma) -> sp.Matrix:
+    """``R_k(g) R_j(b) R_i(a)`` for ``seq = "ijk"`` (lowercase): rotations about the fixed axes."""
+    i, j, k = axes(seq)
+    return elementary(k, g) * elementary(j, b) * elementary(i, a)
+
+
+# ---------------------------------------------------------------------------------------------
+# intrinsic = reversed extrinsic, from rotations about the moving axes
+# ---------------------------------------------------------------------------------------------
+def rodrigues(u: sp.Matrix, t) -> sp.Matrix:
+    """Rotation by ``t`` about the unit vector ``u``: ``cos t I + sin t [u]x + (1 - cos t) u u^T``."""
+    ux = sp.Matrix([[0, -u[2], u[1]], [u[2], 0, -u[0]], [-u[1], u[0], 0]])
+    return sp.cos(t) * sp.eye(3) + sp.sin(t) * ux + (1 - sp.cos(t)) * u * u.T
+
+
+def intrinsic_matrix(seq: str, a=alpha, b=beta, g=gamma) -> sp.Matrix:
+    """Rotate about ``i`` by ``a``, then about the *moved* ``j`` axis by ``b``, then about the
+    twice-moved ``k`` axis by ``g`` — each step a Rodrigues rotation about the current body axis."""
+    i, j, k = axes(seq)
+    e = sp.eye(3)
+    frame = rodrigues(e[:, i], a)
+    frame = rodrigues(frame * e[:, j], b) * frame
+    return rodrigues(frame * e[:, k], g) * frame
+
+
+def trig_is_zero(expr: sp.Expr, angles=ANGLES) -> bool:
+    """Whether a polynomial in sines and cosines of ``angles`` (and of their halves) vanishes
+    identically: with each angle written ``2 u``, ``sin u`` and ``cos u`` become symbols ``S, C``
+    and the polynomial is reduced modulo ``S**2 + C**2 - 1`` (a Groebner basis: the leading
+    terms are coprime), which leaves zero exactly when the identity holds on the circle."""
+    us = [sp.Symbol(f"u{n}", real=True) for n in range(len(angles))]
+    expr = sp.expand_trig(expr.subs(dict(zip(angles, (2 * u for u in us))), simultaneous=True))
+    gens, basis, subs = [], [], {}
+    for n, u in enumerate(us):
+        S, C = sp.symbols(f"S{n} C{n}", real=True)
+        subs[sp.sin(u)], subs[sp.cos(u)] = S, C
+        gens += [S, C]
+        basis.append(S**2 + C**2 - 1)
+    poly = sp.expand(expr.subs(subs))
+    if poly == 0:
+        return True
+    _, rem = sp.reduced(poly, basis, *gens)
+    return sp.expand(rem) == 0
+
+
+def intrinsic_is_reversed_extrinsic(seq: str) -> bool:
+    """Intrinsic ``"IJK"`` with angles ``(a, b, g)`` equals extrinsic ``"kji"`` with ``(g, b, a)``."""
+    lhs = intrinsic_matrix(seq)
+    rhs = extrinsic_matrix(seq[::-1], gamma, beta, alpha)
+    return all(trig_is_zero(e) for e in lhs - rhs)
+
+
+# ---------------------------------------------------------------------------------------------
+# the structure extraction relies on
+# ---------------------------------------------------------------------------------------------
+def _sign(expr: sp.Expr, unit: sp.Expr) -> int:
+    """``expr / unit`` when it is the constant +1 or -1 (else a ValueError: the structure is not there)."""
+    ratio = sp.simplify(expr / unit)
+    if ratio not in (1, -1):
+        raise ValueError(f"{expr} is not +-{unit}")
+    return int(ratio)
+
+
+def extraction(seq: str) -> dict:
+    """Read the extraction off ``R = extrinsic_matrix(seq)``.
+
+    Returns the plane axes ``(pc, ps)`` and signs with ``column_i[pc] = sc h cos(gamma)``,
+    ``column_i[ps] = ss h sin(gamma)``; the axis ``kb`` and sign ``sb`` with ``column_i[kb] = sb *
+    (sin beta | cos beta)``; and the row-``j`` entries ``(j, ma)`` with ``row[ma] = sa sin(alpha)``.
+    """
+    i, j, k = axes(seq)
+    proper = i == k
+    R = extrinsic_matrix(seq)
+    col = R[:, i]
+    if any(sp.diff(c, alpha) != 0 for c in col):
+        raise ValueError("column i depends on alpha")
+    h = sp.sin(beta) if proper else sp.cos(beta)
+    plane = [n for n in range(3) if n != k]
+    # which in-plane component carries cos(gamma): the one whose quotient by h cos(gamma) is constant
+    pc = next(n for n in plane if sp.simplify(col[n] / (h * sp.cos(gamma))).is_number)
+    ps = next(n for n in plane if n != pc)
+    out = {
+        "proper": proper,
+        "pc": pc,
+        "sc": _sign(col[pc], h * sp.cos(gamma)),
+        "ps": ps,
+        "ss": _sign(col[ps], h * sp.sin(gamma)),
+        "kb": k,
+        "sb": _sign(col[k], sp.cos(beta) if proper else sp.sin(beta)),
+    }
+    row = sp.simplify((elementary(k, gamma).T * R)[j, :])
+    ma = third(i, j)
+    if row[i] != 0 or sp.simplify(row[j] - sp.cos(alpha)) != 0:
+        raise ValueError("row j of R_k(gamma)^T R is not (0, cos alpha, +-sin alpha)")
+    out.update(j=j, ma=ma, sa=_sign(row[ma], sp.sin(alpha)), row=row)
+    return out
+
+
+def parity_rule(seq: str) -> bool:
+    """The signs of :func:`extraction` are those of the permutation: Tait–Bryan
+    ``column_i[k] = -p sin beta``, ``column_i[j] = p cos(beta) sin(gamma)``, ``column_i[i] = cos beta cos gamma``
+    and ``row_j[k] = -p sin(alpha)``; proper (``m`` the third axis, ``p`` the parity of ``(i, j, m)``)
+    ``column_i[j] = sin beta sin gamma``, ``column_i[m] = -p sin beta cos gamma``, ``row_j[m] = -p sin(alpha)``."""
+    i, j, k = axes(seq)
+    e = extraction(seq)
+    if e["proper"]:
+        m = third(i, j)
+        p = parity(i, j, m)
+        want = {"pc": m, "sc": -p, "ps": j, "ss": 1, "kb": i, "sb": 1, "sa": -p}
+    else:
+        p = parity(i, j, k)
+        want = {"pc": i, "sc": 1, "ps": j, "ss": p, "kb": k, "sb": -p, "sa": -p}
+    return all(e[key] == v for key, v in want.items())
+
+
+def gimbal_lock_matrix(seq: str, lock) -> sp.Matrix:
+    """``R`` at ``beta = lock`` (a lock angle): it depends on one combination ``alpha +- gamma``."""
+    return sp.simplify(extrinsic_matrix(seq, alpha, lock, gamma))
+
+
+def lock_angles(seq: str) -> tuple:
+    return (sp.Integer(0), sp.pi) if axes(seq)[0] == axes(seq)[2] else (-sp.pi / 2, sp.pi / 2)
+
+
+# ---------------------------------------------------------------------------------------------
+# quaternions
+# ---------------------------------------------------------------------------------------------
+def axis_quat(axis: int, t) -> tuple:
+    """``(cos t/2, sin t/2 e_axis)``."""
+    v = [0, 0, 0]
+    v[axis] = sp.sin(t / 2)
+    return (sp.cos(t / 2), *v)
+
+
+def extrinsic_quat(seq: str, a=alpha, b=beta, g=gamma) -> tuple:
+    """``q_k(g) q_j(b) q_i(a)`` (Hamilton products of half-angle axis quaternions)."""
+    i, j, k = axes(seq)
+    P = sp.symbols("pw px py pz", real=True)
+    first = tuple(hamilton(P, Q))
+    qk, qj, qi = axis_quat(k, g), axis_quat(j, b), axis_quat(i, a)
+    inner = [c.subs(dict(zip(P, qj)) | dict(zip(Q, qi)), simultaneous=True) for c in first]
+    return tuple(sp.expand(c.subs(dict(zip(P, qk)) | dict(zip(Q, inner)), simultaneous=True)) for c in first)
+
+
+def bv_abcd(seq: str, q=Q) -> tuple:
+    """Bernardes & Viollet's ``(a, b, c, d)`` of ``q = (w, x, y, z)``: the quaternion in the proper
+    sequence's coordinates (for Tait–Bryan, rotated by 45 degrees about ``j``, scaled by sqrt 2)."""
+    i, j, k = axes(seq)
+    v = q[1:]
+    w = q[0]
+    if i == k:
+        m = third(i, j)
+        return (w, v[i], v[j], parity(i, j, m) * v[m])
+    p = parity(i, j, k)
+    return (w - v[j], v[i] + p * v[k], v[j] + w, p * v[k] - v[i])
+
+
+def bv_structure_holds(seq: str) -> bool:
+    """For ``q = extrinsic_quat(seq)``: ``(a, b) = r cos(b'/2) (cos t+, sin t+)`` and
+    ``(c, d) = r sin(b'/2) (cos t-, -sin t-)`` with ``t+- = (alpha +- gamma')/2``, where proper:
+    ``b' = beta``, ``gamma' = gamma``, ``r = 1``; Tait–Bryan: ``b' = beta + pi/2``, ``gamma' = p gamma``, ``r = sqrt 2``."""
+    i, j, k = axes(seq)
+    a, b, c, d = bv_abcd(seq, extrinsic_quat(seq))
+    if i == k:
+        b2, g2, r = beta, gamma, 1
+    else:
+        b2, g2, r = beta + sp.pi / 2, parity(i, j, k) * gamma, sp.sqrt(2)
+    tp, tm = (alpha + g2) / 2, (alpha - g2) / 2
+    want = (r * sp.cos(b2 / 2) * sp.cos(tp), r * sp.cos(b2 / 2) * sp.sin(tp), r * sp.sin(b2 / 2) * sp.cos(tm), -r * sp.sin(b2 / 2) * sp.sin(tm))
+    return all(trig_is_zero(sp.expand_trig(sp.expand(x - y))) for x, y in zip((a, b, c, d), want))
+
+
+# ---------------------------------------------------------------------------------------------
+# kernels
+# ---------------------------------------------------------------------------------------------
+def to_matrix(seq: str) -> Kernel:
+    return Kernel(
+        name=f"euler_to_matrix_{seq}",
+        summary=f"R = R{seq[2]}(gamma) R{seq[1]}(beta) R{seq[0]}(alpha) (extrinsic {seq!r}).",
+        inputs=(Input("angles", (3,), ANGLES, (Finite(MAX_MAGNITUDE),)),),
+        steps=(),
+        outputs=(("R", (3, 3), tuple(extrinsic_matrix(seq))),),
+    )
+
+
+def from_matrix(seq: str) -> Kernel:
+    """``beta`` from ``h`` and the column-``i`` entry along ``k``; ``gamma`` from the in-plane pair
+    (``gamma = 0`` where ``h == 0``); ``alpha`` from row ``j`` of ``R_k(gamma)^T R``."""
+    i, j, k = axes(seq)
+    e = extraction(seq)
+    h, sg, cg = sp.symbols("h s_g c_g")
+    r = Rm
+    u, v = r[e["pc"], i], r[e["ps"], i]
+    row = (elementary(k, gamma).T * r)[j, :].subs({sp.cos(gamma): cg, sp.sin(gamma): sg})
+    along = e["sb"] * r[k, i]
+    if e["proper"]:
+        b, rng = sp.atan2(h, along), "[0, pi]"
+    else:
+        b, rng = sp.atan2(along, h), "[-pi/2, pi/2]"
+    return Kernel(
+        name=f"matrix_to_euler_{seq}",
+        summary=f"(alpha, beta, gamma) of extrinsic {seq!r}, beta in {rng}, gamma = 0 at gimbal lock.",
+        inputs=(Input("R", (3, 3), R_SYMBOLS, (Finite(), IsRotation())),),
+        steps=(
+            Let(h, sp.sqrt(u**2 + v**2)),
+            # h == 0 only at exact gimbal lock: choose gamma = 0 there.
+            Branch((cg, sg), sp.Gt(h, 0), (e["sc"] * u / h, e["ss"] * v / h), (sp.Integer(1), sp.Integer(0)), guard_then=((h, sp.Integer(1)),)),
+        ),
+        outputs=(("angles", (3,), (sp.atan2(e["sa"] * row[e["ma"]], row[j]), b, sp.atan2(sg, cg))),),
+    )
+
+
+def to_quat(seq: str) -> Kernel:
+    s = sp.Symbol("s")
+    q = extrinsic_quat(seq)
+    return Kernel(
+        name=f"euler_to_quat_{seq}",
+        summary=f"q = q{seq[2]}(gamma) q{seq[1]}(beta) q{seq[0]}(alpha) (extrinsic {seq!r}), w >= 0.",
+        inputs=(Input("angles", (3,), ANGLES, (Finite(MAX_MAGNITUDE),)),),
+        steps=(Let(s, CopySign1(q[0])),),
+        outputs=(("q", (4,), tuple(s * c for c in q)),),
+    )
+
+
+def _wrap_steps(x: sp.Symbol, out: sp.Symbol) -> tuple[Branch, Branch]:
+    """``out`` = ``x`` in ``[-2 pi, 2 pi]`` moved into ``[-pi, pi]`` (Sterbenz: the subtraction of 2 pi is exact)."""
+    mid = sp.Symbol(f"{out.name}_w", real=True)
+    return (
+        Branch((mid,), sp.Gt(x, sp.pi), (x - 2 * sp.pi,), (x,)),
+        Branch((out,), sp.Lt(mid, -sp.pi), (mid + 2 * sp.pi,), (mid,)),
+    )
+
+
+def from_quat(seq: str) -> Kernel:
+    """Bernardes & Viollet: ``t+ = atan2(b, a)``, ``t- = atan2(-d, c)``, ``alpha = t+ + t-``,
+    ``gamma = t+ - t-``; at exact lock (``|(c, d)| == 0`` or ``|(a, b)| == 0``) ``gamma = 0``."""
+    i, j, k = axes(seq)
+    a, b, c, d = sp.symbols("a b c d", real=True)
+    nab, ncd, tp, tm, al, ga, al2, ga2, aw, gw = sp.symbols("n_ab n_cd t_p t_m al ga al2 ga2 aw gw", real=True)
+    abcd = bv_abcd(seq)
+    proper = i == k
+    steps = [
+        *(Let(x, e) for x, e in zip((a, b, c, d), abcd)),
+        Let(nab, sp.sqrt(a**2 + b**2)),
+        Let(ncd, sp.sqrt(c**2 + d**2)),
+        Let(tp, sp.atan2(b, a)),
+        Let(tm, sp.atan2(-d, c)),
+        # only alpha +- gamma is determined at lock: gamma = 0 and alpha = 2 t+ (beta = 0) or 2 t- (beta = pi)
+        Branch((al, ga), sp.Gt(ncd, 0), (tp + tm, tp - tm), (2 * tp, sp.Integer(0))),
+        Branch((al2, ga2), sp.Gt(nab, 0), (al, ga), (2 * tm, sp.Integer(0))),
+        *_wrap_steps(al2, aw),
+        *_wrap_steps(ga2, gw),
+    ]
+    b2 = 2 * sp.atan2(ncd, nab)
+    return Kernel(
+        name=f"quat_to_euler_{seq}",
+        summary=f"(alpha, beta, gamma) of extrinsic {seq!r} straight from q (Bernardes & Viollet 2022), gamma = 0 at gimbal lock.",
+        inputs=(Input("q", (4,), Q, (Rescaled(), Finite(), NonZero())),),
+        steps=tuple(steps),
+        outputs=(("angles", (3,), (aw, b2 if proper else b2 - sp.pi / 2, gw if proper else parity(i, j, k) * gw)),),
+    )
+
+
+def _family(build, seq: str):
+    """The factory of ``build(seq)``, bound in this module as ``{build}_{seq}_kernel`` so that the
+    dotted name in the generated docstring resolves."""
+
+    def factory() -> Kernel:
+        return build(seq)
+
+    factory.__name__ = factory.__qualname__ = f"{build.__name__}_{seq}_kernel"
+    globals()[factory.__name__] = built = kernel_factory(factory)
+    return built
+
+
+#: The slides' 'xyz' matrix kernels are euler.py's (the general derivation reproduces them: tests).
+MATRIX_KERNELS = {seq: (_family(to_matrix, seq), _family(from_matrix, seq)) for seq in SEQUENCES if seq != "xyz"}
+MATRIX_KERNELS["xyz"] = (to_matrix_kernel, from_matrix_kernel)
+QUAT_KERNELS = {seq: (_family(to_quat, seq), _family(from_quat, seq)) for seq in SEQUENCES}
+
+KERNELS = tuple(f for seq in SEQUENCES for f in ((*MATRIX_KERNELS[seq], *QUAT_KERNELS[seq]) if seq != "xyz" else QUAT_KERNELS[seq]))
