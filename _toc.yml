@@ -17,6 +17,7 @@ parts:
       - file: book/06_euler_angles
       - file: book/07_axis_angle
       - file: book/08_quaternions
+      - file: book/15_calculus_so3
   - numbered: true
     caption: Verification and reference
     chapters:

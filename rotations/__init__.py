@@ -52,6 +52,11 @@ __all__ = [
     "quat_multiply",
     "rotvec_to_quat",
     "quat_to_rotvec",
+    "left_jacobian",
+    "right_jacobian",
+    "left_jacobian_inv",
+    "right_jacobian_inv",
+    "euler_rates_matrix",
     "is_rotation",
 ]
 
@@ -636,6 +641,170 @@ def quat_to_rotvec(q: ArrayLike) -> FloatArray:
     array([0. , 0. , 0.5])
     """
     return cast(FloatArray, _K["quat_to_rotvec"](q))
+
+
+def left_jacobian(w: ArrayLike) -> FloatArray:
+    """Left Jacobian of SO(3), ``J_l(w) = sum_n hat(w)**n / (n+1)! = I + a S + b S^2``.
+
+    ``S = hat(w)``, ``t = |w|``, ``a = (1 - cos t)/t^2``, ``b = (t - sin t)/t^3`` (Taylor polynomials
+    below ``t^2 = 1``, derived in ``rotations.derivations.jacobians``).  It is the derivative of
+    ``exp_map`` seen from the left: ``exp_map(w + d) = exp_map(J_l(w) @ d) @ exp_map(w) + O(|d|^2)``.
+    Also ``J_l(w) = exp_map(w) @ J_r(w)`` and ``J_l(w).T = J_r(w) = J_l(-w)``.
+
+    Parameters
+    ----------
+    w : array_like, shape (..., 3)
+        Rotation vectors (radians), ``|w_i| < 1e150``; any angle (``J_l`` is entire).
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+
+    Raises
+    ------
+    ValueError
+        If ``w`` has the wrong shape, a NaN/inf entry or an entry of magnitude ``>= 1e150``.
+    TypeError
+        If ``w`` is not real numeric (or is a masked array).
+
+    Examples
+    --------
+    >>> np.round(left_jacobian([0.0, 0.0, np.pi / 2]) * np.pi / 2, 12)
+    array([[ 1.        , -1.        ,  0.        ],
+           [ 1.        ,  1.        ,  0.        ],
+           [ 0.        ,  0.        ,  1.57079633]])
+    """
+    return cast(FloatArray, _K["left_jacobian"](w))
+
+
+def right_jacobian(w: ArrayLike) -> FloatArray:
+    """Right Jacobian of SO(3), ``J_r(w) = J_l(-w) = I - a S + b S^2`` (see :func:`left_jacobian`).
+
+    The derivative of ``exp_map`` seen from the right:
+    ``exp_map(w + d) = exp_map(w) @ exp_map(J_r(w) @ d) + O(|d|^2)``.
+
+    Parameters
+    ----------
+    w : array_like, shape (..., 3)
+        Rotation vectors (radians), ``|w_i| < 1e150``; any angle.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+
+    Raises
+    ------
+    ValueError
+        If ``w`` has the wrong shape, a NaN/inf entry or an entry of magnitude ``>= 1e150``.
+    TypeError
+        If ``w`` is not real numeric (or is a masked array).
+
+    Examples
+    --------
+    >>> w = np.array([0.3, -0.2, 0.9])
+    >>> bool(np.all(right_jacobian(w) == left_jacobian(w).T))
+    True
+    """
+    return cast(FloatArray, _K["right_jacobian"](w))
+
+
+def left_jacobian_inv(w: ArrayLike) -> FloatArray:
+    """Inverse of the left Jacobian, ``J_l(w)^-1 = I - S/2 + c S^2``, for ``|w| < 2 pi``.
+
+    ``S = hat(w)``, ``t = |w|``, ``c = (1 - (t/2) cot(t/2))/t^2`` (Taylor polynomial below
+    ``t^2 = 1``).  It is the derivative of ``log_map`` seen from the left:
+    ``log_map(exp_map(d) @ exp_map(w)) = w + J_l(w)^-1 @ d + O(|d|^2)`` for ``|w| < pi``.
+    ``c`` has a pole at ``t = 2 pi``, where ``J_l`` is singular: the domain is the open ball.
+
+    Parameters
+    ----------
+    w : array_like, shape (..., 3)
+        Rotation vectors (radians) with ``|w| < 2 pi`` (tested as ``w.w < (2 pi)**2`` in float64).
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+
+    Raises
+    ------
+    ValueError
+        If ``w`` has the wrong shape, a NaN/inf entry or a norm ``>= 2 pi``.
+    TypeError
+        If ``w`` is not real numeric (or is a masked array).
+
+    Examples
+    --------
+    >>> w = np.array([0.3, -0.2, 0.9])
+    >>> np.allclose(left_jacobian_inv(w) @ left_jacobian(w), np.eye(3), rtol=0, atol=1e-15)
+    True
+    """
+    return cast(FloatArray, _K["left_jacobian_inv"](w))
+
+
+def right_jacobian_inv(w: ArrayLike) -> FloatArray:
+    """Inverse of the right Jacobian, ``J_r(w)^-1 = I + S/2 + c S^2``, for ``|w| < 2 pi`` (see :func:`left_jacobian_inv`).
+
+    The derivative of ``log_map`` seen from the right:
+    ``log_map(exp_map(w) @ exp_map(d)) = w + J_r(w)^-1 @ d + O(|d|^2)`` for ``|w| < pi``.
+
+    Parameters
+    ----------
+    w : array_like, shape (..., 3)
+        Rotation vectors (radians) with ``|w| < 2 pi``.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+
+    Raises
+    ------
+    ValueError
+        If ``w`` has the wrong shape, a NaN/inf entry or a norm ``>= 2 pi``.
+    TypeError
+        If ``w`` is not real numeric (or is a masked array).
+
+    Examples
+    --------
+    >>> right_jacobian_inv([0.0, 0.0, 0.0])
+    array([[1., 0., 0.],
+           [0., 1., 0.],
+           [0., 0., 1.]])
+    """
+    return cast(FloatArray, _K["right_jacobian_inv"](w))
+
+
+def euler_rates_matrix(angles: ArrayLike) -> FloatArray:
+    """Matrix ``E`` with ``omega = E @ (alpha', beta', gamma')`` for ``R = Rz(gamma) Ry(beta) Rx(alpha)``.
+
+    ``omega`` is the spatial angular velocity, ``hat(omega) = R' R^T``; the body angular velocity is
+    ``R.T @ omega``.  ``E = (Rz(gamma) Ry(beta) e_x, Rz(gamma) e_y, e_z)`` and ``det E = cos(beta)``:
+    at gimbal lock, ``beta = +-pi/2``, ``E`` is singular and the rates cannot be recovered from
+    ``omega``.
+
+    Parameters
+    ----------
+    angles : array_like, shape (..., 3)
+        ``(alpha, beta, gamma)`` in radians, ``|angle| < 1e150``.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+
+    Raises
+    ------
+    ValueError
+        If ``angles`` has the wrong shape, a NaN/inf entry or an entry of magnitude ``>= 1e150``.
+    TypeError
+        If ``angles`` is not real numeric (or is a masked array).
+
+    Examples
+    --------
+    >>> np.round(euler_rates_matrix([0.2, np.pi / 2, 0.0]), 12) + 0.0  # gimbal lock: columns 0 and 2 parallel
+    array([[ 0.,  0.,  0.],
+           [ 0.,  1.,  0.],
+           [-1.,  0.,  1.]])
+    """
+    return cast(FloatArray, _K["euler_rates_matrix"](angles))
 
 
 def is_rotation(R: ArrayLike, atol: float = ATOL) -> bool | NDArray[np.bool_]:

@@ -32,7 +32,7 @@ if TYPE_CHECKING:
 
     Rows = NDArray[np.float64]
 
-__all__ = ["ATOL", "MAX_MAGNITUDE", "Arg", "Check", "Finite", "IsRotation", "NonZero", "Rescaled", "Rule", "Signature"]
+__all__ = ["ATOL", "MAX_MAGNITUDE", "Arg", "Check", "Finite", "IsRotation", "NonZero", "NormBelow", "Rescaled", "Rule", "Signature"]
 
 #: Default tolerance of the rotation check: ``|R R^T - I|_F <= atol`` and ``det R > 0``.
 ATOL = 1e-6
@@ -154,6 +154,29 @@ class IsRotation(Check):
         return f"{name} is not a rotation: |R R^T - I|_F = {err:.3g} exceeds atol = {atol:g}"
 
 
+@dataclass(frozen=True, repr=False)
+class NormBelow(Check):
+    """Euclidean norm below ``bound``: ``fl(fl(x0*x0 + x1*x1) + ...) < bound*bound`` (a domain, e.g. the
+    inverse Jacobians' ``|w| < 2 pi``; put after :class:`Finite`, whose bound keeps the squares finite)."""
+
+    bound: float
+
+    def __repr__(self) -> str:
+        return f"NormBelow({self.bound!r})"
+
+    def ok(self, vals: list[float], atol: float) -> bool:
+        s = 0.0
+        for v in vals:
+            s += v * v
+        return s < self.bound * self.bound
+
+    def first_bad(self, rows: Rows, atol: float) -> int:
+        return int(_first_norm_not_below(rows, self.bound * self.bound))
+
+    def message(self, vals: list[float], name: str, atol: float) -> str:
+        return f"{name} must have norm below {self.bound!r}, got {math.sqrt(sum(v * v for v in vals))!r}"
+
+
 @dataclass(frozen=True)
 class Rescaled(Rule):
     """Divide a quaternion by its largest component when its squared norm would under- or overflow
@@ -225,6 +248,17 @@ def _first_zero_row(f):  # type: ignore[no-untyped-def]
                 zero = False
                 break
         if zero:
+            return i
+    return -1
+
+
+@jit
+def _first_norm_not_below(f, bound2):  # type: ignore[no-untyped-def]
+    for i in range(f.shape[0]):
+        s = 0.0
+        for k in range(f.shape[1]):
+            s += f[i, k] * f[i, k]
+        if not s < bound2:
             return i
     return -1
 

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/jacobians.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 1c4c7d2c6642223b6056c7879338ecab9778f56778535043c8c0c8747b74827f
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 362898e5c1bf7290b95d6d7bb15ed7fe84e4fee432552298791d597d09a7cdea
 """Generated kernels: left_jacobian, right_jacobian, left_jacobian_inv, right_jacobian_inv, euler_rates_matrix."""
 import math
 
