@@ -1,19 +1,38 @@
-"""Open every page of the built book in headless Chromium and check what a reader sees.
+"""Check what a reader of the built book sees, in the HTML and in headless Chromium.
 
-`make test` builds the book into ``_build/html`` first; if that folder is missing this test FAILS (it
-never skips), so a run without the book cannot pass silently.
+`make test` builds the book into ``_build/html`` first; if it is missing the tests FAIL (they never
+skip), so a run without the book cannot pass silently. The student edition (``_build/student/html``)
+is built here by `make book-student` when it is missing or older than a source: it reuses the
+notebooks' committed outputs, so that takes seconds.
 
-For each book page (not genindex/search/_static/...):
-  * MathJax typeset the page's math (``mjx-container`` present wherever Sphinx emitted a ``math``
-    element), and no raw ``$$`` or ``\\begin{`` is left in the visible text outside code blocks;
-  * every ``<img>`` loaded (``complete && naturalWidth > 0``);
+Static checks of the HTML (BeautifulSoup; fast):
+  * every ``{solution}`` of the sources (its text, paragraph by paragraph, and its code) is inside a
+    folded ``div.solution`` of the full edition and absent from the student edition (a solution
+    opened with three backticks around a fenced code block is closed early and leaks);
+  * every ``<img>`` of a figure is vector (SVG) or a PNG of at least 150 dpi (its pHYs chunk);
+  * every name in ``rotations.__all__`` is documented in the API reference, which names no file
+    that is not in the repository;
+  * every internal link resolves to an element on the page that holds it; an "Exercise N.M" link
+    goes to chapter N; chapters are numbered in the sidebar, each exercise of chapter N is numbered
+    "N.M", and every "chapter N, exercise M" in the prose exists;
+  * SymPy labels that are LaTeX (``sp.Symbol(r"S^3 + \\theta^2 S")``) print as written: SymPy splits
+    ``^``/``_`` of a name without braces into super/subscripts and garbles the label.
+
+In Chromium, for each book page (not genindex/search/_static/...):
+  * MathJax typeset the page's math, with no error node (``mjx-merror``), and no raw ``$$``,
+    ``\\begin{`` or ``\\left`` is left in the visible text outside code blocks;
+  * every ``<img>`` loaded; folded solutions start folded;
+  * clicking every link in an exercise or solution (and every link to one) logs no console error;
+  * with every fold opened, at 1280 px and at 420 px the page does not scroll sideways and every
+    display-math, admonition, output and code block, table and image either fits inside the content
+    column or scrolls inside its own box; nothing is clipped;
   * no console error, no uncaught exception, no failed request, no HTTP error, and no request to
     anything but the local server (MathJax and its fonts must come from the build).
+The search page, served over HTTP, shows snippets with no raw TeX and no console error.
 
 The browser is Debian's ``/usr/bin/chromium`` driven by Playwright's Python package through
 ``executable_path`` (Playwright's own browser downloads are never used). The HTML is served by
-``http.server`` on 127.0.0.1. A screenshot of the Rodrigues chapter goes to
-``_build/screenshots/rodrigues.png``; every page's screenshot is kept beside it.
+``http.server`` on 127.0.0.1. Every page's screenshot goes to ``_build/screenshots/``.
 """
 
 from __future__ import annotations
@@ -21,16 +40,22 @@ from __future__ import annotations
 import functools
 import http.server
 import os
+import re
 import shutil
+import struct
+import subprocess
 import tempfile
 import threading
 from pathlib import Path
-from urllib.parse import urlparse
+from urllib.parse import unquote, urlparse
 
+import nbformat
 import pytest
+import yaml
 
 ROOT = Path(__file__).resolve().parent.parent
 HTML = ROOT / "_build" / "html"
+STUDENT_HTML = ROOT / "_build" / "student" / "html"
 SCREENSHOTS = ROOT / "_build" / "screenshots"
 CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
 CHROMIUM_ARGS = [
@@ -47,6 +72,9 @@ CHROMIUM_ARGS = [
 NOT_BOOK_PAGES = {"genindex.html", "search.html", "py-modindex.html", "index.html"}
 NOT_BOOK_DIRS = {"_static", "_sources", "_images", "_downloads", "_sphinx_design_static"}
 MISSING = "<_build/html is missing: run `make book` (make test does) before this test>"
+MISSING_STUDENT = "_build/student/html is missing (`make book-student` builds it)"
+WIDTHS = (1280, 420)
+MIN_DPI = 150
 
 
 def book_pages() -> list[str]:
@@ -62,6 +90,453 @@ def book_pages() -> list[str]:
 
 
 PAGES = book_pages()
+
+
+# --------------------------------------------------------------------------------------------------
+# Sources: the documents of _toc.yml and the solutions they hold
+
+
+def toc_documents() -> list[str]:
+    """Document names (``book/04_rodrigues``) in table-of-contents order, root first."""
+    toc = yaml.safe_load((ROOT / "_toc.yml").read_text(encoding="utf8"))
+    docs = [toc["root"]]
+
+    def walk(node):
+        if isinstance(node, dict):
+            if "file" in node:
+                docs.append(node["file"])
+            for value in node.values():
+                walk(value)
+        elif isinstance(node, list):
+            for item in node:
+                walk(item)
+
+    walk({k: v for k, v in toc.items() if k != "root"})
+    return docs
+
+
+def source_path(doc: str) -> Path:
+    for suffix in (".ipynb", ".md"):
+        path = ROOT / (doc + suffix)
+        if path.exists():
+            return path
+    raise FileNotFoundError(f"{doc} from _toc.yml has no .ipynb or .md source")
+
+
+def markdown_blocks(path: Path) -> list[str]:
+    """The Markdown of a source: each Markdown cell of a notebook, or the whole .md file."""
+    if path.suffix == ".ipynb":
+        nb = nbformat.read(path, as_version=4)
+        return [c.source for c in nb.cells if c.cell_type == "markdown"]
+    return [path.read_text(encoding="utf8")]
+
+
+def code_cells(path: Path) -> list[str]:
+    if path.suffix != ".ipynb":
+        return []
+    nb = nbformat.read(path, as_version=4)
+    return [c.source for c in nb.cells if c.cell_type == "code"]
+
+
+_DIRECTIVE = re.compile(r"^(`{3,}|:{3,})\{([\w-]+)\}\s*(.*)$")
+_FENCE_ONLY = re.compile(r"^(`{3,}|:{3,})\s*$")
+_HEADING = re.compile(r"^#{1,6} ")
+
+
+def solution_regions(markdown: str) -> list[tuple[str, list[str]]]:
+    """``(label, body lines)`` of each ``{solution}`` as its author meant it, independent of how the
+    parser closes it: the body runs to the LAST bare fence (of the opening's character) before the
+    next directive, heading or the end of the block. A solution that a parser closes early at an
+    inner code fence is therefore still read whole, and its leaked part is found in the HTML."""
+    lines = markdown.split("\n")
+    regions = []
+    for i, line in enumerate(lines):
+        m = _DIRECTIVE.match(line)
+        if not m or m.group(2) != "solution":
+            continue
+        char = m.group(1)[0]
+        end = i + 1
+        while end < len(lines) and not (_DIRECTIVE.match(lines[end]) or _HEADING.match(lines[end])):
+            end += 1
+        closes = [k for k in range(i + 1, end) if _FENCE_ONLY.match(lines[k]) and lines[k][0] == char]
+        assert closes, f"solution {m.group(3)!r} is never closed"
+        body = lines[i + 1 : closes[-1]]
+        while body and re.match(r"^:[\w-]+:", body[0]):
+            body = body[1:]
+        regions.append((m.group(3).strip(), body))
+    return regions
+
+
+def outside_solutions(markdown: str) -> str:
+    lines = markdown.split("\n")
+    keep = []
+    skip_until = -1
+    for i, line in enumerate(lines):
+        if i <= skip_until:
+            continue
+        m = _DIRECTIVE.match(line)
+        if m and m.group(2) == "solution":
+            char = m.group(1)[0]
+            end = i + 1
+            while end < len(lines) and not (_DIRECTIVE.match(lines[end]) or _HEADING.match(lines[end])):
+                end += 1
+            closes = [k for k in range(i + 1, end) if _FENCE_ONLY.match(lines[k]) and lines[k][0] == char]
+            skip_until = closes[-1] if closes else i
+            continue
+        keep.append(line)
+    return "\n".join(keep)
+
+
+@functools.cache
+def _md_parser():
+    from markdown_it.renderer import RendererHTML
+    from myst_parser.config.main import MdParserConfig
+    from myst_parser.parsers.mdit import create_md_parser
+
+    return create_md_parser(
+        MdParserConfig(enable_extensions={"colon_fence", "dollarmath", "amsmath"}), RendererHTML
+    )
+
+
+def normalize(text: str) -> str:
+    """Text as Sphinx's smart quotes and HTML whitespace leave it, for comparing source and page."""
+    for a, b in (("’", "'"), ("‘", "'"), ("“", '"'), ("”", '"'), ("—", "-"), ("–", "-"), ("…", "...")):
+        text = text.replace(a, b)
+    text = text.replace("---", "-").replace("--", "-").replace("\xa0", " ")
+    return re.sub(r"\s+", " ", text).strip()
+
+
+def text_segments(body: str) -> list[str]:
+    """Runs of plain prose (at least three words) and code lines of a Markdown body, as they appear in
+    the page's text. Math and inline code end a run (MathJax and Sphinx render them differently)."""
+    segments: list[str] = []
+    for token in _md_parser().parse(body):
+        if token.type == "fence" and not token.info.startswith("{"):
+            segments += [ln.strip() for ln in token.content.splitlines() if len(ln.strip()) >= 12]
+        if token.type != "inline":
+            continue
+        run = ""
+        for child in token.children or []:
+            if child.type == "text":
+                run += child.content
+            elif child.type in ("softbreak", "hardbreak"):
+                run += " "
+            elif child.type.endswith(("_open", "_close")):
+                continue
+            else:
+                segments.append(run)
+                run = ""
+        segments.append(run)
+    out = []
+    for seg in segments:
+        seg = normalize(seg)
+        if len(seg) >= 16 and len(seg.split()) >= 3:
+            out.append(seg)
+    return out
+
+
+def all_solutions() -> list[tuple[str, str, str, list[str], str]]:
+    """(document, label, html page, segments, outside text) for every solution in the book."""
+    found = []
+    for doc in toc_documents():
+        path = source_path(doc)
+        blocks = markdown_blocks(path)
+        # Words that also stand outside every solution (prose, code cells) prove nothing either way.
+        outside = normalize(" ".join([outside_solutions(b) for b in blocks] + code_cells(path)))
+        for block in blocks:
+            for label, body in solution_regions(block):
+                found.append((doc, label, doc + ".html", text_segments("\n".join(body)), outside))
+    return found
+
+
+@functools.cache
+def _soup(path: Path):
+    from bs4 import BeautifulSoup
+
+    return BeautifulSoup(path.read_text(encoding="utf8"), "html.parser")
+
+
+def _article(soup):
+    article = soup.select_one("article.bd-article") or soup.select_one('[role="main"]') or soup.body
+    return article
+
+
+def _require(folder: Path, message: str):
+    if not folder.is_dir():
+        pytest.fail(message)
+
+
+# --------------------------------------------------------------------------------------------------
+# Static checks
+
+
+def test_sources_have_solutions():
+    """The solution scanner finds the book's solutions (a scanner that finds none checks nothing)."""
+    solutions = all_solutions()
+    assert len(solutions) >= 20, f"only {len(solutions)} solutions found in the sources"
+    empty = [(doc, label) for doc, label, _, segs, _ in solutions if not segs]
+    assert len(empty) < len(solutions) / 4, f"solutions with no checkable text: {empty}"
+
+
+def test_solutions_inside_their_fold():
+    """Full edition: each solution's text is inside a folded ``div.solution`` (dropdown)."""
+    _require(HTML, MISSING)
+    problems = []
+    for doc, label, page, segments, outside in all_solutions():
+        article = _article(_soup(HTML / page))
+        folds = article.select("div.solution")
+        unfolded = [f.get("id") for f in folds if "dropdown" not in (f.get("class") or [])]
+        if unfolded:
+            problems.append(f"{page}: solutions not folded (no :class: dropdown): {unfolded}")
+        inside = normalize(" ".join(f.get_text() for f in folds))
+        for seg in segments:
+            if seg in outside:  # the same words also stand in the prose: no evidence either way
+                continue
+            if seg not in inside:
+                problems.append(f"{page}: solution {label}: {seg[:70]!r} is not inside a solution fold")
+    assert not problems, "\n".join(sorted(set(problems)))
+
+
+def _student_edition_current() -> bool:
+    index = STUDENT_HTML / "index.html"
+    if not index.exists():
+        return False
+    sources = [ROOT / "_config.yml", ROOT / "_toc.yml"] + [source_path(d) for d in toc_documents()]
+    return all(p.stat().st_mtime <= index.stat().st_mtime for p in sources)
+
+
+@pytest.fixture(scope="module")
+def student_html() -> Path:
+    """The student edition, built by `make book-student` when missing or older than a source. It reuses
+    the notebooks' committed outputs (no execution), so the build takes seconds, not minutes."""
+    if not _student_edition_current():
+        done = subprocess.run(["make", "--no-print-directory", "book-student"], cwd=ROOT,
+                              capture_output=True, text=True, timeout=900)
+        if done.returncode != 0:
+            pytest.fail(f"{MISSING_STUDENT}; building it failed:\n{(done.stdout + done.stderr)[-3000:]}")
+    _require(STUDENT_HTML, MISSING_STUDENT)
+    return STUDENT_HTML
+
+
+def test_student_edition_has_no_solutions(student_html):
+    """Student edition: no solution text at all (checked against the text of every source solution)."""
+    problems = []
+    for doc, label, page, segments, outside in all_solutions():
+        path = student_html / page
+        if not path.exists():
+            problems.append(f"student edition has no page {page}")
+            continue
+        article = _article(_soup(path))
+        if article.select("div.solution"):
+            problems.append(f"{page}: a div.solution in the student edition")
+        text = normalize(article.get_text())
+        for seg in segments:
+            if seg not in outside and seg in text:
+                problems.append(f"{page}: solution {label} leaks into the student edition: {seg[:70]!r}")
+    assert not problems, "\n".join(sorted(set(problems)))
+
+
+def _png_dpi(data: bytes) -> float | None:
+    """Horizontal density of a PNG from its pHYs chunk (None when it has none or no metre unit)."""
+    if data[:8] != b"\x89PNG\r\n\x1a\n":
+        raise ValueError("not a PNG")
+    pos = 8
+    while pos < len(data):
+        (length,) = struct.unpack(">I", data[pos : pos + 4])
+        kind = data[pos + 4 : pos + 8]
+        if kind == b"pHYs":
+            x, _, unit = struct.unpack(">IIB", data[pos + 8 : pos + 17])
+            return x * 0.0254 if unit == 1 else None
+        if kind in (b"IDAT", b"IEND"):
+            return None
+        pos += 12 + length
+    return None
+
+
+def _page_images(rel: str) -> list[Path]:
+    article = _article(_soup(HTML / rel))
+    images = []
+    for img in article.select("img"):
+        src = img.get("src") or ""
+        if not src or src.startswith(("data:", "http:", "https:")):
+            continue
+        images.append(((HTML / rel).parent / unquote(src.split("?")[0])).resolve())
+    return images
+
+
+def test_figures_are_high_density():
+    """Every figure is SVG or a PNG of at least 150 dpi (matplotlib's 100 dpi makes text small and soft)."""
+    _require(HTML, MISSING)
+    problems = []
+    n = 0
+    for rel in PAGES:
+        for path in _page_images(rel):
+            n += 1
+            if path.suffix.lower() == ".svg":
+                continue
+            if path.suffix.lower() != ".png":
+                problems.append(f"{rel}: {path.name} is neither SVG nor PNG")
+                continue
+            dpi = _png_dpi(path.read_bytes())
+            if dpi is None or dpi < MIN_DPI - 0.5:
+                problems.append(f"{rel}: {path.name} is {dpi and round(dpi)} dpi (< {MIN_DPI})")
+    assert n > 0, "no figures found in the book"
+    assert not problems, "\n".join(problems)
+
+
+def _api_page() -> Path:
+    matches = sorted(HTML.glob("book/*api_reference.html"))
+    assert matches, "no API reference page (book/*api_reference.html) in the build"
+    return matches[0]
+
+
+def test_api_reference_documents_all():
+    """Every public name of the package has an entry in the API reference."""
+    _require(HTML, MISSING)
+    import rotations
+
+    soup = _soup(_api_page())
+    ids = {el.get("id") for el in soup.select("[id]")}
+    missing = [name for name in rotations.__all__ if f"rotations.{name}" not in ids]
+    assert not missing, f"not documented in {_api_page().name}: {missing}"
+
+
+def _repo_files() -> set[str]:
+    skip = {".git", ".venv", "node_modules", "_build", ".coord", "__pycache__"}
+    names = set()
+    for dirpath, dirnames, filenames in os.walk(ROOT):
+        dirnames[:] = [d for d in dirnames if d not in skip]
+        rel = Path(dirpath).relative_to(ROOT)
+        for f in filenames:
+            names.add((rel / f).as_posix())
+    return names
+
+
+_FILE_NAME = re.compile(r"(?<![\w/.-])((?:[\w-]+/)*[\w-]+\.(?:md|ipynb|yml|yaml|toml|cfg|txt|json|py))\b")
+
+
+def test_api_reference_names_no_missing_file():
+    """The API reference (the package docstring) only points to files that are in the repository."""
+    _require(HTML, MISSING)
+    text = _article(_soup(_api_page())).get_text()
+    files = _repo_files()
+    problems = []
+    for name in sorted(set(_FILE_NAME.findall(text))):
+        if name in files or any(f.endswith("/" + name) for f in files):
+            continue
+        problems.append(name)
+    assert not problems, f"{_api_page().name} mentions files not in the repository: {problems}"
+
+
+def _chapter_numbers() -> dict[str, str]:
+    """page (``book/04_rodrigues.html``) -> its number in the sidebar (``4``)."""
+    soup = _soup(HTML / "book" / "intro.html") if (HTML / "book" / "intro.html").exists() else None
+    if soup is None:
+        soup = _soup(HTML / PAGES[0])
+    numbers = {}
+    for a in soup.select("nav.bd-docs-nav a.reference.internal"):
+        m = re.match(r"\s*(\d+)\.\s", a.get_text())
+        href = (a.get("href") or "").split("#")[0]
+        if m and href:
+            numbers["book/" + href] = m.group(1)
+    return numbers
+
+
+def test_chapters_and_exercises_are_numbered():
+    """Chapters carry numbers in the sidebar, and exercise M of chapter N is "Exercise N.M"."""
+    _require(HTML, MISSING)
+    numbers = _chapter_numbers()
+    chapters = [d + ".html" for d in toc_documents()[1:]]
+    assert [c for c in chapters if c not in numbers] == [], f"chapters without a number: {numbers}"
+    problems = []
+    for page in chapters:
+        for title in _article(_soup(HTML / page)).select("div.exercise p.admonition-title"):
+            number = title.select_one(".caption-number")
+            got = number.get_text().strip() if number else title.get_text()
+            if not re.fullmatch(rf"Exercise {numbers[page]}\.\d+", got):
+                problems.append(f"{page}: {got!r} is not numbered in chapter {numbers[page]}")
+    assert not problems, "\n".join(problems)
+
+
+def _exercise_numbers() -> dict[str, tuple[str, str]]:
+    """ "N.M" -> (page, id) for every exercise of the book."""
+    found = {}
+    for page in PAGES:
+        for div in _article(_soup(HTML / page)).select("div.exercise"):
+            number = div.select_one("p.admonition-title .caption-number")
+            if number:
+                found[number.get_text().replace("Exercise", "").strip()] = (page, div.get("id"))
+    return found
+
+
+def test_cross_references_resolve():
+    """Every internal link lands on an element of the page that holds it; an "Exercise N.M" link lands
+    on exercise N.M; every "chapter N, exercise M" and "Exercise N.M" named in the prose exists."""
+    _require(HTML, MISSING)
+    exercises = _exercise_numbers()
+    numbers = _chapter_numbers()
+    problems = []
+    for rel in PAGES:
+        page_path = HTML / rel
+        article = _article(_soup(page_path))
+        for a in article.select("a.reference.internal[href]"):
+            href = a["href"]
+            parsed = urlparse(href)
+            target = (page_path.parent / unquote(parsed.path)).resolve() if parsed.path else page_path
+            if not target.exists():
+                problems.append(f"{rel}: link {href!r} to a missing page")
+                continue
+            target_rel = target.relative_to(HTML.resolve()).as_posix()
+            if parsed.fragment:
+                if _soup(target).find(id=parsed.fragment) is None:
+                    problems.append(f"{rel}: link {href!r}: no #{parsed.fragment} on {target_rel}")
+                    continue
+            m = re.match(r"\s*Exercise (\d+\.\d+)", a.get_text())
+            if m:
+                held = exercises.get(m.group(1))
+                if held != (target_rel, parsed.fragment):
+                    problems.append(f"{rel}: {a.get_text().strip()!r} links to {href}, exercise is at {held}")
+        text = normalize(article.get_text())
+        for chapter, exercise in re.findall(r"[Cc]hapter (\d+), [Ee]xercise (\d+)", text):
+            if f"{chapter}.{exercise}" not in exercises:
+                problems.append(f"{rel}: the text names chapter {chapter}, exercise {exercise}: none such")
+        for ref in re.findall(r"Exercise (\d+\.\d+)", text):
+            if ref not in exercises:
+                problems.append(f"{rel}: the text names Exercise {ref}: none such")
+        for chapter in re.findall(r"[Cc]hapter (\d+)\b", text):
+            if chapter not in numbers.values():
+                problems.append(f"{rel}: the text names chapter {chapter}: none such")
+    assert not problems, "\n".join(sorted(set(problems)))
+
+
+_SYMBOL_NAME = re.compile(r"""Symbol\(\s*r?(["'])(.*?)\1""")
+
+
+def _unbrace(tex: str) -> str:
+    return re.sub(r"([_^])\{(\\[a-zA-Z]+|[^{}\\])\}", r"\1\2", tex)
+
+
+def test_sympy_labels_print_as_written():
+    """A ``sp.Symbol`` used as a LaTeX label must print as written. SymPy reads ``^`` and ``_`` in a
+    name without ``{`` as super/subscripts: ``S^3 + \\theta^2 S`` prints as ``S^{3 + \\theta2 S}``."""
+    import sympy as sp
+
+    problems = []
+    for doc in toc_documents():
+        for cell in code_cells(source_path(doc)):
+            for _, name in _SYMBOL_NAME.findall(cell):
+                name = name.encode().decode("unicode_escape") if "\\\\" in name else name
+                if not re.search(r"[\\ +()\[\]/]", name):
+                    continue  # a plain symbol name such as "v0" or "S"
+                # `_{\times}` and `_\times` typeset alike: compare with one-token scripts unbraced.
+                printed = _unbrace(sp.latex(sp.Symbol(name)))
+                if printed != _unbrace(name):
+                    problems.append(f"{doc}: Symbol({name!r}) prints as {printed!r}")
+    assert not problems, "\n".join(problems)
+
+
+# --------------------------------------------------------------------------------------------------
+# Browser checks
 
 
 class _QuietHandler(http.server.SimpleHTTPRequestHandler):
@@ -120,10 +595,11 @@ def _is_local(url: str) -> bool:
     return parsed.hostname == "127.0.0.1"
 
 
-def _open(context, url: str):
-    """Load ``url`` and return (page, problems) once MathJax and every image are done."""
+def _open(context, url: str, width: int = 1280):
+    """Load ``url`` at ``width`` px and return (page, problems) once MathJax and every image are done."""
     problems: list[str] = []
     page = context.new_page()
+    page.set_viewport_size({"width": width, "height": 900})
 
     def on_route(route):
         if _is_local(route.request.url):
@@ -148,6 +624,17 @@ def _open(context, url: str):
         "response",
         lambda resp: problems.append(f"HTTP {resp.status}: {resp.url}") if resp.status >= 400 else None,
     )
+    pending: dict[str, int] = {}
+
+    def started(req):
+        pending[req.url] = pending.get(req.url, 0) + 1
+
+    def ended(req):
+        pending[req.url] = pending.get(req.url, 1) - 1
+
+    page.on("request", started)
+    page.on("requestfinished", ended)
+    page.on("requestfailed", ended)
     page.goto(url, wait_until="load")
     # MathJax 3: startup.promise resolves after the initial typeset (fonts included, CHTML output).
     page.evaluate(
@@ -168,54 +655,216 @@ def _open(context, url: str):
             }));
         }"""
     )
-    page.wait_for_load_state("networkidle")
+    # Wait for the network to go quiet. Under a loaded machine Playwright's networkidle event can come
+    # late; what matters is whether a request is still open, so only that is reported.
+    from playwright.sync_api import TimeoutError as PlaywrightTimeout
+
+    try:
+        page.wait_for_load_state("networkidle", timeout=20_000)
+    except PlaywrightTimeout:
+        page.wait_for_timeout(2_000)
+        still_open = sorted(u for u, n in pending.items() if n > 0)
+        if still_open:
+            problems.append(f"requests still open 22 s after load: {still_open[:5]}")
     return page, problems
 
 
-def _screenshot_name(rel: str) -> str:
-    return rel.removesuffix(".html").replace("/", "__") + ".png"
+def _screenshot_name(rel: str, width: int = 1280) -> str:
+    suffix = "" if width == 1280 else f"@{width}"
+    return rel.removesuffix(".html").replace("/", "__") + suffix + ".png"
+
+
+_VISIBLE_TEXT = """() => {
+    const body = document.body.cloneNode(true);
+    body.querySelectorAll('pre, code, script, style, mjx-assistive-mml').forEach(el => el.remove());
+    const holder = document.createElement('div');
+    holder.style.position = 'absolute';
+    holder.style.left = '-99999px';
+    holder.appendChild(body);
+    document.documentElement.appendChild(holder);
+    const t = holder.innerText;
+    holder.remove();
+    return t;
+}"""
+
+# Every link in an exercise or solution box, and every link that points at one. Links to another page
+# are clicked with their navigation prevented (the handlers still run), so the page stays put.
+_CLICK_LINKS = """async () => {
+    const boxes = '.exercise, .solution';
+    const links = [...document.querySelectorAll('article a[href]')].filter(a => {
+        if (a.closest(boxes)) return true;
+        const hash = a.getAttribute('href').split('#')[1];
+        const target = hash && document.getElementById(decodeURIComponent(hash));
+        return !!(target && target.closest(boxes));
+    });
+    const stay = e => {
+        const a = e.target.closest && e.target.closest('a[href]');
+        if (a && !a.getAttribute('href').startsWith('#')) e.preventDefault();
+    };
+    window.addEventListener('click', stay, true);
+    for (const a of links) {
+        a.click();
+        const inner = a.querySelector('span');
+        if (inner) inner.click();
+        await new Promise(r => setTimeout(r, 0));
+    }
+    window.removeEventListener('click', stay, true);
+    return links.length;
+}"""
+
+_FOLDED = """() => [...document.querySelectorAll('.solution.dropdown')].filter(sol =>
+    [...sol.children].some(el => !el.classList.contains('admonition-title')
+        && getComputedStyle(el).visibility !== 'hidden' && el.getBoundingClientRect().height > 0)
+).map(sol => sol.id)"""
+
+_OPEN_FOLDS = """async () => {
+    document.querySelectorAll('.toggle-hidden').forEach(el => el.classList.remove('toggle-hidden'));
+    document.querySelectorAll('details').forEach(d => { d.open = true; });
+    await new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)));
+}"""
+
+# Horizontal overflow: the page must not scroll sideways, and each block either fits inside the content
+# column or scrolls inside its own box (overflow-x auto/scroll). Content wider than a box that neither
+# shows nor scrolls it (overflow hidden/clip) is clipped; wider content with overflow visible spills.
+_OVERFLOW = """() => {
+    const problems = [];
+    const root = document.documentElement;
+    if (root.scrollWidth > root.clientWidth + 1)
+        problems.push(`the page scrolls sideways: ${root.scrollWidth} px of content in ${root.clientWidth} px`);
+    const article = document.querySelector('article.bd-article') || document.querySelector('[role="main"]');
+    const col = article.getBoundingClientRect();
+    const sel = 'mjx-container[display="true"], div.math, .admonition, .cell_output, .output, '
+        + 'div.highlight, pre, table, img, .animation';
+    const describe = el => {
+        const text = (el.innerText || el.getAttribute('src') || '').replace(/\\s+/g, ' ').slice(0, 60);
+        return `${el.tagName.toLowerCase()}.${[...el.classList].join('.')} "${text}"`;
+    };
+    for (const el of article.querySelectorAll(sel)) {
+        const r = el.getBoundingClientRect();
+        if (r.width === 0 && r.height === 0) continue;
+        const style = getComputedStyle(el);
+        const scrolls = ['auto', 'scroll'].includes(style.overflowX);
+        const inScroller = (() => {
+            for (let p = el.parentElement; p && p !== article; p = p.parentElement) {
+                if (['auto', 'scroll'].includes(getComputedStyle(p).overflowX)) return p;
+            }
+            return null;
+        })();
+        if (!inScroller && (r.left < col.left - 1 || r.right > col.right + 1))
+            problems.push(`${describe(el)}: box [${Math.round(r.left)}, ${Math.round(r.right)}] outside the column `
+                + `[${Math.round(col.left)}, ${Math.round(col.right)}]`);
+        if (el.scrollWidth > el.clientWidth + 1 && !scrolls && el.tagName !== 'IMG')
+            problems.push(`${describe(el)}: ${el.scrollWidth} px of content in a ${el.clientWidth} px box `
+                + `with overflow-x ${style.overflowX}`);
+        if (['hidden', 'clip'].includes(style.overflowY) && el.scrollHeight > el.clientHeight + 2)
+            problems.push(`${describe(el)}: clipped vertically (${el.scrollHeight} px in ${el.clientHeight} px)`);
+    }
+    return problems;
+}"""
+
+
+def _check_page(page, source: str) -> list[str]:
+    problems = []
+    has_math = 'class="math' in source
+    if has_math and page.evaluate("document.querySelectorAll('mjx-container').length") == 0:
+        problems.append("the page has math but MathJax typeset nothing (no mjx-container)")
+    errors = page.evaluate(
+        "[...document.querySelectorAll('mjx-merror')].map(e => e.getAttribute('data-mjx-error') || e.textContent)"
+    )
+    if errors:
+        problems.append(f"MathJax errors: {errors}")
+    text = page.evaluate(_VISIBLE_TEXT)
+    for raw in ("$$", "\\begin{", "\\left", "\\right"):
+        if raw in text:
+            i = text.index(raw)
+            problems.append(f"raw {raw!r} left untypeset in the page text: ...{text[max(0, i - 40) : i + 40]!r}")
+    broken = page.evaluate(
+        """() => [...document.images]
+            .filter(img => !(img.complete && img.naturalWidth > 0))
+            .map(img => img.currentSrc || img.src)"""
+    )
+    if broken:
+        problems.append(f"images did not load: {broken}")
+    soft = page.evaluate(
+        """() => [...document.querySelectorAll('article img')]
+            .filter(img => img.src.includes('/_images/') && img.src.endsWith('.png'))
+            .filter(img => img.clientWidth > 0 && img.naturalWidth < 1.5 * img.clientWidth)
+            .map(img => `${img.src.split('/').pop()}: ${img.naturalWidth} px shown at ${img.clientWidth} px`)"""
+    )
+    if soft:
+        problems.append(f"figures shown at less than 1.5 image pixels per CSS pixel: {soft}")
+    return problems
 
 
 @pytest.mark.parametrize("rel", PAGES or [MISSING])
 def test_page_renders(rel, server, browser_context):
+    """At 1280 px: typeset math, no raw TeX, images loaded, folds folded, links clickable, nothing overflows."""
     if rel == MISSING:
         pytest.fail(MISSING)
     source = (HTML / rel).read_text(encoding="utf8")
     page, problems = _open(browser_context, f"{server}/{rel}")
     try:
-        has_math = 'class="math' in source
-        n_math = page.evaluate("document.querySelectorAll('mjx-container').length")
-        if has_math and n_math == 0:
-            problems.append("the page has math but MathJax typeset nothing (no mjx-container)")
-        # Visible prose, with code blocks (which may legitimately print LaTeX source) left out.
-        text = page.evaluate(
-            """() => {
-                const body = document.body.cloneNode(true);
-                body.querySelectorAll('pre, code, script, style, mjx-assistive-mml')
-                    .forEach(el => el.remove());
-                const holder = document.createElement('div');
-                holder.style.position = 'absolute';
-                holder.style.left = '-99999px';
-                holder.appendChild(body);
-                document.documentElement.appendChild(holder);
-                const t = holder.innerText;
-                holder.remove();
-                return t;
-            }"""
-        )
-        for raw in ("$$", "\\begin{"):
-            if raw in text:
-                problems.append(f"raw {raw!r} left untypeset in the page text")
-        broken = page.evaluate(
-            """() => [...document.images]
-                .filter(img => !(img.complete && img.naturalWidth > 0))
-                .map(img => img.currentSrc || img.src)"""
-        )
-        if broken:
-            problems.append(f"images did not load: {broken}")
+        problems += _check_page(page, source)
+        unfolded = page.evaluate(_FOLDED)
+        if unfolded:
+            problems.append(f"solutions shown unfolded on load: {unfolded}")
+        n_links = page.evaluate(_CLICK_LINKS)
+        if "exercise admonition" in source:
+            assert n_links > 0, f"{rel}: no exercise/solution links found to click"
+        page.wait_for_timeout(100)
+        page.evaluate(_OPEN_FOLDS)
+        problems += [f"at 1280 px: {p}" for p in page.evaluate(_OVERFLOW)]
         SCREENSHOTS.mkdir(parents=True, exist_ok=True)
         page.screenshot(path=str(SCREENSHOTS / _screenshot_name(rel)), full_page=True)
         assert not problems, f"{rel}:\n  " + "\n  ".join(problems)
+    finally:
+        page.close()
+
+
+@pytest.mark.parametrize("rel", PAGES or [MISSING])
+def test_page_fits_narrow(rel, server, browser_context):
+    """At 420 px (a phone), with every fold open, every block fits or scrolls inside its own box."""
+    if rel == MISSING:
+        pytest.fail(MISSING)
+    page, problems = _open(browser_context, f"{server}/{rel}", width=420)
+    try:
+        page.evaluate(_OPEN_FOLDS)
+        problems += [f"at 420 px: {p}" for p in page.evaluate(_OVERFLOW)]
+        SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+        page.screenshot(path=str(SCREENSHOTS / _screenshot_name(rel, 420)), full_page=True)
+        assert not problems, f"{rel}:\n  " + "\n  ".join(problems)
+    finally:
+        page.close()
+
+
+def test_search_snippets_readable(server, browser_context):
+    """Over HTTP (`make serve`), a search lists results whose snippets carry no raw TeX, without errors."""
+    page, problems = _open(browser_context, f"{server}/search.html?q=rodrigues")
+    try:
+        page.wait_for_function(
+            "document.querySelectorAll('#search-results li p.context').length > 0", timeout=30_000
+        )
+        page.wait_for_load_state("networkidle")
+        snippets = page.evaluate(
+            "[...document.querySelectorAll('#search-results li p.context')].map(p => p.textContent)"
+        )
+        assert snippets, "the search for 'rodrigues' shows no snippet"
+        raw = [s for s in snippets if re.search(r"\\[a-zA-Z]+|\\[()\[\]]|\$", s)]
+        assert not raw, f"raw TeX in search snippets: {raw[:3]}"
+        assert not problems, "search.html:\n  " + "\n  ".join(problems)
+    finally:
+        page.close()
+
+
+def test_search_over_file_url(browser_context):
+    """Opened from disk (file://), the search page still lists results and logs no error (no snippet
+    fetch, which Chromium blocks across file:// origins)."""
+    _require(HTML, MISSING)
+    page, problems = _open(browser_context, (HTML / "search.html").as_uri() + "?q=rodrigues")
+    try:
+        page.wait_for_function("document.querySelectorAll('#search-results li').length > 0", timeout=30_000)
+        page.wait_for_timeout(500)
+        assert not problems, "search.html over file://:\n  " + "\n  ".join(problems)
     finally:
         page.close()
 
@@ -224,7 +873,7 @@ def test_rodrigues_screenshot(server, browser_context):
     """Screenshot of the Rodrigues chapter (book/04_rodrigues) for a person to look at."""
     matches = [rel for rel in PAGES if "rodrigues" in rel.lower()]
     if not matches:
-        pytest.skip("no page whose name contains 'rodrigues' yet (chapter book/04_rodrigues not in the book)")
+        pytest.fail("no page whose name contains 'rodrigues' (chapter book/04_rodrigues not in the book)")
     rel = matches[0]
     page, problems = _open(browser_context, f"{server}/{rel}")
     try:
@@ -238,3 +887,13 @@ def test_rodrigues_screenshot(server, browser_context):
         assert not problems, f"{rel}:\n" + "\n".join(problems)
     finally:
         page.close()
+
+
+def test_helpers_catch_a_leaked_solution():
+    """The scanner reads a three-backtick solution around a code fence whole (as its author meant)."""
+    block = "```{solution} ex-x\n:class: dropdown\n\nFirst words of it here.\n```python\nx = 1 + 2 + 3 + 4\n```\nLast words after code.\n```\n"
+    (label, body), = solution_regions(block)
+    assert label == "ex-x"
+    segs = text_segments("\n".join(body))
+    assert "First words of it here." in segs and "Last words after code." in segs and "x = 1 + 2 + 3 + 4" in segs
+    assert _png_dpi(b"\x89PNG\r\n\x1a\n" + struct.pack(">I", 9) + b"pHYs" + struct.pack(">IIB", 7874, 7874, 1) + b"crc!") == pytest.approx(200, abs=0.1)
