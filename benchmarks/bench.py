@@ -86,6 +86,13 @@ CASES = {
     "matrix_to_axis_angle": (lambda R: rot.matrix_to_axis_angle(R), _sp_axis_angle, "matrix"),
 }
 
+#: The calculus kernels (issue 15) have no scipy counterpart: each is timed against our own
+#: ``exp_map`` on the same rotation vectors (the "scipy" column of these rows), floor 1.5x at every N.
+JACOBIAN_ROWS = ("left_jacobian", "right_jacobian", "left_jacobian_inv", "right_jacobian_inv")
+JACOBIAN_FLOOR = 1.5
+for _name in JACOBIAN_ROWS:
+    CASES[_name] = (getattr(rot, _name), rot.exp_map, "rotvec")
+
 
 def make_inputs(kind: str, n: int, seed: int = 5):
     """Random valid inputs: uniform random rotations (``n == 1``: a single, unbatched input)."""
@@ -173,7 +180,7 @@ def scratch_bytes(name: str) -> int:
     """Bytes of scratch the compiled kernel ``name`` allocates per call (numba's allocator, which
     tracemalloc does not see): its ``np.empty(BLOCK)`` and ``np.empty((k, BLOCK))`` arrays, counted
     at 8 bytes per element.  A constant, independent of N."""
-    for module in (gen.so3, gen.euler, gen.axis_angle, gen.quaternion):
+    for module in (gen.so3, gen.euler, gen.axis_angle, gen.quaternion, gen.jacobians):
         if hasattr(module, name):
             src = inspect.getsource(getattr(module, name).py_func)
             rows = [int(k) if k else 1 for k in re.findall(r"np\.empty\((?:\((\d+), )?BLOCK", src)]
@@ -189,6 +196,9 @@ def check_agreement(name, ours, theirs, args) -> float:
         b = np.where(np.sum(a * b, axis=-1, keepdims=True) < 0, -b, b)
     if name == "matrix_to_euler":  # compare the matrices the angles compose to
         a, b = rot.euler_to_matrix(a), rot.euler_to_matrix(b)
+    if name in JACOBIAN_ROWS:  # the reference is exp_map, not the same operation: check J J^-1 = I instead
+        inv = name.removesuffix("_inv") if name.endswith("_inv") else name + "_inv"
+        return float(np.max(np.abs(np.einsum("...ij,...jk->...ik", a, getattr(rot, inv)(*args)) - np.eye(3))))
     if isinstance(a, tuple):
         return max(float(np.max(np.abs(np.asarray(x) - np.asarray(y)))) for x, y in zip(a, b))
     return float(np.max(np.abs(np.asarray(a) - np.asarray(b))))
@@ -206,6 +216,8 @@ def run(sizes=FULL_SIZES, quick: bool = False, names=None, memory: bool = True, 
             diff = check_agreement(name, ours, theirs, args)
             t_ours, t_sp = time_pair(ours, theirs, args, n, quick)
             floor, strict = floor_for(n)
+            if name in JACOBIAN_ROWS:
+                floor, strict = JACOBIAN_FLOOR, False
             ratio = t_ours / t_sp
             row = {
                 "name": name,
