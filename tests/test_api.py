@@ -445,14 +445,21 @@ def test_runner_argument_names_are_the_public_parameter_names():
     """The names in the kernel specs are the public functions' parameter names (and errors say them)."""
     import inspect
 
+    from rotations import generated
     from rotations._api import RUNNERS
 
+    kernels = {name for module in generated.MODULES for name in module.SIGNATURES}
+    checked = 0
     for fn in _public_functions():
-        if fn.__name__ in ("vee", "is_rotation"):  # not one kernel each
+        if fn.__name__ not in kernels:  # vee, is_rotation, compositions of several kernels
             continue
+        checked += 1
         runner = RUNNERS[fn.__name__]
         params = list(inspect.signature(fn).parameters)
-        assert params == [a.name for a in runner.args] + (["atol"] if runner.uses_atol else []), fn.__name__
+        names = [a.name for a in runner.args]
+        assert params[: len(names)] == names, fn.__name__  # options such as seq= may follow
+        assert ("atol" in params) == runner.uses_atol, fn.__name__
+    assert checked >= 14
 
 
 def test_docstring_examples():
