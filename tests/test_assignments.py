@@ -394,7 +394,7 @@ def test_student_edition_has_no_solutions_or_hidden_tests(built, name):
 
 
 def test_grade_script_survives_hangs_and_crashes(built, tmp_path):
-    name, timeout = "hat_rodrigues", 45
+    name, timeout = "hat_rodrigues", 60  # a correct submission takes 10-20 s on a loaded machine
     folder = tmp_path / "submissions"
     folder.mkdir()
     nbs = notebooks(built, name)
