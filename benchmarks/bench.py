@@ -86,6 +86,27 @@ CASES = {
     "matrix_to_axis_angle": (lambda R: rot.matrix_to_axis_angle(R), _sp_axis_angle, "matrix"),
 }
 
+
+#: Every Euler convention both ways (issue 14): scipy's spelling, lowercase extrinsic, uppercase intrinsic.
+EULER_SEQS = tuple(a + b + c for a in "xyz" for b in "xyz" for c in "xyz" if a != b != c)
+EULER_SEQS += tuple(s.upper() for s in EULER_SEQS)
+#: bench name -> (generated kernel it runs, the sequence), for the per-sequence rows below.
+EULER_ROWS: dict[str, tuple[str, str]] = {}
+for _seq in EULER_SEQS:
+    _ext = _seq if _seq.islower() else _seq.lower()[::-1]
+    for _base, _ours, _theirs, _kind in (
+        ("euler_to_matrix", lambda a, s=_seq: rot.euler_to_matrix(a, s), lambda a, s=_seq: Rotation.from_euler(s, a).as_matrix(), f"euler:{_seq}"),
+        ("matrix_to_euler", lambda R, s=_seq: rot.matrix_to_euler(R, s), lambda R, s=_seq: Rotation.from_matrix(R).as_euler(s), "matrix"),
+        ("euler_to_quat", lambda a, s=_seq: rot.euler_to_quat(a, s), lambda a, s=_seq: Rotation.from_euler(s, a).as_quat(scalar_first=True), f"euler:{_seq}"),
+        ("quat_to_euler", lambda q, s=_seq: rot.quat_to_euler(q, s), lambda q, s=_seq: Rotation.from_quat(q, scalar_first=True).as_euler(s), "quat"),
+    ):
+        if _seq == "xyz" and _base in CASES:  # the default rows above
+            continue
+        EULER_ROWS[f"{_base}[{_seq}]"] = (_base if _ext == "xyz" and _base in CASES else f"{_base}_{_ext}", _seq)
+        CASES[f"{_base}[{_seq}]"] = (_ours, _theirs, _kind)
+#: Issue 14's floor for the per-sequence rows at every N >= 10^6 (and N = 1): ours <= 0.5x scipy.
+EULER_FLOOR = 0.5
+
 #: The calculus kernels (issue 15) have no scipy counterpart: each is timed against our own
 #: ``exp_map`` on the same rotation vectors (the "scipy" column of these rows), floor 1.5x at every N.
 JACOBIAN_ROWS = ("left_jacobian", "right_jacobian", "left_jacobian_inv", "right_jacobian_inv")
@@ -108,6 +129,8 @@ def make_inputs(kind: str, n: int, seed: int = 5):
         x = (np.ascontiguousarray(r.as_matrix()),)
     elif kind == "euler":
         x = (r.as_euler("xyz"),)
+    elif kind.startswith("euler:"):
+        x = (r.as_euler(kind[len("euler:") :]),)
     elif kind == "quat":
         x = (q,)
     elif kind == "axis_angle":
@@ -180,7 +203,8 @@ def scratch_bytes(name: str) -> int:
     """Bytes of scratch the compiled kernel ``name`` allocates per call (numba's allocator, which
     tracemalloc does not see): its ``np.empty(BLOCK)`` and ``np.empty((k, BLOCK))`` arrays, counted
     at 8 bytes per element.  A constant, independent of N."""
-    for module in (gen.so3, gen.euler, gen.axis_angle, gen.quaternion, gen.jacobians):
+    name = EULER_ROWS.get(name, (name, ""))[0]
+    for module in (gen.so3, gen.euler, gen.euler_seq, gen.axis_angle, gen.quaternion, gen.jacobians):
         if hasattr(module, name):
             src = inspect.getsource(getattr(module, name).py_func)
             rows = [int(k) if k else 1 for k in re.findall(r"np\.empty\((?:\((\d+), )?BLOCK", src)]
@@ -196,6 +220,12 @@ def check_agreement(name, ours, theirs, args) -> float:
         b = np.where(np.sum(a * b, axis=-1, keepdims=True) < 0, -b, b)
     if name == "matrix_to_euler":  # compare the matrices the angles compose to
         a, b = rot.euler_to_matrix(a), rot.euler_to_matrix(b)
+    if name in EULER_ROWS and "_to_euler" in name:  # at gimbal lock the angles may differ: compare matrices
+        seq = EULER_ROWS[name][1]
+        a, b = rot.euler_to_matrix(a, seq), rot.euler_to_matrix(b, seq)
+    if name in EULER_ROWS and name.startswith("euler_to_quat"):  # q and -q
+        a, b = np.asarray(a), np.asarray(b)
+        b = np.where(np.sum(a * b, axis=-1, keepdims=True) < 0, -b, b)
     if name in JACOBIAN_ROWS:  # the reference is exp_map, not the same operation: check J J^-1 = I instead
         inv = name.removesuffix("_inv") if name.endswith("_inv") else name + "_inv"
         return float(np.max(np.abs(np.einsum("...ij,...jk->...ik", a, getattr(rot, inv)(*args)) - np.eye(3))))
@@ -216,6 +246,8 @@ def run(sizes=FULL_SIZES, quick: bool = False, names=None, memory: bool = True, 
             diff = check_agreement(name, ours, theirs, args)
             t_ours, t_sp = time_pair(ours, theirs, args, n, quick)
             floor, strict = floor_for(n)
+            if name in EULER_ROWS and (n == 1 or n >= 1_000_000):
+                floor, strict = EULER_FLOOR, False
             if name in JACOBIAN_ROWS:
                 floor, strict = JACOBIAN_FLOOR, False
             ratio = t_ours / t_sp
