@@ -103,6 +103,15 @@ grade: $(STAMP)
 bench: $(STAMP)
 	$(PY) benchmarks/bench.py
 
+# Adversarial accuracy search (issue 10): N inputs per function, both paths, scipy beside ours;
+# every confirmed worst input is merged into the regression file tests/data/worst_cases.json.
+#   make accuracy [SEED=1] [ACC_N=1000000]
+SEED ?= 0
+ACC_N ?= 1000000
+.PHONY: accuracy
+accuracy: $(STAMP)
+	$(PY) -m rotations.accuracy --search $(ACC_N) --seed $(SEED) --record tests/data/worst_cases.json
+
 # Serve the built book on http://127.0.0.1:8000 (search snippets need HTTP: over file:// the
 # browser blocks the search page from reading the other pages).
 .PHONY: serve

@@ -19,6 +19,54 @@ quaternion matrix, ``(cos t/2, sin t/2 v)`` — independently of the generated c
   ``2 pi - |w|`` for an angle (``|w|`` of the float64 ``pi * axis`` may exceed pi by an ulp or two).
 * Both code paths are measured: ``batch`` (one call on the stacked inputs) and ``single`` (one call
   per input, which takes the scalar kernels).
+
+The adversarial search
+----------------------
+``python -m rotations.accuracy --search N --seed S`` (``make accuracy``, N = 10**6) does not rely on
+the list above.  Per public function (:func:`families`) it
+
+1. samples N inputs weighted toward every singular region (:func:`sample_angles`,
+   :func:`sample_axes`, :func:`sample_quats`, :func:`sample_euler`, :func:`sample_scalar_angles`):
+   theta -> 0 (down to 1e-320), the Taylor switch, 2 pi/3 (the log's branch switch), theta -> pi
+   from below and above, exactly 0 and the float64 pi, beta -> +-pi/2 from both sides and the
+   float64 +-pi/2, q_w -> 0 and q_w = 0, nearly and exactly coordinate-aligned axes (the other
+   components down to subnormal), huge and tiny magnitudes (10**+-300) where the API accepts them;
+2. screens every output against an 80-bit reference (``np.longdouble``, x87 extended: 64-bit
+   significand, checked by :func:`screening_precision`; its rounding is 1/4096 eps);
+3. refines the worst 24 inputs per path: 4 rounds of 24 perturbations of a few ulps each,
+   keeping any that is worse;
+4. confirms the top 8 per path (both paths' candidates, on both paths) in 50-digit mpmath with the
+   references of this module, and reports the worst confirmed error, its input, the number of
+   inputs tried, and scipy's worst on the same sample (refined the same way) where scipy has the
+   function;
+5. checks the range guarantees on every sampled output: ``|log_map(R)| <= pi`` and
+   ``|quat_to_rotvec(q)| <= pi`` (the exact norm of the float64 output, decided in mpmath near pi),
+   ``matrix_to_axis_angle``'s angle in ``[0, fl(pi)]``, ``matrix_to_quat``'s ``w >= 0``.
+
+References, precisely (error = max absolute entry difference / eps, eps = 2**-52):
+
+* forward functions take the float64 input as exact: ``exp_map(w)`` for any ``|w|`` sampled (up to
+  pi + 0.5) is compared with the exact ``exp`` of that ``w``; ``axis_angle_to_matrix`` with the
+  exact rotation about ``axis/|axis|`` by the exact angle; ``quat_to_matrix`` with the exact
+  ``q x q* / |q|^2`` (any non-zero scale); ``quat_multiply`` with the exact ``p q``, the error
+  divided by ``|p| |q|`` (relative to the product's scale);
+* ``quat_to_rotvec`` takes its float64 ``q`` as exact too, unnormalised: the reference is the
+  rotation vector with ``|w| <= pi`` of ``q/|q|``, ``2 atan2(|v|, |q_w|)/|v| sign(q_w) v`` (both
+  signs accepted only where ``q_w`` is exactly zero);
+* inverse functions (``log_map``, ``matrix_to_axis_angle``, ``matrix_to_quat``,
+  ``matrix_to_euler``) get the correctly rounded exact rotation ``round(exp(w))`` (or
+  ``round(Rz Ry Rx)``) and are compared with the quantity it was built from, taken to the
+  principal range: for ``|w| > pi`` the reference is ``w (1 - 2 pi/|w|)`` (the rotation vector of
+  length ``2 pi - |w|`` of the same rotation), its axis and angle, and its quaternion with ``w >= 0``.
+  Within ``TOL_PI`` (64 eps) of pi, where the rounded matrix cannot tell ``w`` from
+  ``w - 2 pi w/|w|``, the antipodal reference (``-axis``, ``-q``) is accepted too.  Non-zero
+  components of ``w`` are kept >= 1e-150 so that the rounded matrix keeps the axis (entries in the
+  normal range); ``matrix_to_euler``'s angles are compared modulo 2 pi, for ``|beta| < pi/2`` only,
+  its recomposition everywhere.
+
+What the search cannot do: it samples, so it proves nothing about the inputs it did not try; the
+80-bit screen only ranks (only mpmath figures are reported); and it measures the error of one
+reference definition -- a function can be "exact" for a different one.
 """
 from __future__ import annotations
 
@@ -501,6 +549,18 @@ def screening_precision() -> str:
     return f"np.longdouble, {fi.nmant + 1}-bit significand (x87 80-bit), eps {float(fi.eps):.2e}"
 
 
+def _no_fp_events(f):
+    """Sampling computes 10**-320 and friends on purpose: underflow there is not an error."""
+    import functools
+
+    @functools.wraps(f)
+    def run(*args, **kwargs):
+        with np.errstate(all="ignore"):
+            return f(*args, **kwargs)
+
+    return run
+
+
 def _u(rng, n, lo, hi):
     return rng.uniform(lo, hi, n)
 
@@ -510,6 +570,7 @@ def _pick(rng, n, weights):
     return rng.choice(len(p), size=n, p=p / p.sum())
 
 
+@_no_fp_events
 def sample_angles(rng, n, *, lo_exp=-320, beyond_pi=True):
     """Rotation angles in [0, pi + 0.5]: uniform, toward 0 (down to 10**lo_exp), around the Taylor
     switch (t**2 = 1e-8), around 2 pi/3 (the log's branch switch), toward pi from below (and
@@ -545,6 +606,7 @@ def sample_angles(rng, n, *, lo_exp=-320, beyond_pi=True):
     return t
 
 
+@_no_fp_events
 def sample_axes(rng, n, *, tiny_exp=-320):
     """Unit axes (float64-normalised): uniform on the sphere, nearly coordinate-aligned (the other
     components down to 10**tiny_exp, subnormal included), exactly aligned, in a coordinate plane."""
@@ -567,6 +629,7 @@ def sample_axes(rng, n, *, tiny_exp=-320):
     return a / nrm[:, None]
 
 
+@_no_fp_events
 def sample_rotvecs(rng, n, *, tiny_exp=-320, beyond_pi=True):
     t = sample_angles(rng, n, lo_exp=tiny_exp, beyond_pi=beyond_pi)
     w = t[:, None] * sample_axes(rng, n, tiny_exp=tiny_exp)
@@ -575,6 +638,7 @@ def sample_rotvecs(rng, n, *, tiny_exp=-320, beyond_pi=True):
     return w
 
 
+@_no_fp_events
 def sample_magnitudes(rng, n, lo=-300, hi=300):
     """Scale factors: 1 (half), a few ulps off 1, 10**U(lo, hi) (huge and tiny)."""
     kind = _pick(rng, n, [45, 15, 40])
@@ -584,6 +648,7 @@ def sample_magnitudes(rng, n, lo=-300, hi=300):
     return s
 
 
+@_no_fp_events
 def sample_quats(rng, n, *, lo=-300, hi=300):
     """Quaternions: q(w) for sampled rotation vectors (w -> 0 is theta -> pi), both signs, random
     normal ones, scalar part exactly 0, all scaled by huge and tiny magnitudes."""
@@ -599,6 +664,7 @@ def sample_quats(rng, n, *, lo=-300, hi=300):
     return q
 
 
+@_no_fp_events
 def sample_euler(rng, n):
     """(alpha, beta, gamma): alpha, gamma uniform, near 0 and near +-pi; beta uniform, toward
     +-pi/2 from inside (and just outside), exactly the float64 +-pi/2, near 0."""
@@ -622,6 +688,7 @@ def sample_euler(rng, n):
     return np.column_stack([outer(n), b, outer(n)])
 
 
+@_no_fp_events
 def sample_scalar_angles(rng, n):
     """Angles for rot_x/y/z and axis_angle_to_matrix: +- the sampled rotation angles, near +-pi/2,
     and large ones (up to 1e6 rad)."""
@@ -1289,22 +1356,11 @@ def search_family(fam: Family, n: int, seed: int, *, paths=("batch", "single"), 
             stops[q].add(e, params)
             serrs[q].append(e)
         done += m
-    # refinement: around each of the worst rows, keep any perturbation that is worse
+    # refinement around the worst rows (scipy's too: its worst gets the same chance)
     for (q, p), top in tops.items():
-        fld = quantities[q][0]
-        for i in range(len(top.err)):
-            best_e, best = top.err[i], _row(top.params, i)
-            for _ in range(REFINE_ROUNDS):
-                cand = _perturb(rng, best, REFINE_TRIES)
-                e, _o = _screen(fam, fld, cand, p)
-                tried[(q, p)] += REFINE_TRIES
-                e = np.where(np.isnan(e), -1.0, e)
-                j = int(np.argmax(e))
-                if e[j] > best_e:
-                    best_e, best = e[j], _row(cand, j)
-            top.err[i] = best_e
-            for k in top.params:
-                top.params[k][i] = best[k]
+        tried[(q, p)] += _refine(fam, quantities[q][0], top, p, rng)
+    for q, top in stops.items():
+        _refine(fam, sq[q][0], top, "scipy", rng)
     # every path's candidates are confirmed on every path (the paths should agree bit for bit)
     pooled = {}
     for (q, p), top in tops.items():
@@ -1325,6 +1381,25 @@ def search_family(fam: Family, n: int, seed: int, *, paths=("batch", "single"), 
         if log:
             log(f)
     return found, violations
+
+
+def _refine(fam, fld, top, path, rng) -> int:
+    """Perturb each candidate by a few ulps, keep what is worse; returns the number of inputs tried."""
+    tried = 0
+    for i in range(len(top.err)):
+        best_e, best = top.err[i], _row(top.params, i)
+        for _ in range(REFINE_ROUNDS):
+            cand = _perturb(rng, best, REFINE_TRIES)
+            e, _o = _screen(fam, fld, cand, path, scipy=path == "scipy")
+            tried += REFINE_TRIES
+            e = np.where(np.isnan(e), -1.0, e)
+            j = int(np.argmax(e))
+            if e[j] > best_e:
+                best_e, best = e[j], _row(cand, j)
+        top.err[i] = best_e
+        for k in top.params:
+            top.params[k][i] = best[k]
+    return tried
 
 
 def zlib_crc(s: str) -> int:

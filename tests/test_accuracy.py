@@ -17,6 +17,15 @@ from rotations import accuracy
 EPS = np.finfo(float).eps
 
 
+#: Public functions whose 50-digit accuracy tests live in their own modules (not in the stress set
+#: or the search yet): the Euler-sequence conversions (tests/test_euler_conventions.py) and the
+#: SO(3) calculus (tests/test_jacobians.py).
+MEASURED_ELSEWHERE = (
+    "euler_to_quat", "quat_to_euler",
+    "left_jacobian", "right_jacobian", "left_jacobian_inv", "right_jacobian_inv", "euler_rates_matrix",
+)  # fmt: skip
+
+
 @pytest.fixture(scope="module")
 def measurements():
     return accuracy.measure()
@@ -28,7 +37,7 @@ def test_reference_is_far_more_accurate_than_float64():
 
 def test_every_function_and_path_is_measured(measurements):
     measured = {(m.function, m.path) for m in measurements}
-    public = [n for n in rot.__all__ if n not in ("ATOL", "is_rotation", "vee")]
+    public = [n for n in rot.__all__ if n not in ("ATOL", "is_rotation", "vee") and n not in MEASURED_ELSEWHERE]
     for name in public:
         for path in ("batch", "single"):
             assert (name, path) in measured, (name, path)
@@ -66,3 +75,74 @@ def test_the_measure_can_fail():
     with mpmath.workdps(50):
         exact = (1 - mpmath.cos(mpmath.mpf(t))) / mpmath.mpf(t) ** 2
     assert accuracy.err_eps(np.array([naive_B]), [exact]) > 1e6
+
+
+# ---------------------------------------------------------------------------------------------
+# the adversarial search (issue 10): regression file and a small search
+# ---------------------------------------------------------------------------------------------
+SMALL_N, SMALL_SEED = 10_000, 20261215
+
+
+@pytest.fixture(scope="module")
+def small_search():
+    with np.errstate(all="ignore"):
+        return accuracy.search(SMALL_N, SMALL_SEED)
+
+
+def test_worst_cases_file_rechecked_in_mpmath():
+    """Every worst input the search ever confirmed (ours and scipy's) is within 4 eps on both paths."""
+    with np.errstate(all="ignore"):
+        rows = accuracy.recheck()
+    functions = {c["function"] for c, _, _ in rows}
+    assert functions >= {f.function for f in accuracy.families()}, "the regression file covers every function"
+    bad = [(c["function"], c["quantity"], c["params"], b, s) for c, b, s in rows if max(b, s) > accuracy.LIMIT_EPS]
+    assert not bad, "\n".join(f"{f} [{q}] batch {b:.2f} single {s:.2f} eps at {p}" for f, q, p, b, s in bad)
+
+
+def test_small_search_within_four_eps(small_search):
+    found, _ = small_search
+    assert {(f.function, f.path) for f in found} == {(fam.function, p) for fam in accuracy.families() for p in ("batch", "single")}
+    bad = [f for f in found if f.worst > accuracy.LIMIT_EPS]
+    assert not bad, "\n" + accuracy.format_found(bad)
+    assert all(f.tried >= SMALL_N for f in found)
+
+
+def test_small_search_no_worse_than_scipy(small_search):
+    found, _ = small_search
+    compared = [f for f in found if not math.isnan(f.scipy_worst)]
+    assert len(compared) >= 20  # scipy has 11 of the 15 functions
+    worse = [f for f in compared if f.worst > f.scipy_worst]
+    assert not worse, "\n" + accuracy.format_found(worse)
+
+
+def test_range_guarantees_on_the_search_samples(small_search):
+    """|log_map| <= pi and |quat_to_rotvec| <= pi (exactly, in mpmath), matrix_to_axis_angle's angle
+    in [0, pi], matrix_to_quat's w >= 0, on every sampled input of both paths."""
+    _, violations = small_search
+    assert set(violations) >= {"log_map", "quat_to_rotvec", "matrix_to_axis_angle", "matrix_to_quat"}
+    assert not any(violations.values()), violations
+
+
+def test_search_samples_the_singular_regions():
+    rng = np.random.default_rng(0)
+    t = accuracy.sample_angles(rng, 100_000)
+    assert (t == 0).any() and (t == math.pi).any()
+    assert ((math.pi - t > 0) & (math.pi - t < 1e-15)).any() and ((t - math.pi > 0) & (t - math.pi < 1e-15)).any()
+    assert ((t > 0) & (t < 1e-300)).any()
+    ax = accuracy.sample_axes(rng, 100_000)
+    srt = np.sort(np.abs(ax), axis=1)
+    assert ((srt[:, 1] > 0) & (srt[:, 1] < 1e-300)).any()  # nearly aligned, subnormal-scale components
+    b = accuracy.sample_euler(rng, 100_000)[:, 1]
+    assert (np.abs(b) == math.pi / 2).any() and ((math.pi / 2 - np.abs(b) > 0) & (math.pi / 2 - np.abs(b) < 1e-15)).any()
+    q = accuracy.sample_quats(rng, 100_000)
+    assert (q[:, 0] == 0).any() and (np.abs(q).max(axis=1) > 1e250).any() and (np.abs(q).max(axis=1) < 1e-250).any()
+
+
+def test_search_screening_is_80_bit_and_finds_a_planted_error():
+    assert "80-bit" in accuracy.screening_precision()
+    fam = next(f for f in accuracy.families() if f.function == "exp_map")
+    naive = accuracy.Family("naive exp", lambda w: np.asarray(rot.exp_map(w)) + 8 * EPS * (np.abs(np.asarray(w)).sum(axis=-1) > 3)[..., None, None],
+                            fam.sample, fam.build, fam.quantities)
+    with np.errstate(all="ignore"):
+        found, _ = accuracy.search_family(naive, 2000, 1, paths=("batch",), with_scipy=False)
+    assert found[0].worst > 7.5

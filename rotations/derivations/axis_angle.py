@@ -11,7 +11,18 @@ import sympy as sp
 
 from ..spec import MAX_MAGNITUDE, Finite, IsRotation, NonZero
 from .kernel import Branch, Input, Kernel, Let, Maximum, kernel_factory
-from .so3 import NEAR_PI_COS, R_SYMBOLS, _near_pi_axis_steps, antisymmetric_part, cos_from_trace, half_angle_B, hat, rodrigues_from_series, theta
+from .so3 import (
+    NEAR_PI_COS,
+    R_SYMBOLS,
+    _near_pi_axis_steps,
+    antisymmetric_part,
+    cos_from_trace,
+    half_angle_B,
+    hat,
+    quaternion_matrix_steps,
+    rodrigues_from_series,
+    theta,
+)
 
 u0, u1, u2 = U = sp.symbols("u0 u1 u2", real=True)
 v0, v1, v2 = V = sp.symbols("v0 v1 v2", real=True)
@@ -78,28 +89,30 @@ def half_angle_coefficients(t=t):
 
 @kernel_factory
 def to_matrix_kernel() -> Kernel:
-    m, nrm, c, s, h, sh, ch = sp.symbols("m n c s h sh ch")
+    m, g, sh, ch = sp.symbols("m g sh ch")
     uh = sp.symbols("uh0 uh1 uh2")
-    R = c * sp.eye(3) + s * hat(V) + h * sp.Matrix(V) * sp.Matrix(V).T
-    cos_t, sin_t, one_minus_cos = half_angle_coefficients(t)
+    x = sp.symbols("x0 x1 x2")
+    n = sp.Symbol("n")
+    msteps, R = quaternion_matrix_steps(ch, x)
     return Kernel(
         name="axis_angle_to_matrix",
-        summary="R = cos(t) I + sin(t) [v]x + (1 - cos t) v v^T in half angles: 1 - cos t = 2 sin(t/2)^2, sin t = 2 sin(t/2) cos(t/2), v = axis/|axis|.",
+        summary="R(q) of the unit quaternion q = (cos(t/2), sin(t/2) v), v = axis/|axis|.",
         inputs=(Input("axis", (3,), U, (Finite(), NonZero())), Input("angle", (), (t,), (Finite(MAX_MAGNITUDE),))),
         steps=(
             # Scale by the largest component first, so |axis| neither overflows nor underflows.
             Let(m, Maximum(Maximum(sp.Abs(u0), sp.Abs(u1)), sp.Abs(u2))),
             *(Let(a, b / m) for a, b in zip(uh, U)),
-            Let(nrm, sp.sqrt(sum(a**2 for a in uh))),
-            *(Let(a, b / nrm) for a, b in zip(V, uh)),
-            # sin(t/2) and cos(t/2) once each; the three coefficients are products of them.
+            # |uh| >= 1: no guard needed; x = sin(t/2) uh / |uh|.
+            Let(n, sp.sqrt(sum(a * a for a in uh))),
             Let(sh, sp.sin(t / 2)),
             Let(ch, sp.cos(t / 2)),
-            Let(h, one_minus_cos.subs(sp.sin(t / 2), sh)),
-            Let(s, sin_t.subs({sp.sin(t / 2): sh, sp.cos(t / 2): ch})),
-            Let(c, cos_t.subs(one_minus_cos, h)),
+            Let(g, sh / n),
+            *(Let(xi, g * a) for xi, a in zip(x, uh)),
+            # The same matrix as cos t I + sin t [v]x + (1 - cos t) v v^T (quaternion_matrix_holds),
+            # with the homogeneous diagonal, which keeps its accuracy near t = pi.
+            *msteps,
         ),
-        outputs=(("R", (3, 3), tuple(R)),),
+        outputs=(("R", (3, 3), R),),
     )
 
 

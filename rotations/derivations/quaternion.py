@@ -11,9 +11,10 @@ import sympy as sp
 from sympy.algebras.quaternion import Quaternion
 
 from ..spec import MAX_MAGNITUDE, Finite, IsRotation, NonZero, Rescaled
+from .eft import angle_times_unit_steps, clamp_to_pi_steps, dot_steps, exact_sum, sqrt_dd, sum_of_squares, two_prod
 from .kernel import Branch, CopySign1, Input, Kernel, Let, Pivot, kernel_factory
 from .series import even_taylor
-from .so3 import R_SYMBOLS, SMALL_T2, Rm, W, t2, theta
+from .so3 import R_SYMBOLS, SMALL_T2, Rm, W, half_angle_quaternion_steps, t2, theta
 
 Q = sp.symbols("qw qx qy qz", real=True)
 P = sp.symbols("pw px py pz", real=True)
@@ -62,87 +63,136 @@ def K_identity_holds() -> bool:
     return sp.simplify(D.subs(unit)) == sp.zeros(4)
 
 
+def _signed_products(component: sp.Expr):
+    """``(sign, p_i, q_j)`` for each term ``+-p_i q_j`` of a Hamilton product component, in p's order."""
+    out = []
+    for term in sp.Add.make_args(component):
+        coeff, rest = term.as_coeff_Mul()
+        a, b = sorted(rest.args, key=lambda x: (str(x)[0] != "p", str(x)))
+        out.append((int(coeff), a, b))
+    return sorted(out, key=lambda t: (P.index(t[1]), Q.index(t[2])))
+
+
 @kernel_factory
 def multiply_kernel() -> Kernel:
+    r = sp.symbols("r0 r1 r2 r3")
     return Kernel(
         name="quat_multiply",
-        summary="Hamilton product p q (scalar first).",
+        summary="Hamilton product p q (scalar first), each component a compensated dot product (one rounding).",
         inputs=(Input("p", (4,), P, (Finite(MAX_MAGNITUDE), NonZero())), Input("q", (4,), Q, (Finite(MAX_MAGNITUDE), NonZero()))),
-        steps=(),
-        outputs=(("r", (4,), hamilton()),),
+        steps=tuple(st for i, comp in enumerate(hamilton()) for st in dot_steps(_signed_products(comp), r[i], f"h{i}")),
+        outputs=(("r", (4,), r),),
     )
 
 
 @kernel_factory
 def to_matrix_kernel() -> Kernel:
-    n2 = sp.Symbol("n2")
     M = rotate(Q, X).jacobian(X)
+    sq, (n2, n2l) = sum_of_squares(Q, "n")
+    inv, f = sp.symbols("n_inv f")
     return Kernel(
         name="quat_to_matrix",
-        summary="R(q) = (q x q*) / |q|^2 as a matrix.",
+        summary="R(q) = (q x q*) / |q|^2 as a matrix, |q|^2 in double-double.",
         inputs=(Input("q", (4,), Q, (Rescaled(), Finite(), NonZero())),),
-        steps=(Let(n2, 1 / sum(c**2 for c in Q)),),
-        outputs=(("R", (3, 3), tuple(n2 * e for e in M)),),
+        # f = 1/(n2 + n2_lo) = (1/n2)(1 - n2_lo/n2) to first order, rounded once; nine products
+        # (nine divisions would round once less but cost twice the time).
+        steps=(*sq, Let(inv, 1 / n2), Let(f, inv - inv * (n2l / n2))),
+        outputs=(("R", (3, 3), tuple(f * mi for mi in M)),),
     )
 
 
 @kernel_factory
 def from_matrix_kernel() -> Kernel:
     K = K_matrix()
-    col = sp.symbols("k0 k1 k2 k3")
-    nrm = sp.Symbol("k_norm")
+    # Every entry of K as a double-double hi + lo: its sum of 2 or 4 entries of R rounded nowhere.
+    steps, hl = [], {}
+    for i in range(4):
+        for j in range(i, 4):
+            st, pair = exact_sum(_entry_terms(K[i, j]), f"K{i}{j}")
+            steps += st
+            hl[(i, j)] = hl[(j, i)] = pair
+    hi, lo = sp.symbols("k0 k1 k2 k3"), sp.symbols("l0 l1 l2 l3")
+    col = [x for pair in zip(hi, lo) for x in pair]
+    steps.append(Pivot(tuple(col), tuple(hl[(j, j)][0] for j in range(4)), tuple(tuple(x for i in range(4) for x in hl[(i, j)]) for j in range(4))))
+    # |K[:, j]| = n + n_lo; q_i = sg (hi_i + lo_i) / (n + n_lo) with one rounding.
+    sq, (N, Nl) = sum_of_squares(hi, "kn")
+    cross, Nl2 = sp.Symbol("kn_cross"), sp.Symbol("kn_lo2")
+    rt, (n, nl) = sqrt_dd(N, Nl2, "kr")
+    sg = sp.Symbol("sg")
+    steps += [*sq, Let(cross, 2 * sum(h * lw for h, lw in zip(hi, lo))), Let(Nl2, Nl + cross), *rt, Let(sg, CopySign1(hi[0]))]
+    q = sp.symbols("q0 q1 q2 q3")
+    for i in range(4):
+        e, r1, r2, r3, r4 = sp.symbols(f"e{i} r{i}_1 r{i}_2 r{i}_3 r{i}_4")
+        dt, (d, de) = two_prod(e, n, f"kd{i}")
+        steps += [Let(e, hi[i] / n), *dt, Let(r1, hi[i] - d), Let(r2, r1 - de), Let(r3, r2 + lo[i]), Let(r4, r3 - e * nl), Let(q[i], sg * (e + r4 / n))]
     return Kernel(
         name="matrix_to_quat",
-        summary="q = +-K[:, j]/|K[:, j]|, j = argmax diag K(R), sign chosen so that w >= 0.",
+        summary="q = +-K[:, j]/|K[:, j]|, j = argmax diag K(R), sign chosen so that w >= 0; K and the norm in double-double, one rounding.",
         inputs=(Input("R", (3, 3), R_SYMBOLS, (Finite(), IsRotation())),),
-        steps=(
-            Pivot(col, tuple(K[j, j] for j in range(4)), tuple(tuple(K[i, j] for i in range(4)) for j in range(4))),
-            Let(nrm, CopySign1(col[0]) / sp.sqrt(sum(c**2 for c in col))),
-        ),
-        outputs=(("q", (4,), tuple(nrm * c for c in col)),),
+        steps=tuple(steps),
+        outputs=(("q", (4,), q),),
     )
+
+
+def _entry_terms(entry: sp.Expr):
+    """The signed terms (``+-r_ij`` and the constant) of an entry of K, the constant first."""
+    terms = list(sp.Add.make_args(sp.expand(entry)))
+    terms.sort(key=lambda t: (not t.is_number, str(t)))
+    assert sp.expand(sum(terms) - entry) == 0
+    return terms
 
 
 @kernel_factory
 def from_rotvec_kernel() -> Kernel:
-    """``q = (cos(t/2), sin(t/2)/t w)``, sign flipped so that ``w >= 0``."""
-    A, sg = sp.symbols("A sg")
-    half_sinc = sp.sin(theta / 2) / theta
-    small = even_taylor(half_sinc, theta, t2, SMALL_T2)
-    th = sp.sqrt(t2)
+    """``q = (cos(t/2), sin(t/2)/t w)``, sign flipped so that ``w >= 0``; ``t = |w|`` as a
+    double-double (:func:`~rotations.derivations.so3.half_angle_quaternion_steps`, shared with exp)."""
+    sg = sp.Symbol("sg")
+    steps, C, _, x = half_angle_quaternion_steps(W)
     return Kernel(
         name="rotvec_to_quat",
-        summary="q = (cos(t/2), sin(t/2)/t w), t = |w|, with w >= 0.",
+        summary="q = (cos(t/2), sin(t/2)/t w), t = |w| in double-double, with w >= 0.",
         inputs=(Input("w", (3,), W, (Finite(MAX_MAGNITUDE),)),),
-        steps=(
-            Let(t2, sum(c**2 for c in W)),
-            Branch((A,), t2 < SMALL_T2, (small,), (half_sinc.subs(theta, th),), guard_else=((t2, sp.Integer(1)),)),
-            Let(sg, CopySign1(sp.cos(th / 2))),
-        ),
-        outputs=(("q", (4,), (sg * sp.cos(th / 2), *(sg * A * c for c in W))),),
+        steps=(*steps, Let(sg, CopySign1(C))),
+        outputs=(("q", (4,), (sg * C, *(sg * xi for xi in x))),),
     )
 
 
 @kernel_factory
 def to_rotvec_kernel() -> Kernel:
     """``w = 2 atan2(|v|, |q_w|) / |v| * sign(q_w) v``: the rotation vector with ``|w| <= pi``."""
-    sg, s, n, phi, p2, kk = sp.symbols("sg s n phi p2 k")
+    sg, s, n, phi, phi1, p2, kk, S2g, S2lg, sl, se, sle = sp.symbols("sg s n phi phi1 p2 k s2_g s2_lg s_lo s_e s_elo")
+    phi2, phi2l = sp.symbols("phi2 phi2_lo")
     small = even_taylor(theta / sp.sin(theta), theta, t2, SMALL_T2).subs(t2, p2)
+    sq, (S2, S2l) = sum_of_squares(Q[1:], "n")
+    rt, (s, sl) = sqrt_dd(S2g, S2lg, "s")
+    w_raw, w, w_big = sp.symbols("u0 u1 u2"), sp.symbols("w0 w1 w2"), sp.symbols("wb0 wb1 wb2")
     return Kernel(
         name="quat_to_rotvec",
-        summary="w = 2 atan2(|v|, |q_w|)/|v| sign(q_w) v.",
+        summary="w = 2 atan2(|v|, |q_w|)/|v| sign(q_w) v, |v| in double-double, |w| <= pi exactly.",
         inputs=(Input("q", (4,), Q, (Rescaled(), Finite(), NonZero())),),
         steps=(
             Let(sg, CopySign1(Q[0])),
-            Let(s, sp.sqrt(Q[1] ** 2 + Q[2] ** 2 + Q[3] ** 2)),
-            Let(phi, sp.atan2(s, sp.Abs(Q[0]))),
+            # |v| = s + s_lo (double-double): near |w| = pi its rounding would enter w in full.
+            *sq,
+            Branch((S2g, S2lg), S2 > 0, (S2, S2l), (sp.Integer(1), sp.Integer(0))),
+            *rt,
+            # |v| where its square underflows (or v = 0) is 0 here, not the guard's 1.
+            Branch((se, sle), S2 > 0, (s, sl), (sp.Integer(0), sp.Integer(0))),
+            Let(phi, sp.atan2(se, sp.Abs(Q[0]))),
+            # atan2(s + s_lo, |q_w|) = phi + phi_lo to first order in s_lo (|q|^2 > 0: rescaled input)
+            Let(phi1, sp.Abs(Q[0]) * sle / (Q[0] ** 2 + S2)),
             Let(p2, phi**2),
-            # phi/sin(phi) = phi |q| / s, so for small phi: 2 phi / s = 2 (phi / sin phi) / |q|.
-            Branch(
-                (kk,), p2 < SMALL_T2, (2 * small / sp.sqrt(Q[0] ** 2 + s**2),), (2 * phi / s,), guard_else=((s, sp.Integer(1)),)
-            ),
+            # Small phi: phi/sin(phi) = phi |q| / s, so 2 phi / s = 2 (phi / sin phi) / |q|.
+            Let(kk, 2 * small / sp.sqrt(Q[0] ** 2 + S2)),
+            # Else w_i = 2 (phi + phi_lo) (v_i / |v|) with v_i / |v| = e_i + e_lo_i (double-double),
+            # summed so that only the final addition rounds: the error is atan2's and that one rounding.
+            Let(phi2, 2 * phi),
+            Let(phi2l, 2 * phi1),
+            *angle_times_unit_steps(Q[1:], s, sl, phi2, phi2l, sg, w_big, "aq"),
+            *(Branch((ui,), p2 < SMALL_T2, (sg * kk * c,), (wb,)) for ui, c, wb in zip(w_raw, Q[1:], w_big)),
+            *clamp_to_pi_steps(w_raw, w, "cl"),
         ),
-        outputs=(("w", (3,), tuple(sg * kk * c for c in Q[1:])),),
+        outputs=(("w", (3,), w),),
     )
 
 

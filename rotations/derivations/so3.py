@@ -9,6 +9,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ..spec import MAX_MAGNITUDE, Finite, IsRotation
+from .eft import angle_times_unit_steps, clamp_to_pi_steps, sqrt_dd, sum_of_squares, two_sum
 from .kernel import Branch, CopySign1, Input, Kernel, Let, Pivot, kernel_factory
 from .series import even_taylor, sums_to
 
@@ -119,23 +120,88 @@ def _in_t2(expr: sp.Expr) -> sp.Expr:
     return expr.subs(theta, sp.sqrt(t2))
 
 
+def half_angle_quaternion_steps(w=W):
+    """Steps binding ``C = cos(t/2)`` and ``x = sin(t/2)/t w`` (the unit quaternion ``(C, x)`` of
+    ``exp(hat(w))``), with ``t = |w|`` carried as a double-double (:mod:`.eft`): near ``t = pi``
+    the rounding of ``|w|`` would otherwise enter every output in full.  ``sin`` and ``cos`` are
+    taken at ``h = fl(t)/2`` and corrected to first order in ``h_lo`` (``h_lo**2`` is below
+    2**-100).  Below ``SMALL_T2`` both are their Taylor polynomials in ``t**2``.  Returns
+    ``(steps, C, K, x)`` with ``K = sin(t/2)/t``."""
+    C, K, T2g, T2lg, h, hl, s0, c0, s1, c1 = sp.symbols("C K t2_g t2_lg h h_lo s0 c0 s1 c1")
+    x = sp.symbols("x0 x1 x2")
+    sq, (hi, lo) = sum_of_squares(w, "n")
+    rt, (r, rl) = sqrt_dd(T2g, T2lg, "t")
+    half_sinc, half_cos = sp.sin(theta / 2) / theta, sp.cos(theta / 2)
+    steps = [
+        *sq,
+        Let(t2, hi),
+        # t2 < SMALL_T2 (w = 0 included) takes the Taylor side; the sqrt there sees 1.
+        Branch((T2g, T2lg), t2 < SMALL_T2, (sp.Integer(1), sp.Integer(0)), (hi, lo)),
+        *rt,
+        Let(h, r / 2),
+        Let(hl, rl / 2),
+        Let(s0, sp.sin(h)),
+        Let(c0, sp.cos(h)),
+        Let(s1, s0 + c0 * hl),
+        Let(c1, c0 - s0 * hl),
+        Branch(
+            (K, C),
+            t2 < SMALL_T2,
+            (even_taylor(half_sinc, theta, t2, SMALL_T2), even_taylor(half_cos, theta, t2, SMALL_T2)),
+            # sin(t/2)/(r + r_lo) = (s1 - s0 r_lo / r) / r to first order
+            ((s1 - s0 * rl / r) / r, c1),
+        ),
+        *(Let(xi, K * wi) for xi, wi in zip(x, w)),
+    ]
+    return steps, C, K, x
+
+
+def quaternion_matrix_steps(C, x):
+    """Steps and the 9 entries of the rotation matrix of the unit quaternion ``(C, x)``: off the
+    diagonal ``2 (x_i x_j -+ C x_k)``, on it ``x_i**2 - x_j**2 - x_k**2 + C**2`` summed in that
+    order (bound step by step, so that SymPy cannot reorder it).  The homogeneous diagonal, not
+    ``1 - 2 (x_j**2 + x_k**2)``: near ``t = pi`` the latter doubles the rounding of the squares."""
+    sq = sp.symbols("xx0 xx1 xx2")
+    cc = sp.Symbol("cc")
+    d = [sp.symbols(f"d{i}_1 d{i}_2 d{i}_3") for i in range(3)]
+    steps = [*(Let(a, xi * xi) for a, xi in zip(sq, x)), Let(cc, C * C)]
+    for i in range(3):
+        j, k = (i + 1) % 3, (i + 2) % 3
+        steps += [Let(d[i][0], sq[i] - sq[j]), Let(d[i][1], d[i][0] - sq[k]), Let(d[i][2], d[i][1] + cc)]
+    x0, x1, x2 = x
+    R = (
+        d[0][2], 2 * (x0 * x1 - C * x2), 2 * (x0 * x2 + C * x1),
+        2 * (x0 * x1 + C * x2), d[1][2], 2 * (x1 * x2 - C * x0),
+        2 * (x0 * x2 - C * x1), 2 * (x1 * x2 + C * x0), d[2][2],
+    )  # fmt: skip
+    return steps, R
+
+
+def quaternion_matrix_holds() -> bool:
+    """The entries of :func:`quaternion_matrix_steps` for ``(C, x) = (cos(t/2), sin(t/2)/t w)`` are
+    Rodrigues' ``I + sin t/t S + (1 - cos t)/t**2 S**2``."""
+    C, x = sp.cos(theta / 2), [sp.sin(theta / 2) / theta * wi for wi in W]
+    steps, R = quaternion_matrix_steps(sp.Symbol("C"), sp.symbols("x0 x1 x2"))
+    env = {sp.Symbol("C"): C, **dict(zip(sp.symbols("x0 x1 x2"), x))}
+    for st in steps:
+        env[st.target] = st.expr.xreplace(env)
+    A, B = rodrigues_coefficients()
+    rod = sp.eye(3) + A * hat(W) + B * hat(W) ** 2
+    diff = (sp.Matrix(3, 3, [sp.sympify(e).xreplace(env) for e in R]) - rod).subs(w0**2 + w1**2 + w2**2, theta**2)
+    diff = diff.subs(w0**2, theta**2 - w1**2 - w2**2)
+    return all(sp.simplify(sp.expand_trig(sp.expand(e.subs(theta, 2 * sp.Symbol("u", positive=True))))) == 0 for e in diff)
+
+
 @kernel_factory
 def exp_kernel() -> Kernel:
-    A, B = half_angle_A(), half_angle_B()
-    a, b = sp.symbols("A B")
-    small_A = even_taylor(A, theta, t2, SMALL_T2)
-    small_B = even_taylor(B, theta, t2, SMALL_T2)
-    S = hat(W)
-    R = sp.eye(3) + a * S + b * S**2
+    steps, C, _, x = half_angle_quaternion_steps()
+    msteps, R = quaternion_matrix_steps(C, x)
     return Kernel(
         name="exp_map",
-        summary="Rodrigues: R = I + A(t) S + B(t) S^2, S = hat(w), t = |w|.",
+        summary="R(q) of the half-angle quaternion q = (cos(t/2), sin(t/2)/t w), t = |w| in double-double.",
         inputs=(Input("w", (3,), W, (Finite(MAX_MAGNITUDE),)),),
-        steps=(
-            Let(t2, w0**2 + w1**2 + w2**2),
-            Branch((a, b), t2 < SMALL_T2, (small_A, small_B), (_in_t2(A), _in_t2(B)), guard_else=((t2, sp.Integer(1)),)),
-        ),
-        outputs=(("R", (3, 3), tuple(R)),),
+        steps=(*steps, *msteps),
+        outputs=(("R", (3, 3), R),),
     )
 
 
@@ -175,25 +241,61 @@ def _near_pi_axis_steps(a_syms, c) -> tuple[list, tuple, sp.Symbol]:
 @kernel_factory
 def log_kernel() -> Kernel:
     a_syms = sp.symbols("a0 a1 a2")
-    c, s, th, kk = sp.symbols("c s theta_ k")
+    c, cl, s, sl, th, thl, kk, sg, den = sp.symbols("c c_lo s s_lo theta_ theta_lo k sg den")
     a_expr = antisymmetric_part()
     small_k = even_taylor(theta / sp.sin(theta), theta, t2, SMALL_T2)
-    pi_steps, axis, nrm = _near_pi_axis_steps(a_syms, c)
-    w = sp.symbols("w0 w1 w2")
+    pi_steps, _, _ = _near_pi_axis_steps(a_syms, c)
+    p, pa = sp.symbols("p0 p1 p2"), sp.Symbol("p_a")
+    w, w_raw, w_big = sp.symbols("w0 w1 w2"), sp.symbols("u0 u1 u2"), sp.symbols("wb0 wb1 wb2")
+    v, vn, vnl = sp.symbols("v0 v1 v2"), sp.Symbol("v_n"), sp.Symbol("v_nlo")
+    # cos(theta) = (tr R - 1)/2 as a double-double: the trace's three additions rounded nowhere.
+    tr1, (t_a, e_a) = two_sum(Rm[0, 0], Rm[1, 1], "tra")
+    tr2, (t_b, e_b) = two_sum(t_a, Rm[2, 2], "trb")
+    tr3, (t_c, e_c) = two_sum(t_b, sp.Integer(-1), "trc")
+    a_sq, (a_hi, a_lo) = sum_of_squares(a_syms, "an")
+    a_g = sp.symbols("an_g an_lg")
+    a_rt, (s_r, s_rl) = sqrt_dd(*a_g, "as")
+    p_sq, (p_hi, p_lo) = sum_of_squares(p, "pn")
+    p_g = sp.symbols("pn_g pn_lg")
+    p_rt, (n_r, n_rl) = sqrt_dd(*p_g, "ps")
+    one, zero = sp.Integer(1), sp.Integer(0)
     return Kernel(
         name="log_map",
-        summary="w = theta/sin(theta) * vee(R - R^T)/2; near pi the axis comes from (R + R^T)/2 - cos(theta) I.",
+        summary="w = theta v, theta = atan2(|vee(R - R^T)|/2, (tr R - 1)/2), v along vee(R - R^T) (near pi: the symmetric part's pivot column); |w| <= pi.",
         inputs=(Input("R", (3, 3), R_SYMBOLS, (Finite(), IsRotation())),),
         steps=(
             *(Let(ai, ei) for ai, ei in zip(a_syms, a_expr)),
-            Let(c, cos_from_trace()),
-            Let(s, sp.sqrt(sum(ai**2 for ai in a_syms))),
+            *tr1, *tr2, *tr3,
+            Let(c, t_c / 2),
+            Let(cl, (e_a + e_b + e_c) / 2),
+            # |a| = s + s_lo (double-double; guarded where a = 0 or its squares underflow)
+            *a_sq,
+            Branch(a_g, a_hi > 0, (a_hi, a_lo), (one, zero)),
+            *a_rt,
+            Branch((s, sl), a_hi > 0, (s_r, s_rl), (zero, zero)),
             Let(th, sp.atan2(s, c)),
+            # atan2(s + s_lo, c + c_lo) = theta + theta_lo to first order (s^2 + c^2 is about 1)
+            Let(den, s * s + c * c),
+            Let(thl, (c * sl - s * cl) / den),
             Let(t2, th**2),
-            # k = theta/sin(theta) is used only off the near-pi branch; guard s = 0 at theta = pi too.
-            Branch((kk,), sp.Or(t2 < SMALL_T2, c < NEAR_PI_COS), (small_k,), (th / s,), guard_else=((s, sp.Integer(1)),)),
-            *pi_steps,
-            Branch(w, c < NEAR_PI_COS, tuple(th * ax for ax in axis), tuple(kk * ai for ai in a_syms), guard_then=((nrm, sp.Integer(1)),)),
+            Let(kk, small_k),
+            # Near pi the axis is the symmetric part's pivot column (sign from the antisymmetric part).
+            pi_steps[0],
+            *p_sq,
+            Branch(p_g, p_hi > 0, (p_hi, p_lo), (one, zero)),
+            *p_rt,
+            Branch(
+                (*v, vn, vnl, sg),
+                c < NEAR_PI_COS,
+                (*p, n_r, n_rl, CopySign1(pa)),
+                (*a_syms, s_r, s_rl, one),
+            ),
+            # w = (theta + theta_lo) v / |v| with one final rounding (eft.angle_times_unit_steps).
+            *angle_times_unit_steps(v, vn, vnl, th, thl, sg, w_big, "aw"),
+            # Small theta: w = theta/sin(theta) a (Taylor).
+            *(Branch((ui,), t2 < SMALL_T2, (kk * ai,), (wb,)) for ui, ai, wb in zip(w_raw, a_syms, w_big)),
+            # |w| <= pi exactly, not only up to rounding.
+            *clamp_to_pi_steps(w_raw, w, "cl"),
         ),
         outputs=(("w", (3,), w),),
     )

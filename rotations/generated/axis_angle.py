@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/axis_angle.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 76da8d056e05dedb7c0278dd692774ccb5f51da4395df889751e00c0aa09a644
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 362898e5c1bf7290b95d6d7bb15ed7fe84e4fee432552298791d597d09a7cdea
 """Generated kernels: axis_angle_to_matrix, matrix_to_axis_angle."""
 import math
 
@@ -14,7 +14,7 @@ BLOCK = 512
 
 @jit
 def axis_angle_to_matrix(axis, angle, R):
-    """R = cos(t) I + sin(t) [v]x + (1 - cos t) v v^T in half angles: 1 - cos t = 2 sin(t/2)^2, sin t = 2 sin(t/2) cos(t/2), v = axis/|axis|.
+    """R(q) of the unit quaternion q = (cos(t/2), sin(t/2) v), v = axis/|axis|.
 
     Batch path. Inputs axis (n, 3), angle (n,) (rows flattened C-order); outputs R (n, 9), written in place.
     Derived in ``rotations.derivations.axis_angle.to_matrix_kernel``.
@@ -48,28 +48,37 @@ def axis_angle_to_matrix(axis, angle, R):
             uh1 = u1/m
             uh2 = u2/m
             n = math.sqrt(uh0*uh0 + uh1*uh1 + uh2*uh2)
-            v0 = uh0/n
-            v1 = uh1/n
-            v2 = uh2/n
-            h = 2*sh*sh
-            s = 2*ch*sh
-            c = 1 - h
-            _1 = s*v2
-            _2 = h*v0
-            _3 = _2*v1
-            _4 = s*v1
-            _5 = _2*v2
-            _6 = s*v0
-            _7 = h*v1*v2
-            R_b[0, j] = c + h*v0*v0
-            R_b[1, j] = -_1 + _3
-            R_b[2, j] = _4 + _5
-            R_b[3, j] = _1 + _3
-            R_b[4, j] = c + h*v1*v1
-            R_b[5, j] = -_6 + _7
-            R_b[6, j] = -_4 + _5
-            R_b[7, j] = _6 + _7
-            R_b[8, j] = c + h*v2*v2
+            g = sh/n
+            x0 = g*uh0
+            x1 = g*uh1
+            x2 = g*uh2
+            xx0 = x0*x0
+            xx1 = x1*x1
+            xx2 = x2*x2
+            cc = ch*ch
+            d0_1 = xx0 - xx1
+            d0_2 = d0_1 - xx2
+            d0_3 = cc + d0_2
+            d1_1 = xx1 - xx2
+            d1_2 = d1_1 - xx0
+            d1_3 = cc + d1_2
+            d2_1 = -xx0 + xx2
+            d2_2 = d2_1 - xx1
+            d2_3 = cc + d2_2
+            _1 = 2*ch
+            _2 = _1*x2
+            _3 = _1*x1
+            _4 = 2*x0
+            _5 = _1*x0
+            R_b[0, j] = d0_3
+            R_b[1, j] = -_2 + 2*x0*x1
+            R_b[2, j] = _3 + _4*x2
+            R_b[3, j] = _2 + _4*x1
+            R_b[4, j] = d1_3
+            R_b[5, j] = -_5 + 2*x1*x2
+            R_b[6, j] = -_3 + 2*x0*x2
+            R_b[7, j] = _5 + 2*x1*x2
+            R_b[8, j] = d2_3
         for j in range(block):
             i = lo + j
             for col in range(9):
@@ -77,28 +86,37 @@ def axis_angle_to_matrix(axis, angle, R):
 
 
 def axis_angle_to_matrix_scalar(u0, u1, u2, t):
-    """R = cos(t) I + sin(t) [v]x + (1 - cos t) v v^T in half angles: 1 - cos t = 2 sin(t/2)^2, sin t = 2 sin(t/2) cos(t/2), v = axis/|axis|. Single-input path (floats in, one tuple of floats per output)."""
+    """R(q) of the unit quaternion q = (cos(t/2), sin(t/2) v), v = axis/|axis|. Single-input path (floats in, one tuple of floats per output)."""
     m = max(max(abs(u0), abs(u1)), abs(u2))
     uh0 = u0/m
     uh1 = u1/m
     uh2 = u2/m
     n = math.sqrt(uh0*uh0 + uh1*uh1 + uh2*uh2)
-    v0 = uh0/n
-    v1 = uh1/n
-    v2 = uh2/n
     sh = math.sin((1/2)*t)
     ch = math.cos((1/2)*t)
-    h = 2*sh*sh
-    s = 2*ch*sh
-    c = 1 - h
-    _1 = s*v2
-    _2 = h*v0
-    _3 = _2*v1
-    _4 = s*v1
-    _5 = _2*v2
-    _6 = s*v0
-    _7 = h*v1*v2
-    return (c + h*v0*v0, -_1 + _3, _4 + _5, _1 + _3, c + h*v1*v1, -_6 + _7, -_4 + _5, _6 + _7, c + h*v2*v2),
+    g = sh/n
+    x0 = g*uh0
+    x1 = g*uh1
+    x2 = g*uh2
+    xx0 = x0*x0
+    xx1 = x1*x1
+    xx2 = x2*x2
+    cc = ch*ch
+    d0_1 = xx0 - xx1
+    d0_2 = d0_1 - xx2
+    d0_3 = cc + d0_2
+    d1_1 = xx1 - xx2
+    d1_2 = d1_1 - xx0
+    d1_3 = cc + d1_2
+    d2_1 = -xx0 + xx2
+    d2_2 = d2_1 - xx1
+    d2_3 = cc + d2_2
+    _1 = 2*ch
+    _2 = _1*x2
+    _3 = _1*x1
+    _4 = 2*x0
+    _5 = _1*x0
+    return (d0_3, -_2 + 2*x0*x1, _3 + _4*x2, _2 + _4*x1, d1_3, -_5 + 2*x1*x2, -_3 + 2*x0*x2, _5 + 2*x1*x2, d2_3),
 
 
 

@@ -1,0 +1,213 @@
+"""Error-free transformations as kernel steps: double-double sums of squares and square roots.
+
+A rotation angle ``|w|`` rounded to float64 carries a relative error of about one ulp, and near
+``pi`` every entry of ``exp(w)`` (and of ``q(w)``) inherits it in full.  Computing ``|w|**2`` as an
+unevaluated sum ``hi + lo`` (Dekker's ``two_prod`` with Veltkamp's split, Knuth's ``two_sum``) and
+``|w| = r + r_lo`` with one Newton correction removes that error for about 40 flops and no libm
+call.  No fused multiply-add is used: the scalar path (plain Python floats) and the compiled batch
+path then round identically, which the tests check bit for bit.
+
+Every operation is its own :class:`~rotations.derivations.kernel.Let`, one binary operation on
+symbols: SymPy would otherwise simplify ``c - (c - a)`` to ``a`` and undo the transformation.
+Valid for finite inputs whose squares neither overflow nor (for the error terms to matter)
+underflow; the public functions bound their inputs (``|w_i| <= 1e150``).
+"""
+from __future__ import annotations
+
+import sympy as sp
+
+from .kernel import Branch, Let
+
+#: Veltkamp's constant for float64: 2**27 + 1 splits a double into two 26-bit halves.
+SPLIT = sp.Integer(2**27 + 1)
+
+
+def _syms(prefix: str, names: str):
+    return sp.symbols(" ".join(f"{prefix}_{n}" for n in names.split()))
+
+
+def two_sum(a: sp.Symbol, b: sp.Symbol, prefix: str):
+    """Steps binding ``s = fl(a + b)`` and ``e`` with ``s + e == a + b`` exactly (Knuth)."""
+    s, bb, t1, t2, t3, e = _syms(prefix, "s bb t1 t2 t3 e")
+    steps = [Let(s, a + b), Let(bb, s - a), Let(t1, s - bb), Let(t2, a - t1), Let(t3, b - bb), Let(e, t2 + t3)]
+    return steps, (s, e)
+
+
+def two_square(a: sp.Symbol, prefix: str):
+    """Steps binding ``p = fl(a*a)`` and ``e`` with ``p + e == a*a`` exactly (Dekker, Veltkamp)."""
+    c, d, ah, al, p, m1, e1, m2, e2, m3, e = _syms(prefix, "c d ah al p m1 e1 m2 e2 m3 e")
+    steps = [
+        Let(c, SPLIT * a), Let(d, c - a), Let(ah, c - d), Let(al, a - ah),
+        Let(p, a * a), Let(m1, ah * ah), Let(e1, m1 - p), Let(m2, 2 * ah * al), Let(e2, e1 + m2),
+        Let(m3, al * al), Let(e, e2 + m3),
+    ]  # fmt: skip
+    return steps, (p, e)
+
+
+def sum_of_squares(xs, prefix: str):
+    """Steps binding ``(hi, lo)``, ``hi + lo = sum(x**2)`` to about 2**-100 relative."""
+    steps, ps, es = [], [], []
+    for i, x in enumerate(xs):
+        st, (p, e) = two_square(x, f"{prefix}{i}")
+        steps += st
+        ps.append(p)
+        es.append(e)
+    acc, errs = ps[0], list(es)
+    for i, p in enumerate(ps[1:]):
+        st, (acc, f) = two_sum(acc, p, f"{prefix}s{i}")
+        steps += st
+        errs.append(f)
+    lo = sp.Symbol(f"{prefix}_lo")
+    tail = errs[0]
+    for j, f in enumerate(errs[1:]):
+        nxt = lo if j == len(errs) - 2 else sp.Symbol(f"{prefix}_l{j}")
+        steps.append(Let(nxt, tail + f))
+        tail = nxt
+    return steps, (acc, lo)
+
+
+def sqrt_dd(hi: sp.Symbol, lo: sp.Symbol, prefix: str):
+    """Steps binding ``(r, r_lo)``, ``r + r_lo = sqrt(hi + lo)`` to about 2**-100 relative:
+    ``r = fl(sqrt(hi))`` and one Newton step, ``r_lo = (hi - r*r + lo) / (2 r)`` (``r*r`` exact).
+    ``hi`` must be positive (guard it)."""
+    r, d1, d2, d3, rl = _syms(prefix, "r d1 d2 d3 rl")
+    st, (p, pe) = two_square(r, f"{prefix}q")
+    steps = [Let(r, sp.sqrt(hi)), *st, Let(d1, hi - p), Let(d2, d1 - pe), Let(d3, d2 + lo), Let(rl, d3 / (2 * r))]
+    return steps, (r, rl)
+
+
+def two_prod(a: sp.Symbol, b: sp.Symbol, prefix: str):
+    """Steps binding ``p = fl(a*b)`` and ``e`` with ``p + e == a*b`` exactly (Dekker, Veltkamp)."""
+    ca, da, ah, al, cb, db, bh, bl, p, m1, e1, m2, e2, m3, e3, m4, e = _syms(prefix, "ca da ah al cb db bh bl p m1 e1 m2 e2 m3 e3 m4 e")
+    steps = [
+        Let(ca, SPLIT * a), Let(da, ca - a), Let(ah, ca - da), Let(al, a - ah),
+        Let(cb, SPLIT * b), Let(db, cb - b), Let(bh, cb - db), Let(bl, b - bh),
+        Let(p, a * b), Let(m1, ah * bh), Let(e1, m1 - p), Let(m2, ah * bl), Let(e2, e1 + m2),
+        Let(m3, al * bh), Let(e3, e2 + m3), Let(m4, al * bl), Let(e, e3 + m4),
+    ]  # fmt: skip
+    return steps, (p, e)
+
+
+def _exact(x: float) -> sp.Rational:
+    """A float64 constant as the exact rational it is (printed p/q: Python rounds that exactly back)."""
+    return sp.Rational(*float(x).as_integer_ratio())
+
+
+#: pi**2 as a double-double, and the float64 pi (below pi by 1.2e-16).
+_PI2 = sp.pi**2
+PI2_HI = _exact(float(sp.N(_PI2, 40)))
+PI2_LO = _exact(float(sp.N(_PI2 - PI2_HI, 40)))
+PI_F64 = _exact(float(sp.N(sp.pi, 40)))
+#: Multiplying a (normal) float by this rounds it to its neighbour toward zero.
+TOWARD_ZERO = 1 - sp.Rational(1, 2**53)
+
+
+def clamp_to_pi_steps(w, out, prefix: str):
+    """Steps binding ``out`` to ``w``, or, where ``|w| > pi`` (decided in double-double), to ``w``
+    scaled onto the sphere of radius ``fl(pi)`` with every component rounded toward zero: then
+    ``|out| <= pi`` holds exactly, for every input.
+
+    The scale factor ``f = fl(pi)/|w|`` is a double-double and each product ``w_i f`` is rounded
+    to nearest and moved one ulp toward zero where ``two_prod`` shows it was rounded away, so
+    ``|out| <= |w| f = fl(pi)`` up to 2**-100.  The projection onto a ball does not move a point
+    further from any point inside it, so the error grows only by that rounding (under 1 ulp per
+    component) and ``pi - fl(pi)`` (0.55 eps).  It acts only where rounding put ``|w|`` above pi.
+    """
+    sq, (n, nl) = sum_of_squares(w, f"{prefix}n")
+    d1, d2, d3, ng, nlg, fh, f1, f2, f3, flo = _syms(prefix, "d1 d2 d3 ng nlg fh f1 f2 f3 flo")
+    outside = sp.StrictGreaterThan(d3, 0)
+    rt, (r, rl) = sqrt_dd(ng, nlg, f"{prefix}r")
+    pt, (p, pe) = two_prod(fh, r, f"{prefix}p")
+    steps = [
+        *sq,
+        Let(d1, n - PI2_HI), Let(d2, d1 + nl), Let(d3, d2 - PI2_LO),
+        Branch((ng, nlg), outside, (n, nl), (sp.Integer(1), sp.Integer(0))),
+        *rt,
+        Let(fh, PI_F64 / r), *pt,
+        Let(f1, PI_F64 - p), Let(f2, f1 - pe), Let(f3, f2 - fh * rl), Let(flo, f3 / r),
+    ]  # fmt: skip
+    # f = fn + fn_lo with fn = fl(f): each w_i fn is then within one ulp of w_i f.
+    ft, (fn, fnl) = two_sum(fh, flo, f"{prefix}f")
+    steps += ft
+    scaled = []
+    for i, wi in enumerate(w):
+        ct, (c, ce) = two_prod(wi, fn, f"{prefix}c{i}")
+        rho, cz = sp.symbols(f"{prefix}_rho{i} {prefix}_cz{i}")
+        steps += [*ct, Let(rho, ce + wi * fnl), Branch((cz,), sp.StrictLessThan(rho * c, 0), (c * TOWARD_ZERO,), (c,))]
+        scaled.append(cz)
+    steps.append(Branch(tuple(out), outside, tuple(scaled), tuple(w)))
+    return steps
+
+
+def angle_times_unit_steps(v, n, nl, ang, ang_lo, sg, out, prefix: str):
+    """Steps binding ``out_i = sg (ang + ang_lo) v_i / (n + nl)`` (``n + nl = |v|``, ``sg = +-1``) with
+    one rounding at the end: each quotient ``v_i / n`` as ``e + e_lo`` (its remainder from
+    :func:`two_prod`), the product with ``ang`` by :func:`two_prod`, the small terms added before
+    the final addition.  A rotation vector's error is then the angle's and that one rounding."""
+    steps = []
+    for i, (vi, oi) in enumerate(zip(v, out)):
+        e, r1, r2, r3, el, t = _syms(f"{prefix}{i}", "e r1 r2 r3 elo t")
+        dt, (d, de) = two_prod(e, n, f"{prefix}{i}d")
+        pt, (p, pe) = two_prod(ang, e, f"{prefix}{i}p")
+        steps += [
+            Let(e, vi / n), *dt, Let(r1, vi - d), Let(r2, r1 - de), Let(r3, r2 - e * nl), Let(el, r3 / n),
+            *pt, Let(t, pe + ang * el + ang_lo * e), Let(oi, sg * (p + t)),
+        ]  # fmt: skip
+    return steps
+
+
+def dot_steps(terms, out: sp.Symbol, prefix: str):
+    """Steps binding ``out = fl(sum of sign * a * b over terms)`` from the exact products and sums
+    (``two_prod``, ``two_sum``; Ogita, Rump and Oishi's Dot2): one final rounding, as if computed
+    in twice the precision.  ``terms``: ``(sign, a, b)`` with ``sign`` +1 or -1 and ``a``, ``b`` symbols."""
+    steps, acc, errs = [], None, []
+    for i, (sign, a, b) in enumerate(terms):
+        pt, (p, pe) = two_prod(a, b, f"{prefix}{i}")
+        steps += pt
+        if sign < 0:
+            q, qe = _syms(f"{prefix}{i}", "n ne")
+            steps += [Let(q, -p), Let(qe, -pe)]
+            p, pe = q, qe
+        errs.append(pe)
+        if acc is None:
+            acc = p
+        else:
+            st, (acc, f) = two_sum(acc, p, f"{prefix}s{i}")
+            steps += st
+            errs.append(f)
+    tail = errs[0]
+    for j, f in enumerate(errs[1:]):
+        nxt = sp.Symbol(f"{prefix}_l{j}")
+        steps.append(Let(nxt, tail + f))
+        tail = nxt
+    steps.append(Let(out, acc + tail))
+    return steps
+
+
+def exact_sum(terms, prefix: str):
+    """Steps binding ``(hi, lo)`` with ``hi + lo`` the sum of ``terms`` (symbols or their negations,
+    or constants) to about 2**-100: a chain of :func:`two_sum`, the errors added up in ``lo``."""
+    steps, syms = [], []
+    for i, t in enumerate(terms):
+        if isinstance(t, sp.Symbol):
+            syms.append(t)
+        else:
+            b = sp.Symbol(f"{prefix}_in{i}")
+            steps.append(Let(b, t))
+            syms.append(b)
+    acc, errs = syms[0], []
+    for i, x in enumerate(syms[1:]):
+        st, (acc, e) = two_sum(acc, x, f"{prefix}s{i}")
+        steps += st
+        errs.append(e)
+    lo = sp.Symbol(f"{prefix}_lo")
+    if not errs:
+        steps.append(Let(lo, sp.Integer(0)))
+        return steps, (acc, lo)
+    tail = errs[0]
+    for j, e in enumerate(errs[1:]):
+        nxt = sp.Symbol(f"{prefix}_l{j}")
+        steps.append(Let(nxt, tail + e))
+        tail = nxt
+    steps.append(Let(lo, tail))
+    return steps, (acc, lo)
