@@ -561,6 +561,12 @@ def _no_fp_events(f):
     return run
 
 
+def _p10(x):
+    """``10**x`` in 80-bit (``powl``, scalar x87 code) rounded to float64: NumPy's float64 ``**`` is
+    a CPU-specific SIMD loop, so this keeps the samples, and the search's results, the same on every CPU."""
+    return (np.longdouble(10) ** np.asarray(x, dtype=np.longdouble)).astype(np.float64)
+
+
 def _u(rng, n, lo, hi):
     return rng.uniform(lo, hi, n)
 
@@ -585,23 +591,23 @@ def sample_angles(rng, n, *, lo_exp=-320, beyond_pi=True):
         if k == 0:
             v = _u(rng, m, 0, math.pi)
         elif k == 1:
-            v = 10.0 ** _u(rng, m, -20, 0)
+            v = _p10(_u(rng, m, -20, 0))
         elif k == 2:
-            v = 10.0 ** _u(rng, m, max(lo_exp, -320), -20)
+            v = _p10(_u(rng, m, max(lo_exp, -320), -20))
         elif k == 3:
-            v = 1e-4 * (1 + sgn[mask] * 10.0 ** _u(rng, m, -15, -2))
+            v = 1e-4 * (1 + sgn[mask] * _p10(_u(rng, m, -15, -2)))
         elif k == 4:
-            v = 2 * math.pi / 3 + sgn[mask] * 10.0 ** _u(rng, m, -16, -3)
+            v = 2 * math.pi / 3 + sgn[mask] * _p10(_u(rng, m, -16, -3))
         elif k == 5:
-            v = math.pi - 10.0 ** _u(rng, m, -16.5, -1)
+            v = math.pi - _p10(_u(rng, m, -16.5, -1))
         elif k == 6:
-            v = math.pi + 10.0 ** _u(rng, m, -16.5, np.log10(0.5))
+            v = math.pi + _p10(_u(rng, m, -16.5, math.log10(0.5)))
         elif k == 7:
             v = np.zeros(m)
         elif k == 8:
             v = np.full(m, math.pi)
         else:
-            v = math.pi * (1 - 10.0 ** _u(rng, m, -16, -6))
+            v = math.pi * (1 - _p10(_u(rng, m, -16, -6)))
         t[mask] = v
     return t
 
@@ -616,7 +622,7 @@ def sample_axes(rng, n, *, tiny_exp=-320):
     rows = np.arange(n)
     sg = np.where(rng.random((n, 3)) < 0.5, -1.0, 1.0)
     near = (kind == 1) | (kind == 4)
-    small = np.where((kind == 4)[:, None], 10.0 ** rng.uniform(tiny_exp, max(tiny_exp, -290), (n, 3)), 10.0 ** rng.uniform(-20, -1, (n, 3)))
+    small = np.where((kind == 4)[:, None], _p10(rng.uniform(tiny_exp, max(tiny_exp, -290), (n, 3))), _p10(rng.uniform(-20, -1, (n, 3))))
     small *= rng.random((n, 3)) < 0.8  # some exactly zero
     a = np.where(near[:, None], sg * small, a)
     a = np.where((kind == 2)[:, None], 0.0, a)
@@ -625,7 +631,9 @@ def sample_axes(rng, n, *, tiny_exp=-320):
     a[rows[plane], k[plane]] = 0.0
     eq = kind == 5  # (1, 1, 1)-like diagonals: every component the same size
     a[eq] = sg[eq] * (1 + 1e-3 * rng.normal(size=(int(eq.sum()), 3)))
-    nrm = np.sqrt(np.sum((a / np.abs(a).max(axis=1, keepdims=True)) ** 2, axis=1)) * np.abs(a).max(axis=1)
+    m = np.abs(a).max(axis=1)
+    b = a / m[:, None]
+    nrm = np.sqrt(b[:, 0] * b[:, 0] + b[:, 1] * b[:, 1] + b[:, 2] * b[:, 2]) * m  # fixed order: the same on every CPU
     return a / nrm[:, None]
 
 
@@ -644,7 +652,7 @@ def sample_magnitudes(rng, n, lo=-300, hi=300):
     kind = _pick(rng, n, [45, 15, 40])
     s = np.ones(n)
     s[kind == 1] = 1 + rng.integers(-8, 9, int((kind == 1).sum())) * EPS
-    s[kind == 2] = 10.0 ** rng.uniform(lo, hi, int((kind == 2).sum()))
+    s[kind == 2] = _p10(rng.uniform(lo, hi, int((kind == 2).sum())))
     return s
 
 
@@ -673,18 +681,18 @@ def sample_euler(rng, n):
         kind = _pick(rng, m, [60, 15, 15, 5, 5])
         s = np.where(rng.random(m) < 0.5, -1.0, 1.0)
         v = rng.uniform(-math.pi, math.pi, m)
-        v = np.where(kind == 1, s * 10.0 ** rng.uniform(-20, -1, m), v)
-        v = np.where(kind == 2, s * (math.pi - 10.0 ** rng.uniform(-16, -1, m)), v)
+        v = np.where(kind == 1, s * _p10(rng.uniform(-20, -1, m)), v)
+        v = np.where(kind == 2, s * (math.pi - _p10(rng.uniform(-16, -1, m))), v)
         v = np.where(kind == 3, 0.0, v)
         return np.where(kind == 4, s * math.pi, v)
 
     kind = _pick(rng, n, [30, 40, 10, 10, 10])
     s = np.where(rng.random(n) < 0.5, -1.0, 1.0)
     b = rng.uniform(-math.pi / 2, math.pi / 2, n)
-    b = np.where(kind == 1, s * (math.pi / 2 - 10.0 ** rng.uniform(-17, -1, n)), b)
+    b = np.where(kind == 1, s * (math.pi / 2 - _p10(rng.uniform(-17, -1, n))), b)
     b = np.where(kind == 2, s * (math.pi / 2), b)
-    b = np.where(kind == 3, s * 10.0 ** rng.uniform(-20, -1, n), b)
-    b = np.where(kind == 4, s * (math.pi / 2 + 10.0 ** rng.uniform(-17, -1, n)), b)
+    b = np.where(kind == 3, s * _p10(rng.uniform(-20, -1, n)), b)
+    b = np.where(kind == 4, s * (math.pi / 2 + _p10(rng.uniform(-17, -1, n))), b)
     return np.column_stack([outer(n), b, outer(n)])
 
 
@@ -695,9 +703,9 @@ def sample_scalar_angles(rng, n):
     kind = _pick(rng, n, [75, 10, 10, 5])
     s = np.where(rng.random(n) < 0.5, -1.0, 1.0)
     a = s * sample_angles(rng, n)
-    a = np.where(kind == 1, s * (math.pi / 2 + rng.choice([-1.0, 1.0], n) * 10.0 ** rng.uniform(-16.5, -1, n)), a)
+    a = np.where(kind == 1, s * (math.pi / 2 + rng.choice([-1.0, 1.0], n) * _p10(rng.uniform(-16.5, -1, n))), a)
     a = np.where(kind == 2, rng.uniform(-2 * math.pi, 2 * math.pi, n), a)
-    return np.where(kind == 3, s * 10.0 ** rng.uniform(0, 6, n), a)
+    return np.where(kind == 3, s * _p10(rng.uniform(0, 6, n)), a)
 
 
 # -- 80-bit references ---------------------------------------------------------------------------
@@ -1472,7 +1480,7 @@ def format_found(found) -> str:
 
 
 #: The regression file: every worst input the search ever confirmed (``--record``).
-WORST_CASES = "tests/data/worst_cases.json"
+WORST_CASES = str(__import__("pathlib").Path(__file__).resolve().parent.parent / "tests" / "data" / "worst_cases.json")
 
 
 def record(found, path=WORST_CASES) -> int:
