@@ -11,6 +11,10 @@ issue 5:
   allocations, plus the compiled kernel's fixed scratch, see :func:`scratch_bytes`) at most 1.5x
   the bytes of input + output.
 
+The object API (``rotations.Rotation``: chains such as ``Rotation.from_rotvec(w).as_matrix()``,
+composition, ``apply``, ``inv``, ``mean``, ``align_vectors``, ``Slerp``) is timed in a second
+section against scipy's ``Rotation`` with the same floors (no memory column).
+
 Options: ``--quick`` (N up to 10^5, fewer repeats; memory at the largest N), ``--json PATH``
 (save the results, read by ``book/12_speed.ipynb``).  The exit status is always 0.
 """
@@ -31,6 +35,7 @@ from pathlib import Path
 import numpy as np
 import scipy
 from scipy.spatial.transform import Rotation
+from scipy.spatial.transform import Slerp as ScipySlerp
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 import rotations as rot  # noqa: E402
@@ -168,18 +173,20 @@ def plan(n: int, quick: bool) -> tuple[int, int]:
     return (5, 1) if quick else (7, 1)
 
 
-def time_pair(ours, theirs, args, n: int, quick: bool) -> tuple[float, float]:
-    """Median seconds per call of ours and scipy's, timed interleaved in the same loop."""
+def time_pair(ours, theirs, args, n: int, quick: bool, theirs_args=None) -> tuple[float, float]:
+    """Median seconds per call of ours and scipy's, timed interleaved in the same loop (scipy's on
+    ``theirs_args`` when given: the object rows pass each library its own objects)."""
     repeats, loops = plan(n, quick)
-    ours(*args), theirs(*args)  # warm-up (imports, caches)
+    targs = args if theirs_args is None else theirs_args
+    ours(*args), theirs(*targs)  # warm-up (imports, caches)
     t_ours, t_sp = [], []
     for r in range(repeats):
         gc.collect()
         if r % 2 == 0:
             t_ours.append(_time_calls(ours, args, loops))
-            t_sp.append(_time_calls(theirs, args, loops))
+            t_sp.append(_time_calls(theirs, targs, loops))
         else:
-            t_sp.append(_time_calls(theirs, args, loops))
+            t_sp.append(_time_calls(theirs, targs, loops))
             t_ours.append(_time_calls(ours, args, loops))
     return statistics.median(t_ours), statistics.median(t_sp)
 
@@ -232,6 +239,113 @@ def check_agreement(name, ours, theirs, args) -> float:
     if isinstance(a, tuple):
         return max(float(np.max(np.abs(np.asarray(x) - np.asarray(y)))) for x, y in zip(a, b))
     return float(np.max(np.abs(np.asarray(a) - np.asarray(b))))
+
+
+def timing_row(name: str, n: int, t_ours: float, t_sp: float, diff: float, floor_strict=None) -> dict:
+    """One result row: the times, their ratio and whether it meets the floor (``floor_for(n)`` unless
+    ``floor_strict`` is given)."""
+    floor, strict = floor_for(n) if floor_strict is None else floor_strict
+    ratio = t_ours / t_sp
+    return {
+        "name": name,
+        "n": n,
+        "ours_s": t_ours,
+        "scipy_s": t_sp,
+        "ratio": ratio,
+        "floor": floor,
+        "strict": strict,
+        "ok": bool(ratio < floor if strict else ratio <= floor),
+        "max_abs_diff": diff,
+    }
+
+
+def _rotations(n: int, seed: int):
+    """The same uniform random rotations as ours and scipy's objects (``n == 1``: single ones)."""
+    q = make_inputs("quat", n, seed)[0]
+    return rot.Rotation.from_quat(q), Rotation.from_quat(q, scalar_first=True)
+
+
+def _object_inputs(kind: str, n: int):
+    """(our args, scipy's args) of an object-API case: rotations are built outside the timing."""
+    rng = np.random.default_rng(7)
+    m = max(n, 1)
+    if kind == "rotvec":
+        (w,) = make_inputs("rotvec", n)
+        return (w,), (w,)
+    if kind == "matrix":
+        (R,) = make_inputs("matrix", n)
+        return (R,), (R,)
+    ours, theirs = _rotations(n, 5)
+    if kind == "one":
+        return (ours,), (theirs,)
+    if kind == "two":
+        o2, t2 = _rotations(n, 6)
+        return (ours, o2), (theirs, t2)
+    if kind == "vectors":
+        v = rng.normal(size=(m, 3))
+        v = v[0] if n == 1 else v
+        return (ours, v), (theirs, v)
+    if kind == "align":
+        b = rng.normal(size=(m, 3))
+        a = theirs.apply(b) + 1e-3 * rng.normal(size=(m, 3)) if n > 1 else theirs.apply(b[0])
+        b = b[0] if n == 1 else b
+        return (a, b), (a, b)
+    if kind == "slerp":
+        keys_o, keys_t = _rotations(2, 8)
+        t = rng.random(m)
+        t = float(t[0]) if n == 1 else t
+        return (rot.Slerp([0.0, 1.0], keys_o), t), (ScipySlerp([0.0, 1.0], keys_t), t)
+    raise ValueError(kind)  # pragma: no cover
+
+
+#: Object-API chains (issue 13): name -> (ours, scipy, input kind, how to compare the results).
+OBJECT_CASES = {
+    "from_rotvec.as_matrix": (
+        lambda w: rot.Rotation.from_rotvec(w).as_matrix(),
+        lambda w: Rotation.from_rotvec(w).as_matrix(),
+        "rotvec",
+    ),
+    "from_matrix.as_quat": (
+        lambda R: rot.Rotation.from_matrix(R).as_quat(),
+        lambda R: Rotation.from_matrix(R).as_quat(canonical=True, scalar_first=True),
+        "matrix",
+    ),
+    "compose p*q": (lambda p, q: p * q, lambda p, q: p * q, "two"),
+    "apply": (lambda r, v: r.apply(v), lambda r, v: r.apply(v), "vectors"),
+    "apply inverse": (lambda r, v: r.apply(v, inverse=True), lambda r, v: r.apply(v, inverse=True), "vectors"),
+    "inv": (lambda r: r.inv(), lambda r: r.inv(), "one"),
+    "magnitude": (lambda r: r.magnitude(), lambda r: r.magnitude(), "one"),
+    "mean": (lambda r: r.mean(), lambda r: r.mean(), "one"),
+    "align_vectors": (lambda a, b: rot.Rotation.align_vectors(a, b), lambda a, b: Rotation.align_vectors(a, b), "align"),
+    "slerp": (lambda s, t: s(t), lambda s, t: s(t), "slerp"),
+}
+
+
+def _as_array(x):
+    """A comparable array of a result: rotations as matrices, align_vectors' (rotation, rssd) flattened."""
+    if isinstance(x, tuple):
+        return np.concatenate([_as_array(e).ravel() for e in x])
+    if isinstance(x, (rot.Rotation, Rotation)):
+        return x.as_matrix()
+    return np.asarray(x, dtype=float)
+
+
+def run_objects(sizes=FULL_SIZES, quick: bool = False, names=None, log=print) -> list[dict]:
+    """Time the object-API chains against scipy's at every size (same floors as the functions)."""
+    rows = []
+    for n in sizes:
+        for name, (ours, theirs, kind) in OBJECT_CASES.items():
+            if names and name not in names:
+                continue
+            args_o, args_t = _object_inputs(kind, n)
+            diff = float(np.max(np.abs(_as_array(ours(*args_o)) - _as_array(theirs(*args_t)))))
+            t_ours, t_sp = time_pair(ours, theirs, args_o, n, quick, theirs_args=args_t)
+            row = timing_row(name, n, t_ours, t_sp, diff)
+            row["api"] = "object"
+            rows.append(row)
+            if log:
+                log(format_row(row))
+    return rows
 
 
 def run(sizes=FULL_SIZES, quick: bool = False, names=None, memory: bool = True, log=print) -> dict:
@@ -332,6 +446,10 @@ def main(argv=None) -> int:
     print(HEADER)
     print("-" * len(HEADER))
     results = run(sizes, quick=args.quick, names=args.only)
+    print("-" * len(HEADER))
+    print("object API (rotations.Rotation vs scipy's Rotation; the same floors)")
+    print("-" * len(HEADER))
+    results["rows"] += run_objects(sizes, quick=args.quick, names=args.only)
     print("-" * len(HEADER))
     print(summary(results))
     bad = [r for r in results["rows"] if r["max_abs_diff"] > 1e-9]

@@ -58,6 +58,9 @@ __all__ = [
     "right_jacobian_inv",
     "euler_rates_matrix",
     "is_rotation",
+    "Rotation",
+    "Slerp",
+    "nearest_rotation",
 ]
 
 #: A float64 array: what every function returns (a single input's scalar output is ``np.float64``).
@@ -843,3 +846,6 @@ def is_rotation(R: ArrayLike, atol: float = ATOL) -> bool | NDArray[np.bool_]:
         _so3.rotation_residual(np.where(finite[:, None], f, 0.0), err, det)
     ok = finite & (err <= tol) & (det > 0)
     return bool(ok[0]) if batch == () else ok.reshape(batch)
+
+
+from .rotation import Rotation, Slerp, nearest_rotation  # noqa: E402  (built on the functions above)

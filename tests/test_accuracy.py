@@ -23,6 +23,7 @@ EPS = np.finfo(float).eps
 MEASURED_ELSEWHERE = (
     "euler_to_quat", "quat_to_euler",
     "left_jacobian", "right_jacobian", "left_jacobian_inv", "right_jacobian_inv", "euler_rates_matrix",
+    "Rotation", "Slerp", "nearest_rotation",  # the object API: tests/test_rotation.py, against scipy
 )  # fmt: skip
 
 

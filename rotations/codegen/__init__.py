@@ -30,7 +30,7 @@ def modules() -> dict[str, tuple[Callable[[], Kernel], ...]]:
     derivation module is registered by one line here.  Everything downstream (the generated module,
     its ``SIGNATURES``, ``rotations.generated.MODULES``, the API's runners, conftest's checks)
     follows from this table."""
-    from ..derivations import axis_angle, euler, euler_seq, jacobians, quaternion, so3
+    from ..derivations import axis_angle, euler, euler_seq, jacobians, ops, quaternion, so3
 
     return {
         "so3": so3.KERNELS,
@@ -38,6 +38,7 @@ def modules() -> dict[str, tuple[Callable[[], Kernel], ...]]:
         "euler_seq": euler_seq.KERNELS,
         "axis_angle": axis_angle.KERNELS,
         "quaternion": quaternion.KERNELS,
+        "ops": ops.KERNELS,
         "jacobians": jacobians.KERNELS,
     }
 

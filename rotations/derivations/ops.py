@@ -1,0 +1,329 @@
+"""Operations of the :class:`rotations.Rotation` object: composition, action, interpolation, averaging, fitting.
+
+Everything is built from the Hamilton product and ``q (0, v) q*`` of
+:mod:`rotations.derivations.quaternion`:
+
+* composition is the Hamilton product, renormalised and sign-fixed (``w >= 0``);
+* ``apply`` is ``q (0, v) q*`` for a unit ``q`` (and ``q* (0, v) q`` for the inverse);
+* interpolation is ``slerp(p, q; t) = p exp(t log(p* q))`` with the quaternion exp and log of
+  :func:`quat_exp` / :func:`quat_log`, on the shorter arc;
+* the averaging matrix ``M = w q q^T`` and Davenport's matrix ``K(B)`` (Wahba's problem) are read
+  off quadratic forms: ``a . R(q) b = q^T K q`` where ``K`` is half the Hessian in ``q``;
+* the polar factor ``U diag(1, 1, det(U V^T)) V^T`` of an SVD, Shoemake's uniform sampler and the
+  shortest arc taking one vector onto another.
+
+The eigen-solver and the SVD are NumPy's; every formula around them is generated from here.
+"""
+from __future__ import annotations
+
+import sympy as sp
+from sympy.algebras.quaternion import Quaternion
+
+from .kernel import Branch, CopySign1, Kernel, Let, kernel_factory
+from .quaternion import P, Q, X, hamilton, rotate
+from .series import even_taylor
+from .so3 import SMALL_T2, t2, theta
+
+A_VEC = sp.symbols("a0 a1 a2", real=True)
+B_VEC = sp.symbols("b0 b1 b2", real=True)
+B_SYMBOLS = sp.symbols("B00 B01 B02 B10 B11 B12 B20 B21 B22", real=True)
+U_SYMBOLS = sp.symbols("u00 u01 u02 u10 u11 u12 u20 u21 u22", real=True)
+V_SYMBOLS = sp.symbols("v00 v01 v02 v10 v11 v12 v20 v21 v22", real=True)
+weight, tau = sp.symbols("wt tau", real=True)
+#: Upper triangle of a symmetric 4x4 matrix, row by row: the 10 entries a kernel outputs.
+UPPER4 = tuple((i, j) for i in range(4) for j in range(i, 4))
+
+
+def conjugate(q=Q) -> tuple[sp.Expr, ...]:
+    """``q* = (w, -x, -y, -z)``, the inverse of a unit quaternion."""
+    c = Quaternion(*q).conjugate()
+    return (c.a, c.b, c.c, c.d)
+
+
+def quat_log(q=Q) -> tuple[sp.Expr, ...]:
+    """``log q = (0, phi v / |v|)`` for a unit ``q = (cos phi, sin phi v/|v|)``, ``phi = atan2(|v|, w)``."""
+    s = sp.sqrt(q[1] ** 2 + q[2] ** 2 + q[3] ** 2)
+    phi = sp.atan2(s, q[0])
+    return (sp.Integer(0), *(phi / s * c for c in q[1:]))
+
+
+def quat_exp(u) -> tuple[sp.Expr, ...]:
+    """``exp (0, u) = (cos |u|, sin |u| u / |u|)``: the unit quaternion of half-angle ``|u|``."""
+    n = sp.sqrt(sum(c**2 for c in u))
+    return (sp.cos(n), *(sp.sin(n) / n * c for c in u))
+
+
+def slerp_formula(p=P, q=Q, t=tau) -> tuple[sp.Expr, ...]:
+    """``p exp(t log(p* q))`` — the geodesic from ``p`` (``t = 0``) to ``q`` (``t = 1``), exactly."""
+    d = hamilton(conjugate(p), q)
+    u = [t * c for c in quat_log(d)[1:]]
+    r = Quaternion(*p) * Quaternion(*quat_exp(u))
+    return (r.a, r.b, r.c, r.d)
+
+
+def slerp_endpoints_hold(p=(3, 1, -1, 1), q=(1, 2, 2, 4), digits: int = 60, end=None) -> bool:
+    """:func:`slerp_formula` gives ``q`` at ``t = 1`` and tends to ``p`` as ``t -> 0`` (``t = 10^-40``;
+    ``t = 0`` itself is the removable ``0/0`` of ``sin|u|/|u|``), to ``digits`` significant digits, on
+    the unit quaternions made from the given integers (``p . q > 0``: the arc is the shorter one)."""
+    p = [sp.Integer(c) / sp.sqrt(sum(sp.Integer(c) ** 2 for c in p)) for c in p]
+    q = [sp.Integer(c) / sp.sqrt(sum(sp.Integer(c) ** 2 for c in q)) for c in q]
+    f = slerp_formula(P, Q, tau)
+    at = {**dict(zip(P, p)), **dict(zip(Q, q))}
+    tol = sp.Float(10) ** (-digits + 25)
+    if end is not None:  # compare the end point with another quaternion (to see the check fail)
+        q = [sp.Integer(c) / sp.sqrt(sum(sp.Integer(c) ** 2 for c in end)) for c in end]
+    for t, want in ((sp.Integer(1), q), (sp.Integer(10) ** -40, p)):
+        got = [sp.N(c.subs(at).subs(tau, t), digits) for c in f]
+        if any(abs(g - sp.N(w, digits)) > tol for g, w in zip(got, want)):
+            return False
+    return True
+
+
+def quadratic_form_matrix(expr: sp.Expr, q=Q) -> sp.Matrix:
+    """The symmetric ``K`` with ``expr == q^T K q`` for a form ``expr`` homogeneous of degree 2 in ``q``."""
+    return sp.hessian(sp.expand(expr), q) / 2
+
+
+def davenport_K(B=B_SYMBOLS) -> sp.Matrix:
+    """Davenport's ``K`` with ``sum_i w_i a_i . R(q) b_i = q^T K q`` for unit ``q``, in terms of the
+    attitude profile matrix ``B = sum_i w_i a_i b_i^T`` (row-major symbols ``B00 .. B22``).
+
+    The gain ``a . (q (0, b) q*)`` is a quadratic form in ``q`` whose coefficients are bilinear in
+    ``a`` and ``b``; each monomial ``a_j b_k`` is replaced by ``B_jk`` (the form is linear in the
+    outer product, so the sum over observations is the form of the summed ``B``).
+    """
+    gain = sum(a * r for a, r in zip(A_VEC, rotate(Q, B_VEC)))
+    K = quadratic_form_matrix(gain)
+    outer = {A_VEC[j] * B_VEC[k]: B[3 * j + k] for j in range(3) for k in range(3)}
+
+    def in_B(e):
+        poly = sp.Poly(sp.expand(e), *A_VEC, *B_VEC)
+        return sum((c * outer[sp.Mul(*(v**m for v, m in zip((*A_VEC, *B_VEC), mon)))] for mon, c in poly.terms()), sp.Integer(0))
+
+    return K.applyfunc(in_B)
+
+
+def davenport_identity_holds() -> bool:
+    """``q^T K(a b^T) q == a . (q (0, b) q*)`` identically in ``q``, ``a``, ``b``."""
+    K = davenport_K().subs({B_SYMBOLS[3 * j + k]: A_VEC[j] * B_VEC[k] for j in range(3) for k in range(3)})
+    q = sp.Matrix(Q)
+    gain = sum(a * r for a, r in zip(A_VEC, rotate(Q, B_VEC)))
+    return sp.expand((q.T * K * q)[0, 0] - gain) == 0
+
+
+@kernel_factory
+def compose_kernel() -> Kernel:
+    h = sp.symbols("h0 h1 h2 h3")
+    nrm = sp.Symbol("h_norm")
+    return Kernel(
+        name="quat_compose",
+        summary="r = +-(p q)/|p q|: the Hamilton product renormalised, sign chosen so that w >= 0.",
+        inputs=(("p", (4,), P), ("q", (4,), Q)),
+        steps=(*(Let(s, e) for s, e in zip(h, hamilton())), Let(nrm, CopySign1(h[0]) / sp.sqrt(sum(c**2 for c in h)))),
+        outputs=(("r", (4,), tuple(nrm * c for c in h)),),
+    )
+
+
+@kernel_factory
+def inverse_kernel() -> Kernel:
+    return Kernel(
+        name="quat_inverse",
+        summary="q* = (w, -x, -y, -z): the inverse of a unit quaternion (w >= 0 is kept).",
+        inputs=(("q", (4,), Q),),
+        steps=(),
+        outputs=(("r", (4,), conjugate(Q)),),
+    )
+
+
+@kernel_factory
+def apply_kernel() -> Kernel:
+    return Kernel(
+        name="quat_apply",
+        summary="v' = q (0, v) q* for a unit quaternion q (the vector rotated by q).",
+        inputs=(("q", (4,), Q), ("v", (3,), X)),
+        steps=(),
+        outputs=(("u", (3,), tuple(rotate(Q, X))),),
+    )
+
+
+@kernel_factory
+def apply_inverse_kernel() -> Kernel:
+    return Kernel(
+        name="quat_apply_inverse",
+        summary="v' = q* (0, v) q for a unit quaternion q (the vector rotated by the inverse of q).",
+        inputs=(("q", (4,), Q), ("v", (3,), X)),
+        steps=(),
+        outputs=(("u", (3,), tuple(rotate(conjugate(Q), X))),),
+    )
+
+
+@kernel_factory
+def slerp_kernel() -> Kernel:
+    """:func:`slerp_formula` with the arc made the shorter one (``d = +-p* q``, ``d_w >= 0``), the
+    quaternion log's ``phi / |v|`` and the exp's ``sin|u| / |u|`` on Taylor branches at 0."""
+    d = sp.symbols("d0 d1 d2 d3")
+    sg, s, phi, p2, kk, a, a2, sa = sp.symbols("sg s phi p2 k a a2 sa")
+    e = sp.symbols("e0 e1 e2 e3")
+    h = sp.symbols("h0 h1 h2 h3")
+    nrm = sp.Symbol("h_norm")
+    phi_over_sin = even_taylor(theta / sp.sin(theta), theta, t2, SMALL_T2).subs(t2, p2)
+    sinc = even_taylor(sp.sin(theta) / theta, theta, t2, SMALL_T2).subs(t2, a2)
+    return Kernel(
+        name="quat_slerp",
+        summary="p exp(t log(+-p* q)) on the shorter arc, renormalised with w >= 0.",
+        inputs=(("p", (4,), P), ("q", (4,), Q), ("t", (), (tau,))),
+        steps=(
+            *(Let(x, c) for x, c in zip(d, hamilton(conjugate(P), Q))),
+            Let(sg, CopySign1(d[0])),
+            Let(s, sp.sqrt(d[1] ** 2 + d[2] ** 2 + d[3] ** 2)),
+            Let(phi, sp.atan2(s, sp.Abs(d[0]))),
+            Let(p2, phi**2),
+            # log: phi/s = (phi/sin phi)/|d| since s = |d| sin phi; the series below 1e-8.
+            Branch((kk,), p2 < SMALL_T2, (phi_over_sin / sp.sqrt(d[0] ** 2 + s**2),), (phi / s,), guard_else=((s, sp.Integer(1)),)),
+            Let(a, tau * phi),
+            Let(a2, a**2),
+            # exp of (0, u), u = t k sg d_v, |u| = |t| phi = |a|: sin|u|/|u| = sin(a)/a.
+            Branch((sa,), a2 < SMALL_T2, (sinc,), (sp.sin(a) / a,), guard_else=((a, sp.Integer(1)),)),
+            Let(e[0], sp.cos(a)),
+            *(Let(x, sa * tau * kk * sg * c) for x, c in zip(e[1:], d[1:])),
+            *(Let(x, c) for x, c in zip(h, hamilton(P, e))),
+            Let(nrm, CopySign1(h[0]) / sp.sqrt(sum(c**2 for c in h))),
+        ),
+        outputs=(("r", (4,), tuple(nrm * c for c in h)),),
+    )
+
+
+@kernel_factory
+def magnitude_kernel() -> Kernel:
+    return Kernel(
+        name="quat_magnitude",
+        summary="Rotation angle 2 atan2(|v|, |w|) in [0, pi] of a quaternion (w, v).",
+        inputs=(("q", (4,), Q),),
+        steps=(),
+        outputs=(("angle", (), (2 * sp.atan2(sp.sqrt(Q[1] ** 2 + Q[2] ** 2 + Q[3] ** 2), sp.Abs(Q[0])),)),),
+    )
+
+
+@kernel_factory
+def normalize_kernel() -> Kernel:
+    nrm = sp.Symbol("q_norm")
+    return Kernel(
+        name="quat_normalize",
+        summary="q/|q| with the sign chosen so that w >= 0 (the canonical unit quaternion).",
+        inputs=(("q", (4,), Q),),
+        steps=(Let(nrm, CopySign1(Q[0]) / sp.sqrt(sum(c**2 for c in Q))),),
+        outputs=(("r", (4,), tuple(nrm * c for c in Q)),),
+    )
+
+
+@kernel_factory
+def mean_matrix_kernel() -> Kernel:
+    """One observation's share of ``M = sum_i w_i q_i q_i^T``, whose top eigenvector is the chordal mean
+    (it maximises ``sum_i w_i (q . q_i)^2``, i.e. minimises the summed squared chordal distances)."""
+    q = sp.Matrix(Q)
+    M = weight * q * q.T
+    return Kernel(
+        name="quat_mean_matrix",
+        summary="Upper triangle (row by row) of w q q^T, the averaging matrix's term of one rotation.",
+        inputs=(("q", (4,), Q), ("weight", (), (weight,))),
+        steps=(),
+        outputs=(("m", (10,), tuple(M[i, j] for i, j in UPPER4)),),
+    )
+
+
+@kernel_factory
+def profile_kernel() -> Kernel:
+    return Kernel(
+        name="attitude_profile",
+        summary="w a b^T, one observation's term of Wahba's attitude profile matrix B (row-major).",
+        inputs=(("a", (3,), A_VEC), ("b", (3,), B_VEC), ("weight", (), (weight,))),
+        steps=(),
+        outputs=(("B", (3, 3), tuple(weight * x * y for x in A_VEC for y in B_VEC)),),
+    )
+
+
+@kernel_factory
+def davenport_kernel() -> Kernel:
+    K = davenport_K()
+    return Kernel(
+        name="davenport_matrix",
+        summary="Upper triangle (row by row) of Davenport's K(B): sum_i w_i a_i . R(q) b_i = q^T K q.",
+        inputs=(("B", (3, 3), B_SYMBOLS),),
+        steps=(),
+        outputs=(("K", (10,), tuple(K[i, j] for i, j in UPPER4)),),
+    )
+
+
+@kernel_factory
+def residual_kernel() -> Kernel:
+    r = rotate(Q, B_VEC)
+    return Kernel(
+        name="align_residual",
+        summary="w |a - q (0, b) q*|^2 for a unit q: one observation's squared alignment error.",
+        inputs=(("q", (4,), Q), ("a", (3,), A_VEC), ("b", (3,), B_VEC), ("weight", (), (weight,))),
+        steps=(),
+        outputs=(("e", (), (weight * sum((x - y) ** 2 for x, y in zip(A_VEC, r)),)),),
+    )
+
+
+@kernel_factory
+def polar_kernel() -> Kernel:
+    """The rotation nearest (Frobenius) to ``M = U S V^T``: ``U diag(1, 1, d) V^T``, ``d = sign det(U V^T)``."""
+    U, Vt = sp.Matrix(3, 3, U_SYMBOLS), sp.Matrix(3, 3, V_SYMBOLS)
+    d = sp.Symbol("d")
+    R = U * sp.diag(1, 1, d) * Vt
+    return Kernel(
+        name="polar_rotation",
+        summary="U diag(1, 1, d) Vt with d = sign(det U det Vt): the nearest rotation to U S Vt.",
+        inputs=(("U", (3, 3), U_SYMBOLS), ("Vt", (3, 3), V_SYMBOLS)),
+        steps=(Let(d, CopySign1(U.det() * Vt.det())),),
+        outputs=(("R", (3, 3), tuple(sp.expand(e) for e in R)),),
+    )
+
+
+@kernel_factory
+def uniform_kernel() -> Kernel:
+    """Shoemake's subgroup algorithm: three uniforms on ``[0, 1)`` give a Haar-uniform unit quaternion."""
+    u = sp.symbols("u1 u2 u3", real=True)
+    r1, r2, sg = sp.symbols("r1 r2 sg")
+    c = (r1 * sp.sin(2 * sp.pi * u[1]), r1 * sp.cos(2 * sp.pi * u[1]), r2 * sp.sin(2 * sp.pi * u[2]), r2 * sp.cos(2 * sp.pi * u[2]))
+    return Kernel(
+        name="uniform_quat",
+        summary="Shoemake: (sqrt(1-u1) sin 2pi u2, sqrt(1-u1) cos 2pi u2, sqrt(u1) sin 2pi u3, sqrt(u1) cos 2pi u3), w >= 0.",
+        inputs=(("u", (3,), u),),
+        steps=(Let(r1, sp.sqrt(1 - u[0])), Let(r2, sp.sqrt(u[0])), Let(sg, CopySign1(sp.sin(2 * sp.pi * u[1])))),
+        outputs=(("q", (4,), tuple(sg * x for x in c)),),
+    )
+
+
+@kernel_factory
+def shortest_arc_kernel() -> Kernel:
+    """``(|a||b| + a . b, b x a) = 2 |a||b| cos(t/2) (cos(t/2), sin(t/2) n)``: the rotation by the angle
+    ``t`` between ``b`` and ``a`` about their common normal ``n``, not normalised (zero when ``b = -a``)."""
+    a, b = sp.Matrix(A_VEC), sp.Matrix(B_VEC)
+    c = b.cross(a)
+    return Kernel(
+        name="shortest_arc",
+        summary="(|a||b| + a.b, b x a): the unnormalised quaternion of the shortest rotation taking b onto a.",
+        inputs=(("a", (3,), A_VEC), ("b", (3,), B_VEC)),
+        steps=(),
+        outputs=(("h", (4,), (sp.sqrt(a.dot(a)) * sp.sqrt(b.dot(b)) + a.dot(b), *c)),),
+    )
+
+
+KERNELS = (
+    compose_kernel,
+    inverse_kernel,
+    apply_kernel,
+    apply_inverse_kernel,
+    slerp_kernel,
+    magnitude_kernel,
+    normalize_kernel,
+    mean_matrix_kernel,
+    profile_kernel,
+    davenport_kernel,
+    residual_kernel,
+    polar_kernel,
+    uniform_kernel,
+    shortest_arc_kernel,
+)

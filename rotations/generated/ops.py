@@ -1,0 +1,725 @@
+# GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
+# Derived in rotations/derivations/ops.py; printed by rotations/codegen/emit.py.
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: a6e0a06647d6119d1cbc15511e970d0d5b961846cb575f95708a8d0160e83a6d
+"""Generated kernels: quat_compose, quat_inverse, quat_apply, quat_apply_inverse, quat_slerp, quat_magnitude, quat_normalize, quat_mean_matrix, attitude_profile, davenport_matrix, align_residual, polar_rotation, uniform_quat, shortest_arc."""
+import math
+
+import numpy as np
+
+from .._jit import jit
+from ..spec import Arg, Finite, Signature
+
+BLOCK = 512
+
+
+@jit
+def quat_compose(p, q, r):
+    """r = +-(p q)/|p q|: the Hamilton product renormalised, sign chosen so that w >= 0.
+
+    Batch path. Inputs p (n, 4), q (n, 4) (rows flattened C-order); outputs r (n, 4), written in place.
+    Derived in ``rotations.derivations.ops.compose_kernel``.
+    """
+    rows = p.shape[0]
+    for i in range(rows):
+        pw = p[i, 0]
+        px = p[i, 1]
+        py = p[i, 2]
+        pz = p[i, 3]
+        qw = q[i, 0]
+        qx = q[i, 1]
+        qy = q[i, 2]
+        qz = q[i, 3]
+        h0 = pw*qw - px*qx - py*qy - pz*qz
+        h1 = pw*qx + px*qw + py*qz - pz*qy
+        h2 = pw*qy - px*qz + py*qw + pz*qx
+        h3 = pw*qz + px*qy - py*qx + pz*qw
+        h_norm = math.copysign(1.0, h0)/math.sqrt(h0*h0 + h1*h1 + h2*h2 + h3*h3)
+        r[i, 0] = h0*h_norm
+        r[i, 1] = h1*h_norm
+        r[i, 2] = h2*h_norm
+        r[i, 3] = h3*h_norm
+
+
+def quat_compose_scalar(pw, px, py, pz, qw, qx, qy, qz):
+    """r = +-(p q)/|p q|: the Hamilton product renormalised, sign chosen so that w >= 0. Single-input path (floats in, one tuple of floats per output)."""
+    h0 = pw*qw - px*qx - py*qy - pz*qz
+    h1 = pw*qx + px*qw + py*qz - pz*qy
+    h2 = pw*qy - px*qz + py*qw + pz*qx
+    h3 = pw*qz + px*qy - py*qx + pz*qw
+    h_norm = math.copysign(1.0, h0)/math.sqrt(h0*h0 + h1*h1 + h2*h2 + h3*h3)
+    return (h0*h_norm, h1*h_norm, h2*h_norm, h3*h_norm),
+
+
+
+@jit
+def quat_inverse(q, r):
+    """q* = (w, -x, -y, -z): the inverse of a unit quaternion (w >= 0 is kept).
+
+    Batch path. Inputs q (n, 4) (rows flattened C-order); outputs r (n, 4), written in place.
+    Derived in ``rotations.derivations.ops.inverse_kernel``.
+    """
+    rows = q.shape[0]
+    for i in range(rows):
+        qw = q[i, 0]
+        qx = q[i, 1]
+        qy = q[i, 2]
+        qz = q[i, 3]
+        r[i, 0] = qw
+        r[i, 1] = -qx
+        r[i, 2] = -qy
+        r[i, 3] = -qz
+
+
+def quat_inverse_scalar(qw, qx, qy, qz):
+    """q* = (w, -x, -y, -z): the inverse of a unit quaternion (w >= 0 is kept). Single-input path (floats in, one tuple of floats per output)."""
+    return (qw, -qx, -qy, -qz),
+
+
+
+@jit
+def quat_apply(q, v, u):
+    """v' = q (0, v) q* for a unit quaternion q (the vector rotated by q).
+
+    Batch path. Inputs q (n, 4), v (n, 3) (rows flattened C-order); outputs u (n, 3), written in place.
+    Derived in ``rotations.derivations.ops.apply_kernel``.
+    """
+    rows = q.shape[0]
+    for i in range(rows):
+        qw = q[i, 0]
+        qx = q[i, 1]
+        qy = q[i, 2]
+        qz = q[i, 3]
+        x0 = v[i, 0]
+        x1 = v[i, 1]
+        x2 = v[i, 2]
+        _1 = qw*qw
+        _2 = qx*qx
+        _3 = 2*qw
+        _4 = _3*x2
+        _5 = _3*qz
+        _6 = 2*qx
+        _7 = _6*qy
+        _8 = qz*x2
+        _9 = qy*qy
+        _10 = qz*qz
+        _11 = 2*qy
+        u[i, 0] = _1*x0 - _10*x0 + _2*x0 + _4*qy - _5*x1 + _6*_8 + _7*x1 - _9*x0
+        u[i, 1] = _1*x1 - _10*x1 + _11*_8 - _2*x1 - _4*qx + _5*x0 + _7*x0 + _9*x1
+        u[i, 2] = _1*x2 + _10*x2 + _11*qz*x1 - _2*x2 + _3*qx*x1 - _3*qy*x0 + _6*qz*x0 - _9*x2
+
+
+def quat_apply_scalar(qw, qx, qy, qz, x0, x1, x2):
+    """v' = q (0, v) q* for a unit quaternion q (the vector rotated by q). Single-input path (floats in, one tuple of floats per output)."""
+    _1 = qw*qw
+    _2 = qx*qx
+    _3 = 2*qw
+    _4 = _3*x2
+    _5 = _3*qz
+    _6 = 2*qx
+    _7 = _6*qy
+    _8 = qz*x2
+    _9 = qy*qy
+    _10 = qz*qz
+    _11 = 2*qy
+    return (_1*x0 - _10*x0 + _2*x0 + _4*qy - _5*x1 + _6*_8 + _7*x1 - _9*x0, _1*x1 - _10*x1 + _11*_8 - _2*x1 - _4*qx + _5*x0 + _7*x0 + _9*x1, _1*x2 + _10*x2 + _11*qz*x1 - _2*x2 + _3*qx*x1 - _3*qy*x0 + _6*qz*x0 - _9*x2),
+
+
+
+@jit
+def quat_apply_inverse(q, v, u):
+    """v' = q* (0, v) q for a unit quaternion q (the vector rotated by the inverse of q).
+
+    Batch path. Inputs q (n, 4), v (n, 3) (rows flattened C-order); outputs u (n, 3), written in place.
+    Derived in ``rotations.derivations.ops.apply_inverse_kernel``.
+    """
+    rows = q.shape[0]
+    for i in range(rows):
+        qw = q[i, 0]
+        qx = q[i, 1]
+        qy = q[i, 2]
+        qz = q[i, 3]
+        x0 = v[i, 0]
+        x1 = v[i, 1]
+        x2 = v[i, 2]
+        _1 = qw*qw
+        _2 = qx*qx
+        _3 = 2*qw
+        _4 = _3*x2
+        _5 = _3*qz
+        _6 = 2*qx
+        _7 = _6*qy
+        _8 = qz*x2
+        _9 = qy*qy
+        _10 = qz*qz
+        _11 = 2*qy
+        u[i, 0] = _1*x0 - _10*x0 + _2*x0 - _4*qy + _5*x1 + _6*_8 + _7*x1 - _9*x0
+        u[i, 1] = _1*x1 - _10*x1 + _11*_8 - _2*x1 + _4*qx - _5*x0 + _7*x0 + _9*x1
+        u[i, 2] = _1*x2 + _10*x2 + _11*qz*x1 - _2*x2 - _3*qx*x1 + _3*qy*x0 + _6*qz*x0 - _9*x2
+
+
+def quat_apply_inverse_scalar(qw, qx, qy, qz, x0, x1, x2):
+    """v' = q* (0, v) q for a unit quaternion q (the vector rotated by the inverse of q). Single-input path (floats in, one tuple of floats per output)."""
+    _1 = qw*qw
+    _2 = qx*qx
+    _3 = 2*qw
+    _4 = _3*x2
+    _5 = _3*qz
+    _6 = 2*qx
+    _7 = _6*qy
+    _8 = qz*x2
+    _9 = qy*qy
+    _10 = qz*qz
+    _11 = 2*qy
+    return (_1*x0 - _10*x0 + _2*x0 - _4*qy + _5*x1 + _6*_8 + _7*x1 - _9*x0, _1*x1 - _10*x1 + _11*_8 - _2*x1 + _4*qx - _5*x0 + _7*x0 + _9*x1, _1*x2 + _10*x2 + _11*qz*x1 - _2*x2 - _3*qx*x1 + _3*qy*x0 + _6*qz*x0 - _9*x2),
+
+
+
+@jit
+def quat_slerp(p, q, t, r):
+    """p exp(t log(+-p* q)) on the shorter arc, renormalised with w >= 0.
+
+    Batch path. Inputs p (n, 4), q (n, 4), t (n,) (rows flattened C-order); outputs r (n, 4), written in place.
+    Derived in ``rotations.derivations.ops.slerp_kernel``.
+    """
+    rows = p.shape[0]
+    p_b = np.empty((4, BLOCK))
+    q_b = np.empty((4, BLOCK))
+    r_b = np.empty((4, BLOCK))
+    d0_b = np.empty(BLOCK)
+    d1_b = np.empty(BLOCK)
+    d2_b = np.empty(BLOCK)
+    d3_b = np.empty(BLOCK)
+    s_b = np.empty(BLOCK)
+    phi_b = np.empty(BLOCK)
+    a_b = np.empty(BLOCK)
+    a2_b = np.empty(BLOCK)
+    _c2_b = np.empty(BLOCK, np.bool_)
+    a_e_b = np.empty(BLOCK)
+    _f2_b = np.empty(BLOCK)
+    e0_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(4):
+                p_b[col, j] = p[i, col]
+            for col in range(4):
+                q_b[col, j] = q[i, col]
+        for j in range(block):
+            pw = p_b[0, j]
+            px = p_b[1, j]
+            py = p_b[2, j]
+            pz = p_b[3, j]
+            qw = q_b[0, j]
+            qx = q_b[1, j]
+            qy = q_b[2, j]
+            qz = q_b[3, j]
+            d0 = pw*qw + px*qx + py*qy + pz*qz
+            d0_b[j] = d0
+            d1 = pw*qx - px*qw - py*qz + pz*qy
+            d1_b[j] = d1
+            d2 = pw*qy + px*qz - py*qw - pz*qx
+            d2_b[j] = d2
+            d3 = pw*qz - px*qy + py*qx - pz*qw
+            d3_b[j] = d3
+            s = math.sqrt(d1*d1 + d2*d2 + d3*d3)
+            s_b[j] = s
+        for j in range(block):
+            d0 = d0_b[j]
+            s = s_b[j]
+            phi = math.atan2(s, abs(d0))
+            phi_b[j] = phi
+        for j in range(block):
+            i = lo + j
+            tau = t[i]
+            phi = phi_b[j]
+            a = phi*tau
+            a_b[j] = a
+            a2 = a*a
+            a2_b[j] = a2
+            _c2 = (a2 < 1/100000000)
+            _c2_b[j] = _c2
+            a_e = 1 if _c2 else a
+            a_e_b[j] = a_e
+        for j in range(block):
+            a = a_b[j]
+            a_e = a_e_b[j]
+            _f2 = math.sin(a_e)
+            _f2_b[j] = _f2
+            e0 = math.cos(a)
+            e0_b[j] = e0
+        for j in range(block):
+            i = lo + j
+            pw = p_b[0, j]
+            px = p_b[1, j]
+            py = p_b[2, j]
+            pz = p_b[3, j]
+            tau = t[i]
+            d0 = d0_b[j]
+            d1 = d1_b[j]
+            d2 = d2_b[j]
+            d3 = d3_b[j]
+            s = s_b[j]
+            phi = phi_b[j]
+            a2 = a2_b[j]
+            _c2 = _c2_b[j]
+            a_e = a_e_b[j]
+            _f2 = _f2_b[j]
+            e0 = e0_b[j]
+            sg = math.copysign(1.0, d0)
+            p2 = phi*phi
+            _c1 = (p2 < 1/100000000)
+            s_e = 1 if _c1 else s
+            k_then = ((1/6)*p2 + 1)/math.sqrt(d0*d0 + s*s)
+            k_else = phi/s_e
+            k = k_then if _c1 else k_else
+            sa_then = 1 - 1/6*a2
+            sa_else = _f2 / a_e
+            sa = sa_then if _c2 else sa_else
+            e1 = d1*k*sa*sg*tau
+            e2 = d2*k*sa*sg*tau
+            e3 = d3*k*sa*sg*tau
+            h0 = e0*pw - e1*px - e2*py - e3*pz
+            h1 = e0*px + e1*pw - e2*pz + e3*py
+            h2 = e0*py + e1*pz + e2*pw - e3*px
+            h3 = e0*pz - e1*py + e2*px + e3*pw
+            h_norm = math.copysign(1.0, h0)/math.sqrt(h0*h0 + h1*h1 + h2*h2 + h3*h3)
+            r_b[0, j] = h0*h_norm
+            r_b[1, j] = h1*h_norm
+            r_b[2, j] = h2*h_norm
+            r_b[3, j] = h3*h_norm
+        for j in range(block):
+            i = lo + j
+            for col in range(4):
+                r[i, col] = r_b[col, j]
+
+
+def quat_slerp_scalar(pw, px, py, pz, qw, qx, qy, qz, tau):
+    """p exp(t log(+-p* q)) on the shorter arc, renormalised with w >= 0. Single-input path (floats in, one tuple of floats per output)."""
+    d0 = pw*qw + px*qx + py*qy + pz*qz
+    d1 = pw*qx - px*qw - py*qz + pz*qy
+    d2 = pw*qy + px*qz - py*qw - pz*qx
+    d3 = pw*qz - px*qy + py*qx - pz*qw
+    sg = math.copysign(1.0, d0)
+    s = math.sqrt(d1*d1 + d2*d2 + d3*d3)
+    phi = math.atan2(s, abs(d0))
+    p2 = phi*phi
+    if (p2 < 1/100000000):
+        k = ((1/6)*p2 + 1)/math.sqrt(d0*d0 + s*s)
+    else:
+        k = phi/s
+    a = phi*tau
+    a2 = a*a
+    if (a2 < 1/100000000):
+        sa = 1 - 1/6*a2
+    else:
+        sa = math.sin(a)/a
+    e0 = math.cos(a)
+    e1 = d1*k*sa*sg*tau
+    e2 = d2*k*sa*sg*tau
+    e3 = d3*k*sa*sg*tau
+    h0 = e0*pw - e1*px - e2*py - e3*pz
+    h1 = e0*px + e1*pw - e2*pz + e3*py
+    h2 = e0*py + e1*pz + e2*pw - e3*px
+    h3 = e0*pz - e1*py + e2*px + e3*pw
+    h_norm = math.copysign(1.0, h0)/math.sqrt(h0*h0 + h1*h1 + h2*h2 + h3*h3)
+    return (h0*h_norm, h1*h_norm, h2*h_norm, h3*h_norm),
+
+
+
+@jit
+def quat_magnitude(q, angle):
+    """Rotation angle 2 atan2(|v|, |w|) in [0, pi] of a quaternion (w, v).
+
+    Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angle (n,), written in place.
+    Derived in ``rotations.derivations.ops.magnitude_kernel``.
+    """
+    rows = q.shape[0]
+    q_b = np.empty((4, BLOCK))
+    _f1_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(4):
+                q_b[col, j] = q[i, col]
+        for j in range(block):
+            qw = q_b[0, j]
+            qx = q_b[1, j]
+            qy = q_b[2, j]
+            qz = q_b[3, j]
+            _f1 = math.atan2(math.sqrt(qx * qx + qy * qy + qz * qz), abs(qw))
+            _f1_b[j] = _f1
+        for j in range(block):
+            i = lo + j
+            _f1 = _f1_b[j]
+            angle[i] = 2 * _f1
+
+
+def quat_magnitude_scalar(qw, qx, qy, qz):
+    """Rotation angle 2 atan2(|v|, |w|) in [0, pi] of a quaternion (w, v). Single-input path (floats in, one tuple of floats per output)."""
+    return (2*math.atan2(math.sqrt(qx*qx + qy*qy + qz*qz), abs(qw)),),
+
+
+
+@jit
+def quat_normalize(q, r):
+    """q/|q| with the sign chosen so that w >= 0 (the canonical unit quaternion).
+
+    Batch path. Inputs q (n, 4) (rows flattened C-order); outputs r (n, 4), written in place.
+    Derived in ``rotations.derivations.ops.normalize_kernel``.
+    """
+    rows = q.shape[0]
+    for i in range(rows):
+        qw = q[i, 0]
+        qx = q[i, 1]
+        qy = q[i, 2]
+        qz = q[i, 3]
+        q_norm = math.copysign(1.0, qw)/math.sqrt(qw*qw + qx*qx + qy*qy + qz*qz)
+        r[i, 0] = q_norm*qw
+        r[i, 1] = q_norm*qx
+        r[i, 2] = q_norm*qy
+        r[i, 3] = q_norm*qz
+
+
+def quat_normalize_scalar(qw, qx, qy, qz):
+    """q/|q| with the sign chosen so that w >= 0 (the canonical unit quaternion). Single-input path (floats in, one tuple of floats per output)."""
+    q_norm = math.copysign(1.0, qw)/math.sqrt(qw*qw + qx*qx + qy*qy + qz*qz)
+    return (q_norm*qw, q_norm*qx, q_norm*qy, q_norm*qz),
+
+
+
+@jit
+def quat_mean_matrix(q, weight, m):
+    """Upper triangle (row by row) of w q q^T, the averaging matrix's term of one rotation.
+
+    Batch path. Inputs q (n, 4), weight (n,) (rows flattened C-order); outputs m (n, 10), written in place.
+    Derived in ``rotations.derivations.ops.mean_matrix_kernel``.
+    """
+    rows = q.shape[0]
+    for i in range(rows):
+        qw = q[i, 0]
+        qx = q[i, 1]
+        qy = q[i, 2]
+        qz = q[i, 3]
+        wt = weight[i]
+        _1 = qw*wt
+        _2 = qx*wt
+        m[i, 0] = qw*qw*wt
+        m[i, 1] = _1*qx
+        m[i, 2] = _1*qy
+        m[i, 3] = _1*qz
+        m[i, 4] = qx*qx*wt
+        m[i, 5] = _2*qy
+        m[i, 6] = _2*qz
+        m[i, 7] = qy*qy*wt
+        m[i, 8] = qy*qz*wt
+        m[i, 9] = qz*qz*wt
+
+
+def quat_mean_matrix_scalar(qw, qx, qy, qz, wt):
+    """Upper triangle (row by row) of w q q^T, the averaging matrix's term of one rotation. Single-input path (floats in, one tuple of floats per output)."""
+    _1 = qw*wt
+    _2 = qx*wt
+    return (qw*qw*wt, _1*qx, _1*qy, _1*qz, qx*qx*wt, _2*qy, _2*qz, qy*qy*wt, qy*qz*wt, qz*qz*wt),
+
+
+
+@jit
+def attitude_profile(a, b, weight, B):
+    """w a b^T, one observation's term of Wahba's attitude profile matrix B (row-major).
+
+    Batch path. Inputs a (n, 3), b (n, 3), weight (n,) (rows flattened C-order); outputs B (n, 9), written in place.
+    Derived in ``rotations.derivations.ops.profile_kernel``.
+    """
+    rows = a.shape[0]
+    for i in range(rows):
+        a0 = a[i, 0]
+        a1 = a[i, 1]
+        a2 = a[i, 2]
+        b0 = b[i, 0]
+        b1 = b[i, 1]
+        b2 = b[i, 2]
+        wt = weight[i]
+        _1 = a0*wt
+        _2 = a1*wt
+        _3 = a2*wt
+        B[i, 0] = _1*b0
+        B[i, 1] = _1*b1
+        B[i, 2] = _1*b2
+        B[i, 3] = _2*b0
+        B[i, 4] = _2*b1
+        B[i, 5] = _2*b2
+        B[i, 6] = _3*b0
+        B[i, 7] = _3*b1
+        B[i, 8] = _3*b2
+
+
+def attitude_profile_scalar(a0, a1, a2, b0, b1, b2, wt):
+    """w a b^T, one observation's term of Wahba's attitude profile matrix B (row-major). Single-input path (floats in, one tuple of floats per output)."""
+    _1 = a0*wt
+    _2 = a1*wt
+    _3 = a2*wt
+    return (_1*b0, _1*b1, _1*b2, _2*b0, _2*b1, _2*b2, _3*b0, _3*b1, _3*b2),
+
+
+
+@jit
+def davenport_matrix(B, K):
+    """Upper triangle (row by row) of Davenport's K(B): sum_i w_i a_i . R(q) b_i = q^T K q.
+
+    Batch path. Inputs B (n, 3, 3) (rows flattened C-order); outputs K (n, 10), written in place.
+    Derived in ``rotations.derivations.ops.davenport_kernel``.
+    """
+    rows = B.shape[0]
+    for i in range(rows):
+        B00 = B[i, 0]
+        B01 = B[i, 1]
+        B02 = B[i, 2]
+        B10 = B[i, 3]
+        B11 = B[i, 4]
+        B12 = B[i, 5]
+        B20 = B[i, 6]
+        B21 = B[i, 7]
+        B22 = B[i, 8]
+        _1 = B11 + B22
+        K[i, 0] = B00 + _1
+        K[i, 1] = -B12 + B21
+        K[i, 2] = B02 - B20
+        K[i, 3] = -B01 + B10
+        K[i, 4] = B00 - _1
+        K[i, 5] = B01 + B10
+        K[i, 6] = B02 + B20
+        K[i, 7] = -B00 + B11 - B22
+        K[i, 8] = B12 + B21
+        K[i, 9] = -B00 - B11 + B22
+
+
+def davenport_matrix_scalar(B00, B01, B02, B10, B11, B12, B20, B21, B22):
+    """Upper triangle (row by row) of Davenport's K(B): sum_i w_i a_i . R(q) b_i = q^T K q. Single-input path (floats in, one tuple of floats per output)."""
+    _1 = B11 + B22
+    return (B00 + _1, -B12 + B21, B02 - B20, -B01 + B10, B00 - _1, B01 + B10, B02 + B20, -B00 + B11 - B22, B12 + B21, -B00 - B11 + B22),
+
+
+
+@jit
+def align_residual(q, a, b, weight, e):
+    """w |a - q (0, b) q*|^2 for a unit q: one observation's squared alignment error.
+
+    Batch path. Inputs q (n, 4), a (n, 3), b (n, 3), weight (n,) (rows flattened C-order); outputs e (n,), written in place.
+    Derived in ``rotations.derivations.ops.residual_kernel``.
+    """
+    rows = q.shape[0]
+    for i in range(rows):
+        qw = q[i, 0]
+        qx = q[i, 1]
+        qy = q[i, 2]
+        qz = q[i, 3]
+        a0 = a[i, 0]
+        a1 = a[i, 1]
+        a2 = a[i, 2]
+        b0 = b[i, 0]
+        b1 = b[i, 1]
+        b2 = b[i, 2]
+        wt = weight[i]
+        _1 = qw*qw
+        _2 = qx*qx
+        _3 = 2*qy
+        _4 = _3*qx
+        _5 = _3*b2
+        _6 = 2*qz
+        _7 = qy*qy
+        _8 = qz*qz
+        e[i] = wt*((-_1*b0 - _2*b0 - _4*b1 - _5*qw - _6*b2*qx + _7*b0 + _8*b0 + a0 + 2*b1*qw*qz)*(-_1*b0 - _2*b0 - _4*b1 - _5*qw - _6*b2*qx + _7*b0 + _8*b0 + a0 + 2*b1*qw*qz) + (-_1*b1 + _2*b1 - _4*b0 - _5*qz - _6*b0*qw - _7*b1 + _8*b1 + a1 + 2*b2*qw*qx)*(-_1*b1 + _2*b1 - _4*b0 - _5*qz - _6*b0*qw - _7*b1 + _8*b1 + a1 + 2*b2*qw*qx) + (-_1*b2 + _2*b2 - _3*b1*qz - _6*b0*qx + _7*b2 - _8*b2 + a2 + 2*b0*qw*qy - 2*b1*qw*qx)*(-_1*b2 + _2*b2 - _3*b1*qz - _6*b0*qx + _7*b2 - _8*b2 + a2 + 2*b0*qw*qy - 2*b1*qw*qx))
+
+
+def align_residual_scalar(qw, qx, qy, qz, a0, a1, a2, b0, b1, b2, wt):
+    """w |a - q (0, b) q*|^2 for a unit q: one observation's squared alignment error. Single-input path (floats in, one tuple of floats per output)."""
+    _1 = qw*qw
+    _2 = qx*qx
+    _3 = 2*qy
+    _4 = _3*qx
+    _5 = _3*b2
+    _6 = 2*qz
+    _7 = qy*qy
+    _8 = qz*qz
+    return (wt*((-_1*b0 - _2*b0 - _4*b1 - _5*qw - _6*b2*qx + _7*b0 + _8*b0 + a0 + 2*b1*qw*qz)*(-_1*b0 - _2*b0 - _4*b1 - _5*qw - _6*b2*qx + _7*b0 + _8*b0 + a0 + 2*b1*qw*qz) + (-_1*b1 + _2*b1 - _4*b0 - _5*qz - _6*b0*qw - _7*b1 + _8*b1 + a1 + 2*b2*qw*qx)*(-_1*b1 + _2*b1 - _4*b0 - _5*qz - _6*b0*qw - _7*b1 + _8*b1 + a1 + 2*b2*qw*qx) + (-_1*b2 + _2*b2 - _3*b1*qz - _6*b0*qx + _7*b2 - _8*b2 + a2 + 2*b0*qw*qy - 2*b1*qw*qx)*(-_1*b2 + _2*b2 - _3*b1*qz - _6*b0*qx + _7*b2 - _8*b2 + a2 + 2*b0*qw*qy - 2*b1*qw*qx)),),
+
+
+
+@jit
+def polar_rotation(U, Vt, R):
+    """U diag(1, 1, d) Vt with d = sign(det U det Vt): the nearest rotation to U S Vt.
+
+    Batch path. Inputs U (n, 3, 3), Vt (n, 3, 3) (rows flattened C-order); outputs R (n, 9), written in place.
+    Derived in ``rotations.derivations.ops.polar_kernel``.
+    """
+    rows = U.shape[0]
+    for i in range(rows):
+        u00 = U[i, 0]
+        u01 = U[i, 1]
+        u02 = U[i, 2]
+        u10 = U[i, 3]
+        u11 = U[i, 4]
+        u12 = U[i, 5]
+        u20 = U[i, 6]
+        u21 = U[i, 7]
+        u22 = U[i, 8]
+        v00 = Vt[i, 0]
+        v01 = Vt[i, 1]
+        v02 = Vt[i, 2]
+        v10 = Vt[i, 3]
+        v11 = Vt[i, 4]
+        v12 = Vt[i, 5]
+        v20 = Vt[i, 6]
+        v21 = Vt[i, 7]
+        v22 = Vt[i, 8]
+        d = math.copysign(1.0, (u00*u11*u22 - u00*u12*u21 - u01*u10*u22 + u01*u12*u20 + u02*u10*u21 - u02*u11*u20)*(v00*v11*v22 - v00*v12*v21 - v01*v10*v22 + v01*v12*v20 + v02*v10*v21 - v02*v11*v20))
+        _1 = d*u02
+        _2 = d*u12
+        _3 = d*u22
+        R[i, 0] = _1*v20 + u00*v00 + u01*v10
+        R[i, 1] = _1*v21 + u00*v01 + u01*v11
+        R[i, 2] = _1*v22 + u00*v02 + u01*v12
+        R[i, 3] = _2*v20 + u10*v00 + u11*v10
+        R[i, 4] = _2*v21 + u10*v01 + u11*v11
+        R[i, 5] = _2*v22 + u10*v02 + u11*v12
+        R[i, 6] = _3*v20 + u20*v00 + u21*v10
+        R[i, 7] = _3*v21 + u20*v01 + u21*v11
+        R[i, 8] = _3*v22 + u20*v02 + u21*v12
+
+
+def polar_rotation_scalar(u00, u01, u02, u10, u11, u12, u20, u21, u22, v00, v01, v02, v10, v11, v12, v20, v21, v22):
+    """U diag(1, 1, d) Vt with d = sign(det U det Vt): the nearest rotation to U S Vt. Single-input path (floats in, one tuple of floats per output)."""
+    d = math.copysign(1.0, (u00*u11*u22 - u00*u12*u21 - u01*u10*u22 + u01*u12*u20 + u02*u10*u21 - u02*u11*u20)*(v00*v11*v22 - v00*v12*v21 - v01*v10*v22 + v01*v12*v20 + v02*v10*v21 - v02*v11*v20))
+    _1 = d*u02
+    _2 = d*u12
+    _3 = d*u22
+    return (_1*v20 + u00*v00 + u01*v10, _1*v21 + u00*v01 + u01*v11, _1*v22 + u00*v02 + u01*v12, _2*v20 + u10*v00 + u11*v10, _2*v21 + u10*v01 + u11*v11, _2*v22 + u10*v02 + u11*v12, _3*v20 + u20*v00 + u21*v10, _3*v21 + u20*v01 + u21*v11, _3*v22 + u20*v02 + u21*v12),
+
+
+
+@jit
+def uniform_quat(u, q):
+    """Shoemake: (sqrt(1-u1) sin 2pi u2, sqrt(1-u1) cos 2pi u2, sqrt(u1) sin 2pi u3, sqrt(u1) cos 2pi u3), w >= 0.
+
+    Batch path. Inputs u (n, 3) (rows flattened C-order); outputs q (n, 4), written in place.
+    Derived in ``rotations.derivations.ops.uniform_kernel``.
+    """
+    rows = u.shape[0]
+    u_b = np.empty((3, BLOCK))
+    q_b = np.empty((4, BLOCK))
+    _f1_b = np.empty(BLOCK)
+    _2_b = np.empty(BLOCK)
+    _4_b = np.empty(BLOCK)
+    _f2_b = np.empty(BLOCK)
+    _f3_b = np.empty(BLOCK)
+    _f4_b = np.empty(BLOCK)
+    _f5_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                u_b[col, j] = u[i, col]
+        for j in range(block):
+            u2 = u_b[1, j]
+            u3 = u_b[2, j]
+            _1 = 2*math.pi
+            _2 = _1*u2
+            _2_b[j] = _2
+            _4 = _1*u3
+            _4_b[j] = _4
+        for j in range(block):
+            u2 = u_b[1, j]
+            _2 = _2_b[j]
+            _4 = _4_b[j]
+            _f1 = math.sin(2 * math.pi * u2)
+            _f1_b[j] = _f1
+            _f2 = math.sin(_2)
+            _f2_b[j] = _f2
+            _f3 = math.cos(_2)
+            _f3_b[j] = _f3
+            _f4 = math.sin(_4)
+            _f4_b[j] = _f4
+            _f5 = math.cos(_4)
+            _f5_b[j] = _f5
+        for j in range(block):
+            u1 = u_b[0, j]
+            _f1 = _f1_b[j]
+            _f2 = _f2_b[j]
+            _f3 = _f3_b[j]
+            _f4 = _f4_b[j]
+            _f5 = _f5_b[j]
+            r1 = math.sqrt(1 - u1)
+            r2 = math.sqrt(u1)
+            sg = math.copysign(1.0, _f1)
+            _3 = r1*sg
+            _5 = r2*sg
+            q_b[0, j] = _3 * _f2
+            q_b[1, j] = _3 * _f3
+            q_b[2, j] = _5 * _f4
+            q_b[3, j] = _5 * _f5
+        for j in range(block):
+            i = lo + j
+            for col in range(4):
+                q[i, col] = q_b[col, j]
+
+
+def uniform_quat_scalar(u1, u2, u3):
+    """Shoemake: (sqrt(1-u1) sin 2pi u2, sqrt(1-u1) cos 2pi u2, sqrt(u1) sin 2pi u3, sqrt(u1) cos 2pi u3), w >= 0. Single-input path (floats in, one tuple of floats per output)."""
+    r1 = math.sqrt(1 - u1)
+    r2 = math.sqrt(u1)
+    sg = math.copysign(1.0, math.sin(2*math.pi*u2))
+    _1 = 2*math.pi
+    _2 = _1*u2
+    _3 = r1*sg
+    _4 = _1*u3
+    _5 = r2*sg
+    return (_3*math.sin(_2), _3*math.cos(_2), _5*math.sin(_4), _5*math.cos(_4)),
+
+
+
+@jit
+def shortest_arc(a, b, h):
+    """(|a||b| + a.b, b x a): the unnormalised quaternion of the shortest rotation taking b onto a.
+
+    Batch path. Inputs a (n, 3), b (n, 3) (rows flattened C-order); outputs h (n, 4), written in place.
+    Derived in ``rotations.derivations.ops.shortest_arc_kernel``.
+    """
+    rows = a.shape[0]
+    for i in range(rows):
+        a0 = a[i, 0]
+        a1 = a[i, 1]
+        a2 = a[i, 2]
+        b0 = b[i, 0]
+        b1 = b[i, 1]
+        b2 = b[i, 2]
+        h[i, 0] = a0*b0 + a1*b1 + a2*b2 + math.sqrt(a0*a0 + a1*a1 + a2*a2)*math.sqrt(b0*b0 + b1*b1 + b2*b2)
+        h[i, 1] = -a1*b2 + a2*b1
+        h[i, 2] = a0*b2 - a2*b0
+        h[i, 3] = -a0*b1 + a1*b0
+
+
+def shortest_arc_scalar(a0, a1, a2, b0, b1, b2):
+    """(|a||b| + a.b, b x a): the unnormalised quaternion of the shortest rotation taking b onto a. Single-input path (floats in, one tuple of floats per output)."""
+    return (a0*b0 + a1*b1 + a2*b2 + math.sqrt(a0*a0 + a1*a1 + a2*a2)*math.sqrt(b0*b0 + b1*b1 + b2*b2), -a1*b2 + a2*b1, a0*b2 - a2*b0, -a0*b1 + a1*b0),
+
+
+#: Each kernel's inputs (name, trailing shape, rules) and outputs, from its Kernel spec; read by rotations._api.
+SIGNATURES = {
+    'quat_compose': Signature(inputs=(Arg(name='p', shape=(4,), rules=(Finite(),)), Arg(name='q', shape=(4,), rules=(Finite(),))), outputs=(('r', (4,)),)),
+    'quat_inverse': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Finite(),)),), outputs=(('r', (4,)),)),
+    'quat_apply': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Finite(),)), Arg(name='v', shape=(3,), rules=(Finite(),))), outputs=(('u', (3,)),)),
+    'quat_apply_inverse': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Finite(),)), Arg(name='v', shape=(3,), rules=(Finite(),))), outputs=(('u', (3,)),)),
+    'quat_slerp': Signature(inputs=(Arg(name='p', shape=(4,), rules=(Finite(),)), Arg(name='q', shape=(4,), rules=(Finite(),)), Arg(name='t', shape=(), rules=(Finite(),))), outputs=(('r', (4,)),)),
+    'quat_magnitude': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Finite(),)),), outputs=(('angle', ()),)),
+    'quat_normalize': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Finite(),)),), outputs=(('r', (4,)),)),
+    'quat_mean_matrix': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Finite(),)), Arg(name='weight', shape=(), rules=(Finite(),))), outputs=(('m', (10,)),)),
+    'attitude_profile': Signature(inputs=(Arg(name='a', shape=(3,), rules=(Finite(),)), Arg(name='b', shape=(3,), rules=(Finite(),)), Arg(name='weight', shape=(), rules=(Finite(),))), outputs=(('B', (3, 3)),)),
+    'davenport_matrix': Signature(inputs=(Arg(name='B', shape=(3, 3), rules=(Finite(),)),), outputs=(('K', (10,)),)),
+    'align_residual': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Finite(),)), Arg(name='a', shape=(3,), rules=(Finite(),)), Arg(name='b', shape=(3,), rules=(Finite(),)), Arg(name='weight', shape=(), rules=(Finite(),))), outputs=(('e', ()),)),
+    'polar_rotation': Signature(inputs=(Arg(name='U', shape=(3, 3), rules=(Finite(),)), Arg(name='Vt', shape=(3, 3), rules=(Finite(),))), outputs=(('R', (3, 3)),)),
+    'uniform_quat': Signature(inputs=(Arg(name='u', shape=(3,), rules=(Finite(),)),), outputs=(('q', (4,)),)),
+    'shortest_arc': Signature(inputs=(Arg(name='a', shape=(3,), rules=(Finite(),)), Arg(name='b', shape=(3,), rules=(Finite(),))), outputs=(('h', (4,)),)),
+}
