@@ -27,8 +27,7 @@ import warnings
 
 import numpy as np
 
-from . import matrix_to_quat
-from .generated import euler as _euler
+from . import euler_to_quat, matrix_to_quat, quat_to_euler
 from .generated import ops as _ops
 from .generated import quaternion as _quat
 from .generated import so3 as _so3
@@ -390,12 +389,8 @@ class Rotation:
             a = _real(angles, "angles", (len(axes),), _BIG)
         if deg:
             a = np.deg2rad(a)
-        if axes == (0, 1, 2) and not intrinsic:  # the book's convention: one kernel to the matrix
-            if a.ndim == 1:
-                R = _euler.euler_to_matrix_scalar(*a.tolist())[0]
-                return _new(np.array(_quat.matrix_to_quat_scalar(*R)[0]))
-            R = _call(_euler.euler_to_matrix, [_rows(a, 3)], a.shape[:-1], (3, 3))
-            return _new(_call(_quat.matrix_to_quat, [_rows(R, 9)], a.shape[:-1], (4,)))
+        if len(axes) == 3:  # each of the 24 conventions: one generated kernel straight to q (issue 14)
+            return _new(np.asarray(euler_to_quat(a, seq)))
         batch = a.shape[:-1]
         elementary = []
         for k, ax in enumerate(axes):
@@ -606,34 +601,20 @@ class Rotation:
     def as_euler(self, seq, *, degrees=False) -> np.ndarray:
         """Euler angles ``(..., 3)`` about the axes of ``seq`` (see :meth:`from_euler`).
 
-        Only sequences of three distinct axes (Tait–Bryan: ``'xyz'``, ``'zyx'``, ``'XYZ'``, ...) are
-        supported; the middle angle is in ``[-pi/2, pi/2]``, the others in ``[-pi, pi]``.  They are
-        computed by the book's ``'xyz'`` kernel on the matrix with its axes permuted.
+        Any of the 24 three-axis conventions (:func:`rotations.quat_to_euler`, straight from the
+        quaternion): the middle angle is in ``[-pi/2, pi/2]`` (Tait–Bryan, three different axes) or
+        ``[0, pi]`` (proper Euler, ``'zxz'``, ...), the others in ``[-pi, pi]``; at gimbal lock the
+        angle of the last rotation about a fixed axis is 0 (the third for lowercase ``seq``).
 
         Examples
         --------
         >>> np.round(Rotation.from_euler("zyx", [0.3, 0.2, 0.1]).as_euler("zyx"), 12)
         array([0.3, 0.2, 0.1])
         """
-        axes, intrinsic = _sequence(seq)
-        if len(axes) != 3 or len(set(axes)) != 3:
-            raise ValueError(f"seq must have three distinct axes for as_euler, got {seq!r}")
-        if intrinsic:  # R = R_I(a) R_J(b) R_K(c) is the extrinsic 'kji' with angles (c, b, a)
-            axes = axes[::-1]
-        # P e_i = e_x, P e_j = e_y, P e_k = s e_z (det P = 1): P R P^T is 'xyz' with the third angle s c
-        s = 1.0 if axes in ((0, 1, 2), (1, 2, 0), (2, 0, 1)) else -1.0
-        sign = np.array([1.0, 1.0, s])
-        M = self.as_matrix()
-        if axes != (0, 1, 2):
-            M = M[..., axes, :][..., :, axes] * np.outer(sign, sign)
-        batch = M.shape[:-2]
-        ang = _call(_euler.matrix_to_euler, [_rows(np.ascontiguousarray(M), 9)], batch, (3,)) if batch else np.array(
-            _euler.matrix_to_euler_scalar(*M.ravel().tolist())[0]
-        )
-        ang = ang * sign
-        if intrinsic:
-            ang = ang[..., ::-1]
-        return np.rad2deg(ang) if _flag(degrees, "degrees") else ang
+        axes, _ = _sequence(seq)
+        if len(axes) != 3:
+            raise ValueError(f"seq must have three axes for as_euler, got {seq!r}")
+        return np.asarray(quat_to_euler(self._q, seq, degrees=_flag(degrees, "degrees")))
 
     def as_axis_angle(self) -> tuple[np.ndarray, np.ndarray]:
         """Unit axes ``(..., 3)`` and angles ``(...)`` in ``[0, pi]``; the identity gets axis ``(1, 0, 0)``.

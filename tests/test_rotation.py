@@ -127,9 +127,15 @@ def test_as_euler_tait_bryan_matches_scipy(rng, seq):
     np.testing.assert_allclose(Rotation.from_euler(seq, R.as_euler(seq)).as_matrix(), R.as_matrix(), atol=1e-12)
 
 
-def test_as_euler_refuses_proper_euler():
+@pytest.mark.parametrize("seq", ["zxz", "ZYZ", "xyx"])
+def test_as_euler_proper_euler_matches_scipy(rng, seq):
+    """Proper Euler sequences (issue 14): beta in [0, pi], the same angles as scipy away from the lock."""
+    a = np.column_stack([rng.uniform(-3, 3, 6), rng.uniform(0.1, 3.0, 6), rng.uniform(-3, 3, 6)])
+    r = SR.from_euler(seq, a)
+    ours = Rotation.from_quat(r.as_quat(scalar_first=True))
+    np.testing.assert_allclose(ours.as_euler(seq), r.as_euler(seq), atol=1e-12)
     with pytest.raises(ValueError, match="seq"):
-        Rotation.identity().as_euler("zxz")
+        Rotation.identity().as_euler("zx")
 
 
 def test_axis_angle(rng):
