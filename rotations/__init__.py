@@ -29,6 +29,8 @@ from ._api import RUNNERS as _K
 from ._api import as_real as _as_real
 from ._api import check_atol as _check_atol
 from ._api import validated as _validated
+from ._threads import get_num_threads as get_num_threads  # not in __all__ (conversions and checks)
+from ._threads import set_num_threads as set_num_threads
 from .generated import so3 as _so3
 from .spec import ATOL, Arg, Finite
 

@@ -22,6 +22,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from . import generated
+from ._threads import get_num_threads, run_parts
 from .spec import ATOL, Arg
 
 if TYPE_CHECKING:
@@ -30,6 +31,20 @@ if TYPE_CHECKING:
 _F64 = np.float64
 #: Python ints beyond this magnitude are left to NumPy's conversion (the fast path takes exact ones).
 _INT_LIMIT = 2**62
+
+
+#: Rows per chunk of a large batch: each chunk is screened by the rules and then computed while it
+#: is in cache (a multiple of the kernels' BLOCK, so chunking does not move a block boundary).
+CHUNK_ROWS = 8192
+#: Rows each thread gets at least: smaller batches run on one thread (measured: benchmarks/bench.py --threads).
+THREAD_MIN_ROWS = 32768
+
+
+def part_bounds(n: int) -> list[int]:
+    """Row bounds of the parts of an ``n``-row batch, one per thread, at multiples of ``CHUNK_ROWS``."""
+    parts = max(1, min(get_num_threads(), n // THREAD_MIN_ROWS))
+    chunks = -(-n // CHUNK_ROWS)
+    return [min(n, (chunks * k // parts) * CHUNK_ROWS) for k in range(parts)] + [n]
 
 
 def _shape_text(trailing: tuple[int, ...]) -> str:
@@ -184,16 +199,43 @@ class Runner:
         if batch == ():
             return self._single([a.ravel().tolist() for a in arrays], atol)
         n = math.prod(batch)
-        flat = []
-        for a, arg in zip(arrays, self.args):
-            f = _rows(a, n, arg)
-            for rule in arg.rules:
-                f = rule.batch(f, arg.name, atol, batch)
-            flat.append(f)
+        flat = [_rows(a, n, arg) for a, arg in zip(arrays, self.args)]
         outs = [np.empty(batch + s) for s in self.out_shapes]
+        oflat = [o.reshape((n, math.prod(s)) if s else (n,)) for o, s in zip(outs, self.out_shapes)]
         # looked up per call: tests wrap the module's compiled kernels (conftest)
-        getattr(self.module, self.name)(*flat, *[o.reshape((n, math.prod(s)) if s else (n,)) for o, s in zip(outs, self.out_shapes)])
+        kernel = getattr(self.module, self.name)
+        if n <= CHUNK_ROWS or not self._chunked(kernel, flat, oflat, n, atol):
+            # whole: the rules raise naming the first bad row (a chunk that failed its screen lands here)
+            for k, arg in enumerate(self.args):
+                for rule in arg.rules:
+                    flat[k] = rule.batch(flat[k], arg.name, atol, batch)
+            kernel(*flat, *oflat)
         return outs[0] if len(outs) == 1 else tuple(outs)
+
+    def _chunked(self, kernel: Any, flat: list[NDArray[np.float64]], oflat: list[NDArray[np.float64]], n: int, atol: float) -> bool:
+        """Screen and compute ``CHUNK_ROWS`` rows at a time (the screen leaves them in cache for the
+        kernel), the chunks split into one part per thread; False as soon as a chunk fails a rule."""
+        screens = [(f, [rule.screen for rule in arg.rules]) for f, arg in zip(flat, self.args)]
+        failed: list[int] = []  # the first part to meet a bad row stops the others
+
+        def work(lo: int, hi: int) -> bool:
+            for c in range(lo, hi, CHUNK_ROWS):
+                if failed:
+                    return False
+                e = min(c + CHUNK_ROWS, hi)
+                ins = []
+                for f, rules in screens:
+                    v: NDArray[np.float64] | None = f[c:e]
+                    for screen in rules:
+                        v = screen(v, atol)  # type: ignore[arg-type]
+                        if v is None:
+                            failed.append(c)
+                            return False
+                    ins.append(v)
+                kernel(*ins, *[o[c:e] for o in oflat])
+            return True
+
+        return run_parts(work, part_bounds(n))
 
 
 def validated(x: object, arg: Arg, atol: float = ATOL) -> NDArray[np.float64]:

@@ -59,6 +59,11 @@ class Rule:
     def batch(self, rows: Rows, name: str, atol: float, batch: tuple[int, ...]) -> Rows:
         raise NotImplementedError
 
+    def screen(self, rows: Rows, atol: float) -> Rows | None:
+        """:meth:`batch` without the error: the (possibly transformed) rows, or None if one fails
+        (the caller then runs :meth:`batch` over the whole input, which raises naming the row)."""
+        raise NotImplementedError
+
 
 class Check(Rule):
     """A rule that accepts or refuses; subclasses define :meth:`ok`, :meth:`first_bad` and :meth:`message`."""
@@ -76,6 +81,9 @@ class Check(Rule):
         if not self.ok(vals, atol):
             raise ValueError(self.message(vals, name, atol))
         return vals
+
+    def screen(self, rows: Rows, atol: float) -> Rows | None:
+        return None if self.first_bad(rows, atol) >= 0 else rows
 
     def batch(self, rows: Rows, name: str, atol: float, batch: tuple[int, ...]) -> Rows:
         i = self.first_bad(rows, atol)
@@ -193,6 +201,9 @@ class Rescaled(Rule):
             return rows
         m = np.abs(rows).max(axis=1, keepdims=True)
         return rows / np.where((m > Q_HUGE) | ((m < Q_TINY) & (m > 0)), m, 1.0)
+
+    def screen(self, rows: Rows, atol: float) -> Rows | None:  # row by row, so a block of rows is rescaled as the whole batch
+        return self.batch(rows, "", atol, ())
 
 
 @dataclass(frozen=True)
