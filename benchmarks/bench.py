@@ -15,6 +15,13 @@ The object API (``rotations.Rotation``: chains such as ``Rotation.from_rotvec(w)
 composition, ``apply``, ``inv``, ``mean``, ``align_vectors``, ``Slerp``) is timed in a second
 section against scipy's ``Rotation`` with the same floors (no memory column).
 
+Ours runs on one thread in those columns.  Issue 16 adds, under each function row, ours over every
+peer that installs here and has the conversion (``benchmarks/peers.py``: pytransform3d,
+numpy-quaternion, quaternionic, transforms3d at N = 1 only, roma on torch; the ``bench`` extra),
+over two floors (a compiled loop that reads every input and writes a new output, and a copy into
+a pre-allocated array), and, where the batch is split, ours on every thread; its targets are
+reported on their own lines, outside OVERALL.
+
 Options: ``--quick`` (N up to 10^5, fewer repeats; memory at the largest N), ``--json PATH``
 (save the results, read by ``book/12_speed.ipynb``).  The exit status is always 0.
 """
@@ -40,6 +47,9 @@ from scipy.spatial.transform import Slerp as ScipySlerp
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 import rotations as rot  # noqa: E402
 import rotations.generated as gen  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import peers as peer_libs  # noqa: E402
 
 FULL_SIZES = (1, 1_000, 1_000_000)
 QUICK_SIZES = (1, 1_000, 100_000)
@@ -89,6 +99,11 @@ CASES = {
         "axis_angle",
     ),
     "matrix_to_axis_angle": (lambda R: rot.matrix_to_axis_angle(R), _sp_axis_angle, "matrix"),
+    "quat_multiply": (
+        lambda p, q: rot.quat_multiply(p, q),
+        lambda p, q: (Rotation.from_quat(p, scalar_first=True) * Rotation.from_quat(q, scalar_first=True)).as_quat(scalar_first=True),
+        "quat_pair",
+    ),
 }
 
 
@@ -138,6 +153,8 @@ def make_inputs(kind: str, n: int, seed: int = 5):
         x = (r.as_euler(kind[len("euler:") :]),)
     elif kind == "quat":
         x = (q,)
+    elif kind == "quat_pair":
+        x = (q, np.roll(q, 1, axis=0))
     elif kind == "axis_angle":
         w = r.as_rotvec()
         t = np.linalg.norm(w, axis=1)
@@ -222,9 +239,11 @@ def scratch_bytes(name: str) -> int:
 def check_agreement(name, ours, theirs, args) -> float:
     """Max abs difference between our result and scipy's (sanity check of the comparison)."""
     a, b = ours(*args), theirs(*args)
-    if name == "matrix_to_quat":  # q and -q are the same rotation
+    if name in ("matrix_to_quat", "quat_multiply"):  # q and -q are the same rotation
         a, b = np.asarray(a), np.asarray(b)
         b = np.where(np.sum(a * b, axis=-1, keepdims=True) < 0, -b, b)
+    if name == "log_map":  # w and w (1 - 2 pi / |w|) are the same rotation: compare the matrices
+        a, b = rot.exp_map(a), rot.exp_map(b)
     if name == "matrix_to_euler":  # compare the matrices the angles compose to
         a, b = rot.euler_to_matrix(a), rot.euler_to_matrix(b)
     if name in EULER_ROWS and "_to_euler" in name:  # at gimbal lock the angles may differ: compare matrices
@@ -239,6 +258,62 @@ def check_agreement(name, ours, theirs, args) -> float:
     if isinstance(a, tuple):
         return max(float(np.max(np.abs(np.asarray(x) - np.asarray(y)))) for x, y in zip(a, b))
     return float(np.max(np.abs(np.asarray(a) - np.asarray(b))))
+
+
+#: The peers that import here (benchmarks/peers.py; the optional ``bench`` extra).
+PEERS = peer_libs.available()
+#: Threads for the two-thread column (issue 16); every other column runs ours on one thread.
+THREADS = rot.get_num_threads()
+#: Issue 16's targets (reported on their own line, not in OVERALL): at N >= 10^6 ours on one
+#: thread <= 0.8x the fastest peer that has the conversion; on THREADS threads, exp_map <= 1.5x
+#: and every other row <= 4x the read/write floor.
+PEER_TARGET, EXP_FLOOR_TARGET, FLOOR_TARGET = 0.8, 1.5, 4.0
+
+
+def _median_time(fn, args, n: int, quick: bool) -> float:
+    """Median seconds per call of ``fn`` alone (peers, floors): a third of the calls of a timed pair."""
+    repeats, loops = plan(n, quick)
+    repeats, loops = min(repeats, 5), max(1, loops // 3)
+    fn(*args)
+    times = []
+    for _ in range(repeats):
+        gc.collect()
+        times.append(_time_calls(fn, args, loops))
+    return statistics.median(times)
+
+
+def time_others(name: str, ours, args, n: int, quick: bool) -> dict:
+    """The row's peers (seconds per call and agreement with ours), floors, and ours on THREADS threads."""
+    out: dict = {"peers": {}, "peer_diff": {}, "floors": {}}
+    for peer, (_version, table, batch) in PEERS.items():
+        if name not in table or (n > 1 and not batch):
+            continue
+        prep, fn, post = table[name]
+        pargs = prep(*args)
+        out["peers"][peer] = _median_time(fn, pargs, n, quick)
+        out["peer_diff"][peer] = check_agreement(name, ours, lambda *_a, fn=fn, post=post, pargs=pargs: post(fn(*pargs)), args)
+    first = ours(*args)
+    first = first[0] if isinstance(first, tuple) else first
+    k = int(np.prod(np.shape(first)[1:] if n > 1 else np.shape(first)))
+    for label, f in peer_libs.floors(args, max(n, 1), k).items():
+        out["floors"][label] = _median_time(f, (), n, quick)
+    if THREADS > 1 and n >= 2 * rot._api.THREAD_MIN_ROWS:
+        before = rot.set_num_threads(THREADS)
+        try:
+            out["ours_threads_s"] = _median_time(ours, args, n, quick)
+        finally:
+            rot.set_num_threads(before)
+    return out
+
+
+def format_others(r: dict) -> str:
+    """The second line of a row: ours over each peer and each floor (lower is better)."""
+    parts = [f"{p} {r['ours_s'] / t:.2f}x" + ("" if r["peer_diff"][p] <= 1e-9 else f" (differs {r['peer_diff'][p]:.1e})") for p, t in r["peers"].items()]
+    floors = ", ".join(f"{f} {r['ours_s'] / t:.2f}x" for f, t in r["floors"].items())
+    text = "    ours/peer: " + (", ".join(parts) if parts else "none") + " | ours/floor: " + floors
+    if "ours_threads_s" in r:
+        text += f" | {THREADS} threads: {r['ours_s'] / r['ours_threads_s']:.2f}x faster, {r['ours_threads_s'] / r['floors']['read/write']:.2f}x read/write"
+    return text
 
 
 def timing_row(name: str, n: int, t_ours: float, t_sp: float, diff: float, floor_strict=None) -> dict:
@@ -384,9 +459,11 @@ def run(sizes=FULL_SIZES, quick: bool = False, names=None, memory: bool = True, 
                 row["scipy_peak_bytes"] = peak_memory(theirs, args)
                 row["mem_ratio"] = row["peak_bytes"] / io
                 row["mem_ok"] = bool(row["mem_ratio"] <= MEMORY_FLOOR)
+            row.update(time_others(name, ours, args, n, quick))
             rows.append(row)
             if log:
                 log(format_row(row))
+                log(format_others(row))
     return {
         "sizes": list(sizes),
         "quick": quick,
@@ -394,6 +471,8 @@ def run(sizes=FULL_SIZES, quick: bool = False, names=None, memory: bool = True, 
         "numpy": np.__version__,
         "scipy": scipy.__version__,
         "machine": platform.machine(),
+        "peers": {p: v for p, (v, _t, _b) in PEERS.items()},
+        "threads": THREADS,
         "rows": rows,
     }
 
@@ -430,6 +509,25 @@ def summary(results: dict) -> str:
         + ("" if not m_fail else "; FAIL: " + ", ".join(f"{r['name']} ({r['mem_ratio']:.2f}x)" for r in m_fail)),
         "OVERALL: " + ("PASS" if not t_fail and not m_fail else "FAIL"),
     ]
+    if not any("peers" in r for r in rows):  # results saved before issue 16 (benchmarks/results.json)
+        return "\n".join(lines)
+    big = [r for r in rows if r["n"] >= 1_000_000 and "peers" in r]  # the function rows
+    peer_fail = [r for r in big if r["peers"] and r["ours_s"] > PEER_TARGET * min(r["peers"].values())]
+    lines.append(
+        f"issue 16, ours (1 thread) <= {PEER_TARGET}x the fastest peer at N >= 10^6: {sum(1 for r in big if r['peers']) - len(peer_fail)}/"
+        f"{sum(1 for r in big if r['peers'])} PASS" + "".join(f"; FAIL {r['name']} ({r['ours_s'] / min(r['peers'].values()):.2f}x)" for r in peer_fail)
+    )
+    threaded = [r for r in big if "ours_threads_s" in r]
+    floor_fail = [r for r in threaded if r["ours_threads_s"] > (EXP_FLOOR_TARGET if r["name"] == "exp_map" else FLOOR_TARGET) * r["floors"]["read/write"]]
+    lines.append(
+        f"issue 16, {THREADS} threads <= {EXP_FLOOR_TARGET}x (exp_map) / {FLOOR_TARGET}x the read/write floor: "
+        f"{len(threaded) - len(floor_fail)}/{len(threaded)} PASS"
+        + "".join(f"; FAIL {r['name']} ({r['ours_threads_s'] / r['floors']['read/write']:.2f}x)" for r in floor_fail)
+    )
+    if threaded:
+        speed = [r["ours_s"] / r["ours_threads_s"] for r in threaded]
+        lines.append(f"issue 16, {THREADS}-thread speedup at N >= 10^6: min {min(speed):.2f}x, median {statistics.median(speed):.2f}x, max {max(speed):.2f}x")
+    lines.append("(the issue 16 lines are reported, not part of OVERALL)")
     return "\n".join(lines)
 
 
@@ -442,14 +540,19 @@ def main(argv=None) -> int:
     args = p.parse_args(argv)
     sizes = tuple(args.sizes) if args.sizes else QUICK_SIZES if args.quick else FULL_SIZES
     print(f"rotations vs scipy {scipy.__version__} Rotation (numpy {np.__version__}, Python {platform.python_version()})")
-    print("median of interleaved repeats; time per call; ratio = ours/scipy (lower is better)")
+    print("median of interleaved repeats; time per call; ratio = ours/scipy (lower is better); ours on 1 thread but where marked")
+    print("peers: " + (", ".join(f"{p} {v}" for p, (v, _t, _b) in PEERS.items()) or "none installed (pip install -e .[bench])"))
     print(HEADER)
     print("-" * len(HEADER))
-    results = run(sizes, quick=args.quick, names=args.only)
-    print("-" * len(HEADER))
-    print("object API (rotations.Rotation vs scipy's Rotation; the same floors)")
-    print("-" * len(HEADER))
-    results["rows"] += run_objects(sizes, quick=args.quick, names=args.only)
+    before = rot.set_num_threads(1)
+    try:
+        results = run(sizes, quick=args.quick, names=args.only)
+        print("-" * len(HEADER))
+        print("object API (rotations.Rotation vs scipy's Rotation; the same floors)")
+        print("-" * len(HEADER))
+        results["rows"] += run_objects(sizes, quick=args.quick, names=args.only)
+    finally:
+        rot.set_num_threads(before)
     print("-" * len(HEADER))
     print(summary(results))
     bad = [r for r in results["rows"] if r["max_abs_diff"] > 1e-9]
