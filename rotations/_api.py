@@ -36,8 +36,10 @@ _INT_LIMIT = 2**62
 #: Rows per chunk of a large batch: each chunk is screened by the rules and then computed while it
 #: is in cache (a multiple of the kernels' BLOCK, so chunking does not move a block boundary).
 CHUNK_ROWS = 8192
-#: Rows each thread gets at least: smaller batches run on one thread (measured: benchmarks/bench.py --threads).
-THREAD_MIN_ROWS = 32768
+#: Rows each thread gets at least: smaller batches run on one thread.  Measured on this 2-core machine
+#: (idle): 2 threads over 1 at 8704 rows split 8192 + 512, 0.86-0.99x; at 12288 rows (8192 + 4096)
+#: 1.17-1.39x; at 16384 rows (8192 + 8192) 1.20-1.63x; at 10^6 rows 1.90-1.94x.
+THREAD_MIN_ROWS = 8192
 
 
 def part_bounds(n: int) -> list[int]:

@@ -69,7 +69,7 @@ def set_num_threads(n: int) -> int:
     """Split large batches across ``n`` threads (``1``: never split); returns the previous count.
 
     Results do not depend on the count, bit for bit; a batch is split only where each thread gets
-    at least ``THREAD_MIN_ROWS`` (32768) rows: smaller parts would be slower than one thread.
+    at least ``THREAD_MIN_ROWS`` (8192) rows: smaller parts would be slower than one thread.
 
     Parameters
     ----------
