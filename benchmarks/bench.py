@@ -423,8 +423,11 @@ def run_objects(sizes=FULL_SIZES, quick: bool = False, names=None, log=print) ->
     return rows
 
 
-def run(sizes=FULL_SIZES, quick: bool = False, names=None, memory: bool = True, log=print) -> dict:
-    """Time every case at every size; returns a JSON-able dict of results."""
+def run(sizes=FULL_SIZES, quick: bool = False, names=None, memory: bool = True, log=print, others: bool = True) -> dict:
+    """Time every case at every size; returns a JSON-able dict of results.
+
+    ``others=False`` skips the peers, floors and thread columns (the speed chapter's quick run).
+    """
     rows = []
     mem_n = max(sizes)
     for n in sizes:
@@ -459,7 +462,8 @@ def run(sizes=FULL_SIZES, quick: bool = False, names=None, memory: bool = True, 
                 row["scipy_peak_bytes"] = peak_memory(theirs, args)
                 row["mem_ratio"] = row["peak_bytes"] / io
                 row["mem_ok"] = bool(row["mem_ratio"] <= MEMORY_FLOOR)
-            row.update(time_others(name, ours, args, n, quick))
+            if others:
+                row.update(time_others(name, ours, args, n, quick))
             rows.append(row)
             if log:
                 log(format_row(row))
