@@ -26,13 +26,9 @@ NBVAL_ARGS := --nbval --nbval-current-env --nbval-sanitize-with book/nbval_sanit
 	--ignore=book/assignments -p no:cacheprovider
 PYTEST_ARGS := tests book $(NBVAL_ARGS)
 
-# CPU profiles a reader's machine may have. Each changes the last bits of BLAS (OpenBLAS kernel),
-# NumPy's SIMD loops and numba's code; committed outputs must pass under all three. They are set
-# for the one command only (never in the tests' own environment).
-PROFILE_baseline := OPENBLAS_CORETYPE=Prescott NPY_DISABLE_CPU_FEATURES="X86_V3 X86_V4 AVX512_ICL AVX512_SPR" NUMBA_CPU_NAME=generic
-PROFILE_avx2     := OPENBLAS_CORETYPE=Haswell NPY_DISABLE_CPU_FEATURES="X86_V4 AVX512_ICL AVX512_SPR" NUMBA_CPU_NAME=haswell
-PROFILE_avx512   := OPENBLAS_CORETYPE=SkylakeX
-PROFILES ?= baseline avx2 avx512
+# CPU profiles a reader's machine may have, defined once in scripts/cpu_profile.py (the test of
+# kernel bits across profiles reads the same table). Set for the one command only.
+PROFILES ?= $(shell python3 scripts/cpu_profile.py --names)
 NB ?=
 
 .PHONY: venv book book-student test test-portable $(addprefix test-profile-,baseline avx2 avx512) refresh-notebooks \
@@ -80,8 +76,7 @@ test-portable: $(STAMP)
 	echo "test-portable: nbval passed under: $(PROFILES)"
 
 $(addprefix test-profile-,baseline avx2 avx512): test-profile-%: $(STAMP)
-	@echo "::: nbval under CPU profile $*: $(PROFILE_$*)"
-	env $(PROFILE_$*) $(PY) -m pytest book $(NBVAL_ARGS) -q
+	$(PY) scripts/cpu_profile.py $* -- $(PY) -m pytest book $(NBVAL_ARGS) -q
 
 refresh-notebooks: $(STAMP)
 	$(PY) scripts/refresh_notebooks.py $(NB)

@@ -51,34 +51,37 @@ def _no_locator(exc: RuntimeError) -> bool:
     return "no locator available" in str(exc)
 
 
+def _njit(fn, location):
+    """``numba.njit`` with the package's options, cached in ``location`` ("numba": numba's own choice)."""
+    if location is None:
+        return numba.njit(cache=False, **OPTIONS)(fn)
+    saved = config.CACHE_DIR
+    if location != "numba":
+        config.CACHE_DIR = location  # read once, when the cache is set up for this function
+    try:
+        return numba.njit(cache=True, **OPTIONS)(fn)
+    finally:
+        config.CACHE_DIR = saved
+
+
 def jit(fn):
     """Compile ``fn`` with the package's numba options, cached on disk where any cache can be written."""
     global cache_location, _warned
-    if cache_location == "numba":
+    # each fallback is tried once per process: the first function that cannot cache moves every
+    # later one to the next location
+    while True:
         try:
-            return numba.njit(cache=True, **OPTIONS)(fn)
+            return _njit(fn, cache_location)
         except RuntimeError as exc:
-            if not _no_locator(exc):
+            if cache_location is None or not _no_locator(exc):
                 raise
-            cache_location = _private_dir()
-    if cache_location is not None:
-        saved = config.CACHE_DIR
-        config.CACHE_DIR = cache_location  # read once, when the cache is set up for this function
-        try:
-            return numba.njit(cache=True, **OPTIONS)(fn)
-        except RuntimeError as exc:
-            if not _no_locator(exc):
-                raise
-            cache_location = None
-        finally:
-            config.CACHE_DIR = saved
-    if not _warned:
-        _warned = True
-        warnings.warn(
-            "rotations: no writable directory for numba's cache (package directory, NUMBA_CACHE_DIR, the user "
-            "cache and the temporary directory all failed); the kernels are compiled again in every process. "
-            "Set NUMBA_CACHE_DIR to a writable directory to cache them.",
-            RuntimeWarning,
-            stacklevel=2,
-        )
-    return numba.njit(cache=False, **OPTIONS)(fn)
+            cache_location = _private_dir() if cache_location == "numba" else None
+        if cache_location is None and not _warned:
+            _warned = True
+            warnings.warn(
+                "rotations: no writable directory for numba's cache (package directory, NUMBA_CACHE_DIR, the user "
+                "cache and the temporary directory all failed); the kernels are compiled again in every process. "
+                "Set NUMBA_CACHE_DIR to a writable directory to cache them.",
+                RuntimeWarning,
+                stacklevel=2,
+            )

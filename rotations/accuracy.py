@@ -79,6 +79,7 @@ import mpmath
 import numpy as np
 
 import rotations as rot
+from rotations import portable
 
 mpmath.mp.dps = 50
 mp = mpmath.mp
@@ -119,11 +120,6 @@ class Case:
     data: dict = field(default_factory=dict)
 
 
-def _norm(v) -> float:
-    """Euclidean norm, the same on every CPU (np.linalg.norm's BLAS kernel is not): fsum of exact squares' sum."""
-    return math.sqrt(math.fsum(float(x) * float(x) for x in v))
-
-
 def axes():
     """(label, float64 unit axis): the coordinate axes, (1,1,1)/sqrt(3) and seeded random axes."""
     out = [("x", np.array([1.0, 0, 0])), ("y", np.array([0, 1.0, 0])), ("z", np.array([0, 0, 1.0]))]
@@ -131,7 +127,7 @@ def axes():
     rng = np.random.default_rng(SEED)
     for i in range(N_RANDOM_AXES):
         a = rng.normal(size=3)
-        out.append((f"rand{i}", a / _norm(a)))
+        out.append((f"rand{i}", portable.normalize(a)))
     return out
 
 
@@ -166,7 +162,7 @@ def random_quats(n=N_RANDOM, seed=SEED + 2, unit=True):
     rng = np.random.default_rng(seed)
     q = rng.normal(size=(n, 4))
     if unit:
-        q /= np.array([[_norm(row)] for row in q])
+        q = portable.normalize(q)
     return q
 
 
@@ -1267,6 +1263,16 @@ def _row(params, i):
     return {k: v[i] for k, v in params.items()}
 
 
+def _worst_first(err, k):
+    """Indices of the ``k`` largest errors, ties in input order.
+
+    A stable sort, because NumPy's default quicksort dispatches to CPU-specific SIMD sorts
+    (AVX2, AVX-512) that order ties differently, and the search must name the same worst input
+    on every machine (chapter 9 prints it under nbval).
+    """
+    return np.argsort(-np.asarray(err), kind="stable")[:k]
+
+
 class _Top:
     """The ``k`` worst parameter rows seen so far."""
 
@@ -1275,14 +1281,14 @@ class _Top:
 
     def add(self, err, params):
         err = np.where(np.isnan(err), -1.0, err)
-        keep = np.argsort(err)[::-1][: self.k]
+        keep = _worst_first(err, self.k)
         cand = _take(params, keep)
         if self.params is None:
             self.err, self.params = err[keep], cand
         else:
             self.err = np.concatenate([self.err, err[keep]])
             self.params = _concat([self.params, cand])
-            order = np.argsort(self.err)[::-1][: self.k]
+            order = _worst_first(self.err, self.k)
             self.err, self.params = self.err[order], _take(self.params, order)
 
 
@@ -1373,7 +1379,7 @@ def search_family(fam: Family, n: int, seed: int, *, paths=("batch", "single"), 
     pooled = {}
     for (q, p), top in tops.items():
         pooled.setdefault(q, _Top(N_CONFIRM * len(paths)))
-        order = np.argsort(top.err)[::-1][:N_CONFIRM]
+        order = _worst_first(top.err, N_CONFIRM)
         pooled[q].add(top.err[order], _take(top.params, order))
     found = []
     for (q, p), top in tops.items():
@@ -1418,7 +1424,7 @@ def zlib_crc(s: str) -> int:
 
 def _confirm(fam, q, fmp, top, path, k=N_CONFIRM):
     """mpmath error of the top screened candidates (inputs rebuilt exactly); the worst, and its input."""
-    order = np.argsort(top.err)[::-1][:k]
+    order = _worst_first(top.err, k)
     worst, worst_in = -1.0, []
     for i in order:
         prm = _row(top.params, i)

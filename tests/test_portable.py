@@ -16,11 +16,8 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 
-PROFILES = {  # the Makefile's PROFILE_* (make test-portable)
-    "baseline": {"OPENBLAS_CORETYPE": "Prescott", "NPY_DISABLE_CPU_FEATURES": "X86_V3 X86_V4 AVX512_ICL AVX512_SPR", "NUMBA_CPU_NAME": "generic"},
-    "avx2": {"OPENBLAS_CORETYPE": "Haswell", "NPY_DISABLE_CPU_FEATURES": "X86_V4 AVX512_ICL AVX512_SPR", "NUMBA_CPU_NAME": "haswell"},
-    "avx512": {"OPENBLAS_CORETYPE": "SkylakeX"},
-}
+sys.path.insert(0, str(ROOT / "scripts"))
+from cpu_profile import PROFILES  # noqa: E402  (the Makefile's test-portable runs the same table)
 
 PROBE = textwrap.dedent(
     """
