@@ -27,7 +27,7 @@ import warnings
 
 import numpy as np
 
-from . import euler_to_quat, matrix_to_quat, quat_to_euler
+from . import _api, euler_to_quat, matrix_to_quat, quat_to_euler
 from .generated import ops as _ops
 from .generated import quaternion as _quat
 from .generated import so3 as _so3
@@ -70,21 +70,10 @@ def _within(vals, bound: float) -> bool:
 
 def _real(x, name: str, trailing: tuple[int, ...], bound: float = math.inf) -> np.ndarray:
     """``x`` as a float64 array of shape ``(...) + trailing`` with every ``|entry| < bound``, or raise."""
-    if isinstance(x, np.ma.MaskedArray):
-        raise TypeError(f"{name} must not be a masked array (its mask would be ignored); pass {name}.filled(...)")
-    if isinstance(x, (str, bytes, Rotation)) or x is None:
+    if isinstance(x, Rotation):
         raise TypeError(f"{name} must be a real numeric array, got {type(x).__name__}")
-    try:
-        arr = np.asarray(x)
-    except ValueError as exc:
-        raise ValueError(f"{name} must be a rectangular array: {exc}") from None
-    if arr.dtype.kind not in "iuf":
-        raise TypeError(f"{name} must hold real numbers, got dtype {arr.dtype}")
-    arr = arr.astype(_F64, copy=False)
-    k = len(trailing)
-    if arr.ndim < k or arr.shape[arr.ndim - k :] != trailing:
-        want = "(..., " + ", ".join(map(str, trailing)) + ")" if trailing else "(...)"
-        raise ValueError(f"{name} must have shape {want}, got {arr.shape}")
+    # the functions' own conversion: masked arrays, ragged nesting, integers beyond int64, shapes
+    arr = _api.as_real(x, name, trailing)
     if arr.size and not (-bound < arr.min() and arr.max() < bound):
         if not np.isfinite(arr).all():
             raise ValueError(f"{name} contains NaN or inf")

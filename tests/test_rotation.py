@@ -488,6 +488,16 @@ def test_bad_input(call, exc, message):
         call()
 
 
+def test_object_inputs_are_converted_as_the_functions_convert_them():
+    # exact integers beyond int64 (dtype object in NumPy), nested lists of arrays: the functions' rules
+    assert np.array_equal(Rotation.from_rotvec([10**20, 0, 0]).as_rotvec(), rot.quat_to_rotvec(rot.rotvec_to_quat([1e20, 0.0, 0.0])))
+    with pytest.raises(ValueError, match="too large for a float"):
+        Rotation.from_rotvec([10**400, 0, 0])
+    for flat_or_nested in ([1.0, 0, 0, 0, 1, 0, 0, 0, 1], [np.eye(3)[i : i + 1] for i in range(3)]):
+        with pytest.raises(ValueError, match=r"must have shape \(\.\.\., 3, 3\)"):
+            Rotation.from_matrix(flat_or_nested)
+
+
 # --------------------------------------------------------------------------- docstrings and derivations
 
 
