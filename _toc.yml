@@ -25,6 +25,7 @@ parts:
       - file: book/10_errata
       - file: book/11_api_reference
       - file: book/12_speed
+      - file: book/14_rotation_object
   - numbered: true
     caption: Teaching
     chapters:

@@ -15,6 +15,8 @@ Static checks of the HTML (BeautifulSoup; fast):
   * every internal link resolves to an element on the page that holds it; an "Exercise N.M" link
     goes to chapter N; chapters are numbered in the sidebar, each exercise of chapter N is numbered
     "N.M", and every "chapter N, exercise M" in the prose exists;
+  * no source holds a control character (but newline): a TeX command written by a script in a
+    non-raw Python string (``"\\approx"`` is BEL + "pprox") makes MathJax throw on the page;
   * SymPy labels that are LaTeX (``sp.Symbol(r"S^3 + \\theta^2 S")``) print as written: SymPy splits
     ``^``/``_`` of a name without braces into super/subscripts and garbles the label.
 
@@ -533,6 +535,69 @@ def test_sympy_labels_print_as_written():
                 if printed != _unbrace(name):
                     problems.append(f"{doc}: Symbol({name!r}) prints as {printed!r}")
     assert not problems, "\n".join(problems)
+
+
+# A character below U+0020 in a source is never meant: it is a TeX command written in a Python string
+# without r"" (the notebook was edited by a script), whose backslash escape became a control character:
+# \a of \approx is BEL, \b of \beta/\begin BS, \f of \frac FF, \v of \vec/\varphi VT, \t of \theta/\tau/
+# \times/\top TAB. In math, MathJax 3.2.2 (book/_static/mathjax) then throws inside its TeX parser: a
+# character no TeX map knows goes to BaseConfiguration's Other(), which reads getRange(c)[4], and
+# getRange is null below U+0020 (its RANGES start there), so the page shows "Cannot read properties of
+# null (reading '4')" in an mjx-merror (chapter 14's "\sin 5° \approx 0.09" did). Outside math the
+# character is lost silently. Only newline is allowed in sources and in outputs the page typesets
+# (LaTeX, Markdown, HTML); printed text (stream, text/plain) may also hold a tab.
+_CONTROL = re.compile(r"[\x00-\x09\x0b-\x1f\x7f]")
+_CONTROL_IN_TEXT = re.compile(r"[\x00-\x08\x0b-\x1f\x7f]")
+_ESCAPES = {"\a": r"\a (\approx?)", "\b": r"\b (\beta, \begin?)", "\f": r"\f (\frac?)",
+            "\v": r"\v (\vec, \varphi?)", "\t": r"\t (\theta, \tau, \times, \top?)", "\r": r"\r (\rho, \right?)"}
+
+
+def control_characters(path: Path) -> list[str]:
+    """Each control character in the Markdown, code and text outputs of a source, with where it is."""
+    found = []
+
+    def scan(text: str, where: str, pattern: re.Pattern) -> None:
+        for m in pattern.finditer(text):
+            context = text[max(0, m.start() - 25) : m.end() + 25]
+            hint = _ESCAPES.get(m.group(), "")
+            found.append(f"{path.relative_to(ROOT) if path.is_relative_to(ROOT) else path}: {where}: "
+                         f"U+{ord(m.group()):04X} in {context!r}" + (f": a Python escape {hint}" if hint else ""))
+
+    if path.suffix != ".ipynb":
+        scan(path.read_text(encoding="utf8"), "text", _CONTROL)
+        return found
+    nb = nbformat.read(path, as_version=4)
+    for i, cell in enumerate(nb.cells):
+        scan(cell.source, f"cell {i} ({cell.cell_type})", _CONTROL)
+        for output in cell.get("outputs", []):
+            scan(output.get("text", ""), f"cell {i} output", _CONTROL_IN_TEXT)
+            for kind, value in output.get("data", {}).items():
+                if kind.startswith("image/") or not isinstance(value, str):
+                    continue
+                scan(value, f"cell {i} output {kind}", _CONTROL_IN_TEXT if kind == "text/plain" else _CONTROL)
+    return found
+
+
+def test_sources_have_no_control_characters():
+    """No control character (but newline) in any source of the book: MathJax fails on one in math."""
+    docs = toc_documents()
+    assert len(docs) > 10, f"only {len(docs)} documents in _toc.yml"
+    problems = [p for doc in docs for p in control_characters(source_path(doc))]
+    assert not problems, "\n".join(problems)
+
+
+def test_control_character_check_catches_an_escape(tmp_path):
+    """The check finds the BEL that a non-raw "\\approx" leaves, in Markdown and in a LaTeX output."""
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_markdown_cell("only about $\\sin 5° \approx 0.09$ times"),
+                nbformat.v4.new_code_cell("x = 1", outputs=[nbformat.v4.new_output(
+                    "execute_result", data={"text/latex": "$\theta$", "text/plain": "ok\tok"}, execution_count=1)])]
+    path = tmp_path / "nb.ipynb"
+    nbformat.write(nb, path)
+    found = control_characters(path)
+    assert len(found) == 2, found
+    assert "U+0007" in found[0] and r"\approx" in found[0] and "cell 0 (markdown)" in found[0]
+    assert "U+0009" in found[1] and "cell 1 output text/latex" in found[1]  # the tab of text/plain is fine
 
 
 # --------------------------------------------------------------------------------------------------
