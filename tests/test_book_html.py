@@ -15,6 +15,8 @@ Static checks of the HTML (BeautifulSoup; fast):
   * every internal link resolves to an element on the page that holds it; an "Exercise N.M" link
     goes to chapter N; chapters are numbered in the sidebar, each exercise of chapter N is numbered
     "N.M", and every "chapter N, exercise M" in the prose exists;
+  * no ``$`` is left in the prose of a source once MyST has parsed its math: ``$$`` right after a
+    line of prose (no blank line) is read as ``$`` + inline math and a paragraph is typeset as math;
   * no source holds a control character (but newline): a TeX command written by a script in a
     non-raw Python string (``"\\approx"`` is BEL + "pprox") makes MathJax throw on the page;
   * SymPy labels that are LaTeX (``sp.Symbol(r"S^3 + \\theta^2 S")``) print as written: SymPy splits
@@ -598,6 +600,38 @@ def test_control_character_check_catches_an_escape(tmp_path):
     assert len(found) == 2, found
     assert "U+0007" in found[0] and r"\approx" in found[0] and "cell 0 (markdown)" in found[0]
     assert "U+0009" in found[1] and "cell 1 output text/latex" in found[1]  # the tab of text/plain is fine
+
+
+def stray_dollars(markdown: str) -> list[str]:
+    """Prose that holds a ``$`` after the book's parser (MyST's dollarmath) has taken the math out.
+
+    Display math that starts on the line after prose (no blank line before ``$$``) cannot interrupt a
+    paragraph: dollarmath reads it as a lone ``$`` and inline math, pairs the closing ``$$`` with the
+    next ``$``, and a whole paragraph is typeset as math while a ``$`` shows in the text. MathJax
+    reports no error, so the browser checks cannot see it. An unpaired ``$`` is caught the same way."""
+    found = []
+    for token in _md_parser().parse(markdown):
+        for child in token.children or []:
+            if child.type == "text" and "$" in child.content:
+                line = token.map[0] + 1 if token.map else "?"
+                found.append(f"line {line} of the block: a $ left in the text {child.content[:60]!r}")
+    return found
+
+
+def test_display_math_stands_alone():
+    """No ``$`` is left in the prose: each ``$$`` block is its own paragraph, every ``$`` is paired."""
+    problems = []
+    for doc in toc_documents():
+        for i, block in enumerate(markdown_blocks(source_path(doc))):
+            problems += [f"{doc}, Markdown block {i}: {p}" for p in stray_dollars(block)]
+    assert not problems, ("put a blank line before and after each $$ ... $$ block:\n" + "\n".join(problems))
+
+
+def test_stray_dollar_check_catches_display_math_in_a_paragraph():
+    """The check finds ``$$`` that follows prose directly, and accepts it with a blank line around it."""
+    assert stray_dollars("the path is\n$$\nx = 1\n$$\nwith more.")
+    assert stray_dollars("costs $5 and more")
+    assert not stray_dollars("the path is\n\n$$\nx = 1\n$$\n\nwith $y$ more.")
 
 
 # --------------------------------------------------------------------------------------------------
