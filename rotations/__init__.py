@@ -281,15 +281,20 @@ def _euler_in(angles: ArrayLike, seq: str, degrees: bool) -> tuple[object, str]:
     return angles, ext
 
 
-def _euler_out(angles: FloatArray, seq: str, ext: str, degrees: bool) -> FloatArray:
-    if ext != seq:
-        angles = angles[..., ::-1].copy()
+def _euler_out(angles: FloatArray, degrees: bool) -> FloatArray:
     return np.rad2deg(angles) if degrees else angles
 
 
 def _kernel_name(base: str, ext: str) -> str:
     """The generated kernel: euler.py's for the slides' 'xyz' matrix kernels, euler_seq.py's otherwise."""
     return base if ext == "xyz" and base in ("euler_to_matrix", "matrix_to_euler") else f"{base}_{ext}"
+
+
+def _extraction_kernel(base: str, seq: str) -> str:
+    """The kernel extracting the angles of ``seq``: an intrinsic sequence has its own (angles in its
+    order, its third angle zeroed at gimbal lock), not the reversed extrinsic one's."""
+    ext = _euler_seq(seq)
+    return _kernel_name(base, ext) if ext == seq else f"{base}_{seq}"
 
 
 def euler_to_matrix(angles: ArrayLike, seq: str = "xyz", degrees: bool = False) -> FloatArray:
@@ -336,9 +341,12 @@ def matrix_to_euler(R: ArrayLike, seq: str = "xyz", degrees: bool = False, *, at
     Tait–Bryan sequences (three different axes): ``beta`` in ``[-pi/2, pi/2]``; proper Euler
     sequences (first axis = last axis): ``beta`` in ``[0, pi]``; the other two angles in
     ``[-pi, pi]``.  At gimbal lock (``|beta| = pi/2``, resp. ``beta`` in ``{{0, pi}}``) only
-    ``alpha +- gamma`` is determined: the angle of the *last rotation about a fixed axis* is set to
-    0 — the third angle for an extrinsic (lowercase) ``seq``, the first for an intrinsic one.  The
-    angles recompose ``R`` to rounding there and nearby.
+    ``alpha +- gamma`` is determined and the *third* angle is set to 0, for every ``seq`` (scipy's
+    choice: at exact lock our angles are scipy's; away from it, where scipy's are well-defined,
+    they agree too).  Exact lock means the entries that measure ``cos(beta)`` (Tait–Bryan) or
+    ``sin(beta)`` (proper) are exactly 0; scipy also zeroes the third angle within ``1e-7`` of lock
+    (and warns), where its angles recompose ``R`` only to about ``1e-7``: ours recompose ``R`` to
+    rounding there and everywhere.
 
     Parameters
     ----------
@@ -369,8 +377,7 @@ def matrix_to_euler(R: ArrayLike, seq: str = "xyz", degrees: bool = False, *, at
     """
     if type(seq) is str and seq == "xyz" and not degrees:
         return cast(FloatArray, _K["matrix_to_euler"](R, atol=atol))
-    ext = _euler_seq(seq)
-    return _euler_out(_K[_kernel_name("matrix_to_euler", ext)](R, atol=atol), seq, ext, degrees)
+    return _euler_out(_K[_extraction_kernel("matrix_to_euler", seq)](R, atol=atol), degrees)
 
 
 def euler_to_quat(angles: ArrayLike, seq: str = "xyz", degrees: bool = False) -> FloatArray:
@@ -433,8 +440,7 @@ def quat_to_euler(q: ArrayLike, seq: str = "xyz", degrees: bool = False) -> Floa
     >>> np.round(quat_to_euler(euler_to_quat([0.1, 0.2, 0.3], "XZX"), "XZX"), 12)
     array([0.1, 0.2, 0.3])
     """
-    ext = _euler_seq(seq)
-    return _euler_out(_K[f"quat_to_euler_{ext}"](q), seq, ext, degrees)
+    return _euler_out(_K[_extraction_kernel("quat_to_euler", seq)](q), degrees)
 
 
 for _f in (euler_to_matrix, matrix_to_euler, euler_to_quat, quat_to_euler):

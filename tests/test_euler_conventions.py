@@ -253,20 +253,90 @@ def test_default_is_scipy_extrinsic_xyz(rng):
     assert np.array_equal(rot.matrix_to_euler(want), rot.matrix_to_euler(want, "xyz"))
 
 
-@pytest.mark.parametrize("seq", EXTRINSIC)
-def test_gimbal_lock_sets_the_last_extrinsic_angle_to_zero(seq):
-    """At exact lock (the in-plane pair exactly zero; float ``pi/2`` is not an exact lock) the angle
-    of the last extrinsic rotation is 0: the third for lowercase ``seq``, the first for uppercase."""
+def _wrapped(x):
+    """Angles moved into ``[-pi, pi)`` (differences compared modulo 2 pi)."""
+    return (np.asarray(x) + math.pi) % (2 * math.pi) - math.pi
+
+
+def _scipy_angles(R, seq):
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # "Gimbal lock detected": the case under test
+        return Scipy.from_matrix(R).as_euler(seq)
+
+
+def _locked_matrices(seq):
+    """Exactly gimbal-locked rotations of ``seq`` (the in-plane pair exactly zero; float ``pi/2`` is
+    not an exact lock): the middle rotation at each lock, rounded to its exact 0/+-1 entries, times a
+    rotation about the axis of the first extrinsic rotation."""
     for b in middle_locks(seq):
-        for upper in (False, True):
-            s = seq.upper() if upper else seq
-            P = np.round(rot.euler_to_matrix([0.0, b, 0.0], s))  # the middle rotation, exactly
-            axis = s[2] if upper else s[0]  # the one rotation left: the first extrinsic one
-            R = P @ getattr(rot, f"rot_{axis.lower()}")(0.7)
-            for out in (rot.matrix_to_euler(R, s), rot.matrix_to_euler(R[None], s)[0], rot.quat_to_euler(rot.matrix_to_quat(R), s)):
-                assert out[0 if upper else 2] == 0.0, (s, b, out)
-                assert abs(out[1] - b) <= EPS, (s, b, out)
-                assert np.abs(rot.euler_to_matrix(out, s) - R).max() <= LIMIT * EPS
+        P = np.round(rot.euler_to_matrix([0.0, b, 0.0], seq))
+        axis = seq[2] if seq.isupper() else seq[0]
+        for t in (0.7, -2.5, 3.0, 0.0):
+            yield b, P @ getattr(rot, f"rot_{axis.lower()}")(t)
+
+
+def _extractions(R, seq):
+    """Every route: the matrix kernel's batch and single paths, the quaternion kernel's."""
+    q = rot.matrix_to_quat(R)
+    return (rot.matrix_to_euler(R, seq), rot.matrix_to_euler(R[None], seq)[0], rot.quat_to_euler(q, seq), rot.quat_to_euler(q[None], seq)[0])
+
+
+@pytest.mark.parametrize("seq", CONVENTIONS)
+def test_gimbal_lock_zeroes_the_third_angle_as_scipy(seq):
+    """At exact lock only alpha +- gamma is determined: the third angle is 0 for all 24 sequences,
+    scipy's choice, and the first is scipy's (which is then well-defined) — to a few eps."""
+    for b, R in _locked_matrices(seq):
+        theirs = _scipy_angles(R, seq)
+        assert theirs[2] == 0.0
+        for out in _extractions(R, seq):
+            assert out[2] == 0.0, (seq, b, out)
+            assert abs(out[1] - b) <= EPS, (seq, b, out)
+            assert np.abs(_wrapped(out - theirs)).max() <= 8 * EPS, (seq, b, out, theirs)
+            assert np.abs(rot.euler_to_matrix(out, seq) - R).max() <= LIMIT * EPS
+
+
+@pytest.mark.parametrize("seq", CONVENTIONS)
+def test_near_lock_angles_are_scipys_where_scipy_is_well_defined(seq, rng):
+    """Off lock by ``d`` beyond scipy's ``1e-7`` threshold, the angles are scipy's within their
+    conditioning (each of alpha, gamma moves by about eps/d there), and they recompose R to rounding."""
+    lo, hi = middle_locks(seq)
+    for d in (1e-6, 1e-4, 1e-2):
+        for b in (lo + d, hi - d):
+            A = np.column_stack([rng.uniform(-3.1, 3.1, 50), np.full(50, b), rng.uniform(-3.1, 3.1, 50)])
+            R = rot.euler_to_matrix(A, seq)
+            theirs = _scipy_angles(R, seq)
+            q = rot.matrix_to_quat(R)
+            for out in (rot.matrix_to_euler(R, seq), rot.quat_to_euler(q, seq)):
+                assert np.abs(_wrapped(out - theirs)).max() <= 64 * EPS / d, (seq, d, b)
+                assert np.abs(rot.euler_to_matrix(out, seq) - R).max() <= LIMIT * EPS, (seq, d, b)
+
+
+def test_scipy_zeroes_the_third_angle_inside_its_threshold_where_ours_recompose():
+    """Within 1e-7 of lock scipy zeroes the third angle too (its angles no longer recompose R); ours
+    do not zero it there: they are the angles of R."""
+    A = np.array([[0.4, math.pi / 2 - 1e-9, -1.1]])
+    R = rot.euler_to_matrix(A, "ZYX")
+    theirs = _scipy_angles(R, "ZYX")
+    ours = rot.matrix_to_euler(R, "ZYX")
+    assert theirs[0, 2] == 0.0 and np.abs(rot.euler_to_matrix(theirs, "ZYX") - R).max() > 1e-10
+    assert ours[0, 2] != 0.0 and np.abs(rot.euler_to_matrix(ours, "ZYX") - R).max() <= LIMIT * EPS
+
+
+def test_pi_lo_is_the_rounding_of_pi():
+    with mpmath.workdps(50):
+        assert float(euler_seq.PI_LO) == float(mpmath.pi - mpmath.mpf(math.pi))
+
+
+@pytest.mark.parametrize("seq", EXTRINSIC)
+def test_lock_sign_is_proved(seq):
+    """The combination a locked matrix determines: ``alpha + s gamma`` for one sign, not the other."""
+    for lock in euler_seq.lock_angles(seq):
+        s = euler_seq.lock_sign(seq, lock)
+        a, g = euler_seq.alpha, euler_seq.gamma
+        other = euler_seq.extrinsic_matrix(seq, a - s * g, lock, 0) - euler_seq.extrinsic_matrix(seq, a, lock, g)
+        assert not all(euler_seq.trig_is_zero(e) for e in other)
 
 
 FUNCTIONS = (

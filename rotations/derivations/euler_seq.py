@@ -252,9 +252,42 @@ def to_matrix(seq: str) -> Kernel:
     )
 
 
-def from_matrix(seq: str) -> Kernel:
+def lock_sign(seq: str, lock) -> int:
+    """``s`` with ``R(alpha, lock, gamma) == R(alpha + s gamma, lock, 0)``: the one combination
+    ``alpha + s gamma`` a gimbal-locked ``R`` determines (proved; a ValueError if neither sign holds)."""
+    locked = extrinsic_matrix(seq, alpha, lock, gamma)
+    for s in (1, -1):
+        if all(trig_is_zero(e) for e in locked - extrinsic_matrix(seq, alpha + s * gamma, lock, sp.Integer(0))):
+            return s
+    raise ValueError(f"{seq} at beta = {lock} does not depend on alpha +- gamma alone")
+
+
+def intrinsic_name(seq: str) -> str:
+    """The intrinsic (uppercase) spelling of the extrinsic ``seq``: its letters reversed."""
+    return seq[::-1].upper()
+
+
+def _third_angle_zero(seq: str, al, ga, unlocked, positive, outs: tuple[sp.Symbol, sp.Symbol]) -> list:
+    """At exact lock (``unlocked`` false) move the determined combination from ``alpha`` (where the
+    extraction put it, with ``gamma = 0``) to ``gamma``, with ``alpha = 0``: ``gamma = s alpha``, ``s``
+    the :func:`lock_sign` of the lock that ``positive`` selects (``beta = pi/2`` Tait–Bryan, ``0`` proper)."""
+    first, second = lock_angles(seq)
+    pos, neg = (second, first) if second == sp.pi / 2 else (first, second)
+    s_pos, s_neg = lock_sign(seq, pos), lock_sign(seq, neg)
+    zero = sp.Integer(0)
+    if s_pos == s_neg:
+        return [Branch(outs, unlocked, (al, ga), (zero, s_pos * al))]
+    s = sp.Symbol(f"{outs[1].name}_s", real=True)
+    return [Branch((s,), positive, (sp.Integer(s_pos),), (sp.Integer(s_neg),)), Branch(outs, unlocked, (al, ga), (zero, s * al))]
+
+
+def from_matrix(seq: str, intrinsic: bool = False) -> Kernel:
     """``beta`` from ``h`` and the column-``i`` entry along ``k``; ``gamma`` from the in-plane pair
-    (``gamma = 0`` where ``h == 0``); ``alpha`` from row ``j`` of ``R_k(gamma)^T R``."""
+    (``gamma = 0`` where ``h == 0``); ``alpha`` from row ``j`` of ``R_k(gamma)^T R``.
+
+    ``intrinsic``: the kernel of the intrinsic sequence :func:`intrinsic_name` ``(seq)`` (the same
+    rotation), angles in the intrinsic order, and at exact lock its *third* angle (``alpha`` of
+    ``seq``) is 0 — scipy's ``as_euler`` sets the third angle to zero for all 24 sequences."""
     i, j, k = axes(seq)
     e = extraction(seq)
     h, sg, cg = sp.symbols("h s_g c_g")
@@ -266,16 +299,25 @@ def from_matrix(seq: str) -> Kernel:
         b, rng = sp.atan2(h, along), "[0, pi]"
     else:
         b, rng = sp.atan2(along, h), "[-pi/2, pi/2]"
+    steps = [
+        Let(h, sp.sqrt(u**2 + v**2)),
+        # h == 0 only at exact gimbal lock: choose gamma = 0 there.
+        Branch((cg, sg), sp.Gt(h, 0), (e["sc"] * u / h, e["ss"] * v / h), (sp.Integer(1), sp.Integer(0)), guard_then=((h, sp.Integer(1)),)),
+    ]
+    angles = (sp.atan2(e["sa"] * row[e["ma"]], row[j]), b, sp.atan2(sg, cg))
+    what = f"extrinsic {seq!r}, beta in {rng}, gamma = 0"
+    if intrinsic:
+        a0, g0, a1, g1 = sp.symbols("a_0 g_0 a_1 g_1", real=True)
+        steps += [Let(a0, angles[0]), Let(g0, angles[2])]
+        steps += _third_angle_zero(seq, a0, g0, sp.Gt(h, 0), sp.Gt(along, 0), (a1, g1))
+        angles = (g1, b, a1)  # the intrinsic order
+        what = f"intrinsic {intrinsic_name(seq)!r} (its order), beta in {rng}, the third angle = 0"
     return Kernel(
-        name=f"matrix_to_euler_{seq}",
-        summary=f"(alpha, beta, gamma) of extrinsic {seq!r}, beta in {rng}, gamma = 0 at gimbal lock.",
+        name=f"matrix_to_euler_{intrinsic_name(seq) if intrinsic else seq}",
+        summary=f"Euler angles of {what} at gimbal lock.",
         inputs=(Input("R", (3, 3), R_SYMBOLS, (Finite(), IsRotation())),),
-        steps=(
-            Let(h, sp.sqrt(u**2 + v**2)),
-            # h == 0 only at exact gimbal lock: choose gamma = 0 there.
-            Branch((cg, sg), sp.Gt(h, 0), (e["sc"] * u / h, e["ss"] * v / h), (sp.Integer(1), sp.Integer(0)), guard_then=((h, sp.Integer(1)),)),
-        ),
-        outputs=(("angles", (3,), (sp.atan2(e["sa"] * row[e["ma"]], row[j]), b, sp.atan2(sg, cg))),),
+        steps=tuple(steps),
+        outputs=(("angles", (3,), angles),),
     )
 
 
@@ -291,53 +333,113 @@ def to_quat(seq: str) -> Kernel:
     )
 
 
-def _wrap_steps(x: sp.Symbol, out: sp.Symbol) -> tuple[Branch, Branch]:
-    """``out`` = ``x`` in ``[-2 pi, 2 pi]`` moved into ``[-pi, pi]`` (Sterbenz: the subtraction of 2 pi is exact)."""
-    mid = sp.Symbol(f"{out.name}_w", real=True)
-    return (
-        Branch((mid,), sp.Gt(x, sp.pi), (x - 2 * sp.pi,), (x,)),
-        Branch((out,), sp.Lt(mid, -sp.pi), (mid + 2 * sp.pi,), (mid,)),
-    )
+#: ``pi = math.pi + PI_LO`` to about 107 bits (``PI_LO``: the double nearest ``pi - math.pi``, checked
+#: with mpmath in the tests).  An angle ``pi - t`` computed as ``(PI_LO - t) + math.pi`` rounds once,
+#: at the end, instead of adding the rounding of ``pi`` to it.
+PI_LO = sp.Float("1.2246467991473532e-16", 17)
 
 
-def from_quat(seq: str) -> Kernel:
-    """Bernardes & Viollet: ``t+ = atan2(b, a)``, ``t- = atan2(-d, c)``, ``alpha = t+ + t-``,
-    ``gamma = t+ - t-``; at exact lock (``|(c, d)| == 0`` or ``|(a, b)| == 0``) ``gamma = 0``."""
+def _offset(t: sp.Symbol, offsets: list[tuple[sp.Basic, tuple, tuple]], out: sp.Symbol) -> list:
+    """``out = (L + S t) + H``: ``(H, L, S)`` chosen by the Branches ``offsets`` (``(cond, then,
+    else)``, each applied to the previous choice), ``H + L`` a double pair; two Lets, in this order
+    of additions."""
+    n = out.name
+    hls = sp.symbols(f"{n}_H {n}_L {n}_S", real=True)
+    steps: list = []
+    for m, (cond, then, otherwise) in enumerate(offsets):
+        prev = sp.symbols(f"{n}_H{m} {n}_L{m} {n}_S{m}", real=True)
+        targets = hls if m == len(offsets) - 1 else prev
+        if m:
+            then, otherwise = (then(*last) if callable(then) else then), (otherwise(*last) if callable(otherwise) else otherwise)
+        steps.append(Branch(targets, cond, then, otherwise))
+        last = targets
+    H, L, S = hls
+    v = sp.Symbol(f"{n}_v", real=True)
+    return [*steps, Let(v, L + S * t), Let(out, v + H)]
+
+
+def atan2_steps(y: sp.Symbol, x: sp.Symbol, out: sp.Symbol) -> list:
+    """``out = atan2(y, x)`` from one ``atan`` on ``[0, 1]`` (glibc's ``atan`` costs about 0.6 of its
+    ``atan2``, and the arithmetic around it vectorises): ``t = atan(min/max)`` of ``(|x|, |y|)``,
+    then by octant ``t``, ``pi/2 - t``, ``pi/2 + t`` or ``pi - t`` with the offset rounded once
+    (:data:`PI_LO`), and the sign of ``y`` (so ``atan2(+-0, x < 0) = +-pi`` as in C).  The quotient
+    rounds once and ``atan``'s slope is <= 1: within about 1.5 eps of the exact angle."""
+    n = out.name
+    lo, hi, r, t, th = sp.symbols(f"{n}_lo {n}_hi {n}_r {n}_t {n}_th", real=True)
+    steep = sp.Gt(sp.Abs(y), sp.Abs(x))
+    reflect = lambda H, L, S: (sp.pi - H, PI_LO - L, -S)  # noqa: E731 - x < 0: pi minus the angle (pi - pi/2 is exact)
+    return [
+        Branch((lo, hi), steep, (sp.Abs(x), sp.Abs(y)), (sp.Abs(y), sp.Abs(x))),
+        Branch((r,), sp.Gt(hi, 0), (lo / hi,), (sp.Integer(0),), guard_then=((hi, sp.Integer(1)),)),
+        Let(t, sp.atan(r)),
+        *_offset(t, [(steep, (sp.pi / 2, PI_LO / 2, sp.Integer(-1)), (sp.Integer(0), sp.Integer(0), sp.Integer(1))), (sp.Lt(x, 0), reflect, lambda *hls: hls)], th),
+        Let(out, CopySign1(y) * th),
+    ]
+
+
+def from_quat(seq: str, intrinsic: bool = False) -> Kernel:
+    """Bernardes & Viollet with ``t+ = arg(a + i b)``, ``t- = arg(c - i d)``, and the sums read as
+    arguments of products: ``alpha = t+ + t- = arg((a + i b)(c - i d))``, ``gamma' = t+ - t- =
+    arg((a + i b)(c + i d))`` — one ``atan2`` each, already in ``[-pi, pi]``, and the product's
+    rounding is relative to its modulus, so the angle loses no more than the two factors'.
+    ``beta' = 2 atan2(|(c, d)|, |(a, b)|)`` from one ``atan`` of ``sqrt(min/max)`` of the squared
+    moduli.  At exact lock (``|(c, d)| == 0``: only ``t+``; ``|(a, b)| == 0``: only ``t-``) the
+    product of the known factor with itself gives ``alpha`` (``gamma = 0``), or for ``intrinsic``
+    (the kernel of :func:`intrinsic_name` ``(seq)``, angles in its order) ``gamma`` with ``alpha =
+    0`` — the third intrinsic angle, scipy's choice."""
     i, j, k = axes(seq)
     a, b, c, d = sp.symbols("a b c d", real=True)
-    nab, ncd, tp, tm, al, ga, al2, ga2, aw, gw = sp.symbols("n_ab n_cd t_p t_m al ga al2 ga2 aw gw", real=True)
-    abcd = bv_abcd(seq)
+    sab, scd, lo, hi, rb, tb, hb, bq = sp.symbols("s_ab s_cd lo_b hi_b r_b t_b half_b beta", real=True)
+    xa, ya, xg, yg, xa1, ya1, xg1, yg1, al, ga = sp.symbols("x_a y_a x_g y_g x_a1 y_a1 x_g1 y_g1 al ga", real=True)
     proper = i == k
+    one, zero = sp.Integer(1), sp.Integer(0)
+
+    def locked(u, v, sign):
+        """At lock ``alpha + sign gamma' = 2 arg(u + i v)``: ``(u + i v)^2`` (conjugated for ``gamma'`` when
+        ``sign < 0``) on the determined angle's side, ``(1, 0)`` (angle 0) on the zeroed one's."""
+        if not intrinsic:
+            return (u**2 - v**2, 2 * u * v, one, zero)
+        return (one, zero, u**2 - v**2, 2 * sign * u * v)
+
+    # beta/2 = t or pi/2 - t (proper), minus pi/4 (Tait-Bryan: beta = beta' - pi/2), offsets folded into
+    # the pair; rounded at half the scale of beta, then doubled exactly
+    near, far = ((zero, zero, one), (sp.pi / 2, PI_LO / 2, -one)) if proper else ((-sp.pi / 4, -PI_LO / 4, one), (sp.pi / 4, PI_LO / 4, -one))
     steps = [
-        *(Let(x, e) for x, e in zip((a, b, c, d), abcd)),
-        Let(nab, sp.sqrt(a**2 + b**2)),
-        Let(ncd, sp.sqrt(c**2 + d**2)),
-        Let(tp, sp.atan2(b, a)),
-        Let(tm, sp.atan2(-d, c)),
-        # only alpha +- gamma is determined at lock: gamma = 0 and alpha = 2 t+ (beta = 0) or 2 t- (beta = pi)
-        Branch((al, ga), sp.Gt(ncd, 0), (tp + tm, tp - tm), (2 * tp, sp.Integer(0))),
-        Branch((al2, ga2), sp.Gt(nab, 0), (al, ga), (2 * tm, sp.Integer(0))),
-        *_wrap_steps(al2, aw),
-        *_wrap_steps(ga2, gw),
+        *(Let(x, e) for x, e in zip((a, b, c, d), bv_abcd(seq))),
+        Let(sab, a**2 + b**2),
+        Let(scd, c**2 + d**2),
+        Branch((lo, hi), sp.Gt(scd, sab), (sab, scd), (scd, sab)),
+        # hi > 0: q != 0 is checked, and sab + scd is |q|^2 (proper) or 2 |q|^2
+        Let(rb, sp.sqrt(lo / hi)),
+        Let(tb, sp.atan(rb)),
+        *_offset(tb, [(sp.Gt(scd, sab), far, near)], hb),
+        Let(bq, 2 * hb),
+        Branch((xa, ya, xg, yg), sp.Gt(scd, 0), (a * c + b * d, b * c - a * d, a * c - b * d, b * c + a * d), locked(a, b, 1)),
+        Branch((xa1, ya1, xg1, yg1), sp.Gt(sab, 0), (xa, ya, xg, yg), locked(c, -d, -1)),
+        *atan2_steps(ya1, xa1, al),
+        *atan2_steps(yg1, xg1, ga),
     ]
-    b2 = 2 * sp.atan2(ncd, nab)
+    gam = ga if proper else parity(i, j, k) * ga
+    angles = (gam, bq, al) if intrinsic else (al, bq, gam)
+    what = f"intrinsic {intrinsic_name(seq)!r} (its order)" if intrinsic else f"extrinsic {seq!r}"
     return Kernel(
-        name=f"quat_to_euler_{seq}",
-        summary=f"(alpha, beta, gamma) of extrinsic {seq!r} straight from q (Bernardes & Viollet 2022), gamma = 0 at gimbal lock.",
+        name=f"quat_to_euler_{intrinsic_name(seq) if intrinsic else seq}",
+        summary=f"Euler angles of {what} straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.",
         inputs=(Input("q", (4,), Q, (Rescaled(), Finite(), NonZero())),),
         steps=tuple(steps),
-        outputs=(("angles", (3,), (aw, b2 if proper else b2 - sp.pi / 2, gw if proper else parity(i, j, k) * gw)),),
+        outputs=(("angles", (3,), angles),),
     )
 
 
-def _family(build, seq: str):
-    """The factory of ``build(seq)``, bound in this module as ``{build}_{seq}_kernel`` so that the
-    dotted name in the generated docstring resolves."""
+def _family(build, seq: str, intrinsic: bool = False):
+    """The factory of ``build(seq[, intrinsic])``, bound in this module as ``{build}_{name}_kernel``
+    (``name`` the sequence in scipy's spelling) so that the dotted name in the generated docstring resolves."""
 
     def factory() -> Kernel:
-        return build(seq)
+        return build(seq, True) if intrinsic else build(seq)
 
-    factory.__name__ = factory.__qualname__ = f"{build.__name__}_{seq}_kernel"
+    name = intrinsic_name(seq) if intrinsic else seq
+    factory.__name__ = factory.__qualname__ = f"{build.__name__}_{name}_kernel"
     globals()[factory.__name__] = built = kernel_factory(factory)
     return built
 
@@ -346,5 +448,9 @@ def _family(build, seq: str):
 MATRIX_KERNELS = {seq: (_family(to_matrix, seq), _family(from_matrix, seq)) for seq in SEQUENCES if seq != "xyz"}
 MATRIX_KERNELS["xyz"] = (to_matrix_kernel, from_matrix_kernel)
 QUAT_KERNELS = {seq: (_family(to_quat, seq), _family(from_quat, seq)) for seq in SEQUENCES}
+#: Extraction for the intrinsic sequences (forward, they reuse the reversed extrinsic kernels):
+#: intrinsic spelling -> (from matrix, from quaternion), angles in the intrinsic order.
+INTRINSIC_KERNELS = {intrinsic_name(seq): (_family(from_matrix, seq, True), _family(from_quat, seq, True)) for seq in SEQUENCES}
 
 KERNELS = tuple(f for seq in SEQUENCES for f in ((*MATRIX_KERNELS[seq], *QUAT_KERNELS[seq]) if seq != "xyz" else QUAT_KERNELS[seq]))
+KERNELS += tuple(f for pair in INTRINSIC_KERNELS.values() for f in pair)

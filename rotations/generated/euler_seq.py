@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler_seq.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: a6e0a06647d6119d1cbc15511e970d0d5b961846cb575f95708a8d0160e83a6d
-"""Generated kernels: euler_to_matrix_xyx, matrix_to_euler_xyx, euler_to_quat_xyx, quat_to_euler_xyx, euler_to_quat_xyz, quat_to_euler_xyz, euler_to_matrix_xzx, matrix_to_euler_xzx, euler_to_quat_xzx, quat_to_euler_xzx, euler_to_matrix_xzy, matrix_to_euler_xzy, euler_to_quat_xzy, quat_to_euler_xzy, euler_to_matrix_yxy, matrix_to_euler_yxy, euler_to_quat_yxy, quat_to_euler_yxy, euler_to_matrix_yxz, matrix_to_euler_yxz, euler_to_quat_yxz, quat_to_euler_yxz, euler_to_matrix_yzx, matrix_to_euler_yzx, euler_to_quat_yzx, quat_to_euler_yzx, euler_to_matrix_yzy, matrix_to_euler_yzy, euler_to_quat_yzy, quat_to_euler_yzy, euler_to_matrix_zxy, matrix_to_euler_zxy, euler_to_quat_zxy, quat_to_euler_zxy, euler_to_matrix_zxz, matrix_to_euler_zxz, euler_to_quat_zxz, quat_to_euler_zxz, euler_to_matrix_zyx, matrix_to_euler_zyx, euler_to_quat_zyx, quat_to_euler_zyx, euler_to_matrix_zyz, matrix_to_euler_zyz, euler_to_quat_zyz, quat_to_euler_zyz."""
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 4d956863c95068bb30b977210947b1747a36c224b0b8ec5f7264b7b53d8c1942
+"""Generated kernels: euler_to_matrix_xyx, matrix_to_euler_xyx, euler_to_quat_xyx, quat_to_euler_xyx, euler_to_quat_xyz, quat_to_euler_xyz, euler_to_matrix_xzx, matrix_to_euler_xzx, euler_to_quat_xzx, quat_to_euler_xzx, euler_to_matrix_xzy, matrix_to_euler_xzy, euler_to_quat_xzy, quat_to_euler_xzy, euler_to_matrix_yxy, matrix_to_euler_yxy, euler_to_quat_yxy, quat_to_euler_yxy, euler_to_matrix_yxz, matrix_to_euler_yxz, euler_to_quat_yxz, quat_to_euler_yxz, euler_to_matrix_yzx, matrix_to_euler_yzx, euler_to_quat_yzx, quat_to_euler_yzx, euler_to_matrix_yzy, matrix_to_euler_yzy, euler_to_quat_yzy, quat_to_euler_yzy, euler_to_matrix_zxy, matrix_to_euler_zxy, euler_to_quat_zxy, quat_to_euler_zxy, euler_to_matrix_zxz, matrix_to_euler_zxz, euler_to_quat_zxz, quat_to_euler_zxz, euler_to_matrix_zyx, matrix_to_euler_zyx, euler_to_quat_zyx, quat_to_euler_zyx, euler_to_matrix_zyz, matrix_to_euler_zyz, euler_to_quat_zyz, quat_to_euler_zyz, matrix_to_euler_XYX, quat_to_euler_XYX, matrix_to_euler_ZYX, quat_to_euler_ZYX, matrix_to_euler_XZX, quat_to_euler_XZX, matrix_to_euler_YZX, quat_to_euler_YZX, matrix_to_euler_YXY, quat_to_euler_YXY, matrix_to_euler_ZXY, quat_to_euler_ZXY, matrix_to_euler_XZY, quat_to_euler_XZY, matrix_to_euler_YZY, quat_to_euler_YZY, matrix_to_euler_YXZ, quat_to_euler_YXZ, matrix_to_euler_ZXZ, quat_to_euler_ZXZ, matrix_to_euler_XYZ, quat_to_euler_XYZ, matrix_to_euler_ZYZ, quat_to_euler_ZYZ."""
 import math
 
 import numpy as np
@@ -92,7 +92,7 @@ def euler_to_matrix_xyx_scalar(alpha, beta, gamma):
 
 @jit
 def matrix_to_euler_xyx(R, angles):
-    """(alpha, beta, gamma) of extrinsic 'xyx', beta in [0, pi], gamma = 0 at gimbal lock.
+    """Euler angles of extrinsic 'xyx', beta in [0, pi], gamma = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
     Derived in ``rotations.derivations.euler_seq.from_matrix_xyx_kernel``.
@@ -156,7 +156,7 @@ def matrix_to_euler_xyx(R, angles):
 
 
 def matrix_to_euler_xyx_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
-    """(alpha, beta, gamma) of extrinsic 'xyx', beta in [0, pi], gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    """Euler angles of extrinsic 'xyx', beta in [0, pi], gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
     h = math.sqrt(r10*r10 + r20*r20)
     if (h > 0):
         c_g = -r20/h
@@ -291,7 +291,7 @@ def euler_to_quat_xyx_scalar(alpha, beta, gamma):
 
 @jit
 def quat_to_euler_xyx(q, angles):
-    """(alpha, beta, gamma) of extrinsic 'xyx' straight from q (Bernardes & Viollet 2022), gamma = 0 at gimbal lock.
+    """Euler angles of extrinsic 'xyx' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
     Derived in ``rotations.derivations.euler_seq.from_quat_xyx_kernel``.
@@ -299,15 +299,18 @@ def quat_to_euler_xyx(q, angles):
     rows = q.shape[0]
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
-    a_b = np.empty(BLOCK)
-    b_b = np.empty(BLOCK)
-    c_b = np.empty(BLOCK)
-    d_b = np.empty(BLOCK)
-    n_ab_b = np.empty(BLOCK)
-    n_cd_b = np.empty(BLOCK)
-    t_p_b = np.empty(BLOCK)
-    t_m_b = np.empty(BLOCK)
-    _f3_b = np.empty(BLOCK)
+    s_ab_b = np.empty(BLOCK)
+    s_cd_b = np.empty(BLOCK)
+    r_b_b = np.empty(BLOCK)
+    t_b_b = np.empty(BLOCK)
+    x_a1_b = np.empty(BLOCK)
+    y_a1_b = np.empty(BLOCK)
+    x_g1_b = np.empty(BLOCK)
+    y_g1_b = np.empty(BLOCK)
+    al_r_b = np.empty(BLOCK)
+    al_t_b = np.empty(BLOCK)
+    ga_r_b = np.empty(BLOCK)
+    ga_t_b = np.empty(BLOCK)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -320,69 +323,163 @@ def quat_to_euler_xyx(q, angles):
             qy = q_b[2, j]
             qz = q_b[3, j]
             a = qw
-            a_b[j] = a
             b = qx
-            b_b[j] = b
             c = qy
-            c_b[j] = c
             d = qz
-            d_b[j] = d
-            n_ab = math.sqrt(a*a + b*b)
-            n_ab_b[j] = n_ab
-            n_cd = math.sqrt(c*c + d*d)
-            n_cd_b[j] = n_cd
+            s_ab = a*a + b*b
+            s_ab_b[j] = s_ab
+            s_cd = c*c + d*d
+            s_cd_b[j] = s_cd
+            _c1 = (s_cd > s_ab)
+            lo_b_then = s_ab
+            hi_b_then = s_cd
+            lo_b_else = s_cd
+            hi_b_else = s_ab
+            lo_b = lo_b_then if _c1 else lo_b_else
+            hi_b = hi_b_then if _c1 else hi_b_else
+            r_b = math.sqrt(lo_b/hi_b)
+            r_b_b[j] = r_b
+            _c3 = (s_cd > 0)
+            _1 = a*c
+            _2 = b*d
+            _3 = a*d
+            x_a_then = _1 + _2
+            y_a_then = -_3 + b*c
+            x_g_then = _1 - _2
+            y_g_then = _3 + b*c
+            x_a_else = a*a - b*b
+            y_a_else = 2*a*b
+            x_g_else = 1
+            y_g_else = 0
+            x_a = x_a_then if _c3 else x_a_else
+            y_a = y_a_then if _c3 else y_a_else
+            x_g = x_g_then if _c3 else x_g_else
+            y_g = y_g_then if _c3 else y_g_else
+            _c4 = (s_ab > 0)
+            x_a1_then = x_a
+            y_a1_then = y_a
+            x_g1_then = x_g
+            y_g1_then = y_g
+            x_a1_else = c*c - d*d
+            y_a1_else = -2*c*d
+            x_g1_else = 1
+            y_g1_else = 0
+            x_a1 = x_a1_then if _c4 else x_a1_else
+            x_a1_b[j] = x_a1
+            y_a1 = y_a1_then if _c4 else y_a1_else
+            y_a1_b[j] = y_a1
+            x_g1 = x_g1_then if _c4 else x_g1_else
+            x_g1_b[j] = x_g1
+            y_g1 = y_g1_then if _c4 else y_g1_else
+            y_g1_b[j] = y_g1
+            _c5 = (abs(y_a1) > abs(x_a1))
+            al_lo_then = abs(x_a1)
+            al_hi_then = abs(y_a1)
+            al_lo_else = abs(y_a1)
+            al_hi_else = abs(x_a1)
+            al_lo = al_lo_then if _c5 else al_lo_else
+            al_hi = al_hi_then if _c5 else al_hi_else
+            _c6 = (al_hi > 0)
+            al_hi_t = al_hi if _c6 else 1
+            al_r_then = al_lo/al_hi_t
+            al_r_else = 0
+            al_r = al_r_then if _c6 else al_r_else
+            al_r_b[j] = al_r
+            _c9 = (abs(y_g1) > abs(x_g1))
+            ga_lo_then = abs(x_g1)
+            ga_hi_then = abs(y_g1)
+            ga_lo_else = abs(y_g1)
+            ga_hi_else = abs(x_g1)
+            ga_lo = ga_lo_then if _c9 else ga_lo_else
+            ga_hi = ga_hi_then if _c9 else ga_hi_else
+            _c10 = (ga_hi > 0)
+            ga_hi_t = ga_hi if _c10 else 1
+            ga_r_then = ga_lo/ga_hi_t
+            ga_r_else = 0
+            ga_r = ga_r_then if _c10 else ga_r_else
+            ga_r_b[j] = ga_r
         for j in range(block):
-            a = a_b[j]
-            b = b_b[j]
-            c = c_b[j]
-            d = d_b[j]
-            n_ab = n_ab_b[j]
-            n_cd = n_cd_b[j]
-            t_p = math.atan2(b, a)
-            t_p_b[j] = t_p
-            t_m = math.atan2(-d, c)
-            t_m_b[j] = t_m
-            _f3 = math.atan2(n_cd, n_ab)
-            _f3_b[j] = _f3
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            t_b = math.atan(r_b)
+            t_b_b[j] = t_b
+            al_t = math.atan(al_r)
+            al_t_b[j] = al_t
+            ga_t = math.atan(ga_r)
+            ga_t_b[j] = ga_t
         for j in range(block):
-            n_ab = n_ab_b[j]
-            n_cd = n_cd_b[j]
-            t_p = t_p_b[j]
-            t_m = t_m_b[j]
-            _f3 = _f3_b[j]
-            _c1 = (n_cd > 0)
-            al_then = t_m + t_p
-            ga_then = -t_m + t_p
-            al_else = 2*t_p
-            ga_else = 0
-            al = al_then if _c1 else al_else
-            ga = ga_then if _c1 else ga_else
-            _c2 = (n_ab > 0)
-            al2_then = al
-            ga2_then = ga
-            al2_else = 2*t_m
-            ga2_else = 0
-            al2 = al2_then if _c2 else al2_else
-            ga2 = ga2_then if _c2 else ga2_else
-            _c3 = (al2 > math.pi)
-            aw_w_then = al2 - 2*math.pi
-            aw_w_else = al2
-            aw_w = aw_w_then if _c3 else aw_w_else
-            _c4 = (aw_w < -math.pi)
-            aw_then = aw_w + 2*math.pi
-            aw_else = aw_w
-            aw = aw_then if _c4 else aw_else
-            _c5 = (ga2 > math.pi)
-            gw_w_then = ga2 - 2*math.pi
-            gw_w_else = ga2
-            gw_w = gw_w_then if _c5 else gw_w_else
-            _c6 = (gw_w < -math.pi)
-            gw_then = gw_w + 2*math.pi
-            gw_else = gw_w
-            gw = gw_then if _c6 else gw_else
-            angles_b[0, j] = aw
-            angles_b[1, j] = 2 * _f3
-            angles_b[2, j] = gw
+            s_ab = s_ab_b[j]
+            s_cd = s_cd_b[j]
+            t_b = t_b_b[j]
+            x_a1 = x_a1_b[j]
+            y_a1 = y_a1_b[j]
+            x_g1 = x_g1_b[j]
+            y_g1 = y_g1_b[j]
+            al_t = al_t_b[j]
+            ga_t = ga_t_b[j]
+            _c2 = (s_cd > s_ab)
+            half_b_H_then = (1/2)*math.pi
+            half_b_L_then = 6.1232339957367660e-17
+            half_b_S_then = -1
+            half_b_H_else = 0
+            half_b_L_else = 0
+            half_b_S_else = 1
+            half_b_H = half_b_H_then if _c2 else half_b_H_else
+            half_b_L = half_b_L_then if _c2 else half_b_L_else
+            half_b_S = half_b_S_then if _c2 else half_b_S_else
+            half_b_v = half_b_L + half_b_S*t_b
+            half_b = half_b_H + half_b_v
+            beta = 2*half_b
+            _c7 = (abs(y_a1) > abs(x_a1))
+            al_th_H0_then = (1/2)*math.pi
+            al_th_L0_then = 6.1232339957367660e-17
+            al_th_S0_then = -1
+            al_th_H0_else = 0
+            al_th_L0_else = 0
+            al_th_S0_else = 1
+            al_th_H0 = al_th_H0_then if _c7 else al_th_H0_else
+            al_th_L0 = al_th_L0_then if _c7 else al_th_L0_else
+            al_th_S0 = al_th_S0_then if _c7 else al_th_S0_else
+            _c8 = (x_a1 < 0)
+            al_th_H_then = math.pi - al_th_H0
+            al_th_L_then = 1.2246467991473532e-16 - al_th_L0
+            al_th_S_then = -al_th_S0
+            al_th_H_else = al_th_H0
+            al_th_L_else = al_th_L0
+            al_th_S_else = al_th_S0
+            al_th_H = al_th_H_then if _c8 else al_th_H_else
+            al_th_L = al_th_L_then if _c8 else al_th_L_else
+            al_th_S = al_th_S_then if _c8 else al_th_S_else
+            al_th_v = al_t*al_th_S + al_th_L
+            al_th = al_th_H + al_th_v
+            al = al_th*math.copysign(1.0, y_a1)
+            _c11 = (abs(y_g1) > abs(x_g1))
+            ga_th_H0_then = (1/2)*math.pi
+            ga_th_L0_then = 6.1232339957367660e-17
+            ga_th_S0_then = -1
+            ga_th_H0_else = 0
+            ga_th_L0_else = 0
+            ga_th_S0_else = 1
+            ga_th_H0 = ga_th_H0_then if _c11 else ga_th_H0_else
+            ga_th_L0 = ga_th_L0_then if _c11 else ga_th_L0_else
+            ga_th_S0 = ga_th_S0_then if _c11 else ga_th_S0_else
+            _c12 = (x_g1 < 0)
+            ga_th_H_then = math.pi - ga_th_H0
+            ga_th_L_then = 1.2246467991473532e-16 - ga_th_L0
+            ga_th_S_then = -ga_th_S0
+            ga_th_H_else = ga_th_H0
+            ga_th_L_else = ga_th_L0
+            ga_th_S_else = ga_th_S0
+            ga_th_H = ga_th_H_then if _c12 else ga_th_H_else
+            ga_th_L = ga_th_L_then if _c12 else ga_th_L_else
+            ga_th_S = ga_th_S_then if _c12 else ga_th_S_else
+            ga_th_v = ga_t*ga_th_S + ga_th_L
+            ga_th = ga_th_H + ga_th_v
+            ga = ga_th*math.copysign(1.0, y_g1)
+            angles_b[0, j] = al
+            angles_b[1, j] = beta
+            angles_b[2, j] = ga
         for j in range(block):
             i = lo + j
             for col in range(3):
@@ -390,44 +487,116 @@ def quat_to_euler_xyx(q, angles):
 
 
 def quat_to_euler_xyx_scalar(qw, qx, qy, qz):
-    """(alpha, beta, gamma) of extrinsic 'xyx' straight from q (Bernardes & Viollet 2022), gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    """Euler angles of extrinsic 'xyx' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
     a = qw
     b = qx
     c = qy
     d = qz
-    n_ab = math.sqrt(a*a + b*b)
-    n_cd = math.sqrt(c*c + d*d)
-    t_p = math.atan2(b, a)
-    t_m = math.atan2(-d, c)
-    if (n_cd > 0):
-        al = t_m + t_p
-        ga = -t_m + t_p
+    s_ab = a*a + b*b
+    s_cd = c*c + d*d
+    if (s_cd > s_ab):
+        lo_b = s_ab
+        hi_b = s_cd
     else:
-        al = 2*t_p
-        ga = 0
-    if (n_ab > 0):
-        al2 = al
-        ga2 = ga
+        lo_b = s_cd
+        hi_b = s_ab
+    r_b = math.sqrt(lo_b/hi_b)
+    t_b = math.atan(r_b)
+    if (s_cd > s_ab):
+        half_b_H = (1/2)*math.pi
+        half_b_L = 6.1232339957367660e-17
+        half_b_S = -1
     else:
-        al2 = 2*t_m
-        ga2 = 0
-    if (al2 > math.pi):
-        aw_w = al2 - 2*math.pi
+        half_b_H = 0
+        half_b_L = 0
+        half_b_S = 1
+    half_b_v = half_b_L + half_b_S*t_b
+    half_b = half_b_H + half_b_v
+    beta = 2*half_b
+    if (s_cd > 0):
+        _1 = a*c
+        _2 = b*d
+        _3 = a*d
+        x_a = _1 + _2
+        y_a = -_3 + b*c
+        x_g = _1 - _2
+        y_g = _3 + b*c
     else:
-        aw_w = al2
-    if (aw_w < -math.pi):
-        aw = aw_w + 2*math.pi
+        x_a = a*a - b*b
+        y_a = 2*a*b
+        x_g = 1
+        y_g = 0
+    if (s_ab > 0):
+        x_a1 = x_a
+        y_a1 = y_a
+        x_g1 = x_g
+        y_g1 = y_g
     else:
-        aw = aw_w
-    if (ga2 > math.pi):
-        gw_w = ga2 - 2*math.pi
+        x_a1 = c*c - d*d
+        y_a1 = -2*c*d
+        x_g1 = 1
+        y_g1 = 0
+    if (abs(y_a1) > abs(x_a1)):
+        al_lo = abs(x_a1)
+        al_hi = abs(y_a1)
     else:
-        gw_w = ga2
-    if (gw_w < -math.pi):
-        gw = gw_w + 2*math.pi
+        al_lo = abs(y_a1)
+        al_hi = abs(x_a1)
+    if (al_hi > 0):
+        al_r = al_lo/al_hi
     else:
-        gw = gw_w
-    return (aw, 2*math.atan2(n_cd, n_ab), gw),
+        al_r = 0
+    al_t = math.atan(al_r)
+    if (abs(y_a1) > abs(x_a1)):
+        al_th_H0 = (1/2)*math.pi
+        al_th_L0 = 6.1232339957367660e-17
+        al_th_S0 = -1
+    else:
+        al_th_H0 = 0
+        al_th_L0 = 0
+        al_th_S0 = 1
+    if (x_a1 < 0):
+        al_th_H = math.pi - al_th_H0
+        al_th_L = 1.2246467991473532e-16 - al_th_L0
+        al_th_S = -al_th_S0
+    else:
+        al_th_H = al_th_H0
+        al_th_L = al_th_L0
+        al_th_S = al_th_S0
+    al_th_v = al_t*al_th_S + al_th_L
+    al_th = al_th_H + al_th_v
+    al = al_th*math.copysign(1.0, y_a1)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_lo = abs(x_g1)
+        ga_hi = abs(y_g1)
+    else:
+        ga_lo = abs(y_g1)
+        ga_hi = abs(x_g1)
+    if (ga_hi > 0):
+        ga_r = ga_lo/ga_hi
+    else:
+        ga_r = 0
+    ga_t = math.atan(ga_r)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_th_H0 = (1/2)*math.pi
+        ga_th_L0 = 6.1232339957367660e-17
+        ga_th_S0 = -1
+    else:
+        ga_th_H0 = 0
+        ga_th_L0 = 0
+        ga_th_S0 = 1
+    if (x_g1 < 0):
+        ga_th_H = math.pi - ga_th_H0
+        ga_th_L = 1.2246467991473532e-16 - ga_th_L0
+        ga_th_S = -ga_th_S0
+    else:
+        ga_th_H = ga_th_H0
+        ga_th_L = ga_th_L0
+        ga_th_S = ga_th_S0
+    ga_th_v = ga_t*ga_th_S + ga_th_L
+    ga_th = ga_th_H + ga_th_v
+    ga = ga_th*math.copysign(1.0, y_g1)
+    return (al, beta, ga),
 
 
 
@@ -563,7 +732,7 @@ def euler_to_quat_xyz_scalar(alpha, beta, gamma):
 
 @jit
 def quat_to_euler_xyz(q, angles):
-    """(alpha, beta, gamma) of extrinsic 'xyz' straight from q (Bernardes & Viollet 2022), gamma = 0 at gimbal lock.
+    """Euler angles of extrinsic 'xyz' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
     Derived in ``rotations.derivations.euler_seq.from_quat_xyz_kernel``.
@@ -571,15 +740,18 @@ def quat_to_euler_xyz(q, angles):
     rows = q.shape[0]
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
-    a_b = np.empty(BLOCK)
-    b_b = np.empty(BLOCK)
-    c_b = np.empty(BLOCK)
-    d_b = np.empty(BLOCK)
-    n_ab_b = np.empty(BLOCK)
-    n_cd_b = np.empty(BLOCK)
-    t_p_b = np.empty(BLOCK)
-    t_m_b = np.empty(BLOCK)
-    _f3_b = np.empty(BLOCK)
+    s_ab_b = np.empty(BLOCK)
+    s_cd_b = np.empty(BLOCK)
+    r_b_b = np.empty(BLOCK)
+    t_b_b = np.empty(BLOCK)
+    x_a1_b = np.empty(BLOCK)
+    y_a1_b = np.empty(BLOCK)
+    x_g1_b = np.empty(BLOCK)
+    y_g1_b = np.empty(BLOCK)
+    al_r_b = np.empty(BLOCK)
+    al_t_b = np.empty(BLOCK)
+    ga_r_b = np.empty(BLOCK)
+    ga_t_b = np.empty(BLOCK)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -592,69 +764,163 @@ def quat_to_euler_xyz(q, angles):
             qy = q_b[2, j]
             qz = q_b[3, j]
             a = qw - qy
-            a_b[j] = a
             b = qx + qz
-            b_b[j] = b
             c = qw + qy
-            c_b[j] = c
             d = -qx + qz
-            d_b[j] = d
-            n_ab = math.sqrt(a*a + b*b)
-            n_ab_b[j] = n_ab
-            n_cd = math.sqrt(c*c + d*d)
-            n_cd_b[j] = n_cd
+            s_ab = a*a + b*b
+            s_ab_b[j] = s_ab
+            s_cd = c*c + d*d
+            s_cd_b[j] = s_cd
+            _c1 = (s_cd > s_ab)
+            lo_b_then = s_ab
+            hi_b_then = s_cd
+            lo_b_else = s_cd
+            hi_b_else = s_ab
+            lo_b = lo_b_then if _c1 else lo_b_else
+            hi_b = hi_b_then if _c1 else hi_b_else
+            r_b = math.sqrt(lo_b/hi_b)
+            r_b_b[j] = r_b
+            _c3 = (s_cd > 0)
+            _1 = a*c
+            _2 = b*d
+            _3 = a*d
+            x_a_then = _1 + _2
+            y_a_then = -_3 + b*c
+            x_g_then = _1 - _2
+            y_g_then = _3 + b*c
+            x_a_else = a*a - b*b
+            y_a_else = 2*a*b
+            x_g_else = 1
+            y_g_else = 0
+            x_a = x_a_then if _c3 else x_a_else
+            y_a = y_a_then if _c3 else y_a_else
+            x_g = x_g_then if _c3 else x_g_else
+            y_g = y_g_then if _c3 else y_g_else
+            _c4 = (s_ab > 0)
+            x_a1_then = x_a
+            y_a1_then = y_a
+            x_g1_then = x_g
+            y_g1_then = y_g
+            x_a1_else = c*c - d*d
+            y_a1_else = -2*c*d
+            x_g1_else = 1
+            y_g1_else = 0
+            x_a1 = x_a1_then if _c4 else x_a1_else
+            x_a1_b[j] = x_a1
+            y_a1 = y_a1_then if _c4 else y_a1_else
+            y_a1_b[j] = y_a1
+            x_g1 = x_g1_then if _c4 else x_g1_else
+            x_g1_b[j] = x_g1
+            y_g1 = y_g1_then if _c4 else y_g1_else
+            y_g1_b[j] = y_g1
+            _c5 = (abs(y_a1) > abs(x_a1))
+            al_lo_then = abs(x_a1)
+            al_hi_then = abs(y_a1)
+            al_lo_else = abs(y_a1)
+            al_hi_else = abs(x_a1)
+            al_lo = al_lo_then if _c5 else al_lo_else
+            al_hi = al_hi_then if _c5 else al_hi_else
+            _c6 = (al_hi > 0)
+            al_hi_t = al_hi if _c6 else 1
+            al_r_then = al_lo/al_hi_t
+            al_r_else = 0
+            al_r = al_r_then if _c6 else al_r_else
+            al_r_b[j] = al_r
+            _c9 = (abs(y_g1) > abs(x_g1))
+            ga_lo_then = abs(x_g1)
+            ga_hi_then = abs(y_g1)
+            ga_lo_else = abs(y_g1)
+            ga_hi_else = abs(x_g1)
+            ga_lo = ga_lo_then if _c9 else ga_lo_else
+            ga_hi = ga_hi_then if _c9 else ga_hi_else
+            _c10 = (ga_hi > 0)
+            ga_hi_t = ga_hi if _c10 else 1
+            ga_r_then = ga_lo/ga_hi_t
+            ga_r_else = 0
+            ga_r = ga_r_then if _c10 else ga_r_else
+            ga_r_b[j] = ga_r
         for j in range(block):
-            a = a_b[j]
-            b = b_b[j]
-            c = c_b[j]
-            d = d_b[j]
-            n_ab = n_ab_b[j]
-            n_cd = n_cd_b[j]
-            t_p = math.atan2(b, a)
-            t_p_b[j] = t_p
-            t_m = math.atan2(-d, c)
-            t_m_b[j] = t_m
-            _f3 = math.atan2(n_cd, n_ab)
-            _f3_b[j] = _f3
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            t_b = math.atan(r_b)
+            t_b_b[j] = t_b
+            al_t = math.atan(al_r)
+            al_t_b[j] = al_t
+            ga_t = math.atan(ga_r)
+            ga_t_b[j] = ga_t
         for j in range(block):
-            n_ab = n_ab_b[j]
-            n_cd = n_cd_b[j]
-            t_p = t_p_b[j]
-            t_m = t_m_b[j]
-            _f3 = _f3_b[j]
-            _c1 = (n_cd > 0)
-            al_then = t_m + t_p
-            ga_then = -t_m + t_p
-            al_else = 2*t_p
-            ga_else = 0
-            al = al_then if _c1 else al_else
-            ga = ga_then if _c1 else ga_else
-            _c2 = (n_ab > 0)
-            al2_then = al
-            ga2_then = ga
-            al2_else = 2*t_m
-            ga2_else = 0
-            al2 = al2_then if _c2 else al2_else
-            ga2 = ga2_then if _c2 else ga2_else
-            _c3 = (al2 > math.pi)
-            aw_w_then = al2 - 2*math.pi
-            aw_w_else = al2
-            aw_w = aw_w_then if _c3 else aw_w_else
-            _c4 = (aw_w < -math.pi)
-            aw_then = aw_w + 2*math.pi
-            aw_else = aw_w
-            aw = aw_then if _c4 else aw_else
-            _c5 = (ga2 > math.pi)
-            gw_w_then = ga2 - 2*math.pi
-            gw_w_else = ga2
-            gw_w = gw_w_then if _c5 else gw_w_else
-            _c6 = (gw_w < -math.pi)
-            gw_then = gw_w + 2*math.pi
-            gw_else = gw_w
-            gw = gw_then if _c6 else gw_else
-            angles_b[0, j] = aw
-            angles_b[1, j] = 2 * _f3 - 1 / 2 * math.pi
-            angles_b[2, j] = gw
+            s_ab = s_ab_b[j]
+            s_cd = s_cd_b[j]
+            t_b = t_b_b[j]
+            x_a1 = x_a1_b[j]
+            y_a1 = y_a1_b[j]
+            x_g1 = x_g1_b[j]
+            y_g1 = y_g1_b[j]
+            al_t = al_t_b[j]
+            ga_t = ga_t_b[j]
+            _c2 = (s_cd > s_ab)
+            half_b_H_then = (1/4)*math.pi
+            half_b_L_then = 3.0616169978683830e-17
+            half_b_S_then = -1
+            half_b_H_else = -1/4*math.pi
+            half_b_L_else = -3.0616169978683830e-17
+            half_b_S_else = 1
+            half_b_H = half_b_H_then if _c2 else half_b_H_else
+            half_b_L = half_b_L_then if _c2 else half_b_L_else
+            half_b_S = half_b_S_then if _c2 else half_b_S_else
+            half_b_v = half_b_L + half_b_S*t_b
+            half_b = half_b_H + half_b_v
+            beta = 2*half_b
+            _c7 = (abs(y_a1) > abs(x_a1))
+            al_th_H0_then = (1/2)*math.pi
+            al_th_L0_then = 6.1232339957367660e-17
+            al_th_S0_then = -1
+            al_th_H0_else = 0
+            al_th_L0_else = 0
+            al_th_S0_else = 1
+            al_th_H0 = al_th_H0_then if _c7 else al_th_H0_else
+            al_th_L0 = al_th_L0_then if _c7 else al_th_L0_else
+            al_th_S0 = al_th_S0_then if _c7 else al_th_S0_else
+            _c8 = (x_a1 < 0)
+            al_th_H_then = math.pi - al_th_H0
+            al_th_L_then = 1.2246467991473532e-16 - al_th_L0
+            al_th_S_then = -al_th_S0
+            al_th_H_else = al_th_H0
+            al_th_L_else = al_th_L0
+            al_th_S_else = al_th_S0
+            al_th_H = al_th_H_then if _c8 else al_th_H_else
+            al_th_L = al_th_L_then if _c8 else al_th_L_else
+            al_th_S = al_th_S_then if _c8 else al_th_S_else
+            al_th_v = al_t*al_th_S + al_th_L
+            al_th = al_th_H + al_th_v
+            al = al_th*math.copysign(1.0, y_a1)
+            _c11 = (abs(y_g1) > abs(x_g1))
+            ga_th_H0_then = (1/2)*math.pi
+            ga_th_L0_then = 6.1232339957367660e-17
+            ga_th_S0_then = -1
+            ga_th_H0_else = 0
+            ga_th_L0_else = 0
+            ga_th_S0_else = 1
+            ga_th_H0 = ga_th_H0_then if _c11 else ga_th_H0_else
+            ga_th_L0 = ga_th_L0_then if _c11 else ga_th_L0_else
+            ga_th_S0 = ga_th_S0_then if _c11 else ga_th_S0_else
+            _c12 = (x_g1 < 0)
+            ga_th_H_then = math.pi - ga_th_H0
+            ga_th_L_then = 1.2246467991473532e-16 - ga_th_L0
+            ga_th_S_then = -ga_th_S0
+            ga_th_H_else = ga_th_H0
+            ga_th_L_else = ga_th_L0
+            ga_th_S_else = ga_th_S0
+            ga_th_H = ga_th_H_then if _c12 else ga_th_H_else
+            ga_th_L = ga_th_L_then if _c12 else ga_th_L_else
+            ga_th_S = ga_th_S_then if _c12 else ga_th_S_else
+            ga_th_v = ga_t*ga_th_S + ga_th_L
+            ga_th = ga_th_H + ga_th_v
+            ga = ga_th*math.copysign(1.0, y_g1)
+            angles_b[0, j] = al
+            angles_b[1, j] = beta
+            angles_b[2, j] = ga
         for j in range(block):
             i = lo + j
             for col in range(3):
@@ -662,44 +928,116 @@ def quat_to_euler_xyz(q, angles):
 
 
 def quat_to_euler_xyz_scalar(qw, qx, qy, qz):
-    """(alpha, beta, gamma) of extrinsic 'xyz' straight from q (Bernardes & Viollet 2022), gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    """Euler angles of extrinsic 'xyz' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
     a = qw - qy
     b = qx + qz
     c = qw + qy
     d = -qx + qz
-    n_ab = math.sqrt(a*a + b*b)
-    n_cd = math.sqrt(c*c + d*d)
-    t_p = math.atan2(b, a)
-    t_m = math.atan2(-d, c)
-    if (n_cd > 0):
-        al = t_m + t_p
-        ga = -t_m + t_p
+    s_ab = a*a + b*b
+    s_cd = c*c + d*d
+    if (s_cd > s_ab):
+        lo_b = s_ab
+        hi_b = s_cd
     else:
-        al = 2*t_p
-        ga = 0
-    if (n_ab > 0):
-        al2 = al
-        ga2 = ga
+        lo_b = s_cd
+        hi_b = s_ab
+    r_b = math.sqrt(lo_b/hi_b)
+    t_b = math.atan(r_b)
+    if (s_cd > s_ab):
+        half_b_H = (1/4)*math.pi
+        half_b_L = 3.0616169978683830e-17
+        half_b_S = -1
     else:
-        al2 = 2*t_m
-        ga2 = 0
-    if (al2 > math.pi):
-        aw_w = al2 - 2*math.pi
+        half_b_H = -1/4*math.pi
+        half_b_L = -3.0616169978683830e-17
+        half_b_S = 1
+    half_b_v = half_b_L + half_b_S*t_b
+    half_b = half_b_H + half_b_v
+    beta = 2*half_b
+    if (s_cd > 0):
+        _1 = a*c
+        _2 = b*d
+        _3 = a*d
+        x_a = _1 + _2
+        y_a = -_3 + b*c
+        x_g = _1 - _2
+        y_g = _3 + b*c
     else:
-        aw_w = al2
-    if (aw_w < -math.pi):
-        aw = aw_w + 2*math.pi
+        x_a = a*a - b*b
+        y_a = 2*a*b
+        x_g = 1
+        y_g = 0
+    if (s_ab > 0):
+        x_a1 = x_a
+        y_a1 = y_a
+        x_g1 = x_g
+        y_g1 = y_g
     else:
-        aw = aw_w
-    if (ga2 > math.pi):
-        gw_w = ga2 - 2*math.pi
+        x_a1 = c*c - d*d
+        y_a1 = -2*c*d
+        x_g1 = 1
+        y_g1 = 0
+    if (abs(y_a1) > abs(x_a1)):
+        al_lo = abs(x_a1)
+        al_hi = abs(y_a1)
     else:
-        gw_w = ga2
-    if (gw_w < -math.pi):
-        gw = gw_w + 2*math.pi
+        al_lo = abs(y_a1)
+        al_hi = abs(x_a1)
+    if (al_hi > 0):
+        al_r = al_lo/al_hi
     else:
-        gw = gw_w
-    return (aw, 2*math.atan2(n_cd, n_ab) - 1/2*math.pi, gw),
+        al_r = 0
+    al_t = math.atan(al_r)
+    if (abs(y_a1) > abs(x_a1)):
+        al_th_H0 = (1/2)*math.pi
+        al_th_L0 = 6.1232339957367660e-17
+        al_th_S0 = -1
+    else:
+        al_th_H0 = 0
+        al_th_L0 = 0
+        al_th_S0 = 1
+    if (x_a1 < 0):
+        al_th_H = math.pi - al_th_H0
+        al_th_L = 1.2246467991473532e-16 - al_th_L0
+        al_th_S = -al_th_S0
+    else:
+        al_th_H = al_th_H0
+        al_th_L = al_th_L0
+        al_th_S = al_th_S0
+    al_th_v = al_t*al_th_S + al_th_L
+    al_th = al_th_H + al_th_v
+    al = al_th*math.copysign(1.0, y_a1)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_lo = abs(x_g1)
+        ga_hi = abs(y_g1)
+    else:
+        ga_lo = abs(y_g1)
+        ga_hi = abs(x_g1)
+    if (ga_hi > 0):
+        ga_r = ga_lo/ga_hi
+    else:
+        ga_r = 0
+    ga_t = math.atan(ga_r)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_th_H0 = (1/2)*math.pi
+        ga_th_L0 = 6.1232339957367660e-17
+        ga_th_S0 = -1
+    else:
+        ga_th_H0 = 0
+        ga_th_L0 = 0
+        ga_th_S0 = 1
+    if (x_g1 < 0):
+        ga_th_H = math.pi - ga_th_H0
+        ga_th_L = 1.2246467991473532e-16 - ga_th_L0
+        ga_th_S = -ga_th_S0
+    else:
+        ga_th_H = ga_th_H0
+        ga_th_L = ga_th_L0
+        ga_th_S = ga_th_S0
+    ga_th_v = ga_t*ga_th_S + ga_th_L
+    ga_th = ga_th_H + ga_th_v
+    ga = ga_th*math.copysign(1.0, y_g1)
+    return (al, beta, ga),
 
 
 
@@ -783,7 +1121,7 @@ def euler_to_matrix_xzx_scalar(alpha, beta, gamma):
 
 @jit
 def matrix_to_euler_xzx(R, angles):
-    """(alpha, beta, gamma) of extrinsic 'xzx', beta in [0, pi], gamma = 0 at gimbal lock.
+    """Euler angles of extrinsic 'xzx', beta in [0, pi], gamma = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
     Derived in ``rotations.derivations.euler_seq.from_matrix_xzx_kernel``.
@@ -847,7 +1185,7 @@ def matrix_to_euler_xzx(R, angles):
 
 
 def matrix_to_euler_xzx_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
-    """(alpha, beta, gamma) of extrinsic 'xzx', beta in [0, pi], gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    """Euler angles of extrinsic 'xzx', beta in [0, pi], gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
     h = math.sqrt(r10*r10 + r20*r20)
     if (h > 0):
         c_g = r10/h
@@ -984,7 +1322,7 @@ def euler_to_quat_xzx_scalar(alpha, beta, gamma):
 
 @jit
 def quat_to_euler_xzx(q, angles):
-    """(alpha, beta, gamma) of extrinsic 'xzx' straight from q (Bernardes & Viollet 2022), gamma = 0 at gimbal lock.
+    """Euler angles of extrinsic 'xzx' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
     Derived in ``rotations.derivations.euler_seq.from_quat_xzx_kernel``.
@@ -992,15 +1330,18 @@ def quat_to_euler_xzx(q, angles):
     rows = q.shape[0]
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
-    a_b = np.empty(BLOCK)
-    b_b = np.empty(BLOCK)
-    c_b = np.empty(BLOCK)
-    d_b = np.empty(BLOCK)
-    n_ab_b = np.empty(BLOCK)
-    n_cd_b = np.empty(BLOCK)
-    t_p_b = np.empty(BLOCK)
-    t_m_b = np.empty(BLOCK)
-    _f3_b = np.empty(BLOCK)
+    s_ab_b = np.empty(BLOCK)
+    s_cd_b = np.empty(BLOCK)
+    r_b_b = np.empty(BLOCK)
+    t_b_b = np.empty(BLOCK)
+    x_a1_b = np.empty(BLOCK)
+    y_a1_b = np.empty(BLOCK)
+    x_g1_b = np.empty(BLOCK)
+    y_g1_b = np.empty(BLOCK)
+    al_r_b = np.empty(BLOCK)
+    al_t_b = np.empty(BLOCK)
+    ga_r_b = np.empty(BLOCK)
+    ga_t_b = np.empty(BLOCK)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -1013,69 +1354,163 @@ def quat_to_euler_xzx(q, angles):
             qy = q_b[2, j]
             qz = q_b[3, j]
             a = qw
-            a_b[j] = a
             b = qx
-            b_b[j] = b
             c = qz
-            c_b[j] = c
             d = -qy
-            d_b[j] = d
-            n_ab = math.sqrt(a*a + b*b)
-            n_ab_b[j] = n_ab
-            n_cd = math.sqrt(c*c + d*d)
-            n_cd_b[j] = n_cd
+            s_ab = a*a + b*b
+            s_ab_b[j] = s_ab
+            s_cd = c*c + d*d
+            s_cd_b[j] = s_cd
+            _c1 = (s_cd > s_ab)
+            lo_b_then = s_ab
+            hi_b_then = s_cd
+            lo_b_else = s_cd
+            hi_b_else = s_ab
+            lo_b = lo_b_then if _c1 else lo_b_else
+            hi_b = hi_b_then if _c1 else hi_b_else
+            r_b = math.sqrt(lo_b/hi_b)
+            r_b_b[j] = r_b
+            _c3 = (s_cd > 0)
+            _1 = a*c
+            _2 = b*d
+            _3 = a*d
+            x_a_then = _1 + _2
+            y_a_then = -_3 + b*c
+            x_g_then = _1 - _2
+            y_g_then = _3 + b*c
+            x_a_else = a*a - b*b
+            y_a_else = 2*a*b
+            x_g_else = 1
+            y_g_else = 0
+            x_a = x_a_then if _c3 else x_a_else
+            y_a = y_a_then if _c3 else y_a_else
+            x_g = x_g_then if _c3 else x_g_else
+            y_g = y_g_then if _c3 else y_g_else
+            _c4 = (s_ab > 0)
+            x_a1_then = x_a
+            y_a1_then = y_a
+            x_g1_then = x_g
+            y_g1_then = y_g
+            x_a1_else = c*c - d*d
+            y_a1_else = -2*c*d
+            x_g1_else = 1
+            y_g1_else = 0
+            x_a1 = x_a1_then if _c4 else x_a1_else
+            x_a1_b[j] = x_a1
+            y_a1 = y_a1_then if _c4 else y_a1_else
+            y_a1_b[j] = y_a1
+            x_g1 = x_g1_then if _c4 else x_g1_else
+            x_g1_b[j] = x_g1
+            y_g1 = y_g1_then if _c4 else y_g1_else
+            y_g1_b[j] = y_g1
+            _c5 = (abs(y_a1) > abs(x_a1))
+            al_lo_then = abs(x_a1)
+            al_hi_then = abs(y_a1)
+            al_lo_else = abs(y_a1)
+            al_hi_else = abs(x_a1)
+            al_lo = al_lo_then if _c5 else al_lo_else
+            al_hi = al_hi_then if _c5 else al_hi_else
+            _c6 = (al_hi > 0)
+            al_hi_t = al_hi if _c6 else 1
+            al_r_then = al_lo/al_hi_t
+            al_r_else = 0
+            al_r = al_r_then if _c6 else al_r_else
+            al_r_b[j] = al_r
+            _c9 = (abs(y_g1) > abs(x_g1))
+            ga_lo_then = abs(x_g1)
+            ga_hi_then = abs(y_g1)
+            ga_lo_else = abs(y_g1)
+            ga_hi_else = abs(x_g1)
+            ga_lo = ga_lo_then if _c9 else ga_lo_else
+            ga_hi = ga_hi_then if _c9 else ga_hi_else
+            _c10 = (ga_hi > 0)
+            ga_hi_t = ga_hi if _c10 else 1
+            ga_r_then = ga_lo/ga_hi_t
+            ga_r_else = 0
+            ga_r = ga_r_then if _c10 else ga_r_else
+            ga_r_b[j] = ga_r
         for j in range(block):
-            a = a_b[j]
-            b = b_b[j]
-            c = c_b[j]
-            d = d_b[j]
-            n_ab = n_ab_b[j]
-            n_cd = n_cd_b[j]
-            t_p = math.atan2(b, a)
-            t_p_b[j] = t_p
-            t_m = math.atan2(-d, c)
-            t_m_b[j] = t_m
-            _f3 = math.atan2(n_cd, n_ab)
-            _f3_b[j] = _f3
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            t_b = math.atan(r_b)
+            t_b_b[j] = t_b
+            al_t = math.atan(al_r)
+            al_t_b[j] = al_t
+            ga_t = math.atan(ga_r)
+            ga_t_b[j] = ga_t
         for j in range(block):
-            n_ab = n_ab_b[j]
-            n_cd = n_cd_b[j]
-            t_p = t_p_b[j]
-            t_m = t_m_b[j]
-            _f3 = _f3_b[j]
-            _c1 = (n_cd > 0)
-            al_then = t_m + t_p
-            ga_then = -t_m + t_p
-            al_else = 2*t_p
-            ga_else = 0
-            al = al_then if _c1 else al_else
-            ga = ga_then if _c1 else ga_else
-            _c2 = (n_ab > 0)
-            al2_then = al
-            ga2_then = ga
-            al2_else = 2*t_m
-            ga2_else = 0
-            al2 = al2_then if _c2 else al2_else
-            ga2 = ga2_then if _c2 else ga2_else
-            _c3 = (al2 > math.pi)
-            aw_w_then = al2 - 2*math.pi
-            aw_w_else = al2
-            aw_w = aw_w_then if _c3 else aw_w_else
-            _c4 = (aw_w < -math.pi)
-            aw_then = aw_w + 2*math.pi
-            aw_else = aw_w
-            aw = aw_then if _c4 else aw_else
-            _c5 = (ga2 > math.pi)
-            gw_w_then = ga2 - 2*math.pi
-            gw_w_else = ga2
-            gw_w = gw_w_then if _c5 else gw_w_else
-            _c6 = (gw_w < -math.pi)
-            gw_then = gw_w + 2*math.pi
-            gw_else = gw_w
-            gw = gw_then if _c6 else gw_else
-            angles_b[0, j] = aw
-            angles_b[1, j] = 2 * _f3
-            angles_b[2, j] = gw
+            s_ab = s_ab_b[j]
+            s_cd = s_cd_b[j]
+            t_b = t_b_b[j]
+            x_a1 = x_a1_b[j]
+            y_a1 = y_a1_b[j]
+            x_g1 = x_g1_b[j]
+            y_g1 = y_g1_b[j]
+            al_t = al_t_b[j]
+            ga_t = ga_t_b[j]
+            _c2 = (s_cd > s_ab)
+            half_b_H_then = (1/2)*math.pi
+            half_b_L_then = 6.1232339957367660e-17
+            half_b_S_then = -1
+            half_b_H_else = 0
+            half_b_L_else = 0
+            half_b_S_else = 1
+            half_b_H = half_b_H_then if _c2 else half_b_H_else
+            half_b_L = half_b_L_then if _c2 else half_b_L_else
+            half_b_S = half_b_S_then if _c2 else half_b_S_else
+            half_b_v = half_b_L + half_b_S*t_b
+            half_b = half_b_H + half_b_v
+            beta = 2*half_b
+            _c7 = (abs(y_a1) > abs(x_a1))
+            al_th_H0_then = (1/2)*math.pi
+            al_th_L0_then = 6.1232339957367660e-17
+            al_th_S0_then = -1
+            al_th_H0_else = 0
+            al_th_L0_else = 0
+            al_th_S0_else = 1
+            al_th_H0 = al_th_H0_then if _c7 else al_th_H0_else
+            al_th_L0 = al_th_L0_then if _c7 else al_th_L0_else
+            al_th_S0 = al_th_S0_then if _c7 else al_th_S0_else
+            _c8 = (x_a1 < 0)
+            al_th_H_then = math.pi - al_th_H0
+            al_th_L_then = 1.2246467991473532e-16 - al_th_L0
+            al_th_S_then = -al_th_S0
+            al_th_H_else = al_th_H0
+            al_th_L_else = al_th_L0
+            al_th_S_else = al_th_S0
+            al_th_H = al_th_H_then if _c8 else al_th_H_else
+            al_th_L = al_th_L_then if _c8 else al_th_L_else
+            al_th_S = al_th_S_then if _c8 else al_th_S_else
+            al_th_v = al_t*al_th_S + al_th_L
+            al_th = al_th_H + al_th_v
+            al = al_th*math.copysign(1.0, y_a1)
+            _c11 = (abs(y_g1) > abs(x_g1))
+            ga_th_H0_then = (1/2)*math.pi
+            ga_th_L0_then = 6.1232339957367660e-17
+            ga_th_S0_then = -1
+            ga_th_H0_else = 0
+            ga_th_L0_else = 0
+            ga_th_S0_else = 1
+            ga_th_H0 = ga_th_H0_then if _c11 else ga_th_H0_else
+            ga_th_L0 = ga_th_L0_then if _c11 else ga_th_L0_else
+            ga_th_S0 = ga_th_S0_then if _c11 else ga_th_S0_else
+            _c12 = (x_g1 < 0)
+            ga_th_H_then = math.pi - ga_th_H0
+            ga_th_L_then = 1.2246467991473532e-16 - ga_th_L0
+            ga_th_S_then = -ga_th_S0
+            ga_th_H_else = ga_th_H0
+            ga_th_L_else = ga_th_L0
+            ga_th_S_else = ga_th_S0
+            ga_th_H = ga_th_H_then if _c12 else ga_th_H_else
+            ga_th_L = ga_th_L_then if _c12 else ga_th_L_else
+            ga_th_S = ga_th_S_then if _c12 else ga_th_S_else
+            ga_th_v = ga_t*ga_th_S + ga_th_L
+            ga_th = ga_th_H + ga_th_v
+            ga = ga_th*math.copysign(1.0, y_g1)
+            angles_b[0, j] = al
+            angles_b[1, j] = beta
+            angles_b[2, j] = ga
         for j in range(block):
             i = lo + j
             for col in range(3):
@@ -1083,44 +1518,116 @@ def quat_to_euler_xzx(q, angles):
 
 
 def quat_to_euler_xzx_scalar(qw, qx, qy, qz):
-    """(alpha, beta, gamma) of extrinsic 'xzx' straight from q (Bernardes & Viollet 2022), gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    """Euler angles of extrinsic 'xzx' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
     a = qw
     b = qx
     c = qz
     d = -qy
-    n_ab = math.sqrt(a*a + b*b)
-    n_cd = math.sqrt(c*c + d*d)
-    t_p = math.atan2(b, a)
-    t_m = math.atan2(-d, c)
-    if (n_cd > 0):
-        al = t_m + t_p
-        ga = -t_m + t_p
+    s_ab = a*a + b*b
+    s_cd = c*c + d*d
+    if (s_cd > s_ab):
+        lo_b = s_ab
+        hi_b = s_cd
     else:
-        al = 2*t_p
-        ga = 0
-    if (n_ab > 0):
-        al2 = al
-        ga2 = ga
+        lo_b = s_cd
+        hi_b = s_ab
+    r_b = math.sqrt(lo_b/hi_b)
+    t_b = math.atan(r_b)
+    if (s_cd > s_ab):
+        half_b_H = (1/2)*math.pi
+        half_b_L = 6.1232339957367660e-17
+        half_b_S = -1
     else:
-        al2 = 2*t_m
-        ga2 = 0
-    if (al2 > math.pi):
-        aw_w = al2 - 2*math.pi
+        half_b_H = 0
+        half_b_L = 0
+        half_b_S = 1
+    half_b_v = half_b_L + half_b_S*t_b
+    half_b = half_b_H + half_b_v
+    beta = 2*half_b
+    if (s_cd > 0):
+        _1 = a*c
+        _2 = b*d
+        _3 = a*d
+        x_a = _1 + _2
+        y_a = -_3 + b*c
+        x_g = _1 - _2
+        y_g = _3 + b*c
     else:
-        aw_w = al2
-    if (aw_w < -math.pi):
-        aw = aw_w + 2*math.pi
+        x_a = a*a - b*b
+        y_a = 2*a*b
+        x_g = 1
+        y_g = 0
+    if (s_ab > 0):
+        x_a1 = x_a
+        y_a1 = y_a
+        x_g1 = x_g
+        y_g1 = y_g
     else:
-        aw = aw_w
-    if (ga2 > math.pi):
-        gw_w = ga2 - 2*math.pi
+        x_a1 = c*c - d*d
+        y_a1 = -2*c*d
+        x_g1 = 1
+        y_g1 = 0
+    if (abs(y_a1) > abs(x_a1)):
+        al_lo = abs(x_a1)
+        al_hi = abs(y_a1)
     else:
-        gw_w = ga2
-    if (gw_w < -math.pi):
-        gw = gw_w + 2*math.pi
+        al_lo = abs(y_a1)
+        al_hi = abs(x_a1)
+    if (al_hi > 0):
+        al_r = al_lo/al_hi
     else:
-        gw = gw_w
-    return (aw, 2*math.atan2(n_cd, n_ab), gw),
+        al_r = 0
+    al_t = math.atan(al_r)
+    if (abs(y_a1) > abs(x_a1)):
+        al_th_H0 = (1/2)*math.pi
+        al_th_L0 = 6.1232339957367660e-17
+        al_th_S0 = -1
+    else:
+        al_th_H0 = 0
+        al_th_L0 = 0
+        al_th_S0 = 1
+    if (x_a1 < 0):
+        al_th_H = math.pi - al_th_H0
+        al_th_L = 1.2246467991473532e-16 - al_th_L0
+        al_th_S = -al_th_S0
+    else:
+        al_th_H = al_th_H0
+        al_th_L = al_th_L0
+        al_th_S = al_th_S0
+    al_th_v = al_t*al_th_S + al_th_L
+    al_th = al_th_H + al_th_v
+    al = al_th*math.copysign(1.0, y_a1)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_lo = abs(x_g1)
+        ga_hi = abs(y_g1)
+    else:
+        ga_lo = abs(y_g1)
+        ga_hi = abs(x_g1)
+    if (ga_hi > 0):
+        ga_r = ga_lo/ga_hi
+    else:
+        ga_r = 0
+    ga_t = math.atan(ga_r)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_th_H0 = (1/2)*math.pi
+        ga_th_L0 = 6.1232339957367660e-17
+        ga_th_S0 = -1
+    else:
+        ga_th_H0 = 0
+        ga_th_L0 = 0
+        ga_th_S0 = 1
+    if (x_g1 < 0):
+        ga_th_H = math.pi - ga_th_H0
+        ga_th_L = 1.2246467991473532e-16 - ga_th_L0
+        ga_th_S = -ga_th_S0
+    else:
+        ga_th_H = ga_th_H0
+        ga_th_L = ga_th_L0
+        ga_th_S = ga_th_S0
+    ga_th_v = ga_t*ga_th_S + ga_th_L
+    ga_th = ga_th_H + ga_th_v
+    ga = ga_th*math.copysign(1.0, y_g1)
+    return (al, beta, ga),
 
 
 
@@ -1204,7 +1711,7 @@ def euler_to_matrix_xzy_scalar(alpha, beta, gamma):
 
 @jit
 def matrix_to_euler_xzy(R, angles):
-    """(alpha, beta, gamma) of extrinsic 'xzy', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock.
+    """Euler angles of extrinsic 'xzy', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
     Derived in ``rotations.derivations.euler_seq.from_matrix_xzy_kernel``.
@@ -1268,7 +1775,7 @@ def matrix_to_euler_xzy(R, angles):
 
 
 def matrix_to_euler_xzy_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
-    """(alpha, beta, gamma) of extrinsic 'xzy', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    """Euler angles of extrinsic 'xzy', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
     h = math.sqrt(r00*r00 + r20*r20)
     if (h > 0):
         c_g = r00/h
@@ -1410,7 +1917,7 @@ def euler_to_quat_xzy_scalar(alpha, beta, gamma):
 
 @jit
 def quat_to_euler_xzy(q, angles):
-    """(alpha, beta, gamma) of extrinsic 'xzy' straight from q (Bernardes & Viollet 2022), gamma = 0 at gimbal lock.
+    """Euler angles of extrinsic 'xzy' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
     Derived in ``rotations.derivations.euler_seq.from_quat_xzy_kernel``.
@@ -1418,15 +1925,18 @@ def quat_to_euler_xzy(q, angles):
     rows = q.shape[0]
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
-    a_b = np.empty(BLOCK)
-    b_b = np.empty(BLOCK)
-    c_b = np.empty(BLOCK)
-    d_b = np.empty(BLOCK)
-    n_ab_b = np.empty(BLOCK)
-    n_cd_b = np.empty(BLOCK)
-    t_p_b = np.empty(BLOCK)
-    t_m_b = np.empty(BLOCK)
-    _f3_b = np.empty(BLOCK)
+    s_ab_b = np.empty(BLOCK)
+    s_cd_b = np.empty(BLOCK)
+    r_b_b = np.empty(BLOCK)
+    t_b_b = np.empty(BLOCK)
+    x_a1_b = np.empty(BLOCK)
+    y_a1_b = np.empty(BLOCK)
+    x_g1_b = np.empty(BLOCK)
+    y_g1_b = np.empty(BLOCK)
+    al_r_b = np.empty(BLOCK)
+    al_t_b = np.empty(BLOCK)
+    ga_r_b = np.empty(BLOCK)
+    ga_t_b = np.empty(BLOCK)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -1439,69 +1949,163 @@ def quat_to_euler_xzy(q, angles):
             qy = q_b[2, j]
             qz = q_b[3, j]
             a = qw - qz
-            a_b[j] = a
             b = qx - qy
-            b_b[j] = b
             c = qw + qz
-            c_b[j] = c
             d = -qx - qy
-            d_b[j] = d
-            n_ab = math.sqrt(a*a + b*b)
-            n_ab_b[j] = n_ab
-            n_cd = math.sqrt(c*c + d*d)
-            n_cd_b[j] = n_cd
+            s_ab = a*a + b*b
+            s_ab_b[j] = s_ab
+            s_cd = c*c + d*d
+            s_cd_b[j] = s_cd
+            _c1 = (s_cd > s_ab)
+            lo_b_then = s_ab
+            hi_b_then = s_cd
+            lo_b_else = s_cd
+            hi_b_else = s_ab
+            lo_b = lo_b_then if _c1 else lo_b_else
+            hi_b = hi_b_then if _c1 else hi_b_else
+            r_b = math.sqrt(lo_b/hi_b)
+            r_b_b[j] = r_b
+            _c3 = (s_cd > 0)
+            _1 = a*c
+            _2 = b*d
+            _3 = a*d
+            x_a_then = _1 + _2
+            y_a_then = -_3 + b*c
+            x_g_then = _1 - _2
+            y_g_then = _3 + b*c
+            x_a_else = a*a - b*b
+            y_a_else = 2*a*b
+            x_g_else = 1
+            y_g_else = 0
+            x_a = x_a_then if _c3 else x_a_else
+            y_a = y_a_then if _c3 else y_a_else
+            x_g = x_g_then if _c3 else x_g_else
+            y_g = y_g_then if _c3 else y_g_else
+            _c4 = (s_ab > 0)
+            x_a1_then = x_a
+            y_a1_then = y_a
+            x_g1_then = x_g
+            y_g1_then = y_g
+            x_a1_else = c*c - d*d
+            y_a1_else = -2*c*d
+            x_g1_else = 1
+            y_g1_else = 0
+            x_a1 = x_a1_then if _c4 else x_a1_else
+            x_a1_b[j] = x_a1
+            y_a1 = y_a1_then if _c4 else y_a1_else
+            y_a1_b[j] = y_a1
+            x_g1 = x_g1_then if _c4 else x_g1_else
+            x_g1_b[j] = x_g1
+            y_g1 = y_g1_then if _c4 else y_g1_else
+            y_g1_b[j] = y_g1
+            _c5 = (abs(y_a1) > abs(x_a1))
+            al_lo_then = abs(x_a1)
+            al_hi_then = abs(y_a1)
+            al_lo_else = abs(y_a1)
+            al_hi_else = abs(x_a1)
+            al_lo = al_lo_then if _c5 else al_lo_else
+            al_hi = al_hi_then if _c5 else al_hi_else
+            _c6 = (al_hi > 0)
+            al_hi_t = al_hi if _c6 else 1
+            al_r_then = al_lo/al_hi_t
+            al_r_else = 0
+            al_r = al_r_then if _c6 else al_r_else
+            al_r_b[j] = al_r
+            _c9 = (abs(y_g1) > abs(x_g1))
+            ga_lo_then = abs(x_g1)
+            ga_hi_then = abs(y_g1)
+            ga_lo_else = abs(y_g1)
+            ga_hi_else = abs(x_g1)
+            ga_lo = ga_lo_then if _c9 else ga_lo_else
+            ga_hi = ga_hi_then if _c9 else ga_hi_else
+            _c10 = (ga_hi > 0)
+            ga_hi_t = ga_hi if _c10 else 1
+            ga_r_then = ga_lo/ga_hi_t
+            ga_r_else = 0
+            ga_r = ga_r_then if _c10 else ga_r_else
+            ga_r_b[j] = ga_r
         for j in range(block):
-            a = a_b[j]
-            b = b_b[j]
-            c = c_b[j]
-            d = d_b[j]
-            n_ab = n_ab_b[j]
-            n_cd = n_cd_b[j]
-            t_p = math.atan2(b, a)
-            t_p_b[j] = t_p
-            t_m = math.atan2(-d, c)
-            t_m_b[j] = t_m
-            _f3 = math.atan2(n_cd, n_ab)
-            _f3_b[j] = _f3
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            t_b = math.atan(r_b)
+            t_b_b[j] = t_b
+            al_t = math.atan(al_r)
+            al_t_b[j] = al_t
+            ga_t = math.atan(ga_r)
+            ga_t_b[j] = ga_t
         for j in range(block):
-            n_ab = n_ab_b[j]
-            n_cd = n_cd_b[j]
-            t_p = t_p_b[j]
-            t_m = t_m_b[j]
-            _f3 = _f3_b[j]
-            _c1 = (n_cd > 0)
-            al_then = t_m + t_p
-            ga_then = -t_m + t_p
-            al_else = 2*t_p
-            ga_else = 0
-            al = al_then if _c1 else al_else
-            ga = ga_then if _c1 else ga_else
-            _c2 = (n_ab > 0)
-            al2_then = al
-            ga2_then = ga
-            al2_else = 2*t_m
-            ga2_else = 0
-            al2 = al2_then if _c2 else al2_else
-            ga2 = ga2_then if _c2 else ga2_else
-            _c3 = (al2 > math.pi)
-            aw_w_then = al2 - 2*math.pi
-            aw_w_else = al2
-            aw_w = aw_w_then if _c3 else aw_w_else
-            _c4 = (aw_w < -math.pi)
-            aw_then = aw_w + 2*math.pi
-            aw_else = aw_w
-            aw = aw_then if _c4 else aw_else
-            _c5 = (ga2 > math.pi)
-            gw_w_then = ga2 - 2*math.pi
-            gw_w_else = ga2
-            gw_w = gw_w_then if _c5 else gw_w_else
-            _c6 = (gw_w < -math.pi)
-            gw_then = gw_w + 2*math.pi
-            gw_else = gw_w
-            gw = gw_then if _c6 else gw_else
-            angles_b[0, j] = aw
-            angles_b[1, j] = 2 * _f3 - 1 / 2 * math.pi
-            angles_b[2, j] = -gw
+            s_ab = s_ab_b[j]
+            s_cd = s_cd_b[j]
+            t_b = t_b_b[j]
+            x_a1 = x_a1_b[j]
+            y_a1 = y_a1_b[j]
+            x_g1 = x_g1_b[j]
+            y_g1 = y_g1_b[j]
+            al_t = al_t_b[j]
+            ga_t = ga_t_b[j]
+            _c2 = (s_cd > s_ab)
+            half_b_H_then = (1/4)*math.pi
+            half_b_L_then = 3.0616169978683830e-17
+            half_b_S_then = -1
+            half_b_H_else = -1/4*math.pi
+            half_b_L_else = -3.0616169978683830e-17
+            half_b_S_else = 1
+            half_b_H = half_b_H_then if _c2 else half_b_H_else
+            half_b_L = half_b_L_then if _c2 else half_b_L_else
+            half_b_S = half_b_S_then if _c2 else half_b_S_else
+            half_b_v = half_b_L + half_b_S*t_b
+            half_b = half_b_H + half_b_v
+            beta = 2*half_b
+            _c7 = (abs(y_a1) > abs(x_a1))
+            al_th_H0_then = (1/2)*math.pi
+            al_th_L0_then = 6.1232339957367660e-17
+            al_th_S0_then = -1
+            al_th_H0_else = 0
+            al_th_L0_else = 0
+            al_th_S0_else = 1
+            al_th_H0 = al_th_H0_then if _c7 else al_th_H0_else
+            al_th_L0 = al_th_L0_then if _c7 else al_th_L0_else
+            al_th_S0 = al_th_S0_then if _c7 else al_th_S0_else
+            _c8 = (x_a1 < 0)
+            al_th_H_then = math.pi - al_th_H0
+            al_th_L_then = 1.2246467991473532e-16 - al_th_L0
+            al_th_S_then = -al_th_S0
+            al_th_H_else = al_th_H0
+            al_th_L_else = al_th_L0
+            al_th_S_else = al_th_S0
+            al_th_H = al_th_H_then if _c8 else al_th_H_else
+            al_th_L = al_th_L_then if _c8 else al_th_L_else
+            al_th_S = al_th_S_then if _c8 else al_th_S_else
+            al_th_v = al_t*al_th_S + al_th_L
+            al_th = al_th_H + al_th_v
+            al = al_th*math.copysign(1.0, y_a1)
+            _c11 = (abs(y_g1) > abs(x_g1))
+            ga_th_H0_then = (1/2)*math.pi
+            ga_th_L0_then = 6.1232339957367660e-17
+            ga_th_S0_then = -1
+            ga_th_H0_else = 0
+            ga_th_L0_else = 0
+            ga_th_S0_else = 1
+            ga_th_H0 = ga_th_H0_then if _c11 else ga_th_H0_else
+            ga_th_L0 = ga_th_L0_then if _c11 else ga_th_L0_else
+            ga_th_S0 = ga_th_S0_then if _c11 else ga_th_S0_else
+            _c12 = (x_g1 < 0)
+            ga_th_H_then = math.pi - ga_th_H0
+            ga_th_L_then = 1.2246467991473532e-16 - ga_th_L0
+            ga_th_S_then = -ga_th_S0
+            ga_th_H_else = ga_th_H0
+            ga_th_L_else = ga_th_L0
+            ga_th_S_else = ga_th_S0
+            ga_th_H = ga_th_H_then if _c12 else ga_th_H_else
+            ga_th_L = ga_th_L_then if _c12 else ga_th_L_else
+            ga_th_S = ga_th_S_then if _c12 else ga_th_S_else
+            ga_th_v = ga_t*ga_th_S + ga_th_L
+            ga_th = ga_th_H + ga_th_v
+            ga = ga_th*math.copysign(1.0, y_g1)
+            angles_b[0, j] = al
+            angles_b[1, j] = beta
+            angles_b[2, j] = -ga
         for j in range(block):
             i = lo + j
             for col in range(3):
@@ -1509,44 +2113,116 @@ def quat_to_euler_xzy(q, angles):
 
 
 def quat_to_euler_xzy_scalar(qw, qx, qy, qz):
-    """(alpha, beta, gamma) of extrinsic 'xzy' straight from q (Bernardes & Viollet 2022), gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    """Euler angles of extrinsic 'xzy' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
     a = qw - qz
     b = qx - qy
     c = qw + qz
     d = -qx - qy
-    n_ab = math.sqrt(a*a + b*b)
-    n_cd = math.sqrt(c*c + d*d)
-    t_p = math.atan2(b, a)
-    t_m = math.atan2(-d, c)
-    if (n_cd > 0):
-        al = t_m + t_p
-        ga = -t_m + t_p
+    s_ab = a*a + b*b
+    s_cd = c*c + d*d
+    if (s_cd > s_ab):
+        lo_b = s_ab
+        hi_b = s_cd
     else:
-        al = 2*t_p
-        ga = 0
-    if (n_ab > 0):
-        al2 = al
-        ga2 = ga
+        lo_b = s_cd
+        hi_b = s_ab
+    r_b = math.sqrt(lo_b/hi_b)
+    t_b = math.atan(r_b)
+    if (s_cd > s_ab):
+        half_b_H = (1/4)*math.pi
+        half_b_L = 3.0616169978683830e-17
+        half_b_S = -1
     else:
-        al2 = 2*t_m
-        ga2 = 0
-    if (al2 > math.pi):
-        aw_w = al2 - 2*math.pi
+        half_b_H = -1/4*math.pi
+        half_b_L = -3.0616169978683830e-17
+        half_b_S = 1
+    half_b_v = half_b_L + half_b_S*t_b
+    half_b = half_b_H + half_b_v
+    beta = 2*half_b
+    if (s_cd > 0):
+        _1 = a*c
+        _2 = b*d
+        _3 = a*d
+        x_a = _1 + _2
+        y_a = -_3 + b*c
+        x_g = _1 - _2
+        y_g = _3 + b*c
     else:
-        aw_w = al2
-    if (aw_w < -math.pi):
-        aw = aw_w + 2*math.pi
+        x_a = a*a - b*b
+        y_a = 2*a*b
+        x_g = 1
+        y_g = 0
+    if (s_ab > 0):
+        x_a1 = x_a
+        y_a1 = y_a
+        x_g1 = x_g
+        y_g1 = y_g
     else:
-        aw = aw_w
-    if (ga2 > math.pi):
-        gw_w = ga2 - 2*math.pi
+        x_a1 = c*c - d*d
+        y_a1 = -2*c*d
+        x_g1 = 1
+        y_g1 = 0
+    if (abs(y_a1) > abs(x_a1)):
+        al_lo = abs(x_a1)
+        al_hi = abs(y_a1)
     else:
-        gw_w = ga2
-    if (gw_w < -math.pi):
-        gw = gw_w + 2*math.pi
+        al_lo = abs(y_a1)
+        al_hi = abs(x_a1)
+    if (al_hi > 0):
+        al_r = al_lo/al_hi
     else:
-        gw = gw_w
-    return (aw, 2*math.atan2(n_cd, n_ab) - 1/2*math.pi, -gw),
+        al_r = 0
+    al_t = math.atan(al_r)
+    if (abs(y_a1) > abs(x_a1)):
+        al_th_H0 = (1/2)*math.pi
+        al_th_L0 = 6.1232339957367660e-17
+        al_th_S0 = -1
+    else:
+        al_th_H0 = 0
+        al_th_L0 = 0
+        al_th_S0 = 1
+    if (x_a1 < 0):
+        al_th_H = math.pi - al_th_H0
+        al_th_L = 1.2246467991473532e-16 - al_th_L0
+        al_th_S = -al_th_S0
+    else:
+        al_th_H = al_th_H0
+        al_th_L = al_th_L0
+        al_th_S = al_th_S0
+    al_th_v = al_t*al_th_S + al_th_L
+    al_th = al_th_H + al_th_v
+    al = al_th*math.copysign(1.0, y_a1)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_lo = abs(x_g1)
+        ga_hi = abs(y_g1)
+    else:
+        ga_lo = abs(y_g1)
+        ga_hi = abs(x_g1)
+    if (ga_hi > 0):
+        ga_r = ga_lo/ga_hi
+    else:
+        ga_r = 0
+    ga_t = math.atan(ga_r)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_th_H0 = (1/2)*math.pi
+        ga_th_L0 = 6.1232339957367660e-17
+        ga_th_S0 = -1
+    else:
+        ga_th_H0 = 0
+        ga_th_L0 = 0
+        ga_th_S0 = 1
+    if (x_g1 < 0):
+        ga_th_H = math.pi - ga_th_H0
+        ga_th_L = 1.2246467991473532e-16 - ga_th_L0
+        ga_th_S = -ga_th_S0
+    else:
+        ga_th_H = ga_th_H0
+        ga_th_L = ga_th_L0
+        ga_th_S = ga_th_S0
+    ga_th_v = ga_t*ga_th_S + ga_th_L
+    ga_th = ga_th_H + ga_th_v
+    ga = ga_th*math.copysign(1.0, y_g1)
+    return (al, beta, -ga),
 
 
 
@@ -1630,7 +2306,7 @@ def euler_to_matrix_yxy_scalar(alpha, beta, gamma):
 
 @jit
 def matrix_to_euler_yxy(R, angles):
-    """(alpha, beta, gamma) of extrinsic 'yxy', beta in [0, pi], gamma = 0 at gimbal lock.
+    """Euler angles of extrinsic 'yxy', beta in [0, pi], gamma = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
     Derived in ``rotations.derivations.euler_seq.from_matrix_yxy_kernel``.
@@ -1694,7 +2370,7 @@ def matrix_to_euler_yxy(R, angles):
 
 
 def matrix_to_euler_yxy_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
-    """(alpha, beta, gamma) of extrinsic 'yxy', beta in [0, pi], gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    """Euler angles of extrinsic 'yxy', beta in [0, pi], gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
     h = math.sqrt(r01*r01 + r21*r21)
     if (h > 0):
         c_g = r21/h
@@ -1831,7 +2507,7 @@ def euler_to_quat_yxy_scalar(alpha, beta, gamma):
 
 @jit
 def quat_to_euler_yxy(q, angles):
-    """(alpha, beta, gamma) of extrinsic 'yxy' straight from q (Bernardes & Viollet 2022), gamma = 0 at gimbal lock.
+    """Euler angles of extrinsic 'yxy' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
     Derived in ``rotations.derivations.euler_seq.from_quat_yxy_kernel``.
@@ -1839,15 +2515,18 @@ def quat_to_euler_yxy(q, angles):
     rows = q.shape[0]
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
-    a_b = np.empty(BLOCK)
-    b_b = np.empty(BLOCK)
-    c_b = np.empty(BLOCK)
-    d_b = np.empty(BLOCK)
-    n_ab_b = np.empty(BLOCK)
-    n_cd_b = np.empty(BLOCK)
-    t_p_b = np.empty(BLOCK)
-    t_m_b = np.empty(BLOCK)
-    _f3_b = np.empty(BLOCK)
+    s_ab_b = np.empty(BLOCK)
+    s_cd_b = np.empty(BLOCK)
+    r_b_b = np.empty(BLOCK)
+    t_b_b = np.empty(BLOCK)
+    x_a1_b = np.empty(BLOCK)
+    y_a1_b = np.empty(BLOCK)
+    x_g1_b = np.empty(BLOCK)
+    y_g1_b = np.empty(BLOCK)
+    al_r_b = np.empty(BLOCK)
+    al_t_b = np.empty(BLOCK)
+    ga_r_b = np.empty(BLOCK)
+    ga_t_b = np.empty(BLOCK)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -1860,69 +2539,163 @@ def quat_to_euler_yxy(q, angles):
             qy = q_b[2, j]
             qz = q_b[3, j]
             a = qw
-            a_b[j] = a
             b = qy
-            b_b[j] = b
             c = qx
-            c_b[j] = c
             d = -qz
-            d_b[j] = d
-            n_ab = math.sqrt(a*a + b*b)
-            n_ab_b[j] = n_ab
-            n_cd = math.sqrt(c*c + d*d)
-            n_cd_b[j] = n_cd
+            s_ab = a*a + b*b
+            s_ab_b[j] = s_ab
+            s_cd = c*c + d*d
+            s_cd_b[j] = s_cd
+            _c1 = (s_cd > s_ab)
+            lo_b_then = s_ab
+            hi_b_then = s_cd
+            lo_b_else = s_cd
+            hi_b_else = s_ab
+            lo_b = lo_b_then if _c1 else lo_b_else
+            hi_b = hi_b_then if _c1 else hi_b_else
+            r_b = math.sqrt(lo_b/hi_b)
+            r_b_b[j] = r_b
+            _c3 = (s_cd > 0)
+            _1 = a*c
+            _2 = b*d
+            _3 = a*d
+            x_a_then = _1 + _2
+            y_a_then = -_3 + b*c
+            x_g_then = _1 - _2
+            y_g_then = _3 + b*c
+            x_a_else = a*a - b*b
+            y_a_else = 2*a*b
+            x_g_else = 1
+            y_g_else = 0
+            x_a = x_a_then if _c3 else x_a_else
+            y_a = y_a_then if _c3 else y_a_else
+            x_g = x_g_then if _c3 else x_g_else
+            y_g = y_g_then if _c3 else y_g_else
+            _c4 = (s_ab > 0)
+            x_a1_then = x_a
+            y_a1_then = y_a
+            x_g1_then = x_g
+            y_g1_then = y_g
+            x_a1_else = c*c - d*d
+            y_a1_else = -2*c*d
+            x_g1_else = 1
+            y_g1_else = 0
+            x_a1 = x_a1_then if _c4 else x_a1_else
+            x_a1_b[j] = x_a1
+            y_a1 = y_a1_then if _c4 else y_a1_else
+            y_a1_b[j] = y_a1
+            x_g1 = x_g1_then if _c4 else x_g1_else
+            x_g1_b[j] = x_g1
+            y_g1 = y_g1_then if _c4 else y_g1_else
+            y_g1_b[j] = y_g1
+            _c5 = (abs(y_a1) > abs(x_a1))
+            al_lo_then = abs(x_a1)
+            al_hi_then = abs(y_a1)
+            al_lo_else = abs(y_a1)
+            al_hi_else = abs(x_a1)
+            al_lo = al_lo_then if _c5 else al_lo_else
+            al_hi = al_hi_then if _c5 else al_hi_else
+            _c6 = (al_hi > 0)
+            al_hi_t = al_hi if _c6 else 1
+            al_r_then = al_lo/al_hi_t
+            al_r_else = 0
+            al_r = al_r_then if _c6 else al_r_else
+            al_r_b[j] = al_r
+            _c9 = (abs(y_g1) > abs(x_g1))
+            ga_lo_then = abs(x_g1)
+            ga_hi_then = abs(y_g1)
+            ga_lo_else = abs(y_g1)
+            ga_hi_else = abs(x_g1)
+            ga_lo = ga_lo_then if _c9 else ga_lo_else
+            ga_hi = ga_hi_then if _c9 else ga_hi_else
+            _c10 = (ga_hi > 0)
+            ga_hi_t = ga_hi if _c10 else 1
+            ga_r_then = ga_lo/ga_hi_t
+            ga_r_else = 0
+            ga_r = ga_r_then if _c10 else ga_r_else
+            ga_r_b[j] = ga_r
         for j in range(block):
-            a = a_b[j]
-            b = b_b[j]
-            c = c_b[j]
-            d = d_b[j]
-            n_ab = n_ab_b[j]
-            n_cd = n_cd_b[j]
-            t_p = math.atan2(b, a)
-            t_p_b[j] = t_p
-            t_m = math.atan2(-d, c)
-            t_m_b[j] = t_m
-            _f3 = math.atan2(n_cd, n_ab)
-            _f3_b[j] = _f3
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            t_b = math.atan(r_b)
+            t_b_b[j] = t_b
+            al_t = math.atan(al_r)
+            al_t_b[j] = al_t
+            ga_t = math.atan(ga_r)
+            ga_t_b[j] = ga_t
         for j in range(block):
-            n_ab = n_ab_b[j]
-            n_cd = n_cd_b[j]
-            t_p = t_p_b[j]
-            t_m = t_m_b[j]
-            _f3 = _f3_b[j]
-            _c1 = (n_cd > 0)
-            al_then = t_m + t_p
-            ga_then = -t_m + t_p
-            al_else = 2*t_p
-            ga_else = 0
-            al = al_then if _c1 else al_else
-            ga = ga_then if _c1 else ga_else
-            _c2 = (n_ab > 0)
-            al2_then = al
-            ga2_then = ga
-            al2_else = 2*t_m
-            ga2_else = 0
-            al2 = al2_then if _c2 else al2_else
-            ga2 = ga2_then if _c2 else ga2_else
-            _c3 = (al2 > math.pi)
-            aw_w_then = al2 - 2*math.pi
-            aw_w_else = al2
-            aw_w = aw_w_then if _c3 else aw_w_else
-            _c4 = (aw_w < -math.pi)
-            aw_then = aw_w + 2*math.pi
-            aw_else = aw_w
-            aw = aw_then if _c4 else aw_else
-            _c5 = (ga2 > math.pi)
-            gw_w_then = ga2 - 2*math.pi
-            gw_w_else = ga2
-            gw_w = gw_w_then if _c5 else gw_w_else
-            _c6 = (gw_w < -math.pi)
-            gw_then = gw_w + 2*math.pi
-            gw_else = gw_w
-            gw = gw_then if _c6 else gw_else
-            angles_b[0, j] = aw
-            angles_b[1, j] = 2 * _f3
-            angles_b[2, j] = gw
+            s_ab = s_ab_b[j]
+            s_cd = s_cd_b[j]
+            t_b = t_b_b[j]
+            x_a1 = x_a1_b[j]
+            y_a1 = y_a1_b[j]
+            x_g1 = x_g1_b[j]
+            y_g1 = y_g1_b[j]
+            al_t = al_t_b[j]
+            ga_t = ga_t_b[j]
+            _c2 = (s_cd > s_ab)
+            half_b_H_then = (1/2)*math.pi
+            half_b_L_then = 6.1232339957367660e-17
+            half_b_S_then = -1
+            half_b_H_else = 0
+            half_b_L_else = 0
+            half_b_S_else = 1
+            half_b_H = half_b_H_then if _c2 else half_b_H_else
+            half_b_L = half_b_L_then if _c2 else half_b_L_else
+            half_b_S = half_b_S_then if _c2 else half_b_S_else
+            half_b_v = half_b_L + half_b_S*t_b
+            half_b = half_b_H + half_b_v
+            beta = 2*half_b
+            _c7 = (abs(y_a1) > abs(x_a1))
+            al_th_H0_then = (1/2)*math.pi
+            al_th_L0_then = 6.1232339957367660e-17
+            al_th_S0_then = -1
+            al_th_H0_else = 0
+            al_th_L0_else = 0
+            al_th_S0_else = 1
+            al_th_H0 = al_th_H0_then if _c7 else al_th_H0_else
+            al_th_L0 = al_th_L0_then if _c7 else al_th_L0_else
+            al_th_S0 = al_th_S0_then if _c7 else al_th_S0_else
+            _c8 = (x_a1 < 0)
+            al_th_H_then = math.pi - al_th_H0
+            al_th_L_then = 1.2246467991473532e-16 - al_th_L0
+            al_th_S_then = -al_th_S0
+            al_th_H_else = al_th_H0
+            al_th_L_else = al_th_L0
+            al_th_S_else = al_th_S0
+            al_th_H = al_th_H_then if _c8 else al_th_H_else
+            al_th_L = al_th_L_then if _c8 else al_th_L_else
+            al_th_S = al_th_S_then if _c8 else al_th_S_else
+            al_th_v = al_t*al_th_S + al_th_L
+            al_th = al_th_H + al_th_v
+            al = al_th*math.copysign(1.0, y_a1)
+            _c11 = (abs(y_g1) > abs(x_g1))
+            ga_th_H0_then = (1/2)*math.pi
+            ga_th_L0_then = 6.1232339957367660e-17
+            ga_th_S0_then = -1
+            ga_th_H0_else = 0
+            ga_th_L0_else = 0
+            ga_th_S0_else = 1
+            ga_th_H0 = ga_th_H0_then if _c11 else ga_th_H0_else
+            ga_th_L0 = ga_th_L0_then if _c11 else ga_th_L0_else
+            ga_th_S0 = ga_th_S0_then if _c11 else ga_th_S0_else
+            _c12 = (x_g1 < 0)
+            ga_th_H_then = math.pi - ga_th_H0
+            ga_th_L_then = 1.2246467991473532e-16 - ga_th_L0
+            ga_th_S_then = -ga_th_S0
+            ga_th_H_else = ga_th_H0
+            ga_th_L_else = ga_th_L0
+            ga_th_S_else = ga_th_S0
+            ga_th_H = ga_th_H_then if _c12 else ga_th_H_else
+            ga_th_L = ga_th_L_then if _c12 else ga_th_L_else
+            ga_th_S = ga_th_S_then if _c12 else ga_th_S_else
+            ga_th_v = ga_t*ga_th_S + ga_th_L
+            ga_th = ga_th_H + ga_th_v
+            ga = ga_th*math.copysign(1.0, y_g1)
+            angles_b[0, j] = al
+            angles_b[1, j] = beta
+            angles_b[2, j] = ga
         for j in range(block):
             i = lo + j
             for col in range(3):
@@ -1930,44 +2703,116 @@ def quat_to_euler_yxy(q, angles):
 
 
 def quat_to_euler_yxy_scalar(qw, qx, qy, qz):
-    """(alpha, beta, gamma) of extrinsic 'yxy' straight from q (Bernardes & Viollet 2022), gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    """Euler angles of extrinsic 'yxy' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
     a = qw
     b = qy
     c = qx
     d = -qz
-    n_ab = math.sqrt(a*a + b*b)
-    n_cd = math.sqrt(c*c + d*d)
-    t_p = math.atan2(b, a)
-    t_m = math.atan2(-d, c)
-    if (n_cd > 0):
-        al = t_m + t_p
-        ga = -t_m + t_p
+    s_ab = a*a + b*b
+    s_cd = c*c + d*d
+    if (s_cd > s_ab):
+        lo_b = s_ab
+        hi_b = s_cd
     else:
-        al = 2*t_p
-        ga = 0
-    if (n_ab > 0):
-        al2 = al
-        ga2 = ga
+        lo_b = s_cd
+        hi_b = s_ab
+    r_b = math.sqrt(lo_b/hi_b)
+    t_b = math.atan(r_b)
+    if (s_cd > s_ab):
+        half_b_H = (1/2)*math.pi
+        half_b_L = 6.1232339957367660e-17
+        half_b_S = -1
     else:
-        al2 = 2*t_m
-        ga2 = 0
-    if (al2 > math.pi):
-        aw_w = al2 - 2*math.pi
+        half_b_H = 0
+        half_b_L = 0
+        half_b_S = 1
+    half_b_v = half_b_L + half_b_S*t_b
+    half_b = half_b_H + half_b_v
+    beta = 2*half_b
+    if (s_cd > 0):
+        _1 = a*c
+        _2 = b*d
+        _3 = a*d
+        x_a = _1 + _2
+        y_a = -_3 + b*c
+        x_g = _1 - _2
+        y_g = _3 + b*c
     else:
-        aw_w = al2
-    if (aw_w < -math.pi):
-        aw = aw_w + 2*math.pi
+        x_a = a*a - b*b
+        y_a = 2*a*b
+        x_g = 1
+        y_g = 0
+    if (s_ab > 0):
+        x_a1 = x_a
+        y_a1 = y_a
+        x_g1 = x_g
+        y_g1 = y_g
     else:
-        aw = aw_w
-    if (ga2 > math.pi):
-        gw_w = ga2 - 2*math.pi
+        x_a1 = c*c - d*d
+        y_a1 = -2*c*d
+        x_g1 = 1
+        y_g1 = 0
+    if (abs(y_a1) > abs(x_a1)):
+        al_lo = abs(x_a1)
+        al_hi = abs(y_a1)
     else:
-        gw_w = ga2
-    if (gw_w < -math.pi):
-        gw = gw_w + 2*math.pi
+        al_lo = abs(y_a1)
+        al_hi = abs(x_a1)
+    if (al_hi > 0):
+        al_r = al_lo/al_hi
     else:
-        gw = gw_w
-    return (aw, 2*math.atan2(n_cd, n_ab), gw),
+        al_r = 0
+    al_t = math.atan(al_r)
+    if (abs(y_a1) > abs(x_a1)):
+        al_th_H0 = (1/2)*math.pi
+        al_th_L0 = 6.1232339957367660e-17
+        al_th_S0 = -1
+    else:
+        al_th_H0 = 0
+        al_th_L0 = 0
+        al_th_S0 = 1
+    if (x_a1 < 0):
+        al_th_H = math.pi - al_th_H0
+        al_th_L = 1.2246467991473532e-16 - al_th_L0
+        al_th_S = -al_th_S0
+    else:
+        al_th_H = al_th_H0
+        al_th_L = al_th_L0
+        al_th_S = al_th_S0
+    al_th_v = al_t*al_th_S + al_th_L
+    al_th = al_th_H + al_th_v
+    al = al_th*math.copysign(1.0, y_a1)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_lo = abs(x_g1)
+        ga_hi = abs(y_g1)
+    else:
+        ga_lo = abs(y_g1)
+        ga_hi = abs(x_g1)
+    if (ga_hi > 0):
+        ga_r = ga_lo/ga_hi
+    else:
+        ga_r = 0
+    ga_t = math.atan(ga_r)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_th_H0 = (1/2)*math.pi
+        ga_th_L0 = 6.1232339957367660e-17
+        ga_th_S0 = -1
+    else:
+        ga_th_H0 = 0
+        ga_th_L0 = 0
+        ga_th_S0 = 1
+    if (x_g1 < 0):
+        ga_th_H = math.pi - ga_th_H0
+        ga_th_L = 1.2246467991473532e-16 - ga_th_L0
+        ga_th_S = -ga_th_S0
+    else:
+        ga_th_H = ga_th_H0
+        ga_th_L = ga_th_L0
+        ga_th_S = ga_th_S0
+    ga_th_v = ga_t*ga_th_S + ga_th_L
+    ga_th = ga_th_H + ga_th_v
+    ga = ga_th*math.copysign(1.0, y_g1)
+    return (al, beta, ga),
 
 
 
@@ -2051,7 +2896,7 @@ def euler_to_matrix_yxz_scalar(alpha, beta, gamma):
 
 @jit
 def matrix_to_euler_yxz(R, angles):
-    """(alpha, beta, gamma) of extrinsic 'yxz', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock.
+    """Euler angles of extrinsic 'yxz', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
     Derived in ``rotations.derivations.euler_seq.from_matrix_yxz_kernel``.
@@ -2115,7 +2960,7 @@ def matrix_to_euler_yxz(R, angles):
 
 
 def matrix_to_euler_yxz_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
-    """(alpha, beta, gamma) of extrinsic 'yxz', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    """Euler angles of extrinsic 'yxz', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
     h = math.sqrt(r01*r01 + r11*r11)
     if (h > 0):
         c_g = r11/h
@@ -2259,7 +3104,7 @@ def euler_to_quat_yxz_scalar(alpha, beta, gamma):
 
 @jit
 def quat_to_euler_yxz(q, angles):
-    """(alpha, beta, gamma) of extrinsic 'yxz' straight from q (Bernardes & Viollet 2022), gamma = 0 at gimbal lock.
+    """Euler angles of extrinsic 'yxz' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
     Derived in ``rotations.derivations.euler_seq.from_quat_yxz_kernel``.
@@ -2267,15 +3112,18 @@ def quat_to_euler_yxz(q, angles):
     rows = q.shape[0]
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
-    a_b = np.empty(BLOCK)
-    b_b = np.empty(BLOCK)
-    c_b = np.empty(BLOCK)
-    d_b = np.empty(BLOCK)
-    n_ab_b = np.empty(BLOCK)
-    n_cd_b = np.empty(BLOCK)
-    t_p_b = np.empty(BLOCK)
-    t_m_b = np.empty(BLOCK)
-    _f3_b = np.empty(BLOCK)
+    s_ab_b = np.empty(BLOCK)
+    s_cd_b = np.empty(BLOCK)
+    r_b_b = np.empty(BLOCK)
+    t_b_b = np.empty(BLOCK)
+    x_a1_b = np.empty(BLOCK)
+    y_a1_b = np.empty(BLOCK)
+    x_g1_b = np.empty(BLOCK)
+    y_g1_b = np.empty(BLOCK)
+    al_r_b = np.empty(BLOCK)
+    al_t_b = np.empty(BLOCK)
+    ga_r_b = np.empty(BLOCK)
+    ga_t_b = np.empty(BLOCK)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -2288,69 +3136,163 @@ def quat_to_euler_yxz(q, angles):
             qy = q_b[2, j]
             qz = q_b[3, j]
             a = qw - qx
-            a_b[j] = a
             b = qy - qz
-            b_b[j] = b
             c = qw + qx
-            c_b[j] = c
             d = -qy - qz
-            d_b[j] = d
-            n_ab = math.sqrt(a*a + b*b)
-            n_ab_b[j] = n_ab
-            n_cd = math.sqrt(c*c + d*d)
-            n_cd_b[j] = n_cd
+            s_ab = a*a + b*b
+            s_ab_b[j] = s_ab
+            s_cd = c*c + d*d
+            s_cd_b[j] = s_cd
+            _c1 = (s_cd > s_ab)
+            lo_b_then = s_ab
+            hi_b_then = s_cd
+            lo_b_else = s_cd
+            hi_b_else = s_ab
+            lo_b = lo_b_then if _c1 else lo_b_else
+            hi_b = hi_b_then if _c1 else hi_b_else
+            r_b = math.sqrt(lo_b/hi_b)
+            r_b_b[j] = r_b
+            _c3 = (s_cd > 0)
+            _1 = a*c
+            _2 = b*d
+            _3 = a*d
+            x_a_then = _1 + _2
+            y_a_then = -_3 + b*c
+            x_g_then = _1 - _2
+            y_g_then = _3 + b*c
+            x_a_else = a*a - b*b
+            y_a_else = 2*a*b
+            x_g_else = 1
+            y_g_else = 0
+            x_a = x_a_then if _c3 else x_a_else
+            y_a = y_a_then if _c3 else y_a_else
+            x_g = x_g_then if _c3 else x_g_else
+            y_g = y_g_then if _c3 else y_g_else
+            _c4 = (s_ab > 0)
+            x_a1_then = x_a
+            y_a1_then = y_a
+            x_g1_then = x_g
+            y_g1_then = y_g
+            x_a1_else = c*c - d*d
+            y_a1_else = -2*c*d
+            x_g1_else = 1
+            y_g1_else = 0
+            x_a1 = x_a1_then if _c4 else x_a1_else
+            x_a1_b[j] = x_a1
+            y_a1 = y_a1_then if _c4 else y_a1_else
+            y_a1_b[j] = y_a1
+            x_g1 = x_g1_then if _c4 else x_g1_else
+            x_g1_b[j] = x_g1
+            y_g1 = y_g1_then if _c4 else y_g1_else
+            y_g1_b[j] = y_g1
+            _c5 = (abs(y_a1) > abs(x_a1))
+            al_lo_then = abs(x_a1)
+            al_hi_then = abs(y_a1)
+            al_lo_else = abs(y_a1)
+            al_hi_else = abs(x_a1)
+            al_lo = al_lo_then if _c5 else al_lo_else
+            al_hi = al_hi_then if _c5 else al_hi_else
+            _c6 = (al_hi > 0)
+            al_hi_t = al_hi if _c6 else 1
+            al_r_then = al_lo/al_hi_t
+            al_r_else = 0
+            al_r = al_r_then if _c6 else al_r_else
+            al_r_b[j] = al_r
+            _c9 = (abs(y_g1) > abs(x_g1))
+            ga_lo_then = abs(x_g1)
+            ga_hi_then = abs(y_g1)
+            ga_lo_else = abs(y_g1)
+            ga_hi_else = abs(x_g1)
+            ga_lo = ga_lo_then if _c9 else ga_lo_else
+            ga_hi = ga_hi_then if _c9 else ga_hi_else
+            _c10 = (ga_hi > 0)
+            ga_hi_t = ga_hi if _c10 else 1
+            ga_r_then = ga_lo/ga_hi_t
+            ga_r_else = 0
+            ga_r = ga_r_then if _c10 else ga_r_else
+            ga_r_b[j] = ga_r
         for j in range(block):
-            a = a_b[j]
-            b = b_b[j]
-            c = c_b[j]
-            d = d_b[j]
-            n_ab = n_ab_b[j]
-            n_cd = n_cd_b[j]
-            t_p = math.atan2(b, a)
-            t_p_b[j] = t_p
-            t_m = math.atan2(-d, c)
-            t_m_b[j] = t_m
-            _f3 = math.atan2(n_cd, n_ab)
-            _f3_b[j] = _f3
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            t_b = math.atan(r_b)
+            t_b_b[j] = t_b
+            al_t = math.atan(al_r)
+            al_t_b[j] = al_t
+            ga_t = math.atan(ga_r)
+            ga_t_b[j] = ga_t
         for j in range(block):
-            n_ab = n_ab_b[j]
-            n_cd = n_cd_b[j]
-            t_p = t_p_b[j]
-            t_m = t_m_b[j]
-            _f3 = _f3_b[j]
-            _c1 = (n_cd > 0)
-            al_then = t_m + t_p
-            ga_then = -t_m + t_p
-            al_else = 2*t_p
-            ga_else = 0
-            al = al_then if _c1 else al_else
-            ga = ga_then if _c1 else ga_else
-            _c2 = (n_ab > 0)
-            al2_then = al
-            ga2_then = ga
-            al2_else = 2*t_m
-            ga2_else = 0
-            al2 = al2_then if _c2 else al2_else
-            ga2 = ga2_then if _c2 else ga2_else
-            _c3 = (al2 > math.pi)
-            aw_w_then = al2 - 2*math.pi
-            aw_w_else = al2
-            aw_w = aw_w_then if _c3 else aw_w_else
-            _c4 = (aw_w < -math.pi)
-            aw_then = aw_w + 2*math.pi
-            aw_else = aw_w
-            aw = aw_then if _c4 else aw_else
-            _c5 = (ga2 > math.pi)
-            gw_w_then = ga2 - 2*math.pi
-            gw_w_else = ga2
-            gw_w = gw_w_then if _c5 else gw_w_else
-            _c6 = (gw_w < -math.pi)
-            gw_then = gw_w + 2*math.pi
-            gw_else = gw_w
-            gw = gw_then if _c6 else gw_else
-            angles_b[0, j] = aw
-            angles_b[1, j] = 2 * _f3 - 1 / 2 * math.pi
-            angles_b[2, j] = -gw
+            s_ab = s_ab_b[j]
+            s_cd = s_cd_b[j]
+            t_b = t_b_b[j]
+            x_a1 = x_a1_b[j]
+            y_a1 = y_a1_b[j]
+            x_g1 = x_g1_b[j]
+            y_g1 = y_g1_b[j]
+            al_t = al_t_b[j]
+            ga_t = ga_t_b[j]
+            _c2 = (s_cd > s_ab)
+            half_b_H_then = (1/4)*math.pi
+            half_b_L_then = 3.0616169978683830e-17
+            half_b_S_then = -1
+            half_b_H_else = -1/4*math.pi
+            half_b_L_else = -3.0616169978683830e-17
+            half_b_S_else = 1
+            half_b_H = half_b_H_then if _c2 else half_b_H_else
+            half_b_L = half_b_L_then if _c2 else half_b_L_else
+            half_b_S = half_b_S_then if _c2 else half_b_S_else
+            half_b_v = half_b_L + half_b_S*t_b
+            half_b = half_b_H + half_b_v
+            beta = 2*half_b
+            _c7 = (abs(y_a1) > abs(x_a1))
+            al_th_H0_then = (1/2)*math.pi
+            al_th_L0_then = 6.1232339957367660e-17
+            al_th_S0_then = -1
+            al_th_H0_else = 0
+            al_th_L0_else = 0
+            al_th_S0_else = 1
+            al_th_H0 = al_th_H0_then if _c7 else al_th_H0_else
+            al_th_L0 = al_th_L0_then if _c7 else al_th_L0_else
+            al_th_S0 = al_th_S0_then if _c7 else al_th_S0_else
+            _c8 = (x_a1 < 0)
+            al_th_H_then = math.pi - al_th_H0
+            al_th_L_then = 1.2246467991473532e-16 - al_th_L0
+            al_th_S_then = -al_th_S0
+            al_th_H_else = al_th_H0
+            al_th_L_else = al_th_L0
+            al_th_S_else = al_th_S0
+            al_th_H = al_th_H_then if _c8 else al_th_H_else
+            al_th_L = al_th_L_then if _c8 else al_th_L_else
+            al_th_S = al_th_S_then if _c8 else al_th_S_else
+            al_th_v = al_t*al_th_S + al_th_L
+            al_th = al_th_H + al_th_v
+            al = al_th*math.copysign(1.0, y_a1)
+            _c11 = (abs(y_g1) > abs(x_g1))
+            ga_th_H0_then = (1/2)*math.pi
+            ga_th_L0_then = 6.1232339957367660e-17
+            ga_th_S0_then = -1
+            ga_th_H0_else = 0
+            ga_th_L0_else = 0
+            ga_th_S0_else = 1
+            ga_th_H0 = ga_th_H0_then if _c11 else ga_th_H0_else
+            ga_th_L0 = ga_th_L0_then if _c11 else ga_th_L0_else
+            ga_th_S0 = ga_th_S0_then if _c11 else ga_th_S0_else
+            _c12 = (x_g1 < 0)
+            ga_th_H_then = math.pi - ga_th_H0
+            ga_th_L_then = 1.2246467991473532e-16 - ga_th_L0
+            ga_th_S_then = -ga_th_S0
+            ga_th_H_else = ga_th_H0
+            ga_th_L_else = ga_th_L0
+            ga_th_S_else = ga_th_S0
+            ga_th_H = ga_th_H_then if _c12 else ga_th_H_else
+            ga_th_L = ga_th_L_then if _c12 else ga_th_L_else
+            ga_th_S = ga_th_S_then if _c12 else ga_th_S_else
+            ga_th_v = ga_t*ga_th_S + ga_th_L
+            ga_th = ga_th_H + ga_th_v
+            ga = ga_th*math.copysign(1.0, y_g1)
+            angles_b[0, j] = al
+            angles_b[1, j] = beta
+            angles_b[2, j] = -ga
         for j in range(block):
             i = lo + j
             for col in range(3):
@@ -2358,44 +3300,116 @@ def quat_to_euler_yxz(q, angles):
 
 
 def quat_to_euler_yxz_scalar(qw, qx, qy, qz):
-    """(alpha, beta, gamma) of extrinsic 'yxz' straight from q (Bernardes & Viollet 2022), gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    """Euler angles of extrinsic 'yxz' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
     a = qw - qx
     b = qy - qz
     c = qw + qx
     d = -qy - qz
-    n_ab = math.sqrt(a*a + b*b)
-    n_cd = math.sqrt(c*c + d*d)
-    t_p = math.atan2(b, a)
-    t_m = math.atan2(-d, c)
-    if (n_cd > 0):
-        al = t_m + t_p
-        ga = -t_m + t_p
+    s_ab = a*a + b*b
+    s_cd = c*c + d*d
+    if (s_cd > s_ab):
+        lo_b = s_ab
+        hi_b = s_cd
     else:
-        al = 2*t_p
-        ga = 0
-    if (n_ab > 0):
-        al2 = al
-        ga2 = ga
+        lo_b = s_cd
+        hi_b = s_ab
+    r_b = math.sqrt(lo_b/hi_b)
+    t_b = math.atan(r_b)
+    if (s_cd > s_ab):
+        half_b_H = (1/4)*math.pi
+        half_b_L = 3.0616169978683830e-17
+        half_b_S = -1
     else:
-        al2 = 2*t_m
-        ga2 = 0
-    if (al2 > math.pi):
-        aw_w = al2 - 2*math.pi
+        half_b_H = -1/4*math.pi
+        half_b_L = -3.0616169978683830e-17
+        half_b_S = 1
+    half_b_v = half_b_L + half_b_S*t_b
+    half_b = half_b_H + half_b_v
+    beta = 2*half_b
+    if (s_cd > 0):
+        _1 = a*c
+        _2 = b*d
+        _3 = a*d
+        x_a = _1 + _2
+        y_a = -_3 + b*c
+        x_g = _1 - _2
+        y_g = _3 + b*c
     else:
-        aw_w = al2
-    if (aw_w < -math.pi):
-        aw = aw_w + 2*math.pi
+        x_a = a*a - b*b
+        y_a = 2*a*b
+        x_g = 1
+        y_g = 0
+    if (s_ab > 0):
+        x_a1 = x_a
+        y_a1 = y_a
+        x_g1 = x_g
+        y_g1 = y_g
     else:
-        aw = aw_w
-    if (ga2 > math.pi):
-        gw_w = ga2 - 2*math.pi
+        x_a1 = c*c - d*d
+        y_a1 = -2*c*d
+        x_g1 = 1
+        y_g1 = 0
+    if (abs(y_a1) > abs(x_a1)):
+        al_lo = abs(x_a1)
+        al_hi = abs(y_a1)
     else:
-        gw_w = ga2
-    if (gw_w < -math.pi):
-        gw = gw_w + 2*math.pi
+        al_lo = abs(y_a1)
+        al_hi = abs(x_a1)
+    if (al_hi > 0):
+        al_r = al_lo/al_hi
     else:
-        gw = gw_w
-    return (aw, 2*math.atan2(n_cd, n_ab) - 1/2*math.pi, -gw),
+        al_r = 0
+    al_t = math.atan(al_r)
+    if (abs(y_a1) > abs(x_a1)):
+        al_th_H0 = (1/2)*math.pi
+        al_th_L0 = 6.1232339957367660e-17
+        al_th_S0 = -1
+    else:
+        al_th_H0 = 0
+        al_th_L0 = 0
+        al_th_S0 = 1
+    if (x_a1 < 0):
+        al_th_H = math.pi - al_th_H0
+        al_th_L = 1.2246467991473532e-16 - al_th_L0
+        al_th_S = -al_th_S0
+    else:
+        al_th_H = al_th_H0
+        al_th_L = al_th_L0
+        al_th_S = al_th_S0
+    al_th_v = al_t*al_th_S + al_th_L
+    al_th = al_th_H + al_th_v
+    al = al_th*math.copysign(1.0, y_a1)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_lo = abs(x_g1)
+        ga_hi = abs(y_g1)
+    else:
+        ga_lo = abs(y_g1)
+        ga_hi = abs(x_g1)
+    if (ga_hi > 0):
+        ga_r = ga_lo/ga_hi
+    else:
+        ga_r = 0
+    ga_t = math.atan(ga_r)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_th_H0 = (1/2)*math.pi
+        ga_th_L0 = 6.1232339957367660e-17
+        ga_th_S0 = -1
+    else:
+        ga_th_H0 = 0
+        ga_th_L0 = 0
+        ga_th_S0 = 1
+    if (x_g1 < 0):
+        ga_th_H = math.pi - ga_th_H0
+        ga_th_L = 1.2246467991473532e-16 - ga_th_L0
+        ga_th_S = -ga_th_S0
+    else:
+        ga_th_H = ga_th_H0
+        ga_th_L = ga_th_L0
+        ga_th_S = ga_th_S0
+    ga_th_v = ga_t*ga_th_S + ga_th_L
+    ga_th = ga_th_H + ga_th_v
+    ga = ga_th*math.copysign(1.0, y_g1)
+    return (al, beta, -ga),
 
 
 
@@ -2479,7 +3493,7 @@ def euler_to_matrix_yzx_scalar(alpha, beta, gamma):
 
 @jit
 def matrix_to_euler_yzx(R, angles):
-    """(alpha, beta, gamma) of extrinsic 'yzx', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock.
+    """Euler angles of extrinsic 'yzx', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
     Derived in ``rotations.derivations.euler_seq.from_matrix_yzx_kernel``.
@@ -2543,7 +3557,7 @@ def matrix_to_euler_yzx(R, angles):
 
 
 def matrix_to_euler_yzx_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
-    """(alpha, beta, gamma) of extrinsic 'yzx', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    """Euler angles of extrinsic 'yzx', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
     h = math.sqrt(r11*r11 + r21*r21)
     if (h > 0):
         c_g = r11/h
@@ -2687,7 +3701,7 @@ def euler_to_quat_yzx_scalar(alpha, beta, gamma):
 
 @jit
 def quat_to_euler_yzx(q, angles):
-    """(alpha, beta, gamma) of extrinsic 'yzx' straight from q (Bernardes & Viollet 2022), gamma = 0 at gimbal lock.
+    """Euler angles of extrinsic 'yzx' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
     Derived in ``rotations.derivations.euler_seq.from_quat_yzx_kernel``.
@@ -2695,15 +3709,18 @@ def quat_to_euler_yzx(q, angles):
     rows = q.shape[0]
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
-    a_b = np.empty(BLOCK)
-    b_b = np.empty(BLOCK)
-    c_b = np.empty(BLOCK)
-    d_b = np.empty(BLOCK)
-    n_ab_b = np.empty(BLOCK)
-    n_cd_b = np.empty(BLOCK)
-    t_p_b = np.empty(BLOCK)
-    t_m_b = np.empty(BLOCK)
-    _f3_b = np.empty(BLOCK)
+    s_ab_b = np.empty(BLOCK)
+    s_cd_b = np.empty(BLOCK)
+    r_b_b = np.empty(BLOCK)
+    t_b_b = np.empty(BLOCK)
+    x_a1_b = np.empty(BLOCK)
+    y_a1_b = np.empty(BLOCK)
+    x_g1_b = np.empty(BLOCK)
+    y_g1_b = np.empty(BLOCK)
+    al_r_b = np.empty(BLOCK)
+    al_t_b = np.empty(BLOCK)
+    ga_r_b = np.empty(BLOCK)
+    ga_t_b = np.empty(BLOCK)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -2716,69 +3733,163 @@ def quat_to_euler_yzx(q, angles):
             qy = q_b[2, j]
             qz = q_b[3, j]
             a = qw - qz
-            a_b[j] = a
             b = qx + qy
-            b_b[j] = b
             c = qw + qz
-            c_b[j] = c
             d = qx - qy
-            d_b[j] = d
-            n_ab = math.sqrt(a*a + b*b)
-            n_ab_b[j] = n_ab
-            n_cd = math.sqrt(c*c + d*d)
-            n_cd_b[j] = n_cd
+            s_ab = a*a + b*b
+            s_ab_b[j] = s_ab
+            s_cd = c*c + d*d
+            s_cd_b[j] = s_cd
+            _c1 = (s_cd > s_ab)
+            lo_b_then = s_ab
+            hi_b_then = s_cd
+            lo_b_else = s_cd
+            hi_b_else = s_ab
+            lo_b = lo_b_then if _c1 else lo_b_else
+            hi_b = hi_b_then if _c1 else hi_b_else
+            r_b = math.sqrt(lo_b/hi_b)
+            r_b_b[j] = r_b
+            _c3 = (s_cd > 0)
+            _1 = a*c
+            _2 = b*d
+            _3 = a*d
+            x_a_then = _1 + _2
+            y_a_then = -_3 + b*c
+            x_g_then = _1 - _2
+            y_g_then = _3 + b*c
+            x_a_else = a*a - b*b
+            y_a_else = 2*a*b
+            x_g_else = 1
+            y_g_else = 0
+            x_a = x_a_then if _c3 else x_a_else
+            y_a = y_a_then if _c3 else y_a_else
+            x_g = x_g_then if _c3 else x_g_else
+            y_g = y_g_then if _c3 else y_g_else
+            _c4 = (s_ab > 0)
+            x_a1_then = x_a
+            y_a1_then = y_a
+            x_g1_then = x_g
+            y_g1_then = y_g
+            x_a1_else = c*c - d*d
+            y_a1_else = -2*c*d
+            x_g1_else = 1
+            y_g1_else = 0
+            x_a1 = x_a1_then if _c4 else x_a1_else
+            x_a1_b[j] = x_a1
+            y_a1 = y_a1_then if _c4 else y_a1_else
+            y_a1_b[j] = y_a1
+            x_g1 = x_g1_then if _c4 else x_g1_else
+            x_g1_b[j] = x_g1
+            y_g1 = y_g1_then if _c4 else y_g1_else
+            y_g1_b[j] = y_g1
+            _c5 = (abs(y_a1) > abs(x_a1))
+            al_lo_then = abs(x_a1)
+            al_hi_then = abs(y_a1)
+            al_lo_else = abs(y_a1)
+            al_hi_else = abs(x_a1)
+            al_lo = al_lo_then if _c5 else al_lo_else
+            al_hi = al_hi_then if _c5 else al_hi_else
+            _c6 = (al_hi > 0)
+            al_hi_t = al_hi if _c6 else 1
+            al_r_then = al_lo/al_hi_t
+            al_r_else = 0
+            al_r = al_r_then if _c6 else al_r_else
+            al_r_b[j] = al_r
+            _c9 = (abs(y_g1) > abs(x_g1))
+            ga_lo_then = abs(x_g1)
+            ga_hi_then = abs(y_g1)
+            ga_lo_else = abs(y_g1)
+            ga_hi_else = abs(x_g1)
+            ga_lo = ga_lo_then if _c9 else ga_lo_else
+            ga_hi = ga_hi_then if _c9 else ga_hi_else
+            _c10 = (ga_hi > 0)
+            ga_hi_t = ga_hi if _c10 else 1
+            ga_r_then = ga_lo/ga_hi_t
+            ga_r_else = 0
+            ga_r = ga_r_then if _c10 else ga_r_else
+            ga_r_b[j] = ga_r
         for j in range(block):
-            a = a_b[j]
-            b = b_b[j]
-            c = c_b[j]
-            d = d_b[j]
-            n_ab = n_ab_b[j]
-            n_cd = n_cd_b[j]
-            t_p = math.atan2(b, a)
-            t_p_b[j] = t_p
-            t_m = math.atan2(-d, c)
-            t_m_b[j] = t_m
-            _f3 = math.atan2(n_cd, n_ab)
-            _f3_b[j] = _f3
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            t_b = math.atan(r_b)
+            t_b_b[j] = t_b
+            al_t = math.atan(al_r)
+            al_t_b[j] = al_t
+            ga_t = math.atan(ga_r)
+            ga_t_b[j] = ga_t
         for j in range(block):
-            n_ab = n_ab_b[j]
-            n_cd = n_cd_b[j]
-            t_p = t_p_b[j]
-            t_m = t_m_b[j]
-            _f3 = _f3_b[j]
-            _c1 = (n_cd > 0)
-            al_then = t_m + t_p
-            ga_then = -t_m + t_p
-            al_else = 2*t_p
-            ga_else = 0
-            al = al_then if _c1 else al_else
-            ga = ga_then if _c1 else ga_else
-            _c2 = (n_ab > 0)
-            al2_then = al
-            ga2_then = ga
-            al2_else = 2*t_m
-            ga2_else = 0
-            al2 = al2_then if _c2 else al2_else
-            ga2 = ga2_then if _c2 else ga2_else
-            _c3 = (al2 > math.pi)
-            aw_w_then = al2 - 2*math.pi
-            aw_w_else = al2
-            aw_w = aw_w_then if _c3 else aw_w_else
-            _c4 = (aw_w < -math.pi)
-            aw_then = aw_w + 2*math.pi
-            aw_else = aw_w
-            aw = aw_then if _c4 else aw_else
-            _c5 = (ga2 > math.pi)
-            gw_w_then = ga2 - 2*math.pi
-            gw_w_else = ga2
-            gw_w = gw_w_then if _c5 else gw_w_else
-            _c6 = (gw_w < -math.pi)
-            gw_then = gw_w + 2*math.pi
-            gw_else = gw_w
-            gw = gw_then if _c6 else gw_else
-            angles_b[0, j] = aw
-            angles_b[1, j] = 2 * _f3 - 1 / 2 * math.pi
-            angles_b[2, j] = gw
+            s_ab = s_ab_b[j]
+            s_cd = s_cd_b[j]
+            t_b = t_b_b[j]
+            x_a1 = x_a1_b[j]
+            y_a1 = y_a1_b[j]
+            x_g1 = x_g1_b[j]
+            y_g1 = y_g1_b[j]
+            al_t = al_t_b[j]
+            ga_t = ga_t_b[j]
+            _c2 = (s_cd > s_ab)
+            half_b_H_then = (1/4)*math.pi
+            half_b_L_then = 3.0616169978683830e-17
+            half_b_S_then = -1
+            half_b_H_else = -1/4*math.pi
+            half_b_L_else = -3.0616169978683830e-17
+            half_b_S_else = 1
+            half_b_H = half_b_H_then if _c2 else half_b_H_else
+            half_b_L = half_b_L_then if _c2 else half_b_L_else
+            half_b_S = half_b_S_then if _c2 else half_b_S_else
+            half_b_v = half_b_L + half_b_S*t_b
+            half_b = half_b_H + half_b_v
+            beta = 2*half_b
+            _c7 = (abs(y_a1) > abs(x_a1))
+            al_th_H0_then = (1/2)*math.pi
+            al_th_L0_then = 6.1232339957367660e-17
+            al_th_S0_then = -1
+            al_th_H0_else = 0
+            al_th_L0_else = 0
+            al_th_S0_else = 1
+            al_th_H0 = al_th_H0_then if _c7 else al_th_H0_else
+            al_th_L0 = al_th_L0_then if _c7 else al_th_L0_else
+            al_th_S0 = al_th_S0_then if _c7 else al_th_S0_else
+            _c8 = (x_a1 < 0)
+            al_th_H_then = math.pi - al_th_H0
+            al_th_L_then = 1.2246467991473532e-16 - al_th_L0
+            al_th_S_then = -al_th_S0
+            al_th_H_else = al_th_H0
+            al_th_L_else = al_th_L0
+            al_th_S_else = al_th_S0
+            al_th_H = al_th_H_then if _c8 else al_th_H_else
+            al_th_L = al_th_L_then if _c8 else al_th_L_else
+            al_th_S = al_th_S_then if _c8 else al_th_S_else
+            al_th_v = al_t*al_th_S + al_th_L
+            al_th = al_th_H + al_th_v
+            al = al_th*math.copysign(1.0, y_a1)
+            _c11 = (abs(y_g1) > abs(x_g1))
+            ga_th_H0_then = (1/2)*math.pi
+            ga_th_L0_then = 6.1232339957367660e-17
+            ga_th_S0_then = -1
+            ga_th_H0_else = 0
+            ga_th_L0_else = 0
+            ga_th_S0_else = 1
+            ga_th_H0 = ga_th_H0_then if _c11 else ga_th_H0_else
+            ga_th_L0 = ga_th_L0_then if _c11 else ga_th_L0_else
+            ga_th_S0 = ga_th_S0_then if _c11 else ga_th_S0_else
+            _c12 = (x_g1 < 0)
+            ga_th_H_then = math.pi - ga_th_H0
+            ga_th_L_then = 1.2246467991473532e-16 - ga_th_L0
+            ga_th_S_then = -ga_th_S0
+            ga_th_H_else = ga_th_H0
+            ga_th_L_else = ga_th_L0
+            ga_th_S_else = ga_th_S0
+            ga_th_H = ga_th_H_then if _c12 else ga_th_H_else
+            ga_th_L = ga_th_L_then if _c12 else ga_th_L_else
+            ga_th_S = ga_th_S_then if _c12 else ga_th_S_else
+            ga_th_v = ga_t*ga_th_S + ga_th_L
+            ga_th = ga_th_H + ga_th_v
+            ga = ga_th*math.copysign(1.0, y_g1)
+            angles_b[0, j] = al
+            angles_b[1, j] = beta
+            angles_b[2, j] = ga
         for j in range(block):
             i = lo + j
             for col in range(3):
@@ -2786,44 +3897,116 @@ def quat_to_euler_yzx(q, angles):
 
 
 def quat_to_euler_yzx_scalar(qw, qx, qy, qz):
-    """(alpha, beta, gamma) of extrinsic 'yzx' straight from q (Bernardes & Viollet 2022), gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    """Euler angles of extrinsic 'yzx' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
     a = qw - qz
     b = qx + qy
     c = qw + qz
     d = qx - qy
-    n_ab = math.sqrt(a*a + b*b)
-    n_cd = math.sqrt(c*c + d*d)
-    t_p = math.atan2(b, a)
-    t_m = math.atan2(-d, c)
-    if (n_cd > 0):
-        al = t_m + t_p
-        ga = -t_m + t_p
+    s_ab = a*a + b*b
+    s_cd = c*c + d*d
+    if (s_cd > s_ab):
+        lo_b = s_ab
+        hi_b = s_cd
     else:
-        al = 2*t_p
-        ga = 0
-    if (n_ab > 0):
-        al2 = al
-        ga2 = ga
+        lo_b = s_cd
+        hi_b = s_ab
+    r_b = math.sqrt(lo_b/hi_b)
+    t_b = math.atan(r_b)
+    if (s_cd > s_ab):
+        half_b_H = (1/4)*math.pi
+        half_b_L = 3.0616169978683830e-17
+        half_b_S = -1
     else:
-        al2 = 2*t_m
-        ga2 = 0
-    if (al2 > math.pi):
-        aw_w = al2 - 2*math.pi
+        half_b_H = -1/4*math.pi
+        half_b_L = -3.0616169978683830e-17
+        half_b_S = 1
+    half_b_v = half_b_L + half_b_S*t_b
+    half_b = half_b_H + half_b_v
+    beta = 2*half_b
+    if (s_cd > 0):
+        _1 = a*c
+        _2 = b*d
+        _3 = a*d
+        x_a = _1 + _2
+        y_a = -_3 + b*c
+        x_g = _1 - _2
+        y_g = _3 + b*c
     else:
-        aw_w = al2
-    if (aw_w < -math.pi):
-        aw = aw_w + 2*math.pi
+        x_a = a*a - b*b
+        y_a = 2*a*b
+        x_g = 1
+        y_g = 0
+    if (s_ab > 0):
+        x_a1 = x_a
+        y_a1 = y_a
+        x_g1 = x_g
+        y_g1 = y_g
     else:
-        aw = aw_w
-    if (ga2 > math.pi):
-        gw_w = ga2 - 2*math.pi
+        x_a1 = c*c - d*d
+        y_a1 = -2*c*d
+        x_g1 = 1
+        y_g1 = 0
+    if (abs(y_a1) > abs(x_a1)):
+        al_lo = abs(x_a1)
+        al_hi = abs(y_a1)
     else:
-        gw_w = ga2
-    if (gw_w < -math.pi):
-        gw = gw_w + 2*math.pi
+        al_lo = abs(y_a1)
+        al_hi = abs(x_a1)
+    if (al_hi > 0):
+        al_r = al_lo/al_hi
     else:
-        gw = gw_w
-    return (aw, 2*math.atan2(n_cd, n_ab) - 1/2*math.pi, gw),
+        al_r = 0
+    al_t = math.atan(al_r)
+    if (abs(y_a1) > abs(x_a1)):
+        al_th_H0 = (1/2)*math.pi
+        al_th_L0 = 6.1232339957367660e-17
+        al_th_S0 = -1
+    else:
+        al_th_H0 = 0
+        al_th_L0 = 0
+        al_th_S0 = 1
+    if (x_a1 < 0):
+        al_th_H = math.pi - al_th_H0
+        al_th_L = 1.2246467991473532e-16 - al_th_L0
+        al_th_S = -al_th_S0
+    else:
+        al_th_H = al_th_H0
+        al_th_L = al_th_L0
+        al_th_S = al_th_S0
+    al_th_v = al_t*al_th_S + al_th_L
+    al_th = al_th_H + al_th_v
+    al = al_th*math.copysign(1.0, y_a1)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_lo = abs(x_g1)
+        ga_hi = abs(y_g1)
+    else:
+        ga_lo = abs(y_g1)
+        ga_hi = abs(x_g1)
+    if (ga_hi > 0):
+        ga_r = ga_lo/ga_hi
+    else:
+        ga_r = 0
+    ga_t = math.atan(ga_r)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_th_H0 = (1/2)*math.pi
+        ga_th_L0 = 6.1232339957367660e-17
+        ga_th_S0 = -1
+    else:
+        ga_th_H0 = 0
+        ga_th_L0 = 0
+        ga_th_S0 = 1
+    if (x_g1 < 0):
+        ga_th_H = math.pi - ga_th_H0
+        ga_th_L = 1.2246467991473532e-16 - ga_th_L0
+        ga_th_S = -ga_th_S0
+    else:
+        ga_th_H = ga_th_H0
+        ga_th_L = ga_th_L0
+        ga_th_S = ga_th_S0
+    ga_th_v = ga_t*ga_th_S + ga_th_L
+    ga_th = ga_th_H + ga_th_v
+    ga = ga_th*math.copysign(1.0, y_g1)
+    return (al, beta, ga),
 
 
 
@@ -2907,7 +4090,7 @@ def euler_to_matrix_yzy_scalar(alpha, beta, gamma):
 
 @jit
 def matrix_to_euler_yzy(R, angles):
-    """(alpha, beta, gamma) of extrinsic 'yzy', beta in [0, pi], gamma = 0 at gimbal lock.
+    """Euler angles of extrinsic 'yzy', beta in [0, pi], gamma = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
     Derived in ``rotations.derivations.euler_seq.from_matrix_yzy_kernel``.
@@ -2971,7 +4154,7 @@ def matrix_to_euler_yzy(R, angles):
 
 
 def matrix_to_euler_yzy_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
-    """(alpha, beta, gamma) of extrinsic 'yzy', beta in [0, pi], gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    """Euler angles of extrinsic 'yzy', beta in [0, pi], gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
     h = math.sqrt(r01*r01 + r21*r21)
     if (h > 0):
         c_g = -r01/h
@@ -3106,7 +4289,7 @@ def euler_to_quat_yzy_scalar(alpha, beta, gamma):
 
 @jit
 def quat_to_euler_yzy(q, angles):
-    """(alpha, beta, gamma) of extrinsic 'yzy' straight from q (Bernardes & Viollet 2022), gamma = 0 at gimbal lock.
+    """Euler angles of extrinsic 'yzy' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
     Derived in ``rotations.derivations.euler_seq.from_quat_yzy_kernel``.
@@ -3114,15 +4297,18 @@ def quat_to_euler_yzy(q, angles):
     rows = q.shape[0]
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
-    a_b = np.empty(BLOCK)
-    b_b = np.empty(BLOCK)
-    c_b = np.empty(BLOCK)
-    d_b = np.empty(BLOCK)
-    n_ab_b = np.empty(BLOCK)
-    n_cd_b = np.empty(BLOCK)
-    t_p_b = np.empty(BLOCK)
-    t_m_b = np.empty(BLOCK)
-    _f3_b = np.empty(BLOCK)
+    s_ab_b = np.empty(BLOCK)
+    s_cd_b = np.empty(BLOCK)
+    r_b_b = np.empty(BLOCK)
+    t_b_b = np.empty(BLOCK)
+    x_a1_b = np.empty(BLOCK)
+    y_a1_b = np.empty(BLOCK)
+    x_g1_b = np.empty(BLOCK)
+    y_g1_b = np.empty(BLOCK)
+    al_r_b = np.empty(BLOCK)
+    al_t_b = np.empty(BLOCK)
+    ga_r_b = np.empty(BLOCK)
+    ga_t_b = np.empty(BLOCK)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -3135,69 +4321,163 @@ def quat_to_euler_yzy(q, angles):
             qy = q_b[2, j]
             qz = q_b[3, j]
             a = qw
-            a_b[j] = a
             b = qy
-            b_b[j] = b
             c = qz
-            c_b[j] = c
             d = qx
-            d_b[j] = d
-            n_ab = math.sqrt(a*a + b*b)
-            n_ab_b[j] = n_ab
-            n_cd = math.sqrt(c*c + d*d)
-            n_cd_b[j] = n_cd
+            s_ab = a*a + b*b
+            s_ab_b[j] = s_ab
+            s_cd = c*c + d*d
+            s_cd_b[j] = s_cd
+            _c1 = (s_cd > s_ab)
+            lo_b_then = s_ab
+            hi_b_then = s_cd
+            lo_b_else = s_cd
+            hi_b_else = s_ab
+            lo_b = lo_b_then if _c1 else lo_b_else
+            hi_b = hi_b_then if _c1 else hi_b_else
+            r_b = math.sqrt(lo_b/hi_b)
+            r_b_b[j] = r_b
+            _c3 = (s_cd > 0)
+            _1 = a*c
+            _2 = b*d
+            _3 = a*d
+            x_a_then = _1 + _2
+            y_a_then = -_3 + b*c
+            x_g_then = _1 - _2
+            y_g_then = _3 + b*c
+            x_a_else = a*a - b*b
+            y_a_else = 2*a*b
+            x_g_else = 1
+            y_g_else = 0
+            x_a = x_a_then if _c3 else x_a_else
+            y_a = y_a_then if _c3 else y_a_else
+            x_g = x_g_then if _c3 else x_g_else
+            y_g = y_g_then if _c3 else y_g_else
+            _c4 = (s_ab > 0)
+            x_a1_then = x_a
+            y_a1_then = y_a
+            x_g1_then = x_g
+            y_g1_then = y_g
+            x_a1_else = c*c - d*d
+            y_a1_else = -2*c*d
+            x_g1_else = 1
+            y_g1_else = 0
+            x_a1 = x_a1_then if _c4 else x_a1_else
+            x_a1_b[j] = x_a1
+            y_a1 = y_a1_then if _c4 else y_a1_else
+            y_a1_b[j] = y_a1
+            x_g1 = x_g1_then if _c4 else x_g1_else
+            x_g1_b[j] = x_g1
+            y_g1 = y_g1_then if _c4 else y_g1_else
+            y_g1_b[j] = y_g1
+            _c5 = (abs(y_a1) > abs(x_a1))
+            al_lo_then = abs(x_a1)
+            al_hi_then = abs(y_a1)
+            al_lo_else = abs(y_a1)
+            al_hi_else = abs(x_a1)
+            al_lo = al_lo_then if _c5 else al_lo_else
+            al_hi = al_hi_then if _c5 else al_hi_else
+            _c6 = (al_hi > 0)
+            al_hi_t = al_hi if _c6 else 1
+            al_r_then = al_lo/al_hi_t
+            al_r_else = 0
+            al_r = al_r_then if _c6 else al_r_else
+            al_r_b[j] = al_r
+            _c9 = (abs(y_g1) > abs(x_g1))
+            ga_lo_then = abs(x_g1)
+            ga_hi_then = abs(y_g1)
+            ga_lo_else = abs(y_g1)
+            ga_hi_else = abs(x_g1)
+            ga_lo = ga_lo_then if _c9 else ga_lo_else
+            ga_hi = ga_hi_then if _c9 else ga_hi_else
+            _c10 = (ga_hi > 0)
+            ga_hi_t = ga_hi if _c10 else 1
+            ga_r_then = ga_lo/ga_hi_t
+            ga_r_else = 0
+            ga_r = ga_r_then if _c10 else ga_r_else
+            ga_r_b[j] = ga_r
         for j in range(block):
-            a = a_b[j]
-            b = b_b[j]
-            c = c_b[j]
-            d = d_b[j]
-            n_ab = n_ab_b[j]
-            n_cd = n_cd_b[j]
-            t_p = math.atan2(b, a)
-            t_p_b[j] = t_p
-            t_m = math.atan2(-d, c)
-            t_m_b[j] = t_m
-            _f3 = math.atan2(n_cd, n_ab)
-            _f3_b[j] = _f3
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            t_b = math.atan(r_b)
+            t_b_b[j] = t_b
+            al_t = math.atan(al_r)
+            al_t_b[j] = al_t
+            ga_t = math.atan(ga_r)
+            ga_t_b[j] = ga_t
         for j in range(block):
-            n_ab = n_ab_b[j]
-            n_cd = n_cd_b[j]
-            t_p = t_p_b[j]
-            t_m = t_m_b[j]
-            _f3 = _f3_b[j]
-            _c1 = (n_cd > 0)
-            al_then = t_m + t_p
-            ga_then = -t_m + t_p
-            al_else = 2*t_p
-            ga_else = 0
-            al = al_then if _c1 else al_else
-            ga = ga_then if _c1 else ga_else
-            _c2 = (n_ab > 0)
-            al2_then = al
-            ga2_then = ga
-            al2_else = 2*t_m
-            ga2_else = 0
-            al2 = al2_then if _c2 else al2_else
-            ga2 = ga2_then if _c2 else ga2_else
-            _c3 = (al2 > math.pi)
-            aw_w_then = al2 - 2*math.pi
-            aw_w_else = al2
-            aw_w = aw_w_then if _c3 else aw_w_else
-            _c4 = (aw_w < -math.pi)
-            aw_then = aw_w + 2*math.pi
-            aw_else = aw_w
-            aw = aw_then if _c4 else aw_else
-            _c5 = (ga2 > math.pi)
-            gw_w_then = ga2 - 2*math.pi
-            gw_w_else = ga2
-            gw_w = gw_w_then if _c5 else gw_w_else
-            _c6 = (gw_w < -math.pi)
-            gw_then = gw_w + 2*math.pi
-            gw_else = gw_w
-            gw = gw_then if _c6 else gw_else
-            angles_b[0, j] = aw
-            angles_b[1, j] = 2 * _f3
-            angles_b[2, j] = gw
+            s_ab = s_ab_b[j]
+            s_cd = s_cd_b[j]
+            t_b = t_b_b[j]
+            x_a1 = x_a1_b[j]
+            y_a1 = y_a1_b[j]
+            x_g1 = x_g1_b[j]
+            y_g1 = y_g1_b[j]
+            al_t = al_t_b[j]
+            ga_t = ga_t_b[j]
+            _c2 = (s_cd > s_ab)
+            half_b_H_then = (1/2)*math.pi
+            half_b_L_then = 6.1232339957367660e-17
+            half_b_S_then = -1
+            half_b_H_else = 0
+            half_b_L_else = 0
+            half_b_S_else = 1
+            half_b_H = half_b_H_then if _c2 else half_b_H_else
+            half_b_L = half_b_L_then if _c2 else half_b_L_else
+            half_b_S = half_b_S_then if _c2 else half_b_S_else
+            half_b_v = half_b_L + half_b_S*t_b
+            half_b = half_b_H + half_b_v
+            beta = 2*half_b
+            _c7 = (abs(y_a1) > abs(x_a1))
+            al_th_H0_then = (1/2)*math.pi
+            al_th_L0_then = 6.1232339957367660e-17
+            al_th_S0_then = -1
+            al_th_H0_else = 0
+            al_th_L0_else = 0
+            al_th_S0_else = 1
+            al_th_H0 = al_th_H0_then if _c7 else al_th_H0_else
+            al_th_L0 = al_th_L0_then if _c7 else al_th_L0_else
+            al_th_S0 = al_th_S0_then if _c7 else al_th_S0_else
+            _c8 = (x_a1 < 0)
+            al_th_H_then = math.pi - al_th_H0
+            al_th_L_then = 1.2246467991473532e-16 - al_th_L0
+            al_th_S_then = -al_th_S0
+            al_th_H_else = al_th_H0
+            al_th_L_else = al_th_L0
+            al_th_S_else = al_th_S0
+            al_th_H = al_th_H_then if _c8 else al_th_H_else
+            al_th_L = al_th_L_then if _c8 else al_th_L_else
+            al_th_S = al_th_S_then if _c8 else al_th_S_else
+            al_th_v = al_t*al_th_S + al_th_L
+            al_th = al_th_H + al_th_v
+            al = al_th*math.copysign(1.0, y_a1)
+            _c11 = (abs(y_g1) > abs(x_g1))
+            ga_th_H0_then = (1/2)*math.pi
+            ga_th_L0_then = 6.1232339957367660e-17
+            ga_th_S0_then = -1
+            ga_th_H0_else = 0
+            ga_th_L0_else = 0
+            ga_th_S0_else = 1
+            ga_th_H0 = ga_th_H0_then if _c11 else ga_th_H0_else
+            ga_th_L0 = ga_th_L0_then if _c11 else ga_th_L0_else
+            ga_th_S0 = ga_th_S0_then if _c11 else ga_th_S0_else
+            _c12 = (x_g1 < 0)
+            ga_th_H_then = math.pi - ga_th_H0
+            ga_th_L_then = 1.2246467991473532e-16 - ga_th_L0
+            ga_th_S_then = -ga_th_S0
+            ga_th_H_else = ga_th_H0
+            ga_th_L_else = ga_th_L0
+            ga_th_S_else = ga_th_S0
+            ga_th_H = ga_th_H_then if _c12 else ga_th_H_else
+            ga_th_L = ga_th_L_then if _c12 else ga_th_L_else
+            ga_th_S = ga_th_S_then if _c12 else ga_th_S_else
+            ga_th_v = ga_t*ga_th_S + ga_th_L
+            ga_th = ga_th_H + ga_th_v
+            ga = ga_th*math.copysign(1.0, y_g1)
+            angles_b[0, j] = al
+            angles_b[1, j] = beta
+            angles_b[2, j] = ga
         for j in range(block):
             i = lo + j
             for col in range(3):
@@ -3205,44 +4485,116 @@ def quat_to_euler_yzy(q, angles):
 
 
 def quat_to_euler_yzy_scalar(qw, qx, qy, qz):
-    """(alpha, beta, gamma) of extrinsic 'yzy' straight from q (Bernardes & Viollet 2022), gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    """Euler angles of extrinsic 'yzy' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
     a = qw
     b = qy
     c = qz
     d = qx
-    n_ab = math.sqrt(a*a + b*b)
-    n_cd = math.sqrt(c*c + d*d)
-    t_p = math.atan2(b, a)
-    t_m = math.atan2(-d, c)
-    if (n_cd > 0):
-        al = t_m + t_p
-        ga = -t_m + t_p
+    s_ab = a*a + b*b
+    s_cd = c*c + d*d
+    if (s_cd > s_ab):
+        lo_b = s_ab
+        hi_b = s_cd
     else:
-        al = 2*t_p
-        ga = 0
-    if (n_ab > 0):
-        al2 = al
-        ga2 = ga
+        lo_b = s_cd
+        hi_b = s_ab
+    r_b = math.sqrt(lo_b/hi_b)
+    t_b = math.atan(r_b)
+    if (s_cd > s_ab):
+        half_b_H = (1/2)*math.pi
+        half_b_L = 6.1232339957367660e-17
+        half_b_S = -1
     else:
-        al2 = 2*t_m
-        ga2 = 0
-    if (al2 > math.pi):
-        aw_w = al2 - 2*math.pi
+        half_b_H = 0
+        half_b_L = 0
+        half_b_S = 1
+    half_b_v = half_b_L + half_b_S*t_b
+    half_b = half_b_H + half_b_v
+    beta = 2*half_b
+    if (s_cd > 0):
+        _1 = a*c
+        _2 = b*d
+        _3 = a*d
+        x_a = _1 + _2
+        y_a = -_3 + b*c
+        x_g = _1 - _2
+        y_g = _3 + b*c
     else:
-        aw_w = al2
-    if (aw_w < -math.pi):
-        aw = aw_w + 2*math.pi
+        x_a = a*a - b*b
+        y_a = 2*a*b
+        x_g = 1
+        y_g = 0
+    if (s_ab > 0):
+        x_a1 = x_a
+        y_a1 = y_a
+        x_g1 = x_g
+        y_g1 = y_g
     else:
-        aw = aw_w
-    if (ga2 > math.pi):
-        gw_w = ga2 - 2*math.pi
+        x_a1 = c*c - d*d
+        y_a1 = -2*c*d
+        x_g1 = 1
+        y_g1 = 0
+    if (abs(y_a1) > abs(x_a1)):
+        al_lo = abs(x_a1)
+        al_hi = abs(y_a1)
     else:
-        gw_w = ga2
-    if (gw_w < -math.pi):
-        gw = gw_w + 2*math.pi
+        al_lo = abs(y_a1)
+        al_hi = abs(x_a1)
+    if (al_hi > 0):
+        al_r = al_lo/al_hi
     else:
-        gw = gw_w
-    return (aw, 2*math.atan2(n_cd, n_ab), gw),
+        al_r = 0
+    al_t = math.atan(al_r)
+    if (abs(y_a1) > abs(x_a1)):
+        al_th_H0 = (1/2)*math.pi
+        al_th_L0 = 6.1232339957367660e-17
+        al_th_S0 = -1
+    else:
+        al_th_H0 = 0
+        al_th_L0 = 0
+        al_th_S0 = 1
+    if (x_a1 < 0):
+        al_th_H = math.pi - al_th_H0
+        al_th_L = 1.2246467991473532e-16 - al_th_L0
+        al_th_S = -al_th_S0
+    else:
+        al_th_H = al_th_H0
+        al_th_L = al_th_L0
+        al_th_S = al_th_S0
+    al_th_v = al_t*al_th_S + al_th_L
+    al_th = al_th_H + al_th_v
+    al = al_th*math.copysign(1.0, y_a1)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_lo = abs(x_g1)
+        ga_hi = abs(y_g1)
+    else:
+        ga_lo = abs(y_g1)
+        ga_hi = abs(x_g1)
+    if (ga_hi > 0):
+        ga_r = ga_lo/ga_hi
+    else:
+        ga_r = 0
+    ga_t = math.atan(ga_r)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_th_H0 = (1/2)*math.pi
+        ga_th_L0 = 6.1232339957367660e-17
+        ga_th_S0 = -1
+    else:
+        ga_th_H0 = 0
+        ga_th_L0 = 0
+        ga_th_S0 = 1
+    if (x_g1 < 0):
+        ga_th_H = math.pi - ga_th_H0
+        ga_th_L = 1.2246467991473532e-16 - ga_th_L0
+        ga_th_S = -ga_th_S0
+    else:
+        ga_th_H = ga_th_H0
+        ga_th_L = ga_th_L0
+        ga_th_S = ga_th_S0
+    ga_th_v = ga_t*ga_th_S + ga_th_L
+    ga_th = ga_th_H + ga_th_v
+    ga = ga_th*math.copysign(1.0, y_g1)
+    return (al, beta, ga),
 
 
 
@@ -3326,7 +4678,7 @@ def euler_to_matrix_zxy_scalar(alpha, beta, gamma):
 
 @jit
 def matrix_to_euler_zxy(R, angles):
-    """(alpha, beta, gamma) of extrinsic 'zxy', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock.
+    """Euler angles of extrinsic 'zxy', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
     Derived in ``rotations.derivations.euler_seq.from_matrix_zxy_kernel``.
@@ -3390,7 +4742,7 @@ def matrix_to_euler_zxy(R, angles):
 
 
 def matrix_to_euler_zxy_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
-    """(alpha, beta, gamma) of extrinsic 'zxy', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    """Euler angles of extrinsic 'zxy', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
     h = math.sqrt(r02*r02 + r22*r22)
     if (h > 0):
         c_g = r22/h
@@ -3534,7 +4886,7 @@ def euler_to_quat_zxy_scalar(alpha, beta, gamma):
 
 @jit
 def quat_to_euler_zxy(q, angles):
-    """(alpha, beta, gamma) of extrinsic 'zxy' straight from q (Bernardes & Viollet 2022), gamma = 0 at gimbal lock.
+    """Euler angles of extrinsic 'zxy' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
     Derived in ``rotations.derivations.euler_seq.from_quat_zxy_kernel``.
@@ -3542,15 +4894,18 @@ def quat_to_euler_zxy(q, angles):
     rows = q.shape[0]
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
-    a_b = np.empty(BLOCK)
-    b_b = np.empty(BLOCK)
-    c_b = np.empty(BLOCK)
-    d_b = np.empty(BLOCK)
-    n_ab_b = np.empty(BLOCK)
-    n_cd_b = np.empty(BLOCK)
-    t_p_b = np.empty(BLOCK)
-    t_m_b = np.empty(BLOCK)
-    _f3_b = np.empty(BLOCK)
+    s_ab_b = np.empty(BLOCK)
+    s_cd_b = np.empty(BLOCK)
+    r_b_b = np.empty(BLOCK)
+    t_b_b = np.empty(BLOCK)
+    x_a1_b = np.empty(BLOCK)
+    y_a1_b = np.empty(BLOCK)
+    x_g1_b = np.empty(BLOCK)
+    y_g1_b = np.empty(BLOCK)
+    al_r_b = np.empty(BLOCK)
+    al_t_b = np.empty(BLOCK)
+    ga_r_b = np.empty(BLOCK)
+    ga_t_b = np.empty(BLOCK)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -3563,69 +4918,163 @@ def quat_to_euler_zxy(q, angles):
             qy = q_b[2, j]
             qz = q_b[3, j]
             a = qw - qx
-            a_b[j] = a
             b = qy + qz
-            b_b[j] = b
             c = qw + qx
-            c_b[j] = c
             d = qy - qz
-            d_b[j] = d
-            n_ab = math.sqrt(a*a + b*b)
-            n_ab_b[j] = n_ab
-            n_cd = math.sqrt(c*c + d*d)
-            n_cd_b[j] = n_cd
+            s_ab = a*a + b*b
+            s_ab_b[j] = s_ab
+            s_cd = c*c + d*d
+            s_cd_b[j] = s_cd
+            _c1 = (s_cd > s_ab)
+            lo_b_then = s_ab
+            hi_b_then = s_cd
+            lo_b_else = s_cd
+            hi_b_else = s_ab
+            lo_b = lo_b_then if _c1 else lo_b_else
+            hi_b = hi_b_then if _c1 else hi_b_else
+            r_b = math.sqrt(lo_b/hi_b)
+            r_b_b[j] = r_b
+            _c3 = (s_cd > 0)
+            _1 = a*c
+            _2 = b*d
+            _3 = a*d
+            x_a_then = _1 + _2
+            y_a_then = -_3 + b*c
+            x_g_then = _1 - _2
+            y_g_then = _3 + b*c
+            x_a_else = a*a - b*b
+            y_a_else = 2*a*b
+            x_g_else = 1
+            y_g_else = 0
+            x_a = x_a_then if _c3 else x_a_else
+            y_a = y_a_then if _c3 else y_a_else
+            x_g = x_g_then if _c3 else x_g_else
+            y_g = y_g_then if _c3 else y_g_else
+            _c4 = (s_ab > 0)
+            x_a1_then = x_a
+            y_a1_then = y_a
+            x_g1_then = x_g
+            y_g1_then = y_g
+            x_a1_else = c*c - d*d
+            y_a1_else = -2*c*d
+            x_g1_else = 1
+            y_g1_else = 0
+            x_a1 = x_a1_then if _c4 else x_a1_else
+            x_a1_b[j] = x_a1
+            y_a1 = y_a1_then if _c4 else y_a1_else
+            y_a1_b[j] = y_a1
+            x_g1 = x_g1_then if _c4 else x_g1_else
+            x_g1_b[j] = x_g1
+            y_g1 = y_g1_then if _c4 else y_g1_else
+            y_g1_b[j] = y_g1
+            _c5 = (abs(y_a1) > abs(x_a1))
+            al_lo_then = abs(x_a1)
+            al_hi_then = abs(y_a1)
+            al_lo_else = abs(y_a1)
+            al_hi_else = abs(x_a1)
+            al_lo = al_lo_then if _c5 else al_lo_else
+            al_hi = al_hi_then if _c5 else al_hi_else
+            _c6 = (al_hi > 0)
+            al_hi_t = al_hi if _c6 else 1
+            al_r_then = al_lo/al_hi_t
+            al_r_else = 0
+            al_r = al_r_then if _c6 else al_r_else
+            al_r_b[j] = al_r
+            _c9 = (abs(y_g1) > abs(x_g1))
+            ga_lo_then = abs(x_g1)
+            ga_hi_then = abs(y_g1)
+            ga_lo_else = abs(y_g1)
+            ga_hi_else = abs(x_g1)
+            ga_lo = ga_lo_then if _c9 else ga_lo_else
+            ga_hi = ga_hi_then if _c9 else ga_hi_else
+            _c10 = (ga_hi > 0)
+            ga_hi_t = ga_hi if _c10 else 1
+            ga_r_then = ga_lo/ga_hi_t
+            ga_r_else = 0
+            ga_r = ga_r_then if _c10 else ga_r_else
+            ga_r_b[j] = ga_r
         for j in range(block):
-            a = a_b[j]
-            b = b_b[j]
-            c = c_b[j]
-            d = d_b[j]
-            n_ab = n_ab_b[j]
-            n_cd = n_cd_b[j]
-            t_p = math.atan2(b, a)
-            t_p_b[j] = t_p
-            t_m = math.atan2(-d, c)
-            t_m_b[j] = t_m
-            _f3 = math.atan2(n_cd, n_ab)
-            _f3_b[j] = _f3
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            t_b = math.atan(r_b)
+            t_b_b[j] = t_b
+            al_t = math.atan(al_r)
+            al_t_b[j] = al_t
+            ga_t = math.atan(ga_r)
+            ga_t_b[j] = ga_t
         for j in range(block):
-            n_ab = n_ab_b[j]
-            n_cd = n_cd_b[j]
-            t_p = t_p_b[j]
-            t_m = t_m_b[j]
-            _f3 = _f3_b[j]
-            _c1 = (n_cd > 0)
-            al_then = t_m + t_p
-            ga_then = -t_m + t_p
-            al_else = 2*t_p
-            ga_else = 0
-            al = al_then if _c1 else al_else
-            ga = ga_then if _c1 else ga_else
-            _c2 = (n_ab > 0)
-            al2_then = al
-            ga2_then = ga
-            al2_else = 2*t_m
-            ga2_else = 0
-            al2 = al2_then if _c2 else al2_else
-            ga2 = ga2_then if _c2 else ga2_else
-            _c3 = (al2 > math.pi)
-            aw_w_then = al2 - 2*math.pi
-            aw_w_else = al2
-            aw_w = aw_w_then if _c3 else aw_w_else
-            _c4 = (aw_w < -math.pi)
-            aw_then = aw_w + 2*math.pi
-            aw_else = aw_w
-            aw = aw_then if _c4 else aw_else
-            _c5 = (ga2 > math.pi)
-            gw_w_then = ga2 - 2*math.pi
-            gw_w_else = ga2
-            gw_w = gw_w_then if _c5 else gw_w_else
-            _c6 = (gw_w < -math.pi)
-            gw_then = gw_w + 2*math.pi
-            gw_else = gw_w
-            gw = gw_then if _c6 else gw_else
-            angles_b[0, j] = aw
-            angles_b[1, j] = 2 * _f3 - 1 / 2 * math.pi
-            angles_b[2, j] = gw
+            s_ab = s_ab_b[j]
+            s_cd = s_cd_b[j]
+            t_b = t_b_b[j]
+            x_a1 = x_a1_b[j]
+            y_a1 = y_a1_b[j]
+            x_g1 = x_g1_b[j]
+            y_g1 = y_g1_b[j]
+            al_t = al_t_b[j]
+            ga_t = ga_t_b[j]
+            _c2 = (s_cd > s_ab)
+            half_b_H_then = (1/4)*math.pi
+            half_b_L_then = 3.0616169978683830e-17
+            half_b_S_then = -1
+            half_b_H_else = -1/4*math.pi
+            half_b_L_else = -3.0616169978683830e-17
+            half_b_S_else = 1
+            half_b_H = half_b_H_then if _c2 else half_b_H_else
+            half_b_L = half_b_L_then if _c2 else half_b_L_else
+            half_b_S = half_b_S_then if _c2 else half_b_S_else
+            half_b_v = half_b_L + half_b_S*t_b
+            half_b = half_b_H + half_b_v
+            beta = 2*half_b
+            _c7 = (abs(y_a1) > abs(x_a1))
+            al_th_H0_then = (1/2)*math.pi
+            al_th_L0_then = 6.1232339957367660e-17
+            al_th_S0_then = -1
+            al_th_H0_else = 0
+            al_th_L0_else = 0
+            al_th_S0_else = 1
+            al_th_H0 = al_th_H0_then if _c7 else al_th_H0_else
+            al_th_L0 = al_th_L0_then if _c7 else al_th_L0_else
+            al_th_S0 = al_th_S0_then if _c7 else al_th_S0_else
+            _c8 = (x_a1 < 0)
+            al_th_H_then = math.pi - al_th_H0
+            al_th_L_then = 1.2246467991473532e-16 - al_th_L0
+            al_th_S_then = -al_th_S0
+            al_th_H_else = al_th_H0
+            al_th_L_else = al_th_L0
+            al_th_S_else = al_th_S0
+            al_th_H = al_th_H_then if _c8 else al_th_H_else
+            al_th_L = al_th_L_then if _c8 else al_th_L_else
+            al_th_S = al_th_S_then if _c8 else al_th_S_else
+            al_th_v = al_t*al_th_S + al_th_L
+            al_th = al_th_H + al_th_v
+            al = al_th*math.copysign(1.0, y_a1)
+            _c11 = (abs(y_g1) > abs(x_g1))
+            ga_th_H0_then = (1/2)*math.pi
+            ga_th_L0_then = 6.1232339957367660e-17
+            ga_th_S0_then = -1
+            ga_th_H0_else = 0
+            ga_th_L0_else = 0
+            ga_th_S0_else = 1
+            ga_th_H0 = ga_th_H0_then if _c11 else ga_th_H0_else
+            ga_th_L0 = ga_th_L0_then if _c11 else ga_th_L0_else
+            ga_th_S0 = ga_th_S0_then if _c11 else ga_th_S0_else
+            _c12 = (x_g1 < 0)
+            ga_th_H_then = math.pi - ga_th_H0
+            ga_th_L_then = 1.2246467991473532e-16 - ga_th_L0
+            ga_th_S_then = -ga_th_S0
+            ga_th_H_else = ga_th_H0
+            ga_th_L_else = ga_th_L0
+            ga_th_S_else = ga_th_S0
+            ga_th_H = ga_th_H_then if _c12 else ga_th_H_else
+            ga_th_L = ga_th_L_then if _c12 else ga_th_L_else
+            ga_th_S = ga_th_S_then if _c12 else ga_th_S_else
+            ga_th_v = ga_t*ga_th_S + ga_th_L
+            ga_th = ga_th_H + ga_th_v
+            ga = ga_th*math.copysign(1.0, y_g1)
+            angles_b[0, j] = al
+            angles_b[1, j] = beta
+            angles_b[2, j] = ga
         for j in range(block):
             i = lo + j
             for col in range(3):
@@ -3633,44 +5082,116 @@ def quat_to_euler_zxy(q, angles):
 
 
 def quat_to_euler_zxy_scalar(qw, qx, qy, qz):
-    """(alpha, beta, gamma) of extrinsic 'zxy' straight from q (Bernardes & Viollet 2022), gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    """Euler angles of extrinsic 'zxy' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
     a = qw - qx
     b = qy + qz
     c = qw + qx
     d = qy - qz
-    n_ab = math.sqrt(a*a + b*b)
-    n_cd = math.sqrt(c*c + d*d)
-    t_p = math.atan2(b, a)
-    t_m = math.atan2(-d, c)
-    if (n_cd > 0):
-        al = t_m + t_p
-        ga = -t_m + t_p
+    s_ab = a*a + b*b
+    s_cd = c*c + d*d
+    if (s_cd > s_ab):
+        lo_b = s_ab
+        hi_b = s_cd
     else:
-        al = 2*t_p
-        ga = 0
-    if (n_ab > 0):
-        al2 = al
-        ga2 = ga
+        lo_b = s_cd
+        hi_b = s_ab
+    r_b = math.sqrt(lo_b/hi_b)
+    t_b = math.atan(r_b)
+    if (s_cd > s_ab):
+        half_b_H = (1/4)*math.pi
+        half_b_L = 3.0616169978683830e-17
+        half_b_S = -1
     else:
-        al2 = 2*t_m
-        ga2 = 0
-    if (al2 > math.pi):
-        aw_w = al2 - 2*math.pi
+        half_b_H = -1/4*math.pi
+        half_b_L = -3.0616169978683830e-17
+        half_b_S = 1
+    half_b_v = half_b_L + half_b_S*t_b
+    half_b = half_b_H + half_b_v
+    beta = 2*half_b
+    if (s_cd > 0):
+        _1 = a*c
+        _2 = b*d
+        _3 = a*d
+        x_a = _1 + _2
+        y_a = -_3 + b*c
+        x_g = _1 - _2
+        y_g = _3 + b*c
     else:
-        aw_w = al2
-    if (aw_w < -math.pi):
-        aw = aw_w + 2*math.pi
+        x_a = a*a - b*b
+        y_a = 2*a*b
+        x_g = 1
+        y_g = 0
+    if (s_ab > 0):
+        x_a1 = x_a
+        y_a1 = y_a
+        x_g1 = x_g
+        y_g1 = y_g
     else:
-        aw = aw_w
-    if (ga2 > math.pi):
-        gw_w = ga2 - 2*math.pi
+        x_a1 = c*c - d*d
+        y_a1 = -2*c*d
+        x_g1 = 1
+        y_g1 = 0
+    if (abs(y_a1) > abs(x_a1)):
+        al_lo = abs(x_a1)
+        al_hi = abs(y_a1)
     else:
-        gw_w = ga2
-    if (gw_w < -math.pi):
-        gw = gw_w + 2*math.pi
+        al_lo = abs(y_a1)
+        al_hi = abs(x_a1)
+    if (al_hi > 0):
+        al_r = al_lo/al_hi
     else:
-        gw = gw_w
-    return (aw, 2*math.atan2(n_cd, n_ab) - 1/2*math.pi, gw),
+        al_r = 0
+    al_t = math.atan(al_r)
+    if (abs(y_a1) > abs(x_a1)):
+        al_th_H0 = (1/2)*math.pi
+        al_th_L0 = 6.1232339957367660e-17
+        al_th_S0 = -1
+    else:
+        al_th_H0 = 0
+        al_th_L0 = 0
+        al_th_S0 = 1
+    if (x_a1 < 0):
+        al_th_H = math.pi - al_th_H0
+        al_th_L = 1.2246467991473532e-16 - al_th_L0
+        al_th_S = -al_th_S0
+    else:
+        al_th_H = al_th_H0
+        al_th_L = al_th_L0
+        al_th_S = al_th_S0
+    al_th_v = al_t*al_th_S + al_th_L
+    al_th = al_th_H + al_th_v
+    al = al_th*math.copysign(1.0, y_a1)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_lo = abs(x_g1)
+        ga_hi = abs(y_g1)
+    else:
+        ga_lo = abs(y_g1)
+        ga_hi = abs(x_g1)
+    if (ga_hi > 0):
+        ga_r = ga_lo/ga_hi
+    else:
+        ga_r = 0
+    ga_t = math.atan(ga_r)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_th_H0 = (1/2)*math.pi
+        ga_th_L0 = 6.1232339957367660e-17
+        ga_th_S0 = -1
+    else:
+        ga_th_H0 = 0
+        ga_th_L0 = 0
+        ga_th_S0 = 1
+    if (x_g1 < 0):
+        ga_th_H = math.pi - ga_th_H0
+        ga_th_L = 1.2246467991473532e-16 - ga_th_L0
+        ga_th_S = -ga_th_S0
+    else:
+        ga_th_H = ga_th_H0
+        ga_th_L = ga_th_L0
+        ga_th_S = ga_th_S0
+    ga_th_v = ga_t*ga_th_S + ga_th_L
+    ga_th = ga_th_H + ga_th_v
+    ga = ga_th*math.copysign(1.0, y_g1)
+    return (al, beta, ga),
 
 
 
@@ -3754,7 +5275,7 @@ def euler_to_matrix_zxz_scalar(alpha, beta, gamma):
 
 @jit
 def matrix_to_euler_zxz(R, angles):
-    """(alpha, beta, gamma) of extrinsic 'zxz', beta in [0, pi], gamma = 0 at gimbal lock.
+    """Euler angles of extrinsic 'zxz', beta in [0, pi], gamma = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
     Derived in ``rotations.derivations.euler_seq.from_matrix_zxz_kernel``.
@@ -3818,7 +5339,7 @@ def matrix_to_euler_zxz(R, angles):
 
 
 def matrix_to_euler_zxz_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
-    """(alpha, beta, gamma) of extrinsic 'zxz', beta in [0, pi], gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    """Euler angles of extrinsic 'zxz', beta in [0, pi], gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
     h = math.sqrt(r02*r02 + r12*r12)
     if (h > 0):
         c_g = -r12/h
@@ -3953,7 +5474,7 @@ def euler_to_quat_zxz_scalar(alpha, beta, gamma):
 
 @jit
 def quat_to_euler_zxz(q, angles):
-    """(alpha, beta, gamma) of extrinsic 'zxz' straight from q (Bernardes & Viollet 2022), gamma = 0 at gimbal lock.
+    """Euler angles of extrinsic 'zxz' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
     Derived in ``rotations.derivations.euler_seq.from_quat_zxz_kernel``.
@@ -3961,15 +5482,18 @@ def quat_to_euler_zxz(q, angles):
     rows = q.shape[0]
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
-    a_b = np.empty(BLOCK)
-    b_b = np.empty(BLOCK)
-    c_b = np.empty(BLOCK)
-    d_b = np.empty(BLOCK)
-    n_ab_b = np.empty(BLOCK)
-    n_cd_b = np.empty(BLOCK)
-    t_p_b = np.empty(BLOCK)
-    t_m_b = np.empty(BLOCK)
-    _f3_b = np.empty(BLOCK)
+    s_ab_b = np.empty(BLOCK)
+    s_cd_b = np.empty(BLOCK)
+    r_b_b = np.empty(BLOCK)
+    t_b_b = np.empty(BLOCK)
+    x_a1_b = np.empty(BLOCK)
+    y_a1_b = np.empty(BLOCK)
+    x_g1_b = np.empty(BLOCK)
+    y_g1_b = np.empty(BLOCK)
+    al_r_b = np.empty(BLOCK)
+    al_t_b = np.empty(BLOCK)
+    ga_r_b = np.empty(BLOCK)
+    ga_t_b = np.empty(BLOCK)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -3982,69 +5506,163 @@ def quat_to_euler_zxz(q, angles):
             qy = q_b[2, j]
             qz = q_b[3, j]
             a = qw
-            a_b[j] = a
             b = qz
-            b_b[j] = b
             c = qx
-            c_b[j] = c
             d = qy
-            d_b[j] = d
-            n_ab = math.sqrt(a*a + b*b)
-            n_ab_b[j] = n_ab
-            n_cd = math.sqrt(c*c + d*d)
-            n_cd_b[j] = n_cd
+            s_ab = a*a + b*b
+            s_ab_b[j] = s_ab
+            s_cd = c*c + d*d
+            s_cd_b[j] = s_cd
+            _c1 = (s_cd > s_ab)
+            lo_b_then = s_ab
+            hi_b_then = s_cd
+            lo_b_else = s_cd
+            hi_b_else = s_ab
+            lo_b = lo_b_then if _c1 else lo_b_else
+            hi_b = hi_b_then if _c1 else hi_b_else
+            r_b = math.sqrt(lo_b/hi_b)
+            r_b_b[j] = r_b
+            _c3 = (s_cd > 0)
+            _1 = a*c
+            _2 = b*d
+            _3 = a*d
+            x_a_then = _1 + _2
+            y_a_then = -_3 + b*c
+            x_g_then = _1 - _2
+            y_g_then = _3 + b*c
+            x_a_else = a*a - b*b
+            y_a_else = 2*a*b
+            x_g_else = 1
+            y_g_else = 0
+            x_a = x_a_then if _c3 else x_a_else
+            y_a = y_a_then if _c3 else y_a_else
+            x_g = x_g_then if _c3 else x_g_else
+            y_g = y_g_then if _c3 else y_g_else
+            _c4 = (s_ab > 0)
+            x_a1_then = x_a
+            y_a1_then = y_a
+            x_g1_then = x_g
+            y_g1_then = y_g
+            x_a1_else = c*c - d*d
+            y_a1_else = -2*c*d
+            x_g1_else = 1
+            y_g1_else = 0
+            x_a1 = x_a1_then if _c4 else x_a1_else
+            x_a1_b[j] = x_a1
+            y_a1 = y_a1_then if _c4 else y_a1_else
+            y_a1_b[j] = y_a1
+            x_g1 = x_g1_then if _c4 else x_g1_else
+            x_g1_b[j] = x_g1
+            y_g1 = y_g1_then if _c4 else y_g1_else
+            y_g1_b[j] = y_g1
+            _c5 = (abs(y_a1) > abs(x_a1))
+            al_lo_then = abs(x_a1)
+            al_hi_then = abs(y_a1)
+            al_lo_else = abs(y_a1)
+            al_hi_else = abs(x_a1)
+            al_lo = al_lo_then if _c5 else al_lo_else
+            al_hi = al_hi_then if _c5 else al_hi_else
+            _c6 = (al_hi > 0)
+            al_hi_t = al_hi if _c6 else 1
+            al_r_then = al_lo/al_hi_t
+            al_r_else = 0
+            al_r = al_r_then if _c6 else al_r_else
+            al_r_b[j] = al_r
+            _c9 = (abs(y_g1) > abs(x_g1))
+            ga_lo_then = abs(x_g1)
+            ga_hi_then = abs(y_g1)
+            ga_lo_else = abs(y_g1)
+            ga_hi_else = abs(x_g1)
+            ga_lo = ga_lo_then if _c9 else ga_lo_else
+            ga_hi = ga_hi_then if _c9 else ga_hi_else
+            _c10 = (ga_hi > 0)
+            ga_hi_t = ga_hi if _c10 else 1
+            ga_r_then = ga_lo/ga_hi_t
+            ga_r_else = 0
+            ga_r = ga_r_then if _c10 else ga_r_else
+            ga_r_b[j] = ga_r
         for j in range(block):
-            a = a_b[j]
-            b = b_b[j]
-            c = c_b[j]
-            d = d_b[j]
-            n_ab = n_ab_b[j]
-            n_cd = n_cd_b[j]
-            t_p = math.atan2(b, a)
-            t_p_b[j] = t_p
-            t_m = math.atan2(-d, c)
-            t_m_b[j] = t_m
-            _f3 = math.atan2(n_cd, n_ab)
-            _f3_b[j] = _f3
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            t_b = math.atan(r_b)
+            t_b_b[j] = t_b
+            al_t = math.atan(al_r)
+            al_t_b[j] = al_t
+            ga_t = math.atan(ga_r)
+            ga_t_b[j] = ga_t
         for j in range(block):
-            n_ab = n_ab_b[j]
-            n_cd = n_cd_b[j]
-            t_p = t_p_b[j]
-            t_m = t_m_b[j]
-            _f3 = _f3_b[j]
-            _c1 = (n_cd > 0)
-            al_then = t_m + t_p
-            ga_then = -t_m + t_p
-            al_else = 2*t_p
-            ga_else = 0
-            al = al_then if _c1 else al_else
-            ga = ga_then if _c1 else ga_else
-            _c2 = (n_ab > 0)
-            al2_then = al
-            ga2_then = ga
-            al2_else = 2*t_m
-            ga2_else = 0
-            al2 = al2_then if _c2 else al2_else
-            ga2 = ga2_then if _c2 else ga2_else
-            _c3 = (al2 > math.pi)
-            aw_w_then = al2 - 2*math.pi
-            aw_w_else = al2
-            aw_w = aw_w_then if _c3 else aw_w_else
-            _c4 = (aw_w < -math.pi)
-            aw_then = aw_w + 2*math.pi
-            aw_else = aw_w
-            aw = aw_then if _c4 else aw_else
-            _c5 = (ga2 > math.pi)
-            gw_w_then = ga2 - 2*math.pi
-            gw_w_else = ga2
-            gw_w = gw_w_then if _c5 else gw_w_else
-            _c6 = (gw_w < -math.pi)
-            gw_then = gw_w + 2*math.pi
-            gw_else = gw_w
-            gw = gw_then if _c6 else gw_else
-            angles_b[0, j] = aw
-            angles_b[1, j] = 2 * _f3
-            angles_b[2, j] = gw
+            s_ab = s_ab_b[j]
+            s_cd = s_cd_b[j]
+            t_b = t_b_b[j]
+            x_a1 = x_a1_b[j]
+            y_a1 = y_a1_b[j]
+            x_g1 = x_g1_b[j]
+            y_g1 = y_g1_b[j]
+            al_t = al_t_b[j]
+            ga_t = ga_t_b[j]
+            _c2 = (s_cd > s_ab)
+            half_b_H_then = (1/2)*math.pi
+            half_b_L_then = 6.1232339957367660e-17
+            half_b_S_then = -1
+            half_b_H_else = 0
+            half_b_L_else = 0
+            half_b_S_else = 1
+            half_b_H = half_b_H_then if _c2 else half_b_H_else
+            half_b_L = half_b_L_then if _c2 else half_b_L_else
+            half_b_S = half_b_S_then if _c2 else half_b_S_else
+            half_b_v = half_b_L + half_b_S*t_b
+            half_b = half_b_H + half_b_v
+            beta = 2*half_b
+            _c7 = (abs(y_a1) > abs(x_a1))
+            al_th_H0_then = (1/2)*math.pi
+            al_th_L0_then = 6.1232339957367660e-17
+            al_th_S0_then = -1
+            al_th_H0_else = 0
+            al_th_L0_else = 0
+            al_th_S0_else = 1
+            al_th_H0 = al_th_H0_then if _c7 else al_th_H0_else
+            al_th_L0 = al_th_L0_then if _c7 else al_th_L0_else
+            al_th_S0 = al_th_S0_then if _c7 else al_th_S0_else
+            _c8 = (x_a1 < 0)
+            al_th_H_then = math.pi - al_th_H0
+            al_th_L_then = 1.2246467991473532e-16 - al_th_L0
+            al_th_S_then = -al_th_S0
+            al_th_H_else = al_th_H0
+            al_th_L_else = al_th_L0
+            al_th_S_else = al_th_S0
+            al_th_H = al_th_H_then if _c8 else al_th_H_else
+            al_th_L = al_th_L_then if _c8 else al_th_L_else
+            al_th_S = al_th_S_then if _c8 else al_th_S_else
+            al_th_v = al_t*al_th_S + al_th_L
+            al_th = al_th_H + al_th_v
+            al = al_th*math.copysign(1.0, y_a1)
+            _c11 = (abs(y_g1) > abs(x_g1))
+            ga_th_H0_then = (1/2)*math.pi
+            ga_th_L0_then = 6.1232339957367660e-17
+            ga_th_S0_then = -1
+            ga_th_H0_else = 0
+            ga_th_L0_else = 0
+            ga_th_S0_else = 1
+            ga_th_H0 = ga_th_H0_then if _c11 else ga_th_H0_else
+            ga_th_L0 = ga_th_L0_then if _c11 else ga_th_L0_else
+            ga_th_S0 = ga_th_S0_then if _c11 else ga_th_S0_else
+            _c12 = (x_g1 < 0)
+            ga_th_H_then = math.pi - ga_th_H0
+            ga_th_L_then = 1.2246467991473532e-16 - ga_th_L0
+            ga_th_S_then = -ga_th_S0
+            ga_th_H_else = ga_th_H0
+            ga_th_L_else = ga_th_L0
+            ga_th_S_else = ga_th_S0
+            ga_th_H = ga_th_H_then if _c12 else ga_th_H_else
+            ga_th_L = ga_th_L_then if _c12 else ga_th_L_else
+            ga_th_S = ga_th_S_then if _c12 else ga_th_S_else
+            ga_th_v = ga_t*ga_th_S + ga_th_L
+            ga_th = ga_th_H + ga_th_v
+            ga = ga_th*math.copysign(1.0, y_g1)
+            angles_b[0, j] = al
+            angles_b[1, j] = beta
+            angles_b[2, j] = ga
         for j in range(block):
             i = lo + j
             for col in range(3):
@@ -4052,44 +5670,116 @@ def quat_to_euler_zxz(q, angles):
 
 
 def quat_to_euler_zxz_scalar(qw, qx, qy, qz):
-    """(alpha, beta, gamma) of extrinsic 'zxz' straight from q (Bernardes & Viollet 2022), gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    """Euler angles of extrinsic 'zxz' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
     a = qw
     b = qz
     c = qx
     d = qy
-    n_ab = math.sqrt(a*a + b*b)
-    n_cd = math.sqrt(c*c + d*d)
-    t_p = math.atan2(b, a)
-    t_m = math.atan2(-d, c)
-    if (n_cd > 0):
-        al = t_m + t_p
-        ga = -t_m + t_p
+    s_ab = a*a + b*b
+    s_cd = c*c + d*d
+    if (s_cd > s_ab):
+        lo_b = s_ab
+        hi_b = s_cd
     else:
-        al = 2*t_p
-        ga = 0
-    if (n_ab > 0):
-        al2 = al
-        ga2 = ga
+        lo_b = s_cd
+        hi_b = s_ab
+    r_b = math.sqrt(lo_b/hi_b)
+    t_b = math.atan(r_b)
+    if (s_cd > s_ab):
+        half_b_H = (1/2)*math.pi
+        half_b_L = 6.1232339957367660e-17
+        half_b_S = -1
     else:
-        al2 = 2*t_m
-        ga2 = 0
-    if (al2 > math.pi):
-        aw_w = al2 - 2*math.pi
+        half_b_H = 0
+        half_b_L = 0
+        half_b_S = 1
+    half_b_v = half_b_L + half_b_S*t_b
+    half_b = half_b_H + half_b_v
+    beta = 2*half_b
+    if (s_cd > 0):
+        _1 = a*c
+        _2 = b*d
+        _3 = a*d
+        x_a = _1 + _2
+        y_a = -_3 + b*c
+        x_g = _1 - _2
+        y_g = _3 + b*c
     else:
-        aw_w = al2
-    if (aw_w < -math.pi):
-        aw = aw_w + 2*math.pi
+        x_a = a*a - b*b
+        y_a = 2*a*b
+        x_g = 1
+        y_g = 0
+    if (s_ab > 0):
+        x_a1 = x_a
+        y_a1 = y_a
+        x_g1 = x_g
+        y_g1 = y_g
     else:
-        aw = aw_w
-    if (ga2 > math.pi):
-        gw_w = ga2 - 2*math.pi
+        x_a1 = c*c - d*d
+        y_a1 = -2*c*d
+        x_g1 = 1
+        y_g1 = 0
+    if (abs(y_a1) > abs(x_a1)):
+        al_lo = abs(x_a1)
+        al_hi = abs(y_a1)
     else:
-        gw_w = ga2
-    if (gw_w < -math.pi):
-        gw = gw_w + 2*math.pi
+        al_lo = abs(y_a1)
+        al_hi = abs(x_a1)
+    if (al_hi > 0):
+        al_r = al_lo/al_hi
     else:
-        gw = gw_w
-    return (aw, 2*math.atan2(n_cd, n_ab), gw),
+        al_r = 0
+    al_t = math.atan(al_r)
+    if (abs(y_a1) > abs(x_a1)):
+        al_th_H0 = (1/2)*math.pi
+        al_th_L0 = 6.1232339957367660e-17
+        al_th_S0 = -1
+    else:
+        al_th_H0 = 0
+        al_th_L0 = 0
+        al_th_S0 = 1
+    if (x_a1 < 0):
+        al_th_H = math.pi - al_th_H0
+        al_th_L = 1.2246467991473532e-16 - al_th_L0
+        al_th_S = -al_th_S0
+    else:
+        al_th_H = al_th_H0
+        al_th_L = al_th_L0
+        al_th_S = al_th_S0
+    al_th_v = al_t*al_th_S + al_th_L
+    al_th = al_th_H + al_th_v
+    al = al_th*math.copysign(1.0, y_a1)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_lo = abs(x_g1)
+        ga_hi = abs(y_g1)
+    else:
+        ga_lo = abs(y_g1)
+        ga_hi = abs(x_g1)
+    if (ga_hi > 0):
+        ga_r = ga_lo/ga_hi
+    else:
+        ga_r = 0
+    ga_t = math.atan(ga_r)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_th_H0 = (1/2)*math.pi
+        ga_th_L0 = 6.1232339957367660e-17
+        ga_th_S0 = -1
+    else:
+        ga_th_H0 = 0
+        ga_th_L0 = 0
+        ga_th_S0 = 1
+    if (x_g1 < 0):
+        ga_th_H = math.pi - ga_th_H0
+        ga_th_L = 1.2246467991473532e-16 - ga_th_L0
+        ga_th_S = -ga_th_S0
+    else:
+        ga_th_H = ga_th_H0
+        ga_th_L = ga_th_L0
+        ga_th_S = ga_th_S0
+    ga_th_v = ga_t*ga_th_S + ga_th_L
+    ga_th = ga_th_H + ga_th_v
+    ga = ga_th*math.copysign(1.0, y_g1)
+    return (al, beta, ga),
 
 
 
@@ -4173,7 +5863,7 @@ def euler_to_matrix_zyx_scalar(alpha, beta, gamma):
 
 @jit
 def matrix_to_euler_zyx(R, angles):
-    """(alpha, beta, gamma) of extrinsic 'zyx', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock.
+    """Euler angles of extrinsic 'zyx', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
     Derived in ``rotations.derivations.euler_seq.from_matrix_zyx_kernel``.
@@ -4237,7 +5927,7 @@ def matrix_to_euler_zyx(R, angles):
 
 
 def matrix_to_euler_zyx_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
-    """(alpha, beta, gamma) of extrinsic 'zyx', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    """Euler angles of extrinsic 'zyx', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
     h = math.sqrt(r12*r12 + r22*r22)
     if (h > 0):
         c_g = r22/h
@@ -4379,7 +6069,7 @@ def euler_to_quat_zyx_scalar(alpha, beta, gamma):
 
 @jit
 def quat_to_euler_zyx(q, angles):
-    """(alpha, beta, gamma) of extrinsic 'zyx' straight from q (Bernardes & Viollet 2022), gamma = 0 at gimbal lock.
+    """Euler angles of extrinsic 'zyx' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
     Derived in ``rotations.derivations.euler_seq.from_quat_zyx_kernel``.
@@ -4387,15 +6077,18 @@ def quat_to_euler_zyx(q, angles):
     rows = q.shape[0]
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
-    a_b = np.empty(BLOCK)
-    b_b = np.empty(BLOCK)
-    c_b = np.empty(BLOCK)
-    d_b = np.empty(BLOCK)
-    n_ab_b = np.empty(BLOCK)
-    n_cd_b = np.empty(BLOCK)
-    t_p_b = np.empty(BLOCK)
-    t_m_b = np.empty(BLOCK)
-    _f3_b = np.empty(BLOCK)
+    s_ab_b = np.empty(BLOCK)
+    s_cd_b = np.empty(BLOCK)
+    r_b_b = np.empty(BLOCK)
+    t_b_b = np.empty(BLOCK)
+    x_a1_b = np.empty(BLOCK)
+    y_a1_b = np.empty(BLOCK)
+    x_g1_b = np.empty(BLOCK)
+    y_g1_b = np.empty(BLOCK)
+    al_r_b = np.empty(BLOCK)
+    al_t_b = np.empty(BLOCK)
+    ga_r_b = np.empty(BLOCK)
+    ga_t_b = np.empty(BLOCK)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -4408,69 +6101,163 @@ def quat_to_euler_zyx(q, angles):
             qy = q_b[2, j]
             qz = q_b[3, j]
             a = qw - qy
-            a_b[j] = a
             b = -qx + qz
-            b_b[j] = b
             c = qw + qy
-            c_b[j] = c
             d = -qx - qz
-            d_b[j] = d
-            n_ab = math.sqrt(a*a + b*b)
-            n_ab_b[j] = n_ab
-            n_cd = math.sqrt(c*c + d*d)
-            n_cd_b[j] = n_cd
+            s_ab = a*a + b*b
+            s_ab_b[j] = s_ab
+            s_cd = c*c + d*d
+            s_cd_b[j] = s_cd
+            _c1 = (s_cd > s_ab)
+            lo_b_then = s_ab
+            hi_b_then = s_cd
+            lo_b_else = s_cd
+            hi_b_else = s_ab
+            lo_b = lo_b_then if _c1 else lo_b_else
+            hi_b = hi_b_then if _c1 else hi_b_else
+            r_b = math.sqrt(lo_b/hi_b)
+            r_b_b[j] = r_b
+            _c3 = (s_cd > 0)
+            _1 = a*c
+            _2 = b*d
+            _3 = a*d
+            x_a_then = _1 + _2
+            y_a_then = -_3 + b*c
+            x_g_then = _1 - _2
+            y_g_then = _3 + b*c
+            x_a_else = a*a - b*b
+            y_a_else = 2*a*b
+            x_g_else = 1
+            y_g_else = 0
+            x_a = x_a_then if _c3 else x_a_else
+            y_a = y_a_then if _c3 else y_a_else
+            x_g = x_g_then if _c3 else x_g_else
+            y_g = y_g_then if _c3 else y_g_else
+            _c4 = (s_ab > 0)
+            x_a1_then = x_a
+            y_a1_then = y_a
+            x_g1_then = x_g
+            y_g1_then = y_g
+            x_a1_else = c*c - d*d
+            y_a1_else = -2*c*d
+            x_g1_else = 1
+            y_g1_else = 0
+            x_a1 = x_a1_then if _c4 else x_a1_else
+            x_a1_b[j] = x_a1
+            y_a1 = y_a1_then if _c4 else y_a1_else
+            y_a1_b[j] = y_a1
+            x_g1 = x_g1_then if _c4 else x_g1_else
+            x_g1_b[j] = x_g1
+            y_g1 = y_g1_then if _c4 else y_g1_else
+            y_g1_b[j] = y_g1
+            _c5 = (abs(y_a1) > abs(x_a1))
+            al_lo_then = abs(x_a1)
+            al_hi_then = abs(y_a1)
+            al_lo_else = abs(y_a1)
+            al_hi_else = abs(x_a1)
+            al_lo = al_lo_then if _c5 else al_lo_else
+            al_hi = al_hi_then if _c5 else al_hi_else
+            _c6 = (al_hi > 0)
+            al_hi_t = al_hi if _c6 else 1
+            al_r_then = al_lo/al_hi_t
+            al_r_else = 0
+            al_r = al_r_then if _c6 else al_r_else
+            al_r_b[j] = al_r
+            _c9 = (abs(y_g1) > abs(x_g1))
+            ga_lo_then = abs(x_g1)
+            ga_hi_then = abs(y_g1)
+            ga_lo_else = abs(y_g1)
+            ga_hi_else = abs(x_g1)
+            ga_lo = ga_lo_then if _c9 else ga_lo_else
+            ga_hi = ga_hi_then if _c9 else ga_hi_else
+            _c10 = (ga_hi > 0)
+            ga_hi_t = ga_hi if _c10 else 1
+            ga_r_then = ga_lo/ga_hi_t
+            ga_r_else = 0
+            ga_r = ga_r_then if _c10 else ga_r_else
+            ga_r_b[j] = ga_r
         for j in range(block):
-            a = a_b[j]
-            b = b_b[j]
-            c = c_b[j]
-            d = d_b[j]
-            n_ab = n_ab_b[j]
-            n_cd = n_cd_b[j]
-            t_p = math.atan2(b, a)
-            t_p_b[j] = t_p
-            t_m = math.atan2(-d, c)
-            t_m_b[j] = t_m
-            _f3 = math.atan2(n_cd, n_ab)
-            _f3_b[j] = _f3
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            t_b = math.atan(r_b)
+            t_b_b[j] = t_b
+            al_t = math.atan(al_r)
+            al_t_b[j] = al_t
+            ga_t = math.atan(ga_r)
+            ga_t_b[j] = ga_t
         for j in range(block):
-            n_ab = n_ab_b[j]
-            n_cd = n_cd_b[j]
-            t_p = t_p_b[j]
-            t_m = t_m_b[j]
-            _f3 = _f3_b[j]
-            _c1 = (n_cd > 0)
-            al_then = t_m + t_p
-            ga_then = -t_m + t_p
-            al_else = 2*t_p
-            ga_else = 0
-            al = al_then if _c1 else al_else
-            ga = ga_then if _c1 else ga_else
-            _c2 = (n_ab > 0)
-            al2_then = al
-            ga2_then = ga
-            al2_else = 2*t_m
-            ga2_else = 0
-            al2 = al2_then if _c2 else al2_else
-            ga2 = ga2_then if _c2 else ga2_else
-            _c3 = (al2 > math.pi)
-            aw_w_then = al2 - 2*math.pi
-            aw_w_else = al2
-            aw_w = aw_w_then if _c3 else aw_w_else
-            _c4 = (aw_w < -math.pi)
-            aw_then = aw_w + 2*math.pi
-            aw_else = aw_w
-            aw = aw_then if _c4 else aw_else
-            _c5 = (ga2 > math.pi)
-            gw_w_then = ga2 - 2*math.pi
-            gw_w_else = ga2
-            gw_w = gw_w_then if _c5 else gw_w_else
-            _c6 = (gw_w < -math.pi)
-            gw_then = gw_w + 2*math.pi
-            gw_else = gw_w
-            gw = gw_then if _c6 else gw_else
-            angles_b[0, j] = aw
-            angles_b[1, j] = 2 * _f3 - 1 / 2 * math.pi
-            angles_b[2, j] = -gw
+            s_ab = s_ab_b[j]
+            s_cd = s_cd_b[j]
+            t_b = t_b_b[j]
+            x_a1 = x_a1_b[j]
+            y_a1 = y_a1_b[j]
+            x_g1 = x_g1_b[j]
+            y_g1 = y_g1_b[j]
+            al_t = al_t_b[j]
+            ga_t = ga_t_b[j]
+            _c2 = (s_cd > s_ab)
+            half_b_H_then = (1/4)*math.pi
+            half_b_L_then = 3.0616169978683830e-17
+            half_b_S_then = -1
+            half_b_H_else = -1/4*math.pi
+            half_b_L_else = -3.0616169978683830e-17
+            half_b_S_else = 1
+            half_b_H = half_b_H_then if _c2 else half_b_H_else
+            half_b_L = half_b_L_then if _c2 else half_b_L_else
+            half_b_S = half_b_S_then if _c2 else half_b_S_else
+            half_b_v = half_b_L + half_b_S*t_b
+            half_b = half_b_H + half_b_v
+            beta = 2*half_b
+            _c7 = (abs(y_a1) > abs(x_a1))
+            al_th_H0_then = (1/2)*math.pi
+            al_th_L0_then = 6.1232339957367660e-17
+            al_th_S0_then = -1
+            al_th_H0_else = 0
+            al_th_L0_else = 0
+            al_th_S0_else = 1
+            al_th_H0 = al_th_H0_then if _c7 else al_th_H0_else
+            al_th_L0 = al_th_L0_then if _c7 else al_th_L0_else
+            al_th_S0 = al_th_S0_then if _c7 else al_th_S0_else
+            _c8 = (x_a1 < 0)
+            al_th_H_then = math.pi - al_th_H0
+            al_th_L_then = 1.2246467991473532e-16 - al_th_L0
+            al_th_S_then = -al_th_S0
+            al_th_H_else = al_th_H0
+            al_th_L_else = al_th_L0
+            al_th_S_else = al_th_S0
+            al_th_H = al_th_H_then if _c8 else al_th_H_else
+            al_th_L = al_th_L_then if _c8 else al_th_L_else
+            al_th_S = al_th_S_then if _c8 else al_th_S_else
+            al_th_v = al_t*al_th_S + al_th_L
+            al_th = al_th_H + al_th_v
+            al = al_th*math.copysign(1.0, y_a1)
+            _c11 = (abs(y_g1) > abs(x_g1))
+            ga_th_H0_then = (1/2)*math.pi
+            ga_th_L0_then = 6.1232339957367660e-17
+            ga_th_S0_then = -1
+            ga_th_H0_else = 0
+            ga_th_L0_else = 0
+            ga_th_S0_else = 1
+            ga_th_H0 = ga_th_H0_then if _c11 else ga_th_H0_else
+            ga_th_L0 = ga_th_L0_then if _c11 else ga_th_L0_else
+            ga_th_S0 = ga_th_S0_then if _c11 else ga_th_S0_else
+            _c12 = (x_g1 < 0)
+            ga_th_H_then = math.pi - ga_th_H0
+            ga_th_L_then = 1.2246467991473532e-16 - ga_th_L0
+            ga_th_S_then = -ga_th_S0
+            ga_th_H_else = ga_th_H0
+            ga_th_L_else = ga_th_L0
+            ga_th_S_else = ga_th_S0
+            ga_th_H = ga_th_H_then if _c12 else ga_th_H_else
+            ga_th_L = ga_th_L_then if _c12 else ga_th_L_else
+            ga_th_S = ga_th_S_then if _c12 else ga_th_S_else
+            ga_th_v = ga_t*ga_th_S + ga_th_L
+            ga_th = ga_th_H + ga_th_v
+            ga = ga_th*math.copysign(1.0, y_g1)
+            angles_b[0, j] = al
+            angles_b[1, j] = beta
+            angles_b[2, j] = -ga
         for j in range(block):
             i = lo + j
             for col in range(3):
@@ -4478,44 +6265,116 @@ def quat_to_euler_zyx(q, angles):
 
 
 def quat_to_euler_zyx_scalar(qw, qx, qy, qz):
-    """(alpha, beta, gamma) of extrinsic 'zyx' straight from q (Bernardes & Viollet 2022), gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    """Euler angles of extrinsic 'zyx' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
     a = qw - qy
     b = -qx + qz
     c = qw + qy
     d = -qx - qz
-    n_ab = math.sqrt(a*a + b*b)
-    n_cd = math.sqrt(c*c + d*d)
-    t_p = math.atan2(b, a)
-    t_m = math.atan2(-d, c)
-    if (n_cd > 0):
-        al = t_m + t_p
-        ga = -t_m + t_p
+    s_ab = a*a + b*b
+    s_cd = c*c + d*d
+    if (s_cd > s_ab):
+        lo_b = s_ab
+        hi_b = s_cd
     else:
-        al = 2*t_p
-        ga = 0
-    if (n_ab > 0):
-        al2 = al
-        ga2 = ga
+        lo_b = s_cd
+        hi_b = s_ab
+    r_b = math.sqrt(lo_b/hi_b)
+    t_b = math.atan(r_b)
+    if (s_cd > s_ab):
+        half_b_H = (1/4)*math.pi
+        half_b_L = 3.0616169978683830e-17
+        half_b_S = -1
     else:
-        al2 = 2*t_m
-        ga2 = 0
-    if (al2 > math.pi):
-        aw_w = al2 - 2*math.pi
+        half_b_H = -1/4*math.pi
+        half_b_L = -3.0616169978683830e-17
+        half_b_S = 1
+    half_b_v = half_b_L + half_b_S*t_b
+    half_b = half_b_H + half_b_v
+    beta = 2*half_b
+    if (s_cd > 0):
+        _1 = a*c
+        _2 = b*d
+        _3 = a*d
+        x_a = _1 + _2
+        y_a = -_3 + b*c
+        x_g = _1 - _2
+        y_g = _3 + b*c
     else:
-        aw_w = al2
-    if (aw_w < -math.pi):
-        aw = aw_w + 2*math.pi
+        x_a = a*a - b*b
+        y_a = 2*a*b
+        x_g = 1
+        y_g = 0
+    if (s_ab > 0):
+        x_a1 = x_a
+        y_a1 = y_a
+        x_g1 = x_g
+        y_g1 = y_g
     else:
-        aw = aw_w
-    if (ga2 > math.pi):
-        gw_w = ga2 - 2*math.pi
+        x_a1 = c*c - d*d
+        y_a1 = -2*c*d
+        x_g1 = 1
+        y_g1 = 0
+    if (abs(y_a1) > abs(x_a1)):
+        al_lo = abs(x_a1)
+        al_hi = abs(y_a1)
     else:
-        gw_w = ga2
-    if (gw_w < -math.pi):
-        gw = gw_w + 2*math.pi
+        al_lo = abs(y_a1)
+        al_hi = abs(x_a1)
+    if (al_hi > 0):
+        al_r = al_lo/al_hi
     else:
-        gw = gw_w
-    return (aw, 2*math.atan2(n_cd, n_ab) - 1/2*math.pi, -gw),
+        al_r = 0
+    al_t = math.atan(al_r)
+    if (abs(y_a1) > abs(x_a1)):
+        al_th_H0 = (1/2)*math.pi
+        al_th_L0 = 6.1232339957367660e-17
+        al_th_S0 = -1
+    else:
+        al_th_H0 = 0
+        al_th_L0 = 0
+        al_th_S0 = 1
+    if (x_a1 < 0):
+        al_th_H = math.pi - al_th_H0
+        al_th_L = 1.2246467991473532e-16 - al_th_L0
+        al_th_S = -al_th_S0
+    else:
+        al_th_H = al_th_H0
+        al_th_L = al_th_L0
+        al_th_S = al_th_S0
+    al_th_v = al_t*al_th_S + al_th_L
+    al_th = al_th_H + al_th_v
+    al = al_th*math.copysign(1.0, y_a1)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_lo = abs(x_g1)
+        ga_hi = abs(y_g1)
+    else:
+        ga_lo = abs(y_g1)
+        ga_hi = abs(x_g1)
+    if (ga_hi > 0):
+        ga_r = ga_lo/ga_hi
+    else:
+        ga_r = 0
+    ga_t = math.atan(ga_r)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_th_H0 = (1/2)*math.pi
+        ga_th_L0 = 6.1232339957367660e-17
+        ga_th_S0 = -1
+    else:
+        ga_th_H0 = 0
+        ga_th_L0 = 0
+        ga_th_S0 = 1
+    if (x_g1 < 0):
+        ga_th_H = math.pi - ga_th_H0
+        ga_th_L = 1.2246467991473532e-16 - ga_th_L0
+        ga_th_S = -ga_th_S0
+    else:
+        ga_th_H = ga_th_H0
+        ga_th_L = ga_th_L0
+        ga_th_S = ga_th_S0
+    ga_th_v = ga_t*ga_th_S + ga_th_L
+    ga_th = ga_th_H + ga_th_v
+    ga = ga_th*math.copysign(1.0, y_g1)
+    return (al, beta, -ga),
 
 
 
@@ -4599,7 +6458,7 @@ def euler_to_matrix_zyz_scalar(alpha, beta, gamma):
 
 @jit
 def matrix_to_euler_zyz(R, angles):
-    """(alpha, beta, gamma) of extrinsic 'zyz', beta in [0, pi], gamma = 0 at gimbal lock.
+    """Euler angles of extrinsic 'zyz', beta in [0, pi], gamma = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
     Derived in ``rotations.derivations.euler_seq.from_matrix_zyz_kernel``.
@@ -4663,7 +6522,7 @@ def matrix_to_euler_zyz(R, angles):
 
 
 def matrix_to_euler_zyz_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
-    """(alpha, beta, gamma) of extrinsic 'zyz', beta in [0, pi], gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    """Euler angles of extrinsic 'zyz', beta in [0, pi], gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
     h = math.sqrt(r02*r02 + r12*r12)
     if (h > 0):
         c_g = r02/h
@@ -4800,7 +6659,7 @@ def euler_to_quat_zyz_scalar(alpha, beta, gamma):
 
 @jit
 def quat_to_euler_zyz(q, angles):
-    """(alpha, beta, gamma) of extrinsic 'zyz' straight from q (Bernardes & Viollet 2022), gamma = 0 at gimbal lock.
+    """Euler angles of extrinsic 'zyz' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
     Derived in ``rotations.derivations.euler_seq.from_quat_zyz_kernel``.
@@ -4808,15 +6667,18 @@ def quat_to_euler_zyz(q, angles):
     rows = q.shape[0]
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
-    a_b = np.empty(BLOCK)
-    b_b = np.empty(BLOCK)
-    c_b = np.empty(BLOCK)
-    d_b = np.empty(BLOCK)
-    n_ab_b = np.empty(BLOCK)
-    n_cd_b = np.empty(BLOCK)
-    t_p_b = np.empty(BLOCK)
-    t_m_b = np.empty(BLOCK)
-    _f3_b = np.empty(BLOCK)
+    s_ab_b = np.empty(BLOCK)
+    s_cd_b = np.empty(BLOCK)
+    r_b_b = np.empty(BLOCK)
+    t_b_b = np.empty(BLOCK)
+    x_a1_b = np.empty(BLOCK)
+    y_a1_b = np.empty(BLOCK)
+    x_g1_b = np.empty(BLOCK)
+    y_g1_b = np.empty(BLOCK)
+    al_r_b = np.empty(BLOCK)
+    al_t_b = np.empty(BLOCK)
+    ga_r_b = np.empty(BLOCK)
+    ga_t_b = np.empty(BLOCK)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -4829,69 +6691,163 @@ def quat_to_euler_zyz(q, angles):
             qy = q_b[2, j]
             qz = q_b[3, j]
             a = qw
-            a_b[j] = a
             b = qz
-            b_b[j] = b
             c = qy
-            c_b[j] = c
             d = -qx
-            d_b[j] = d
-            n_ab = math.sqrt(a*a + b*b)
-            n_ab_b[j] = n_ab
-            n_cd = math.sqrt(c*c + d*d)
-            n_cd_b[j] = n_cd
+            s_ab = a*a + b*b
+            s_ab_b[j] = s_ab
+            s_cd = c*c + d*d
+            s_cd_b[j] = s_cd
+            _c1 = (s_cd > s_ab)
+            lo_b_then = s_ab
+            hi_b_then = s_cd
+            lo_b_else = s_cd
+            hi_b_else = s_ab
+            lo_b = lo_b_then if _c1 else lo_b_else
+            hi_b = hi_b_then if _c1 else hi_b_else
+            r_b = math.sqrt(lo_b/hi_b)
+            r_b_b[j] = r_b
+            _c3 = (s_cd > 0)
+            _1 = a*c
+            _2 = b*d
+            _3 = a*d
+            x_a_then = _1 + _2
+            y_a_then = -_3 + b*c
+            x_g_then = _1 - _2
+            y_g_then = _3 + b*c
+            x_a_else = a*a - b*b
+            y_a_else = 2*a*b
+            x_g_else = 1
+            y_g_else = 0
+            x_a = x_a_then if _c3 else x_a_else
+            y_a = y_a_then if _c3 else y_a_else
+            x_g = x_g_then if _c3 else x_g_else
+            y_g = y_g_then if _c3 else y_g_else
+            _c4 = (s_ab > 0)
+            x_a1_then = x_a
+            y_a1_then = y_a
+            x_g1_then = x_g
+            y_g1_then = y_g
+            x_a1_else = c*c - d*d
+            y_a1_else = -2*c*d
+            x_g1_else = 1
+            y_g1_else = 0
+            x_a1 = x_a1_then if _c4 else x_a1_else
+            x_a1_b[j] = x_a1
+            y_a1 = y_a1_then if _c4 else y_a1_else
+            y_a1_b[j] = y_a1
+            x_g1 = x_g1_then if _c4 else x_g1_else
+            x_g1_b[j] = x_g1
+            y_g1 = y_g1_then if _c4 else y_g1_else
+            y_g1_b[j] = y_g1
+            _c5 = (abs(y_a1) > abs(x_a1))
+            al_lo_then = abs(x_a1)
+            al_hi_then = abs(y_a1)
+            al_lo_else = abs(y_a1)
+            al_hi_else = abs(x_a1)
+            al_lo = al_lo_then if _c5 else al_lo_else
+            al_hi = al_hi_then if _c5 else al_hi_else
+            _c6 = (al_hi > 0)
+            al_hi_t = al_hi if _c6 else 1
+            al_r_then = al_lo/al_hi_t
+            al_r_else = 0
+            al_r = al_r_then if _c6 else al_r_else
+            al_r_b[j] = al_r
+            _c9 = (abs(y_g1) > abs(x_g1))
+            ga_lo_then = abs(x_g1)
+            ga_hi_then = abs(y_g1)
+            ga_lo_else = abs(y_g1)
+            ga_hi_else = abs(x_g1)
+            ga_lo = ga_lo_then if _c9 else ga_lo_else
+            ga_hi = ga_hi_then if _c9 else ga_hi_else
+            _c10 = (ga_hi > 0)
+            ga_hi_t = ga_hi if _c10 else 1
+            ga_r_then = ga_lo/ga_hi_t
+            ga_r_else = 0
+            ga_r = ga_r_then if _c10 else ga_r_else
+            ga_r_b[j] = ga_r
         for j in range(block):
-            a = a_b[j]
-            b = b_b[j]
-            c = c_b[j]
-            d = d_b[j]
-            n_ab = n_ab_b[j]
-            n_cd = n_cd_b[j]
-            t_p = math.atan2(b, a)
-            t_p_b[j] = t_p
-            t_m = math.atan2(-d, c)
-            t_m_b[j] = t_m
-            _f3 = math.atan2(n_cd, n_ab)
-            _f3_b[j] = _f3
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            t_b = math.atan(r_b)
+            t_b_b[j] = t_b
+            al_t = math.atan(al_r)
+            al_t_b[j] = al_t
+            ga_t = math.atan(ga_r)
+            ga_t_b[j] = ga_t
         for j in range(block):
-            n_ab = n_ab_b[j]
-            n_cd = n_cd_b[j]
-            t_p = t_p_b[j]
-            t_m = t_m_b[j]
-            _f3 = _f3_b[j]
-            _c1 = (n_cd > 0)
-            al_then = t_m + t_p
-            ga_then = -t_m + t_p
-            al_else = 2*t_p
-            ga_else = 0
-            al = al_then if _c1 else al_else
-            ga = ga_then if _c1 else ga_else
-            _c2 = (n_ab > 0)
-            al2_then = al
-            ga2_then = ga
-            al2_else = 2*t_m
-            ga2_else = 0
-            al2 = al2_then if _c2 else al2_else
-            ga2 = ga2_then if _c2 else ga2_else
-            _c3 = (al2 > math.pi)
-            aw_w_then = al2 - 2*math.pi
-            aw_w_else = al2
-            aw_w = aw_w_then if _c3 else aw_w_else
-            _c4 = (aw_w < -math.pi)
-            aw_then = aw_w + 2*math.pi
-            aw_else = aw_w
-            aw = aw_then if _c4 else aw_else
-            _c5 = (ga2 > math.pi)
-            gw_w_then = ga2 - 2*math.pi
-            gw_w_else = ga2
-            gw_w = gw_w_then if _c5 else gw_w_else
-            _c6 = (gw_w < -math.pi)
-            gw_then = gw_w + 2*math.pi
-            gw_else = gw_w
-            gw = gw_then if _c6 else gw_else
-            angles_b[0, j] = aw
-            angles_b[1, j] = 2 * _f3
-            angles_b[2, j] = gw
+            s_ab = s_ab_b[j]
+            s_cd = s_cd_b[j]
+            t_b = t_b_b[j]
+            x_a1 = x_a1_b[j]
+            y_a1 = y_a1_b[j]
+            x_g1 = x_g1_b[j]
+            y_g1 = y_g1_b[j]
+            al_t = al_t_b[j]
+            ga_t = ga_t_b[j]
+            _c2 = (s_cd > s_ab)
+            half_b_H_then = (1/2)*math.pi
+            half_b_L_then = 6.1232339957367660e-17
+            half_b_S_then = -1
+            half_b_H_else = 0
+            half_b_L_else = 0
+            half_b_S_else = 1
+            half_b_H = half_b_H_then if _c2 else half_b_H_else
+            half_b_L = half_b_L_then if _c2 else half_b_L_else
+            half_b_S = half_b_S_then if _c2 else half_b_S_else
+            half_b_v = half_b_L + half_b_S*t_b
+            half_b = half_b_H + half_b_v
+            beta = 2*half_b
+            _c7 = (abs(y_a1) > abs(x_a1))
+            al_th_H0_then = (1/2)*math.pi
+            al_th_L0_then = 6.1232339957367660e-17
+            al_th_S0_then = -1
+            al_th_H0_else = 0
+            al_th_L0_else = 0
+            al_th_S0_else = 1
+            al_th_H0 = al_th_H0_then if _c7 else al_th_H0_else
+            al_th_L0 = al_th_L0_then if _c7 else al_th_L0_else
+            al_th_S0 = al_th_S0_then if _c7 else al_th_S0_else
+            _c8 = (x_a1 < 0)
+            al_th_H_then = math.pi - al_th_H0
+            al_th_L_then = 1.2246467991473532e-16 - al_th_L0
+            al_th_S_then = -al_th_S0
+            al_th_H_else = al_th_H0
+            al_th_L_else = al_th_L0
+            al_th_S_else = al_th_S0
+            al_th_H = al_th_H_then if _c8 else al_th_H_else
+            al_th_L = al_th_L_then if _c8 else al_th_L_else
+            al_th_S = al_th_S_then if _c8 else al_th_S_else
+            al_th_v = al_t*al_th_S + al_th_L
+            al_th = al_th_H + al_th_v
+            al = al_th*math.copysign(1.0, y_a1)
+            _c11 = (abs(y_g1) > abs(x_g1))
+            ga_th_H0_then = (1/2)*math.pi
+            ga_th_L0_then = 6.1232339957367660e-17
+            ga_th_S0_then = -1
+            ga_th_H0_else = 0
+            ga_th_L0_else = 0
+            ga_th_S0_else = 1
+            ga_th_H0 = ga_th_H0_then if _c11 else ga_th_H0_else
+            ga_th_L0 = ga_th_L0_then if _c11 else ga_th_L0_else
+            ga_th_S0 = ga_th_S0_then if _c11 else ga_th_S0_else
+            _c12 = (x_g1 < 0)
+            ga_th_H_then = math.pi - ga_th_H0
+            ga_th_L_then = 1.2246467991473532e-16 - ga_th_L0
+            ga_th_S_then = -ga_th_S0
+            ga_th_H_else = ga_th_H0
+            ga_th_L_else = ga_th_L0
+            ga_th_S_else = ga_th_S0
+            ga_th_H = ga_th_H_then if _c12 else ga_th_H_else
+            ga_th_L = ga_th_L_then if _c12 else ga_th_L_else
+            ga_th_S = ga_th_S_then if _c12 else ga_th_S_else
+            ga_th_v = ga_t*ga_th_S + ga_th_L
+            ga_th = ga_th_H + ga_th_v
+            ga = ga_th*math.copysign(1.0, y_g1)
+            angles_b[0, j] = al
+            angles_b[1, j] = beta
+            angles_b[2, j] = ga
         for j in range(block):
             i = lo + j
             for col in range(3):
@@ -4899,44 +6855,5084 @@ def quat_to_euler_zyz(q, angles):
 
 
 def quat_to_euler_zyz_scalar(qw, qx, qy, qz):
-    """(alpha, beta, gamma) of extrinsic 'zyz' straight from q (Bernardes & Viollet 2022), gamma = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    """Euler angles of extrinsic 'zyz' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
     a = qw
     b = qz
     c = qy
     d = -qx
-    n_ab = math.sqrt(a*a + b*b)
-    n_cd = math.sqrt(c*c + d*d)
-    t_p = math.atan2(b, a)
-    t_m = math.atan2(-d, c)
-    if (n_cd > 0):
-        al = t_m + t_p
-        ga = -t_m + t_p
+    s_ab = a*a + b*b
+    s_cd = c*c + d*d
+    if (s_cd > s_ab):
+        lo_b = s_ab
+        hi_b = s_cd
     else:
-        al = 2*t_p
-        ga = 0
-    if (n_ab > 0):
-        al2 = al
-        ga2 = ga
+        lo_b = s_cd
+        hi_b = s_ab
+    r_b = math.sqrt(lo_b/hi_b)
+    t_b = math.atan(r_b)
+    if (s_cd > s_ab):
+        half_b_H = (1/2)*math.pi
+        half_b_L = 6.1232339957367660e-17
+        half_b_S = -1
     else:
-        al2 = 2*t_m
-        ga2 = 0
-    if (al2 > math.pi):
-        aw_w = al2 - 2*math.pi
+        half_b_H = 0
+        half_b_L = 0
+        half_b_S = 1
+    half_b_v = half_b_L + half_b_S*t_b
+    half_b = half_b_H + half_b_v
+    beta = 2*half_b
+    if (s_cd > 0):
+        _1 = a*c
+        _2 = b*d
+        _3 = a*d
+        x_a = _1 + _2
+        y_a = -_3 + b*c
+        x_g = _1 - _2
+        y_g = _3 + b*c
     else:
-        aw_w = al2
-    if (aw_w < -math.pi):
-        aw = aw_w + 2*math.pi
+        x_a = a*a - b*b
+        y_a = 2*a*b
+        x_g = 1
+        y_g = 0
+    if (s_ab > 0):
+        x_a1 = x_a
+        y_a1 = y_a
+        x_g1 = x_g
+        y_g1 = y_g
     else:
-        aw = aw_w
-    if (ga2 > math.pi):
-        gw_w = ga2 - 2*math.pi
+        x_a1 = c*c - d*d
+        y_a1 = -2*c*d
+        x_g1 = 1
+        y_g1 = 0
+    if (abs(y_a1) > abs(x_a1)):
+        al_lo = abs(x_a1)
+        al_hi = abs(y_a1)
     else:
-        gw_w = ga2
-    if (gw_w < -math.pi):
-        gw = gw_w + 2*math.pi
+        al_lo = abs(y_a1)
+        al_hi = abs(x_a1)
+    if (al_hi > 0):
+        al_r = al_lo/al_hi
     else:
-        gw = gw_w
-    return (aw, 2*math.atan2(n_cd, n_ab), gw),
+        al_r = 0
+    al_t = math.atan(al_r)
+    if (abs(y_a1) > abs(x_a1)):
+        al_th_H0 = (1/2)*math.pi
+        al_th_L0 = 6.1232339957367660e-17
+        al_th_S0 = -1
+    else:
+        al_th_H0 = 0
+        al_th_L0 = 0
+        al_th_S0 = 1
+    if (x_a1 < 0):
+        al_th_H = math.pi - al_th_H0
+        al_th_L = 1.2246467991473532e-16 - al_th_L0
+        al_th_S = -al_th_S0
+    else:
+        al_th_H = al_th_H0
+        al_th_L = al_th_L0
+        al_th_S = al_th_S0
+    al_th_v = al_t*al_th_S + al_th_L
+    al_th = al_th_H + al_th_v
+    al = al_th*math.copysign(1.0, y_a1)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_lo = abs(x_g1)
+        ga_hi = abs(y_g1)
+    else:
+        ga_lo = abs(y_g1)
+        ga_hi = abs(x_g1)
+    if (ga_hi > 0):
+        ga_r = ga_lo/ga_hi
+    else:
+        ga_r = 0
+    ga_t = math.atan(ga_r)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_th_H0 = (1/2)*math.pi
+        ga_th_L0 = 6.1232339957367660e-17
+        ga_th_S0 = -1
+    else:
+        ga_th_H0 = 0
+        ga_th_L0 = 0
+        ga_th_S0 = 1
+    if (x_g1 < 0):
+        ga_th_H = math.pi - ga_th_H0
+        ga_th_L = 1.2246467991473532e-16 - ga_th_L0
+        ga_th_S = -ga_th_S0
+    else:
+        ga_th_H = ga_th_H0
+        ga_th_L = ga_th_L0
+        ga_th_S = ga_th_S0
+    ga_th_v = ga_t*ga_th_S + ga_th_L
+    ga_th = ga_th_H + ga_th_v
+    ga = ga_th*math.copysign(1.0, y_g1)
+    return (al, beta, ga),
+
+
+
+@jit
+def matrix_to_euler_XYX(R, angles):
+    """Euler angles of intrinsic 'XYX' (its order), beta in [0, pi], the third angle = 0 at gimbal lock.
+
+    Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Derived in ``rotations.derivations.euler_seq.from_matrix_XYX_kernel``.
+    """
+    rows = R.shape[0]
+    R_b = np.empty((9, BLOCK))
+    angles_b = np.empty((3, BLOCK))
+    h_b = np.empty(BLOCK)
+    c_g_b = np.empty(BLOCK)
+    s_g_b = np.empty(BLOCK)
+    a_0_b = np.empty(BLOCK)
+    g_0_b = np.empty(BLOCK)
+    _f3_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(9):
+                R_b[col, j] = R[i, col]
+        for j in range(block):
+            r10 = R_b[3, j]
+            r20 = R_b[6, j]
+            h = math.sqrt(r10*r10 + r20*r20)
+            h_b[j] = h
+            _c1 = (h > 0)
+            h_t = h if _c1 else 1
+            c_g_then = -r20/h_t
+            s_g_then = r10/h_t
+            c_g_else = 1
+            s_g_else = 0
+            c_g = c_g_then if _c1 else c_g_else
+            c_g_b[j] = c_g
+            s_g = s_g_then if _c1 else s_g_else
+            s_g_b[j] = s_g
+        for j in range(block):
+            r00 = R_b[0, j]
+            r11 = R_b[4, j]
+            r12 = R_b[5, j]
+            r21 = R_b[7, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            a_0 = math.atan2(-c_g * r12 - r22 * s_g, c_g * r11 + r21 * s_g)
+            a_0_b[j] = a_0
+            g_0 = math.atan2(s_g, c_g)
+            g_0_b[j] = g_0
+            _f3 = math.atan2(h, r00)
+            _f3_b[j] = _f3
+        for j in range(block):
+            r00 = R_b[0, j]
+            h = h_b[j]
+            a_0 = a_0_b[j]
+            g_0 = g_0_b[j]
+            _f3 = _f3_b[j]
+            _c2 = (r00 > 0)
+            g_1_s_then = 1
+            g_1_s_else = -1
+            g_1_s = g_1_s_then if _c2 else g_1_s_else
+            _c3 = (h > 0)
+            a_1_then = a_0
+            g_1_then = g_0
+            a_1_else = 0
+            g_1_else = a_0*g_1_s
+            a_1 = a_1_then if _c3 else a_1_else
+            g_1 = g_1_then if _c3 else g_1_else
+            angles_b[0, j] = g_1
+            angles_b[1, j] = _f3
+            angles_b[2, j] = a_1
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                angles[i, col] = angles_b[col, j]
+
+
+def matrix_to_euler_XYX_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
+    """Euler angles of intrinsic 'XYX' (its order), beta in [0, pi], the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    h = math.sqrt(r10*r10 + r20*r20)
+    if (h > 0):
+        c_g = -r20/h
+        s_g = r10/h
+    else:
+        c_g = 1
+        s_g = 0
+    a_0 = math.atan2(-c_g*r12 - r22*s_g, c_g*r11 + r21*s_g)
+    g_0 = math.atan2(s_g, c_g)
+    if (r00 > 0):
+        g_1_s = 1
+    else:
+        g_1_s = -1
+    if (h > 0):
+        a_1 = a_0
+        g_1 = g_0
+    else:
+        a_1 = 0
+        g_1 = a_0*g_1_s
+    return (g_1, math.atan2(h, r00), a_1),
+
+
+
+@jit
+def quat_to_euler_XYX(q, angles):
+    """Euler angles of intrinsic 'XYX' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Derived in ``rotations.derivations.euler_seq.from_quat_XYX_kernel``.
+    """
+    rows = q.shape[0]
+    q_b = np.empty((4, BLOCK))
+    angles_b = np.empty((3, BLOCK))
+    s_ab_b = np.empty(BLOCK)
+    s_cd_b = np.empty(BLOCK)
+    r_b_b = np.empty(BLOCK)
+    t_b_b = np.empty(BLOCK)
+    x_a1_b = np.empty(BLOCK)
+    y_a1_b = np.empty(BLOCK)
+    x_g1_b = np.empty(BLOCK)
+    y_g1_b = np.empty(BLOCK)
+    al_r_b = np.empty(BLOCK)
+    al_t_b = np.empty(BLOCK)
+    ga_r_b = np.empty(BLOCK)
+    ga_t_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(4):
+                q_b[col, j] = q[i, col]
+        for j in range(block):
+            qw = q_b[0, j]
+            qx = q_b[1, j]
+            qy = q_b[2, j]
+            qz = q_b[3, j]
+            a = qw
+            b = qx
+            c = qy
+            d = qz
+            s_ab = a*a + b*b
+            s_ab_b[j] = s_ab
+            s_cd = c*c + d*d
+            s_cd_b[j] = s_cd
+            _c1 = (s_cd > s_ab)
+            lo_b_then = s_ab
+            hi_b_then = s_cd
+            lo_b_else = s_cd
+            hi_b_else = s_ab
+            lo_b = lo_b_then if _c1 else lo_b_else
+            hi_b = hi_b_then if _c1 else hi_b_else
+            r_b = math.sqrt(lo_b/hi_b)
+            r_b_b[j] = r_b
+            _c3 = (s_cd > 0)
+            _1 = a*c
+            _2 = b*d
+            _3 = a*d
+            x_a_then = _1 + _2
+            y_a_then = -_3 + b*c
+            x_g_then = _1 - _2
+            y_g_then = _3 + b*c
+            x_a_else = 1
+            y_a_else = 0
+            x_g_else = a*a - b*b
+            y_g_else = 2*a*b
+            x_a = x_a_then if _c3 else x_a_else
+            y_a = y_a_then if _c3 else y_a_else
+            x_g = x_g_then if _c3 else x_g_else
+            y_g = y_g_then if _c3 else y_g_else
+            _c4 = (s_ab > 0)
+            x_a1_then = x_a
+            y_a1_then = y_a
+            x_g1_then = x_g
+            y_g1_then = y_g
+            x_a1_else = 1
+            y_a1_else = 0
+            x_g1_else = c*c - d*d
+            y_g1_else = 2*c*d
+            x_a1 = x_a1_then if _c4 else x_a1_else
+            x_a1_b[j] = x_a1
+            y_a1 = y_a1_then if _c4 else y_a1_else
+            y_a1_b[j] = y_a1
+            x_g1 = x_g1_then if _c4 else x_g1_else
+            x_g1_b[j] = x_g1
+            y_g1 = y_g1_then if _c4 else y_g1_else
+            y_g1_b[j] = y_g1
+            _c5 = (abs(y_a1) > abs(x_a1))
+            al_lo_then = abs(x_a1)
+            al_hi_then = abs(y_a1)
+            al_lo_else = abs(y_a1)
+            al_hi_else = abs(x_a1)
+            al_lo = al_lo_then if _c5 else al_lo_else
+            al_hi = al_hi_then if _c5 else al_hi_else
+            _c6 = (al_hi > 0)
+            al_hi_t = al_hi if _c6 else 1
+            al_r_then = al_lo/al_hi_t
+            al_r_else = 0
+            al_r = al_r_then if _c6 else al_r_else
+            al_r_b[j] = al_r
+            _c9 = (abs(y_g1) > abs(x_g1))
+            ga_lo_then = abs(x_g1)
+            ga_hi_then = abs(y_g1)
+            ga_lo_else = abs(y_g1)
+            ga_hi_else = abs(x_g1)
+            ga_lo = ga_lo_then if _c9 else ga_lo_else
+            ga_hi = ga_hi_then if _c9 else ga_hi_else
+            _c10 = (ga_hi > 0)
+            ga_hi_t = ga_hi if _c10 else 1
+            ga_r_then = ga_lo/ga_hi_t
+            ga_r_else = 0
+            ga_r = ga_r_then if _c10 else ga_r_else
+            ga_r_b[j] = ga_r
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            t_b = math.atan(r_b)
+            t_b_b[j] = t_b
+            al_t = math.atan(al_r)
+            al_t_b[j] = al_t
+            ga_t = math.atan(ga_r)
+            ga_t_b[j] = ga_t
+        for j in range(block):
+            s_ab = s_ab_b[j]
+            s_cd = s_cd_b[j]
+            t_b = t_b_b[j]
+            x_a1 = x_a1_b[j]
+            y_a1 = y_a1_b[j]
+            x_g1 = x_g1_b[j]
+            y_g1 = y_g1_b[j]
+            al_t = al_t_b[j]
+            ga_t = ga_t_b[j]
+            _c2 = (s_cd > s_ab)
+            half_b_H_then = (1/2)*math.pi
+            half_b_L_then = 6.1232339957367660e-17
+            half_b_S_then = -1
+            half_b_H_else = 0
+            half_b_L_else = 0
+            half_b_S_else = 1
+            half_b_H = half_b_H_then if _c2 else half_b_H_else
+            half_b_L = half_b_L_then if _c2 else half_b_L_else
+            half_b_S = half_b_S_then if _c2 else half_b_S_else
+            half_b_v = half_b_L + half_b_S*t_b
+            half_b = half_b_H + half_b_v
+            beta = 2*half_b
+            _c7 = (abs(y_a1) > abs(x_a1))
+            al_th_H0_then = (1/2)*math.pi
+            al_th_L0_then = 6.1232339957367660e-17
+            al_th_S0_then = -1
+            al_th_H0_else = 0
+            al_th_L0_else = 0
+            al_th_S0_else = 1
+            al_th_H0 = al_th_H0_then if _c7 else al_th_H0_else
+            al_th_L0 = al_th_L0_then if _c7 else al_th_L0_else
+            al_th_S0 = al_th_S0_then if _c7 else al_th_S0_else
+            _c8 = (x_a1 < 0)
+            al_th_H_then = math.pi - al_th_H0
+            al_th_L_then = 1.2246467991473532e-16 - al_th_L0
+            al_th_S_then = -al_th_S0
+            al_th_H_else = al_th_H0
+            al_th_L_else = al_th_L0
+            al_th_S_else = al_th_S0
+            al_th_H = al_th_H_then if _c8 else al_th_H_else
+            al_th_L = al_th_L_then if _c8 else al_th_L_else
+            al_th_S = al_th_S_then if _c8 else al_th_S_else
+            al_th_v = al_t*al_th_S + al_th_L
+            al_th = al_th_H + al_th_v
+            al = al_th*math.copysign(1.0, y_a1)
+            _c11 = (abs(y_g1) > abs(x_g1))
+            ga_th_H0_then = (1/2)*math.pi
+            ga_th_L0_then = 6.1232339957367660e-17
+            ga_th_S0_then = -1
+            ga_th_H0_else = 0
+            ga_th_L0_else = 0
+            ga_th_S0_else = 1
+            ga_th_H0 = ga_th_H0_then if _c11 else ga_th_H0_else
+            ga_th_L0 = ga_th_L0_then if _c11 else ga_th_L0_else
+            ga_th_S0 = ga_th_S0_then if _c11 else ga_th_S0_else
+            _c12 = (x_g1 < 0)
+            ga_th_H_then = math.pi - ga_th_H0
+            ga_th_L_then = 1.2246467991473532e-16 - ga_th_L0
+            ga_th_S_then = -ga_th_S0
+            ga_th_H_else = ga_th_H0
+            ga_th_L_else = ga_th_L0
+            ga_th_S_else = ga_th_S0
+            ga_th_H = ga_th_H_then if _c12 else ga_th_H_else
+            ga_th_L = ga_th_L_then if _c12 else ga_th_L_else
+            ga_th_S = ga_th_S_then if _c12 else ga_th_S_else
+            ga_th_v = ga_t*ga_th_S + ga_th_L
+            ga_th = ga_th_H + ga_th_v
+            ga = ga_th*math.copysign(1.0, y_g1)
+            angles_b[0, j] = ga
+            angles_b[1, j] = beta
+            angles_b[2, j] = al
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                angles[i, col] = angles_b[col, j]
+
+
+def quat_to_euler_XYX_scalar(qw, qx, qy, qz):
+    """Euler angles of intrinsic 'XYX' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    a = qw
+    b = qx
+    c = qy
+    d = qz
+    s_ab = a*a + b*b
+    s_cd = c*c + d*d
+    if (s_cd > s_ab):
+        lo_b = s_ab
+        hi_b = s_cd
+    else:
+        lo_b = s_cd
+        hi_b = s_ab
+    r_b = math.sqrt(lo_b/hi_b)
+    t_b = math.atan(r_b)
+    if (s_cd > s_ab):
+        half_b_H = (1/2)*math.pi
+        half_b_L = 6.1232339957367660e-17
+        half_b_S = -1
+    else:
+        half_b_H = 0
+        half_b_L = 0
+        half_b_S = 1
+    half_b_v = half_b_L + half_b_S*t_b
+    half_b = half_b_H + half_b_v
+    beta = 2*half_b
+    if (s_cd > 0):
+        _1 = a*c
+        _2 = b*d
+        _3 = a*d
+        x_a = _1 + _2
+        y_a = -_3 + b*c
+        x_g = _1 - _2
+        y_g = _3 + b*c
+    else:
+        x_a = 1
+        y_a = 0
+        x_g = a*a - b*b
+        y_g = 2*a*b
+    if (s_ab > 0):
+        x_a1 = x_a
+        y_a1 = y_a
+        x_g1 = x_g
+        y_g1 = y_g
+    else:
+        x_a1 = 1
+        y_a1 = 0
+        x_g1 = c*c - d*d
+        y_g1 = 2*c*d
+    if (abs(y_a1) > abs(x_a1)):
+        al_lo = abs(x_a1)
+        al_hi = abs(y_a1)
+    else:
+        al_lo = abs(y_a1)
+        al_hi = abs(x_a1)
+    if (al_hi > 0):
+        al_r = al_lo/al_hi
+    else:
+        al_r = 0
+    al_t = math.atan(al_r)
+    if (abs(y_a1) > abs(x_a1)):
+        al_th_H0 = (1/2)*math.pi
+        al_th_L0 = 6.1232339957367660e-17
+        al_th_S0 = -1
+    else:
+        al_th_H0 = 0
+        al_th_L0 = 0
+        al_th_S0 = 1
+    if (x_a1 < 0):
+        al_th_H = math.pi - al_th_H0
+        al_th_L = 1.2246467991473532e-16 - al_th_L0
+        al_th_S = -al_th_S0
+    else:
+        al_th_H = al_th_H0
+        al_th_L = al_th_L0
+        al_th_S = al_th_S0
+    al_th_v = al_t*al_th_S + al_th_L
+    al_th = al_th_H + al_th_v
+    al = al_th*math.copysign(1.0, y_a1)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_lo = abs(x_g1)
+        ga_hi = abs(y_g1)
+    else:
+        ga_lo = abs(y_g1)
+        ga_hi = abs(x_g1)
+    if (ga_hi > 0):
+        ga_r = ga_lo/ga_hi
+    else:
+        ga_r = 0
+    ga_t = math.atan(ga_r)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_th_H0 = (1/2)*math.pi
+        ga_th_L0 = 6.1232339957367660e-17
+        ga_th_S0 = -1
+    else:
+        ga_th_H0 = 0
+        ga_th_L0 = 0
+        ga_th_S0 = 1
+    if (x_g1 < 0):
+        ga_th_H = math.pi - ga_th_H0
+        ga_th_L = 1.2246467991473532e-16 - ga_th_L0
+        ga_th_S = -ga_th_S0
+    else:
+        ga_th_H = ga_th_H0
+        ga_th_L = ga_th_L0
+        ga_th_S = ga_th_S0
+    ga_th_v = ga_t*ga_th_S + ga_th_L
+    ga_th = ga_th_H + ga_th_v
+    ga = ga_th*math.copysign(1.0, y_g1)
+    return (ga, beta, al),
+
+
+
+@jit
+def matrix_to_euler_ZYX(R, angles):
+    """Euler angles of intrinsic 'ZYX' (its order), beta in [-pi/2, pi/2], the third angle = 0 at gimbal lock.
+
+    Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Derived in ``rotations.derivations.euler_seq.from_matrix_ZYX_kernel``.
+    """
+    rows = R.shape[0]
+    R_b = np.empty((9, BLOCK))
+    angles_b = np.empty((3, BLOCK))
+    h_b = np.empty(BLOCK)
+    c_g_b = np.empty(BLOCK)
+    s_g_b = np.empty(BLOCK)
+    a_0_b = np.empty(BLOCK)
+    g_0_b = np.empty(BLOCK)
+    _f3_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(9):
+                R_b[col, j] = R[i, col]
+        for j in range(block):
+            r00 = R_b[0, j]
+            r10 = R_b[3, j]
+            h = math.sqrt(r00*r00 + r10*r10)
+            h_b[j] = h
+            _c1 = (h > 0)
+            h_t = h if _c1 else 1
+            c_g_then = r00/h_t
+            s_g_then = r10/h_t
+            c_g_else = 1
+            s_g_else = 0
+            c_g = c_g_then if _c1 else c_g_else
+            c_g_b[j] = c_g
+            s_g = s_g_then if _c1 else s_g_else
+            s_g_b[j] = s_g
+        for j in range(block):
+            r01 = R_b[1, j]
+            r02 = R_b[2, j]
+            r11 = R_b[4, j]
+            r12 = R_b[5, j]
+            r20 = R_b[6, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            a_0 = math.atan2(-c_g * r12 + r02 * s_g, c_g * r11 - r01 * s_g)
+            a_0_b[j] = a_0
+            g_0 = math.atan2(s_g, c_g)
+            g_0_b[j] = g_0
+            _f3 = math.atan2(-r20, h)
+            _f3_b[j] = _f3
+        for j in range(block):
+            r20 = R_b[6, j]
+            h = h_b[j]
+            a_0 = a_0_b[j]
+            g_0 = g_0_b[j]
+            _f3 = _f3_b[j]
+            _c2 = (-r20 > 0)
+            g_1_s_then = -1
+            g_1_s_else = 1
+            g_1_s = g_1_s_then if _c2 else g_1_s_else
+            _c3 = (h > 0)
+            a_1_then = a_0
+            g_1_then = g_0
+            a_1_else = 0
+            g_1_else = a_0*g_1_s
+            a_1 = a_1_then if _c3 else a_1_else
+            g_1 = g_1_then if _c3 else g_1_else
+            angles_b[0, j] = g_1
+            angles_b[1, j] = _f3
+            angles_b[2, j] = a_1
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                angles[i, col] = angles_b[col, j]
+
+
+def matrix_to_euler_ZYX_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
+    """Euler angles of intrinsic 'ZYX' (its order), beta in [-pi/2, pi/2], the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    h = math.sqrt(r00*r00 + r10*r10)
+    if (h > 0):
+        c_g = r00/h
+        s_g = r10/h
+    else:
+        c_g = 1
+        s_g = 0
+    a_0 = math.atan2(-c_g*r12 + r02*s_g, c_g*r11 - r01*s_g)
+    g_0 = math.atan2(s_g, c_g)
+    if (-r20 > 0):
+        g_1_s = -1
+    else:
+        g_1_s = 1
+    if (h > 0):
+        a_1 = a_0
+        g_1 = g_0
+    else:
+        a_1 = 0
+        g_1 = a_0*g_1_s
+    return (g_1, math.atan2(-r20, h), a_1),
+
+
+
+@jit
+def quat_to_euler_ZYX(q, angles):
+    """Euler angles of intrinsic 'ZYX' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Derived in ``rotations.derivations.euler_seq.from_quat_ZYX_kernel``.
+    """
+    rows = q.shape[0]
+    q_b = np.empty((4, BLOCK))
+    angles_b = np.empty((3, BLOCK))
+    s_ab_b = np.empty(BLOCK)
+    s_cd_b = np.empty(BLOCK)
+    r_b_b = np.empty(BLOCK)
+    t_b_b = np.empty(BLOCK)
+    x_a1_b = np.empty(BLOCK)
+    y_a1_b = np.empty(BLOCK)
+    x_g1_b = np.empty(BLOCK)
+    y_g1_b = np.empty(BLOCK)
+    al_r_b = np.empty(BLOCK)
+    al_t_b = np.empty(BLOCK)
+    ga_r_b = np.empty(BLOCK)
+    ga_t_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(4):
+                q_b[col, j] = q[i, col]
+        for j in range(block):
+            qw = q_b[0, j]
+            qx = q_b[1, j]
+            qy = q_b[2, j]
+            qz = q_b[3, j]
+            a = qw - qy
+            b = qx + qz
+            c = qw + qy
+            d = -qx + qz
+            s_ab = a*a + b*b
+            s_ab_b[j] = s_ab
+            s_cd = c*c + d*d
+            s_cd_b[j] = s_cd
+            _c1 = (s_cd > s_ab)
+            lo_b_then = s_ab
+            hi_b_then = s_cd
+            lo_b_else = s_cd
+            hi_b_else = s_ab
+            lo_b = lo_b_then if _c1 else lo_b_else
+            hi_b = hi_b_then if _c1 else hi_b_else
+            r_b = math.sqrt(lo_b/hi_b)
+            r_b_b[j] = r_b
+            _c3 = (s_cd > 0)
+            _1 = a*c
+            _2 = b*d
+            _3 = a*d
+            x_a_then = _1 + _2
+            y_a_then = -_3 + b*c
+            x_g_then = _1 - _2
+            y_g_then = _3 + b*c
+            x_a_else = 1
+            y_a_else = 0
+            x_g_else = a*a - b*b
+            y_g_else = 2*a*b
+            x_a = x_a_then if _c3 else x_a_else
+            y_a = y_a_then if _c3 else y_a_else
+            x_g = x_g_then if _c3 else x_g_else
+            y_g = y_g_then if _c3 else y_g_else
+            _c4 = (s_ab > 0)
+            x_a1_then = x_a
+            y_a1_then = y_a
+            x_g1_then = x_g
+            y_g1_then = y_g
+            x_a1_else = 1
+            y_a1_else = 0
+            x_g1_else = c*c - d*d
+            y_g1_else = 2*c*d
+            x_a1 = x_a1_then if _c4 else x_a1_else
+            x_a1_b[j] = x_a1
+            y_a1 = y_a1_then if _c4 else y_a1_else
+            y_a1_b[j] = y_a1
+            x_g1 = x_g1_then if _c4 else x_g1_else
+            x_g1_b[j] = x_g1
+            y_g1 = y_g1_then if _c4 else y_g1_else
+            y_g1_b[j] = y_g1
+            _c5 = (abs(y_a1) > abs(x_a1))
+            al_lo_then = abs(x_a1)
+            al_hi_then = abs(y_a1)
+            al_lo_else = abs(y_a1)
+            al_hi_else = abs(x_a1)
+            al_lo = al_lo_then if _c5 else al_lo_else
+            al_hi = al_hi_then if _c5 else al_hi_else
+            _c6 = (al_hi > 0)
+            al_hi_t = al_hi if _c6 else 1
+            al_r_then = al_lo/al_hi_t
+            al_r_else = 0
+            al_r = al_r_then if _c6 else al_r_else
+            al_r_b[j] = al_r
+            _c9 = (abs(y_g1) > abs(x_g1))
+            ga_lo_then = abs(x_g1)
+            ga_hi_then = abs(y_g1)
+            ga_lo_else = abs(y_g1)
+            ga_hi_else = abs(x_g1)
+            ga_lo = ga_lo_then if _c9 else ga_lo_else
+            ga_hi = ga_hi_then if _c9 else ga_hi_else
+            _c10 = (ga_hi > 0)
+            ga_hi_t = ga_hi if _c10 else 1
+            ga_r_then = ga_lo/ga_hi_t
+            ga_r_else = 0
+            ga_r = ga_r_then if _c10 else ga_r_else
+            ga_r_b[j] = ga_r
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            t_b = math.atan(r_b)
+            t_b_b[j] = t_b
+            al_t = math.atan(al_r)
+            al_t_b[j] = al_t
+            ga_t = math.atan(ga_r)
+            ga_t_b[j] = ga_t
+        for j in range(block):
+            s_ab = s_ab_b[j]
+            s_cd = s_cd_b[j]
+            t_b = t_b_b[j]
+            x_a1 = x_a1_b[j]
+            y_a1 = y_a1_b[j]
+            x_g1 = x_g1_b[j]
+            y_g1 = y_g1_b[j]
+            al_t = al_t_b[j]
+            ga_t = ga_t_b[j]
+            _c2 = (s_cd > s_ab)
+            half_b_H_then = (1/4)*math.pi
+            half_b_L_then = 3.0616169978683830e-17
+            half_b_S_then = -1
+            half_b_H_else = -1/4*math.pi
+            half_b_L_else = -3.0616169978683830e-17
+            half_b_S_else = 1
+            half_b_H = half_b_H_then if _c2 else half_b_H_else
+            half_b_L = half_b_L_then if _c2 else half_b_L_else
+            half_b_S = half_b_S_then if _c2 else half_b_S_else
+            half_b_v = half_b_L + half_b_S*t_b
+            half_b = half_b_H + half_b_v
+            beta = 2*half_b
+            _c7 = (abs(y_a1) > abs(x_a1))
+            al_th_H0_then = (1/2)*math.pi
+            al_th_L0_then = 6.1232339957367660e-17
+            al_th_S0_then = -1
+            al_th_H0_else = 0
+            al_th_L0_else = 0
+            al_th_S0_else = 1
+            al_th_H0 = al_th_H0_then if _c7 else al_th_H0_else
+            al_th_L0 = al_th_L0_then if _c7 else al_th_L0_else
+            al_th_S0 = al_th_S0_then if _c7 else al_th_S0_else
+            _c8 = (x_a1 < 0)
+            al_th_H_then = math.pi - al_th_H0
+            al_th_L_then = 1.2246467991473532e-16 - al_th_L0
+            al_th_S_then = -al_th_S0
+            al_th_H_else = al_th_H0
+            al_th_L_else = al_th_L0
+            al_th_S_else = al_th_S0
+            al_th_H = al_th_H_then if _c8 else al_th_H_else
+            al_th_L = al_th_L_then if _c8 else al_th_L_else
+            al_th_S = al_th_S_then if _c8 else al_th_S_else
+            al_th_v = al_t*al_th_S + al_th_L
+            al_th = al_th_H + al_th_v
+            al = al_th*math.copysign(1.0, y_a1)
+            _c11 = (abs(y_g1) > abs(x_g1))
+            ga_th_H0_then = (1/2)*math.pi
+            ga_th_L0_then = 6.1232339957367660e-17
+            ga_th_S0_then = -1
+            ga_th_H0_else = 0
+            ga_th_L0_else = 0
+            ga_th_S0_else = 1
+            ga_th_H0 = ga_th_H0_then if _c11 else ga_th_H0_else
+            ga_th_L0 = ga_th_L0_then if _c11 else ga_th_L0_else
+            ga_th_S0 = ga_th_S0_then if _c11 else ga_th_S0_else
+            _c12 = (x_g1 < 0)
+            ga_th_H_then = math.pi - ga_th_H0
+            ga_th_L_then = 1.2246467991473532e-16 - ga_th_L0
+            ga_th_S_then = -ga_th_S0
+            ga_th_H_else = ga_th_H0
+            ga_th_L_else = ga_th_L0
+            ga_th_S_else = ga_th_S0
+            ga_th_H = ga_th_H_then if _c12 else ga_th_H_else
+            ga_th_L = ga_th_L_then if _c12 else ga_th_L_else
+            ga_th_S = ga_th_S_then if _c12 else ga_th_S_else
+            ga_th_v = ga_t*ga_th_S + ga_th_L
+            ga_th = ga_th_H + ga_th_v
+            ga = ga_th*math.copysign(1.0, y_g1)
+            angles_b[0, j] = ga
+            angles_b[1, j] = beta
+            angles_b[2, j] = al
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                angles[i, col] = angles_b[col, j]
+
+
+def quat_to_euler_ZYX_scalar(qw, qx, qy, qz):
+    """Euler angles of intrinsic 'ZYX' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    a = qw - qy
+    b = qx + qz
+    c = qw + qy
+    d = -qx + qz
+    s_ab = a*a + b*b
+    s_cd = c*c + d*d
+    if (s_cd > s_ab):
+        lo_b = s_ab
+        hi_b = s_cd
+    else:
+        lo_b = s_cd
+        hi_b = s_ab
+    r_b = math.sqrt(lo_b/hi_b)
+    t_b = math.atan(r_b)
+    if (s_cd > s_ab):
+        half_b_H = (1/4)*math.pi
+        half_b_L = 3.0616169978683830e-17
+        half_b_S = -1
+    else:
+        half_b_H = -1/4*math.pi
+        half_b_L = -3.0616169978683830e-17
+        half_b_S = 1
+    half_b_v = half_b_L + half_b_S*t_b
+    half_b = half_b_H + half_b_v
+    beta = 2*half_b
+    if (s_cd > 0):
+        _1 = a*c
+        _2 = b*d
+        _3 = a*d
+        x_a = _1 + _2
+        y_a = -_3 + b*c
+        x_g = _1 - _2
+        y_g = _3 + b*c
+    else:
+        x_a = 1
+        y_a = 0
+        x_g = a*a - b*b
+        y_g = 2*a*b
+    if (s_ab > 0):
+        x_a1 = x_a
+        y_a1 = y_a
+        x_g1 = x_g
+        y_g1 = y_g
+    else:
+        x_a1 = 1
+        y_a1 = 0
+        x_g1 = c*c - d*d
+        y_g1 = 2*c*d
+    if (abs(y_a1) > abs(x_a1)):
+        al_lo = abs(x_a1)
+        al_hi = abs(y_a1)
+    else:
+        al_lo = abs(y_a1)
+        al_hi = abs(x_a1)
+    if (al_hi > 0):
+        al_r = al_lo/al_hi
+    else:
+        al_r = 0
+    al_t = math.atan(al_r)
+    if (abs(y_a1) > abs(x_a1)):
+        al_th_H0 = (1/2)*math.pi
+        al_th_L0 = 6.1232339957367660e-17
+        al_th_S0 = -1
+    else:
+        al_th_H0 = 0
+        al_th_L0 = 0
+        al_th_S0 = 1
+    if (x_a1 < 0):
+        al_th_H = math.pi - al_th_H0
+        al_th_L = 1.2246467991473532e-16 - al_th_L0
+        al_th_S = -al_th_S0
+    else:
+        al_th_H = al_th_H0
+        al_th_L = al_th_L0
+        al_th_S = al_th_S0
+    al_th_v = al_t*al_th_S + al_th_L
+    al_th = al_th_H + al_th_v
+    al = al_th*math.copysign(1.0, y_a1)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_lo = abs(x_g1)
+        ga_hi = abs(y_g1)
+    else:
+        ga_lo = abs(y_g1)
+        ga_hi = abs(x_g1)
+    if (ga_hi > 0):
+        ga_r = ga_lo/ga_hi
+    else:
+        ga_r = 0
+    ga_t = math.atan(ga_r)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_th_H0 = (1/2)*math.pi
+        ga_th_L0 = 6.1232339957367660e-17
+        ga_th_S0 = -1
+    else:
+        ga_th_H0 = 0
+        ga_th_L0 = 0
+        ga_th_S0 = 1
+    if (x_g1 < 0):
+        ga_th_H = math.pi - ga_th_H0
+        ga_th_L = 1.2246467991473532e-16 - ga_th_L0
+        ga_th_S = -ga_th_S0
+    else:
+        ga_th_H = ga_th_H0
+        ga_th_L = ga_th_L0
+        ga_th_S = ga_th_S0
+    ga_th_v = ga_t*ga_th_S + ga_th_L
+    ga_th = ga_th_H + ga_th_v
+    ga = ga_th*math.copysign(1.0, y_g1)
+    return (ga, beta, al),
+
+
+
+@jit
+def matrix_to_euler_XZX(R, angles):
+    """Euler angles of intrinsic 'XZX' (its order), beta in [0, pi], the third angle = 0 at gimbal lock.
+
+    Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Derived in ``rotations.derivations.euler_seq.from_matrix_XZX_kernel``.
+    """
+    rows = R.shape[0]
+    R_b = np.empty((9, BLOCK))
+    angles_b = np.empty((3, BLOCK))
+    h_b = np.empty(BLOCK)
+    c_g_b = np.empty(BLOCK)
+    s_g_b = np.empty(BLOCK)
+    a_0_b = np.empty(BLOCK)
+    g_0_b = np.empty(BLOCK)
+    _f3_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(9):
+                R_b[col, j] = R[i, col]
+        for j in range(block):
+            r10 = R_b[3, j]
+            r20 = R_b[6, j]
+            h = math.sqrt(r10*r10 + r20*r20)
+            h_b[j] = h
+            _c1 = (h > 0)
+            h_t = h if _c1 else 1
+            c_g_then = r10/h_t
+            s_g_then = r20/h_t
+            c_g_else = 1
+            s_g_else = 0
+            c_g = c_g_then if _c1 else c_g_else
+            c_g_b[j] = c_g
+            s_g = s_g_then if _c1 else s_g_else
+            s_g_b[j] = s_g
+        for j in range(block):
+            r00 = R_b[0, j]
+            r11 = R_b[4, j]
+            r12 = R_b[5, j]
+            r21 = R_b[7, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            a_0 = math.atan2(c_g * r21 - r11 * s_g, c_g * r22 - r12 * s_g)
+            a_0_b[j] = a_0
+            g_0 = math.atan2(s_g, c_g)
+            g_0_b[j] = g_0
+            _f3 = math.atan2(h, r00)
+            _f3_b[j] = _f3
+        for j in range(block):
+            r00 = R_b[0, j]
+            h = h_b[j]
+            a_0 = a_0_b[j]
+            g_0 = g_0_b[j]
+            _f3 = _f3_b[j]
+            _c2 = (r00 > 0)
+            g_1_s_then = 1
+            g_1_s_else = -1
+            g_1_s = g_1_s_then if _c2 else g_1_s_else
+            _c3 = (h > 0)
+            a_1_then = a_0
+            g_1_then = g_0
+            a_1_else = 0
+            g_1_else = a_0*g_1_s
+            a_1 = a_1_then if _c3 else a_1_else
+            g_1 = g_1_then if _c3 else g_1_else
+            angles_b[0, j] = g_1
+            angles_b[1, j] = _f3
+            angles_b[2, j] = a_1
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                angles[i, col] = angles_b[col, j]
+
+
+def matrix_to_euler_XZX_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
+    """Euler angles of intrinsic 'XZX' (its order), beta in [0, pi], the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    h = math.sqrt(r10*r10 + r20*r20)
+    if (h > 0):
+        c_g = r10/h
+        s_g = r20/h
+    else:
+        c_g = 1
+        s_g = 0
+    a_0 = math.atan2(c_g*r21 - r11*s_g, c_g*r22 - r12*s_g)
+    g_0 = math.atan2(s_g, c_g)
+    if (r00 > 0):
+        g_1_s = 1
+    else:
+        g_1_s = -1
+    if (h > 0):
+        a_1 = a_0
+        g_1 = g_0
+    else:
+        a_1 = 0
+        g_1 = a_0*g_1_s
+    return (g_1, math.atan2(h, r00), a_1),
+
+
+
+@jit
+def quat_to_euler_XZX(q, angles):
+    """Euler angles of intrinsic 'XZX' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Derived in ``rotations.derivations.euler_seq.from_quat_XZX_kernel``.
+    """
+    rows = q.shape[0]
+    q_b = np.empty((4, BLOCK))
+    angles_b = np.empty((3, BLOCK))
+    s_ab_b = np.empty(BLOCK)
+    s_cd_b = np.empty(BLOCK)
+    r_b_b = np.empty(BLOCK)
+    t_b_b = np.empty(BLOCK)
+    x_a1_b = np.empty(BLOCK)
+    y_a1_b = np.empty(BLOCK)
+    x_g1_b = np.empty(BLOCK)
+    y_g1_b = np.empty(BLOCK)
+    al_r_b = np.empty(BLOCK)
+    al_t_b = np.empty(BLOCK)
+    ga_r_b = np.empty(BLOCK)
+    ga_t_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(4):
+                q_b[col, j] = q[i, col]
+        for j in range(block):
+            qw = q_b[0, j]
+            qx = q_b[1, j]
+            qy = q_b[2, j]
+            qz = q_b[3, j]
+            a = qw
+            b = qx
+            c = qz
+            d = -qy
+            s_ab = a*a + b*b
+            s_ab_b[j] = s_ab
+            s_cd = c*c + d*d
+            s_cd_b[j] = s_cd
+            _c1 = (s_cd > s_ab)
+            lo_b_then = s_ab
+            hi_b_then = s_cd
+            lo_b_else = s_cd
+            hi_b_else = s_ab
+            lo_b = lo_b_then if _c1 else lo_b_else
+            hi_b = hi_b_then if _c1 else hi_b_else
+            r_b = math.sqrt(lo_b/hi_b)
+            r_b_b[j] = r_b
+            _c3 = (s_cd > 0)
+            _1 = a*c
+            _2 = b*d
+            _3 = a*d
+            x_a_then = _1 + _2
+            y_a_then = -_3 + b*c
+            x_g_then = _1 - _2
+            y_g_then = _3 + b*c
+            x_a_else = 1
+            y_a_else = 0
+            x_g_else = a*a - b*b
+            y_g_else = 2*a*b
+            x_a = x_a_then if _c3 else x_a_else
+            y_a = y_a_then if _c3 else y_a_else
+            x_g = x_g_then if _c3 else x_g_else
+            y_g = y_g_then if _c3 else y_g_else
+            _c4 = (s_ab > 0)
+            x_a1_then = x_a
+            y_a1_then = y_a
+            x_g1_then = x_g
+            y_g1_then = y_g
+            x_a1_else = 1
+            y_a1_else = 0
+            x_g1_else = c*c - d*d
+            y_g1_else = 2*c*d
+            x_a1 = x_a1_then if _c4 else x_a1_else
+            x_a1_b[j] = x_a1
+            y_a1 = y_a1_then if _c4 else y_a1_else
+            y_a1_b[j] = y_a1
+            x_g1 = x_g1_then if _c4 else x_g1_else
+            x_g1_b[j] = x_g1
+            y_g1 = y_g1_then if _c4 else y_g1_else
+            y_g1_b[j] = y_g1
+            _c5 = (abs(y_a1) > abs(x_a1))
+            al_lo_then = abs(x_a1)
+            al_hi_then = abs(y_a1)
+            al_lo_else = abs(y_a1)
+            al_hi_else = abs(x_a1)
+            al_lo = al_lo_then if _c5 else al_lo_else
+            al_hi = al_hi_then if _c5 else al_hi_else
+            _c6 = (al_hi > 0)
+            al_hi_t = al_hi if _c6 else 1
+            al_r_then = al_lo/al_hi_t
+            al_r_else = 0
+            al_r = al_r_then if _c6 else al_r_else
+            al_r_b[j] = al_r
+            _c9 = (abs(y_g1) > abs(x_g1))
+            ga_lo_then = abs(x_g1)
+            ga_hi_then = abs(y_g1)
+            ga_lo_else = abs(y_g1)
+            ga_hi_else = abs(x_g1)
+            ga_lo = ga_lo_then if _c9 else ga_lo_else
+            ga_hi = ga_hi_then if _c9 else ga_hi_else
+            _c10 = (ga_hi > 0)
+            ga_hi_t = ga_hi if _c10 else 1
+            ga_r_then = ga_lo/ga_hi_t
+            ga_r_else = 0
+            ga_r = ga_r_then if _c10 else ga_r_else
+            ga_r_b[j] = ga_r
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            t_b = math.atan(r_b)
+            t_b_b[j] = t_b
+            al_t = math.atan(al_r)
+            al_t_b[j] = al_t
+            ga_t = math.atan(ga_r)
+            ga_t_b[j] = ga_t
+        for j in range(block):
+            s_ab = s_ab_b[j]
+            s_cd = s_cd_b[j]
+            t_b = t_b_b[j]
+            x_a1 = x_a1_b[j]
+            y_a1 = y_a1_b[j]
+            x_g1 = x_g1_b[j]
+            y_g1 = y_g1_b[j]
+            al_t = al_t_b[j]
+            ga_t = ga_t_b[j]
+            _c2 = (s_cd > s_ab)
+            half_b_H_then = (1/2)*math.pi
+            half_b_L_then = 6.1232339957367660e-17
+            half_b_S_then = -1
+            half_b_H_else = 0
+            half_b_L_else = 0
+            half_b_S_else = 1
+            half_b_H = half_b_H_then if _c2 else half_b_H_else
+            half_b_L = half_b_L_then if _c2 else half_b_L_else
+            half_b_S = half_b_S_then if _c2 else half_b_S_else
+            half_b_v = half_b_L + half_b_S*t_b
+            half_b = half_b_H + half_b_v
+            beta = 2*half_b
+            _c7 = (abs(y_a1) > abs(x_a1))
+            al_th_H0_then = (1/2)*math.pi
+            al_th_L0_then = 6.1232339957367660e-17
+            al_th_S0_then = -1
+            al_th_H0_else = 0
+            al_th_L0_else = 0
+            al_th_S0_else = 1
+            al_th_H0 = al_th_H0_then if _c7 else al_th_H0_else
+            al_th_L0 = al_th_L0_then if _c7 else al_th_L0_else
+            al_th_S0 = al_th_S0_then if _c7 else al_th_S0_else
+            _c8 = (x_a1 < 0)
+            al_th_H_then = math.pi - al_th_H0
+            al_th_L_then = 1.2246467991473532e-16 - al_th_L0
+            al_th_S_then = -al_th_S0
+            al_th_H_else = al_th_H0
+            al_th_L_else = al_th_L0
+            al_th_S_else = al_th_S0
+            al_th_H = al_th_H_then if _c8 else al_th_H_else
+            al_th_L = al_th_L_then if _c8 else al_th_L_else
+            al_th_S = al_th_S_then if _c8 else al_th_S_else
+            al_th_v = al_t*al_th_S + al_th_L
+            al_th = al_th_H + al_th_v
+            al = al_th*math.copysign(1.0, y_a1)
+            _c11 = (abs(y_g1) > abs(x_g1))
+            ga_th_H0_then = (1/2)*math.pi
+            ga_th_L0_then = 6.1232339957367660e-17
+            ga_th_S0_then = -1
+            ga_th_H0_else = 0
+            ga_th_L0_else = 0
+            ga_th_S0_else = 1
+            ga_th_H0 = ga_th_H0_then if _c11 else ga_th_H0_else
+            ga_th_L0 = ga_th_L0_then if _c11 else ga_th_L0_else
+            ga_th_S0 = ga_th_S0_then if _c11 else ga_th_S0_else
+            _c12 = (x_g1 < 0)
+            ga_th_H_then = math.pi - ga_th_H0
+            ga_th_L_then = 1.2246467991473532e-16 - ga_th_L0
+            ga_th_S_then = -ga_th_S0
+            ga_th_H_else = ga_th_H0
+            ga_th_L_else = ga_th_L0
+            ga_th_S_else = ga_th_S0
+            ga_th_H = ga_th_H_then if _c12 else ga_th_H_else
+            ga_th_L = ga_th_L_then if _c12 else ga_th_L_else
+            ga_th_S = ga_th_S_then if _c12 else ga_th_S_else
+            ga_th_v = ga_t*ga_th_S + ga_th_L
+            ga_th = ga_th_H + ga_th_v
+            ga = ga_th*math.copysign(1.0, y_g1)
+            angles_b[0, j] = ga
+            angles_b[1, j] = beta
+            angles_b[2, j] = al
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                angles[i, col] = angles_b[col, j]
+
+
+def quat_to_euler_XZX_scalar(qw, qx, qy, qz):
+    """Euler angles of intrinsic 'XZX' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    a = qw
+    b = qx
+    c = qz
+    d = -qy
+    s_ab = a*a + b*b
+    s_cd = c*c + d*d
+    if (s_cd > s_ab):
+        lo_b = s_ab
+        hi_b = s_cd
+    else:
+        lo_b = s_cd
+        hi_b = s_ab
+    r_b = math.sqrt(lo_b/hi_b)
+    t_b = math.atan(r_b)
+    if (s_cd > s_ab):
+        half_b_H = (1/2)*math.pi
+        half_b_L = 6.1232339957367660e-17
+        half_b_S = -1
+    else:
+        half_b_H = 0
+        half_b_L = 0
+        half_b_S = 1
+    half_b_v = half_b_L + half_b_S*t_b
+    half_b = half_b_H + half_b_v
+    beta = 2*half_b
+    if (s_cd > 0):
+        _1 = a*c
+        _2 = b*d
+        _3 = a*d
+        x_a = _1 + _2
+        y_a = -_3 + b*c
+        x_g = _1 - _2
+        y_g = _3 + b*c
+    else:
+        x_a = 1
+        y_a = 0
+        x_g = a*a - b*b
+        y_g = 2*a*b
+    if (s_ab > 0):
+        x_a1 = x_a
+        y_a1 = y_a
+        x_g1 = x_g
+        y_g1 = y_g
+    else:
+        x_a1 = 1
+        y_a1 = 0
+        x_g1 = c*c - d*d
+        y_g1 = 2*c*d
+    if (abs(y_a1) > abs(x_a1)):
+        al_lo = abs(x_a1)
+        al_hi = abs(y_a1)
+    else:
+        al_lo = abs(y_a1)
+        al_hi = abs(x_a1)
+    if (al_hi > 0):
+        al_r = al_lo/al_hi
+    else:
+        al_r = 0
+    al_t = math.atan(al_r)
+    if (abs(y_a1) > abs(x_a1)):
+        al_th_H0 = (1/2)*math.pi
+        al_th_L0 = 6.1232339957367660e-17
+        al_th_S0 = -1
+    else:
+        al_th_H0 = 0
+        al_th_L0 = 0
+        al_th_S0 = 1
+    if (x_a1 < 0):
+        al_th_H = math.pi - al_th_H0
+        al_th_L = 1.2246467991473532e-16 - al_th_L0
+        al_th_S = -al_th_S0
+    else:
+        al_th_H = al_th_H0
+        al_th_L = al_th_L0
+        al_th_S = al_th_S0
+    al_th_v = al_t*al_th_S + al_th_L
+    al_th = al_th_H + al_th_v
+    al = al_th*math.copysign(1.0, y_a1)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_lo = abs(x_g1)
+        ga_hi = abs(y_g1)
+    else:
+        ga_lo = abs(y_g1)
+        ga_hi = abs(x_g1)
+    if (ga_hi > 0):
+        ga_r = ga_lo/ga_hi
+    else:
+        ga_r = 0
+    ga_t = math.atan(ga_r)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_th_H0 = (1/2)*math.pi
+        ga_th_L0 = 6.1232339957367660e-17
+        ga_th_S0 = -1
+    else:
+        ga_th_H0 = 0
+        ga_th_L0 = 0
+        ga_th_S0 = 1
+    if (x_g1 < 0):
+        ga_th_H = math.pi - ga_th_H0
+        ga_th_L = 1.2246467991473532e-16 - ga_th_L0
+        ga_th_S = -ga_th_S0
+    else:
+        ga_th_H = ga_th_H0
+        ga_th_L = ga_th_L0
+        ga_th_S = ga_th_S0
+    ga_th_v = ga_t*ga_th_S + ga_th_L
+    ga_th = ga_th_H + ga_th_v
+    ga = ga_th*math.copysign(1.0, y_g1)
+    return (ga, beta, al),
+
+
+
+@jit
+def matrix_to_euler_YZX(R, angles):
+    """Euler angles of intrinsic 'YZX' (its order), beta in [-pi/2, pi/2], the third angle = 0 at gimbal lock.
+
+    Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Derived in ``rotations.derivations.euler_seq.from_matrix_YZX_kernel``.
+    """
+    rows = R.shape[0]
+    R_b = np.empty((9, BLOCK))
+    angles_b = np.empty((3, BLOCK))
+    h_b = np.empty(BLOCK)
+    c_g_b = np.empty(BLOCK)
+    s_g_b = np.empty(BLOCK)
+    a_0_b = np.empty(BLOCK)
+    g_0_b = np.empty(BLOCK)
+    _f3_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(9):
+                R_b[col, j] = R[i, col]
+        for j in range(block):
+            r00 = R_b[0, j]
+            r20 = R_b[6, j]
+            h = math.sqrt(r00*r00 + r20*r20)
+            h_b[j] = h
+            _c1 = (h > 0)
+            h_t = h if _c1 else 1
+            c_g_then = r00/h_t
+            s_g_then = -r20/h_t
+            c_g_else = 1
+            s_g_else = 0
+            c_g = c_g_then if _c1 else c_g_else
+            c_g_b[j] = c_g
+            s_g = s_g_then if _c1 else s_g_else
+            s_g_b[j] = s_g
+        for j in range(block):
+            r01 = R_b[1, j]
+            r02 = R_b[2, j]
+            r10 = R_b[3, j]
+            r21 = R_b[7, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            a_0 = math.atan2(c_g * r21 + r01 * s_g, c_g * r22 + r02 * s_g)
+            a_0_b[j] = a_0
+            g_0 = math.atan2(s_g, c_g)
+            g_0_b[j] = g_0
+            _f3 = math.atan2(r10, h)
+            _f3_b[j] = _f3
+        for j in range(block):
+            r10 = R_b[3, j]
+            h = h_b[j]
+            a_0 = a_0_b[j]
+            g_0 = g_0_b[j]
+            _f3 = _f3_b[j]
+            _c2 = (r10 > 0)
+            g_1_s_then = 1
+            g_1_s_else = -1
+            g_1_s = g_1_s_then if _c2 else g_1_s_else
+            _c3 = (h > 0)
+            a_1_then = a_0
+            g_1_then = g_0
+            a_1_else = 0
+            g_1_else = a_0*g_1_s
+            a_1 = a_1_then if _c3 else a_1_else
+            g_1 = g_1_then if _c3 else g_1_else
+            angles_b[0, j] = g_1
+            angles_b[1, j] = _f3
+            angles_b[2, j] = a_1
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                angles[i, col] = angles_b[col, j]
+
+
+def matrix_to_euler_YZX_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
+    """Euler angles of intrinsic 'YZX' (its order), beta in [-pi/2, pi/2], the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    h = math.sqrt(r00*r00 + r20*r20)
+    if (h > 0):
+        c_g = r00/h
+        s_g = -r20/h
+    else:
+        c_g = 1
+        s_g = 0
+    a_0 = math.atan2(c_g*r21 + r01*s_g, c_g*r22 + r02*s_g)
+    g_0 = math.atan2(s_g, c_g)
+    if (r10 > 0):
+        g_1_s = 1
+    else:
+        g_1_s = -1
+    if (h > 0):
+        a_1 = a_0
+        g_1 = g_0
+    else:
+        a_1 = 0
+        g_1 = a_0*g_1_s
+    return (g_1, math.atan2(r10, h), a_1),
+
+
+
+@jit
+def quat_to_euler_YZX(q, angles):
+    """Euler angles of intrinsic 'YZX' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Derived in ``rotations.derivations.euler_seq.from_quat_YZX_kernel``.
+    """
+    rows = q.shape[0]
+    q_b = np.empty((4, BLOCK))
+    angles_b = np.empty((3, BLOCK))
+    s_ab_b = np.empty(BLOCK)
+    s_cd_b = np.empty(BLOCK)
+    r_b_b = np.empty(BLOCK)
+    t_b_b = np.empty(BLOCK)
+    x_a1_b = np.empty(BLOCK)
+    y_a1_b = np.empty(BLOCK)
+    x_g1_b = np.empty(BLOCK)
+    y_g1_b = np.empty(BLOCK)
+    al_r_b = np.empty(BLOCK)
+    al_t_b = np.empty(BLOCK)
+    ga_r_b = np.empty(BLOCK)
+    ga_t_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(4):
+                q_b[col, j] = q[i, col]
+        for j in range(block):
+            qw = q_b[0, j]
+            qx = q_b[1, j]
+            qy = q_b[2, j]
+            qz = q_b[3, j]
+            a = qw - qz
+            b = qx - qy
+            c = qw + qz
+            d = -qx - qy
+            s_ab = a*a + b*b
+            s_ab_b[j] = s_ab
+            s_cd = c*c + d*d
+            s_cd_b[j] = s_cd
+            _c1 = (s_cd > s_ab)
+            lo_b_then = s_ab
+            hi_b_then = s_cd
+            lo_b_else = s_cd
+            hi_b_else = s_ab
+            lo_b = lo_b_then if _c1 else lo_b_else
+            hi_b = hi_b_then if _c1 else hi_b_else
+            r_b = math.sqrt(lo_b/hi_b)
+            r_b_b[j] = r_b
+            _c3 = (s_cd > 0)
+            _1 = a*c
+            _2 = b*d
+            _3 = a*d
+            x_a_then = _1 + _2
+            y_a_then = -_3 + b*c
+            x_g_then = _1 - _2
+            y_g_then = _3 + b*c
+            x_a_else = 1
+            y_a_else = 0
+            x_g_else = a*a - b*b
+            y_g_else = 2*a*b
+            x_a = x_a_then if _c3 else x_a_else
+            y_a = y_a_then if _c3 else y_a_else
+            x_g = x_g_then if _c3 else x_g_else
+            y_g = y_g_then if _c3 else y_g_else
+            _c4 = (s_ab > 0)
+            x_a1_then = x_a
+            y_a1_then = y_a
+            x_g1_then = x_g
+            y_g1_then = y_g
+            x_a1_else = 1
+            y_a1_else = 0
+            x_g1_else = c*c - d*d
+            y_g1_else = 2*c*d
+            x_a1 = x_a1_then if _c4 else x_a1_else
+            x_a1_b[j] = x_a1
+            y_a1 = y_a1_then if _c4 else y_a1_else
+            y_a1_b[j] = y_a1
+            x_g1 = x_g1_then if _c4 else x_g1_else
+            x_g1_b[j] = x_g1
+            y_g1 = y_g1_then if _c4 else y_g1_else
+            y_g1_b[j] = y_g1
+            _c5 = (abs(y_a1) > abs(x_a1))
+            al_lo_then = abs(x_a1)
+            al_hi_then = abs(y_a1)
+            al_lo_else = abs(y_a1)
+            al_hi_else = abs(x_a1)
+            al_lo = al_lo_then if _c5 else al_lo_else
+            al_hi = al_hi_then if _c5 else al_hi_else
+            _c6 = (al_hi > 0)
+            al_hi_t = al_hi if _c6 else 1
+            al_r_then = al_lo/al_hi_t
+            al_r_else = 0
+            al_r = al_r_then if _c6 else al_r_else
+            al_r_b[j] = al_r
+            _c9 = (abs(y_g1) > abs(x_g1))
+            ga_lo_then = abs(x_g1)
+            ga_hi_then = abs(y_g1)
+            ga_lo_else = abs(y_g1)
+            ga_hi_else = abs(x_g1)
+            ga_lo = ga_lo_then if _c9 else ga_lo_else
+            ga_hi = ga_hi_then if _c9 else ga_hi_else
+            _c10 = (ga_hi > 0)
+            ga_hi_t = ga_hi if _c10 else 1
+            ga_r_then = ga_lo/ga_hi_t
+            ga_r_else = 0
+            ga_r = ga_r_then if _c10 else ga_r_else
+            ga_r_b[j] = ga_r
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            t_b = math.atan(r_b)
+            t_b_b[j] = t_b
+            al_t = math.atan(al_r)
+            al_t_b[j] = al_t
+            ga_t = math.atan(ga_r)
+            ga_t_b[j] = ga_t
+        for j in range(block):
+            s_ab = s_ab_b[j]
+            s_cd = s_cd_b[j]
+            t_b = t_b_b[j]
+            x_a1 = x_a1_b[j]
+            y_a1 = y_a1_b[j]
+            x_g1 = x_g1_b[j]
+            y_g1 = y_g1_b[j]
+            al_t = al_t_b[j]
+            ga_t = ga_t_b[j]
+            _c2 = (s_cd > s_ab)
+            half_b_H_then = (1/4)*math.pi
+            half_b_L_then = 3.0616169978683830e-17
+            half_b_S_then = -1
+            half_b_H_else = -1/4*math.pi
+            half_b_L_else = -3.0616169978683830e-17
+            half_b_S_else = 1
+            half_b_H = half_b_H_then if _c2 else half_b_H_else
+            half_b_L = half_b_L_then if _c2 else half_b_L_else
+            half_b_S = half_b_S_then if _c2 else half_b_S_else
+            half_b_v = half_b_L + half_b_S*t_b
+            half_b = half_b_H + half_b_v
+            beta = 2*half_b
+            _c7 = (abs(y_a1) > abs(x_a1))
+            al_th_H0_then = (1/2)*math.pi
+            al_th_L0_then = 6.1232339957367660e-17
+            al_th_S0_then = -1
+            al_th_H0_else = 0
+            al_th_L0_else = 0
+            al_th_S0_else = 1
+            al_th_H0 = al_th_H0_then if _c7 else al_th_H0_else
+            al_th_L0 = al_th_L0_then if _c7 else al_th_L0_else
+            al_th_S0 = al_th_S0_then if _c7 else al_th_S0_else
+            _c8 = (x_a1 < 0)
+            al_th_H_then = math.pi - al_th_H0
+            al_th_L_then = 1.2246467991473532e-16 - al_th_L0
+            al_th_S_then = -al_th_S0
+            al_th_H_else = al_th_H0
+            al_th_L_else = al_th_L0
+            al_th_S_else = al_th_S0
+            al_th_H = al_th_H_then if _c8 else al_th_H_else
+            al_th_L = al_th_L_then if _c8 else al_th_L_else
+            al_th_S = al_th_S_then if _c8 else al_th_S_else
+            al_th_v = al_t*al_th_S + al_th_L
+            al_th = al_th_H + al_th_v
+            al = al_th*math.copysign(1.0, y_a1)
+            _c11 = (abs(y_g1) > abs(x_g1))
+            ga_th_H0_then = (1/2)*math.pi
+            ga_th_L0_then = 6.1232339957367660e-17
+            ga_th_S0_then = -1
+            ga_th_H0_else = 0
+            ga_th_L0_else = 0
+            ga_th_S0_else = 1
+            ga_th_H0 = ga_th_H0_then if _c11 else ga_th_H0_else
+            ga_th_L0 = ga_th_L0_then if _c11 else ga_th_L0_else
+            ga_th_S0 = ga_th_S0_then if _c11 else ga_th_S0_else
+            _c12 = (x_g1 < 0)
+            ga_th_H_then = math.pi - ga_th_H0
+            ga_th_L_then = 1.2246467991473532e-16 - ga_th_L0
+            ga_th_S_then = -ga_th_S0
+            ga_th_H_else = ga_th_H0
+            ga_th_L_else = ga_th_L0
+            ga_th_S_else = ga_th_S0
+            ga_th_H = ga_th_H_then if _c12 else ga_th_H_else
+            ga_th_L = ga_th_L_then if _c12 else ga_th_L_else
+            ga_th_S = ga_th_S_then if _c12 else ga_th_S_else
+            ga_th_v = ga_t*ga_th_S + ga_th_L
+            ga_th = ga_th_H + ga_th_v
+            ga = ga_th*math.copysign(1.0, y_g1)
+            angles_b[0, j] = -ga
+            angles_b[1, j] = beta
+            angles_b[2, j] = al
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                angles[i, col] = angles_b[col, j]
+
+
+def quat_to_euler_YZX_scalar(qw, qx, qy, qz):
+    """Euler angles of intrinsic 'YZX' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    a = qw - qz
+    b = qx - qy
+    c = qw + qz
+    d = -qx - qy
+    s_ab = a*a + b*b
+    s_cd = c*c + d*d
+    if (s_cd > s_ab):
+        lo_b = s_ab
+        hi_b = s_cd
+    else:
+        lo_b = s_cd
+        hi_b = s_ab
+    r_b = math.sqrt(lo_b/hi_b)
+    t_b = math.atan(r_b)
+    if (s_cd > s_ab):
+        half_b_H = (1/4)*math.pi
+        half_b_L = 3.0616169978683830e-17
+        half_b_S = -1
+    else:
+        half_b_H = -1/4*math.pi
+        half_b_L = -3.0616169978683830e-17
+        half_b_S = 1
+    half_b_v = half_b_L + half_b_S*t_b
+    half_b = half_b_H + half_b_v
+    beta = 2*half_b
+    if (s_cd > 0):
+        _1 = a*c
+        _2 = b*d
+        _3 = a*d
+        x_a = _1 + _2
+        y_a = -_3 + b*c
+        x_g = _1 - _2
+        y_g = _3 + b*c
+    else:
+        x_a = 1
+        y_a = 0
+        x_g = a*a - b*b
+        y_g = 2*a*b
+    if (s_ab > 0):
+        x_a1 = x_a
+        y_a1 = y_a
+        x_g1 = x_g
+        y_g1 = y_g
+    else:
+        x_a1 = 1
+        y_a1 = 0
+        x_g1 = c*c - d*d
+        y_g1 = 2*c*d
+    if (abs(y_a1) > abs(x_a1)):
+        al_lo = abs(x_a1)
+        al_hi = abs(y_a1)
+    else:
+        al_lo = abs(y_a1)
+        al_hi = abs(x_a1)
+    if (al_hi > 0):
+        al_r = al_lo/al_hi
+    else:
+        al_r = 0
+    al_t = math.atan(al_r)
+    if (abs(y_a1) > abs(x_a1)):
+        al_th_H0 = (1/2)*math.pi
+        al_th_L0 = 6.1232339957367660e-17
+        al_th_S0 = -1
+    else:
+        al_th_H0 = 0
+        al_th_L0 = 0
+        al_th_S0 = 1
+    if (x_a1 < 0):
+        al_th_H = math.pi - al_th_H0
+        al_th_L = 1.2246467991473532e-16 - al_th_L0
+        al_th_S = -al_th_S0
+    else:
+        al_th_H = al_th_H0
+        al_th_L = al_th_L0
+        al_th_S = al_th_S0
+    al_th_v = al_t*al_th_S + al_th_L
+    al_th = al_th_H + al_th_v
+    al = al_th*math.copysign(1.0, y_a1)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_lo = abs(x_g1)
+        ga_hi = abs(y_g1)
+    else:
+        ga_lo = abs(y_g1)
+        ga_hi = abs(x_g1)
+    if (ga_hi > 0):
+        ga_r = ga_lo/ga_hi
+    else:
+        ga_r = 0
+    ga_t = math.atan(ga_r)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_th_H0 = (1/2)*math.pi
+        ga_th_L0 = 6.1232339957367660e-17
+        ga_th_S0 = -1
+    else:
+        ga_th_H0 = 0
+        ga_th_L0 = 0
+        ga_th_S0 = 1
+    if (x_g1 < 0):
+        ga_th_H = math.pi - ga_th_H0
+        ga_th_L = 1.2246467991473532e-16 - ga_th_L0
+        ga_th_S = -ga_th_S0
+    else:
+        ga_th_H = ga_th_H0
+        ga_th_L = ga_th_L0
+        ga_th_S = ga_th_S0
+    ga_th_v = ga_t*ga_th_S + ga_th_L
+    ga_th = ga_th_H + ga_th_v
+    ga = ga_th*math.copysign(1.0, y_g1)
+    return (-ga, beta, al),
+
+
+
+@jit
+def matrix_to_euler_YXY(R, angles):
+    """Euler angles of intrinsic 'YXY' (its order), beta in [0, pi], the third angle = 0 at gimbal lock.
+
+    Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Derived in ``rotations.derivations.euler_seq.from_matrix_YXY_kernel``.
+    """
+    rows = R.shape[0]
+    R_b = np.empty((9, BLOCK))
+    angles_b = np.empty((3, BLOCK))
+    h_b = np.empty(BLOCK)
+    c_g_b = np.empty(BLOCK)
+    s_g_b = np.empty(BLOCK)
+    a_0_b = np.empty(BLOCK)
+    g_0_b = np.empty(BLOCK)
+    _f3_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(9):
+                R_b[col, j] = R[i, col]
+        for j in range(block):
+            r01 = R_b[1, j]
+            r21 = R_b[7, j]
+            h = math.sqrt(r01*r01 + r21*r21)
+            h_b[j] = h
+            _c1 = (h > 0)
+            h_t = h if _c1 else 1
+            c_g_then = r21/h_t
+            s_g_then = r01/h_t
+            c_g_else = 1
+            s_g_else = 0
+            c_g = c_g_then if _c1 else c_g_else
+            c_g_b[j] = c_g
+            s_g = s_g_then if _c1 else s_g_else
+            s_g_b[j] = s_g
+        for j in range(block):
+            r00 = R_b[0, j]
+            r02 = R_b[2, j]
+            r11 = R_b[4, j]
+            r20 = R_b[6, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            a_0 = math.atan2(c_g * r02 - r22 * s_g, c_g * r00 - r20 * s_g)
+            a_0_b[j] = a_0
+            g_0 = math.atan2(s_g, c_g)
+            g_0_b[j] = g_0
+            _f3 = math.atan2(h, r11)
+            _f3_b[j] = _f3
+        for j in range(block):
+            r11 = R_b[4, j]
+            h = h_b[j]
+            a_0 = a_0_b[j]
+            g_0 = g_0_b[j]
+            _f3 = _f3_b[j]
+            _c2 = (r11 > 0)
+            g_1_s_then = 1
+            g_1_s_else = -1
+            g_1_s = g_1_s_then if _c2 else g_1_s_else
+            _c3 = (h > 0)
+            a_1_then = a_0
+            g_1_then = g_0
+            a_1_else = 0
+            g_1_else = a_0*g_1_s
+            a_1 = a_1_then if _c3 else a_1_else
+            g_1 = g_1_then if _c3 else g_1_else
+            angles_b[0, j] = g_1
+            angles_b[1, j] = _f3
+            angles_b[2, j] = a_1
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                angles[i, col] = angles_b[col, j]
+
+
+def matrix_to_euler_YXY_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
+    """Euler angles of intrinsic 'YXY' (its order), beta in [0, pi], the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    h = math.sqrt(r01*r01 + r21*r21)
+    if (h > 0):
+        c_g = r21/h
+        s_g = r01/h
+    else:
+        c_g = 1
+        s_g = 0
+    a_0 = math.atan2(c_g*r02 - r22*s_g, c_g*r00 - r20*s_g)
+    g_0 = math.atan2(s_g, c_g)
+    if (r11 > 0):
+        g_1_s = 1
+    else:
+        g_1_s = -1
+    if (h > 0):
+        a_1 = a_0
+        g_1 = g_0
+    else:
+        a_1 = 0
+        g_1 = a_0*g_1_s
+    return (g_1, math.atan2(h, r11), a_1),
+
+
+
+@jit
+def quat_to_euler_YXY(q, angles):
+    """Euler angles of intrinsic 'YXY' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Derived in ``rotations.derivations.euler_seq.from_quat_YXY_kernel``.
+    """
+    rows = q.shape[0]
+    q_b = np.empty((4, BLOCK))
+    angles_b = np.empty((3, BLOCK))
+    s_ab_b = np.empty(BLOCK)
+    s_cd_b = np.empty(BLOCK)
+    r_b_b = np.empty(BLOCK)
+    t_b_b = np.empty(BLOCK)
+    x_a1_b = np.empty(BLOCK)
+    y_a1_b = np.empty(BLOCK)
+    x_g1_b = np.empty(BLOCK)
+    y_g1_b = np.empty(BLOCK)
+    al_r_b = np.empty(BLOCK)
+    al_t_b = np.empty(BLOCK)
+    ga_r_b = np.empty(BLOCK)
+    ga_t_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(4):
+                q_b[col, j] = q[i, col]
+        for j in range(block):
+            qw = q_b[0, j]
+            qx = q_b[1, j]
+            qy = q_b[2, j]
+            qz = q_b[3, j]
+            a = qw
+            b = qy
+            c = qx
+            d = -qz
+            s_ab = a*a + b*b
+            s_ab_b[j] = s_ab
+            s_cd = c*c + d*d
+            s_cd_b[j] = s_cd
+            _c1 = (s_cd > s_ab)
+            lo_b_then = s_ab
+            hi_b_then = s_cd
+            lo_b_else = s_cd
+            hi_b_else = s_ab
+            lo_b = lo_b_then if _c1 else lo_b_else
+            hi_b = hi_b_then if _c1 else hi_b_else
+            r_b = math.sqrt(lo_b/hi_b)
+            r_b_b[j] = r_b
+            _c3 = (s_cd > 0)
+            _1 = a*c
+            _2 = b*d
+            _3 = a*d
+            x_a_then = _1 + _2
+            y_a_then = -_3 + b*c
+            x_g_then = _1 - _2
+            y_g_then = _3 + b*c
+            x_a_else = 1
+            y_a_else = 0
+            x_g_else = a*a - b*b
+            y_g_else = 2*a*b
+            x_a = x_a_then if _c3 else x_a_else
+            y_a = y_a_then if _c3 else y_a_else
+            x_g = x_g_then if _c3 else x_g_else
+            y_g = y_g_then if _c3 else y_g_else
+            _c4 = (s_ab > 0)
+            x_a1_then = x_a
+            y_a1_then = y_a
+            x_g1_then = x_g
+            y_g1_then = y_g
+            x_a1_else = 1
+            y_a1_else = 0
+            x_g1_else = c*c - d*d
+            y_g1_else = 2*c*d
+            x_a1 = x_a1_then if _c4 else x_a1_else
+            x_a1_b[j] = x_a1
+            y_a1 = y_a1_then if _c4 else y_a1_else
+            y_a1_b[j] = y_a1
+            x_g1 = x_g1_then if _c4 else x_g1_else
+            x_g1_b[j] = x_g1
+            y_g1 = y_g1_then if _c4 else y_g1_else
+            y_g1_b[j] = y_g1
+            _c5 = (abs(y_a1) > abs(x_a1))
+            al_lo_then = abs(x_a1)
+            al_hi_then = abs(y_a1)
+            al_lo_else = abs(y_a1)
+            al_hi_else = abs(x_a1)
+            al_lo = al_lo_then if _c5 else al_lo_else
+            al_hi = al_hi_then if _c5 else al_hi_else
+            _c6 = (al_hi > 0)
+            al_hi_t = al_hi if _c6 else 1
+            al_r_then = al_lo/al_hi_t
+            al_r_else = 0
+            al_r = al_r_then if _c6 else al_r_else
+            al_r_b[j] = al_r
+            _c9 = (abs(y_g1) > abs(x_g1))
+            ga_lo_then = abs(x_g1)
+            ga_hi_then = abs(y_g1)
+            ga_lo_else = abs(y_g1)
+            ga_hi_else = abs(x_g1)
+            ga_lo = ga_lo_then if _c9 else ga_lo_else
+            ga_hi = ga_hi_then if _c9 else ga_hi_else
+            _c10 = (ga_hi > 0)
+            ga_hi_t = ga_hi if _c10 else 1
+            ga_r_then = ga_lo/ga_hi_t
+            ga_r_else = 0
+            ga_r = ga_r_then if _c10 else ga_r_else
+            ga_r_b[j] = ga_r
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            t_b = math.atan(r_b)
+            t_b_b[j] = t_b
+            al_t = math.atan(al_r)
+            al_t_b[j] = al_t
+            ga_t = math.atan(ga_r)
+            ga_t_b[j] = ga_t
+        for j in range(block):
+            s_ab = s_ab_b[j]
+            s_cd = s_cd_b[j]
+            t_b = t_b_b[j]
+            x_a1 = x_a1_b[j]
+            y_a1 = y_a1_b[j]
+            x_g1 = x_g1_b[j]
+            y_g1 = y_g1_b[j]
+            al_t = al_t_b[j]
+            ga_t = ga_t_b[j]
+            _c2 = (s_cd > s_ab)
+            half_b_H_then = (1/2)*math.pi
+            half_b_L_then = 6.1232339957367660e-17
+            half_b_S_then = -1
+            half_b_H_else = 0
+            half_b_L_else = 0
+            half_b_S_else = 1
+            half_b_H = half_b_H_then if _c2 else half_b_H_else
+            half_b_L = half_b_L_then if _c2 else half_b_L_else
+            half_b_S = half_b_S_then if _c2 else half_b_S_else
+            half_b_v = half_b_L + half_b_S*t_b
+            half_b = half_b_H + half_b_v
+            beta = 2*half_b
+            _c7 = (abs(y_a1) > abs(x_a1))
+            al_th_H0_then = (1/2)*math.pi
+            al_th_L0_then = 6.1232339957367660e-17
+            al_th_S0_then = -1
+            al_th_H0_else = 0
+            al_th_L0_else = 0
+            al_th_S0_else = 1
+            al_th_H0 = al_th_H0_then if _c7 else al_th_H0_else
+            al_th_L0 = al_th_L0_then if _c7 else al_th_L0_else
+            al_th_S0 = al_th_S0_then if _c7 else al_th_S0_else
+            _c8 = (x_a1 < 0)
+            al_th_H_then = math.pi - al_th_H0
+            al_th_L_then = 1.2246467991473532e-16 - al_th_L0
+            al_th_S_then = -al_th_S0
+            al_th_H_else = al_th_H0
+            al_th_L_else = al_th_L0
+            al_th_S_else = al_th_S0
+            al_th_H = al_th_H_then if _c8 else al_th_H_else
+            al_th_L = al_th_L_then if _c8 else al_th_L_else
+            al_th_S = al_th_S_then if _c8 else al_th_S_else
+            al_th_v = al_t*al_th_S + al_th_L
+            al_th = al_th_H + al_th_v
+            al = al_th*math.copysign(1.0, y_a1)
+            _c11 = (abs(y_g1) > abs(x_g1))
+            ga_th_H0_then = (1/2)*math.pi
+            ga_th_L0_then = 6.1232339957367660e-17
+            ga_th_S0_then = -1
+            ga_th_H0_else = 0
+            ga_th_L0_else = 0
+            ga_th_S0_else = 1
+            ga_th_H0 = ga_th_H0_then if _c11 else ga_th_H0_else
+            ga_th_L0 = ga_th_L0_then if _c11 else ga_th_L0_else
+            ga_th_S0 = ga_th_S0_then if _c11 else ga_th_S0_else
+            _c12 = (x_g1 < 0)
+            ga_th_H_then = math.pi - ga_th_H0
+            ga_th_L_then = 1.2246467991473532e-16 - ga_th_L0
+            ga_th_S_then = -ga_th_S0
+            ga_th_H_else = ga_th_H0
+            ga_th_L_else = ga_th_L0
+            ga_th_S_else = ga_th_S0
+            ga_th_H = ga_th_H_then if _c12 else ga_th_H_else
+            ga_th_L = ga_th_L_then if _c12 else ga_th_L_else
+            ga_th_S = ga_th_S_then if _c12 else ga_th_S_else
+            ga_th_v = ga_t*ga_th_S + ga_th_L
+            ga_th = ga_th_H + ga_th_v
+            ga = ga_th*math.copysign(1.0, y_g1)
+            angles_b[0, j] = ga
+            angles_b[1, j] = beta
+            angles_b[2, j] = al
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                angles[i, col] = angles_b[col, j]
+
+
+def quat_to_euler_YXY_scalar(qw, qx, qy, qz):
+    """Euler angles of intrinsic 'YXY' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    a = qw
+    b = qy
+    c = qx
+    d = -qz
+    s_ab = a*a + b*b
+    s_cd = c*c + d*d
+    if (s_cd > s_ab):
+        lo_b = s_ab
+        hi_b = s_cd
+    else:
+        lo_b = s_cd
+        hi_b = s_ab
+    r_b = math.sqrt(lo_b/hi_b)
+    t_b = math.atan(r_b)
+    if (s_cd > s_ab):
+        half_b_H = (1/2)*math.pi
+        half_b_L = 6.1232339957367660e-17
+        half_b_S = -1
+    else:
+        half_b_H = 0
+        half_b_L = 0
+        half_b_S = 1
+    half_b_v = half_b_L + half_b_S*t_b
+    half_b = half_b_H + half_b_v
+    beta = 2*half_b
+    if (s_cd > 0):
+        _1 = a*c
+        _2 = b*d
+        _3 = a*d
+        x_a = _1 + _2
+        y_a = -_3 + b*c
+        x_g = _1 - _2
+        y_g = _3 + b*c
+    else:
+        x_a = 1
+        y_a = 0
+        x_g = a*a - b*b
+        y_g = 2*a*b
+    if (s_ab > 0):
+        x_a1 = x_a
+        y_a1 = y_a
+        x_g1 = x_g
+        y_g1 = y_g
+    else:
+        x_a1 = 1
+        y_a1 = 0
+        x_g1 = c*c - d*d
+        y_g1 = 2*c*d
+    if (abs(y_a1) > abs(x_a1)):
+        al_lo = abs(x_a1)
+        al_hi = abs(y_a1)
+    else:
+        al_lo = abs(y_a1)
+        al_hi = abs(x_a1)
+    if (al_hi > 0):
+        al_r = al_lo/al_hi
+    else:
+        al_r = 0
+    al_t = math.atan(al_r)
+    if (abs(y_a1) > abs(x_a1)):
+        al_th_H0 = (1/2)*math.pi
+        al_th_L0 = 6.1232339957367660e-17
+        al_th_S0 = -1
+    else:
+        al_th_H0 = 0
+        al_th_L0 = 0
+        al_th_S0 = 1
+    if (x_a1 < 0):
+        al_th_H = math.pi - al_th_H0
+        al_th_L = 1.2246467991473532e-16 - al_th_L0
+        al_th_S = -al_th_S0
+    else:
+        al_th_H = al_th_H0
+        al_th_L = al_th_L0
+        al_th_S = al_th_S0
+    al_th_v = al_t*al_th_S + al_th_L
+    al_th = al_th_H + al_th_v
+    al = al_th*math.copysign(1.0, y_a1)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_lo = abs(x_g1)
+        ga_hi = abs(y_g1)
+    else:
+        ga_lo = abs(y_g1)
+        ga_hi = abs(x_g1)
+    if (ga_hi > 0):
+        ga_r = ga_lo/ga_hi
+    else:
+        ga_r = 0
+    ga_t = math.atan(ga_r)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_th_H0 = (1/2)*math.pi
+        ga_th_L0 = 6.1232339957367660e-17
+        ga_th_S0 = -1
+    else:
+        ga_th_H0 = 0
+        ga_th_L0 = 0
+        ga_th_S0 = 1
+    if (x_g1 < 0):
+        ga_th_H = math.pi - ga_th_H0
+        ga_th_L = 1.2246467991473532e-16 - ga_th_L0
+        ga_th_S = -ga_th_S0
+    else:
+        ga_th_H = ga_th_H0
+        ga_th_L = ga_th_L0
+        ga_th_S = ga_th_S0
+    ga_th_v = ga_t*ga_th_S + ga_th_L
+    ga_th = ga_th_H + ga_th_v
+    ga = ga_th*math.copysign(1.0, y_g1)
+    return (ga, beta, al),
+
+
+
+@jit
+def matrix_to_euler_ZXY(R, angles):
+    """Euler angles of intrinsic 'ZXY' (its order), beta in [-pi/2, pi/2], the third angle = 0 at gimbal lock.
+
+    Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Derived in ``rotations.derivations.euler_seq.from_matrix_ZXY_kernel``.
+    """
+    rows = R.shape[0]
+    R_b = np.empty((9, BLOCK))
+    angles_b = np.empty((3, BLOCK))
+    h_b = np.empty(BLOCK)
+    c_g_b = np.empty(BLOCK)
+    s_g_b = np.empty(BLOCK)
+    a_0_b = np.empty(BLOCK)
+    g_0_b = np.empty(BLOCK)
+    _f3_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(9):
+                R_b[col, j] = R[i, col]
+        for j in range(block):
+            r01 = R_b[1, j]
+            r11 = R_b[4, j]
+            h = math.sqrt(r01*r01 + r11*r11)
+            h_b[j] = h
+            _c1 = (h > 0)
+            h_t = h if _c1 else 1
+            c_g_then = r11/h_t
+            s_g_then = -r01/h_t
+            c_g_else = 1
+            s_g_else = 0
+            c_g = c_g_then if _c1 else c_g_else
+            c_g_b[j] = c_g
+            s_g = s_g_then if _c1 else s_g_else
+            s_g_b[j] = s_g
+        for j in range(block):
+            r00 = R_b[0, j]
+            r02 = R_b[2, j]
+            r10 = R_b[3, j]
+            r12 = R_b[5, j]
+            r21 = R_b[7, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            a_0 = math.atan2(c_g * r02 + r12 * s_g, c_g * r00 + r10 * s_g)
+            a_0_b[j] = a_0
+            g_0 = math.atan2(s_g, c_g)
+            g_0_b[j] = g_0
+            _f3 = math.atan2(r21, h)
+            _f3_b[j] = _f3
+        for j in range(block):
+            r21 = R_b[7, j]
+            h = h_b[j]
+            a_0 = a_0_b[j]
+            g_0 = g_0_b[j]
+            _f3 = _f3_b[j]
+            _c2 = (r21 > 0)
+            g_1_s_then = 1
+            g_1_s_else = -1
+            g_1_s = g_1_s_then if _c2 else g_1_s_else
+            _c3 = (h > 0)
+            a_1_then = a_0
+            g_1_then = g_0
+            a_1_else = 0
+            g_1_else = a_0*g_1_s
+            a_1 = a_1_then if _c3 else a_1_else
+            g_1 = g_1_then if _c3 else g_1_else
+            angles_b[0, j] = g_1
+            angles_b[1, j] = _f3
+            angles_b[2, j] = a_1
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                angles[i, col] = angles_b[col, j]
+
+
+def matrix_to_euler_ZXY_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
+    """Euler angles of intrinsic 'ZXY' (its order), beta in [-pi/2, pi/2], the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    h = math.sqrt(r01*r01 + r11*r11)
+    if (h > 0):
+        c_g = r11/h
+        s_g = -r01/h
+    else:
+        c_g = 1
+        s_g = 0
+    a_0 = math.atan2(c_g*r02 + r12*s_g, c_g*r00 + r10*s_g)
+    g_0 = math.atan2(s_g, c_g)
+    if (r21 > 0):
+        g_1_s = 1
+    else:
+        g_1_s = -1
+    if (h > 0):
+        a_1 = a_0
+        g_1 = g_0
+    else:
+        a_1 = 0
+        g_1 = a_0*g_1_s
+    return (g_1, math.atan2(r21, h), a_1),
+
+
+
+@jit
+def quat_to_euler_ZXY(q, angles):
+    """Euler angles of intrinsic 'ZXY' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Derived in ``rotations.derivations.euler_seq.from_quat_ZXY_kernel``.
+    """
+    rows = q.shape[0]
+    q_b = np.empty((4, BLOCK))
+    angles_b = np.empty((3, BLOCK))
+    s_ab_b = np.empty(BLOCK)
+    s_cd_b = np.empty(BLOCK)
+    r_b_b = np.empty(BLOCK)
+    t_b_b = np.empty(BLOCK)
+    x_a1_b = np.empty(BLOCK)
+    y_a1_b = np.empty(BLOCK)
+    x_g1_b = np.empty(BLOCK)
+    y_g1_b = np.empty(BLOCK)
+    al_r_b = np.empty(BLOCK)
+    al_t_b = np.empty(BLOCK)
+    ga_r_b = np.empty(BLOCK)
+    ga_t_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(4):
+                q_b[col, j] = q[i, col]
+        for j in range(block):
+            qw = q_b[0, j]
+            qx = q_b[1, j]
+            qy = q_b[2, j]
+            qz = q_b[3, j]
+            a = qw - qx
+            b = qy - qz
+            c = qw + qx
+            d = -qy - qz
+            s_ab = a*a + b*b
+            s_ab_b[j] = s_ab
+            s_cd = c*c + d*d
+            s_cd_b[j] = s_cd
+            _c1 = (s_cd > s_ab)
+            lo_b_then = s_ab
+            hi_b_then = s_cd
+            lo_b_else = s_cd
+            hi_b_else = s_ab
+            lo_b = lo_b_then if _c1 else lo_b_else
+            hi_b = hi_b_then if _c1 else hi_b_else
+            r_b = math.sqrt(lo_b/hi_b)
+            r_b_b[j] = r_b
+            _c3 = (s_cd > 0)
+            _1 = a*c
+            _2 = b*d
+            _3 = a*d
+            x_a_then = _1 + _2
+            y_a_then = -_3 + b*c
+            x_g_then = _1 - _2
+            y_g_then = _3 + b*c
+            x_a_else = 1
+            y_a_else = 0
+            x_g_else = a*a - b*b
+            y_g_else = 2*a*b
+            x_a = x_a_then if _c3 else x_a_else
+            y_a = y_a_then if _c3 else y_a_else
+            x_g = x_g_then if _c3 else x_g_else
+            y_g = y_g_then if _c3 else y_g_else
+            _c4 = (s_ab > 0)
+            x_a1_then = x_a
+            y_a1_then = y_a
+            x_g1_then = x_g
+            y_g1_then = y_g
+            x_a1_else = 1
+            y_a1_else = 0
+            x_g1_else = c*c - d*d
+            y_g1_else = 2*c*d
+            x_a1 = x_a1_then if _c4 else x_a1_else
+            x_a1_b[j] = x_a1
+            y_a1 = y_a1_then if _c4 else y_a1_else
+            y_a1_b[j] = y_a1
+            x_g1 = x_g1_then if _c4 else x_g1_else
+            x_g1_b[j] = x_g1
+            y_g1 = y_g1_then if _c4 else y_g1_else
+            y_g1_b[j] = y_g1
+            _c5 = (abs(y_a1) > abs(x_a1))
+            al_lo_then = abs(x_a1)
+            al_hi_then = abs(y_a1)
+            al_lo_else = abs(y_a1)
+            al_hi_else = abs(x_a1)
+            al_lo = al_lo_then if _c5 else al_lo_else
+            al_hi = al_hi_then if _c5 else al_hi_else
+            _c6 = (al_hi > 0)
+            al_hi_t = al_hi if _c6 else 1
+            al_r_then = al_lo/al_hi_t
+            al_r_else = 0
+            al_r = al_r_then if _c6 else al_r_else
+            al_r_b[j] = al_r
+            _c9 = (abs(y_g1) > abs(x_g1))
+            ga_lo_then = abs(x_g1)
+            ga_hi_then = abs(y_g1)
+            ga_lo_else = abs(y_g1)
+            ga_hi_else = abs(x_g1)
+            ga_lo = ga_lo_then if _c9 else ga_lo_else
+            ga_hi = ga_hi_then if _c9 else ga_hi_else
+            _c10 = (ga_hi > 0)
+            ga_hi_t = ga_hi if _c10 else 1
+            ga_r_then = ga_lo/ga_hi_t
+            ga_r_else = 0
+            ga_r = ga_r_then if _c10 else ga_r_else
+            ga_r_b[j] = ga_r
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            t_b = math.atan(r_b)
+            t_b_b[j] = t_b
+            al_t = math.atan(al_r)
+            al_t_b[j] = al_t
+            ga_t = math.atan(ga_r)
+            ga_t_b[j] = ga_t
+        for j in range(block):
+            s_ab = s_ab_b[j]
+            s_cd = s_cd_b[j]
+            t_b = t_b_b[j]
+            x_a1 = x_a1_b[j]
+            y_a1 = y_a1_b[j]
+            x_g1 = x_g1_b[j]
+            y_g1 = y_g1_b[j]
+            al_t = al_t_b[j]
+            ga_t = ga_t_b[j]
+            _c2 = (s_cd > s_ab)
+            half_b_H_then = (1/4)*math.pi
+            half_b_L_then = 3.0616169978683830e-17
+            half_b_S_then = -1
+            half_b_H_else = -1/4*math.pi
+            half_b_L_else = -3.0616169978683830e-17
+            half_b_S_else = 1
+            half_b_H = half_b_H_then if _c2 else half_b_H_else
+            half_b_L = half_b_L_then if _c2 else half_b_L_else
+            half_b_S = half_b_S_then if _c2 else half_b_S_else
+            half_b_v = half_b_L + half_b_S*t_b
+            half_b = half_b_H + half_b_v
+            beta = 2*half_b
+            _c7 = (abs(y_a1) > abs(x_a1))
+            al_th_H0_then = (1/2)*math.pi
+            al_th_L0_then = 6.1232339957367660e-17
+            al_th_S0_then = -1
+            al_th_H0_else = 0
+            al_th_L0_else = 0
+            al_th_S0_else = 1
+            al_th_H0 = al_th_H0_then if _c7 else al_th_H0_else
+            al_th_L0 = al_th_L0_then if _c7 else al_th_L0_else
+            al_th_S0 = al_th_S0_then if _c7 else al_th_S0_else
+            _c8 = (x_a1 < 0)
+            al_th_H_then = math.pi - al_th_H0
+            al_th_L_then = 1.2246467991473532e-16 - al_th_L0
+            al_th_S_then = -al_th_S0
+            al_th_H_else = al_th_H0
+            al_th_L_else = al_th_L0
+            al_th_S_else = al_th_S0
+            al_th_H = al_th_H_then if _c8 else al_th_H_else
+            al_th_L = al_th_L_then if _c8 else al_th_L_else
+            al_th_S = al_th_S_then if _c8 else al_th_S_else
+            al_th_v = al_t*al_th_S + al_th_L
+            al_th = al_th_H + al_th_v
+            al = al_th*math.copysign(1.0, y_a1)
+            _c11 = (abs(y_g1) > abs(x_g1))
+            ga_th_H0_then = (1/2)*math.pi
+            ga_th_L0_then = 6.1232339957367660e-17
+            ga_th_S0_then = -1
+            ga_th_H0_else = 0
+            ga_th_L0_else = 0
+            ga_th_S0_else = 1
+            ga_th_H0 = ga_th_H0_then if _c11 else ga_th_H0_else
+            ga_th_L0 = ga_th_L0_then if _c11 else ga_th_L0_else
+            ga_th_S0 = ga_th_S0_then if _c11 else ga_th_S0_else
+            _c12 = (x_g1 < 0)
+            ga_th_H_then = math.pi - ga_th_H0
+            ga_th_L_then = 1.2246467991473532e-16 - ga_th_L0
+            ga_th_S_then = -ga_th_S0
+            ga_th_H_else = ga_th_H0
+            ga_th_L_else = ga_th_L0
+            ga_th_S_else = ga_th_S0
+            ga_th_H = ga_th_H_then if _c12 else ga_th_H_else
+            ga_th_L = ga_th_L_then if _c12 else ga_th_L_else
+            ga_th_S = ga_th_S_then if _c12 else ga_th_S_else
+            ga_th_v = ga_t*ga_th_S + ga_th_L
+            ga_th = ga_th_H + ga_th_v
+            ga = ga_th*math.copysign(1.0, y_g1)
+            angles_b[0, j] = -ga
+            angles_b[1, j] = beta
+            angles_b[2, j] = al
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                angles[i, col] = angles_b[col, j]
+
+
+def quat_to_euler_ZXY_scalar(qw, qx, qy, qz):
+    """Euler angles of intrinsic 'ZXY' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    a = qw - qx
+    b = qy - qz
+    c = qw + qx
+    d = -qy - qz
+    s_ab = a*a + b*b
+    s_cd = c*c + d*d
+    if (s_cd > s_ab):
+        lo_b = s_ab
+        hi_b = s_cd
+    else:
+        lo_b = s_cd
+        hi_b = s_ab
+    r_b = math.sqrt(lo_b/hi_b)
+    t_b = math.atan(r_b)
+    if (s_cd > s_ab):
+        half_b_H = (1/4)*math.pi
+        half_b_L = 3.0616169978683830e-17
+        half_b_S = -1
+    else:
+        half_b_H = -1/4*math.pi
+        half_b_L = -3.0616169978683830e-17
+        half_b_S = 1
+    half_b_v = half_b_L + half_b_S*t_b
+    half_b = half_b_H + half_b_v
+    beta = 2*half_b
+    if (s_cd > 0):
+        _1 = a*c
+        _2 = b*d
+        _3 = a*d
+        x_a = _1 + _2
+        y_a = -_3 + b*c
+        x_g = _1 - _2
+        y_g = _3 + b*c
+    else:
+        x_a = 1
+        y_a = 0
+        x_g = a*a - b*b
+        y_g = 2*a*b
+    if (s_ab > 0):
+        x_a1 = x_a
+        y_a1 = y_a
+        x_g1 = x_g
+        y_g1 = y_g
+    else:
+        x_a1 = 1
+        y_a1 = 0
+        x_g1 = c*c - d*d
+        y_g1 = 2*c*d
+    if (abs(y_a1) > abs(x_a1)):
+        al_lo = abs(x_a1)
+        al_hi = abs(y_a1)
+    else:
+        al_lo = abs(y_a1)
+        al_hi = abs(x_a1)
+    if (al_hi > 0):
+        al_r = al_lo/al_hi
+    else:
+        al_r = 0
+    al_t = math.atan(al_r)
+    if (abs(y_a1) > abs(x_a1)):
+        al_th_H0 = (1/2)*math.pi
+        al_th_L0 = 6.1232339957367660e-17
+        al_th_S0 = -1
+    else:
+        al_th_H0 = 0
+        al_th_L0 = 0
+        al_th_S0 = 1
+    if (x_a1 < 0):
+        al_th_H = math.pi - al_th_H0
+        al_th_L = 1.2246467991473532e-16 - al_th_L0
+        al_th_S = -al_th_S0
+    else:
+        al_th_H = al_th_H0
+        al_th_L = al_th_L0
+        al_th_S = al_th_S0
+    al_th_v = al_t*al_th_S + al_th_L
+    al_th = al_th_H + al_th_v
+    al = al_th*math.copysign(1.0, y_a1)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_lo = abs(x_g1)
+        ga_hi = abs(y_g1)
+    else:
+        ga_lo = abs(y_g1)
+        ga_hi = abs(x_g1)
+    if (ga_hi > 0):
+        ga_r = ga_lo/ga_hi
+    else:
+        ga_r = 0
+    ga_t = math.atan(ga_r)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_th_H0 = (1/2)*math.pi
+        ga_th_L0 = 6.1232339957367660e-17
+        ga_th_S0 = -1
+    else:
+        ga_th_H0 = 0
+        ga_th_L0 = 0
+        ga_th_S0 = 1
+    if (x_g1 < 0):
+        ga_th_H = math.pi - ga_th_H0
+        ga_th_L = 1.2246467991473532e-16 - ga_th_L0
+        ga_th_S = -ga_th_S0
+    else:
+        ga_th_H = ga_th_H0
+        ga_th_L = ga_th_L0
+        ga_th_S = ga_th_S0
+    ga_th_v = ga_t*ga_th_S + ga_th_L
+    ga_th = ga_th_H + ga_th_v
+    ga = ga_th*math.copysign(1.0, y_g1)
+    return (-ga, beta, al),
+
+
+
+@jit
+def matrix_to_euler_XZY(R, angles):
+    """Euler angles of intrinsic 'XZY' (its order), beta in [-pi/2, pi/2], the third angle = 0 at gimbal lock.
+
+    Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Derived in ``rotations.derivations.euler_seq.from_matrix_XZY_kernel``.
+    """
+    rows = R.shape[0]
+    R_b = np.empty((9, BLOCK))
+    angles_b = np.empty((3, BLOCK))
+    h_b = np.empty(BLOCK)
+    c_g_b = np.empty(BLOCK)
+    s_g_b = np.empty(BLOCK)
+    a_0_b = np.empty(BLOCK)
+    g_0_b = np.empty(BLOCK)
+    _f3_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(9):
+                R_b[col, j] = R[i, col]
+        for j in range(block):
+            r11 = R_b[4, j]
+            r21 = R_b[7, j]
+            h = math.sqrt(r11*r11 + r21*r21)
+            h_b[j] = h
+            _c1 = (h > 0)
+            h_t = h if _c1 else 1
+            c_g_then = r11/h_t
+            s_g_then = r21/h_t
+            c_g_else = 1
+            s_g_else = 0
+            c_g = c_g_then if _c1 else c_g_else
+            c_g_b[j] = c_g
+            s_g = s_g_then if _c1 else s_g_else
+            s_g_b[j] = s_g
+        for j in range(block):
+            r01 = R_b[1, j]
+            r10 = R_b[3, j]
+            r12 = R_b[5, j]
+            r20 = R_b[6, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            a_0 = math.atan2(-c_g * r20 + r10 * s_g, c_g * r22 - r12 * s_g)
+            a_0_b[j] = a_0
+            g_0 = math.atan2(s_g, c_g)
+            g_0_b[j] = g_0
+            _f3 = math.atan2(-r01, h)
+            _f3_b[j] = _f3
+        for j in range(block):
+            r01 = R_b[1, j]
+            h = h_b[j]
+            a_0 = a_0_b[j]
+            g_0 = g_0_b[j]
+            _f3 = _f3_b[j]
+            _c2 = (-r01 > 0)
+            g_1_s_then = -1
+            g_1_s_else = 1
+            g_1_s = g_1_s_then if _c2 else g_1_s_else
+            _c3 = (h > 0)
+            a_1_then = a_0
+            g_1_then = g_0
+            a_1_else = 0
+            g_1_else = a_0*g_1_s
+            a_1 = a_1_then if _c3 else a_1_else
+            g_1 = g_1_then if _c3 else g_1_else
+            angles_b[0, j] = g_1
+            angles_b[1, j] = _f3
+            angles_b[2, j] = a_1
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                angles[i, col] = angles_b[col, j]
+
+
+def matrix_to_euler_XZY_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
+    """Euler angles of intrinsic 'XZY' (its order), beta in [-pi/2, pi/2], the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    h = math.sqrt(r11*r11 + r21*r21)
+    if (h > 0):
+        c_g = r11/h
+        s_g = r21/h
+    else:
+        c_g = 1
+        s_g = 0
+    a_0 = math.atan2(-c_g*r20 + r10*s_g, c_g*r22 - r12*s_g)
+    g_0 = math.atan2(s_g, c_g)
+    if (-r01 > 0):
+        g_1_s = -1
+    else:
+        g_1_s = 1
+    if (h > 0):
+        a_1 = a_0
+        g_1 = g_0
+    else:
+        a_1 = 0
+        g_1 = a_0*g_1_s
+    return (g_1, math.atan2(-r01, h), a_1),
+
+
+
+@jit
+def quat_to_euler_XZY(q, angles):
+    """Euler angles of intrinsic 'XZY' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Derived in ``rotations.derivations.euler_seq.from_quat_XZY_kernel``.
+    """
+    rows = q.shape[0]
+    q_b = np.empty((4, BLOCK))
+    angles_b = np.empty((3, BLOCK))
+    s_ab_b = np.empty(BLOCK)
+    s_cd_b = np.empty(BLOCK)
+    r_b_b = np.empty(BLOCK)
+    t_b_b = np.empty(BLOCK)
+    x_a1_b = np.empty(BLOCK)
+    y_a1_b = np.empty(BLOCK)
+    x_g1_b = np.empty(BLOCK)
+    y_g1_b = np.empty(BLOCK)
+    al_r_b = np.empty(BLOCK)
+    al_t_b = np.empty(BLOCK)
+    ga_r_b = np.empty(BLOCK)
+    ga_t_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(4):
+                q_b[col, j] = q[i, col]
+        for j in range(block):
+            qw = q_b[0, j]
+            qx = q_b[1, j]
+            qy = q_b[2, j]
+            qz = q_b[3, j]
+            a = qw - qz
+            b = qx + qy
+            c = qw + qz
+            d = qx - qy
+            s_ab = a*a + b*b
+            s_ab_b[j] = s_ab
+            s_cd = c*c + d*d
+            s_cd_b[j] = s_cd
+            _c1 = (s_cd > s_ab)
+            lo_b_then = s_ab
+            hi_b_then = s_cd
+            lo_b_else = s_cd
+            hi_b_else = s_ab
+            lo_b = lo_b_then if _c1 else lo_b_else
+            hi_b = hi_b_then if _c1 else hi_b_else
+            r_b = math.sqrt(lo_b/hi_b)
+            r_b_b[j] = r_b
+            _c3 = (s_cd > 0)
+            _1 = a*c
+            _2 = b*d
+            _3 = a*d
+            x_a_then = _1 + _2
+            y_a_then = -_3 + b*c
+            x_g_then = _1 - _2
+            y_g_then = _3 + b*c
+            x_a_else = 1
+            y_a_else = 0
+            x_g_else = a*a - b*b
+            y_g_else = 2*a*b
+            x_a = x_a_then if _c3 else x_a_else
+            y_a = y_a_then if _c3 else y_a_else
+            x_g = x_g_then if _c3 else x_g_else
+            y_g = y_g_then if _c3 else y_g_else
+            _c4 = (s_ab > 0)
+            x_a1_then = x_a
+            y_a1_then = y_a
+            x_g1_then = x_g
+            y_g1_then = y_g
+            x_a1_else = 1
+            y_a1_else = 0
+            x_g1_else = c*c - d*d
+            y_g1_else = 2*c*d
+            x_a1 = x_a1_then if _c4 else x_a1_else
+            x_a1_b[j] = x_a1
+            y_a1 = y_a1_then if _c4 else y_a1_else
+            y_a1_b[j] = y_a1
+            x_g1 = x_g1_then if _c4 else x_g1_else
+            x_g1_b[j] = x_g1
+            y_g1 = y_g1_then if _c4 else y_g1_else
+            y_g1_b[j] = y_g1
+            _c5 = (abs(y_a1) > abs(x_a1))
+            al_lo_then = abs(x_a1)
+            al_hi_then = abs(y_a1)
+            al_lo_else = abs(y_a1)
+            al_hi_else = abs(x_a1)
+            al_lo = al_lo_then if _c5 else al_lo_else
+            al_hi = al_hi_then if _c5 else al_hi_else
+            _c6 = (al_hi > 0)
+            al_hi_t = al_hi if _c6 else 1
+            al_r_then = al_lo/al_hi_t
+            al_r_else = 0
+            al_r = al_r_then if _c6 else al_r_else
+            al_r_b[j] = al_r
+            _c9 = (abs(y_g1) > abs(x_g1))
+            ga_lo_then = abs(x_g1)
+            ga_hi_then = abs(y_g1)
+            ga_lo_else = abs(y_g1)
+            ga_hi_else = abs(x_g1)
+            ga_lo = ga_lo_then if _c9 else ga_lo_else
+            ga_hi = ga_hi_then if _c9 else ga_hi_else
+            _c10 = (ga_hi > 0)
+            ga_hi_t = ga_hi if _c10 else 1
+            ga_r_then = ga_lo/ga_hi_t
+            ga_r_else = 0
+            ga_r = ga_r_then if _c10 else ga_r_else
+            ga_r_b[j] = ga_r
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            t_b = math.atan(r_b)
+            t_b_b[j] = t_b
+            al_t = math.atan(al_r)
+            al_t_b[j] = al_t
+            ga_t = math.atan(ga_r)
+            ga_t_b[j] = ga_t
+        for j in range(block):
+            s_ab = s_ab_b[j]
+            s_cd = s_cd_b[j]
+            t_b = t_b_b[j]
+            x_a1 = x_a1_b[j]
+            y_a1 = y_a1_b[j]
+            x_g1 = x_g1_b[j]
+            y_g1 = y_g1_b[j]
+            al_t = al_t_b[j]
+            ga_t = ga_t_b[j]
+            _c2 = (s_cd > s_ab)
+            half_b_H_then = (1/4)*math.pi
+            half_b_L_then = 3.0616169978683830e-17
+            half_b_S_then = -1
+            half_b_H_else = -1/4*math.pi
+            half_b_L_else = -3.0616169978683830e-17
+            half_b_S_else = 1
+            half_b_H = half_b_H_then if _c2 else half_b_H_else
+            half_b_L = half_b_L_then if _c2 else half_b_L_else
+            half_b_S = half_b_S_then if _c2 else half_b_S_else
+            half_b_v = half_b_L + half_b_S*t_b
+            half_b = half_b_H + half_b_v
+            beta = 2*half_b
+            _c7 = (abs(y_a1) > abs(x_a1))
+            al_th_H0_then = (1/2)*math.pi
+            al_th_L0_then = 6.1232339957367660e-17
+            al_th_S0_then = -1
+            al_th_H0_else = 0
+            al_th_L0_else = 0
+            al_th_S0_else = 1
+            al_th_H0 = al_th_H0_then if _c7 else al_th_H0_else
+            al_th_L0 = al_th_L0_then if _c7 else al_th_L0_else
+            al_th_S0 = al_th_S0_then if _c7 else al_th_S0_else
+            _c8 = (x_a1 < 0)
+            al_th_H_then = math.pi - al_th_H0
+            al_th_L_then = 1.2246467991473532e-16 - al_th_L0
+            al_th_S_then = -al_th_S0
+            al_th_H_else = al_th_H0
+            al_th_L_else = al_th_L0
+            al_th_S_else = al_th_S0
+            al_th_H = al_th_H_then if _c8 else al_th_H_else
+            al_th_L = al_th_L_then if _c8 else al_th_L_else
+            al_th_S = al_th_S_then if _c8 else al_th_S_else
+            al_th_v = al_t*al_th_S + al_th_L
+            al_th = al_th_H + al_th_v
+            al = al_th*math.copysign(1.0, y_a1)
+            _c11 = (abs(y_g1) > abs(x_g1))
+            ga_th_H0_then = (1/2)*math.pi
+            ga_th_L0_then = 6.1232339957367660e-17
+            ga_th_S0_then = -1
+            ga_th_H0_else = 0
+            ga_th_L0_else = 0
+            ga_th_S0_else = 1
+            ga_th_H0 = ga_th_H0_then if _c11 else ga_th_H0_else
+            ga_th_L0 = ga_th_L0_then if _c11 else ga_th_L0_else
+            ga_th_S0 = ga_th_S0_then if _c11 else ga_th_S0_else
+            _c12 = (x_g1 < 0)
+            ga_th_H_then = math.pi - ga_th_H0
+            ga_th_L_then = 1.2246467991473532e-16 - ga_th_L0
+            ga_th_S_then = -ga_th_S0
+            ga_th_H_else = ga_th_H0
+            ga_th_L_else = ga_th_L0
+            ga_th_S_else = ga_th_S0
+            ga_th_H = ga_th_H_then if _c12 else ga_th_H_else
+            ga_th_L = ga_th_L_then if _c12 else ga_th_L_else
+            ga_th_S = ga_th_S_then if _c12 else ga_th_S_else
+            ga_th_v = ga_t*ga_th_S + ga_th_L
+            ga_th = ga_th_H + ga_th_v
+            ga = ga_th*math.copysign(1.0, y_g1)
+            angles_b[0, j] = ga
+            angles_b[1, j] = beta
+            angles_b[2, j] = al
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                angles[i, col] = angles_b[col, j]
+
+
+def quat_to_euler_XZY_scalar(qw, qx, qy, qz):
+    """Euler angles of intrinsic 'XZY' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    a = qw - qz
+    b = qx + qy
+    c = qw + qz
+    d = qx - qy
+    s_ab = a*a + b*b
+    s_cd = c*c + d*d
+    if (s_cd > s_ab):
+        lo_b = s_ab
+        hi_b = s_cd
+    else:
+        lo_b = s_cd
+        hi_b = s_ab
+    r_b = math.sqrt(lo_b/hi_b)
+    t_b = math.atan(r_b)
+    if (s_cd > s_ab):
+        half_b_H = (1/4)*math.pi
+        half_b_L = 3.0616169978683830e-17
+        half_b_S = -1
+    else:
+        half_b_H = -1/4*math.pi
+        half_b_L = -3.0616169978683830e-17
+        half_b_S = 1
+    half_b_v = half_b_L + half_b_S*t_b
+    half_b = half_b_H + half_b_v
+    beta = 2*half_b
+    if (s_cd > 0):
+        _1 = a*c
+        _2 = b*d
+        _3 = a*d
+        x_a = _1 + _2
+        y_a = -_3 + b*c
+        x_g = _1 - _2
+        y_g = _3 + b*c
+    else:
+        x_a = 1
+        y_a = 0
+        x_g = a*a - b*b
+        y_g = 2*a*b
+    if (s_ab > 0):
+        x_a1 = x_a
+        y_a1 = y_a
+        x_g1 = x_g
+        y_g1 = y_g
+    else:
+        x_a1 = 1
+        y_a1 = 0
+        x_g1 = c*c - d*d
+        y_g1 = 2*c*d
+    if (abs(y_a1) > abs(x_a1)):
+        al_lo = abs(x_a1)
+        al_hi = abs(y_a1)
+    else:
+        al_lo = abs(y_a1)
+        al_hi = abs(x_a1)
+    if (al_hi > 0):
+        al_r = al_lo/al_hi
+    else:
+        al_r = 0
+    al_t = math.atan(al_r)
+    if (abs(y_a1) > abs(x_a1)):
+        al_th_H0 = (1/2)*math.pi
+        al_th_L0 = 6.1232339957367660e-17
+        al_th_S0 = -1
+    else:
+        al_th_H0 = 0
+        al_th_L0 = 0
+        al_th_S0 = 1
+    if (x_a1 < 0):
+        al_th_H = math.pi - al_th_H0
+        al_th_L = 1.2246467991473532e-16 - al_th_L0
+        al_th_S = -al_th_S0
+    else:
+        al_th_H = al_th_H0
+        al_th_L = al_th_L0
+        al_th_S = al_th_S0
+    al_th_v = al_t*al_th_S + al_th_L
+    al_th = al_th_H + al_th_v
+    al = al_th*math.copysign(1.0, y_a1)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_lo = abs(x_g1)
+        ga_hi = abs(y_g1)
+    else:
+        ga_lo = abs(y_g1)
+        ga_hi = abs(x_g1)
+    if (ga_hi > 0):
+        ga_r = ga_lo/ga_hi
+    else:
+        ga_r = 0
+    ga_t = math.atan(ga_r)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_th_H0 = (1/2)*math.pi
+        ga_th_L0 = 6.1232339957367660e-17
+        ga_th_S0 = -1
+    else:
+        ga_th_H0 = 0
+        ga_th_L0 = 0
+        ga_th_S0 = 1
+    if (x_g1 < 0):
+        ga_th_H = math.pi - ga_th_H0
+        ga_th_L = 1.2246467991473532e-16 - ga_th_L0
+        ga_th_S = -ga_th_S0
+    else:
+        ga_th_H = ga_th_H0
+        ga_th_L = ga_th_L0
+        ga_th_S = ga_th_S0
+    ga_th_v = ga_t*ga_th_S + ga_th_L
+    ga_th = ga_th_H + ga_th_v
+    ga = ga_th*math.copysign(1.0, y_g1)
+    return (ga, beta, al),
+
+
+
+@jit
+def matrix_to_euler_YZY(R, angles):
+    """Euler angles of intrinsic 'YZY' (its order), beta in [0, pi], the third angle = 0 at gimbal lock.
+
+    Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Derived in ``rotations.derivations.euler_seq.from_matrix_YZY_kernel``.
+    """
+    rows = R.shape[0]
+    R_b = np.empty((9, BLOCK))
+    angles_b = np.empty((3, BLOCK))
+    h_b = np.empty(BLOCK)
+    c_g_b = np.empty(BLOCK)
+    s_g_b = np.empty(BLOCK)
+    a_0_b = np.empty(BLOCK)
+    g_0_b = np.empty(BLOCK)
+    _f3_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(9):
+                R_b[col, j] = R[i, col]
+        for j in range(block):
+            r01 = R_b[1, j]
+            r21 = R_b[7, j]
+            h = math.sqrt(r01*r01 + r21*r21)
+            h_b[j] = h
+            _c1 = (h > 0)
+            h_t = h if _c1 else 1
+            c_g_then = -r01/h_t
+            s_g_then = r21/h_t
+            c_g_else = 1
+            s_g_else = 0
+            c_g = c_g_then if _c1 else c_g_else
+            c_g_b[j] = c_g
+            s_g = s_g_then if _c1 else s_g_else
+            s_g_b[j] = s_g
+        for j in range(block):
+            r00 = R_b[0, j]
+            r02 = R_b[2, j]
+            r11 = R_b[4, j]
+            r20 = R_b[6, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            a_0 = math.atan2(-c_g * r20 - r00 * s_g, c_g * r22 + r02 * s_g)
+            a_0_b[j] = a_0
+            g_0 = math.atan2(s_g, c_g)
+            g_0_b[j] = g_0
+            _f3 = math.atan2(h, r11)
+            _f3_b[j] = _f3
+        for j in range(block):
+            r11 = R_b[4, j]
+            h = h_b[j]
+            a_0 = a_0_b[j]
+            g_0 = g_0_b[j]
+            _f3 = _f3_b[j]
+            _c2 = (r11 > 0)
+            g_1_s_then = 1
+            g_1_s_else = -1
+            g_1_s = g_1_s_then if _c2 else g_1_s_else
+            _c3 = (h > 0)
+            a_1_then = a_0
+            g_1_then = g_0
+            a_1_else = 0
+            g_1_else = a_0*g_1_s
+            a_1 = a_1_then if _c3 else a_1_else
+            g_1 = g_1_then if _c3 else g_1_else
+            angles_b[0, j] = g_1
+            angles_b[1, j] = _f3
+            angles_b[2, j] = a_1
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                angles[i, col] = angles_b[col, j]
+
+
+def matrix_to_euler_YZY_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
+    """Euler angles of intrinsic 'YZY' (its order), beta in [0, pi], the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    h = math.sqrt(r01*r01 + r21*r21)
+    if (h > 0):
+        c_g = -r01/h
+        s_g = r21/h
+    else:
+        c_g = 1
+        s_g = 0
+    a_0 = math.atan2(-c_g*r20 - r00*s_g, c_g*r22 + r02*s_g)
+    g_0 = math.atan2(s_g, c_g)
+    if (r11 > 0):
+        g_1_s = 1
+    else:
+        g_1_s = -1
+    if (h > 0):
+        a_1 = a_0
+        g_1 = g_0
+    else:
+        a_1 = 0
+        g_1 = a_0*g_1_s
+    return (g_1, math.atan2(h, r11), a_1),
+
+
+
+@jit
+def quat_to_euler_YZY(q, angles):
+    """Euler angles of intrinsic 'YZY' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Derived in ``rotations.derivations.euler_seq.from_quat_YZY_kernel``.
+    """
+    rows = q.shape[0]
+    q_b = np.empty((4, BLOCK))
+    angles_b = np.empty((3, BLOCK))
+    s_ab_b = np.empty(BLOCK)
+    s_cd_b = np.empty(BLOCK)
+    r_b_b = np.empty(BLOCK)
+    t_b_b = np.empty(BLOCK)
+    x_a1_b = np.empty(BLOCK)
+    y_a1_b = np.empty(BLOCK)
+    x_g1_b = np.empty(BLOCK)
+    y_g1_b = np.empty(BLOCK)
+    al_r_b = np.empty(BLOCK)
+    al_t_b = np.empty(BLOCK)
+    ga_r_b = np.empty(BLOCK)
+    ga_t_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(4):
+                q_b[col, j] = q[i, col]
+        for j in range(block):
+            qw = q_b[0, j]
+            qx = q_b[1, j]
+            qy = q_b[2, j]
+            qz = q_b[3, j]
+            a = qw
+            b = qy
+            c = qz
+            d = qx
+            s_ab = a*a + b*b
+            s_ab_b[j] = s_ab
+            s_cd = c*c + d*d
+            s_cd_b[j] = s_cd
+            _c1 = (s_cd > s_ab)
+            lo_b_then = s_ab
+            hi_b_then = s_cd
+            lo_b_else = s_cd
+            hi_b_else = s_ab
+            lo_b = lo_b_then if _c1 else lo_b_else
+            hi_b = hi_b_then if _c1 else hi_b_else
+            r_b = math.sqrt(lo_b/hi_b)
+            r_b_b[j] = r_b
+            _c3 = (s_cd > 0)
+            _1 = a*c
+            _2 = b*d
+            _3 = a*d
+            x_a_then = _1 + _2
+            y_a_then = -_3 + b*c
+            x_g_then = _1 - _2
+            y_g_then = _3 + b*c
+            x_a_else = 1
+            y_a_else = 0
+            x_g_else = a*a - b*b
+            y_g_else = 2*a*b
+            x_a = x_a_then if _c3 else x_a_else
+            y_a = y_a_then if _c3 else y_a_else
+            x_g = x_g_then if _c3 else x_g_else
+            y_g = y_g_then if _c3 else y_g_else
+            _c4 = (s_ab > 0)
+            x_a1_then = x_a
+            y_a1_then = y_a
+            x_g1_then = x_g
+            y_g1_then = y_g
+            x_a1_else = 1
+            y_a1_else = 0
+            x_g1_else = c*c - d*d
+            y_g1_else = 2*c*d
+            x_a1 = x_a1_then if _c4 else x_a1_else
+            x_a1_b[j] = x_a1
+            y_a1 = y_a1_then if _c4 else y_a1_else
+            y_a1_b[j] = y_a1
+            x_g1 = x_g1_then if _c4 else x_g1_else
+            x_g1_b[j] = x_g1
+            y_g1 = y_g1_then if _c4 else y_g1_else
+            y_g1_b[j] = y_g1
+            _c5 = (abs(y_a1) > abs(x_a1))
+            al_lo_then = abs(x_a1)
+            al_hi_then = abs(y_a1)
+            al_lo_else = abs(y_a1)
+            al_hi_else = abs(x_a1)
+            al_lo = al_lo_then if _c5 else al_lo_else
+            al_hi = al_hi_then if _c5 else al_hi_else
+            _c6 = (al_hi > 0)
+            al_hi_t = al_hi if _c6 else 1
+            al_r_then = al_lo/al_hi_t
+            al_r_else = 0
+            al_r = al_r_then if _c6 else al_r_else
+            al_r_b[j] = al_r
+            _c9 = (abs(y_g1) > abs(x_g1))
+            ga_lo_then = abs(x_g1)
+            ga_hi_then = abs(y_g1)
+            ga_lo_else = abs(y_g1)
+            ga_hi_else = abs(x_g1)
+            ga_lo = ga_lo_then if _c9 else ga_lo_else
+            ga_hi = ga_hi_then if _c9 else ga_hi_else
+            _c10 = (ga_hi > 0)
+            ga_hi_t = ga_hi if _c10 else 1
+            ga_r_then = ga_lo/ga_hi_t
+            ga_r_else = 0
+            ga_r = ga_r_then if _c10 else ga_r_else
+            ga_r_b[j] = ga_r
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            t_b = math.atan(r_b)
+            t_b_b[j] = t_b
+            al_t = math.atan(al_r)
+            al_t_b[j] = al_t
+            ga_t = math.atan(ga_r)
+            ga_t_b[j] = ga_t
+        for j in range(block):
+            s_ab = s_ab_b[j]
+            s_cd = s_cd_b[j]
+            t_b = t_b_b[j]
+            x_a1 = x_a1_b[j]
+            y_a1 = y_a1_b[j]
+            x_g1 = x_g1_b[j]
+            y_g1 = y_g1_b[j]
+            al_t = al_t_b[j]
+            ga_t = ga_t_b[j]
+            _c2 = (s_cd > s_ab)
+            half_b_H_then = (1/2)*math.pi
+            half_b_L_then = 6.1232339957367660e-17
+            half_b_S_then = -1
+            half_b_H_else = 0
+            half_b_L_else = 0
+            half_b_S_else = 1
+            half_b_H = half_b_H_then if _c2 else half_b_H_else
+            half_b_L = half_b_L_then if _c2 else half_b_L_else
+            half_b_S = half_b_S_then if _c2 else half_b_S_else
+            half_b_v = half_b_L + half_b_S*t_b
+            half_b = half_b_H + half_b_v
+            beta = 2*half_b
+            _c7 = (abs(y_a1) > abs(x_a1))
+            al_th_H0_then = (1/2)*math.pi
+            al_th_L0_then = 6.1232339957367660e-17
+            al_th_S0_then = -1
+            al_th_H0_else = 0
+            al_th_L0_else = 0
+            al_th_S0_else = 1
+            al_th_H0 = al_th_H0_then if _c7 else al_th_H0_else
+            al_th_L0 = al_th_L0_then if _c7 else al_th_L0_else
+            al_th_S0 = al_th_S0_then if _c7 else al_th_S0_else
+            _c8 = (x_a1 < 0)
+            al_th_H_then = math.pi - al_th_H0
+            al_th_L_then = 1.2246467991473532e-16 - al_th_L0
+            al_th_S_then = -al_th_S0
+            al_th_H_else = al_th_H0
+            al_th_L_else = al_th_L0
+            al_th_S_else = al_th_S0
+            al_th_H = al_th_H_then if _c8 else al_th_H_else
+            al_th_L = al_th_L_then if _c8 else al_th_L_else
+            al_th_S = al_th_S_then if _c8 else al_th_S_else
+            al_th_v = al_t*al_th_S + al_th_L
+            al_th = al_th_H + al_th_v
+            al = al_th*math.copysign(1.0, y_a1)
+            _c11 = (abs(y_g1) > abs(x_g1))
+            ga_th_H0_then = (1/2)*math.pi
+            ga_th_L0_then = 6.1232339957367660e-17
+            ga_th_S0_then = -1
+            ga_th_H0_else = 0
+            ga_th_L0_else = 0
+            ga_th_S0_else = 1
+            ga_th_H0 = ga_th_H0_then if _c11 else ga_th_H0_else
+            ga_th_L0 = ga_th_L0_then if _c11 else ga_th_L0_else
+            ga_th_S0 = ga_th_S0_then if _c11 else ga_th_S0_else
+            _c12 = (x_g1 < 0)
+            ga_th_H_then = math.pi - ga_th_H0
+            ga_th_L_then = 1.2246467991473532e-16 - ga_th_L0
+            ga_th_S_then = -ga_th_S0
+            ga_th_H_else = ga_th_H0
+            ga_th_L_else = ga_th_L0
+            ga_th_S_else = ga_th_S0
+            ga_th_H = ga_th_H_then if _c12 else ga_th_H_else
+            ga_th_L = ga_th_L_then if _c12 else ga_th_L_else
+            ga_th_S = ga_th_S_then if _c12 else ga_th_S_else
+            ga_th_v = ga_t*ga_th_S + ga_th_L
+            ga_th = ga_th_H + ga_th_v
+            ga = ga_th*math.copysign(1.0, y_g1)
+            angles_b[0, j] = ga
+            angles_b[1, j] = beta
+            angles_b[2, j] = al
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                angles[i, col] = angles_b[col, j]
+
+
+def quat_to_euler_YZY_scalar(qw, qx, qy, qz):
+    """Euler angles of intrinsic 'YZY' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    a = qw
+    b = qy
+    c = qz
+    d = qx
+    s_ab = a*a + b*b
+    s_cd = c*c + d*d
+    if (s_cd > s_ab):
+        lo_b = s_ab
+        hi_b = s_cd
+    else:
+        lo_b = s_cd
+        hi_b = s_ab
+    r_b = math.sqrt(lo_b/hi_b)
+    t_b = math.atan(r_b)
+    if (s_cd > s_ab):
+        half_b_H = (1/2)*math.pi
+        half_b_L = 6.1232339957367660e-17
+        half_b_S = -1
+    else:
+        half_b_H = 0
+        half_b_L = 0
+        half_b_S = 1
+    half_b_v = half_b_L + half_b_S*t_b
+    half_b = half_b_H + half_b_v
+    beta = 2*half_b
+    if (s_cd > 0):
+        _1 = a*c
+        _2 = b*d
+        _3 = a*d
+        x_a = _1 + _2
+        y_a = -_3 + b*c
+        x_g = _1 - _2
+        y_g = _3 + b*c
+    else:
+        x_a = 1
+        y_a = 0
+        x_g = a*a - b*b
+        y_g = 2*a*b
+    if (s_ab > 0):
+        x_a1 = x_a
+        y_a1 = y_a
+        x_g1 = x_g
+        y_g1 = y_g
+    else:
+        x_a1 = 1
+        y_a1 = 0
+        x_g1 = c*c - d*d
+        y_g1 = 2*c*d
+    if (abs(y_a1) > abs(x_a1)):
+        al_lo = abs(x_a1)
+        al_hi = abs(y_a1)
+    else:
+        al_lo = abs(y_a1)
+        al_hi = abs(x_a1)
+    if (al_hi > 0):
+        al_r = al_lo/al_hi
+    else:
+        al_r = 0
+    al_t = math.atan(al_r)
+    if (abs(y_a1) > abs(x_a1)):
+        al_th_H0 = (1/2)*math.pi
+        al_th_L0 = 6.1232339957367660e-17
+        al_th_S0 = -1
+    else:
+        al_th_H0 = 0
+        al_th_L0 = 0
+        al_th_S0 = 1
+    if (x_a1 < 0):
+        al_th_H = math.pi - al_th_H0
+        al_th_L = 1.2246467991473532e-16 - al_th_L0
+        al_th_S = -al_th_S0
+    else:
+        al_th_H = al_th_H0
+        al_th_L = al_th_L0
+        al_th_S = al_th_S0
+    al_th_v = al_t*al_th_S + al_th_L
+    al_th = al_th_H + al_th_v
+    al = al_th*math.copysign(1.0, y_a1)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_lo = abs(x_g1)
+        ga_hi = abs(y_g1)
+    else:
+        ga_lo = abs(y_g1)
+        ga_hi = abs(x_g1)
+    if (ga_hi > 0):
+        ga_r = ga_lo/ga_hi
+    else:
+        ga_r = 0
+    ga_t = math.atan(ga_r)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_th_H0 = (1/2)*math.pi
+        ga_th_L0 = 6.1232339957367660e-17
+        ga_th_S0 = -1
+    else:
+        ga_th_H0 = 0
+        ga_th_L0 = 0
+        ga_th_S0 = 1
+    if (x_g1 < 0):
+        ga_th_H = math.pi - ga_th_H0
+        ga_th_L = 1.2246467991473532e-16 - ga_th_L0
+        ga_th_S = -ga_th_S0
+    else:
+        ga_th_H = ga_th_H0
+        ga_th_L = ga_th_L0
+        ga_th_S = ga_th_S0
+    ga_th_v = ga_t*ga_th_S + ga_th_L
+    ga_th = ga_th_H + ga_th_v
+    ga = ga_th*math.copysign(1.0, y_g1)
+    return (ga, beta, al),
+
+
+
+@jit
+def matrix_to_euler_YXZ(R, angles):
+    """Euler angles of intrinsic 'YXZ' (its order), beta in [-pi/2, pi/2], the third angle = 0 at gimbal lock.
+
+    Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Derived in ``rotations.derivations.euler_seq.from_matrix_YXZ_kernel``.
+    """
+    rows = R.shape[0]
+    R_b = np.empty((9, BLOCK))
+    angles_b = np.empty((3, BLOCK))
+    h_b = np.empty(BLOCK)
+    c_g_b = np.empty(BLOCK)
+    s_g_b = np.empty(BLOCK)
+    a_0_b = np.empty(BLOCK)
+    g_0_b = np.empty(BLOCK)
+    _f3_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(9):
+                R_b[col, j] = R[i, col]
+        for j in range(block):
+            r02 = R_b[2, j]
+            r22 = R_b[8, j]
+            h = math.sqrt(r02*r02 + r22*r22)
+            h_b[j] = h
+            _c1 = (h > 0)
+            h_t = h if _c1 else 1
+            c_g_then = r22/h_t
+            s_g_then = r02/h_t
+            c_g_else = 1
+            s_g_else = 0
+            c_g = c_g_then if _c1 else c_g_else
+            c_g_b[j] = c_g
+            s_g = s_g_then if _c1 else s_g_else
+            s_g_b[j] = s_g
+        for j in range(block):
+            r00 = R_b[0, j]
+            r01 = R_b[1, j]
+            r12 = R_b[5, j]
+            r20 = R_b[6, j]
+            r21 = R_b[7, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            a_0 = math.atan2(-c_g * r01 + r21 * s_g, c_g * r00 - r20 * s_g)
+            a_0_b[j] = a_0
+            g_0 = math.atan2(s_g, c_g)
+            g_0_b[j] = g_0
+            _f3 = math.atan2(-r12, h)
+            _f3_b[j] = _f3
+        for j in range(block):
+            r12 = R_b[5, j]
+            h = h_b[j]
+            a_0 = a_0_b[j]
+            g_0 = g_0_b[j]
+            _f3 = _f3_b[j]
+            _c2 = (-r12 > 0)
+            g_1_s_then = -1
+            g_1_s_else = 1
+            g_1_s = g_1_s_then if _c2 else g_1_s_else
+            _c3 = (h > 0)
+            a_1_then = a_0
+            g_1_then = g_0
+            a_1_else = 0
+            g_1_else = a_0*g_1_s
+            a_1 = a_1_then if _c3 else a_1_else
+            g_1 = g_1_then if _c3 else g_1_else
+            angles_b[0, j] = g_1
+            angles_b[1, j] = _f3
+            angles_b[2, j] = a_1
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                angles[i, col] = angles_b[col, j]
+
+
+def matrix_to_euler_YXZ_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
+    """Euler angles of intrinsic 'YXZ' (its order), beta in [-pi/2, pi/2], the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    h = math.sqrt(r02*r02 + r22*r22)
+    if (h > 0):
+        c_g = r22/h
+        s_g = r02/h
+    else:
+        c_g = 1
+        s_g = 0
+    a_0 = math.atan2(-c_g*r01 + r21*s_g, c_g*r00 - r20*s_g)
+    g_0 = math.atan2(s_g, c_g)
+    if (-r12 > 0):
+        g_1_s = -1
+    else:
+        g_1_s = 1
+    if (h > 0):
+        a_1 = a_0
+        g_1 = g_0
+    else:
+        a_1 = 0
+        g_1 = a_0*g_1_s
+    return (g_1, math.atan2(-r12, h), a_1),
+
+
+
+@jit
+def quat_to_euler_YXZ(q, angles):
+    """Euler angles of intrinsic 'YXZ' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Derived in ``rotations.derivations.euler_seq.from_quat_YXZ_kernel``.
+    """
+    rows = q.shape[0]
+    q_b = np.empty((4, BLOCK))
+    angles_b = np.empty((3, BLOCK))
+    s_ab_b = np.empty(BLOCK)
+    s_cd_b = np.empty(BLOCK)
+    r_b_b = np.empty(BLOCK)
+    t_b_b = np.empty(BLOCK)
+    x_a1_b = np.empty(BLOCK)
+    y_a1_b = np.empty(BLOCK)
+    x_g1_b = np.empty(BLOCK)
+    y_g1_b = np.empty(BLOCK)
+    al_r_b = np.empty(BLOCK)
+    al_t_b = np.empty(BLOCK)
+    ga_r_b = np.empty(BLOCK)
+    ga_t_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(4):
+                q_b[col, j] = q[i, col]
+        for j in range(block):
+            qw = q_b[0, j]
+            qx = q_b[1, j]
+            qy = q_b[2, j]
+            qz = q_b[3, j]
+            a = qw - qx
+            b = qy + qz
+            c = qw + qx
+            d = qy - qz
+            s_ab = a*a + b*b
+            s_ab_b[j] = s_ab
+            s_cd = c*c + d*d
+            s_cd_b[j] = s_cd
+            _c1 = (s_cd > s_ab)
+            lo_b_then = s_ab
+            hi_b_then = s_cd
+            lo_b_else = s_cd
+            hi_b_else = s_ab
+            lo_b = lo_b_then if _c1 else lo_b_else
+            hi_b = hi_b_then if _c1 else hi_b_else
+            r_b = math.sqrt(lo_b/hi_b)
+            r_b_b[j] = r_b
+            _c3 = (s_cd > 0)
+            _1 = a*c
+            _2 = b*d
+            _3 = a*d
+            x_a_then = _1 + _2
+            y_a_then = -_3 + b*c
+            x_g_then = _1 - _2
+            y_g_then = _3 + b*c
+            x_a_else = 1
+            y_a_else = 0
+            x_g_else = a*a - b*b
+            y_g_else = 2*a*b
+            x_a = x_a_then if _c3 else x_a_else
+            y_a = y_a_then if _c3 else y_a_else
+            x_g = x_g_then if _c3 else x_g_else
+            y_g = y_g_then if _c3 else y_g_else
+            _c4 = (s_ab > 0)
+            x_a1_then = x_a
+            y_a1_then = y_a
+            x_g1_then = x_g
+            y_g1_then = y_g
+            x_a1_else = 1
+            y_a1_else = 0
+            x_g1_else = c*c - d*d
+            y_g1_else = 2*c*d
+            x_a1 = x_a1_then if _c4 else x_a1_else
+            x_a1_b[j] = x_a1
+            y_a1 = y_a1_then if _c4 else y_a1_else
+            y_a1_b[j] = y_a1
+            x_g1 = x_g1_then if _c4 else x_g1_else
+            x_g1_b[j] = x_g1
+            y_g1 = y_g1_then if _c4 else y_g1_else
+            y_g1_b[j] = y_g1
+            _c5 = (abs(y_a1) > abs(x_a1))
+            al_lo_then = abs(x_a1)
+            al_hi_then = abs(y_a1)
+            al_lo_else = abs(y_a1)
+            al_hi_else = abs(x_a1)
+            al_lo = al_lo_then if _c5 else al_lo_else
+            al_hi = al_hi_then if _c5 else al_hi_else
+            _c6 = (al_hi > 0)
+            al_hi_t = al_hi if _c6 else 1
+            al_r_then = al_lo/al_hi_t
+            al_r_else = 0
+            al_r = al_r_then if _c6 else al_r_else
+            al_r_b[j] = al_r
+            _c9 = (abs(y_g1) > abs(x_g1))
+            ga_lo_then = abs(x_g1)
+            ga_hi_then = abs(y_g1)
+            ga_lo_else = abs(y_g1)
+            ga_hi_else = abs(x_g1)
+            ga_lo = ga_lo_then if _c9 else ga_lo_else
+            ga_hi = ga_hi_then if _c9 else ga_hi_else
+            _c10 = (ga_hi > 0)
+            ga_hi_t = ga_hi if _c10 else 1
+            ga_r_then = ga_lo/ga_hi_t
+            ga_r_else = 0
+            ga_r = ga_r_then if _c10 else ga_r_else
+            ga_r_b[j] = ga_r
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            t_b = math.atan(r_b)
+            t_b_b[j] = t_b
+            al_t = math.atan(al_r)
+            al_t_b[j] = al_t
+            ga_t = math.atan(ga_r)
+            ga_t_b[j] = ga_t
+        for j in range(block):
+            s_ab = s_ab_b[j]
+            s_cd = s_cd_b[j]
+            t_b = t_b_b[j]
+            x_a1 = x_a1_b[j]
+            y_a1 = y_a1_b[j]
+            x_g1 = x_g1_b[j]
+            y_g1 = y_g1_b[j]
+            al_t = al_t_b[j]
+            ga_t = ga_t_b[j]
+            _c2 = (s_cd > s_ab)
+            half_b_H_then = (1/4)*math.pi
+            half_b_L_then = 3.0616169978683830e-17
+            half_b_S_then = -1
+            half_b_H_else = -1/4*math.pi
+            half_b_L_else = -3.0616169978683830e-17
+            half_b_S_else = 1
+            half_b_H = half_b_H_then if _c2 else half_b_H_else
+            half_b_L = half_b_L_then if _c2 else half_b_L_else
+            half_b_S = half_b_S_then if _c2 else half_b_S_else
+            half_b_v = half_b_L + half_b_S*t_b
+            half_b = half_b_H + half_b_v
+            beta = 2*half_b
+            _c7 = (abs(y_a1) > abs(x_a1))
+            al_th_H0_then = (1/2)*math.pi
+            al_th_L0_then = 6.1232339957367660e-17
+            al_th_S0_then = -1
+            al_th_H0_else = 0
+            al_th_L0_else = 0
+            al_th_S0_else = 1
+            al_th_H0 = al_th_H0_then if _c7 else al_th_H0_else
+            al_th_L0 = al_th_L0_then if _c7 else al_th_L0_else
+            al_th_S0 = al_th_S0_then if _c7 else al_th_S0_else
+            _c8 = (x_a1 < 0)
+            al_th_H_then = math.pi - al_th_H0
+            al_th_L_then = 1.2246467991473532e-16 - al_th_L0
+            al_th_S_then = -al_th_S0
+            al_th_H_else = al_th_H0
+            al_th_L_else = al_th_L0
+            al_th_S_else = al_th_S0
+            al_th_H = al_th_H_then if _c8 else al_th_H_else
+            al_th_L = al_th_L_then if _c8 else al_th_L_else
+            al_th_S = al_th_S_then if _c8 else al_th_S_else
+            al_th_v = al_t*al_th_S + al_th_L
+            al_th = al_th_H + al_th_v
+            al = al_th*math.copysign(1.0, y_a1)
+            _c11 = (abs(y_g1) > abs(x_g1))
+            ga_th_H0_then = (1/2)*math.pi
+            ga_th_L0_then = 6.1232339957367660e-17
+            ga_th_S0_then = -1
+            ga_th_H0_else = 0
+            ga_th_L0_else = 0
+            ga_th_S0_else = 1
+            ga_th_H0 = ga_th_H0_then if _c11 else ga_th_H0_else
+            ga_th_L0 = ga_th_L0_then if _c11 else ga_th_L0_else
+            ga_th_S0 = ga_th_S0_then if _c11 else ga_th_S0_else
+            _c12 = (x_g1 < 0)
+            ga_th_H_then = math.pi - ga_th_H0
+            ga_th_L_then = 1.2246467991473532e-16 - ga_th_L0
+            ga_th_S_then = -ga_th_S0
+            ga_th_H_else = ga_th_H0
+            ga_th_L_else = ga_th_L0
+            ga_th_S_else = ga_th_S0
+            ga_th_H = ga_th_H_then if _c12 else ga_th_H_else
+            ga_th_L = ga_th_L_then if _c12 else ga_th_L_else
+            ga_th_S = ga_th_S_then if _c12 else ga_th_S_else
+            ga_th_v = ga_t*ga_th_S + ga_th_L
+            ga_th = ga_th_H + ga_th_v
+            ga = ga_th*math.copysign(1.0, y_g1)
+            angles_b[0, j] = ga
+            angles_b[1, j] = beta
+            angles_b[2, j] = al
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                angles[i, col] = angles_b[col, j]
+
+
+def quat_to_euler_YXZ_scalar(qw, qx, qy, qz):
+    """Euler angles of intrinsic 'YXZ' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    a = qw - qx
+    b = qy + qz
+    c = qw + qx
+    d = qy - qz
+    s_ab = a*a + b*b
+    s_cd = c*c + d*d
+    if (s_cd > s_ab):
+        lo_b = s_ab
+        hi_b = s_cd
+    else:
+        lo_b = s_cd
+        hi_b = s_ab
+    r_b = math.sqrt(lo_b/hi_b)
+    t_b = math.atan(r_b)
+    if (s_cd > s_ab):
+        half_b_H = (1/4)*math.pi
+        half_b_L = 3.0616169978683830e-17
+        half_b_S = -1
+    else:
+        half_b_H = -1/4*math.pi
+        half_b_L = -3.0616169978683830e-17
+        half_b_S = 1
+    half_b_v = half_b_L + half_b_S*t_b
+    half_b = half_b_H + half_b_v
+    beta = 2*half_b
+    if (s_cd > 0):
+        _1 = a*c
+        _2 = b*d
+        _3 = a*d
+        x_a = _1 + _2
+        y_a = -_3 + b*c
+        x_g = _1 - _2
+        y_g = _3 + b*c
+    else:
+        x_a = 1
+        y_a = 0
+        x_g = a*a - b*b
+        y_g = 2*a*b
+    if (s_ab > 0):
+        x_a1 = x_a
+        y_a1 = y_a
+        x_g1 = x_g
+        y_g1 = y_g
+    else:
+        x_a1 = 1
+        y_a1 = 0
+        x_g1 = c*c - d*d
+        y_g1 = 2*c*d
+    if (abs(y_a1) > abs(x_a1)):
+        al_lo = abs(x_a1)
+        al_hi = abs(y_a1)
+    else:
+        al_lo = abs(y_a1)
+        al_hi = abs(x_a1)
+    if (al_hi > 0):
+        al_r = al_lo/al_hi
+    else:
+        al_r = 0
+    al_t = math.atan(al_r)
+    if (abs(y_a1) > abs(x_a1)):
+        al_th_H0 = (1/2)*math.pi
+        al_th_L0 = 6.1232339957367660e-17
+        al_th_S0 = -1
+    else:
+        al_th_H0 = 0
+        al_th_L0 = 0
+        al_th_S0 = 1
+    if (x_a1 < 0):
+        al_th_H = math.pi - al_th_H0
+        al_th_L = 1.2246467991473532e-16 - al_th_L0
+        al_th_S = -al_th_S0
+    else:
+        al_th_H = al_th_H0
+        al_th_L = al_th_L0
+        al_th_S = al_th_S0
+    al_th_v = al_t*al_th_S + al_th_L
+    al_th = al_th_H + al_th_v
+    al = al_th*math.copysign(1.0, y_a1)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_lo = abs(x_g1)
+        ga_hi = abs(y_g1)
+    else:
+        ga_lo = abs(y_g1)
+        ga_hi = abs(x_g1)
+    if (ga_hi > 0):
+        ga_r = ga_lo/ga_hi
+    else:
+        ga_r = 0
+    ga_t = math.atan(ga_r)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_th_H0 = (1/2)*math.pi
+        ga_th_L0 = 6.1232339957367660e-17
+        ga_th_S0 = -1
+    else:
+        ga_th_H0 = 0
+        ga_th_L0 = 0
+        ga_th_S0 = 1
+    if (x_g1 < 0):
+        ga_th_H = math.pi - ga_th_H0
+        ga_th_L = 1.2246467991473532e-16 - ga_th_L0
+        ga_th_S = -ga_th_S0
+    else:
+        ga_th_H = ga_th_H0
+        ga_th_L = ga_th_L0
+        ga_th_S = ga_th_S0
+    ga_th_v = ga_t*ga_th_S + ga_th_L
+    ga_th = ga_th_H + ga_th_v
+    ga = ga_th*math.copysign(1.0, y_g1)
+    return (ga, beta, al),
+
+
+
+@jit
+def matrix_to_euler_ZXZ(R, angles):
+    """Euler angles of intrinsic 'ZXZ' (its order), beta in [0, pi], the third angle = 0 at gimbal lock.
+
+    Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Derived in ``rotations.derivations.euler_seq.from_matrix_ZXZ_kernel``.
+    """
+    rows = R.shape[0]
+    R_b = np.empty((9, BLOCK))
+    angles_b = np.empty((3, BLOCK))
+    h_b = np.empty(BLOCK)
+    c_g_b = np.empty(BLOCK)
+    s_g_b = np.empty(BLOCK)
+    a_0_b = np.empty(BLOCK)
+    g_0_b = np.empty(BLOCK)
+    _f3_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(9):
+                R_b[col, j] = R[i, col]
+        for j in range(block):
+            r02 = R_b[2, j]
+            r12 = R_b[5, j]
+            h = math.sqrt(r02*r02 + r12*r12)
+            h_b[j] = h
+            _c1 = (h > 0)
+            h_t = h if _c1 else 1
+            c_g_then = -r12/h_t
+            s_g_then = r02/h_t
+            c_g_else = 1
+            s_g_else = 0
+            c_g = c_g_then if _c1 else c_g_else
+            c_g_b[j] = c_g
+            s_g = s_g_then if _c1 else s_g_else
+            s_g_b[j] = s_g
+        for j in range(block):
+            r00 = R_b[0, j]
+            r01 = R_b[1, j]
+            r10 = R_b[3, j]
+            r11 = R_b[4, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            a_0 = math.atan2(-c_g * r01 - r11 * s_g, c_g * r00 + r10 * s_g)
+            a_0_b[j] = a_0
+            g_0 = math.atan2(s_g, c_g)
+            g_0_b[j] = g_0
+            _f3 = math.atan2(h, r22)
+            _f3_b[j] = _f3
+        for j in range(block):
+            r22 = R_b[8, j]
+            h = h_b[j]
+            a_0 = a_0_b[j]
+            g_0 = g_0_b[j]
+            _f3 = _f3_b[j]
+            _c2 = (r22 > 0)
+            g_1_s_then = 1
+            g_1_s_else = -1
+            g_1_s = g_1_s_then if _c2 else g_1_s_else
+            _c3 = (h > 0)
+            a_1_then = a_0
+            g_1_then = g_0
+            a_1_else = 0
+            g_1_else = a_0*g_1_s
+            a_1 = a_1_then if _c3 else a_1_else
+            g_1 = g_1_then if _c3 else g_1_else
+            angles_b[0, j] = g_1
+            angles_b[1, j] = _f3
+            angles_b[2, j] = a_1
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                angles[i, col] = angles_b[col, j]
+
+
+def matrix_to_euler_ZXZ_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
+    """Euler angles of intrinsic 'ZXZ' (its order), beta in [0, pi], the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    h = math.sqrt(r02*r02 + r12*r12)
+    if (h > 0):
+        c_g = -r12/h
+        s_g = r02/h
+    else:
+        c_g = 1
+        s_g = 0
+    a_0 = math.atan2(-c_g*r01 - r11*s_g, c_g*r00 + r10*s_g)
+    g_0 = math.atan2(s_g, c_g)
+    if (r22 > 0):
+        g_1_s = 1
+    else:
+        g_1_s = -1
+    if (h > 0):
+        a_1 = a_0
+        g_1 = g_0
+    else:
+        a_1 = 0
+        g_1 = a_0*g_1_s
+    return (g_1, math.atan2(h, r22), a_1),
+
+
+
+@jit
+def quat_to_euler_ZXZ(q, angles):
+    """Euler angles of intrinsic 'ZXZ' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Derived in ``rotations.derivations.euler_seq.from_quat_ZXZ_kernel``.
+    """
+    rows = q.shape[0]
+    q_b = np.empty((4, BLOCK))
+    angles_b = np.empty((3, BLOCK))
+    s_ab_b = np.empty(BLOCK)
+    s_cd_b = np.empty(BLOCK)
+    r_b_b = np.empty(BLOCK)
+    t_b_b = np.empty(BLOCK)
+    x_a1_b = np.empty(BLOCK)
+    y_a1_b = np.empty(BLOCK)
+    x_g1_b = np.empty(BLOCK)
+    y_g1_b = np.empty(BLOCK)
+    al_r_b = np.empty(BLOCK)
+    al_t_b = np.empty(BLOCK)
+    ga_r_b = np.empty(BLOCK)
+    ga_t_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(4):
+                q_b[col, j] = q[i, col]
+        for j in range(block):
+            qw = q_b[0, j]
+            qx = q_b[1, j]
+            qy = q_b[2, j]
+            qz = q_b[3, j]
+            a = qw
+            b = qz
+            c = qx
+            d = qy
+            s_ab = a*a + b*b
+            s_ab_b[j] = s_ab
+            s_cd = c*c + d*d
+            s_cd_b[j] = s_cd
+            _c1 = (s_cd > s_ab)
+            lo_b_then = s_ab
+            hi_b_then = s_cd
+            lo_b_else = s_cd
+            hi_b_else = s_ab
+            lo_b = lo_b_then if _c1 else lo_b_else
+            hi_b = hi_b_then if _c1 else hi_b_else
+            r_b = math.sqrt(lo_b/hi_b)
+            r_b_b[j] = r_b
+            _c3 = (s_cd > 0)
+            _1 = a*c
+            _2 = b*d
+            _3 = a*d
+            x_a_then = _1 + _2
+            y_a_then = -_3 + b*c
+            x_g_then = _1 - _2
+            y_g_then = _3 + b*c
+            x_a_else = 1
+            y_a_else = 0
+            x_g_else = a*a - b*b
+            y_g_else = 2*a*b
+            x_a = x_a_then if _c3 else x_a_else
+            y_a = y_a_then if _c3 else y_a_else
+            x_g = x_g_then if _c3 else x_g_else
+            y_g = y_g_then if _c3 else y_g_else
+            _c4 = (s_ab > 0)
+            x_a1_then = x_a
+            y_a1_then = y_a
+            x_g1_then = x_g
+            y_g1_then = y_g
+            x_a1_else = 1
+            y_a1_else = 0
+            x_g1_else = c*c - d*d
+            y_g1_else = 2*c*d
+            x_a1 = x_a1_then if _c4 else x_a1_else
+            x_a1_b[j] = x_a1
+            y_a1 = y_a1_then if _c4 else y_a1_else
+            y_a1_b[j] = y_a1
+            x_g1 = x_g1_then if _c4 else x_g1_else
+            x_g1_b[j] = x_g1
+            y_g1 = y_g1_then if _c4 else y_g1_else
+            y_g1_b[j] = y_g1
+            _c5 = (abs(y_a1) > abs(x_a1))
+            al_lo_then = abs(x_a1)
+            al_hi_then = abs(y_a1)
+            al_lo_else = abs(y_a1)
+            al_hi_else = abs(x_a1)
+            al_lo = al_lo_then if _c5 else al_lo_else
+            al_hi = al_hi_then if _c5 else al_hi_else
+            _c6 = (al_hi > 0)
+            al_hi_t = al_hi if _c6 else 1
+            al_r_then = al_lo/al_hi_t
+            al_r_else = 0
+            al_r = al_r_then if _c6 else al_r_else
+            al_r_b[j] = al_r
+            _c9 = (abs(y_g1) > abs(x_g1))
+            ga_lo_then = abs(x_g1)
+            ga_hi_then = abs(y_g1)
+            ga_lo_else = abs(y_g1)
+            ga_hi_else = abs(x_g1)
+            ga_lo = ga_lo_then if _c9 else ga_lo_else
+            ga_hi = ga_hi_then if _c9 else ga_hi_else
+            _c10 = (ga_hi > 0)
+            ga_hi_t = ga_hi if _c10 else 1
+            ga_r_then = ga_lo/ga_hi_t
+            ga_r_else = 0
+            ga_r = ga_r_then if _c10 else ga_r_else
+            ga_r_b[j] = ga_r
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            t_b = math.atan(r_b)
+            t_b_b[j] = t_b
+            al_t = math.atan(al_r)
+            al_t_b[j] = al_t
+            ga_t = math.atan(ga_r)
+            ga_t_b[j] = ga_t
+        for j in range(block):
+            s_ab = s_ab_b[j]
+            s_cd = s_cd_b[j]
+            t_b = t_b_b[j]
+            x_a1 = x_a1_b[j]
+            y_a1 = y_a1_b[j]
+            x_g1 = x_g1_b[j]
+            y_g1 = y_g1_b[j]
+            al_t = al_t_b[j]
+            ga_t = ga_t_b[j]
+            _c2 = (s_cd > s_ab)
+            half_b_H_then = (1/2)*math.pi
+            half_b_L_then = 6.1232339957367660e-17
+            half_b_S_then = -1
+            half_b_H_else = 0
+            half_b_L_else = 0
+            half_b_S_else = 1
+            half_b_H = half_b_H_then if _c2 else half_b_H_else
+            half_b_L = half_b_L_then if _c2 else half_b_L_else
+            half_b_S = half_b_S_then if _c2 else half_b_S_else
+            half_b_v = half_b_L + half_b_S*t_b
+            half_b = half_b_H + half_b_v
+            beta = 2*half_b
+            _c7 = (abs(y_a1) > abs(x_a1))
+            al_th_H0_then = (1/2)*math.pi
+            al_th_L0_then = 6.1232339957367660e-17
+            al_th_S0_then = -1
+            al_th_H0_else = 0
+            al_th_L0_else = 0
+            al_th_S0_else = 1
+            al_th_H0 = al_th_H0_then if _c7 else al_th_H0_else
+            al_th_L0 = al_th_L0_then if _c7 else al_th_L0_else
+            al_th_S0 = al_th_S0_then if _c7 else al_th_S0_else
+            _c8 = (x_a1 < 0)
+            al_th_H_then = math.pi - al_th_H0
+            al_th_L_then = 1.2246467991473532e-16 - al_th_L0
+            al_th_S_then = -al_th_S0
+            al_th_H_else = al_th_H0
+            al_th_L_else = al_th_L0
+            al_th_S_else = al_th_S0
+            al_th_H = al_th_H_then if _c8 else al_th_H_else
+            al_th_L = al_th_L_then if _c8 else al_th_L_else
+            al_th_S = al_th_S_then if _c8 else al_th_S_else
+            al_th_v = al_t*al_th_S + al_th_L
+            al_th = al_th_H + al_th_v
+            al = al_th*math.copysign(1.0, y_a1)
+            _c11 = (abs(y_g1) > abs(x_g1))
+            ga_th_H0_then = (1/2)*math.pi
+            ga_th_L0_then = 6.1232339957367660e-17
+            ga_th_S0_then = -1
+            ga_th_H0_else = 0
+            ga_th_L0_else = 0
+            ga_th_S0_else = 1
+            ga_th_H0 = ga_th_H0_then if _c11 else ga_th_H0_else
+            ga_th_L0 = ga_th_L0_then if _c11 else ga_th_L0_else
+            ga_th_S0 = ga_th_S0_then if _c11 else ga_th_S0_else
+            _c12 = (x_g1 < 0)
+            ga_th_H_then = math.pi - ga_th_H0
+            ga_th_L_then = 1.2246467991473532e-16 - ga_th_L0
+            ga_th_S_then = -ga_th_S0
+            ga_th_H_else = ga_th_H0
+            ga_th_L_else = ga_th_L0
+            ga_th_S_else = ga_th_S0
+            ga_th_H = ga_th_H_then if _c12 else ga_th_H_else
+            ga_th_L = ga_th_L_then if _c12 else ga_th_L_else
+            ga_th_S = ga_th_S_then if _c12 else ga_th_S_else
+            ga_th_v = ga_t*ga_th_S + ga_th_L
+            ga_th = ga_th_H + ga_th_v
+            ga = ga_th*math.copysign(1.0, y_g1)
+            angles_b[0, j] = ga
+            angles_b[1, j] = beta
+            angles_b[2, j] = al
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                angles[i, col] = angles_b[col, j]
+
+
+def quat_to_euler_ZXZ_scalar(qw, qx, qy, qz):
+    """Euler angles of intrinsic 'ZXZ' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    a = qw
+    b = qz
+    c = qx
+    d = qy
+    s_ab = a*a + b*b
+    s_cd = c*c + d*d
+    if (s_cd > s_ab):
+        lo_b = s_ab
+        hi_b = s_cd
+    else:
+        lo_b = s_cd
+        hi_b = s_ab
+    r_b = math.sqrt(lo_b/hi_b)
+    t_b = math.atan(r_b)
+    if (s_cd > s_ab):
+        half_b_H = (1/2)*math.pi
+        half_b_L = 6.1232339957367660e-17
+        half_b_S = -1
+    else:
+        half_b_H = 0
+        half_b_L = 0
+        half_b_S = 1
+    half_b_v = half_b_L + half_b_S*t_b
+    half_b = half_b_H + half_b_v
+    beta = 2*half_b
+    if (s_cd > 0):
+        _1 = a*c
+        _2 = b*d
+        _3 = a*d
+        x_a = _1 + _2
+        y_a = -_3 + b*c
+        x_g = _1 - _2
+        y_g = _3 + b*c
+    else:
+        x_a = 1
+        y_a = 0
+        x_g = a*a - b*b
+        y_g = 2*a*b
+    if (s_ab > 0):
+        x_a1 = x_a
+        y_a1 = y_a
+        x_g1 = x_g
+        y_g1 = y_g
+    else:
+        x_a1 = 1
+        y_a1 = 0
+        x_g1 = c*c - d*d
+        y_g1 = 2*c*d
+    if (abs(y_a1) > abs(x_a1)):
+        al_lo = abs(x_a1)
+        al_hi = abs(y_a1)
+    else:
+        al_lo = abs(y_a1)
+        al_hi = abs(x_a1)
+    if (al_hi > 0):
+        al_r = al_lo/al_hi
+    else:
+        al_r = 0
+    al_t = math.atan(al_r)
+    if (abs(y_a1) > abs(x_a1)):
+        al_th_H0 = (1/2)*math.pi
+        al_th_L0 = 6.1232339957367660e-17
+        al_th_S0 = -1
+    else:
+        al_th_H0 = 0
+        al_th_L0 = 0
+        al_th_S0 = 1
+    if (x_a1 < 0):
+        al_th_H = math.pi - al_th_H0
+        al_th_L = 1.2246467991473532e-16 - al_th_L0
+        al_th_S = -al_th_S0
+    else:
+        al_th_H = al_th_H0
+        al_th_L = al_th_L0
+        al_th_S = al_th_S0
+    al_th_v = al_t*al_th_S + al_th_L
+    al_th = al_th_H + al_th_v
+    al = al_th*math.copysign(1.0, y_a1)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_lo = abs(x_g1)
+        ga_hi = abs(y_g1)
+    else:
+        ga_lo = abs(y_g1)
+        ga_hi = abs(x_g1)
+    if (ga_hi > 0):
+        ga_r = ga_lo/ga_hi
+    else:
+        ga_r = 0
+    ga_t = math.atan(ga_r)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_th_H0 = (1/2)*math.pi
+        ga_th_L0 = 6.1232339957367660e-17
+        ga_th_S0 = -1
+    else:
+        ga_th_H0 = 0
+        ga_th_L0 = 0
+        ga_th_S0 = 1
+    if (x_g1 < 0):
+        ga_th_H = math.pi - ga_th_H0
+        ga_th_L = 1.2246467991473532e-16 - ga_th_L0
+        ga_th_S = -ga_th_S0
+    else:
+        ga_th_H = ga_th_H0
+        ga_th_L = ga_th_L0
+        ga_th_S = ga_th_S0
+    ga_th_v = ga_t*ga_th_S + ga_th_L
+    ga_th = ga_th_H + ga_th_v
+    ga = ga_th*math.copysign(1.0, y_g1)
+    return (ga, beta, al),
+
+
+
+@jit
+def matrix_to_euler_XYZ(R, angles):
+    """Euler angles of intrinsic 'XYZ' (its order), beta in [-pi/2, pi/2], the third angle = 0 at gimbal lock.
+
+    Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Derived in ``rotations.derivations.euler_seq.from_matrix_XYZ_kernel``.
+    """
+    rows = R.shape[0]
+    R_b = np.empty((9, BLOCK))
+    angles_b = np.empty((3, BLOCK))
+    h_b = np.empty(BLOCK)
+    c_g_b = np.empty(BLOCK)
+    s_g_b = np.empty(BLOCK)
+    a_0_b = np.empty(BLOCK)
+    g_0_b = np.empty(BLOCK)
+    _f3_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(9):
+                R_b[col, j] = R[i, col]
+        for j in range(block):
+            r12 = R_b[5, j]
+            r22 = R_b[8, j]
+            h = math.sqrt(r12*r12 + r22*r22)
+            h_b[j] = h
+            _c1 = (h > 0)
+            h_t = h if _c1 else 1
+            c_g_then = r22/h_t
+            s_g_then = -r12/h_t
+            c_g_else = 1
+            s_g_else = 0
+            c_g = c_g_then if _c1 else c_g_else
+            c_g_b[j] = c_g
+            s_g = s_g_then if _c1 else s_g_else
+            s_g_b[j] = s_g
+        for j in range(block):
+            r02 = R_b[2, j]
+            r10 = R_b[3, j]
+            r11 = R_b[4, j]
+            r20 = R_b[6, j]
+            r21 = R_b[7, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            a_0 = math.atan2(c_g * r10 + r20 * s_g, c_g * r11 + r21 * s_g)
+            a_0_b[j] = a_0
+            g_0 = math.atan2(s_g, c_g)
+            g_0_b[j] = g_0
+            _f3 = math.atan2(r02, h)
+            _f3_b[j] = _f3
+        for j in range(block):
+            r02 = R_b[2, j]
+            h = h_b[j]
+            a_0 = a_0_b[j]
+            g_0 = g_0_b[j]
+            _f3 = _f3_b[j]
+            _c2 = (r02 > 0)
+            g_1_s_then = 1
+            g_1_s_else = -1
+            g_1_s = g_1_s_then if _c2 else g_1_s_else
+            _c3 = (h > 0)
+            a_1_then = a_0
+            g_1_then = g_0
+            a_1_else = 0
+            g_1_else = a_0*g_1_s
+            a_1 = a_1_then if _c3 else a_1_else
+            g_1 = g_1_then if _c3 else g_1_else
+            angles_b[0, j] = g_1
+            angles_b[1, j] = _f3
+            angles_b[2, j] = a_1
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                angles[i, col] = angles_b[col, j]
+
+
+def matrix_to_euler_XYZ_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
+    """Euler angles of intrinsic 'XYZ' (its order), beta in [-pi/2, pi/2], the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    h = math.sqrt(r12*r12 + r22*r22)
+    if (h > 0):
+        c_g = r22/h
+        s_g = -r12/h
+    else:
+        c_g = 1
+        s_g = 0
+    a_0 = math.atan2(c_g*r10 + r20*s_g, c_g*r11 + r21*s_g)
+    g_0 = math.atan2(s_g, c_g)
+    if (r02 > 0):
+        g_1_s = 1
+    else:
+        g_1_s = -1
+    if (h > 0):
+        a_1 = a_0
+        g_1 = g_0
+    else:
+        a_1 = 0
+        g_1 = a_0*g_1_s
+    return (g_1, math.atan2(r02, h), a_1),
+
+
+
+@jit
+def quat_to_euler_XYZ(q, angles):
+    """Euler angles of intrinsic 'XYZ' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Derived in ``rotations.derivations.euler_seq.from_quat_XYZ_kernel``.
+    """
+    rows = q.shape[0]
+    q_b = np.empty((4, BLOCK))
+    angles_b = np.empty((3, BLOCK))
+    s_ab_b = np.empty(BLOCK)
+    s_cd_b = np.empty(BLOCK)
+    r_b_b = np.empty(BLOCK)
+    t_b_b = np.empty(BLOCK)
+    x_a1_b = np.empty(BLOCK)
+    y_a1_b = np.empty(BLOCK)
+    x_g1_b = np.empty(BLOCK)
+    y_g1_b = np.empty(BLOCK)
+    al_r_b = np.empty(BLOCK)
+    al_t_b = np.empty(BLOCK)
+    ga_r_b = np.empty(BLOCK)
+    ga_t_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(4):
+                q_b[col, j] = q[i, col]
+        for j in range(block):
+            qw = q_b[0, j]
+            qx = q_b[1, j]
+            qy = q_b[2, j]
+            qz = q_b[3, j]
+            a = qw - qy
+            b = -qx + qz
+            c = qw + qy
+            d = -qx - qz
+            s_ab = a*a + b*b
+            s_ab_b[j] = s_ab
+            s_cd = c*c + d*d
+            s_cd_b[j] = s_cd
+            _c1 = (s_cd > s_ab)
+            lo_b_then = s_ab
+            hi_b_then = s_cd
+            lo_b_else = s_cd
+            hi_b_else = s_ab
+            lo_b = lo_b_then if _c1 else lo_b_else
+            hi_b = hi_b_then if _c1 else hi_b_else
+            r_b = math.sqrt(lo_b/hi_b)
+            r_b_b[j] = r_b
+            _c3 = (s_cd > 0)
+            _1 = a*c
+            _2 = b*d
+            _3 = a*d
+            x_a_then = _1 + _2
+            y_a_then = -_3 + b*c
+            x_g_then = _1 - _2
+            y_g_then = _3 + b*c
+            x_a_else = 1
+            y_a_else = 0
+            x_g_else = a*a - b*b
+            y_g_else = 2*a*b
+            x_a = x_a_then if _c3 else x_a_else
+            y_a = y_a_then if _c3 else y_a_else
+            x_g = x_g_then if _c3 else x_g_else
+            y_g = y_g_then if _c3 else y_g_else
+            _c4 = (s_ab > 0)
+            x_a1_then = x_a
+            y_a1_then = y_a
+            x_g1_then = x_g
+            y_g1_then = y_g
+            x_a1_else = 1
+            y_a1_else = 0
+            x_g1_else = c*c - d*d
+            y_g1_else = 2*c*d
+            x_a1 = x_a1_then if _c4 else x_a1_else
+            x_a1_b[j] = x_a1
+            y_a1 = y_a1_then if _c4 else y_a1_else
+            y_a1_b[j] = y_a1
+            x_g1 = x_g1_then if _c4 else x_g1_else
+            x_g1_b[j] = x_g1
+            y_g1 = y_g1_then if _c4 else y_g1_else
+            y_g1_b[j] = y_g1
+            _c5 = (abs(y_a1) > abs(x_a1))
+            al_lo_then = abs(x_a1)
+            al_hi_then = abs(y_a1)
+            al_lo_else = abs(y_a1)
+            al_hi_else = abs(x_a1)
+            al_lo = al_lo_then if _c5 else al_lo_else
+            al_hi = al_hi_then if _c5 else al_hi_else
+            _c6 = (al_hi > 0)
+            al_hi_t = al_hi if _c6 else 1
+            al_r_then = al_lo/al_hi_t
+            al_r_else = 0
+            al_r = al_r_then if _c6 else al_r_else
+            al_r_b[j] = al_r
+            _c9 = (abs(y_g1) > abs(x_g1))
+            ga_lo_then = abs(x_g1)
+            ga_hi_then = abs(y_g1)
+            ga_lo_else = abs(y_g1)
+            ga_hi_else = abs(x_g1)
+            ga_lo = ga_lo_then if _c9 else ga_lo_else
+            ga_hi = ga_hi_then if _c9 else ga_hi_else
+            _c10 = (ga_hi > 0)
+            ga_hi_t = ga_hi if _c10 else 1
+            ga_r_then = ga_lo/ga_hi_t
+            ga_r_else = 0
+            ga_r = ga_r_then if _c10 else ga_r_else
+            ga_r_b[j] = ga_r
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            t_b = math.atan(r_b)
+            t_b_b[j] = t_b
+            al_t = math.atan(al_r)
+            al_t_b[j] = al_t
+            ga_t = math.atan(ga_r)
+            ga_t_b[j] = ga_t
+        for j in range(block):
+            s_ab = s_ab_b[j]
+            s_cd = s_cd_b[j]
+            t_b = t_b_b[j]
+            x_a1 = x_a1_b[j]
+            y_a1 = y_a1_b[j]
+            x_g1 = x_g1_b[j]
+            y_g1 = y_g1_b[j]
+            al_t = al_t_b[j]
+            ga_t = ga_t_b[j]
+            _c2 = (s_cd > s_ab)
+            half_b_H_then = (1/4)*math.pi
+            half_b_L_then = 3.0616169978683830e-17
+            half_b_S_then = -1
+            half_b_H_else = -1/4*math.pi
+            half_b_L_else = -3.0616169978683830e-17
+            half_b_S_else = 1
+            half_b_H = half_b_H_then if _c2 else half_b_H_else
+            half_b_L = half_b_L_then if _c2 else half_b_L_else
+            half_b_S = half_b_S_then if _c2 else half_b_S_else
+            half_b_v = half_b_L + half_b_S*t_b
+            half_b = half_b_H + half_b_v
+            beta = 2*half_b
+            _c7 = (abs(y_a1) > abs(x_a1))
+            al_th_H0_then = (1/2)*math.pi
+            al_th_L0_then = 6.1232339957367660e-17
+            al_th_S0_then = -1
+            al_th_H0_else = 0
+            al_th_L0_else = 0
+            al_th_S0_else = 1
+            al_th_H0 = al_th_H0_then if _c7 else al_th_H0_else
+            al_th_L0 = al_th_L0_then if _c7 else al_th_L0_else
+            al_th_S0 = al_th_S0_then if _c7 else al_th_S0_else
+            _c8 = (x_a1 < 0)
+            al_th_H_then = math.pi - al_th_H0
+            al_th_L_then = 1.2246467991473532e-16 - al_th_L0
+            al_th_S_then = -al_th_S0
+            al_th_H_else = al_th_H0
+            al_th_L_else = al_th_L0
+            al_th_S_else = al_th_S0
+            al_th_H = al_th_H_then if _c8 else al_th_H_else
+            al_th_L = al_th_L_then if _c8 else al_th_L_else
+            al_th_S = al_th_S_then if _c8 else al_th_S_else
+            al_th_v = al_t*al_th_S + al_th_L
+            al_th = al_th_H + al_th_v
+            al = al_th*math.copysign(1.0, y_a1)
+            _c11 = (abs(y_g1) > abs(x_g1))
+            ga_th_H0_then = (1/2)*math.pi
+            ga_th_L0_then = 6.1232339957367660e-17
+            ga_th_S0_then = -1
+            ga_th_H0_else = 0
+            ga_th_L0_else = 0
+            ga_th_S0_else = 1
+            ga_th_H0 = ga_th_H0_then if _c11 else ga_th_H0_else
+            ga_th_L0 = ga_th_L0_then if _c11 else ga_th_L0_else
+            ga_th_S0 = ga_th_S0_then if _c11 else ga_th_S0_else
+            _c12 = (x_g1 < 0)
+            ga_th_H_then = math.pi - ga_th_H0
+            ga_th_L_then = 1.2246467991473532e-16 - ga_th_L0
+            ga_th_S_then = -ga_th_S0
+            ga_th_H_else = ga_th_H0
+            ga_th_L_else = ga_th_L0
+            ga_th_S_else = ga_th_S0
+            ga_th_H = ga_th_H_then if _c12 else ga_th_H_else
+            ga_th_L = ga_th_L_then if _c12 else ga_th_L_else
+            ga_th_S = ga_th_S_then if _c12 else ga_th_S_else
+            ga_th_v = ga_t*ga_th_S + ga_th_L
+            ga_th = ga_th_H + ga_th_v
+            ga = ga_th*math.copysign(1.0, y_g1)
+            angles_b[0, j] = -ga
+            angles_b[1, j] = beta
+            angles_b[2, j] = al
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                angles[i, col] = angles_b[col, j]
+
+
+def quat_to_euler_XYZ_scalar(qw, qx, qy, qz):
+    """Euler angles of intrinsic 'XYZ' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    a = qw - qy
+    b = -qx + qz
+    c = qw + qy
+    d = -qx - qz
+    s_ab = a*a + b*b
+    s_cd = c*c + d*d
+    if (s_cd > s_ab):
+        lo_b = s_ab
+        hi_b = s_cd
+    else:
+        lo_b = s_cd
+        hi_b = s_ab
+    r_b = math.sqrt(lo_b/hi_b)
+    t_b = math.atan(r_b)
+    if (s_cd > s_ab):
+        half_b_H = (1/4)*math.pi
+        half_b_L = 3.0616169978683830e-17
+        half_b_S = -1
+    else:
+        half_b_H = -1/4*math.pi
+        half_b_L = -3.0616169978683830e-17
+        half_b_S = 1
+    half_b_v = half_b_L + half_b_S*t_b
+    half_b = half_b_H + half_b_v
+    beta = 2*half_b
+    if (s_cd > 0):
+        _1 = a*c
+        _2 = b*d
+        _3 = a*d
+        x_a = _1 + _2
+        y_a = -_3 + b*c
+        x_g = _1 - _2
+        y_g = _3 + b*c
+    else:
+        x_a = 1
+        y_a = 0
+        x_g = a*a - b*b
+        y_g = 2*a*b
+    if (s_ab > 0):
+        x_a1 = x_a
+        y_a1 = y_a
+        x_g1 = x_g
+        y_g1 = y_g
+    else:
+        x_a1 = 1
+        y_a1 = 0
+        x_g1 = c*c - d*d
+        y_g1 = 2*c*d
+    if (abs(y_a1) > abs(x_a1)):
+        al_lo = abs(x_a1)
+        al_hi = abs(y_a1)
+    else:
+        al_lo = abs(y_a1)
+        al_hi = abs(x_a1)
+    if (al_hi > 0):
+        al_r = al_lo/al_hi
+    else:
+        al_r = 0
+    al_t = math.atan(al_r)
+    if (abs(y_a1) > abs(x_a1)):
+        al_th_H0 = (1/2)*math.pi
+        al_th_L0 = 6.1232339957367660e-17
+        al_th_S0 = -1
+    else:
+        al_th_H0 = 0
+        al_th_L0 = 0
+        al_th_S0 = 1
+    if (x_a1 < 0):
+        al_th_H = math.pi - al_th_H0
+        al_th_L = 1.2246467991473532e-16 - al_th_L0
+        al_th_S = -al_th_S0
+    else:
+        al_th_H = al_th_H0
+        al_th_L = al_th_L0
+        al_th_S = al_th_S0
+    al_th_v = al_t*al_th_S + al_th_L
+    al_th = al_th_H + al_th_v
+    al = al_th*math.copysign(1.0, y_a1)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_lo = abs(x_g1)
+        ga_hi = abs(y_g1)
+    else:
+        ga_lo = abs(y_g1)
+        ga_hi = abs(x_g1)
+    if (ga_hi > 0):
+        ga_r = ga_lo/ga_hi
+    else:
+        ga_r = 0
+    ga_t = math.atan(ga_r)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_th_H0 = (1/2)*math.pi
+        ga_th_L0 = 6.1232339957367660e-17
+        ga_th_S0 = -1
+    else:
+        ga_th_H0 = 0
+        ga_th_L0 = 0
+        ga_th_S0 = 1
+    if (x_g1 < 0):
+        ga_th_H = math.pi - ga_th_H0
+        ga_th_L = 1.2246467991473532e-16 - ga_th_L0
+        ga_th_S = -ga_th_S0
+    else:
+        ga_th_H = ga_th_H0
+        ga_th_L = ga_th_L0
+        ga_th_S = ga_th_S0
+    ga_th_v = ga_t*ga_th_S + ga_th_L
+    ga_th = ga_th_H + ga_th_v
+    ga = ga_th*math.copysign(1.0, y_g1)
+    return (-ga, beta, al),
+
+
+
+@jit
+def matrix_to_euler_ZYZ(R, angles):
+    """Euler angles of intrinsic 'ZYZ' (its order), beta in [0, pi], the third angle = 0 at gimbal lock.
+
+    Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Derived in ``rotations.derivations.euler_seq.from_matrix_ZYZ_kernel``.
+    """
+    rows = R.shape[0]
+    R_b = np.empty((9, BLOCK))
+    angles_b = np.empty((3, BLOCK))
+    h_b = np.empty(BLOCK)
+    c_g_b = np.empty(BLOCK)
+    s_g_b = np.empty(BLOCK)
+    a_0_b = np.empty(BLOCK)
+    g_0_b = np.empty(BLOCK)
+    _f3_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(9):
+                R_b[col, j] = R[i, col]
+        for j in range(block):
+            r02 = R_b[2, j]
+            r12 = R_b[5, j]
+            h = math.sqrt(r02*r02 + r12*r12)
+            h_b[j] = h
+            _c1 = (h > 0)
+            h_t = h if _c1 else 1
+            c_g_then = r02/h_t
+            s_g_then = r12/h_t
+            c_g_else = 1
+            s_g_else = 0
+            c_g = c_g_then if _c1 else c_g_else
+            c_g_b[j] = c_g
+            s_g = s_g_then if _c1 else s_g_else
+            s_g_b[j] = s_g
+        for j in range(block):
+            r00 = R_b[0, j]
+            r01 = R_b[1, j]
+            r10 = R_b[3, j]
+            r11 = R_b[4, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            a_0 = math.atan2(c_g * r10 - r00 * s_g, c_g * r11 - r01 * s_g)
+            a_0_b[j] = a_0
+            g_0 = math.atan2(s_g, c_g)
+            g_0_b[j] = g_0
+            _f3 = math.atan2(h, r22)
+            _f3_b[j] = _f3
+        for j in range(block):
+            r22 = R_b[8, j]
+            h = h_b[j]
+            a_0 = a_0_b[j]
+            g_0 = g_0_b[j]
+            _f3 = _f3_b[j]
+            _c2 = (r22 > 0)
+            g_1_s_then = 1
+            g_1_s_else = -1
+            g_1_s = g_1_s_then if _c2 else g_1_s_else
+            _c3 = (h > 0)
+            a_1_then = a_0
+            g_1_then = g_0
+            a_1_else = 0
+            g_1_else = a_0*g_1_s
+            a_1 = a_1_then if _c3 else a_1_else
+            g_1 = g_1_then if _c3 else g_1_else
+            angles_b[0, j] = g_1
+            angles_b[1, j] = _f3
+            angles_b[2, j] = a_1
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                angles[i, col] = angles_b[col, j]
+
+
+def matrix_to_euler_ZYZ_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
+    """Euler angles of intrinsic 'ZYZ' (its order), beta in [0, pi], the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    h = math.sqrt(r02*r02 + r12*r12)
+    if (h > 0):
+        c_g = r02/h
+        s_g = r12/h
+    else:
+        c_g = 1
+        s_g = 0
+    a_0 = math.atan2(c_g*r10 - r00*s_g, c_g*r11 - r01*s_g)
+    g_0 = math.atan2(s_g, c_g)
+    if (r22 > 0):
+        g_1_s = 1
+    else:
+        g_1_s = -1
+    if (h > 0):
+        a_1 = a_0
+        g_1 = g_0
+    else:
+        a_1 = 0
+        g_1 = a_0*g_1_s
+    return (g_1, math.atan2(h, r22), a_1),
+
+
+
+@jit
+def quat_to_euler_ZYZ(q, angles):
+    """Euler angles of intrinsic 'ZYZ' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Derived in ``rotations.derivations.euler_seq.from_quat_ZYZ_kernel``.
+    """
+    rows = q.shape[0]
+    q_b = np.empty((4, BLOCK))
+    angles_b = np.empty((3, BLOCK))
+    s_ab_b = np.empty(BLOCK)
+    s_cd_b = np.empty(BLOCK)
+    r_b_b = np.empty(BLOCK)
+    t_b_b = np.empty(BLOCK)
+    x_a1_b = np.empty(BLOCK)
+    y_a1_b = np.empty(BLOCK)
+    x_g1_b = np.empty(BLOCK)
+    y_g1_b = np.empty(BLOCK)
+    al_r_b = np.empty(BLOCK)
+    al_t_b = np.empty(BLOCK)
+    ga_r_b = np.empty(BLOCK)
+    ga_t_b = np.empty(BLOCK)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(4):
+                q_b[col, j] = q[i, col]
+        for j in range(block):
+            qw = q_b[0, j]
+            qx = q_b[1, j]
+            qy = q_b[2, j]
+            qz = q_b[3, j]
+            a = qw
+            b = qz
+            c = qy
+            d = -qx
+            s_ab = a*a + b*b
+            s_ab_b[j] = s_ab
+            s_cd = c*c + d*d
+            s_cd_b[j] = s_cd
+            _c1 = (s_cd > s_ab)
+            lo_b_then = s_ab
+            hi_b_then = s_cd
+            lo_b_else = s_cd
+            hi_b_else = s_ab
+            lo_b = lo_b_then if _c1 else lo_b_else
+            hi_b = hi_b_then if _c1 else hi_b_else
+            r_b = math.sqrt(lo_b/hi_b)
+            r_b_b[j] = r_b
+            _c3 = (s_cd > 0)
+            _1 = a*c
+            _2 = b*d
+            _3 = a*d
+            x_a_then = _1 + _2
+            y_a_then = -_3 + b*c
+            x_g_then = _1 - _2
+            y_g_then = _3 + b*c
+            x_a_else = 1
+            y_a_else = 0
+            x_g_else = a*a - b*b
+            y_g_else = 2*a*b
+            x_a = x_a_then if _c3 else x_a_else
+            y_a = y_a_then if _c3 else y_a_else
+            x_g = x_g_then if _c3 else x_g_else
+            y_g = y_g_then if _c3 else y_g_else
+            _c4 = (s_ab > 0)
+            x_a1_then = x_a
+            y_a1_then = y_a
+            x_g1_then = x_g
+            y_g1_then = y_g
+            x_a1_else = 1
+            y_a1_else = 0
+            x_g1_else = c*c - d*d
+            y_g1_else = 2*c*d
+            x_a1 = x_a1_then if _c4 else x_a1_else
+            x_a1_b[j] = x_a1
+            y_a1 = y_a1_then if _c4 else y_a1_else
+            y_a1_b[j] = y_a1
+            x_g1 = x_g1_then if _c4 else x_g1_else
+            x_g1_b[j] = x_g1
+            y_g1 = y_g1_then if _c4 else y_g1_else
+            y_g1_b[j] = y_g1
+            _c5 = (abs(y_a1) > abs(x_a1))
+            al_lo_then = abs(x_a1)
+            al_hi_then = abs(y_a1)
+            al_lo_else = abs(y_a1)
+            al_hi_else = abs(x_a1)
+            al_lo = al_lo_then if _c5 else al_lo_else
+            al_hi = al_hi_then if _c5 else al_hi_else
+            _c6 = (al_hi > 0)
+            al_hi_t = al_hi if _c6 else 1
+            al_r_then = al_lo/al_hi_t
+            al_r_else = 0
+            al_r = al_r_then if _c6 else al_r_else
+            al_r_b[j] = al_r
+            _c9 = (abs(y_g1) > abs(x_g1))
+            ga_lo_then = abs(x_g1)
+            ga_hi_then = abs(y_g1)
+            ga_lo_else = abs(y_g1)
+            ga_hi_else = abs(x_g1)
+            ga_lo = ga_lo_then if _c9 else ga_lo_else
+            ga_hi = ga_hi_then if _c9 else ga_hi_else
+            _c10 = (ga_hi > 0)
+            ga_hi_t = ga_hi if _c10 else 1
+            ga_r_then = ga_lo/ga_hi_t
+            ga_r_else = 0
+            ga_r = ga_r_then if _c10 else ga_r_else
+            ga_r_b[j] = ga_r
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            t_b = math.atan(r_b)
+            t_b_b[j] = t_b
+            al_t = math.atan(al_r)
+            al_t_b[j] = al_t
+            ga_t = math.atan(ga_r)
+            ga_t_b[j] = ga_t
+        for j in range(block):
+            s_ab = s_ab_b[j]
+            s_cd = s_cd_b[j]
+            t_b = t_b_b[j]
+            x_a1 = x_a1_b[j]
+            y_a1 = y_a1_b[j]
+            x_g1 = x_g1_b[j]
+            y_g1 = y_g1_b[j]
+            al_t = al_t_b[j]
+            ga_t = ga_t_b[j]
+            _c2 = (s_cd > s_ab)
+            half_b_H_then = (1/2)*math.pi
+            half_b_L_then = 6.1232339957367660e-17
+            half_b_S_then = -1
+            half_b_H_else = 0
+            half_b_L_else = 0
+            half_b_S_else = 1
+            half_b_H = half_b_H_then if _c2 else half_b_H_else
+            half_b_L = half_b_L_then if _c2 else half_b_L_else
+            half_b_S = half_b_S_then if _c2 else half_b_S_else
+            half_b_v = half_b_L + half_b_S*t_b
+            half_b = half_b_H + half_b_v
+            beta = 2*half_b
+            _c7 = (abs(y_a1) > abs(x_a1))
+            al_th_H0_then = (1/2)*math.pi
+            al_th_L0_then = 6.1232339957367660e-17
+            al_th_S0_then = -1
+            al_th_H0_else = 0
+            al_th_L0_else = 0
+            al_th_S0_else = 1
+            al_th_H0 = al_th_H0_then if _c7 else al_th_H0_else
+            al_th_L0 = al_th_L0_then if _c7 else al_th_L0_else
+            al_th_S0 = al_th_S0_then if _c7 else al_th_S0_else
+            _c8 = (x_a1 < 0)
+            al_th_H_then = math.pi - al_th_H0
+            al_th_L_then = 1.2246467991473532e-16 - al_th_L0
+            al_th_S_then = -al_th_S0
+            al_th_H_else = al_th_H0
+            al_th_L_else = al_th_L0
+            al_th_S_else = al_th_S0
+            al_th_H = al_th_H_then if _c8 else al_th_H_else
+            al_th_L = al_th_L_then if _c8 else al_th_L_else
+            al_th_S = al_th_S_then if _c8 else al_th_S_else
+            al_th_v = al_t*al_th_S + al_th_L
+            al_th = al_th_H + al_th_v
+            al = al_th*math.copysign(1.0, y_a1)
+            _c11 = (abs(y_g1) > abs(x_g1))
+            ga_th_H0_then = (1/2)*math.pi
+            ga_th_L0_then = 6.1232339957367660e-17
+            ga_th_S0_then = -1
+            ga_th_H0_else = 0
+            ga_th_L0_else = 0
+            ga_th_S0_else = 1
+            ga_th_H0 = ga_th_H0_then if _c11 else ga_th_H0_else
+            ga_th_L0 = ga_th_L0_then if _c11 else ga_th_L0_else
+            ga_th_S0 = ga_th_S0_then if _c11 else ga_th_S0_else
+            _c12 = (x_g1 < 0)
+            ga_th_H_then = math.pi - ga_th_H0
+            ga_th_L_then = 1.2246467991473532e-16 - ga_th_L0
+            ga_th_S_then = -ga_th_S0
+            ga_th_H_else = ga_th_H0
+            ga_th_L_else = ga_th_L0
+            ga_th_S_else = ga_th_S0
+            ga_th_H = ga_th_H_then if _c12 else ga_th_H_else
+            ga_th_L = ga_th_L_then if _c12 else ga_th_L_else
+            ga_th_S = ga_th_S_then if _c12 else ga_th_S_else
+            ga_th_v = ga_t*ga_th_S + ga_th_L
+            ga_th = ga_th_H + ga_th_v
+            ga = ga_th*math.copysign(1.0, y_g1)
+            angles_b[0, j] = ga
+            angles_b[1, j] = beta
+            angles_b[2, j] = al
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                angles[i, col] = angles_b[col, j]
+
+
+def quat_to_euler_ZYZ_scalar(qw, qx, qy, qz):
+    """Euler angles of intrinsic 'ZYZ' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock. Single-input path (floats in, one tuple of floats per output)."""
+    a = qw
+    b = qz
+    c = qy
+    d = -qx
+    s_ab = a*a + b*b
+    s_cd = c*c + d*d
+    if (s_cd > s_ab):
+        lo_b = s_ab
+        hi_b = s_cd
+    else:
+        lo_b = s_cd
+        hi_b = s_ab
+    r_b = math.sqrt(lo_b/hi_b)
+    t_b = math.atan(r_b)
+    if (s_cd > s_ab):
+        half_b_H = (1/2)*math.pi
+        half_b_L = 6.1232339957367660e-17
+        half_b_S = -1
+    else:
+        half_b_H = 0
+        half_b_L = 0
+        half_b_S = 1
+    half_b_v = half_b_L + half_b_S*t_b
+    half_b = half_b_H + half_b_v
+    beta = 2*half_b
+    if (s_cd > 0):
+        _1 = a*c
+        _2 = b*d
+        _3 = a*d
+        x_a = _1 + _2
+        y_a = -_3 + b*c
+        x_g = _1 - _2
+        y_g = _3 + b*c
+    else:
+        x_a = 1
+        y_a = 0
+        x_g = a*a - b*b
+        y_g = 2*a*b
+    if (s_ab > 0):
+        x_a1 = x_a
+        y_a1 = y_a
+        x_g1 = x_g
+        y_g1 = y_g
+    else:
+        x_a1 = 1
+        y_a1 = 0
+        x_g1 = c*c - d*d
+        y_g1 = 2*c*d
+    if (abs(y_a1) > abs(x_a1)):
+        al_lo = abs(x_a1)
+        al_hi = abs(y_a1)
+    else:
+        al_lo = abs(y_a1)
+        al_hi = abs(x_a1)
+    if (al_hi > 0):
+        al_r = al_lo/al_hi
+    else:
+        al_r = 0
+    al_t = math.atan(al_r)
+    if (abs(y_a1) > abs(x_a1)):
+        al_th_H0 = (1/2)*math.pi
+        al_th_L0 = 6.1232339957367660e-17
+        al_th_S0 = -1
+    else:
+        al_th_H0 = 0
+        al_th_L0 = 0
+        al_th_S0 = 1
+    if (x_a1 < 0):
+        al_th_H = math.pi - al_th_H0
+        al_th_L = 1.2246467991473532e-16 - al_th_L0
+        al_th_S = -al_th_S0
+    else:
+        al_th_H = al_th_H0
+        al_th_L = al_th_L0
+        al_th_S = al_th_S0
+    al_th_v = al_t*al_th_S + al_th_L
+    al_th = al_th_H + al_th_v
+    al = al_th*math.copysign(1.0, y_a1)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_lo = abs(x_g1)
+        ga_hi = abs(y_g1)
+    else:
+        ga_lo = abs(y_g1)
+        ga_hi = abs(x_g1)
+    if (ga_hi > 0):
+        ga_r = ga_lo/ga_hi
+    else:
+        ga_r = 0
+    ga_t = math.atan(ga_r)
+    if (abs(y_g1) > abs(x_g1)):
+        ga_th_H0 = (1/2)*math.pi
+        ga_th_L0 = 6.1232339957367660e-17
+        ga_th_S0 = -1
+    else:
+        ga_th_H0 = 0
+        ga_th_L0 = 0
+        ga_th_S0 = 1
+    if (x_g1 < 0):
+        ga_th_H = math.pi - ga_th_H0
+        ga_th_L = 1.2246467991473532e-16 - ga_th_L0
+        ga_th_S = -ga_th_S0
+    else:
+        ga_th_H = ga_th_H0
+        ga_th_L = ga_th_L0
+        ga_th_S = ga_th_S0
+    ga_th_v = ga_t*ga_th_S + ga_th_L
+    ga_th = ga_th_H + ga_th_v
+    ga = ga_th*math.copysign(1.0, y_g1)
+    return (ga, beta, al),
 
 
 #: Each kernel's inputs (name, trailing shape, rules) and outputs, from its Kernel spec; read by rotations._api.
@@ -4987,4 +11983,28 @@ SIGNATURES = {
     'matrix_to_euler_zyz': Signature(inputs=(Arg(name='R', shape=(3, 3), rules=(Finite(), IsRotation())),), outputs=(('angles', (3,)),)),
     'euler_to_quat_zyz': Signature(inputs=(Arg(name='angles', shape=(3,), rules=(Finite(1e+150),)),), outputs=(('q', (4,)),)),
     'quat_to_euler_zyz': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Rescaled(), Finite(), NonZero())),), outputs=(('angles', (3,)),)),
+    'matrix_to_euler_XYX': Signature(inputs=(Arg(name='R', shape=(3, 3), rules=(Finite(), IsRotation())),), outputs=(('angles', (3,)),)),
+    'quat_to_euler_XYX': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Rescaled(), Finite(), NonZero())),), outputs=(('angles', (3,)),)),
+    'matrix_to_euler_ZYX': Signature(inputs=(Arg(name='R', shape=(3, 3), rules=(Finite(), IsRotation())),), outputs=(('angles', (3,)),)),
+    'quat_to_euler_ZYX': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Rescaled(), Finite(), NonZero())),), outputs=(('angles', (3,)),)),
+    'matrix_to_euler_XZX': Signature(inputs=(Arg(name='R', shape=(3, 3), rules=(Finite(), IsRotation())),), outputs=(('angles', (3,)),)),
+    'quat_to_euler_XZX': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Rescaled(), Finite(), NonZero())),), outputs=(('angles', (3,)),)),
+    'matrix_to_euler_YZX': Signature(inputs=(Arg(name='R', shape=(3, 3), rules=(Finite(), IsRotation())),), outputs=(('angles', (3,)),)),
+    'quat_to_euler_YZX': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Rescaled(), Finite(), NonZero())),), outputs=(('angles', (3,)),)),
+    'matrix_to_euler_YXY': Signature(inputs=(Arg(name='R', shape=(3, 3), rules=(Finite(), IsRotation())),), outputs=(('angles', (3,)),)),
+    'quat_to_euler_YXY': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Rescaled(), Finite(), NonZero())),), outputs=(('angles', (3,)),)),
+    'matrix_to_euler_ZXY': Signature(inputs=(Arg(name='R', shape=(3, 3), rules=(Finite(), IsRotation())),), outputs=(('angles', (3,)),)),
+    'quat_to_euler_ZXY': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Rescaled(), Finite(), NonZero())),), outputs=(('angles', (3,)),)),
+    'matrix_to_euler_XZY': Signature(inputs=(Arg(name='R', shape=(3, 3), rules=(Finite(), IsRotation())),), outputs=(('angles', (3,)),)),
+    'quat_to_euler_XZY': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Rescaled(), Finite(), NonZero())),), outputs=(('angles', (3,)),)),
+    'matrix_to_euler_YZY': Signature(inputs=(Arg(name='R', shape=(3, 3), rules=(Finite(), IsRotation())),), outputs=(('angles', (3,)),)),
+    'quat_to_euler_YZY': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Rescaled(), Finite(), NonZero())),), outputs=(('angles', (3,)),)),
+    'matrix_to_euler_YXZ': Signature(inputs=(Arg(name='R', shape=(3, 3), rules=(Finite(), IsRotation())),), outputs=(('angles', (3,)),)),
+    'quat_to_euler_YXZ': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Rescaled(), Finite(), NonZero())),), outputs=(('angles', (3,)),)),
+    'matrix_to_euler_ZXZ': Signature(inputs=(Arg(name='R', shape=(3, 3), rules=(Finite(), IsRotation())),), outputs=(('angles', (3,)),)),
+    'quat_to_euler_ZXZ': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Rescaled(), Finite(), NonZero())),), outputs=(('angles', (3,)),)),
+    'matrix_to_euler_XYZ': Signature(inputs=(Arg(name='R', shape=(3, 3), rules=(Finite(), IsRotation())),), outputs=(('angles', (3,)),)),
+    'quat_to_euler_XYZ': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Rescaled(), Finite(), NonZero())),), outputs=(('angles', (3,)),)),
+    'matrix_to_euler_ZYZ': Signature(inputs=(Arg(name='R', shape=(3, 3), rules=(Finite(), IsRotation())),), outputs=(('angles', (3,)),)),
+    'quat_to_euler_ZYZ': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Rescaled(), Finite(), NonZero())),), outputs=(('angles', (3,)),)),
 }
