@@ -22,8 +22,13 @@ over two floors (a compiled loop that reads every input and writes a new output,
 a pre-allocated array), and, where the batch is split, ours on every thread; its targets are
 reported on their own lines, outside OVERALL.
 
+Every Euler row (issue 14: all 24 sequences both ways, matrix and quaternion) has the floor 0.5 at
+N = 1 and N >= 10^6; ``--euler default`` (the default) runs the default sequence 'xyz', one
+Tait–Bryan intrinsic ('ZYX') and one proper Euler sequence ('zxz'), ``--euler all`` all 24.
+
 Options: ``--quick`` (N up to 10^5, fewer repeats; memory at the largest N), ``--json PATH``
-(save the results, read by ``book/12_speed.ipynb``).  The exit status is always 0.
+(save the results, read by ``book/12_speed.ipynb``), ``--euler default|all``, ``--only NAME...``.
+The exit status is always 0.
 """
 from __future__ import annotations
 
@@ -122,10 +127,22 @@ for _seq in EULER_SEQS:
     ):
         if _seq == "xyz" and _base in CASES:  # the default rows above
             continue
-        EULER_ROWS[f"{_base}[{_seq}]"] = (_base if _ext == "xyz" and _base in CASES else f"{_base}_{_ext}", _seq)
+        # intrinsic extraction has kernels of its own (its angle order and gimbal-lock choice)
+        _kernel = f"{_base}_{_seq}" if _seq.isupper() and _base.endswith("_to_euler") else _base if _ext == "xyz" and _base in CASES else f"{_base}_{_ext}"
+        EULER_ROWS[f"{_base}[{_seq}]"] = (_kernel, _seq)
         CASES[f"{_base}[{_seq}]"] = (_ours, _theirs, _kind)
-#: Issue 14's floor for the per-sequence rows at every N >= 10^6 (and N = 1): ours <= 0.5x scipy.
+#: Issue 14's floor for every Euler row (the default 'xyz' rows too) at N >= 10^6 and N = 1: ours <= 0.5x scipy.
 EULER_FLOOR = 0.5
+EULER_TARGET_ROWS = frozenset(EULER_ROWS) | {"euler_to_matrix", "matrix_to_euler"}
+#: ``--euler default``: the default sequence ('xyz', whose rows are always run), one Tait–Bryan
+#: intrinsic (aerospace yaw-pitch-roll) and one proper Euler sequence; ``--euler all``: all 24.
+EULER_DEFAULT = ("xyz", "ZYX", "zxz")
+
+
+def euler_skipped(which: str) -> set[str]:
+    """The per-sequence Euler rows that ``--euler which`` (``"all"`` or ``"default"``) leaves out."""
+    keep = EULER_SEQS if which == "all" else EULER_DEFAULT
+    return {name for name, (_kernel, seq) in EULER_ROWS.items() if seq not in keep}
 
 #: The calculus kernels (issue 15) have no scipy counterpart: each is timed against our own
 #: ``exp_map`` on the same rotation vectors (the "scipy" column of these rows), floor 1.5x at every N.
@@ -438,7 +455,7 @@ def run(sizes=FULL_SIZES, quick: bool = False, names=None, memory: bool = True, 
             diff = check_agreement(name, ours, theirs, args)
             t_ours, t_sp = time_pair(ours, theirs, args, n, quick)
             floor, strict = floor_for(n)
-            if name in EULER_ROWS and (n == 1 or n >= 1_000_000):
+            if name in EULER_TARGET_ROWS and (n == 1 or n >= 1_000_000):
                 floor, strict = EULER_FLOOR, False
             if name in JACOBIAN_ROWS:
                 floor, strict = JACOBIAN_FLOOR, False
@@ -541,6 +558,7 @@ def main(argv=None) -> int:
     p.add_argument("--json", type=Path, help="save the results as JSON to this path")
     p.add_argument("--only", nargs="*", help="run only these conversions")
     p.add_argument("--sizes", type=int, nargs="*", help="override the batch sizes")
+    p.add_argument("--euler", choices=("default", "all"), default="default", help="Euler rows: 'xyz', 'ZYX' and 'zxz' (default), or all 24")
     args = p.parse_args(argv)
     sizes = tuple(args.sizes) if args.sizes else QUICK_SIZES if args.quick else FULL_SIZES
     print(f"rotations vs scipy {scipy.__version__} Rotation (numpy {np.__version__}, Python {platform.python_version()})")
@@ -550,7 +568,7 @@ def main(argv=None) -> int:
     print("-" * len(HEADER))
     before = rot.set_num_threads(1)
     try:
-        results = run(sizes, quick=args.quick, names=args.only)
+        results = run(sizes, quick=args.quick, names=args.only or [n for n in CASES if n not in euler_skipped(args.euler)])
         print("-" * len(HEADER))
         print("object API (rotations.Rotation vs scipy's Rotation; the same floors)")
         print("-" * len(HEADER))

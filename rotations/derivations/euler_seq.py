@@ -339,20 +339,16 @@ def to_quat(seq: str) -> Kernel:
 PI_LO = sp.Float("1.2246467991473532e-16", 17)
 
 
-def _offset(t: sp.Symbol, offsets: list[tuple[sp.Basic, tuple, tuple]], out: sp.Symbol) -> list:
-    """``out = (L + S t) + H``: ``(H, L, S)`` chosen by the Branches ``offsets`` (``(cond, then,
-    else)``, each applied to the previous choice), ``H + L`` a double pair; two Lets, in this order
-    of additions."""
+def _offset(t: sp.Symbol, pick: tuple, out: sp.Symbol, change: tuple | None = None) -> list:
+    """``out = (L + S t) + H``, ``H + L`` a double pair: ``(H, L, S)`` is ``pick = (cond, then, else)``
+    (constants), replaced by ``change = (cond, f)``'s ``f(H, L, S)`` where its ``cond`` holds; two
+    Lets, so that the additions happen in this order."""
     n = out.name
     hls = sp.symbols(f"{n}_H {n}_L {n}_S", real=True)
-    steps: list = []
-    for m, (cond, then, otherwise) in enumerate(offsets):
-        prev = sp.symbols(f"{n}_H{m} {n}_L{m} {n}_S{m}", real=True)
-        targets = hls if m == len(offsets) - 1 else prev
-        if m:
-            then, otherwise = (then(*last) if callable(then) else then), (otherwise(*last) if callable(otherwise) else otherwise)
-        steps.append(Branch(targets, cond, then, otherwise))
-        last = targets
+    first = sp.symbols(f"{n}_H0 {n}_L0 {n}_S0", real=True) if change else hls
+    steps = [Branch(first, pick[0], pick[1], pick[2])]
+    if change:
+        steps.append(Branch(hls, change[0], change[1](*first), first))
     H, L, S = hls
     v = sp.Symbol(f"{n}_v", real=True)
     return [*steps, Let(v, L + S * t), Let(out, v + H)]
@@ -372,7 +368,7 @@ def atan2_steps(y: sp.Symbol, x: sp.Symbol, out: sp.Symbol) -> list:
         Branch((lo, hi), steep, (sp.Abs(x), sp.Abs(y)), (sp.Abs(y), sp.Abs(x))),
         Branch((r,), sp.Gt(hi, 0), (lo / hi,), (sp.Integer(0),), guard_then=((hi, sp.Integer(1)),)),
         Let(t, sp.atan(r)),
-        *_offset(t, [(steep, (sp.pi / 2, PI_LO / 2, sp.Integer(-1)), (sp.Integer(0), sp.Integer(0), sp.Integer(1))), (sp.Lt(x, 0), reflect, lambda *hls: hls)], th),
+        *_offset(t, (steep, (sp.pi / 2, PI_LO / 2, sp.Integer(-1)), (sp.Integer(0), sp.Integer(0), sp.Integer(1))), th, (sp.Lt(x, 0), reflect)),
         Let(out, CopySign1(y) * th),
     ]
 
@@ -412,7 +408,7 @@ def from_quat(seq: str, intrinsic: bool = False) -> Kernel:
         # hi > 0: q != 0 is checked, and sab + scd is |q|^2 (proper) or 2 |q|^2
         Let(rb, sp.sqrt(lo / hi)),
         Let(tb, sp.atan(rb)),
-        *_offset(tb, [(sp.Gt(scd, sab), far, near)], hb),
+        *_offset(tb, (sp.Gt(scd, sab), far, near), hb),
         Let(bq, 2 * hb),
         Branch((xa, ya, xg, yg), sp.Gt(scd, 0), (a * c + b * d, b * c - a * d, a * c - b * d, b * c + a * d), locked(a, b, 1)),
         Branch((xa1, ya1, xg1, yg1), sp.Gt(sab, 0), (xa, ya, xg, yg), locked(c, -d, -1)),
