@@ -324,6 +324,24 @@ def test_scipy_zeroes_the_third_angle_inside_its_threshold_where_ours_recompose(
     assert ours[0, 2] != 0.0 and np.abs(rot.euler_to_matrix(ours, "ZYX") - R).max() <= LIMIT * EPS
 
 
+@pytest.mark.parametrize("seq", CONVENTIONS)
+def test_batch_and_single_paths_agree_bit_for_bit(seq, rng):
+    """Over more than one block (512 rows) and its remainder, with exact locks, identities and signed
+    zeros among random rows: the compiled batch path rounds exactly as the single-input path."""
+    A = np.column_stack([rng.uniform(-3.1, 3.1, 600), rng.uniform(-1.5, 3.1, 600), rng.uniform(-3.1, 3.1, 600)])
+    A[:8, 1] = middle_locks(seq) * 4
+    R = rot.euler_to_matrix(A, seq)
+    R[8:16] = np.stack([R for _, R in _locked_matrices(seq)])[:8]
+    R[16] = np.eye(3)
+    q = rot.matrix_to_quat(R)
+    q[17] = [1.0, -0.0, 0.0, -0.0]
+    q[18] = [0.0, 0.0, -1.0, 0.0]
+    for fn, x in ((rot.euler_to_matrix, A), (rot.euler_to_quat, A), (rot.matrix_to_euler, R), (rot.quat_to_euler, q)):
+        batch = fn(x, seq)
+        single = np.stack([fn(row, seq) for row in x])
+        assert np.array_equal(batch, single), (fn.__name__, seq)
+
+
 def test_pi_lo_is_the_rounding_of_pi():
     with mpmath.workdps(50):
         assert float(euler_seq.PI_LO) == float(mpmath.pi - mpmath.mpf(math.pi))

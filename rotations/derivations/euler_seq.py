@@ -21,15 +21,19 @@ Extraction (:func:`extraction`) rests on two facts proved here for every sequenc
   ``gamma`` is ill-determined, ``alpha`` absorbs its error and the angles still recompose ``R``.
 
 At gimbal lock (``h == 0``: ``beta = +-pi/2`` Tait–Bryan, ``beta in {0, pi}`` proper) only
-``alpha +- gamma`` is determined; the kernels choose ``gamma = 0`` (the angle of the last
-extrinsic rotation, as scipy does for extrinsic sequences).
+``alpha +- gamma`` is determined (:func:`lock_sign` proves which sign, per lock).  As scipy's
+``as_euler`` does for all 24 conventions, the *third* angle is set to 0: ``gamma`` for an extrinsic
+sequence, and for an intrinsic one (which has extraction kernels of its own, angles in its order)
+``alpha`` of the reversed extrinsic sequence.
 
-The quaternion route (:func:`quat_extraction`) is the direct method of Bernardes & Viollet
+The quaternion route (:func:`from_quat`) is the direct method of Bernardes & Viollet
 (PLOS ONE, 2022), the one scipy uses: for a proper sequence ``q = (w, q_i, q_j, p q_m)`` is
 ``(cos(b/2) cos(t+), cos(b/2) sin(t+), sin(b/2) cos(t-), -sin(b/2) sin(t-))`` with
 ``t+- = (alpha +- gamma)/2``; a Tait–Bryan sequence is the proper sequence ``(i, j, i)`` after a
-45-degree change of basis, with ``beta`` shifted by ``pi/2``.  Here ``beta = 2 atan2(|(c, d)|,
-|(a, b)|)`` (not ``acos``), and the gimbal branch is taken only at exact lock.
+45-degree change of basis, with ``beta`` shifted by ``pi/2``.  ``alpha`` and ``gamma`` are read as
+arguments of complex products (one atan2 each), every atan2 is computed from one atan
+(:func:`atan2_steps`), ``beta = 2 atan2(|(c, d)|, |(a, b)|)`` from one atan of the squared moduli'
+ratio (never ``acos``), and the gimbal branch is taken only at exact lock.
 """
 from __future__ import annotations
 

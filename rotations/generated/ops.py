@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/ops.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 1cd7a1107bb056c78c32c54c5167f03c6aa16429451f1177cf974c65043ca9e6
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 8c12251cc070527ed87a249886b0b867a656838694afcd3b10e94f5fd30346a8
 """Generated kernels: quat_compose, quat_inverse, quat_apply, quat_apply_inverse, quat_slerp, quat_magnitude, quat_normalize, quat_mean_matrix, attitude_profile, davenport_matrix, align_residual, polar_rotation, uniform_quat, shortest_arc."""
 import math
 

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/quaternion.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 1cd7a1107bb056c78c32c54c5167f03c6aa16429451f1177cf974c65043ca9e6
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 8c12251cc070527ed87a249886b0b867a656838694afcd3b10e94f5fd30346a8
 """Generated kernels: quat_multiply, quat_to_matrix, matrix_to_quat, rotvec_to_quat, quat_to_rotvec."""
 import math
 
