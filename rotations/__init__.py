@@ -374,6 +374,12 @@ def matrix_to_euler(R: ArrayLike, seq: str = "xyz", degrees: bool = False, *, at
     array([0.1, 0.2, 0.3])
     >>> np.round(matrix_to_euler(euler_to_matrix([10.0, 20.0, 30.0], "zxz", degrees=True), "zxz", degrees=True), 9)
     array([10., 20., 30.])
+
+    At exact lock (pitch 90 degrees, roll 0.7) only yaw - roll is determined: roll is set to 0, yaw carries it:
+
+    >>> R = np.round(euler_to_matrix([0.0, np.pi / 2, 0.0], "ZYX")) @ rot_x(0.7)
+    >>> np.round(matrix_to_euler(R, "ZYX"), 12) + 0.0
+    array([-0.7       ,  1.57079633,  0.        ])
     """
     if type(seq) is str and seq == "xyz" and not degrees:
         return cast(FloatArray, _K["matrix_to_euler"](R, atol=atol))
