@@ -96,7 +96,7 @@ grade: $(STAMP)
 	$(PY) scripts/grade.py "$(SUBMISSIONS)" "$(ASSIGNMENT)" $(GRADE_ARGS)
 
 bench: $(STAMP)
-	$(PY) benchmarks/bench.py
+	$(PY) benchmarks/bench.py $(BENCH_ARGS)
 
 # Adversarial accuracy search (issue 10): N inputs per function, both paths, scipy beside ours;
 # every confirmed worst input is merged into the regression file tests/data/worst_cases.json.

@@ -459,18 +459,7 @@ def run(sizes=FULL_SIZES, quick: bool = False, names=None, memory: bool = True, 
                 floor, strict = EULER_FLOOR, False
             if name in JACOBIAN_ROWS:
                 floor, strict = JACOBIAN_FLOOR, False
-            ratio = t_ours / t_sp
-            row = {
-                "name": name,
-                "n": n,
-                "ours_s": t_ours,
-                "scipy_s": t_sp,
-                "ratio": ratio,
-                "floor": floor,
-                "strict": strict,
-                "ok": bool(ratio < floor if strict else ratio <= floor),
-                "max_abs_diff": diff,
-            }
+            row = timing_row(name, n, t_ours, t_sp, diff, floor_strict=(floor, strict))
             if memory and n == mem_n and n > 1:
                 io = _nbytes(args) + _nbytes(ours(*args))
                 row["io_bytes"] = io
@@ -484,7 +473,8 @@ def run(sizes=FULL_SIZES, quick: bool = False, names=None, memory: bool = True, 
             rows.append(row)
             if log:
                 log(format_row(row))
-                log(format_others(row))
+                if others:
+                    log(format_others(row))
     return {
         "sizes": list(sizes),
         "quick": quick,
