@@ -901,6 +901,8 @@ class Family:
     exact_inputs: object = None
     #: the domain, in words (docs and chapter 9)
     domain: str = ""
+    #: ``project(params) -> params``: brings the refinement's perturbed rows back into the domain
+    project: object = None
 
 
 def _rotvec_family_build(params):
@@ -1103,8 +1105,12 @@ def _quiet(f):
 
 
 def families() -> list[Family]:
-    """One :class:`Family` per public function (``vee`` and ``is_rotation`` are not conversions)."""
+    """One :class:`Family` per public function (``vee`` and ``is_rotation`` are not conversions) and
+    per Rotation operation that runs a kernel of its own (:func:`rotation_families`)."""
+    from . import accuracy_calculus
+
     R = _scipy
+    es = euler_seq_families()
     out = [
         Family(
             "hat", rot.hat, lambda rng, n: {"w": sample_rotvecs(rng, n)}, _rotvec_family_build,
@@ -1127,20 +1133,7 @@ def families() -> list[Family]:
         _elementary_family("rot_x", rot.rot_x, _ld_rx, mp_rx, "x"),
         _elementary_family("rot_y", rot.rot_y, _ld_ry, mp_ry, "y"),
         _elementary_family("rot_z", rot.rot_z, _ld_rz, mp_rz, "z"),
-        Family(
-            "euler_to_matrix", rot.euler_to_matrix, lambda rng, n: {"angles": sample_euler(rng, n)},
-            lambda p: ((p["angles"],), {"angles": p["angles"]}),
-            {"matrix": (lambda ctx, o: _abs_err(o[0], _ld_euler(ctx["angles"])), lambda a, p, o: err_eps(o[0], mp_euler(_mpv(p["angles"]))))},
-            scipy=lambda args: (R().from_euler("xyz", args[0]).as_matrix(),),
-            domain="alpha, gamma uniform, near 0, near +-pi; beta uniform, toward +-pi/2 from both sides, the float64 +-pi/2",
-        ),
-        Family(
-            "matrix_to_euler", rot.matrix_to_euler, lambda rng, n: {"angles": sample_euler(rng, n)}, _euler_from_ang,
-            {"recomposition": (_recomp_ld, _recomp_mp), "angles (|beta| < pi/2)": (_euler_angles_ld, _euler_angles_mp)},
-            scipy=_quiet(lambda args: (R().from_matrix(args[0]).as_euler("xyz"),)),
-            exact_inputs=lambda p: (_round(mp_euler(_mpv(p["angles"]))),),
-            domain="R = round(Rz Ry Rx) of the euler_to_matrix angles",
-        ),
+        *es[:2],
         Family(
             "axis_angle_to_matrix", rot.axis_angle_to_matrix,
             lambda rng, n: {"axis": sample_axes(rng, n) * sample_magnitudes(rng, n, -320, 300)[:, None], "angle": sample_scalar_angles(rng, n)},
@@ -1189,7 +1182,602 @@ def families() -> list[Family]:
             domain="as for quat_to_matrix; reference: the exact rotation vector of the float64 q",
         ),
     ]
+    return out + es[2:] + accuracy_calculus.families() + rotation_families()
+
+
+# -- Euler sequences (all 24), Rotation-object operations, the calculus kernels ------------------
+#: The 24 sequences of :func:`rotations.euler_to_matrix` and friends; the search's parameter
+#: ``seq`` is an index into this tuple (a float, so that the refinement can perturb it harmlessly:
+#: it is rounded back).  Index 0 is the default ``'xyz'``.
+EULER_SEQS = ("xyz",) + tuple(
+    s for e in ("lower", "upper") for s in (
+        getattr(a + b + c, e)() for a in "xyz" for b in "xyz" for c in "xyz" if a != b and b != c
+    ) if s != "xyz"
+)
+_AXIS = {"x": 0, "y": 1, "z": 2}
+
+
+def _seq_index(params):
+    """The sequence index of every row (a missing ``seq``, as in the first regression entries: 'xyz')."""
+    s = params.get("seq")
+    n = params["angles"].shape[0] if "angles" in params else params["q"].shape[0]
+    return np.zeros(n, dtype=int) if s is None else np.rint(np.asarray(s, dtype=float)).astype(int)
+
+
+def _parity(i, j, k):
+    return 1 if (i, j, k) in ((0, 1, 2), (1, 2, 0), (2, 0, 1)) else -1
+
+
+def _is_proper(seq):
+    return seq[0].lower() == seq[2].lower()
+
+
+def _extrinsic(seq):
+    """(extrinsic axes (i, j, k), reversed?) — intrinsic 'IJK' with (a, b, c) is extrinsic 'kji' with (c, b, a)."""
+    ax = tuple(_AXIS[c.lower()] for c in seq)
+    return (ax[::-1], True) if seq.isupper() else (ax, False)
+
+
+def mp_euler_seq(seq, ang):
+    """The exact matrix of Euler angles: extrinsic 'ijk' is R_k(c) R_j(b) R_i(a), intrinsic 'IJK' is
+    R_I(a) R_J(b) R_K(c) (rotations about fixed vs moving axes, scipy's definition)."""
+    el = (mp_rx, mp_ry, mp_rz)
+    m = [el[_AXIS[c.lower()]](a) for c, a in zip(seq, ang)]
+    return m[0] * m[1] * m[2] if seq.isupper() else m[2] * m[1] * m[0]
+
+
+def mp_euler_seq_quat(seq, ang):
+    """The same product of elementary quaternions (cos a/2, sin a/2 e_axis), sign chosen w >= 0."""
+    el = []
+    for c, a in zip(seq, ang):
+        e = [mp.cos(a / 2), mp.mpf(0), mp.mpf(0), mp.mpf(0)]
+        e[1 + _AXIS[c.lower()]] = mp.sin(a / 2)
+        el.append(e)
+    q = mp_qmul(mp_qmul(el[0], el[1]), el[2]) if seq.isupper() else mp_qmul(mp_qmul(el[2], el[1]), el[0])
+    return _mp_neg(q) if q[0] < 0 else q
+
+
+def _extract(R, seq, atan2, hypot):
+    """Euler angles of a rotation matrix (any R[i][j] indexable), from column i and row k (Tait-Bryan)
+    or row i (proper) of R = R_k(g) R_j(b) R_i(a), p the parity of (i, j, k):
+    Tait-Bryan: column i = (cos b cos g, p cos b sin g, -p sin b), row k = (-p sin b, p cos b sin a, cos b cos a)
+    at (i, j, k); proper (i, j, i), k the third axis: column i = (cos b, sin b sin g, -p sin b cos g),
+    row i = (cos b, sin b sin a, p sin b cos a)."""
+    (i, j, k), rev = _extrinsic(seq)
+    if i == k:
+        k = 3 - i - j
+        p = _parity(i, j, k)
+        b = atan2(hypot(R[j][i], R[k][i]), R[i][i])
+        g = atan2(R[j][i], -p * R[k][i])
+        a = atan2(R[i][j], p * R[i][k])
+    else:
+        p = _parity(i, j, k)
+        b = atan2(-p * R[k][i], hypot(R[i][i], R[j][i]))
+        g = atan2(p * R[j][i], R[i][i])
+        a = atan2(p * R[k][j], R[k][k])
+    return [g, b, a] if rev else [a, b, g]
+
+
+def mp_euler_angles(seq, R):
+    """The exact Euler angles (Tait-Bryan beta in [-pi/2, pi/2], proper in [0, pi]) of an exact R."""
+    rows = [[R[r, c] for c in range(3)] for r in range(3)]
+    return _extract(rows, seq, mp.atan2, lambda x, y: mp.sqrt(x * x + y * y))
+
+
+def _ld_rot_axis(k, a):
+    return (_ld_rx, _ld_ry, _ld_rz)[k](a)
+
+
+def _ld_euler_seq1(seq, ang):
+    ang = _ld(ang)
+    m = [_ld_rot_axis(_AXIS[c.lower()], ang[:, n]) for n, c in enumerate(seq)]
+    return m[0] @ m[1] @ m[2] if seq.isupper() else m[2] @ m[1] @ m[0]
+
+
+def _ld_euler_seq_quat1(seq, ang):
+    ang = _ld(ang)
+    el = []
+    for n, c in enumerate(seq):
+        e = np.zeros((ang.shape[0], 4), dtype=LD)
+        e[:, 0] = np.cos(ang[:, n] / 2)
+        e[:, 1 + _AXIS[c.lower()]] = np.sin(ang[:, n] / 2)
+        el.append(e)
+    q = _ld_qmul(_ld_qmul(el[0], el[1]), el[2]) if seq.isupper() else _ld_qmul(_ld_qmul(el[2], el[1]), el[0])
+    return np.where(q[:, :1] < 0, -q, q)
+
+
+def _ld_euler_angles1(seq, R):
+    rows = [[R[:, r, c] for c in range(3)] for r in range(3)]
+    return np.stack(_extract(rows, seq, np.arctan2, lambda x, y: np.sqrt(x * x + y * y)), axis=-1)
+
+
+def _by_seq(idx, f, *arrays, shape, dtype=LD):
+    """``f(seq, *rows_of_that_seq)`` for every sequence present, assembled in row order."""
+    out = np.empty((idx.shape[0],) + shape, dtype=dtype)
+    for k in np.unique(idx):
+        m = idx == k
+        out[m] = f(EULER_SEQS[k], *(a[m] for a in arrays))
     return out
+
+
+def _seq_fn(fn):
+    """A public ``fn(x, seq)`` as a search function of (x, sequence index): one call per sequence on
+    the batch path (rows of one sequence stacked), one call per row on the single path."""
+
+    def run(x, idx):
+        if np.ndim(idx) == 0:
+            return fn(x, EULER_SEQS[int(idx)])
+        idx = np.asarray(idx).astype(int)
+        parts = {k: fn(x[idx == k], EULER_SEQS[k]) for k in np.unique(idx)}
+        first = next(iter(parts.values()))
+        out = np.empty((idx.shape[0],) + first.shape[1:])
+        for k, v in parts.items():
+            out[idx == k] = v
+        return out
+
+    return run
+
+
+def _scipy_seq(f):
+    """scipy beside ours on mixed sequences: ``f(seq, x)`` per sequence present."""
+
+    def run(args):
+        x, idx = args
+        idx = np.asarray(idx).astype(int)
+        first = None
+        for k in np.unique(idx):
+            v = f(EULER_SEQS[k], x[idx == k])
+            if first is None:
+                first = np.empty((idx.shape[0],) + v.shape[1:])
+            first[idx == k] = v
+        return (first,)
+
+    return _quiet(run)
+
+
+@_no_fp_events
+def sample_euler_seq(rng, n, *, xyz_share=0.25):
+    """(angles, sequence index): the sequence uniform over the 24 (``xyz_share`` of the rows the
+    default 'xyz'); angles by :func:`sample_euler` with beta toward that sequence's gimbal lock:
+    +-pi/2 for Tait-Bryan, 0 and pi for proper Euler sequences (from both sides, and exactly)."""
+    idx = np.where(rng.random(n) < xyz_share, 0, rng.integers(0, len(EULER_SEQS), n))
+    ang = sample_euler(rng, n)
+    proper = np.array([_is_proper(EULER_SEQS[k]) for k in idx], dtype=bool)
+    if proper.any():
+        m = int(proper.sum())
+        kind = _pick(rng, m, [30, 40, 10, 10, 10])
+        at_pi = rng.random(m) < 0.5
+        d = _p10(rng.uniform(-17, -1, m))
+        b = rng.uniform(0, math.pi, m)
+        b = np.where(kind == 1, np.where(at_pi, math.pi - d, d), b)  # toward the lock from inside
+        b = np.where(kind == 2, np.where(at_pi, math.pi, 0.0), b)  # exactly at it
+        b = np.where(kind == 3, np.where(at_pi, math.pi / 2 + d, math.pi / 2 - d), b)  # the middle
+        b = np.where(kind == 4, np.where(at_pi, math.pi + d, -d), b)  # just outside [0, pi]
+        ang[proper, 1] = b
+    return {"angles": ang, "seq": idx.astype(float)}
+
+
+def _seq_args(p):
+    return (p["angles"], _seq_index(p))
+
+
+def _e2m_ld(ctx, outs):
+    return _abs_err(outs[0], _by_seq(ctx["idx"], _ld_euler_seq1, ctx["angles"], shape=(3, 3)))
+
+
+def _e2m_mp(args, p, outs):
+    return err_eps(outs[0], mp_euler_seq(EULER_SEQS[int(args[1])], _mpv(p["angles"])))
+
+
+def _e2q_ld(ctx, outs):
+    ref = _by_seq(ctx["idx"], _ld_euler_seq_quat1, ctx["angles"], shape=(4,))
+    e = _abs_err(outs[0], ref)
+    alt = np.abs(ref[:, 0]) <= LD(TOL_PI)  # w ~ 0: q and -q are both canonical up to rounding
+    if alt.any():
+        e[alt] = np.minimum(e[alt], _abs_err(outs[0][alt], -ref[alt]))
+    return e
+
+
+def _e2q_mp(args, p, outs):
+    q = mp_euler_seq_quat(EULER_SEQS[int(args[1])], _mpv(p["angles"]))
+    return _mp_err(outs[0], [q, _mp_neg(q)] if abs(q[0]) <= TOL_PI else [q])
+
+
+def _recomp_seq_ld(ctx, outs):
+    """The exact matrix of the returned angles against the exact rotation ``ctx["R"]``."""
+    back = _by_seq(ctx["idx"], _ld_euler_seq1, outs[0], shape=(3, 3))
+    return (np.abs(back.reshape(-1, 9) - ctx["R"].reshape(-1, 9)).max(axis=1) / LD(EPS)).astype(np.float64)
+
+
+def _inside_seq(idx, b):
+    """beta strictly inside its range (no lock, no wrap-around): |b| < pi/2, or 0 < b < pi."""
+    proper = np.array([_is_proper(EULER_SEQS[k]) for k in np.atleast_1d(idx)], dtype=bool)
+    b = np.atleast_1d(b)
+    return np.where(proper, (b > 0) & (b < math.pi), np.abs(b) < math.pi / 2)
+
+
+def _m2e_build(params):
+    idx = _seq_index(params)
+    R = _by_seq(idx, _ld_euler_seq1, params["angles"], shape=(3, 3))
+    return (R.astype(np.float64), idx), {"R": R, "angles": params["angles"], "idx": idx}
+
+
+def _m2e_recomp_mp(args, p, outs):
+    seq = EULER_SEQS[int(args[1])]
+    R = mp_euler_seq(seq, _mpv(p["angles"]))
+    return float(max(abs(a - b) for a, b in zip(_flat(mp_euler_seq(seq, _mpv(outs[0]))), _flat(R))) / EPS)
+
+
+def _m2e_angles_ld(ctx, outs):
+    a = ctx["angles"]
+    e = _angle_err(outs[0], _ld(a))
+    return np.where(_inside_seq(ctx["idx"], a[:, 1]), e, np.nan)
+
+
+def _m2e_angles_mp(args, p, outs):
+    if not _inside_seq(int(args[1]), p["angles"][1])[0]:
+        return math.nan
+    return angle_err_eps(outs[0], _mpv(p["angles"]))
+
+
+def _m2e_exact(p):
+    k = int(round(float(p.get("seq", 0.0))))
+    return (_round(mp_euler_seq(EULER_SEQS[k], _mpv(p["angles"]))), k)
+
+
+@_no_fp_events
+def _q2e_sample(rng, n):
+    """Quaternions near every sequence's gimbal lock: q of sampled angles (rounded, then taken as
+    exact), a tenth random normal ones, either sign, scaled by 10**U(-300, 300) for a third."""
+    prm = sample_euler_seq(rng, n)
+    idx = prm["seq"].astype(int)
+    q = _by_seq(idx, _ld_euler_seq_quat1, prm["angles"], shape=(4,)).astype(np.float64)
+    rnd = rng.random(n) < 0.1
+    q[rnd] = rng.normal(size=(int(rnd.sum()), 4))
+    q *= np.where(rng.random(n) < 0.5, -1.0, 1.0)[:, None]
+    big = rng.random(n) < 0.3
+    q[big] *= _p10(rng.uniform(-300, 300, int(big.sum())))[:, None]
+    q[~np.any(q != 0, axis=1), 0] = 1.0
+    return {"q": q, "seq": prm["seq"]}
+
+
+def _q2e_build(params):
+    idx = _seq_index(params)
+    return (params["q"], idx), {"q": params["q"], "idx": idx, "R": _ld_quat_matrix(params["q"])}
+
+
+#: The angle error is reported where it is well conditioned: beta at least pi/6 from the lock
+#: (Tait-Bryan |beta| <= pi/3, proper pi/6 <= beta <= 5 pi/6); elsewhere (up to and at the lock,
+#: where the other two angles are ill-determined) the recomposition error measures the output.
+LOCK_MARGIN = math.pi / 6
+
+
+def _well_conditioned(idx, b):
+    proper = np.array([_is_proper(EULER_SEQS[k]) for k in np.atleast_1d(idx)], dtype=bool)
+    b = np.atleast_1d(np.asarray(b, dtype=float))
+    return np.where(proper, np.abs(b - math.pi / 2) <= math.pi / 2 - LOCK_MARGIN, np.abs(b) <= math.pi / 2 - LOCK_MARGIN)
+
+
+def _q2e_angles_ld(ctx, outs):
+    ref = _by_seq(ctx["idx"], _ld_euler_angles1, ctx["R"], shape=(3,))
+    e = _angle_err(outs[0], ref)
+    return np.where(_well_conditioned(ctx["idx"], ref[:, 1].astype(np.float64)), e, np.nan)
+
+
+def _q2e_recomp_mp(args, p, outs):
+    seq = EULER_SEQS[int(args[1])]
+    R = mp_quat_matrix(_mpv(p["q"]))
+    return float(max(abs(a - b) for a, b in zip(_flat(mp_euler_seq(seq, _mpv(outs[0]))), _flat(R))) / EPS)
+
+
+def _q2e_angles_mp(args, p, outs):
+    seq = EULER_SEQS[int(args[1])]
+    ref = mp_euler_angles(seq, mp_quat_matrix(_mp_scaled(_mpv(p["q"]))))
+    if not _well_conditioned(int(args[1]), float(ref[1]))[0]:
+        return math.nan
+    return angle_err_eps(outs[0], ref)
+
+
+def euler_seq_families() -> list[Family]:
+    """The four Euler conversions over all 24 sequences (parameter ``seq``: an index into
+    :data:`EULER_SEQS`); ``euler_to_matrix`` and ``matrix_to_euler`` replace the 'xyz'-only ones."""
+    R = _scipy
+    dom = "the 24 sequences ('xyz' a quarter of the rows); beta toward +-pi/2 (Tait-Bryan) or 0, pi (proper) from both sides and exactly"
+    return [
+        Family(
+            "euler_to_matrix", _seq_fn(rot.euler_to_matrix), sample_euler_seq,
+            lambda p: (_seq_args(p), {"angles": p["angles"], "idx": _seq_index(p)}),
+            {"matrix": (_e2m_ld, _e2m_mp)},
+            scipy=_scipy_seq(lambda s, a: R().from_euler(s, a).as_matrix()),
+            domain=dom + "; alpha, gamma uniform, near 0, near +-pi",
+        ),
+        Family(
+            "matrix_to_euler", _seq_fn(rot.matrix_to_euler), sample_euler_seq, _m2e_build,
+            {"recomposition": (_recomp_seq_ld, _m2e_recomp_mp), "angles (beta inside its range)": (_m2e_angles_ld, _m2e_angles_mp)},
+            scipy=_scipy_seq(lambda s, M: R().from_matrix(M).as_euler(s)),
+            exact_inputs=_m2e_exact,
+            domain="R = round(R_seq(angles)) of the euler_to_matrix angles",
+        ),
+        Family(
+            "euler_to_quat", _seq_fn(rot.euler_to_quat), sample_euler_seq,
+            lambda p: (_seq_args(p), {"angles": p["angles"], "idx": _seq_index(p)}),
+            {"quat": (_e2q_ld, _e2q_mp)},
+            scipy=_scipy_seq(lambda s, a: R().from_euler(s, a).as_quat(canonical=True, scalar_first=True)),
+            domain="as for euler_to_matrix; q and -q both accepted where |q_w| <= 64 eps",
+        ),
+        Family(
+            "quat_to_euler", _seq_fn(rot.quat_to_euler), _q2e_sample, _q2e_build,
+            {"recomposition": (_recomp_seq_ld, _q2e_recomp_mp),
+             "angles (beta >= pi/6 from lock)": (_q2e_angles_ld, _q2e_angles_mp)},
+            scipy=_scipy_seq(lambda s, q: R().from_quat(_pow2_scaled(q), scalar_first=True).as_euler(s)),
+            domain="q of euler_to_quat's angles (rounded, taken as exact), a tenth random normal, either sign, "
+                   "a third scaled by 10**U(-300, 300); reference: the exact rotation q/|q|",
+        ),
+    ]
+
+
+# -- Rotation-object operations that run their own generated kernels (rotations.derivations.ops) -
+def _rot_new(q):
+    """A Rotation holding exactly the float64 quaternions ``q`` (no renormalisation), as the object
+    itself stores them after ``from_quat``: the operation's kernel then sees the sampled input."""
+    from rotations.rotation import _new
+
+    return _new(np.array(q, dtype=np.float64))
+
+
+@_no_fp_events
+def sample_unit_quats(rng, n, q=None):
+    """What a Rotation stores: ``from_quat`` of sampled quaternions (unit, w >= 0, w -> 0 included)."""
+    return np.asarray(rot.Rotation.from_quat(sample_quats(rng, n) if q is None else q).as_quat())
+
+
+def _stored(params, keys=("q",)):
+    """The refinement's perturbed quaternions made what a Rotation stores again (``from_quat``)."""
+    return dict(params, **{k: sample_unit_quats.__wrapped__(None, 0, q=params[k]) for k in keys})
+
+
+def _mp_unit(q):
+    n = mp.sqrt(sum(x * x for x in q))
+    return [x / n for x in q]
+
+
+def _mp_canon_refs(q):
+    """[q] with w >= 0, and -q too where |q_w| <= 64 eps (the sign is decided by a rounded w)."""
+    q = _mp_neg(q) if q[0] < 0 else q
+    return [q, _mp_neg(q)] if abs(q[0]) <= TOL_PI else [q]
+
+
+def _ld_canon_err(out, ref):
+    ref = np.where(ref[:, :1] < 0, -ref, ref)
+    e = _abs_err(out, ref)
+    alt = np.abs(ref[:, 0]) <= LD(TOL_PI)
+    if alt.any():
+        e[alt] = np.minimum(e[alt], _abs_err(out[alt], -ref[alt]))
+    return e
+
+
+def _ld_unit(q):
+    q = _ld(q)
+    return q / _ld_norm(q)[:, None]
+
+
+def _compose_ld(ctx, outs):
+    return _ld_canon_err(outs[0], _ld_unit(_ld_qmul(_ld(ctx["p"]), _ld(ctx["q"]))))
+
+
+def _compose_mp(args, p, outs):
+    return _mp_err(outs[0], _mp_canon_refs(_mp_unit(mp_qmul(_mpv(p["p"]), _mpv(p["q"])))))
+
+
+@_no_fp_events
+def _vectors(rng, n):
+    """Directions as for the axes, times 10**U(-300, 299) for half of them (the API takes |v_i| < 1e300)."""
+    v = sample_axes(rng, n)
+    m = np.where(rng.random(n) < 0.5, 1.0, _p10(rng.uniform(-300, 299, n)))
+    return v * m[:, None] * np.where(rng.random(n) < 0.3, rng.uniform(0.1, 10, n), 1.0)[:, None]
+
+
+def _apply_ref_ld(q, v, inverse):
+    M = _ld_quat_matrix(q)
+    if inverse:
+        M = np.swapaxes(M, -1, -2)
+    return (M @ _ld(v)[:, :, None])[:, :, 0]
+
+
+def _apply_ld(inverse):
+    def f(ctx, outs):
+        v = ctx["v"]
+        ref = _apply_ref_ld(ctx["q"], v, inverse)
+        s = _ld_norm(_ld(v) / np.abs(v).max(axis=1, keepdims=True)) * np.abs(_ld(v)).max(axis=1)
+        return (np.abs(_ld(outs[0]) - ref).max(axis=1) / s / LD(EPS)).astype(np.float64)
+
+    return f
+
+
+def _apply_mp(inverse):
+    def f(args, p, outs):
+        M = mp_quat_matrix(_mpv(p["q"]))
+        if inverse:
+            M = M.T
+        v = _mpv(p["v"])
+        ref = M * mp.matrix(v)
+        s = mp.sqrt(sum(x * x for x in v))
+        return float(max(abs(a - ref[i]) for i, a in enumerate(_mpv(outs[0]))) / s / EPS)
+
+    return f
+
+
+def _apply_fn(inverse):
+    def run(q, v):
+        return _rot_new(q).apply(v, inverse=inverse)
+
+    return run
+
+
+@_no_fp_events
+def _slerp_sample(rng, n):
+    """Key pairs (p, q) a sampled rotation apart (angle in [0, pi + 0.5]: tiny, near pi where the
+    shorter arc switches, beyond), either key first; t uniform, toward 0 and 1, exactly 0, 1/2, 1."""
+    p = sample_unit_quats(rng, n)
+    d = _ld_rotvec_quat(sample_rotvecs(rng, n))
+    q = np.asarray(rot.Rotation.from_quat(_ld_qmul(_ld(p), d).astype(np.float64)).as_quat())
+    kind = _pick(rng, n, [50, 15, 15, 5, 5, 5, 5])
+    t = rng.random(n)
+    t = np.where(kind == 1, _p10(rng.uniform(-320, -1, n)), t)
+    t = np.where(kind == 2, 1 - _p10(rng.uniform(-16.5, -1, n)), t)
+    t = np.where(kind == 3, 0.0, t)
+    t = np.where(kind == 4, 1.0, t)
+    t = np.where(kind == 5, 0.5, t)
+    t = np.where(kind == 6, 0.5 + rng.choice([-1.0, 1.0], n) * _p10(rng.uniform(-16, -1, n)), t)
+    swap = rng.random(n) < 0.5
+    return {"p": np.where(swap[:, None], q, p), "q": np.where(swap[:, None], p, q), "t": t}
+
+
+def _slerp_fn(p, q, t):
+    """Slerp between the keys p (time 0) and q (time 1) at ``t``: the public object for one input;
+    for a batch, the generated kernel exactly as ``Slerp.__call__`` runs it on the rows' key pairs
+    (one Slerp object holds one chain of keys, so a batch of independent pairs has no public call)."""
+    from rotations import rotation as _r
+
+    if np.ndim(t) == 0:
+        return rot.Slerp([0.0, 1.0], _rot_new(np.stack([p, q])))(float(t)).as_quat()
+    return _r._call(_r._ops.quat_slerp, [np.asarray(p), np.asarray(q), np.asarray(t, dtype=np.float64)], (len(t),), (4,))
+
+
+def _ld_slerp(p, q, t, other_arc=False):
+    """80-bit :func:`mp_slerp`; ``other_arc``: along -d instead (the longer arc)."""
+    p, q, t = _ld_unit(p), _ld_unit(q), _ld(t)
+    d = _ld_qmul(p * np.array([1, -1, -1, -1], dtype=LD), q)
+    flip = (d[:, 0] < 0) != other_arc
+    d[flip] = -d[flip]
+    s = _ld_norm(d[:, 1:])
+    phi = np.arctan2(s, d[:, 0])
+    safe = np.where(s > 0, s, LD(1))
+    e = np.concatenate([np.cos(t * phi)[:, None], (np.where(s > 0, np.sin(t * phi) / safe, LD(0)))[:, None] * d[:, 1:]], axis=1)
+    return _ld_qmul(p, e), np.abs(d[:, 0]) <= LD(TOL_PI)
+
+
+def _slerp_ld(ctx, outs):
+    ref, amb = _ld_slerp(ctx["p"], ctx["q"], ctx["t"])
+    e = _ld_canon_err(outs[0], ref)
+    if amb.any():  # (p* q)_w ~ 0: both arcs are (up to rounding) the shorter one
+        ref2, _ = _ld_slerp(ctx["p"][amb], ctx["q"][amb], ctx["t"][amb], other_arc=True)
+        e[amb] = np.minimum(e[amb], _ld_canon_err(outs[0][amb], ref2))
+    return e
+
+
+def mp_slerp(p, q, t, other_arc=False):
+    """p exp(t log(p* q)) for the unit p, q of the keys, on the shorter arc (d = +-p* q with d_w >= 0;
+    ``other_arc``: d_w <= 0): log d = (0, phi u), phi = atan2(|d_v|, d_w), u = d_v/|d_v|;
+    exp(t log d) = (cos t phi, sin t phi u).  Also: whether |d_w| <= 64 eps (both arcs accepted)."""
+    p, q = _mp_unit(p), _mp_unit(q)
+    d = mp_qmul([p[0], -p[1], -p[2], -p[3]], q)
+    if (d[0] < 0) != other_arc:
+        d = _mp_neg(d)
+    s = mp.sqrt(d[1] ** 2 + d[2] ** 2 + d[3] ** 2)
+    phi = mp.atan2(s, d[0])
+    e = [mp.cos(t * phi)] + ([mp.sin(t * phi) * x / s for x in d[1:]] if s != 0 else [mp.mpf(0)] * 3)
+    return mp_qmul(p, e), abs(d[0]) <= TOL_PI
+
+
+def _slerp_mp(args, prm, outs):
+    p, q, t = _mpv(prm["p"]), _mpv(prm["q"]), mp.mpf(float(prm["t"]))
+    r, amb = mp_slerp(p, q, t)
+    refs = _mp_canon_refs(r)
+    if amb:
+        refs += _mp_canon_refs(mp_slerp(p, q, t, other_arc=True)[0])
+    return _mp_err(outs[0], refs)
+
+
+def _scipy_slerp(args):
+    """scipy's Slerp formula, on scipy's own operations: p * from_rotvec(t * (p^-1 q).as_rotvec())."""
+    R = _scipy()
+    p, q, t = (R.from_quat(_pow2_scaled(args[0]), scalar_first=True), R.from_quat(_pow2_scaled(args[1]), scalar_first=True), args[2])
+    return ((p * R.from_rotvec((p.inv() * q).as_rotvec() * t[:, None])).as_quat(canonical=True, scalar_first=True),)
+
+
+def _magnitude_ld(ctx, outs):
+    q = _ld(ctx["q"])
+    return _abs_err(outs[0][:, None], (2 * np.arctan2(_ld_norm(q[:, 1:]), np.abs(q[:, 0])))[:, None])
+
+
+def _magnitude_mp(args, p, outs):
+    q = _mpv(p["q"])
+    return err_eps([outs[0]], [2 * mp.atan2(mp.sqrt(q[1] ** 2 + q[2] ** 2 + q[3] ** 2), abs(q[0]))])
+
+
+def _from_quat_ld(ctx, outs):
+    q = _ld(ctx["q"])
+    q = q / np.abs(q).max(axis=1, keepdims=True)
+    ref = q / _ld_norm(q)[:, None]
+    ref = np.where(ref[:, :1] < 0, -ref, ref)
+    e = _abs_err(outs[0], ref)
+    alt = ctx["q"][:, 0] == 0
+    if alt.any():
+        e[alt] = np.minimum(e[alt], _abs_err(outs[0][alt], -ref[alt]))
+    return e
+
+
+def _from_quat_mp(args, p, outs):
+    q = _mp_unit(_mp_scaled(_mpv(p["q"])))
+    q = _mp_neg(q) if q[0] < 0 else q
+    return _mp_err(outs[0], [q, _mp_neg(q)] if q[0] == 0 else [q])
+
+
+def rotation_families() -> list[Family]:
+    """The Rotation object's own kernels: composition, apply (and its inverse), Slerp, magnitude,
+    from_quat's normalisation.  Inputs are the unit quaternions the object stores, taken as exact;
+    the references are for the rotation ``q/|q|`` of those float64 values."""
+    R = _scipy
+
+    def sq(a):
+        return R().from_quat(_pow2_scaled(a), scalar_first=True)
+
+    return [
+        Family(
+            "Rotation.__mul__", lambda p, q: (_rot_new(p) * _rot_new(q)).as_quat(),
+            lambda rng, n: {"p": sample_unit_quats(rng, n), "q": sample_unit_quats(rng, n)},
+            lambda p: ((p["p"], p["q"]), p), {"quat": (_compose_ld, _compose_mp)},
+            scipy=lambda args: ((sq(args[0]) * sq(args[1])).as_quat(canonical=True, scalar_first=True),),
+            project=lambda p: _stored(p, ("p", "q")),
+            domain="pairs of stored unit quaternions (from_quat of sampled q); reference pq/|pq|, w >= 0",
+        ),
+        Family(
+            "Rotation.apply", _apply_fn(False),
+            lambda rng, n: {"q": sample_unit_quats(rng, n), "v": _vectors(rng, n)},
+            lambda p: ((p["q"], p["v"]), p), {"vector (/ |v|)": (_apply_ld(False), _apply_mp(False))},
+            scipy=lambda args: (sq(args[0]).apply(args[1]),), project=_stored,
+            domain="stored unit q; vectors as the axes times 10**U(-300, 299); reference R(q/|q|) v, error relative to |v|",
+        ),
+        Family(
+            "Rotation.apply(inverse)", _apply_fn(True),
+            lambda rng, n: {"q": sample_unit_quats(rng, n), "v": _vectors(rng, n)},
+            lambda p: ((p["q"], p["v"]), p), {"vector (/ |v|)": (_apply_ld(True), _apply_mp(True))},
+            scipy=lambda args: (sq(args[0]).apply(args[1], inverse=True),), project=_stored,
+            domain="as for Rotation.apply; reference R(q/|q|)^T v",
+        ),
+        Family(
+            "Slerp", _slerp_fn, _slerp_sample, lambda p: ((p["p"], p["q"], p["t"]), p),
+            {"quat": (_slerp_ld, _slerp_mp)},
+            scipy=_scipy_slerp, project=lambda p: _stored(dict(p, t=np.clip(p["t"], 0.0, 1.0)), ("p", "q")),
+            domain="key pairs a sampled rotation apart (up to pi + 0.5), t in [0, 1] toward 0, 1/2, 1; "
+                   "both arcs accepted where |(p* q)_w| <= 64 eps",
+        ),
+        Family(
+            "Rotation.magnitude", lambda q: _rot_new(q).magnitude(),
+            lambda rng, n: {"q": sample_unit_quats(rng, n)}, lambda p: ((p["q"],), p),
+            {"angle": (_magnitude_ld, _magnitude_mp)},
+            scipy=lambda args: (sq(args[0]).magnitude(),), project=_stored,
+            domain="stored unit q; reference 2 atan2(|q_v|, |q_w|) of the float64 q",
+        ),
+        Family(
+            "Rotation.from_quat", lambda q: rot.Rotation.from_quat(q).as_quat(),
+            lambda rng, n: {"q": sample_quats(rng, n)}, lambda p: ((p["q"],), p),
+            {"quat": (_from_quat_ld, _from_quat_mp)},
+            scipy=lambda args: (sq(args[0]).as_quat(canonical=True, scalar_first=True),),
+            domain="as for quat_to_matrix; reference q/|q| with w >= 0 (either sign where q_w = 0)",
+        ),
+    ]
 
 
 def _quats_of_magnitude(rng, n, lo=-60, hi=60):
@@ -1404,6 +1992,8 @@ def _refine(fam, fld, top, path, rng) -> int:
         best_e, best = top.err[i], _row(top.params, i)
         for _ in range(REFINE_ROUNDS):
             cand = _perturb(rng, best, REFINE_TRIES)
+            if fam.project:
+                cand = fam.project(cand)
             e, _o = _screen(fam, fld, cand, path, scipy=path == "scipy")
             tried += REFINE_TRIES
             e = np.where(np.isnan(e), -1.0, e)

@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 
 import mpmath as mp
+import numpy as np
 
 import rotations as rot
 
@@ -117,6 +118,132 @@ def self_check() -> float:
 def table(measurements=None):
     """Rows in :func:`rotations.accuracy.table`'s format."""
     return acc.table(measure() if measurements is None else measurements)
+
+
+
+# ---------------------------------------------------------------------------------------------
+# the adversarial search's families (rotations.accuracy.families() appends these)
+# ---------------------------------------------------------------------------------------------
+TWO_PI_LD = 2 * acc.PI_LD
+
+
+@acc._no_fp_events
+def sample_jacobian_rotvecs(rng, n, *, inverse: bool):
+    """Rotation vectors for the Jacobians: the exp_map angles (0 down to 1e-320, pi from both sides),
+    both sides of the Taylor threshold t**2 = 1, [pi, 2 pi) and 2 pi - 10**U(-15.5, -1) toward the
+    inverses' pole (the domain limit |w| < 2 pi); the forward ones also beyond 2 pi, up to 100."""
+    t = acc.sample_angles(rng, n)
+    kind = acc._pick(rng, n, [40, 10, 15, 25, 0 if inverse else 10])
+    s = np.where(rng.random(n) < 0.5, -1.0, 1.0)
+    t = np.where(kind == 1, 1 + s * acc._p10(rng.uniform(-16, -2, n)), t)
+    t = np.where(kind == 2, rng.uniform(math.pi, 2 * math.pi, n), t)
+    t = np.where(kind == 3, 2 * math.pi - acc._p10(rng.uniform(-15.5, -1, n)), t)
+    t = np.where(kind == 4, np.where(rng.random(n) < 0.5, 2 * math.pi + acc._p10(rng.uniform(-15, 0, n)), rng.uniform(2 * math.pi, 100, n)), t)
+    w = t[:, None] * acc.sample_axes(rng, n)
+    return _inside_pole({"w": w})["w"] if inverse else w
+
+
+def _inside_pole(params):
+    """The inverses' domain |w| < 2 pi (the API tests w.w < (2 pi)**2 in float64): rows within 8 ulps
+    of the pole, or beyond, are pulled to 16 ulps inside it (also after the refinement's perturbation)."""
+    w = np.array(params["w"])
+    out = acc._ld_norm(acc._ld(w)) >= TWO_PI_LD * (1 - 8 * acc.LD(acc.EPS))
+    w[out] *= (1 - 16 * acc.EPS) * (2 * math.pi) / acc._ld_norm(acc._ld(w[out])).astype(np.float64)[:, None]
+    return dict(params, w=w)
+
+
+def _series_coefficients():
+    """80-bit coefficients of the series in t**2, below t = 1 where the closed forms cancel:
+    b = sum_n (-1)^n t^2n / (2n+3)!, c = (1 - x cot x)/t^2 (x = t/2) = sum_n>=1 (-1)^(n+1) B_2n t^(2n-2) / (2n)!
+    (from x cot x = sum_n (-1)^n 2^2n B_2n x^2n / (2n)!); terms to t^28, the next below 1e-25 at t = 1."""
+    with mp.workdps(40):
+        b = [acc.LD(mp.nstr(mp.mpf((-1) ** n) / mp.factorial(2 * n + 3), 30)) for n in range(15)]
+        c = [acc.LD(mp.nstr((-1) ** (n + 1) * mp.bernoulli(2 * n) / mp.factorial(2 * n), 30)) for n in range(1, 16)]
+    return b, c
+
+
+_B_COEF, _C_COEF = _series_coefficients()
+
+
+def _ld_poly(coeffs, x):
+    out = np.zeros_like(x)
+    for c in reversed(coeffs):
+        out = out * x + c
+    return out
+
+
+def _ld_coefficients(w):
+    """(a, b, c) in 80 bits: 2 sin^2(t/2)/t^2; (t - sin t)/t^3 and (1 - (t/2) cot(t/2))/t^2 by their
+    series below t = 1, closed forms above."""
+    w = acc._ld(w)
+    t = acc._ld_norm(w)
+    t2 = t * t
+    safe = np.where(t > 0, t, acc.LD(1))
+    a = np.where(t > 0, 2 * (np.sin(safe / 2) / safe) ** 2, acc.LD(0.5))
+    small = t < 1
+    b = np.where(small, _ld_poly(_B_COEF, t2), (safe - np.sin(safe)) / safe**3)
+    c = np.where(small, _ld_poly(_C_COEF, t2), (1 - safe / 2 / np.tan(safe / 2)) / safe**2)
+    return w, a, b, c
+
+
+def _ld_jacobian(w, side, inverse):
+    w, a, b, c = _ld_coefficients(w)
+    S = acc._ld_hat(w)
+    S2 = S @ S
+    sg = 1 if side == "left" else -1
+    eye = np.eye(3, dtype=acc.LD)
+    if inverse:
+        return eye - sg * S / 2 + c[:, None, None] * S2
+    return eye + sg * a[:, None, None] * S + b[:, None, None] * S2
+
+
+def _jac_ld(side, inverse):
+    def f(ctx, outs):
+        ref = _ld_jacobian(ctx["w"], side, inverse)
+        n = ref.shape[0]
+        scale = np.maximum(acc.LD(1), np.abs(ref.reshape(n, -1)).max(axis=1))
+        return (np.abs(acc._ld(outs[0]).reshape(n, -1) - ref.reshape(n, -1)).max(axis=1) / scale / acc.LD(acc.EPS)).astype(np.float64)
+
+    return f
+
+
+def _jac_mp(side, inverse):
+    return lambda args, p, outs: scaled_err_eps(outs[0], mp_jacobian(acc._mpv(p["w"]), side, inverse))
+
+
+def _ld_euler_rates(ang):
+    ang = acc._ld(ang)
+    b, g = ang[:, 1], ang[:, 2]
+    cb, sb, cg, sg = np.cos(b), np.sin(b), np.cos(g), np.sin(g)
+    z, o = np.zeros_like(b), np.ones_like(b)
+    return np.stack([cb * cg, -sg, z, cb * sg, cg, z, -sb, z, o], axis=-1).reshape(-1, 3, 3)
+
+
+def families() -> list:
+    """One search family per calculus function (no scipy counterpart): J_l, J_r (any angle), their
+    inverses (|w| < 2 pi, weighted to both ends), the Euler-rates matrix (beta toward +-pi/2)."""
+    out = []
+    for side in ("left", "right"):
+        for inverse in (False, True):
+            name = f"{side}_jacobian" + ("_inv" if inverse else "")
+            out.append(acc.Family(
+                name, getattr(rot, name),
+                lambda rng, n, inv=inverse: {"w": sample_jacobian_rotvecs(rng, n, inverse=inv)},
+                acc._rotvec_family_build,
+                {("matrix (/ max(1, |J^-1|))" if inverse else "matrix"): (_jac_ld(side, inverse), _jac_mp(side, inverse))},
+                domain=("|w| < 2 pi: theta -> 0 (down to 1e-320), t**2 = 1 both sides, pi, [pi, 2 pi), 2 pi - 10**U(-15.5, -1); "
+                        "error / max(1, max |entry|)") if inverse else
+                       "theta as for exp_map, t**2 = 1 both sides, [pi, 2 pi), toward 2 pi, beyond up to 100",
+                project=_inside_pole if inverse else None,
+            ))
+    out.append(acc.Family(
+        "euler_rates_matrix", rot.euler_rates_matrix, lambda rng, n: {"angles": acc.sample_euler(rng, n)},
+        lambda p: ((p["angles"],), p),
+        {"matrix": (lambda ctx, o: acc._abs_err(o[0], _ld_euler_rates(ctx["angles"])),
+                    lambda a, p, o: acc.err_eps(o[0], mp_euler_rates(acc._mpv(p["angles"]))))},
+        domain="angles as for euler_to_matrix (beta toward +-pi/2)",
+    ))
+    return out
 
 
 if __name__ == "__main__":  # pragma: no cover

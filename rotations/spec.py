@@ -39,7 +39,9 @@ ATOL = 1e-6
 #: Rotation vectors, angles and quaternion factors beyond this magnitude are rejected: their squares would overflow.
 MAX_MAGNITUDE = 1e150
 #: Quaternions whose largest component lies outside ``[Q_TINY, Q_HUGE]`` are rescaled (:class:`Rescaled`).
-Q_TINY, Q_HUGE = 1e-150, 1e150
+#: Q_TINY is 1e-100, not 1e-150: the squares of components 1e-16 times smaller than the largest must
+#: stay normal (at 1e-150 they underflowed, and quat_to_euler took its gimbal-lock branch 23 eps off).
+Q_TINY, Q_HUGE = 1e-100, 1e150
 
 
 def index_text(i: int, batch: tuple[int, ...]) -> str:
@@ -187,20 +189,26 @@ class NormBelow(Check):
 
 @dataclass(frozen=True)
 class Rescaled(Rule):
-    """Divide a quaternion by its largest component when its squared norm would under- or overflow
-    (the kernel is homogeneous in ``q``).  Zero and non-finite input passes unchanged, for the checks after it."""
+    """Scale a quaternion by the power of two that brings its largest component into ``[0.5, 1)``
+    when its squared norm would under- or overflow (the kernel is homogeneous in ``q``).  A power of
+    two, so that the scaling is exact: dividing by the largest component itself rounds every other
+    one, and the search (``python -m rotations.accuracy --search``) measured that rounding as up to
+    5.6 eps in ``quat_to_euler``'s recomposition.  Zero and non-finite input passes unchanged, for
+    the checks after it."""
 
     def single(self, vals: list[float], name: str, atol: float) -> list[float]:
         m = max(abs(v) for v in vals)
         if Q_TINY <= m <= Q_HUGE or not 0 < m < math.inf:
             return vals
-        return [v / m for v in vals]
+        e = math.frexp(m)[1]
+        return [math.ldexp(v, -e) for v in vals]
 
     def batch(self, rows: Rows, name: str, atol: float, batch: tuple[int, ...]) -> Rows:
         if _quats_in_range(rows, Q_TINY, Q_HUGE) or not np.isfinite(rows).all():
             return rows
         m = np.abs(rows).max(axis=1, keepdims=True)
-        return rows / np.where((m > Q_HUGE) | ((m < Q_TINY) & (m > 0)), m, 1.0)
+        e = np.frexp(m)[1]
+        return np.ldexp(rows, np.where((m > Q_HUGE) | ((m < Q_TINY) & (m > 0)), -e, 0))
 
     def screen(self, rows: Rows, atol: float) -> Rows | None:  # row by row, so a block of rows is rescaled as the whole batch
         return self.batch(rows, "", atol, ())

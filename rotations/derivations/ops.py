@@ -20,7 +20,7 @@ import sympy as sp
 from sympy.algebras.quaternion import Quaternion
 
 from .kernel import Branch, CopySign1, Kernel, Let, kernel_factory
-from .quaternion import P, Q, X, hamilton, rotate
+from .quaternion import P, Q, X, hamilton, matrix_steps, rotate
 from .series import even_taylor
 from .so3 import SMALL_T2, t2, theta
 
@@ -135,25 +135,41 @@ def inverse_kernel() -> Kernel:
     )
 
 
+def _rotated(q, inverse: bool) -> tuple[tuple, tuple]:
+    """Steps and the components of ``R(q) v`` (``R(q)^T v`` if ``inverse``) with ``R(q)`` normalised
+    by ``|q|^2`` (:func:`~rotations.derivations.quaternion.matrix_steps`), then a 3-term dot product
+    per component.  The search (issue 10) measured the expanded ``q (0, v) q*`` (eight products per
+    component, ``|q| = 1`` assumed) at up to 4.1 eps against ``R(q/|q|) v``, scipy at 2.5 and this
+    form at 2.0: rounding the nine entries first is more accurate than the long polynomial."""
+    steps, entries = matrix_steps(q)
+    m = sp.symbols("m0:9")
+    M = sp.Matrix(3, 3, m)
+    if inverse:
+        M = M.T
+    return (*steps, *(Let(s, e) for s, e in zip(m, entries))), tuple(M * sp.Matrix(X))
+
+
 @kernel_factory
 def apply_kernel() -> Kernel:
+    steps, u = _rotated(Q, inverse=False)
     return Kernel(
         name="quat_apply",
-        summary="v' = q (0, v) q* for a unit quaternion q (the vector rotated by q).",
+        summary="v' = R(q) v = q (0, v) q* / |q|^2 (the vector rotated by q; R(q) rounded first, |q|^2 in double-double).",
         inputs=(("q", (4,), Q), ("v", (3,), X)),
-        steps=(),
-        outputs=(("u", (3,), tuple(rotate(Q, X))),),
+        steps=steps,
+        outputs=(("u", (3,), u),),
     )
 
 
 @kernel_factory
 def apply_inverse_kernel() -> Kernel:
+    steps, u = _rotated(Q, inverse=True)
     return Kernel(
         name="quat_apply_inverse",
-        summary="v' = q* (0, v) q for a unit quaternion q (the vector rotated by the inverse of q).",
+        summary="v' = R(q)^T v = q* (0, v) q / |q|^2 (the vector rotated by the inverse of q).",
         inputs=(("q", (4,), Q), ("v", (3,), X)),
-        steps=(),
-        outputs=(("u", (3,), tuple(rotate(conjugate(Q), X))),),
+        steps=steps,
+        outputs=(("u", (3,), u),),
     )
 
 

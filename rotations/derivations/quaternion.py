@@ -85,19 +85,26 @@ def multiply_kernel() -> Kernel:
     )
 
 
+def matrix_steps(q=Q) -> tuple[tuple, tuple]:
+    """Steps and the nine entries of ``R(q) = (q x q*) / |q|^2``: the quadratic forms of
+    :func:`rotate`'s Jacobian times ``f = 1/|q|^2``, ``|q|^2`` in double-double.
+    ``f = 1/(n2 + n2_lo) = (1/n2)(1 - n2_lo/n2)`` to first order, rounded once; nine products (nine
+    divisions would round once less but cost twice the time)."""
+    M = rotate(q, X).jacobian(X)
+    sq, (n2, n2l) = sum_of_squares(q, "n")
+    inv, f = sp.symbols("n_inv f")
+    return (*sq, Let(inv, 1 / n2), Let(f, inv - inv * (n2l / n2))), tuple(f * mi for mi in M)
+
+
 @kernel_factory
 def to_matrix_kernel() -> Kernel:
-    M = rotate(Q, X).jacobian(X)
-    sq, (n2, n2l) = sum_of_squares(Q, "n")
-    inv, f = sp.symbols("n_inv f")
+    steps, entries = matrix_steps(Q)
     return Kernel(
         name="quat_to_matrix",
         summary="R(q) = (q x q*) / |q|^2 as a matrix, |q|^2 in double-double.",
         inputs=(Input("q", (4,), Q, (Rescaled(), Finite(), NonZero())),),
-        # f = 1/(n2 + n2_lo) = (1/n2)(1 - n2_lo/n2) to first order, rounded once; nine products
-        # (nine divisions would round once less but cost twice the time).
-        steps=(*sq, Let(inv, 1 / n2), Let(f, inv - inv * (n2l / n2))),
-        outputs=(("R", (3, 3), tuple(f * mi for mi in M)),),
+        steps=steps,
+        outputs=(("R", (3, 3), entries),),
     )
 
 

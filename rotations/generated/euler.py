@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: a6e0a06647d6119d1cbc15511e970d0d5b961846cb575f95708a8d0160e83a6d
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 4c127f5cf6557bc460ca305917644fc2354df33db2fdd990d7180418b733e044
 """Generated kernels: rot_x, rot_y, rot_z, euler_to_matrix, matrix_to_euler."""
 import math
 

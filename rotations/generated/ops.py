@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/ops.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: a6e0a06647d6119d1cbc15511e970d0d5b961846cb575f95708a8d0160e83a6d
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 4c127f5cf6557bc460ca305917644fc2354df33db2fdd990d7180418b733e044
 """Generated kernels: quat_compose, quat_inverse, quat_apply, quat_apply_inverse, quat_slerp, quat_magnitude, quat_normalize, quat_mean_matrix, attitude_profile, davenport_matrix, align_residual, polar_rotation, uniform_quat, shortest_arc."""
 import math
 
@@ -78,7 +78,7 @@ def quat_inverse_scalar(qw, qx, qy, qz):
 
 @jit
 def quat_apply(q, v, u):
-    """v' = q (0, v) q* for a unit quaternion q (the vector rotated by q).
+    """v' = R(q) v = q (0, v) q* / |q|^2 (the vector rotated by q; R(q) rounded first, |q|^2 in double-double).
 
     Batch path. Inputs q (n, 4), v (n, 3) (rows flattened C-order); outputs u (n, 3), written in place.
     Derived in ``rotations.derivations.ops.apply_kernel``.
@@ -92,42 +92,178 @@ def quat_apply(q, v, u):
         x0 = v[i, 0]
         x1 = v[i, 1]
         x2 = v[i, 2]
-        _1 = qw*qw
-        _2 = qx*qx
-        _3 = 2*qw
-        _4 = _3*x2
-        _5 = _3*qz
-        _6 = 2*qx
-        _7 = _6*qy
-        _8 = qz*x2
-        _9 = qy*qy
-        _10 = qz*qz
-        _11 = 2*qy
-        u[i, 0] = _1*x0 - _10*x0 + _2*x0 + _4*qy - _5*x1 + _6*_8 + _7*x1 - _9*x0
-        u[i, 1] = _1*x1 - _10*x1 + _11*_8 - _2*x1 - _4*qx + _5*x0 + _7*x0 + _9*x1
-        u[i, 2] = _1*x2 + _10*x2 + _11*qz*x1 - _2*x2 + _3*qx*x1 - _3*qy*x0 + _6*qz*x0 - _9*x2
+        n0_c = 134217729.0*qw
+        n0_d = n0_c - qw
+        n0_ah = n0_c - n0_d
+        n0_al = -n0_ah + qw
+        n0_p = qw*qw
+        n0_m1 = n0_ah*n0_ah
+        n0_e1 = n0_m1 - n0_p
+        n0_m2 = 2*n0_ah*n0_al
+        n0_e2 = n0_e1 + n0_m2
+        n0_m3 = n0_al*n0_al
+        n0_e = n0_e2 + n0_m3
+        n1_c = 134217729.0*qx
+        n1_d = n1_c - qx
+        n1_ah = n1_c - n1_d
+        n1_al = -n1_ah + qx
+        n1_p = qx*qx
+        n1_m1 = n1_ah*n1_ah
+        n1_e1 = n1_m1 - n1_p
+        n1_m2 = 2*n1_ah*n1_al
+        n1_e2 = n1_e1 + n1_m2
+        n1_m3 = n1_al*n1_al
+        n1_e = n1_e2 + n1_m3
+        n2_c = 134217729.0*qy
+        n2_d = n2_c - qy
+        n2_ah = n2_c - n2_d
+        n2_al = -n2_ah + qy
+        n2_p = qy*qy
+        n2_m1 = n2_ah*n2_ah
+        n2_e1 = n2_m1 - n2_p
+        n2_m2 = 2*n2_ah*n2_al
+        n2_e2 = n2_e1 + n2_m2
+        n2_m3 = n2_al*n2_al
+        n2_e = n2_e2 + n2_m3
+        n3_c = 134217729.0*qz
+        n3_d = n3_c - qz
+        n3_ah = n3_c - n3_d
+        n3_al = -n3_ah + qz
+        n3_p = qz*qz
+        n3_m1 = n3_ah*n3_ah
+        n3_e1 = n3_m1 - n3_p
+        n3_m2 = 2*n3_ah*n3_al
+        n3_e2 = n3_e1 + n3_m2
+        n3_m3 = n3_al*n3_al
+        n3_e = n3_e2 + n3_m3
+        ns0_s = n0_p + n1_p
+        ns0_bb = -n0_p + ns0_s
+        ns0_t1 = -ns0_bb + ns0_s
+        ns0_t2 = n0_p - ns0_t1
+        ns0_t3 = n1_p - ns0_bb
+        ns0_e = ns0_t2 + ns0_t3
+        ns1_s = n2_p + ns0_s
+        ns1_bb = -ns0_s + ns1_s
+        ns1_t1 = -ns1_bb + ns1_s
+        ns1_t2 = ns0_s - ns1_t1
+        ns1_t3 = n2_p - ns1_bb
+        ns1_e = ns1_t2 + ns1_t3
+        ns2_s = n3_p + ns1_s
+        ns2_bb = -ns1_s + ns2_s
+        ns2_t1 = -ns2_bb + ns2_s
+        ns2_t2 = ns1_s - ns2_t1
+        ns2_t3 = n3_p - ns2_bb
+        ns2_e = ns2_t2 + ns2_t3
+        n_l0 = n0_e + n1_e
+        n_l1 = n2_e + n_l0
+        n_l2 = n3_e + n_l1
+        n_l3 = n_l2 + ns0_e
+        n_l4 = n_l3 + ns1_e
+        n_lo = n_l4 + ns2_e
+        n_inv = 1/ns2_s
+        f = -n_inv*n_lo/ns2_s + n_inv
+        m0 = f*(qw*qw + qx*qx - qy*qy - qz*qz)
+        m1 = f*(-2*qw*qz + 2*qx*qy)
+        m2 = f*(2*qw*qy + 2*qx*qz)
+        m3 = f*(2*qw*qz + 2*qx*qy)
+        m4 = f*(qw*qw - qx*qx + qy*qy - qz*qz)
+        m5 = f*(-2*qw*qx + 2*qy*qz)
+        m6 = f*(-2*qw*qy + 2*qx*qz)
+        m7 = f*(2*qw*qx + 2*qy*qz)
+        m8 = f*(qw*qw - qx*qx - qy*qy + qz*qz)
+        u[i, 0] = m0*x0 + m1*x1 + m2*x2
+        u[i, 1] = m3*x0 + m4*x1 + m5*x2
+        u[i, 2] = m6*x0 + m7*x1 + m8*x2
 
 
 def quat_apply_scalar(qw, qx, qy, qz, x0, x1, x2):
-    """v' = q (0, v) q* for a unit quaternion q (the vector rotated by q). Single-input path (floats in, one tuple of floats per output)."""
-    _1 = qw*qw
-    _2 = qx*qx
-    _3 = 2*qw
-    _4 = _3*x2
-    _5 = _3*qz
-    _6 = 2*qx
-    _7 = _6*qy
-    _8 = qz*x2
-    _9 = qy*qy
-    _10 = qz*qz
-    _11 = 2*qy
-    return (_1*x0 - _10*x0 + _2*x0 + _4*qy - _5*x1 + _6*_8 + _7*x1 - _9*x0, _1*x1 - _10*x1 + _11*_8 - _2*x1 - _4*qx + _5*x0 + _7*x0 + _9*x1, _1*x2 + _10*x2 + _11*qz*x1 - _2*x2 + _3*qx*x1 - _3*qy*x0 + _6*qz*x0 - _9*x2),
+    """v' = R(q) v = q (0, v) q* / |q|^2 (the vector rotated by q; R(q) rounded first, |q|^2 in double-double). Single-input path (floats in, one tuple of floats per output)."""
+    n0_c = 134217729.0*qw
+    n0_d = n0_c - qw
+    n0_ah = n0_c - n0_d
+    n0_al = -n0_ah + qw
+    n0_p = qw*qw
+    n0_m1 = n0_ah*n0_ah
+    n0_e1 = n0_m1 - n0_p
+    n0_m2 = 2*n0_ah*n0_al
+    n0_e2 = n0_e1 + n0_m2
+    n0_m3 = n0_al*n0_al
+    n0_e = n0_e2 + n0_m3
+    n1_c = 134217729.0*qx
+    n1_d = n1_c - qx
+    n1_ah = n1_c - n1_d
+    n1_al = -n1_ah + qx
+    n1_p = qx*qx
+    n1_m1 = n1_ah*n1_ah
+    n1_e1 = n1_m1 - n1_p
+    n1_m2 = 2*n1_ah*n1_al
+    n1_e2 = n1_e1 + n1_m2
+    n1_m3 = n1_al*n1_al
+    n1_e = n1_e2 + n1_m3
+    n2_c = 134217729.0*qy
+    n2_d = n2_c - qy
+    n2_ah = n2_c - n2_d
+    n2_al = -n2_ah + qy
+    n2_p = qy*qy
+    n2_m1 = n2_ah*n2_ah
+    n2_e1 = n2_m1 - n2_p
+    n2_m2 = 2*n2_ah*n2_al
+    n2_e2 = n2_e1 + n2_m2
+    n2_m3 = n2_al*n2_al
+    n2_e = n2_e2 + n2_m3
+    n3_c = 134217729.0*qz
+    n3_d = n3_c - qz
+    n3_ah = n3_c - n3_d
+    n3_al = -n3_ah + qz
+    n3_p = qz*qz
+    n3_m1 = n3_ah*n3_ah
+    n3_e1 = n3_m1 - n3_p
+    n3_m2 = 2*n3_ah*n3_al
+    n3_e2 = n3_e1 + n3_m2
+    n3_m3 = n3_al*n3_al
+    n3_e = n3_e2 + n3_m3
+    ns0_s = n0_p + n1_p
+    ns0_bb = -n0_p + ns0_s
+    ns0_t1 = -ns0_bb + ns0_s
+    ns0_t2 = n0_p - ns0_t1
+    ns0_t3 = n1_p - ns0_bb
+    ns0_e = ns0_t2 + ns0_t3
+    ns1_s = n2_p + ns0_s
+    ns1_bb = -ns0_s + ns1_s
+    ns1_t1 = -ns1_bb + ns1_s
+    ns1_t2 = ns0_s - ns1_t1
+    ns1_t3 = n2_p - ns1_bb
+    ns1_e = ns1_t2 + ns1_t3
+    ns2_s = n3_p + ns1_s
+    ns2_bb = -ns1_s + ns2_s
+    ns2_t1 = -ns2_bb + ns2_s
+    ns2_t2 = ns1_s - ns2_t1
+    ns2_t3 = n3_p - ns2_bb
+    ns2_e = ns2_t2 + ns2_t3
+    n_l0 = n0_e + n1_e
+    n_l1 = n2_e + n_l0
+    n_l2 = n3_e + n_l1
+    n_l3 = n_l2 + ns0_e
+    n_l4 = n_l3 + ns1_e
+    n_lo = n_l4 + ns2_e
+    n_inv = 1/ns2_s
+    f = -n_inv*n_lo/ns2_s + n_inv
+    m0 = f*(qw*qw + qx*qx - qy*qy - qz*qz)
+    m1 = f*(-2*qw*qz + 2*qx*qy)
+    m2 = f*(2*qw*qy + 2*qx*qz)
+    m3 = f*(2*qw*qz + 2*qx*qy)
+    m4 = f*(qw*qw - qx*qx + qy*qy - qz*qz)
+    m5 = f*(-2*qw*qx + 2*qy*qz)
+    m6 = f*(-2*qw*qy + 2*qx*qz)
+    m7 = f*(2*qw*qx + 2*qy*qz)
+    m8 = f*(qw*qw - qx*qx - qy*qy + qz*qz)
+    return (m0*x0 + m1*x1 + m2*x2, m3*x0 + m4*x1 + m5*x2, m6*x0 + m7*x1 + m8*x2),
 
 
 
 @jit
 def quat_apply_inverse(q, v, u):
-    """v' = q* (0, v) q for a unit quaternion q (the vector rotated by the inverse of q).
+    """v' = R(q)^T v = q* (0, v) q / |q|^2 (the vector rotated by the inverse of q).
 
     Batch path. Inputs q (n, 4), v (n, 3) (rows flattened C-order); outputs u (n, 3), written in place.
     Derived in ``rotations.derivations.ops.apply_inverse_kernel``.
@@ -141,36 +277,172 @@ def quat_apply_inverse(q, v, u):
         x0 = v[i, 0]
         x1 = v[i, 1]
         x2 = v[i, 2]
-        _1 = qw*qw
-        _2 = qx*qx
-        _3 = 2*qw
-        _4 = _3*x2
-        _5 = _3*qz
-        _6 = 2*qx
-        _7 = _6*qy
-        _8 = qz*x2
-        _9 = qy*qy
-        _10 = qz*qz
-        _11 = 2*qy
-        u[i, 0] = _1*x0 - _10*x0 + _2*x0 - _4*qy + _5*x1 + _6*_8 + _7*x1 - _9*x0
-        u[i, 1] = _1*x1 - _10*x1 + _11*_8 - _2*x1 + _4*qx - _5*x0 + _7*x0 + _9*x1
-        u[i, 2] = _1*x2 + _10*x2 + _11*qz*x1 - _2*x2 - _3*qx*x1 + _3*qy*x0 + _6*qz*x0 - _9*x2
+        n0_c = 134217729.0*qw
+        n0_d = n0_c - qw
+        n0_ah = n0_c - n0_d
+        n0_al = -n0_ah + qw
+        n0_p = qw*qw
+        n0_m1 = n0_ah*n0_ah
+        n0_e1 = n0_m1 - n0_p
+        n0_m2 = 2*n0_ah*n0_al
+        n0_e2 = n0_e1 + n0_m2
+        n0_m3 = n0_al*n0_al
+        n0_e = n0_e2 + n0_m3
+        n1_c = 134217729.0*qx
+        n1_d = n1_c - qx
+        n1_ah = n1_c - n1_d
+        n1_al = -n1_ah + qx
+        n1_p = qx*qx
+        n1_m1 = n1_ah*n1_ah
+        n1_e1 = n1_m1 - n1_p
+        n1_m2 = 2*n1_ah*n1_al
+        n1_e2 = n1_e1 + n1_m2
+        n1_m3 = n1_al*n1_al
+        n1_e = n1_e2 + n1_m3
+        n2_c = 134217729.0*qy
+        n2_d = n2_c - qy
+        n2_ah = n2_c - n2_d
+        n2_al = -n2_ah + qy
+        n2_p = qy*qy
+        n2_m1 = n2_ah*n2_ah
+        n2_e1 = n2_m1 - n2_p
+        n2_m2 = 2*n2_ah*n2_al
+        n2_e2 = n2_e1 + n2_m2
+        n2_m3 = n2_al*n2_al
+        n2_e = n2_e2 + n2_m3
+        n3_c = 134217729.0*qz
+        n3_d = n3_c - qz
+        n3_ah = n3_c - n3_d
+        n3_al = -n3_ah + qz
+        n3_p = qz*qz
+        n3_m1 = n3_ah*n3_ah
+        n3_e1 = n3_m1 - n3_p
+        n3_m2 = 2*n3_ah*n3_al
+        n3_e2 = n3_e1 + n3_m2
+        n3_m3 = n3_al*n3_al
+        n3_e = n3_e2 + n3_m3
+        ns0_s = n0_p + n1_p
+        ns0_bb = -n0_p + ns0_s
+        ns0_t1 = -ns0_bb + ns0_s
+        ns0_t2 = n0_p - ns0_t1
+        ns0_t3 = n1_p - ns0_bb
+        ns0_e = ns0_t2 + ns0_t3
+        ns1_s = n2_p + ns0_s
+        ns1_bb = -ns0_s + ns1_s
+        ns1_t1 = -ns1_bb + ns1_s
+        ns1_t2 = ns0_s - ns1_t1
+        ns1_t3 = n2_p - ns1_bb
+        ns1_e = ns1_t2 + ns1_t3
+        ns2_s = n3_p + ns1_s
+        ns2_bb = -ns1_s + ns2_s
+        ns2_t1 = -ns2_bb + ns2_s
+        ns2_t2 = ns1_s - ns2_t1
+        ns2_t3 = n3_p - ns2_bb
+        ns2_e = ns2_t2 + ns2_t3
+        n_l0 = n0_e + n1_e
+        n_l1 = n2_e + n_l0
+        n_l2 = n3_e + n_l1
+        n_l3 = n_l2 + ns0_e
+        n_l4 = n_l3 + ns1_e
+        n_lo = n_l4 + ns2_e
+        n_inv = 1/ns2_s
+        f = -n_inv*n_lo/ns2_s + n_inv
+        m0 = f*(qw*qw + qx*qx - qy*qy - qz*qz)
+        m1 = f*(-2*qw*qz + 2*qx*qy)
+        m2 = f*(2*qw*qy + 2*qx*qz)
+        m3 = f*(2*qw*qz + 2*qx*qy)
+        m4 = f*(qw*qw - qx*qx + qy*qy - qz*qz)
+        m5 = f*(-2*qw*qx + 2*qy*qz)
+        m6 = f*(-2*qw*qy + 2*qx*qz)
+        m7 = f*(2*qw*qx + 2*qy*qz)
+        m8 = f*(qw*qw - qx*qx - qy*qy + qz*qz)
+        u[i, 0] = m0*x0 + m3*x1 + m6*x2
+        u[i, 1] = m1*x0 + m4*x1 + m7*x2
+        u[i, 2] = m2*x0 + m5*x1 + m8*x2
 
 
 def quat_apply_inverse_scalar(qw, qx, qy, qz, x0, x1, x2):
-    """v' = q* (0, v) q for a unit quaternion q (the vector rotated by the inverse of q). Single-input path (floats in, one tuple of floats per output)."""
-    _1 = qw*qw
-    _2 = qx*qx
-    _3 = 2*qw
-    _4 = _3*x2
-    _5 = _3*qz
-    _6 = 2*qx
-    _7 = _6*qy
-    _8 = qz*x2
-    _9 = qy*qy
-    _10 = qz*qz
-    _11 = 2*qy
-    return (_1*x0 - _10*x0 + _2*x0 - _4*qy + _5*x1 + _6*_8 + _7*x1 - _9*x0, _1*x1 - _10*x1 + _11*_8 - _2*x1 + _4*qx - _5*x0 + _7*x0 + _9*x1, _1*x2 + _10*x2 + _11*qz*x1 - _2*x2 - _3*qx*x1 + _3*qy*x0 + _6*qz*x0 - _9*x2),
+    """v' = R(q)^T v = q* (0, v) q / |q|^2 (the vector rotated by the inverse of q). Single-input path (floats in, one tuple of floats per output)."""
+    n0_c = 134217729.0*qw
+    n0_d = n0_c - qw
+    n0_ah = n0_c - n0_d
+    n0_al = -n0_ah + qw
+    n0_p = qw*qw
+    n0_m1 = n0_ah*n0_ah
+    n0_e1 = n0_m1 - n0_p
+    n0_m2 = 2*n0_ah*n0_al
+    n0_e2 = n0_e1 + n0_m2
+    n0_m3 = n0_al*n0_al
+    n0_e = n0_e2 + n0_m3
+    n1_c = 134217729.0*qx
+    n1_d = n1_c - qx
+    n1_ah = n1_c - n1_d
+    n1_al = -n1_ah + qx
+    n1_p = qx*qx
+    n1_m1 = n1_ah*n1_ah
+    n1_e1 = n1_m1 - n1_p
+    n1_m2 = 2*n1_ah*n1_al
+    n1_e2 = n1_e1 + n1_m2
+    n1_m3 = n1_al*n1_al
+    n1_e = n1_e2 + n1_m3
+    n2_c = 134217729.0*qy
+    n2_d = n2_c - qy
+    n2_ah = n2_c - n2_d
+    n2_al = -n2_ah + qy
+    n2_p = qy*qy
+    n2_m1 = n2_ah*n2_ah
+    n2_e1 = n2_m1 - n2_p
+    n2_m2 = 2*n2_ah*n2_al
+    n2_e2 = n2_e1 + n2_m2
+    n2_m3 = n2_al*n2_al
+    n2_e = n2_e2 + n2_m3
+    n3_c = 134217729.0*qz
+    n3_d = n3_c - qz
+    n3_ah = n3_c - n3_d
+    n3_al = -n3_ah + qz
+    n3_p = qz*qz
+    n3_m1 = n3_ah*n3_ah
+    n3_e1 = n3_m1 - n3_p
+    n3_m2 = 2*n3_ah*n3_al
+    n3_e2 = n3_e1 + n3_m2
+    n3_m3 = n3_al*n3_al
+    n3_e = n3_e2 + n3_m3
+    ns0_s = n0_p + n1_p
+    ns0_bb = -n0_p + ns0_s
+    ns0_t1 = -ns0_bb + ns0_s
+    ns0_t2 = n0_p - ns0_t1
+    ns0_t3 = n1_p - ns0_bb
+    ns0_e = ns0_t2 + ns0_t3
+    ns1_s = n2_p + ns0_s
+    ns1_bb = -ns0_s + ns1_s
+    ns1_t1 = -ns1_bb + ns1_s
+    ns1_t2 = ns0_s - ns1_t1
+    ns1_t3 = n2_p - ns1_bb
+    ns1_e = ns1_t2 + ns1_t3
+    ns2_s = n3_p + ns1_s
+    ns2_bb = -ns1_s + ns2_s
+    ns2_t1 = -ns2_bb + ns2_s
+    ns2_t2 = ns1_s - ns2_t1
+    ns2_t3 = n3_p - ns2_bb
+    ns2_e = ns2_t2 + ns2_t3
+    n_l0 = n0_e + n1_e
+    n_l1 = n2_e + n_l0
+    n_l2 = n3_e + n_l1
+    n_l3 = n_l2 + ns0_e
+    n_l4 = n_l3 + ns1_e
+    n_lo = n_l4 + ns2_e
+    n_inv = 1/ns2_s
+    f = -n_inv*n_lo/ns2_s + n_inv
+    m0 = f*(qw*qw + qx*qx - qy*qy - qz*qz)
+    m1 = f*(-2*qw*qz + 2*qx*qy)
+    m2 = f*(2*qw*qy + 2*qx*qz)
+    m3 = f*(2*qw*qz + 2*qx*qy)
+    m4 = f*(qw*qw - qx*qx + qy*qy - qz*qz)
+    m5 = f*(-2*qw*qx + 2*qy*qz)
+    m6 = f*(-2*qw*qy + 2*qx*qz)
+    m7 = f*(2*qw*qx + 2*qy*qz)
+    m8 = f*(qw*qw - qx*qx - qy*qy + qz*qz)
+    return (m0*x0 + m3*x1 + m6*x2, m1*x0 + m4*x1 + m7*x2, m2*x0 + m5*x1 + m8*x2),
 
 
 
