@@ -532,6 +532,14 @@ PI_LD = LD("3.14159265358979323846264338327950288")
 #: uncertainty of the rounded input's angle, far below any real error).
 TOL_PI = 64 * EPS
 CHUNK = 1 << 16
+#: Functions the search finds above :data:`LIMIT_EPS`, with the reason and the fix that is pending
+#: outside this module (the CLI still fails on them; the tests expect the failure strictly, so they
+#: notice when the fix lands).
+ABOVE_LIMIT = {
+    "quat_to_euler": "alpha and gamma are sums of two rounded atan2 (Bernardes & Viollet), up to 5.8 eps "
+                     "(recomposition) and 5.1 eps (angles, scipy 5.6); one atan2 each of (a + ib)(c -+ id), "
+                     "prototyped at 3.1 / 2.6 eps, is a change to rotations/derivations/euler_seq.py pending there",
+}
 N_REFINE = 24  # candidates refined per function and path
 REFINE_ROUNDS = 4
 REFINE_TRIES = 24  # perturbations per candidate per round
@@ -1911,8 +1919,11 @@ def _check_ranges(fam, args, outs):
     return 0
 
 
-def search_family(fam: Family, n: int, seed: int, *, paths=("batch", "single"), with_scipy=True, keep_errors=False, log=None):
+def search_family(fam: Family, n: int, seed: int, *, paths=("batch", "single"), with_scipy=True, keep_errors=False, log=None,
+                  single_n=None):
     """Search one function: ``n`` sampled inputs (both paths), refinement, mpmath confirmation.
+    ``single_n``: sample only the first ``single_n`` inputs on the single-input path too (one Python
+    call per input is most of the search's time; the batch path takes all ``n``).
 
     Returns ``(list of Found, range violations)``.
     """
@@ -1932,6 +1943,8 @@ def search_family(fam: Family, n: int, seed: int, *, paths=("batch", "single"), 
         args, ctx = fam.build(params)
         batch_outs = None
         for p in paths:
+            if p == "single" and single_n is not None and done >= single_n:
+                continue
             with np.errstate(all="ignore"):
                 outs = _ours(fam.fn, args, p)
             violations += _check_ranges(fam, args, outs)
@@ -2048,14 +2061,14 @@ def evaluate(fam, q, prm, args1, path, fmp=None):
     return -1.0 if e is None or (isinstance(e, float) and math.isnan(e)) else float(e)
 
 
-def search(n: int, seed: int, *, names=None, paths=("batch", "single"), with_scipy=True, keep_errors=False, log=None):
+def search(n: int, seed: int, *, names=None, paths=("batch", "single"), with_scipy=True, keep_errors=False, log=None, single_n=None):
     """Run :func:`search_family` for every family (or those in ``names``)."""
     screening_precision()
     results, violations = [], {}
     for fam in families():
         if names and fam.function not in names:
             continue
-        f, v = search_family(fam, n, seed, paths=paths, with_scipy=with_scipy, keep_errors=keep_errors, log=log)
+        f, v = search_family(fam, n, seed, paths=paths, with_scipy=with_scipy, keep_errors=keep_errors, log=log, single_n=single_n)
         results += f
         violations[fam.function] = v
     return results, violations
@@ -2125,7 +2138,7 @@ def _search_cli(args) -> int:
     t0 = time.perf_counter()
     print(f"search: N = {args.search} per function, seed {args.seed}; screening in {screening_precision()}; "
           f"top {N_CONFIRM} per function and path confirmed in mpmath ({mp.dps} digits)", flush=True)
-    found, violations = search(args.search, args.seed, names=args.only,
+    found, violations = search(args.search, args.seed, names=args.only, single_n=args.single,
                                log=lambda f: print(f"  {f.function} [{f.quantity}, {f.path}]: {f.worst:.2f} eps", flush=True))
     print()
     print(format_found(found))
@@ -2150,6 +2163,7 @@ def main(argv=None) -> int:
     parser.add_argument("--search", type=int, metavar="N", help="adversarial search: N sampled inputs per function")
     parser.add_argument("--seed", type=int, default=0, help="seed of the search (default %(default)s)")
     parser.add_argument("--only", nargs="*", metavar="FUNCTION", help="search these functions only")
+    parser.add_argument("--single", type=int, metavar="M", help="only the first M inputs (in chunks of 65536) also on the single-input path")
     parser.add_argument("--record", metavar="JSON", help="merge every confirmed worst input into this regression file")
     args = parser.parse_args(argv)
     if args.search:

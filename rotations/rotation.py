@@ -294,7 +294,7 @@ class Rotation:
             i = tuple(int(j) for j in np.argwhere(m[..., 0] == 0)[0]) if a.ndim > 1 else ()
             raise ValueError("q must be non-zero, got an all-zero quaternion" + (f" at index {i}" if i else ""))
         if a.size and not (1e-150 <= m.min() and m.max() <= 1e150):  # |q|^2 would under- or overflow
-            a = a / m
+            a = np.ldexp(a, -np.frexp(m)[1])  # by a power of two: exact (a / m rounds every component)
         batch = a.shape[:-1]
         return _new(_call(_ops.quat_normalize, [_rows(a, 4)], batch, (4,)))
 

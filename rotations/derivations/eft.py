@@ -76,6 +76,21 @@ def sqrt_dd(hi: sp.Symbol, lo: sp.Symbol, prefix: str):
     return steps, (r, rl)
 
 
+def unit_steps(xs, out, sign, prefix: str):
+    """Steps binding ``out_i = sign * x_i / |x|`` to about one rounding each: ``|x|^2`` in double-double
+    (:func:`sum_of_squares`), its square root ``n + n_lo`` in double-double (:func:`sqrt_dd`), and each
+    quotient ``e = x_i / n`` corrected by its exact residual, ``(x_i - e n - e n_lo) / n``
+    (:func:`two_prod`).  ``x`` must be non-zero."""
+    sq, (N, Nl) = sum_of_squares(xs, f"{prefix}n")
+    rt, (n, nl) = sqrt_dd(N, Nl, f"{prefix}r")
+    steps = [*sq, *rt]
+    for i, (x, o) in enumerate(zip(xs, out)):
+        e, r1, r2, r3 = _syms(f"{prefix}{i}", "e r1 r2 r3")
+        dt, (d, de) = two_prod(e, n, f"{prefix}d{i}")
+        steps += [Let(e, x / n), *dt, Let(r1, x - d), Let(r2, r1 - de), Let(r3, r2 - e * nl), Let(o, sign * (e + r3 / n))]
+    return steps
+
+
 def two_prod(a: sp.Symbol, b: sp.Symbol, prefix: str):
     """Steps binding ``p = fl(a*b)`` and ``e`` with ``p + e == a*b`` exactly (Dekker, Veltkamp)."""
     ca, da, ah, al, cb, db, bh, bl, p, m1, e1, m2, e2, m3, e3, m4, e = _syms(prefix, "ca da ah al cb db bh bl p m1 e1 m2 e2 m3 e3 m4 e")

@@ -19,8 +19,9 @@ from __future__ import annotations
 import sympy as sp
 from sympy.algebras.quaternion import Quaternion
 
+from .eft import dot_steps, unit_steps
 from .kernel import Branch, CopySign1, Kernel, Let, kernel_factory
-from .quaternion import P, Q, X, hamilton, matrix_steps, rotate
+from .quaternion import P, Q, X, _signed_products, hamilton, matrix_steps, rotate
 from .series import even_taylor
 from .so3 import SMALL_T2, t2, theta
 
@@ -113,14 +114,20 @@ def davenport_identity_holds() -> bool:
 
 @kernel_factory
 def compose_kernel() -> Kernel:
+    """Each component of ``p q`` a compensated dot product (one rounding, as ``quat_multiply``), then
+    normalised with one more rounding (:func:`~rotations.derivations.eft.unit_steps`).  The search
+    (issue 10) measured the plain product normalised by ``1/sqrt`` at 1.45 eps against ``pq/|pq|``,
+    scipy's unnormalised product at 1.12."""
     h = sp.symbols("h0 h1 h2 h3")
-    nrm = sp.Symbol("h_norm")
+    r = sp.symbols("r0 r1 r2 r3")
+    sg = sp.Symbol("sg")
+    steps = [st for i, comp in enumerate(hamilton()) for st in dot_steps(_signed_products(comp), h[i], f"h{i}_")]
     return Kernel(
         name="quat_compose",
-        summary="r = +-(p q)/|p q|: the Hamilton product renormalised, sign chosen so that w >= 0.",
+        summary="r = +-(p q)/|p q|: the Hamilton product (compensated) renormalised, sign chosen so that w >= 0.",
         inputs=(("p", (4,), P), ("q", (4,), Q)),
-        steps=(*(Let(s, e) for s, e in zip(h, hamilton())), Let(nrm, CopySign1(h[0]) / sp.sqrt(sum(c**2 for c in h)))),
-        outputs=(("r", (4,), tuple(nrm * c for c in h)),),
+        steps=(*steps, Let(sg, CopySign1(h[0])), *unit_steps(h, r, sg, "u")),
+        outputs=(("r", (4,), r),),
     )
 
 
@@ -222,13 +229,16 @@ def magnitude_kernel() -> Kernel:
 
 @kernel_factory
 def normalize_kernel() -> Kernel:
-    nrm = sp.Symbol("q_norm")
+    """``q/|q|`` with about one rounding per component (:func:`~rotations.derivations.eft.unit_steps`);
+    the search measured ``q * (1/sqrt(sum q^2))`` at 1.28 eps, scipy's ``q / norm(q)`` at 1.25."""
+    r = sp.symbols("r0 r1 r2 r3")
+    sg = sp.Symbol("sg")
     return Kernel(
         name="quat_normalize",
-        summary="q/|q| with the sign chosen so that w >= 0 (the canonical unit quaternion).",
+        summary="q/|q| with the sign chosen so that w >= 0 (the canonical unit quaternion), |q| in double-double.",
         inputs=(("q", (4,), Q),),
-        steps=(Let(nrm, CopySign1(Q[0]) / sp.sqrt(sum(c**2 for c in Q))),),
-        outputs=(("r", (4,), tuple(nrm * c for c in Q)),),
+        steps=(Let(sg, CopySign1(Q[0])), *unit_steps(Q, r, sg, "u")),
+        outputs=(("r", (4,), r),),
     )
 
 

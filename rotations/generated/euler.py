@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 4c127f5cf6557bc460ca305917644fc2354df33db2fdd990d7180418b733e044
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 408f2b5eb16c89a05839345e41805e4ff440425059d05c5ffbb389ecf0948b8d
 """Generated kernels: rot_x, rot_y, rot_z, euler_to_matrix, matrix_to_euler."""
 import math
 
