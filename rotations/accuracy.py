@@ -537,13 +537,14 @@ CHUNK = 1 << 16
 #: notice when the fix lands).
 ABOVE_LIMIT = {
     "quat_to_euler": "alpha and gamma are sums of two rounded atan2 (Bernardes & Viollet), up to 5.8 eps "
-                     "(recomposition) and 5.2 eps (angles, scipy 5.6); one atan2 each of (a + ib)(c -+ id) "
+                     "(recomposition) and 5.4 eps (angles, scipy 5.8); one atan2 each of (a + ib)(c -+ id) "
                      "measured 2.9 / 2.5 eps, a change to rotations/derivations/euler_seq.py pending there",
 }
 #: Functions the search finds worse than scipy's worst (within :data:`LIMIT_EPS`), likewise pending.
 WORSE_THAN_SCIPY = {
-    "euler_to_quat": "1.3-1.5 eps against scipy's 1.2 (the same products of half-angle sines and cosines); "
-                     "its derivation is rotations/derivations/euler_seq.py, changed elsewhere",
+    "euler_to_quat": "1.4 eps, scipy 1.2-1.5 (the same products of half-angle sines and cosines): worse on "
+                     "one of three 10**6 searches and on the tests' 10**4; its derivation is in "
+                     "rotations/derivations/euler_seq.py, changed elsewhere",
 }
 N_REFINE = 24  # candidates refined per function and path
 REFINE_ROUNDS = 4
