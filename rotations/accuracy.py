@@ -1835,10 +1835,14 @@ def _concat(chunks):
 
 
 def _perturb(rng, params, m):
-    """``m`` copies of one parameter row, each component moved by up to 8 ulps (or kept)."""
+    """``m`` copies of one parameter row, each component moved by up to 8 ulps (or kept); an Euler
+    sequence index (``seq``) is kept."""
     out = {}
     for k, v in params.items():
         v = np.repeat(v[None], m, axis=0)
+        if k == "seq":
+            out[k] = v
+            continue
         steps = rng.integers(-8, 9, v.shape) * (rng.random(v.shape) < 0.7)
         out[k] = v + steps * np.spacing(v)
     return out
@@ -2085,7 +2089,7 @@ def format_found(found) -> str:
     body = []
     for f in found:
         sp_ = "-" if math.isnan(f.scipy_worst) else f"{f.scipy_worst:.2f}"
-        inp = "; ".join(f"{k}={_short(v)}" for k, v in f.input.items())
+        inp = describe_input(f.input)
         body.append((f.function, f.quantity, f.path, str(f.tried), f"{f.worst:.2f}", sp_, inp))
     widths = [max(len(r[i]) for r in [head, *body]) for i in range(6)]
     lines = ["  ".join(h.ljust(w) if i not in (3, 4, 5) else h.rjust(w) for i, (h, w) in enumerate(zip(head, widths))) + "  " + head[6]]
@@ -2132,6 +2136,11 @@ def recheck(path=WORST_CASES):
         args1 = exact_args(fam, prm)
         out.append((c, evaluate(fam, c["quantity"], prm, args1, "batch"), evaluate(fam, c["quantity"], prm, args1, "single")))
     return out
+
+
+def describe_input(params) -> str:
+    """``k=value; ...`` of one parameter row, an Euler sequence index shown as its sequence."""
+    return "; ".join(f"{k}={EULER_SEQS[int(round(float(v)))]!r}" if k == "seq" else f"{k}={_short(v)}" for k, v in params.items())
 
 
 def _short(v):

@@ -80,7 +80,7 @@ def unit_steps(xs, out, sign, prefix: str):
     """Steps binding ``out_i = sign * x_i / |x|`` to about one rounding each: ``|x|^2`` in double-double
     (:func:`sum_of_squares`), its square root ``n + n_lo`` in double-double (:func:`sqrt_dd`), and each
     quotient ``e = x_i / n`` corrected by its exact residual, ``(x_i - e n - e n_lo) / n``
-    (:func:`two_prod`).  ``x`` must be non-zero."""
+    (:func:`two_prod`).  ``x`` must be non-zero.  Returns the steps and ``|x|^2`` as ``(hi, lo)``."""
     sq, (N, Nl) = sum_of_squares(xs, f"{prefix}n")
     rt, (n, nl) = sqrt_dd(N, Nl, f"{prefix}r")
     steps = [*sq, *rt]
@@ -88,7 +88,7 @@ def unit_steps(xs, out, sign, prefix: str):
         e, r1, r2, r3 = _syms(f"{prefix}{i}", "e r1 r2 r3")
         dt, (d, de) = two_prod(e, n, f"{prefix}d{i}")
         steps += [Let(e, x / n), *dt, Let(r1, x - d), Let(r2, r1 - de), Let(r3, r2 - e * nl), Let(o, sign * (e + r3 / n))]
-    return steps
+    return steps, (N, Nl)
 
 
 def two_prod(a: sp.Symbol, b: sp.Symbol, prefix: str):

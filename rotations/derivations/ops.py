@@ -126,7 +126,7 @@ def compose_kernel() -> Kernel:
         name="quat_compose",
         summary="r = +-(p q)/|p q|: the Hamilton product (compensated) renormalised, sign chosen so that w >= 0.",
         inputs=(("p", (4,), P), ("q", (4,), Q)),
-        steps=(*steps, Let(sg, CopySign1(h[0])), *unit_steps(h, r, sg, "u")),
+        steps=(*steps, Let(sg, CopySign1(h[0])), *unit_steps(h, r, sg, "u")[0]),
         outputs=(("r", (4,), r),),
     )
 
@@ -227,17 +227,32 @@ def magnitude_kernel() -> Kernel:
     )
 
 
+#: A quaternion whose ``|q|^2`` is within this (1 eps) of 1 is returned as it is (sign aside), off
+#: ``q/|q|`` by at most ``|1 - |q|^2|/2 <= 0.5`` eps: so normalising is idempotent
+#: (``from_quat(r.as_quat())`` gives ``r``'s quaternion back, bit for bit), since a correctly rounded
+#: unit quaternion has ``|1 - |q|^2| <= 1`` eps (each component within 2**-53 relative).
+UNIT_TOL = sp.Float(2.0**-52)
+
+
 @kernel_factory
 def normalize_kernel() -> Kernel:
     """``q/|q|`` with about one rounding per component (:func:`~rotations.derivations.eft.unit_steps`);
-    the search measured ``q * (1/sqrt(sum q^2))`` at 1.28 eps, scipy's ``q / norm(q)`` at 1.25."""
-    r = sp.symbols("r0 r1 r2 r3")
-    sg = sp.Symbol("sg")
+    the search measured ``q * (1/sqrt(sum q^2))`` at 1.28 eps, scipy's ``q / norm(q)`` at 1.25-1.38.
+    Within :data:`UNIT_TOL` of unit length ``q`` is kept (idempotence, at most 0.5 eps off)."""
+    r, u = sp.symbols("r0 r1 r2 r3"), sp.symbols("u0 u1 u2 u3")
+    sg, off, dev = sp.symbols("sg n2_off n2_dev")
+    steps, (n2, n2l) = unit_steps(Q, u, sg, "u")
     return Kernel(
         name="quat_normalize",
-        summary="q/|q| with the sign chosen so that w >= 0 (the canonical unit quaternion), |q| in double-double.",
+        summary="q/|q| with the sign chosen so that w >= 0 (the canonical unit quaternion), |q| in double-double; q kept if |q|^2 is within 1 eps of 1.",
         inputs=(("q", (4,), Q),),
-        steps=(Let(sg, CopySign1(Q[0])), *unit_steps(Q, r, sg, "u")),
+        steps=(
+            Let(sg, CopySign1(Q[0])),
+            *steps,
+            Let(off, n2 - 1),  # exact near 1 (Sterbenz), before the low part is added
+            Let(dev, off + n2l),
+            Branch(r, sp.Abs(dev) <= UNIT_TOL, tuple(sg * c for c in Q), u),
+        ),
         outputs=(("r", (4,), r),),
     )
 

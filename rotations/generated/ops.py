@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/ops.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 408f2b5eb16c89a05839345e41805e4ff440425059d05c5ffbb389ecf0948b8d
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: a66a568fa28c135b8789729ecda2e34af3903df9c05ce7caa68ac4c2a589e05e
 """Generated kernels: quat_compose, quat_inverse, quat_apply, quat_apply_inverse, quat_slerp, quat_magnitude, quat_normalize, quat_mean_matrix, attitude_profile, davenport_matrix, align_residual, polar_rotation, uniform_quat, shortest_arc."""
 import math
 
@@ -1740,7 +1740,7 @@ def quat_magnitude_scalar(qw, qx, qy, qz):
 
 @jit
 def quat_normalize(q, r):
-    """q/|q| with the sign chosen so that w >= 0 (the canonical unit quaternion), |q| in double-double.
+    """q/|q| with the sign chosen so that w >= 0 (the canonical unit quaternion), |q| in double-double; q kept if |q|^2 is within 1 eps of 1.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs r (n, 4), written in place.
     Derived in ``rotations.derivations.ops.normalize_kernel``.
@@ -1857,7 +1857,7 @@ def quat_normalize(q, r):
         u0_r1 = qw - ud0_p
         u0_r2 = u0_r1 - ud0_e
         u0_r3 = -u0_e*ur_rl + u0_r2
-        r0 = sg*(u0_e + u0_r3/ur_r)
+        u0 = sg*(u0_e + u0_r3/ur_r)
         u1_e = qx/ur_r
         ud1_ca = 134217729.0*u1_e
         ud1_da = -u1_e + ud1_ca
@@ -1879,7 +1879,7 @@ def quat_normalize(q, r):
         u1_r1 = qx - ud1_p
         u1_r2 = u1_r1 - ud1_e
         u1_r3 = -u1_e*ur_rl + u1_r2
-        r1 = sg*(u1_e + u1_r3/ur_r)
+        u1 = sg*(u1_e + u1_r3/ur_r)
         u2_e = qy/ur_r
         ud2_ca = 134217729.0*u2_e
         ud2_da = -u2_e + ud2_ca
@@ -1901,7 +1901,7 @@ def quat_normalize(q, r):
         u2_r1 = qy - ud2_p
         u2_r2 = u2_r1 - ud2_e
         u2_r3 = -u2_e*ur_rl + u2_r2
-        r2 = sg*(u2_e + u2_r3/ur_r)
+        u2 = sg*(u2_e + u2_r3/ur_r)
         u3_e = qz/ur_r
         ud3_ca = 134217729.0*u3_e
         ud3_da = -u3_e + ud3_ca
@@ -1923,7 +1923,22 @@ def quat_normalize(q, r):
         u3_r1 = qz - ud3_p
         u3_r2 = u3_r1 - ud3_e
         u3_r3 = -u3_e*ur_rl + u3_r2
-        r3 = sg*(u3_e + u3_r3/ur_r)
+        u3 = sg*(u3_e + u3_r3/ur_r)
+        n2_off = uns2_s - 1
+        n2_dev = n2_off + un_lo
+        _c1 = (abs(n2_dev) <= 2.22044604925031e-16)
+        r0_then = qw*sg
+        r1_then = qx*sg
+        r2_then = qy*sg
+        r3_then = qz*sg
+        r0_else = u0
+        r1_else = u1
+        r2_else = u2
+        r3_else = u3
+        r0 = r0_then if _c1 else r0_else
+        r1 = r1_then if _c1 else r1_else
+        r2 = r2_then if _c1 else r2_else
+        r3 = r3_then if _c1 else r3_else
         r[i, 0] = r0
         r[i, 1] = r1
         r[i, 2] = r2
@@ -1931,7 +1946,7 @@ def quat_normalize(q, r):
 
 
 def quat_normalize_scalar(qw, qx, qy, qz):
-    """q/|q| with the sign chosen so that w >= 0 (the canonical unit quaternion), |q| in double-double. Single-input path (floats in, one tuple of floats per output)."""
+    """q/|q| with the sign chosen so that w >= 0 (the canonical unit quaternion), |q| in double-double; q kept if |q|^2 is within 1 eps of 1. Single-input path (floats in, one tuple of floats per output)."""
     sg = math.copysign(1.0, qw)
     un0_c = 134217729.0*qw
     un0_d = -qw + un0_c
@@ -2038,7 +2053,7 @@ def quat_normalize_scalar(qw, qx, qy, qz):
     u0_r1 = qw - ud0_p
     u0_r2 = u0_r1 - ud0_e
     u0_r3 = -u0_e*ur_rl + u0_r2
-    r0 = sg*(u0_e + u0_r3/ur_r)
+    u0 = sg*(u0_e + u0_r3/ur_r)
     u1_e = qx/ur_r
     ud1_ca = 134217729.0*u1_e
     ud1_da = -u1_e + ud1_ca
@@ -2060,7 +2075,7 @@ def quat_normalize_scalar(qw, qx, qy, qz):
     u1_r1 = qx - ud1_p
     u1_r2 = u1_r1 - ud1_e
     u1_r3 = -u1_e*ur_rl + u1_r2
-    r1 = sg*(u1_e + u1_r3/ur_r)
+    u1 = sg*(u1_e + u1_r3/ur_r)
     u2_e = qy/ur_r
     ud2_ca = 134217729.0*u2_e
     ud2_da = -u2_e + ud2_ca
@@ -2082,7 +2097,7 @@ def quat_normalize_scalar(qw, qx, qy, qz):
     u2_r1 = qy - ud2_p
     u2_r2 = u2_r1 - ud2_e
     u2_r3 = -u2_e*ur_rl + u2_r2
-    r2 = sg*(u2_e + u2_r3/ur_r)
+    u2 = sg*(u2_e + u2_r3/ur_r)
     u3_e = qz/ur_r
     ud3_ca = 134217729.0*u3_e
     ud3_da = -u3_e + ud3_ca
@@ -2104,7 +2119,19 @@ def quat_normalize_scalar(qw, qx, qy, qz):
     u3_r1 = qz - ud3_p
     u3_r2 = u3_r1 - ud3_e
     u3_r3 = -u3_e*ur_rl + u3_r2
-    r3 = sg*(u3_e + u3_r3/ur_r)
+    u3 = sg*(u3_e + u3_r3/ur_r)
+    n2_off = uns2_s - 1
+    n2_dev = n2_off + un_lo
+    if (abs(n2_dev) <= 2.22044604925031e-16):
+        r0 = qw*sg
+        r1 = qx*sg
+        r2 = qy*sg
+        r3 = qz*sg
+    else:
+        r0 = u0
+        r1 = u1
+        r2 = u2
+        r3 = u3
     return (r0, r1, r2, r3),
 
 
