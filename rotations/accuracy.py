@@ -545,6 +545,9 @@ WORSE_THAN_SCIPY = {
     "euler_to_quat": "1.4 eps, scipy 1.2-1.5 (the same products of half-angle sines and cosines): worse on "
                      "one of three 10**6 searches and on the tests' 10**4; its derivation is in "
                      "rotations/derivations/euler_seq.py, changed elsewhere",
+    "Rotation.__mul__": "1.45 eps, scipy's unnormalised product 1.1-1.2: the compensated product with a "
+                        "double-double norm measured 0.5 eps but made the single-input path 5x slower "
+                        "(interpreted Python, above the speed floor); a cheaper accurate form is open",
 }
 N_REFINE = 24  # candidates refined per function and path
 REFINE_ROUNDS = 4

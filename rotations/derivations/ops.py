@@ -19,9 +19,9 @@ from __future__ import annotations
 import sympy as sp
 from sympy.algebras.quaternion import Quaternion
 
-from .eft import dot_steps, unit_steps
+from .eft import unit_steps
 from .kernel import Branch, CopySign1, Kernel, Let, kernel_factory
-from .quaternion import P, Q, X, _signed_products, hamilton, matrix_steps, rotate
+from .quaternion import P, Q, X, hamilton, rotate
 from .series import even_taylor
 from .so3 import SMALL_T2, t2, theta
 
@@ -114,20 +114,18 @@ def davenport_identity_holds() -> bool:
 
 @kernel_factory
 def compose_kernel() -> Kernel:
-    """Each component of ``p q`` a compensated dot product (one rounding, as ``quat_multiply``), then
-    normalised with one more rounding (:func:`~rotations.derivations.eft.unit_steps`).  The search
-    (issue 10) measured the plain product normalised by ``1/sqrt`` at 1.45 eps against ``pq/|pq|``,
-    scipy's unnormalised product at 1.12."""
+    """The plain Hamilton product renormalised by ``1/sqrt``.  The search (issue 10) measured it at
+    1.45 eps against ``pq/|pq|`` (scipy's unnormalised product 1.12-1.21); compensated dot products
+    and a double-double norm (:func:`~rotations.derivations.eft.unit_steps`) measured 0.5 eps but made
+    the single-input path (interpreted Python) five times slower, 3.4 -> 18 us, above the speed floor."""
     h = sp.symbols("h0 h1 h2 h3")
-    r = sp.symbols("r0 r1 r2 r3")
-    sg = sp.Symbol("sg")
-    steps = [st for i, comp in enumerate(hamilton()) for st in dot_steps(_signed_products(comp), h[i], f"h{i}_")]
+    nrm = sp.Symbol("h_norm")
     return Kernel(
         name="quat_compose",
-        summary="r = +-(p q)/|p q|: the Hamilton product (compensated) renormalised, sign chosen so that w >= 0.",
+        summary="r = +-(p q)/|p q|: the Hamilton product renormalised, sign chosen so that w >= 0.",
         inputs=(("p", (4,), P), ("q", (4,), Q)),
-        steps=(*steps, Let(sg, CopySign1(h[0])), *unit_steps(h, r, sg, "u")[0]),
-        outputs=(("r", (4,), r),),
+        steps=(*(Let(s, e) for s, e in zip(h, hamilton())), Let(nrm, CopySign1(h[0]) / sp.sqrt(sum(c**2 for c in h)))),
+        outputs=(("r", (4,), tuple(nrm * c for c in h)),),
     )
 
 
@@ -143,17 +141,20 @@ def inverse_kernel() -> Kernel:
 
 
 def _rotated(q, inverse: bool) -> tuple[tuple, tuple]:
-    """Steps and the components of ``R(q) v`` (``R(q)^T v`` if ``inverse``) with ``R(q)`` normalised
-    by ``|q|^2`` (:func:`~rotations.derivations.quaternion.matrix_steps`), then a 3-term dot product
-    per component.  The search (issue 10) measured the expanded ``q (0, v) q*`` (eight products per
-    component, ``|q| = 1`` assumed) at up to 4.1 eps against ``R(q/|q|) v``, scipy at 2.5 and this
-    form at 2.0: rounding the nine entries first is more accurate than the long polynomial."""
-    steps, entries = matrix_steps(q)
+    """Steps and the components of ``R(q) v`` (``R(q)^T v`` if ``inverse``): the nine entries of
+    ``R(q) = (q x q*)/|q|^2`` rounded first (the quadratic forms of :func:`rotate`'s Jacobian times
+    ``1/|q|^2``), then a 3-term dot product per component.  The search (issue 10) measured the
+    expanded ``q (0, v) q*`` (eight products per component, ``|q| = 1`` assumed) at up to 4.1 eps
+    against ``R(q/|q|) v``, scipy at 2.5-2.9 and this form at 2.2 (with ``|q|^2`` in double-double,
+    2.0, but the single-input path twice as slow)."""
+    M = rotate(q, X).jacobian(X)
+    n2, f = sp.symbols("n2 f")
     m = sp.symbols("m0:9")
-    M = sp.Matrix(3, 3, m)
+    Mr = sp.Matrix(3, 3, m)
     if inverse:
-        M = M.T
-    return (*steps, *(Let(s, e) for s, e in zip(m, entries))), tuple(M * sp.Matrix(X))
+        Mr = Mr.T
+    steps = (Let(n2, sum(c**2 for c in q)), Let(f, 1 / n2), *(Let(s, f * e) for s, e in zip(m, M)))
+    return steps, tuple(Mr * sp.Matrix(X))
 
 
 @kernel_factory
@@ -161,7 +162,7 @@ def apply_kernel() -> Kernel:
     steps, u = _rotated(Q, inverse=False)
     return Kernel(
         name="quat_apply",
-        summary="v' = R(q) v = q (0, v) q* / |q|^2 (the vector rotated by q; R(q) rounded first, |q|^2 in double-double).",
+        summary="v' = R(q) v = q (0, v) q* / |q|^2 (the vector rotated by q; R(q) rounded first).",
         inputs=(("q", (4,), Q), ("v", (3,), X)),
         steps=steps,
         outputs=(("u", (3,), u),),

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/axis_angle.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: a66a568fa28c135b8789729ecda2e34af3903df9c05ce7caa68ac4c2a589e05e
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 39e63eba094479bbb046ccb7515ade7c94346754893e8d54195e6967cdd6ec31
 """Generated kernels: axis_angle_to_matrix, matrix_to_axis_angle."""
 import math
 

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler_seq.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: a66a568fa28c135b8789729ecda2e34af3903df9c05ce7caa68ac4c2a589e05e
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 39e63eba094479bbb046ccb7515ade7c94346754893e8d54195e6967cdd6ec31
 """Generated kernels: euler_to_matrix_xyx, matrix_to_euler_xyx, euler_to_quat_xyx, quat_to_euler_xyx, euler_to_quat_xyz, quat_to_euler_xyz, euler_to_matrix_xzx, matrix_to_euler_xzx, euler_to_quat_xzx, quat_to_euler_xzx, euler_to_matrix_xzy, matrix_to_euler_xzy, euler_to_quat_xzy, quat_to_euler_xzy, euler_to_matrix_yxy, matrix_to_euler_yxy, euler_to_quat_yxy, quat_to_euler_yxy, euler_to_matrix_yxz, matrix_to_euler_yxz, euler_to_quat_yxz, quat_to_euler_yxz, euler_to_matrix_yzx, matrix_to_euler_yzx, euler_to_quat_yzx, quat_to_euler_yzx, euler_to_matrix_yzy, matrix_to_euler_yzy, euler_to_quat_yzy, quat_to_euler_yzy, euler_to_matrix_zxy, matrix_to_euler_zxy, euler_to_quat_zxy, quat_to_euler_zxy, euler_to_matrix_zxz, matrix_to_euler_zxz, euler_to_quat_zxz, quat_to_euler_zxz, euler_to_matrix_zyx, matrix_to_euler_zyx, euler_to_quat_zyx, quat_to_euler_zyx, euler_to_matrix_zyz, matrix_to_euler_zyz, euler_to_quat_zyz, quat_to_euler_zyz."""
 import math
 
