@@ -545,13 +545,12 @@ WORSE_THAN_SCIPY = {
     "euler_to_quat": "1.4 eps, scipy 1.2-1.5 (the same products of half-angle sines and cosines): worse on "
                      "one of three 10**6 searches and on the tests' 10**4; its derivation is in "
                      "rotations/derivations/euler_seq.py, changed elsewhere",
-    "Rotation.__mul__": "1.45 eps, scipy's unnormalised product 1.1-1.2: the compensated product with a "
+    "Rotation.__mul__": "1.5-1.6 eps at 10**6, scipy's unnormalised product 1.2: the compensated product with a "
                         "double-double norm measured 0.5 eps but made the single-input path 5x slower "
                         "(interpreted Python, above the speed floor); a cheaper accurate form is open",
-    "Rotation.apply": "R(q) rounded first, 1/|q|^2 plain: 2.2-2.4 eps against scipy's 2.4-2.9, not always below "
-                      "(|q|^2 in double-double measured 2.0-2.6 at 10**6 but made N = 1 twice as slow, 0.54x scipy, floor 0.5x); "
-                      "the expanded q v q* it replaces reached 4.1 eps",
-    "Rotation.apply(inverse)": "as Rotation.apply",
+    "Rotation.apply": "R(q) rounded first, 1/|q|^2 plain: 2.4-2.8 eps at 10**6 against scipy's 2.7-2.8, worse on one "
+                      "seed of three and on chapter 9's (|q|^2 in double-double measured 2.3-2.6 but made N = 1 twice "
+                      "as slow, 0.54x scipy, floor 0.5x); the expanded q v q* it replaces reached 4.1 eps",
 }
 N_REFINE = 24  # candidates refined per function and path
 REFINE_ROUNDS = 4
