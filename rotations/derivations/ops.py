@@ -19,6 +19,7 @@ from __future__ import annotations
 import sympy as sp
 from sympy.algebras.quaternion import Quaternion
 
+from .eft import unit_steps
 from .kernel import Branch, CopySign1, Kernel, Let, kernel_factory
 from .quaternion import P, Q, X, hamilton, rotate
 from .series import even_taylor
@@ -113,6 +114,10 @@ def davenport_identity_holds() -> bool:
 
 @kernel_factory
 def compose_kernel() -> Kernel:
+    """The plain Hamilton product renormalised by ``1/sqrt``.  The search (issue 10) measured it at
+    1.45 eps against ``pq/|pq|`` (scipy's unnormalised product 1.12-1.21); compensated dot products
+    and a double-double norm (:func:`~rotations.derivations.eft.unit_steps`) measured 0.5 eps but made
+    the single-input path (interpreted Python) five times slower, 3.4 -> 18 us, above the speed floor."""
     h = sp.symbols("h0 h1 h2 h3")
     nrm = sp.Symbol("h_norm")
     return Kernel(
@@ -135,25 +140,44 @@ def inverse_kernel() -> Kernel:
     )
 
 
+def _rotated(q, inverse: bool) -> tuple[tuple, tuple]:
+    """Steps and the components of ``R(q) v`` (``R(q)^T v`` if ``inverse``): the nine entries of
+    ``R(q) = (q x q*)/|q|^2`` rounded first (the quadratic forms of :func:`rotate`'s Jacobian times
+    ``1/|q|^2``), then a 3-term dot product per component.  The search (issue 10) measured the
+    expanded ``q (0, v) q*`` (eight products per component, ``|q| = 1`` assumed) at up to 4.1 eps
+    against ``R(q/|q|) v``, scipy at 2.5-2.9 and this form at 2.2 (with ``|q|^2`` in double-double,
+    2.0, but the single-input path twice as slow)."""
+    M = rotate(q, X).jacobian(X)
+    n2, f = sp.symbols("n2 f")
+    m = sp.symbols("m0:9")
+    Mr = sp.Matrix(3, 3, m)
+    if inverse:
+        Mr = Mr.T
+    steps = (Let(n2, sum(c**2 for c in q)), Let(f, 1 / n2), *(Let(s, f * e) for s, e in zip(m, M)))
+    return steps, tuple(Mr * sp.Matrix(X))
+
+
 @kernel_factory
 def apply_kernel() -> Kernel:
+    steps, u = _rotated(Q, inverse=False)
     return Kernel(
         name="quat_apply",
-        summary="v' = q (0, v) q* for a unit quaternion q (the vector rotated by q).",
+        summary="v' = R(q) v = q (0, v) q* / |q|^2 (the vector rotated by q; R(q) rounded first).",
         inputs=(("q", (4,), Q), ("v", (3,), X)),
-        steps=(),
-        outputs=(("u", (3,), tuple(rotate(Q, X))),),
+        steps=steps,
+        outputs=(("u", (3,), u),),
     )
 
 
 @kernel_factory
 def apply_inverse_kernel() -> Kernel:
+    steps, u = _rotated(Q, inverse=True)
     return Kernel(
         name="quat_apply_inverse",
-        summary="v' = q* (0, v) q for a unit quaternion q (the vector rotated by the inverse of q).",
+        summary="v' = R(q)^T v = q* (0, v) q / |q|^2 (the vector rotated by the inverse of q).",
         inputs=(("q", (4,), Q), ("v", (3,), X)),
-        steps=(),
-        outputs=(("u", (3,), tuple(rotate(conjugate(Q), X))),),
+        steps=steps,
+        outputs=(("u", (3,), u),),
     )
 
 
@@ -204,15 +228,33 @@ def magnitude_kernel() -> Kernel:
     )
 
 
+#: A quaternion whose ``|q|^2`` is within this (1 eps) of 1 is returned as it is (sign aside), off
+#: ``q/|q|`` by at most ``|1 - |q|^2|/2 <= 0.5`` eps: so normalising is idempotent
+#: (``from_quat(r.as_quat())`` gives ``r``'s quaternion back, bit for bit), since a correctly rounded
+#: unit quaternion has ``|1 - |q|^2| <= 1`` eps (each component within 2**-53 relative).
+UNIT_TOL = sp.Float(2.0**-52)
+
+
 @kernel_factory
 def normalize_kernel() -> Kernel:
-    nrm = sp.Symbol("q_norm")
+    """``q/|q|`` with about one rounding per component (:func:`~rotations.derivations.eft.unit_steps`);
+    the search measured ``q * (1/sqrt(sum q^2))`` at 1.28 eps, scipy's ``q / norm(q)`` at 1.25-1.38.
+    Within :data:`UNIT_TOL` of unit length ``q`` is kept (idempotence, at most 0.5 eps off)."""
+    r, u = sp.symbols("r0 r1 r2 r3"), sp.symbols("u0 u1 u2 u3")
+    sg, off, dev = sp.symbols("sg n2_off n2_dev")
+    steps, (n2, n2l) = unit_steps(Q, u, sg, "u")
     return Kernel(
         name="quat_normalize",
-        summary="q/|q| with the sign chosen so that w >= 0 (the canonical unit quaternion).",
+        summary="q/|q| with the sign chosen so that w >= 0 (the canonical unit quaternion), |q| in double-double; q kept if |q|^2 is within 1 eps of 1.",
         inputs=(("q", (4,), Q),),
-        steps=(Let(nrm, CopySign1(Q[0]) / sp.sqrt(sum(c**2 for c in Q))),),
-        outputs=(("r", (4,), tuple(nrm * c for c in Q)),),
+        steps=(
+            Let(sg, CopySign1(Q[0])),
+            *steps,
+            Let(off, n2 - 1),  # exact near 1 (Sterbenz), before the low part is added
+            Let(dev, off + n2l),
+            Branch(r, sp.Abs(dev) <= UNIT_TOL, tuple(sg * c for c in Q), u),
+        ),
+        outputs=(("r", (4,), r),),
     )
 
 

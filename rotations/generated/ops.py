@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/ops.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 8c12251cc070527ed87a249886b0b867a656838694afcd3b10e94f5fd30346a8
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 6f998271c3cbbde89ffba29cc70c2282545f73117a8a73068a3b95eaccdc66fe
 """Generated kernels: quat_compose, quat_inverse, quat_apply, quat_apply_inverse, quat_slerp, quat_magnitude, quat_normalize, quat_mean_matrix, attitude_profile, davenport_matrix, align_residual, polar_rotation, uniform_quat, shortest_arc."""
 import math
 
@@ -78,7 +78,7 @@ def quat_inverse_scalar(qw, qx, qy, qz):
 
 @jit
 def quat_apply(q, v, u):
-    """v' = q (0, v) q* for a unit quaternion q (the vector rotated by q).
+    """v' = R(q) v = q (0, v) q* / |q|^2 (the vector rotated by q; R(q) rounded first).
 
     Batch path. Inputs q (n, 4), v (n, 3) (rows flattened C-order); outputs u (n, 3), written in place.
     Derived in ``rotations.derivations.ops.apply_kernel``.
@@ -92,42 +92,42 @@ def quat_apply(q, v, u):
         x0 = v[i, 0]
         x1 = v[i, 1]
         x2 = v[i, 2]
-        _1 = qw*qw
-        _2 = qx*qx
-        _3 = 2*qw
-        _4 = _3*x2
-        _5 = _3*qz
-        _6 = 2*qx
-        _7 = _6*qy
-        _8 = qz*x2
-        _9 = qy*qy
-        _10 = qz*qz
-        _11 = 2*qy
-        u[i, 0] = _1*x0 - _10*x0 + _2*x0 + _4*qy - _5*x1 + _6*_8 + _7*x1 - _9*x0
-        u[i, 1] = _1*x1 - _10*x1 + _11*_8 - _2*x1 - _4*qx + _5*x0 + _7*x0 + _9*x1
-        u[i, 2] = _1*x2 + _10*x2 + _11*qz*x1 - _2*x2 + _3*qx*x1 - _3*qy*x0 + _6*qz*x0 - _9*x2
+        n2 = qw*qw + qx*qx + qy*qy + qz*qz
+        f = 1/n2
+        m0 = f*(qw*qw + qx*qx - qy*qy - qz*qz)
+        m1 = f*(-2*qw*qz + 2*qx*qy)
+        m2 = f*(2*qw*qy + 2*qx*qz)
+        m3 = f*(2*qw*qz + 2*qx*qy)
+        m4 = f*(qw*qw - qx*qx + qy*qy - qz*qz)
+        m5 = f*(-2*qw*qx + 2*qy*qz)
+        m6 = f*(-2*qw*qy + 2*qx*qz)
+        m7 = f*(2*qw*qx + 2*qy*qz)
+        m8 = f*(qw*qw - qx*qx - qy*qy + qz*qz)
+        u[i, 0] = m0*x0 + m1*x1 + m2*x2
+        u[i, 1] = m3*x0 + m4*x1 + m5*x2
+        u[i, 2] = m6*x0 + m7*x1 + m8*x2
 
 
 def quat_apply_scalar(qw, qx, qy, qz, x0, x1, x2):
-    """v' = q (0, v) q* for a unit quaternion q (the vector rotated by q). Single-input path (floats in, one tuple of floats per output)."""
-    _1 = qw*qw
-    _2 = qx*qx
-    _3 = 2*qw
-    _4 = _3*x2
-    _5 = _3*qz
-    _6 = 2*qx
-    _7 = _6*qy
-    _8 = qz*x2
-    _9 = qy*qy
-    _10 = qz*qz
-    _11 = 2*qy
-    return (_1*x0 - _10*x0 + _2*x0 + _4*qy - _5*x1 + _6*_8 + _7*x1 - _9*x0, _1*x1 - _10*x1 + _11*_8 - _2*x1 - _4*qx + _5*x0 + _7*x0 + _9*x1, _1*x2 + _10*x2 + _11*qz*x1 - _2*x2 + _3*qx*x1 - _3*qy*x0 + _6*qz*x0 - _9*x2),
+    """v' = R(q) v = q (0, v) q* / |q|^2 (the vector rotated by q; R(q) rounded first). Single-input path (floats in, one tuple of floats per output)."""
+    n2 = qw*qw + qx*qx + qy*qy + qz*qz
+    f = 1/n2
+    m0 = f*(qw*qw + qx*qx - qy*qy - qz*qz)
+    m1 = f*(-2*qw*qz + 2*qx*qy)
+    m2 = f*(2*qw*qy + 2*qx*qz)
+    m3 = f*(2*qw*qz + 2*qx*qy)
+    m4 = f*(qw*qw - qx*qx + qy*qy - qz*qz)
+    m5 = f*(-2*qw*qx + 2*qy*qz)
+    m6 = f*(-2*qw*qy + 2*qx*qz)
+    m7 = f*(2*qw*qx + 2*qy*qz)
+    m8 = f*(qw*qw - qx*qx - qy*qy + qz*qz)
+    return (m0*x0 + m1*x1 + m2*x2, m3*x0 + m4*x1 + m5*x2, m6*x0 + m7*x1 + m8*x2),
 
 
 
 @jit
 def quat_apply_inverse(q, v, u):
-    """v' = q* (0, v) q for a unit quaternion q (the vector rotated by the inverse of q).
+    """v' = R(q)^T v = q* (0, v) q / |q|^2 (the vector rotated by the inverse of q).
 
     Batch path. Inputs q (n, 4), v (n, 3) (rows flattened C-order); outputs u (n, 3), written in place.
     Derived in ``rotations.derivations.ops.apply_inverse_kernel``.
@@ -141,36 +141,36 @@ def quat_apply_inverse(q, v, u):
         x0 = v[i, 0]
         x1 = v[i, 1]
         x2 = v[i, 2]
-        _1 = qw*qw
-        _2 = qx*qx
-        _3 = 2*qw
-        _4 = _3*x2
-        _5 = _3*qz
-        _6 = 2*qx
-        _7 = _6*qy
-        _8 = qz*x2
-        _9 = qy*qy
-        _10 = qz*qz
-        _11 = 2*qy
-        u[i, 0] = _1*x0 - _10*x0 + _2*x0 - _4*qy + _5*x1 + _6*_8 + _7*x1 - _9*x0
-        u[i, 1] = _1*x1 - _10*x1 + _11*_8 - _2*x1 + _4*qx - _5*x0 + _7*x0 + _9*x1
-        u[i, 2] = _1*x2 + _10*x2 + _11*qz*x1 - _2*x2 - _3*qx*x1 + _3*qy*x0 + _6*qz*x0 - _9*x2
+        n2 = qw*qw + qx*qx + qy*qy + qz*qz
+        f = 1/n2
+        m0 = f*(qw*qw + qx*qx - qy*qy - qz*qz)
+        m1 = f*(-2*qw*qz + 2*qx*qy)
+        m2 = f*(2*qw*qy + 2*qx*qz)
+        m3 = f*(2*qw*qz + 2*qx*qy)
+        m4 = f*(qw*qw - qx*qx + qy*qy - qz*qz)
+        m5 = f*(-2*qw*qx + 2*qy*qz)
+        m6 = f*(-2*qw*qy + 2*qx*qz)
+        m7 = f*(2*qw*qx + 2*qy*qz)
+        m8 = f*(qw*qw - qx*qx - qy*qy + qz*qz)
+        u[i, 0] = m0*x0 + m3*x1 + m6*x2
+        u[i, 1] = m1*x0 + m4*x1 + m7*x2
+        u[i, 2] = m2*x0 + m5*x1 + m8*x2
 
 
 def quat_apply_inverse_scalar(qw, qx, qy, qz, x0, x1, x2):
-    """v' = q* (0, v) q for a unit quaternion q (the vector rotated by the inverse of q). Single-input path (floats in, one tuple of floats per output)."""
-    _1 = qw*qw
-    _2 = qx*qx
-    _3 = 2*qw
-    _4 = _3*x2
-    _5 = _3*qz
-    _6 = 2*qx
-    _7 = _6*qy
-    _8 = qz*x2
-    _9 = qy*qy
-    _10 = qz*qz
-    _11 = 2*qy
-    return (_1*x0 - _10*x0 + _2*x0 - _4*qy + _5*x1 + _6*_8 + _7*x1 - _9*x0, _1*x1 - _10*x1 + _11*_8 - _2*x1 + _4*qx - _5*x0 + _7*x0 + _9*x1, _1*x2 + _10*x2 + _11*qz*x1 - _2*x2 - _3*qx*x1 + _3*qy*x0 + _6*qz*x0 - _9*x2),
+    """v' = R(q)^T v = q* (0, v) q / |q|^2 (the vector rotated by the inverse of q). Single-input path (floats in, one tuple of floats per output)."""
+    n2 = qw*qw + qx*qx + qy*qy + qz*qz
+    f = 1/n2
+    m0 = f*(qw*qw + qx*qx - qy*qy - qz*qz)
+    m1 = f*(-2*qw*qz + 2*qx*qy)
+    m2 = f*(2*qw*qy + 2*qx*qz)
+    m3 = f*(2*qw*qz + 2*qx*qy)
+    m4 = f*(qw*qw - qx*qx + qy*qy - qz*qz)
+    m5 = f*(-2*qw*qx + 2*qy*qz)
+    m6 = f*(-2*qw*qy + 2*qx*qz)
+    m7 = f*(2*qw*qx + 2*qy*qz)
+    m8 = f*(qw*qw - qx*qx - qy*qy + qz*qz)
+    return (m0*x0 + m3*x1 + m6*x2, m1*x0 + m4*x1 + m7*x2, m2*x0 + m5*x1 + m8*x2),
 
 
 
@@ -364,7 +364,7 @@ def quat_magnitude_scalar(qw, qx, qy, qz):
 
 @jit
 def quat_normalize(q, r):
-    """q/|q| with the sign chosen so that w >= 0 (the canonical unit quaternion).
+    """q/|q| with the sign chosen so that w >= 0 (the canonical unit quaternion), |q| in double-double; q kept if |q|^2 is within 1 eps of 1.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs r (n, 4), written in place.
     Derived in ``rotations.derivations.ops.normalize_kernel``.
@@ -375,17 +375,388 @@ def quat_normalize(q, r):
         qx = q[i, 1]
         qy = q[i, 2]
         qz = q[i, 3]
-        q_norm = math.copysign(1.0, qw)/math.sqrt(qw*qw + qx*qx + qy*qy + qz*qz)
-        r[i, 0] = q_norm*qw
-        r[i, 1] = q_norm*qx
-        r[i, 2] = q_norm*qy
-        r[i, 3] = q_norm*qz
+        sg = math.copysign(1.0, qw)
+        un0_c = 134217729.0*qw
+        un0_d = -qw + un0_c
+        un0_ah = un0_c - un0_d
+        un0_al = qw - un0_ah
+        un0_p = qw*qw
+        un0_m1 = un0_ah*un0_ah
+        un0_e1 = un0_m1 - un0_p
+        un0_m2 = 2*un0_ah*un0_al
+        un0_e2 = un0_e1 + un0_m2
+        un0_m3 = un0_al*un0_al
+        un0_e = un0_e2 + un0_m3
+        un1_c = 134217729.0*qx
+        un1_d = -qx + un1_c
+        un1_ah = un1_c - un1_d
+        un1_al = qx - un1_ah
+        un1_p = qx*qx
+        un1_m1 = un1_ah*un1_ah
+        un1_e1 = un1_m1 - un1_p
+        un1_m2 = 2*un1_ah*un1_al
+        un1_e2 = un1_e1 + un1_m2
+        un1_m3 = un1_al*un1_al
+        un1_e = un1_e2 + un1_m3
+        un2_c = 134217729.0*qy
+        un2_d = -qy + un2_c
+        un2_ah = un2_c - un2_d
+        un2_al = qy - un2_ah
+        un2_p = qy*qy
+        un2_m1 = un2_ah*un2_ah
+        un2_e1 = un2_m1 - un2_p
+        un2_m2 = 2*un2_ah*un2_al
+        un2_e2 = un2_e1 + un2_m2
+        un2_m3 = un2_al*un2_al
+        un2_e = un2_e2 + un2_m3
+        un3_c = 134217729.0*qz
+        un3_d = -qz + un3_c
+        un3_ah = un3_c - un3_d
+        un3_al = qz - un3_ah
+        un3_p = qz*qz
+        un3_m1 = un3_ah*un3_ah
+        un3_e1 = un3_m1 - un3_p
+        un3_m2 = 2*un3_ah*un3_al
+        un3_e2 = un3_e1 + un3_m2
+        un3_m3 = un3_al*un3_al
+        un3_e = un3_e2 + un3_m3
+        uns0_s = un0_p + un1_p
+        uns0_bb = -un0_p + uns0_s
+        uns0_t1 = -uns0_bb + uns0_s
+        uns0_t2 = un0_p - uns0_t1
+        uns0_t3 = un1_p - uns0_bb
+        uns0_e = uns0_t2 + uns0_t3
+        uns1_s = un2_p + uns0_s
+        uns1_bb = -uns0_s + uns1_s
+        uns1_t1 = -uns1_bb + uns1_s
+        uns1_t2 = uns0_s - uns1_t1
+        uns1_t3 = un2_p - uns1_bb
+        uns1_e = uns1_t2 + uns1_t3
+        uns2_s = un3_p + uns1_s
+        uns2_bb = -uns1_s + uns2_s
+        uns2_t1 = -uns2_bb + uns2_s
+        uns2_t2 = uns1_s - uns2_t1
+        uns2_t3 = un3_p - uns2_bb
+        uns2_e = uns2_t2 + uns2_t3
+        un_l0 = un0_e + un1_e
+        un_l1 = un2_e + un_l0
+        un_l2 = un3_e + un_l1
+        un_l3 = un_l2 + uns0_e
+        un_l4 = un_l3 + uns1_e
+        un_lo = un_l4 + uns2_e
+        ur_r = math.sqrt(uns2_s)
+        urq_c = 134217729.0*ur_r
+        urq_d = -ur_r + urq_c
+        urq_ah = urq_c - urq_d
+        urq_al = ur_r - urq_ah
+        urq_p = ur_r*ur_r
+        urq_m1 = urq_ah*urq_ah
+        urq_e1 = urq_m1 - urq_p
+        urq_m2 = 2*urq_ah*urq_al
+        urq_e2 = urq_e1 + urq_m2
+        urq_m3 = urq_al*urq_al
+        urq_e = urq_e2 + urq_m3
+        ur_d1 = uns2_s - urq_p
+        ur_d2 = ur_d1 - urq_e
+        ur_d3 = un_lo + ur_d2
+        ur_rl = (1/2)*ur_d3/ur_r
+        u0_e = qw/ur_r
+        ud0_ca = 134217729.0*u0_e
+        ud0_da = -u0_e + ud0_ca
+        ud0_ah = ud0_ca - ud0_da
+        ud0_al = u0_e - ud0_ah
+        ud0_cb = 134217729.0*ur_r
+        ud0_db = ud0_cb - ur_r
+        ud0_bh = ud0_cb - ud0_db
+        ud0_bl = -ud0_bh + ur_r
+        ud0_p = u0_e*ur_r
+        ud0_m1 = ud0_ah*ud0_bh
+        ud0_e1 = ud0_m1 - ud0_p
+        ud0_m2 = ud0_ah*ud0_bl
+        ud0_e2 = ud0_e1 + ud0_m2
+        ud0_m3 = ud0_al*ud0_bh
+        ud0_e3 = ud0_e2 + ud0_m3
+        ud0_m4 = ud0_al*ud0_bl
+        ud0_e = ud0_e3 + ud0_m4
+        u0_r1 = qw - ud0_p
+        u0_r2 = u0_r1 - ud0_e
+        u0_r3 = -u0_e*ur_rl + u0_r2
+        u0 = sg*(u0_e + u0_r3/ur_r)
+        u1_e = qx/ur_r
+        ud1_ca = 134217729.0*u1_e
+        ud1_da = -u1_e + ud1_ca
+        ud1_ah = ud1_ca - ud1_da
+        ud1_al = u1_e - ud1_ah
+        ud1_cb = 134217729.0*ur_r
+        ud1_db = ud1_cb - ur_r
+        ud1_bh = ud1_cb - ud1_db
+        ud1_bl = -ud1_bh + ur_r
+        ud1_p = u1_e*ur_r
+        ud1_m1 = ud1_ah*ud1_bh
+        ud1_e1 = ud1_m1 - ud1_p
+        ud1_m2 = ud1_ah*ud1_bl
+        ud1_e2 = ud1_e1 + ud1_m2
+        ud1_m3 = ud1_al*ud1_bh
+        ud1_e3 = ud1_e2 + ud1_m3
+        ud1_m4 = ud1_al*ud1_bl
+        ud1_e = ud1_e3 + ud1_m4
+        u1_r1 = qx - ud1_p
+        u1_r2 = u1_r1 - ud1_e
+        u1_r3 = -u1_e*ur_rl + u1_r2
+        u1 = sg*(u1_e + u1_r3/ur_r)
+        u2_e = qy/ur_r
+        ud2_ca = 134217729.0*u2_e
+        ud2_da = -u2_e + ud2_ca
+        ud2_ah = ud2_ca - ud2_da
+        ud2_al = u2_e - ud2_ah
+        ud2_cb = 134217729.0*ur_r
+        ud2_db = ud2_cb - ur_r
+        ud2_bh = ud2_cb - ud2_db
+        ud2_bl = -ud2_bh + ur_r
+        ud2_p = u2_e*ur_r
+        ud2_m1 = ud2_ah*ud2_bh
+        ud2_e1 = ud2_m1 - ud2_p
+        ud2_m2 = ud2_ah*ud2_bl
+        ud2_e2 = ud2_e1 + ud2_m2
+        ud2_m3 = ud2_al*ud2_bh
+        ud2_e3 = ud2_e2 + ud2_m3
+        ud2_m4 = ud2_al*ud2_bl
+        ud2_e = ud2_e3 + ud2_m4
+        u2_r1 = qy - ud2_p
+        u2_r2 = u2_r1 - ud2_e
+        u2_r3 = -u2_e*ur_rl + u2_r2
+        u2 = sg*(u2_e + u2_r3/ur_r)
+        u3_e = qz/ur_r
+        ud3_ca = 134217729.0*u3_e
+        ud3_da = -u3_e + ud3_ca
+        ud3_ah = ud3_ca - ud3_da
+        ud3_al = u3_e - ud3_ah
+        ud3_cb = 134217729.0*ur_r
+        ud3_db = ud3_cb - ur_r
+        ud3_bh = ud3_cb - ud3_db
+        ud3_bl = -ud3_bh + ur_r
+        ud3_p = u3_e*ur_r
+        ud3_m1 = ud3_ah*ud3_bh
+        ud3_e1 = ud3_m1 - ud3_p
+        ud3_m2 = ud3_ah*ud3_bl
+        ud3_e2 = ud3_e1 + ud3_m2
+        ud3_m3 = ud3_al*ud3_bh
+        ud3_e3 = ud3_e2 + ud3_m3
+        ud3_m4 = ud3_al*ud3_bl
+        ud3_e = ud3_e3 + ud3_m4
+        u3_r1 = qz - ud3_p
+        u3_r2 = u3_r1 - ud3_e
+        u3_r3 = -u3_e*ur_rl + u3_r2
+        u3 = sg*(u3_e + u3_r3/ur_r)
+        n2_off = uns2_s - 1
+        n2_dev = n2_off + un_lo
+        _c1 = (abs(n2_dev) <= 2.22044604925031e-16)
+        r0_then = qw*sg
+        r1_then = qx*sg
+        r2_then = qy*sg
+        r3_then = qz*sg
+        r0_else = u0
+        r1_else = u1
+        r2_else = u2
+        r3_else = u3
+        r0 = r0_then if _c1 else r0_else
+        r1 = r1_then if _c1 else r1_else
+        r2 = r2_then if _c1 else r2_else
+        r3 = r3_then if _c1 else r3_else
+        r[i, 0] = r0
+        r[i, 1] = r1
+        r[i, 2] = r2
+        r[i, 3] = r3
 
 
 def quat_normalize_scalar(qw, qx, qy, qz):
-    """q/|q| with the sign chosen so that w >= 0 (the canonical unit quaternion). Single-input path (floats in, one tuple of floats per output)."""
-    q_norm = math.copysign(1.0, qw)/math.sqrt(qw*qw + qx*qx + qy*qy + qz*qz)
-    return (q_norm*qw, q_norm*qx, q_norm*qy, q_norm*qz),
+    """q/|q| with the sign chosen so that w >= 0 (the canonical unit quaternion), |q| in double-double; q kept if |q|^2 is within 1 eps of 1. Single-input path (floats in, one tuple of floats per output)."""
+    sg = math.copysign(1.0, qw)
+    un0_c = 134217729.0*qw
+    un0_d = -qw + un0_c
+    un0_ah = un0_c - un0_d
+    un0_al = qw - un0_ah
+    un0_p = qw*qw
+    un0_m1 = un0_ah*un0_ah
+    un0_e1 = un0_m1 - un0_p
+    un0_m2 = 2*un0_ah*un0_al
+    un0_e2 = un0_e1 + un0_m2
+    un0_m3 = un0_al*un0_al
+    un0_e = un0_e2 + un0_m3
+    un1_c = 134217729.0*qx
+    un1_d = -qx + un1_c
+    un1_ah = un1_c - un1_d
+    un1_al = qx - un1_ah
+    un1_p = qx*qx
+    un1_m1 = un1_ah*un1_ah
+    un1_e1 = un1_m1 - un1_p
+    un1_m2 = 2*un1_ah*un1_al
+    un1_e2 = un1_e1 + un1_m2
+    un1_m3 = un1_al*un1_al
+    un1_e = un1_e2 + un1_m3
+    un2_c = 134217729.0*qy
+    un2_d = -qy + un2_c
+    un2_ah = un2_c - un2_d
+    un2_al = qy - un2_ah
+    un2_p = qy*qy
+    un2_m1 = un2_ah*un2_ah
+    un2_e1 = un2_m1 - un2_p
+    un2_m2 = 2*un2_ah*un2_al
+    un2_e2 = un2_e1 + un2_m2
+    un2_m3 = un2_al*un2_al
+    un2_e = un2_e2 + un2_m3
+    un3_c = 134217729.0*qz
+    un3_d = -qz + un3_c
+    un3_ah = un3_c - un3_d
+    un3_al = qz - un3_ah
+    un3_p = qz*qz
+    un3_m1 = un3_ah*un3_ah
+    un3_e1 = un3_m1 - un3_p
+    un3_m2 = 2*un3_ah*un3_al
+    un3_e2 = un3_e1 + un3_m2
+    un3_m3 = un3_al*un3_al
+    un3_e = un3_e2 + un3_m3
+    uns0_s = un0_p + un1_p
+    uns0_bb = -un0_p + uns0_s
+    uns0_t1 = -uns0_bb + uns0_s
+    uns0_t2 = un0_p - uns0_t1
+    uns0_t3 = un1_p - uns0_bb
+    uns0_e = uns0_t2 + uns0_t3
+    uns1_s = un2_p + uns0_s
+    uns1_bb = -uns0_s + uns1_s
+    uns1_t1 = -uns1_bb + uns1_s
+    uns1_t2 = uns0_s - uns1_t1
+    uns1_t3 = un2_p - uns1_bb
+    uns1_e = uns1_t2 + uns1_t3
+    uns2_s = un3_p + uns1_s
+    uns2_bb = -uns1_s + uns2_s
+    uns2_t1 = -uns2_bb + uns2_s
+    uns2_t2 = uns1_s - uns2_t1
+    uns2_t3 = un3_p - uns2_bb
+    uns2_e = uns2_t2 + uns2_t3
+    un_l0 = un0_e + un1_e
+    un_l1 = un2_e + un_l0
+    un_l2 = un3_e + un_l1
+    un_l3 = un_l2 + uns0_e
+    un_l4 = un_l3 + uns1_e
+    un_lo = un_l4 + uns2_e
+    ur_r = math.sqrt(uns2_s)
+    urq_c = 134217729.0*ur_r
+    urq_d = -ur_r + urq_c
+    urq_ah = urq_c - urq_d
+    urq_al = ur_r - urq_ah
+    urq_p = ur_r*ur_r
+    urq_m1 = urq_ah*urq_ah
+    urq_e1 = urq_m1 - urq_p
+    urq_m2 = 2*urq_ah*urq_al
+    urq_e2 = urq_e1 + urq_m2
+    urq_m3 = urq_al*urq_al
+    urq_e = urq_e2 + urq_m3
+    ur_d1 = uns2_s - urq_p
+    ur_d2 = ur_d1 - urq_e
+    ur_d3 = un_lo + ur_d2
+    ur_rl = (1/2)*ur_d3/ur_r
+    u0_e = qw/ur_r
+    ud0_ca = 134217729.0*u0_e
+    ud0_da = -u0_e + ud0_ca
+    ud0_ah = ud0_ca - ud0_da
+    ud0_al = u0_e - ud0_ah
+    ud0_cb = 134217729.0*ur_r
+    ud0_db = ud0_cb - ur_r
+    ud0_bh = ud0_cb - ud0_db
+    ud0_bl = -ud0_bh + ur_r
+    ud0_p = u0_e*ur_r
+    ud0_m1 = ud0_ah*ud0_bh
+    ud0_e1 = ud0_m1 - ud0_p
+    ud0_m2 = ud0_ah*ud0_bl
+    ud0_e2 = ud0_e1 + ud0_m2
+    ud0_m3 = ud0_al*ud0_bh
+    ud0_e3 = ud0_e2 + ud0_m3
+    ud0_m4 = ud0_al*ud0_bl
+    ud0_e = ud0_e3 + ud0_m4
+    u0_r1 = qw - ud0_p
+    u0_r2 = u0_r1 - ud0_e
+    u0_r3 = -u0_e*ur_rl + u0_r2
+    u0 = sg*(u0_e + u0_r3/ur_r)
+    u1_e = qx/ur_r
+    ud1_ca = 134217729.0*u1_e
+    ud1_da = -u1_e + ud1_ca
+    ud1_ah = ud1_ca - ud1_da
+    ud1_al = u1_e - ud1_ah
+    ud1_cb = 134217729.0*ur_r
+    ud1_db = ud1_cb - ur_r
+    ud1_bh = ud1_cb - ud1_db
+    ud1_bl = -ud1_bh + ur_r
+    ud1_p = u1_e*ur_r
+    ud1_m1 = ud1_ah*ud1_bh
+    ud1_e1 = ud1_m1 - ud1_p
+    ud1_m2 = ud1_ah*ud1_bl
+    ud1_e2 = ud1_e1 + ud1_m2
+    ud1_m3 = ud1_al*ud1_bh
+    ud1_e3 = ud1_e2 + ud1_m3
+    ud1_m4 = ud1_al*ud1_bl
+    ud1_e = ud1_e3 + ud1_m4
+    u1_r1 = qx - ud1_p
+    u1_r2 = u1_r1 - ud1_e
+    u1_r3 = -u1_e*ur_rl + u1_r2
+    u1 = sg*(u1_e + u1_r3/ur_r)
+    u2_e = qy/ur_r
+    ud2_ca = 134217729.0*u2_e
+    ud2_da = -u2_e + ud2_ca
+    ud2_ah = ud2_ca - ud2_da
+    ud2_al = u2_e - ud2_ah
+    ud2_cb = 134217729.0*ur_r
+    ud2_db = ud2_cb - ur_r
+    ud2_bh = ud2_cb - ud2_db
+    ud2_bl = -ud2_bh + ur_r
+    ud2_p = u2_e*ur_r
+    ud2_m1 = ud2_ah*ud2_bh
+    ud2_e1 = ud2_m1 - ud2_p
+    ud2_m2 = ud2_ah*ud2_bl
+    ud2_e2 = ud2_e1 + ud2_m2
+    ud2_m3 = ud2_al*ud2_bh
+    ud2_e3 = ud2_e2 + ud2_m3
+    ud2_m4 = ud2_al*ud2_bl
+    ud2_e = ud2_e3 + ud2_m4
+    u2_r1 = qy - ud2_p
+    u2_r2 = u2_r1 - ud2_e
+    u2_r3 = -u2_e*ur_rl + u2_r2
+    u2 = sg*(u2_e + u2_r3/ur_r)
+    u3_e = qz/ur_r
+    ud3_ca = 134217729.0*u3_e
+    ud3_da = -u3_e + ud3_ca
+    ud3_ah = ud3_ca - ud3_da
+    ud3_al = u3_e - ud3_ah
+    ud3_cb = 134217729.0*ur_r
+    ud3_db = ud3_cb - ur_r
+    ud3_bh = ud3_cb - ud3_db
+    ud3_bl = -ud3_bh + ur_r
+    ud3_p = u3_e*ur_r
+    ud3_m1 = ud3_ah*ud3_bh
+    ud3_e1 = ud3_m1 - ud3_p
+    ud3_m2 = ud3_ah*ud3_bl
+    ud3_e2 = ud3_e1 + ud3_m2
+    ud3_m3 = ud3_al*ud3_bh
+    ud3_e3 = ud3_e2 + ud3_m3
+    ud3_m4 = ud3_al*ud3_bl
+    ud3_e = ud3_e3 + ud3_m4
+    u3_r1 = qz - ud3_p
+    u3_r2 = u3_r1 - ud3_e
+    u3_r3 = -u3_e*ur_rl + u3_r2
+    u3 = sg*(u3_e + u3_r3/ur_r)
+    n2_off = uns2_s - 1
+    n2_dev = n2_off + un_lo
+    if (abs(n2_dev) <= 2.22044604925031e-16):
+        r0 = qw*sg
+        r1 = qx*sg
+        r2 = qy*sg
+        r3 = qz*sg
+    else:
+        r0 = u0
+        r1 = u1
+        r2 = u2
+        r3 = u3
+    return (r0, r1, r2, r3),
 
 
 
