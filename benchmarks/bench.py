@@ -19,7 +19,9 @@ Ours runs on one thread in those columns.  Issue 16 adds, under each function ro
 peer that installs here and has the conversion (``benchmarks/peers.py``: pytransform3d,
 numpy-quaternion, quaternionic, transforms3d at N = 1 only, roma on torch; the ``bench`` extra),
 over two floors (a compiled loop that reads every input and writes a new output, and a copy into
-a pre-allocated array), and, where the batch is split, ours on every thread; its targets are
+a pre-allocated array), and, where the batch is split, ours on every thread; at N >= 10^6 a
+``validation:`` line gives the share validation adds to the kernel alone (ours on one thread over
+the generated kernel on the same rows, process CPU time; target <= 15 %).  Its targets are
 reported on their own lines, outside OVERALL.
 
 Options: ``--quick`` (N up to 10^5, fewer repeats; memory at the largest N), ``--json PATH``
@@ -306,6 +308,43 @@ def time_others(name: str, ours, args, n: int, quick: bool) -> dict:
     return out
 
 
+#: Issue 16: validation at N >= 10^6 costs at most this share of the kernel-only time.
+VALIDATION_TARGET = 0.15
+
+
+def _kernel_only(name: str, args):
+    """The row's generated kernel alone on the same inputs (outputs allocated, no conversion or
+    check): the denominator of the validation share."""
+    runner = rot._api.RUNNERS[EULER_ROWS.get(name, (name, ""))[0]]
+    n = int(np.prod(np.shape(args[0])[: np.ndim(args[0]) - len(runner.args[0].shape)]))
+    flat = [rot._api._rows(np.asarray(a, dtype=np.float64), n, g) for a, g in zip(args, runner.args)]
+    kernel = getattr(runner.module, runner.name)
+
+    def run():
+        kernel(*flat, *[np.empty((n, int(np.prod(s))) if s else (n,)) for s in runner.out_shapes])
+
+    return run
+
+
+def validation_share(name: str, ours, args, n: int, quick: bool) -> dict:
+    """Ours (1 thread, validation included) vs the kernel alone, best of interleaved repeats in
+    process CPU time (this thread only: robust to other processes on a shared machine)."""
+    kernel = _kernel_only(name, args)
+    repeats = 5 if quick else 9
+    ours(*args), kernel()
+    t_ours, t_kernel = [], []
+    for _ in range(repeats):
+        gc.collect()
+        t0 = time.thread_time()
+        ours(*args)
+        t_ours.append(time.thread_time() - t0)
+        t0 = time.thread_time()
+        kernel()
+        t_kernel.append(time.thread_time() - t0)
+    total, alone = min(t_ours), min(t_kernel)
+    return {"total_s": total, "kernel_s": alone, "share": total / alone - 1}
+
+
 def format_others(r: dict) -> str:
     """The second line of a row: ours over each peer and each floor (lower is better)."""
     parts = [f"{p} {r['ours_s'] / t:.2f}x" + ("" if r["peer_diff"][p] <= 1e-9 else f" (differs {r['peer_diff'][p]:.1e})") for p, t in r["peers"].items()]
@@ -313,6 +352,12 @@ def format_others(r: dict) -> str:
     text = "    ours/peer: " + (", ".join(parts) if parts else "none") + " | ours/floor: " + floors
     if "ours_threads_s" in r:
         text += f" | {THREADS} threads: {r['ours_s'] / r['ours_threads_s']:.2f}x faster, {r['ours_threads_s'] / r['floors']['read/write']:.2f}x read/write"
+    if "validation" in r:
+        v = r["validation"]
+        text += (
+            f"\n    validation: total {_fmt_t(v['total_s']).strip()} vs kernel only {_fmt_t(v['kernel_s']).strip()}, "
+            f"share {100 * v['share']:.1f}% (target <= {100 * VALIDATION_TARGET:.0f}%) {'PASS' if v['share'] <= VALIDATION_TARGET else 'FAIL'}"
+        )
     return text
 
 
@@ -464,6 +509,8 @@ def run(sizes=FULL_SIZES, quick: bool = False, names=None, memory: bool = True, 
                 row["mem_ok"] = bool(row["mem_ratio"] <= MEMORY_FLOOR)
             if others:
                 row.update(time_others(name, ours, args, n, quick))
+                if n >= 1_000_000 and name not in EULER_ROWS:
+                    row["validation"] = validation_share(name, ours, args, n, quick)
             rows.append(row)
             if log:
                 log(format_row(row))
@@ -531,6 +578,13 @@ def summary(results: dict) -> str:
     if threaded:
         speed = [r["ours_s"] / r["ours_threads_s"] for r in threaded]
         lines.append(f"issue 16, {THREADS}-thread speedup at N >= 10^6: min {min(speed):.2f}x, median {statistics.median(speed):.2f}x, max {max(speed):.2f}x")
+    checked = [r for r in rows if "validation" in r]
+    if checked:
+        v_fail = [r for r in checked if r["validation"]["share"] > VALIDATION_TARGET]
+        lines.append(
+            f"issue 16, validation <= {100 * VALIDATION_TARGET:.0f}% of the kernel-only time at N >= 10^6: {len(checked) - len(v_fail)}/{len(checked)} PASS"
+            + "".join(f"; FAIL {r['name']} ({100 * r['validation']['share']:.1f}%)" for r in v_fail)
+        )
     lines.append("(the issue 16 lines are reported, not part of OVERALL)")
     return "\n".join(lines)
 

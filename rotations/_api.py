@@ -6,8 +6,9 @@ argument's rules (:mod:`rotations.spec`) and runs one of the kernel's two printe
 
 * a single input given as plain floats (or any single input) — the rules' Python predicates, then
   the ``*_scalar`` function (plain :mod:`math`);
-* a batch — the rules' compiled screens over the rows, then the compiled batch function writing
-  into preallocated outputs.
+* a batch — a chunk of rows at a time, the compiled batch function writing into preallocated
+  outputs and, at once, the rules' one compiled screen over the same rows (still in cache); a chunk
+  that fails sends the call to the raising path (every rule over the whole batch, then the kernel).
 
 Either path raises the rule's own message, naming the argument (and the index of the first bad row
 in a batch).  No numerics live here.
@@ -23,7 +24,7 @@ import numpy as np
 
 from . import generated
 from ._threads import get_num_threads, run_parts
-from .spec import ATOL, Arg
+from .spec import ATOL, Arg, screen
 
 if TYPE_CHECKING:
     from numpy.typing import NDArray
@@ -206,18 +207,31 @@ class Runner:
         oflat = [o.reshape((n, math.prod(s)) if s else (n,)) for o, s in zip(outs, self.out_shapes)]
         # looked up per call: tests wrap the module's compiled kernels (conftest)
         kernel = getattr(self.module, self.name)
-        if n <= CHUNK_ROWS or not self._chunked(kernel, flat, oflat, n, atol):
-            # whole: the rules raise naming the first bad row (a chunk that failed its screen lands here)
+        if not self._fused(kernel, flat, oflat, n, atol):
+            # the raising path: the rules (and transforms) over the whole batch raise naming the first bad row
             for k, arg in enumerate(self.args):
                 for rule in arg.rules:
                     flat[k] = rule.batch(flat[k], arg.name, atol, batch)
             kernel(*flat, *oflat)
         return outs[0] if len(outs) == 1 else tuple(outs)
 
-    def _chunked(self, kernel: Any, flat: list[NDArray[np.float64]], oflat: list[NDArray[np.float64]], n: int, atol: float) -> bool:
-        """Screen and compute ``CHUNK_ROWS`` rows at a time (the screen leaves them in cache for the
-        kernel), the chunks split into one part per thread; False as soon as a chunk fails a rule."""
-        screens = [(f, [rule.screen for rule in arg.rules]) for f, arg in zip(flat, self.args)]
+    def _fused(self, kernel: Any, flat: list[NDArray[np.float64]], oflat: list[NDArray[np.float64]], n: int, atol: float) -> bool:
+        """Compute and screen ``CHUNK_ROWS`` rows at a time, split into one part per thread; False as
+        soon as a chunk fails a rule (the caller then takes the raising path, which rewrites the outputs).
+
+        The kernel runs on a chunk first and the rules' compiled screen (every rule of every argument)
+        right after it, on the rows the kernel has just brought into cache: the kernel's reads from
+        memory overlap its arithmetic, a screen's would not.  The kernels are straight-line
+        arithmetic (no data-dependent index or loop), so a bad row costs nothing but its garbage
+        output, discarded with the call.  A batch of one chunk, and a part's short last chunk, are
+        screened first: no garbage is computed where the screen costs little either way (and the
+        tests' interpreted run of small kernel calls never sees a bad row)."""
+        args = self.args
+        if n <= CHUNK_ROWS:
+            if not all(screen(f, arg, atol) for f, arg in zip(flat, args)):
+                return False
+            kernel(*flat, *oflat)
+            return True
         failed: list[int] = []  # the first part to meet a bad row stops the others
 
         def work(lo: int, hi: int) -> bool:
@@ -225,16 +239,15 @@ class Runner:
                 if failed:
                     return False
                 e = min(c + CHUNK_ROWS, hi)
-                ins = []
-                for f, rules in screens:
-                    v: NDArray[np.float64] | None = f[c:e]
-                    for screen in rules:
-                        v = screen(v, atol)  # type: ignore[arg-type]
-                        if v is None:
-                            failed.append(c)
-                            return False
-                    ins.append(v)
-                kernel(*ins, *[o[c:e] for o in oflat])
+                whole = e - c == CHUNK_ROWS  # a part's short last chunk is screened first, as one chunk
+                if whole:
+                    kernel(*[f[c:e] for f in flat], *[o[c:e] for o in oflat])
+                for f, arg in zip(flat, args):
+                    if not screen(f, arg, atol, c, e):
+                        failed.append(c)
+                        return False
+                if not whole:
+                    kernel(*[f[c:e] for f in flat], *[o[c:e] for o in oflat])
             return True
 
         return run_parts(work, part_bounds(n))

@@ -12,6 +12,11 @@ A rule is one class here, and each rule's semantics is written once in it:
   ``-1`` when every row passes, else the first failing row (the batch path, which raises with it);
 * :meth:`Check.message` — the one error text, built from the failing input's (or row's) floats.
 
+The batch predicate is written once per rule as a compiled count of the failing rows in ``[lo, hi)``
+(``_count_*`` below, each named by its rule's :attr:`Check.code`).  :func:`screen` runs every rule of
+an argument over a block of ``SCREEN_ROWS`` rows while it is in L1 before moving on (one pass over
+memory, no temporaries); :meth:`Check.first_bad` runs one rule's count to find the first failing row.
+
 :class:`Rescaled` is not a check but a transform (quaternions whose squared norm would under- or
 overflow are divided by their largest component); it runs before the checks that follow it.
 """
@@ -21,7 +26,7 @@ import functools
 import math
 from dataclasses import dataclass
 from types import ModuleType
-from typing import TYPE_CHECKING, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
@@ -47,21 +52,33 @@ def index_text(i: int, batch: tuple[int, ...]) -> str:
     return f" (at index {tuple(int(j) for j in np.unravel_index(i, batch))})"
 
 
+#: The rules' codes in the compiled screen (:func:`_count`): one per rule, listed once.
+FINITE, NON_ZERO, IS_ROTATION, NORM_BELOW, IN_RANGE = range(5)
+
+
 class Rule:
     """An input rule: :meth:`single` and :meth:`batch` return the (possibly transformed) value or raise."""
 
     #: Whether the rule reads the caller's ``atol`` (the public function then takes ``atol=``).
     uses_atol: ClassVar[bool] = False
+    #: The rule's compiled row predicate in :func:`_count` (a transform: the condition under which it
+    #: leaves the rows unchanged, so that a block passing every code needs no transform).
+    code: ClassVar[int]
+
+    @property
+    def param(self) -> float:
+        """The number the compiled predicate reads (a bound), 0 if none."""
+        return 0.0
+
+    def implies(self, other: Rule) -> bool:
+        """Whether every row passing this rule's compiled predicate passes ``other``'s (the screen
+        then leaves ``other`` out: one predicate less over every row)."""
+        return False
 
     def single(self, vals: list[float], name: str, atol: float) -> list[float]:
         raise NotImplementedError
 
     def batch(self, rows: Rows, name: str, atol: float, batch: tuple[int, ...]) -> Rows:
-        raise NotImplementedError
-
-    def screen(self, rows: Rows, atol: float) -> Rows | None:
-        """:meth:`batch` without the error: the (possibly transformed) rows, or None if one fails
-        (the caller then runs :meth:`batch` over the whole input, which raises naming the row)."""
         raise NotImplementedError
 
 
@@ -71,19 +88,19 @@ class Check(Rule):
     def ok(self, vals: list[float], atol: float) -> bool:
         raise NotImplementedError
 
-    def first_bad(self, rows: Rows, atol: float) -> int:
-        raise NotImplementedError
-
     def message(self, vals: list[float], name: str, atol: float) -> str:
         raise NotImplementedError
+
+    def first_bad(self, rows: Rows, atol: float) -> int:
+        """The first row of ``rows`` (``(n, k)`` or ``(n,)``) that fails, or -1."""
+        _bind()
+        flat = rows.reshape(-1)
+        return int(_first_failing(flat, rows.size // max(rows.shape[0], 1), self.code, self.param, atol))
 
     def single(self, vals: list[float], name: str, atol: float) -> list[float]:
         if not self.ok(vals, atol):
             raise ValueError(self.message(vals, name, atol))
         return vals
-
-    def screen(self, rows: Rows, atol: float) -> Rows | None:
-        return None if self.first_bad(rows, atol) >= 0 else rows
 
     def batch(self, rows: Rows, name: str, atol: float, batch: tuple[int, ...]) -> Rows:
         i = self.first_bad(rows, atol)
@@ -98,9 +115,14 @@ class Finite(Check):
     """Every entry finite with ``|x| < bound`` (every input carries one; the default bound is infinite)."""
 
     bound: float = math.inf
+    code: ClassVar[int] = FINITE
 
     def __repr__(self) -> str:  # printed into generated code: valid Python, no ``inf``
         return "Finite()" if self.bound == math.inf else f"Finite({self.bound!r})"
+
+    @property
+    def param(self) -> float:
+        return self.bound
 
     def ok(self, vals: list[float], atol: float) -> bool:
         b = self.bound
@@ -108,9 +130,6 @@ class Finite(Check):
             if not -b < v < b:  # NaN fails too; inf fails at b = inf
                 return False
         return True
-
-    def first_bad(self, rows: Rows, atol: float) -> int:
-        return int(_first_outside(rows, self.bound))
 
     def message(self, vals: list[float], name: str, atol: float) -> str:
         if not all(math.isfinite(v) for v in vals):
@@ -122,11 +141,10 @@ class Finite(Check):
 class NonZero(Check):
     """Not all zeros (a quaternion, an axis)."""
 
+    code: ClassVar[int] = NON_ZERO
+
     def ok(self, vals: list[float], atol: float) -> bool:
         return any(vals)
-
-    def first_bad(self, rows: Rows, atol: float) -> int:
-        return int(_first_zero_row(rows))
 
     def message(self, vals: list[float], name: str, atol: float) -> str:
         return f"{name} must be non-zero, got all zeros"
@@ -144,16 +162,14 @@ class IsRotation(Check):
     """A rotation matrix within the caller's ``atol``: ``|R R^T - I|_F <= atol`` and ``det R > 0``."""
 
     uses_atol: ClassVar[bool] = True
+    code: ClassVar[int] = IS_ROTATION
+
+    def implies(self, other: Rule) -> bool:  # a NaN or inf entry makes the residual NaN or inf, which fails
+        return isinstance(other, Finite) and other.bound == math.inf
 
     def ok(self, vals: list[float], atol: float) -> bool:
         (err,), (det,) = _so3().rotation_residual_scalar(*vals)
         return bool(err <= atol and det > 0)
-
-    def first_bad(self, rows: Rows, atol: float) -> int:
-        n = rows.shape[0]
-        err, det = np.empty(n), np.empty(n)
-        _so3().rotation_residual(rows, err, det)
-        return int(_first_not_rotation(err, det, atol))
 
     def message(self, vals: list[float], name: str, atol: float) -> str:
         (err,), (det,) = _so3().rotation_residual_scalar(*vals)
@@ -168,18 +184,20 @@ class NormBelow(Check):
     inverse Jacobians' ``|w| < 2 pi``; put after :class:`Finite`, whose bound keeps the squares finite)."""
 
     bound: float
+    code: ClassVar[int] = NORM_BELOW
 
     def __repr__(self) -> str:
         return f"NormBelow({self.bound!r})"
+
+    @property
+    def param(self) -> float:
+        return self.bound * self.bound
 
     def ok(self, vals: list[float], atol: float) -> bool:
         s = 0.0
         for v in vals:
             s += v * v
         return s < self.bound * self.bound
-
-    def first_bad(self, rows: Rows, atol: float) -> int:
-        return int(_first_norm_not_below(rows, self.bound * self.bound))
 
     def message(self, vals: list[float], name: str, atol: float) -> str:
         return f"{name} must have norm below {self.bound!r}, got {math.sqrt(sum(v * v for v in vals))!r}"
@@ -190,6 +208,11 @@ class Rescaled(Rule):
     """Divide a quaternion by its largest component when its squared norm would under- or overflow
     (the kernel is homogeneous in ``q``).  Zero and non-finite input passes unchanged, for the checks after it."""
 
+    code: ClassVar[int] = IN_RANGE  # every row's largest magnitude in [Q_TINY, Q_HUGE]: nothing to rescale
+
+    def implies(self, other: Rule) -> bool:  # entries of magnitude <= Q_HUGE, one of them >= Q_TINY > 0
+        return isinstance(other, NonZero) or (isinstance(other, Finite) and Q_HUGE < other.bound)
+
     def single(self, vals: list[float], name: str, atol: float) -> list[float]:
         m = max(abs(v) for v in vals)
         if Q_TINY <= m <= Q_HUGE or not 0 < m < math.inf:
@@ -197,13 +220,11 @@ class Rescaled(Rule):
         return [v / m for v in vals]
 
     def batch(self, rows: Rows, name: str, atol: float, batch: tuple[int, ...]) -> Rows:
-        if _quats_in_range(rows, Q_TINY, Q_HUGE) or not np.isfinite(rows).all():
+        _bind()
+        if _first_failing(rows.reshape(-1), rows.shape[1], IN_RANGE, 0.0, 0.0, ) < 0 or not np.isfinite(rows).all():
             return rows
         m = np.abs(rows).max(axis=1, keepdims=True)
         return rows / np.where((m > Q_HUGE) | ((m < Q_TINY) & (m > 0)), m, 1.0)
-
-    def screen(self, rows: Rows, atol: float) -> Rows | None:  # row by row, so a block of rows is rescaled as the whole batch
-        return self.batch(rows, "", atol, ())
 
 
 @dataclass(frozen=True)
@@ -218,6 +239,13 @@ class Arg:
     def size(self) -> int:
         return math.prod(self.shape)
 
+    @functools.cached_property
+    def plan(self) -> tuple[NDArray[np.int64], NDArray[np.float64]]:
+        """The rules as the compiled screen reads them: their codes and parameters, without the
+        rules another one implies."""
+        rules = [r for r in self.rules if not any(o is not r and o.implies(r) for o in self.rules)]
+        return np.array([r.code for r in rules], np.int64), np.array([r.param for r in rules], np.float64)
+
 
 @dataclass(frozen=True)
 class Signature:
@@ -231,67 +259,106 @@ class Signature:
         return any(r.uses_atol for a in self.inputs for r in a.rules)
 
 
-# --- compiled halves of the checks: one pass that vectorises (a count, no early exit: bad input is
-# rare), then, only when something failed, a second pass for the first failing row.
+# --- the compiled predicates: each rule's count of failing rows, branch-free so that it vectorises
+# (bad input is rare: no early exit inside a block), over the rows [lo, hi) of a flat (n * k,) array.
+
+#: Rows the screen checks against every rule before moving on: 256 rows of 3x3 matrices are 18 KB,
+#: which stay in L1 while each rule reads them.
+SCREEN_ROWS = 256
+
+
+#: The generated rotation residual ``(|R R^T - I|_F, det R)`` on nine floats, compiled: the formula is
+#: derived once, in ``derivations/so3.py``.  A global, read when the screens are compiled, bound by
+#: :func:`_bind` before the first of them runs (the generated module imports this one: it is imported
+#: late, and a compiled function does not take another as an argument without a costly dispatch).
+_rotation_residual: Any = None
+
+
+def _bind() -> None:
+    global _rotation_residual
+    if _rotation_residual is None:
+        _rotation_residual = jit(_so3().rotation_residual_scalar)  # type: ignore[no-untyped-call]
 
 
 @jit
-def _first_outside(f, bound):  # type: ignore[no-untyped-def]
-    flat = f.ravel()
+def _count(f, k, lo, hi, code, p, atol):  # type: ignore[no-untyped-def]
+    """Rows in ``[lo, hi)`` of the ``(n, k)`` rows ``f`` (flattened) that fail the rule ``code`` with parameter ``p``."""
+    # the row widths of the kernels' inputs as constants: the compiler unrolls the loop over a row
+    # and vectorises the loop over rows (2-4x faster than with k unknown)
+    if k == 3:
+        return _count_rows(f, 3, lo, hi, code, p, atol)
+    if k == 4:
+        return _count_rows(f, 4, lo, hi, code, p, atol)
+    if k == 9:
+        return _count_rows(f, 9, lo, hi, code, p, atol)
+    return _count_rows(f, k, lo, hi, code, p, atol)
+
+
+@jit
+def _count_rows(f, k, lo, hi, code, p, atol):  # type: ignore[no-untyped-def]
+    # indices counted from 0 in a slice: the compiler then drops the negative-index test, which
+    # would keep the loops from vectorising
+    x = f[lo * k : hi * k]
+    m = hi - lo
     bad = 0
-    for k in range(flat.size):
-        bad += not ((-bound < flat[k]) & (flat[k] < bound))
-    if bad == 0:
-        return -1
-    width = flat.size // f.shape[0]
-    for k in range(flat.size):
-        if not ((-bound < flat[k]) & (flat[k] < bound)):
-            return k // width
-    return -1
+    if code == FINITE:  # every entry in (-p, p): NaN fails too, inf fails at p = inf
+        for t in range(x.size):
+            bad += not ((-p < x[t]) & (x[t] < p))
+    elif code == NON_ZERO:
+        for i in range(m):
+            nz = False
+            for c in range(k):
+                nz |= x[i * k + c] != 0
+            bad += not nz
+    elif code == IS_ROTATION:  # NaN or inf entries make err NaN or inf: they fail too
+        for i in range(m):
+            b = i * 9
+            (err,), (det,) = _rotation_residual(x[b], x[b + 1], x[b + 2], x[b + 3], x[b + 4], x[b + 5], x[b + 6], x[b + 7], x[b + 8])
+            bad += not ((err <= atol) & (det > 0))
+    elif code == NORM_BELOW:  # p is the squared bound; the sum in order, as NormBelow.ok
+        for i in range(m):
+            s = 0.0
+            for c in range(k):
+                s += x[i * k + c] * x[i * k + c]
+            bad += not s < p
+    elif code == IN_RANGE:  # the largest magnitude in [Q_TINY, Q_HUGE] (so every entry is finite)
+        for i in range(m):
+            big, fin = 0.0, True
+            for c in range(k):
+                a = abs(x[i * k + c])
+                fin &= a <= Q_HUGE  # NaN fails here
+                big = max(big, a)
+            bad += not (fin & (big >= Q_TINY))
+    return bad
 
 
 @jit
-def _first_zero_row(f):  # type: ignore[no-untyped-def]
-    for i in range(f.shape[0]):
-        zero = True
-        for k in range(f.shape[1]):
-            if f[i, k] != 0:
-                zero = False
-                break
-        if zero:
-            return i
-    return -1
-
-
-@jit
-def _first_norm_not_below(f, bound2):  # type: ignore[no-untyped-def]
-    for i in range(f.shape[0]):
-        s = 0.0
-        for k in range(f.shape[1]):
-            s += f[i, k] * f[i, k]
-        if not s < bound2:
-            return i
-    return -1
-
-
-@jit
-def _first_not_rotation(err, det, atol):  # type: ignore[no-untyped-def]
-    for i in range(err.shape[0]):
-        if not (err[i] <= atol and det[i] > 0):
-            return i
-    return -1
-
-
-@jit
-def _quats_in_range(f, tiny, huge):  # type: ignore[no-untyped-def]
-    """Whether every row's largest magnitude lies in ``[tiny, huge]`` (all entries finite)."""
-    for i in range(f.shape[0]):
-        big = 0.0
-        for k in range(f.shape[1]):
-            a = abs(f[i, k])
-            if not a <= huge:
+def _screen(f, k, lo, hi, codes, params, atol):  # type: ignore[no-untyped-def]
+    """Whether every row in ``[lo, hi)`` passes every rule ``codes`` (in blocks of ``SCREEN_ROWS``)."""
+    for b in range(lo, hi, SCREEN_ROWS):
+        e = min(b + SCREEN_ROWS, hi)
+        for r in range(codes.size):
+            if _count(f, k, b, e, codes[r], params[r], atol):
                 return False
-            big = max(big, a)
-        if big < tiny:
-            return False
     return True
+
+
+@jit
+def _first_failing(f, k, code, p, atol):  # type: ignore[no-untyped-def]
+    """The first of the ``f.size // k`` rows that fails the rule ``code``, or -1."""
+    n = f.size // k if k else 0
+    for b in range(0, n, SCREEN_ROWS):
+        e = min(b + SCREEN_ROWS, n)
+        if _count(f, k, b, e, code, p, atol):
+            for i in range(b, e):
+                if _count(f, k, i, i + 1, code, p, atol):
+                    return i
+    return -1
+
+
+def screen(rows: Rows, arg: Arg, atol: float, lo: int = 0, hi: int = -1) -> bool:
+    """Whether rows ``[lo, hi)`` of ``rows`` (``(n, k)`` or ``(n,)``, C-contiguous) pass every rule of
+    ``arg`` untransformed; False sends the caller to :meth:`Rule.batch`, which raises naming the row."""
+    _bind()
+    codes, params = arg.plan
+    return bool(_screen(rows.reshape(-1), arg.size, lo, rows.shape[0] if hi < 0 else hi, codes, params, atol))

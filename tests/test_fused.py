@@ -1,0 +1,101 @@
+"""The fused screen (issue 16): one compiled pass over a block of rows, every rule of an argument.
+
+The screen may refuse more than the rules (the call then takes the raising path, which decides),
+never less: wherever it passes a block, every rule's batch check passes the same rows unchanged.
+The plan leaves out rules another one implies; those implications are checked here on the rows
+that would break them.
+"""
+import numpy as np
+import pytest
+
+import rotations as rot
+import rotations._api as api
+from rotations import spec
+
+SPECIALS = (0.0, -0.0, np.nan, np.inf, -np.inf, 1e-200, 1e200, 1e151, -1e149, 7.0, 1.0)
+
+
+def _args():
+    seen = {}
+    for module in rot.generated.MODULES:
+        for sig in module.SIGNATURES.values():
+            for arg in sig.inputs:
+                seen.setdefault(repr((arg.shape, arg.rules)), arg)
+    return list(seen.values())
+
+
+def _spoiled(arg, rng, n=600):
+    """Valid-looking rows of ``arg``'s shape, a third of them with a special value or a zero row."""
+    if arg.shape == (3, 3):
+        rows = rot.quat_to_matrix(rng.normal(size=(n, 4))).reshape(n, 9)
+    else:
+        rows = rng.normal(size=(n, arg.size))
+    for i in rng.choice(n, n // 3, replace=False):
+        if rng.random() < 0.2:
+            rows[i] = 0.0
+        else:
+            rows[i, rng.integers(arg.size)] = SPECIALS[rng.integers(len(SPECIALS))]
+    return rows if arg.shape else rows[:, 0].copy()
+
+
+def _rules_pass(arg, rows):
+    """Whether every rule's raising check passes ``rows`` and no transform changes them."""
+    v = rows
+    try:
+        for rule in arg.rules:
+            v = rule.batch(v, arg.name, spec.ATOL, (rows.shape[0],))
+    except ValueError:
+        return False
+    return v is rows or np.array_equal(v, rows)
+
+
+@pytest.mark.parametrize("arg", _args(), ids=lambda a: f"{a.name}{a.shape}{a.rules}")
+def test_screen_passes_only_what_every_rule_passes(arg, rng):
+    for _ in range(5):
+        rows = _spoiled(arg, rng)
+        with np.errstate(all="ignore"):  # the spoiled rows overflow the squares in the checks
+            for i in range(rows.shape[0]):  # row by row: each verdict compared
+                one = rows[i : i + 1]
+                assert spec.screen(one, arg, spec.ATOL) == _rules_pass(arg, one), (arg, one)
+            assert not spec.screen(rows, arg, spec.ATOL)  # a third of them are bad
+
+
+def test_plan_leaves_out_only_implied_rules():
+    R = api.RUNNERS["log_map"].args[0]
+    q = api.RUNNERS["quat_to_matrix"].args[0]
+    p = api.RUNNERS["quat_multiply"].args[0]
+    assert list(R.plan[0]) == [spec.IS_ROTATION]  # Finite() implied: NaN/inf make the residual fail
+    assert list(q.plan[0]) == [spec.IN_RANGE]  # Finite() and NonZero() implied by the range
+    assert list(p.plan[0]) == [spec.FINITE, spec.NON_ZERO]  # Finite(1e150) is not implied by anything
+
+
+@pytest.mark.parametrize("where", ["first chunk", "middle of a full chunk", "short last chunk"])
+@pytest.mark.parametrize("threads_", [1, 2])
+def test_bad_row_in_any_chunk_falls_back_and_outputs_stay_exact(where, threads_, rng):
+    """The kernel runs on a full chunk before its screen: a bad row there still raises, and a
+    later good call is unaffected (the outputs are new each call)."""
+    n = 3 * api.CHUNK_ROWS + 100
+    i = {"first chunk": 5, "middle of a full chunk": api.CHUNK_ROWS + 4000, "short last chunk": n - 3}[where]
+    q = rng.normal(size=(n, 4))
+    good = rot.quat_to_matrix(q)
+    bad = q.copy()
+    bad[i] = 0.0
+    before = rot.set_num_threads(threads_)
+    try:
+        with pytest.raises(ValueError, match=rf"q must be non-zero, got all zeros \(at index \({i},\)\)"):
+            rot.quat_to_matrix(bad)
+        np.testing.assert_array_equal(rot.quat_to_matrix(q), good)
+    finally:
+        rot.set_num_threads(before)
+
+
+def test_rescaled_rows_take_the_raising_path_and_match_one_row_at_a_time(rng):
+    """Tiny and huge quaternions fail the range screen; the whole-batch path rescales them exactly
+    as the single-input path does."""
+    n = 2 * api.CHUNK_ROWS + 7
+    q = rng.normal(size=(n, 4))
+    q[3] *= 1e-200
+    q[api.CHUNK_ROWS + 9] *= 1e200
+    out = rot.quat_to_matrix(q)
+    for i in (0, 3, api.CHUNK_ROWS + 9, n - 1):
+        np.testing.assert_array_equal(out[i], rot.quat_to_matrix(q[i]))
