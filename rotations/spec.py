@@ -168,7 +168,9 @@ class IsRotation(Check):
         return isinstance(other, Finite) and other.bound == math.inf
 
     def ok(self, vals: list[float], atol: float) -> bool:
-        (err,), (det,) = _so3().rotation_residual_scalar(*vals)
+        # the compiled residual: the same printed formula, a third of the interpreter's time
+        _bind()
+        (err,), (det,) = _rotation_residual(*vals)
         return bool(err <= atol and det > 0)
 
     def message(self, vals: list[float], name: str, atol: float) -> str:
@@ -214,7 +216,7 @@ class Rescaled(Rule):
         return isinstance(other, NonZero) or (isinstance(other, Finite) and Q_HUGE < other.bound)
 
     def single(self, vals: list[float], name: str, atol: float) -> list[float]:
-        m = max(abs(v) for v in vals)
+        m = max(map(abs, vals))
         if Q_TINY <= m <= Q_HUGE or not 0 < m < math.inf:
             return vals
         return [v / m for v in vals]

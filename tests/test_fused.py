@@ -99,3 +99,30 @@ def test_rescaled_rows_take_the_raising_path_and_match_one_row_at_a_time(rng):
     out = rot.quat_to_matrix(q)
     for i in (0, 3, api.CHUNK_ROWS + 9, n - 1):
         np.testing.assert_array_equal(out[i], rot.quat_to_matrix(q[i]))
+
+
+def _valid_floats(sig, rng):
+    vals = []
+    for a in sig.inputs:
+        if a.shape == (3, 3):
+            vals += rot.exp_map(rng.normal(size=3)).ravel().tolist()
+        else:
+            vals += np.abs(rng.normal(size=a.size)).tolist() if a.size == 1 else rng.normal(size=a.size).tolist()
+    return vals
+
+
+@pytest.mark.parametrize("name", sorted(n for m in rot.generated.MODULES for n in m.SIGNATURES))
+def test_compiled_single_path_is_the_interpreted_scalar_bit_for_bit(name, rng):
+    """The single-input path runs the printed ``*_scalar`` function compiled: same floats as the
+    interpreter on every output (and the interpreter must not raise on these valid inputs)."""
+    runner = api.RUNNERS[name]
+    interpreted = getattr(runner.module, name + "_scalar")
+    for _ in range(50):
+        vals = _valid_floats(runner.module.SIGNATURES[name], rng)
+        try:
+            expected = interpreted(*vals)
+        except ValueError:  # a kernel whose inputs are not rotations-like (uniform_quat's u in [0, 1))
+            vals = [abs(v) % 1.0 for v in vals]
+            expected = interpreted(*vals)
+        got = runner.scalar(*vals)
+        assert [[float(v) for v in o] for o in got] == [[float(v) for v in o] for o in expected], (name, vals)
