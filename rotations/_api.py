@@ -25,7 +25,7 @@ import numpy as np
 from . import generated
 from ._jit import jit
 from ._threads import get_num_threads, run_parts
-from .spec import ATOL, Arg, screen
+from .spec import ATOL, Arg, screen, screen_args, screen_rows
 
 if TYPE_CHECKING:
     from numpy.typing import NDArray
@@ -35,7 +35,7 @@ _F64 = np.float64
 _INT_LIMIT = 2**62
 
 
-#: Rows per chunk of a large batch: each chunk is screened by the rules and then computed while it
+#: Rows per chunk of a large batch: each chunk is computed and then screened by the rules while it
 #: is in cache (a multiple of the kernels' BLOCK, so chunking does not move a block boundary).
 CHUNK_ROWS = 8192
 #: Rows each thread gets at least: smaller batches run on one thread.  Measured on this 2-core machine
@@ -236,6 +236,7 @@ class Runner:
             kernel(*flat, *oflat)
             return True
         failed: list[int] = []  # the first part to meet a bad row stops the others
+        checks = [screen_args(f, arg) for f, arg in zip(flat, args)]  # bound once, not per chunk
 
         def work(lo: int, hi: int) -> bool:
             for c in range(lo, hi, CHUNK_ROWS):
@@ -245,8 +246,8 @@ class Runner:
                 whole = e - c == CHUNK_ROWS  # a part's short last chunk is screened first, as one chunk
                 if whole:
                     kernel(*[f[c:e] for f in flat], *[o[c:e] for o in oflat])
-                for f, arg in zip(flat, args):
-                    if not screen(f, arg, atol, c, e):
+                for rows, k, codes, params in checks:
+                    if not screen_rows(rows, k, c, e, codes, params, atol):
                         failed.append(c)
                         return False
                 if not whole:

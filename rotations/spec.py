@@ -358,6 +358,19 @@ def _first_failing(f, k, code, p, atol):  # type: ignore[no-untyped-def]
     return -1
 
 
+#: The compiled screen, ``screen_rows(flat, k, lo, hi, codes, params, atol)`` with ``flat, k, codes,
+#: params`` from :func:`screen_args`: for callers that screen many chunks of one array (``rotations._api``).
+screen_rows = _screen
+
+
+def screen_args(rows: Rows, arg: Arg) -> tuple[Rows, int, NDArray[np.int64], NDArray[np.float64]]:
+    """The arguments of :data:`screen_rows` for ``rows`` and ``arg``, before ``lo, hi, atol``: the flat
+    rows, the row width and the plan."""
+    _bind()
+    codes, params = arg.plan
+    return rows.reshape(-1), arg.size, codes, params
+
+
 def screen(rows: Rows, arg: Arg, atol: float, lo: int = 0, hi: int = -1) -> bool:
     """Whether rows ``[lo, hi)`` of ``rows`` (``(n, k)`` or ``(n,)``, C-contiguous) pass every rule of
     ``arg`` untransformed; False sends the caller to :meth:`Rule.batch`, which raises naming the row."""
