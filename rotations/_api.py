@@ -5,9 +5,10 @@ generated module from the derivation's Kernel spec).  A call converts the argume
 argument's rules (:mod:`rotations.spec`) and runs one of the kernel's two printed paths:
 
 * a single input given as plain floats (or any single input) — the rules' Python predicates, then
-  the ``*_scalar`` function (plain :mod:`math`);
-* a batch — the rules' compiled screens over the rows, then the compiled batch function writing
-  into preallocated outputs.
+  the ``*_scalar`` function (plain :mod:`math`, compiled: the call costs under a microsecond);
+* a batch — a chunk of rows at a time, the compiled batch function writing into preallocated
+  outputs and, at once, the rules' one compiled screen over the same rows (still in cache); a chunk
+  that fails sends the call to the raising path (every rule over the whole batch, then the kernel).
 
 Either path raises the rule's own message, naming the argument (and the index of the first bad row
 in a batch).  No numerics live here.
@@ -22,8 +23,9 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from . import generated
+from ._jit import jit
 from ._threads import get_num_threads, run_parts
-from .spec import ATOL, Arg
+from .spec import ATOL, Arg, screen, screen_args, screen_rows
 
 if TYPE_CHECKING:
     from numpy.typing import NDArray
@@ -33,7 +35,7 @@ _F64 = np.float64
 _INT_LIMIT = 2**62
 
 
-#: Rows per chunk of a large batch: each chunk is screened by the rules and then computed while it
+#: Rows per chunk of a large batch: each chunk is computed and then screened by the rules while it
 #: is in cache (a multiple of the kernels' BLOCK, so chunking does not move a block boundary).
 CHUNK_ROWS = 8192
 #: Rows each thread gets at least: smaller batches run on one thread.  Measured on this 2-core machine
@@ -168,7 +170,9 @@ class Runner:
         sig = module.SIGNATURES[name]
         self.module, self.name = module, name
         self.args: tuple[Arg, ...] = sig.inputs
-        self.scalar = getattr(module, name + "_scalar")
+        # the single-input path's kernel compiled: the printed *_scalar function, the same floats as
+        # the interpreter's (tests/test_fused.py) in 0.3-0.5 us instead of up to 25 us
+        self.scalar = jit(getattr(module, name + "_scalar"))  # type: ignore[no-untyped-call]
         self.out_shapes: tuple[tuple[int, ...], ...] = tuple(shape for _, shape in sig.outputs)
         self.uses_atol: bool = sig.uses_atol
         # the single-input path's rules as bound methods: it runs in microseconds
@@ -206,35 +210,48 @@ class Runner:
         oflat = [o.reshape((n, math.prod(s)) if s else (n,)) for o, s in zip(outs, self.out_shapes)]
         # looked up per call: tests wrap the module's compiled kernels (conftest)
         kernel = getattr(self.module, self.name)
-        if n <= CHUNK_ROWS or not self._chunked(kernel, flat, oflat, n, atol):
-            # whole: the rules raise naming the first bad row (a chunk that failed its screen lands here)
+        if not self._fused(kernel, flat, oflat, n, atol):
+            # the raising path: the rules (and transforms) over the whole batch raise naming the first bad row
             for k, arg in enumerate(self.args):
                 for rule in arg.rules:
                     flat[k] = rule.batch(flat[k], arg.name, atol, batch)
             kernel(*flat, *oflat)
         return outs[0] if len(outs) == 1 else tuple(outs)
 
-    def _chunked(self, kernel: Any, flat: list[NDArray[np.float64]], oflat: list[NDArray[np.float64]], n: int, atol: float) -> bool:
-        """Screen and compute ``CHUNK_ROWS`` rows at a time (the screen leaves them in cache for the
-        kernel), the chunks split into one part per thread; False as soon as a chunk fails a rule."""
-        screens = [(f, [rule.screen for rule in arg.rules]) for f, arg in zip(flat, self.args)]
+    def _fused(self, kernel: Any, flat: list[NDArray[np.float64]], oflat: list[NDArray[np.float64]], n: int, atol: float) -> bool:
+        """Compute and screen ``CHUNK_ROWS`` rows at a time, split into one part per thread; False as
+        soon as a chunk fails a rule (the caller then takes the raising path, which rewrites the outputs).
+
+        The kernel runs on a chunk first and the rules' compiled screen (every rule of every argument)
+        right after it, on the rows the kernel has just brought into cache: the kernel's reads from
+        memory overlap its arithmetic, a screen's would not.  The kernels are straight-line
+        arithmetic (no data-dependent index or loop), so a bad row costs nothing but its garbage
+        output, discarded with the call.  A batch of one chunk, and a part's short last chunk, are
+        screened first: no garbage is computed where the screen costs little either way (and the
+        tests' interpreted run of small kernel calls never sees a bad row)."""
+        args = self.args
+        if n <= CHUNK_ROWS:
+            if not all(screen(f, arg, atol) for f, arg in zip(flat, args)):
+                return False
+            kernel(*flat, *oflat)
+            return True
         failed: list[int] = []  # the first part to meet a bad row stops the others
+        checks = [screen_args(f, arg) for f, arg in zip(flat, args)]  # bound once, not per chunk
 
         def work(lo: int, hi: int) -> bool:
             for c in range(lo, hi, CHUNK_ROWS):
                 if failed:
                     return False
                 e = min(c + CHUNK_ROWS, hi)
-                ins = []
-                for f, rules in screens:
-                    v: NDArray[np.float64] | None = f[c:e]
-                    for screen in rules:
-                        v = screen(v, atol)  # type: ignore[arg-type]
-                        if v is None:
-                            failed.append(c)
-                            return False
-                    ins.append(v)
-                kernel(*ins, *[o[c:e] for o in oflat])
+                whole = e - c == CHUNK_ROWS  # a part's short last chunk is screened first, as one chunk
+                if whole:
+                    kernel(*[f[c:e] for f in flat], *[o[c:e] for o in oflat])
+                for rows, k, codes, params in checks:
+                    if not screen_rows(rows, k, c, e, codes, params, atol):
+                        failed.append(c)
+                        return False
+                if not whole:
+                    kernel(*[f[c:e] for f in flat], *[o[c:e] for o in oflat])
             return True
 
         return run_parts(work, part_bounds(n))
