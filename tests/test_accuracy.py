@@ -123,6 +123,7 @@ def test_worst_cases_file_rechecked_in_mpmath(rechecked):
     assert not bad, "\n".join(f"{f} [{q}] batch {b:.2f} single {s:.2f} eps at {p}" for f, q, p, b, s in bad)
 
 
+@pytest.mark.skipif(not accuracy.ABOVE_LIMIT, reason="accuracy.ABOVE_LIMIT is empty: every function is checked against 4 eps above")
 @pytest.mark.xfail(strict=True, reason="accuracy.ABOVE_LIMIT: a fix pending outside this branch (remove the entry when it lands)")
 def test_worst_cases_of_the_functions_above_the_limit(rechecked):
     rows = _over(rechecked, True)
@@ -137,6 +138,7 @@ def test_small_search_within_four_eps(small_search):
     assert all(f.tried >= SMALL_N for f in found)
 
 
+@pytest.mark.skipif(not accuracy.ABOVE_LIMIT, reason="accuracy.ABOVE_LIMIT is empty: every function is checked against 4 eps above")
 @pytest.mark.xfail(strict=True, reason="accuracy.ABOVE_LIMIT: a fix pending outside this branch (remove the entry when it lands)")
 def test_small_search_of_the_functions_above_the_limit(small_search):
     found, _ = small_search
