@@ -100,12 +100,17 @@ bench: $(STAMP)
 
 # Adversarial accuracy search (issue 10): N inputs per function, both paths, scipy beside ours;
 # every confirmed worst input is merged into the regression file tests/data/worst_cases.json.
-#   make accuracy [SEED=1] [ACC_N=1000000]
+#   make accuracy [SEED=1] [ACC_N=1000000] [ACC_SINGLE=131072] [ACC_ONLY="quat_to_euler ..."]
+# The single-input path (one Python call per input) runs the first ACC_SINGLE inputs:
+# a million Python calls for each of 28 families would take hours; the batch path takes all ACC_N.
 SEED ?= 0
 ACC_N ?= 1000000
+ACC_SINGLE ?= 131072
+ACC_ONLY ?=
 .PHONY: accuracy
 accuracy: $(STAMP)
-	$(PY) -m rotations.accuracy --search $(ACC_N) --seed $(SEED) --record tests/data/worst_cases.json
+	$(PY) -m rotations.accuracy --search $(ACC_N) --seed $(SEED) --single $(ACC_SINGLE) $(if $(ACC_ONLY),--only $(ACC_ONLY)) \
+		--record tests/data/worst_cases.json
 
 # Serve the built book on http://127.0.0.1:8000 (search snippets need HTTP: over file:// the
 # browser blocks the search page from reading the other pages).
