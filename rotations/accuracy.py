@@ -538,9 +538,6 @@ CHUNK = 1 << 16
 ABOVE_LIMIT: dict[str, str] = {}
 #: Functions the search finds worse than scipy's worst (within :data:`LIMIT_EPS`), likewise pending.
 WORSE_THAN_SCIPY = {
-    "euler_to_quat": "1.4 eps, scipy 1.2-1.5 (the same products of half-angle sines and cosines): worse on "
-                     "one of three 10**6 searches and on the tests' 10**4; its derivation is in "
-                     "rotations/derivations/euler_seq.py, changed elsewhere",
     "Rotation.__mul__": "1.5-1.6 eps at 10**6, scipy's unnormalised product 1.2: the compensated product with a "
                         "double-double norm measured 0.5 eps but made the single-input path 5x slower "
                         "(interpreted Python, above the speed floor); a cheaper accurate form is open",

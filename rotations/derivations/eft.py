@@ -91,16 +91,30 @@ def unit_steps(xs, out, sign, prefix: str):
     return steps, (N, Nl)
 
 
-def two_prod(a: sp.Symbol, b: sp.Symbol, prefix: str):
-    """Steps binding ``p = fl(a*b)`` and ``e`` with ``p + e == a*b`` exactly (Dekker, Veltkamp)."""
-    ca, da, ah, al, cb, db, bh, bl, p, m1, e1, m2, e2, m3, e3, m4, e = _syms(prefix, "ca da ah al cb db bh bl p m1 e1 m2 e2 m3 e3 m4 e")
+def split(a: sp.Symbol, prefix: str, tag: str = "a"):
+    """Steps binding ``(hi, lo)``, ``hi + lo == a`` exactly, each half 26 bits (Veltkamp)."""
+    c, d, h, lo = _syms(prefix, f"c{tag} d{tag} {tag}h {tag}l")
+    return [Let(c, SPLIT * a), Let(d, c - a), Let(h, c - d), Let(lo, a - h)], (h, lo)
+
+
+def two_prod_split(a: sp.Symbol, a_split, b: sp.Symbol, b_split, prefix: str):
+    """:func:`two_prod` from the operands' :func:`split` halves (computed once where an operand is
+    shared by several products)."""
+    (ah, al), (bh, bl) = a_split, b_split
+    p, m1, e1, m2, e2, m3, e3, m4, e = _syms(prefix, "p m1 e1 m2 e2 m3 e3 m4 e")
     steps = [
-        Let(ca, SPLIT * a), Let(da, ca - a), Let(ah, ca - da), Let(al, a - ah),
-        Let(cb, SPLIT * b), Let(db, cb - b), Let(bh, cb - db), Let(bl, b - bh),
         Let(p, a * b), Let(m1, ah * bh), Let(e1, m1 - p), Let(m2, ah * bl), Let(e2, e1 + m2),
         Let(m3, al * bh), Let(e3, e2 + m3), Let(m4, al * bl), Let(e, e3 + m4),
     ]  # fmt: skip
     return steps, (p, e)
+
+
+def two_prod(a: sp.Symbol, b: sp.Symbol, prefix: str):
+    """Steps binding ``p = fl(a*b)`` and ``e`` with ``p + e == a*b`` exactly (Dekker, Veltkamp)."""
+    sa, ha = split(a, prefix, "a")
+    sb, hb = split(b, prefix, "b")
+    sp_, pe = two_prod_split(a, ha, b, hb, prefix)
+    return [*sa, *sb, *sp_], pe
 
 
 def _exact(x: float) -> sp.Rational:

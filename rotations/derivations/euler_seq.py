@@ -42,6 +42,7 @@ import itertools
 import sympy as sp
 
 from ..spec import MAX_MAGNITUDE, Finite, IsRotation, NonZero, Rescaled
+from .eft import exact_sum, split, two_prod_split
 from .euler import ANGLES, alpha, beta, from_matrix_kernel, gamma, rot_x, rot_y, rot_z, to_matrix_kernel
 from .kernel import Branch, CopySign1, Input, Kernel, Let, kernel_factory
 from .quaternion import Q, hamilton
@@ -325,15 +326,62 @@ def from_matrix(seq: str, intrinsic: bool = False) -> Kernel:
     )
 
 
+def _triple_terms(comp: sp.Expr, trig: dict) -> list:
+    """``comp`` (a component of :func:`extrinsic_quat`) as ``(sign, f_beta, f_gamma, f_alpha)`` terms,
+    ``f`` the symbols of ``trig`` (half-angle sine or cosine -> symbol)."""
+    terms = []
+    for term in sp.Add.make_args(comp):
+        coeff, factors = term.as_coeff_mul()
+        if coeff not in (1, -1) or len(factors) != 3:
+            raise ValueError(f"{term} is not +- a product of three half-angle sines and cosines")
+        by = {next(iter(f.free_symbols)): trig[f] for f in factors}
+        terms.append((int(coeff), by[beta], by[gamma], by[alpha]))
+    return terms
+
+
 def to_quat(seq: str) -> Kernel:
+    """Each component is a sum of two products of half-angle sines and cosines; those are evaluated
+    exactly (the pair product of the ``beta`` and ``gamma`` factors, shared by two components, and
+    its product with the ``alpha`` factor as :func:`~.eft.two_prod` pairs, the sum by
+    :func:`~.eft.two_sum`) and rounded once: the error is the sines' and cosines' and one rounding."""
     s = sp.Symbol("s")
     q = extrinsic_quat(seq)
+    steps, trig, splits = [], {}, {}
+    for name, t in zip("abg", ANGLES):
+        h, sn, cs = sp.symbols(f"h_{name} s_{name} c_{name}", real=True)
+        steps += [Let(h, t / 2), Let(sn, sp.sin(h)), Let(cs, sp.cos(h))]
+        trig[sp.sin(t / 2)], trig[sp.cos(t / 2)] = sn, cs
+
+    def halves(x):
+        if x not in splits:
+            st, splits[x] = split(x, f"sp_{x.name}", "x")
+            steps.extend(st)
+        return splits[x]
+
+    pairs, raw = {}, []
+    for n, comp in enumerate(q):
+        terms = []
+        for m, (sign, fb, fg, fa) in enumerate(_triple_terms(comp, trig)):
+            if (fb, fg) not in pairs:
+                st, pairs[(fb, fg)] = two_prod_split(fb, halves(fb), fg, halves(fg), f"p_{fb.name}{fg.name}")
+                steps.extend(st)
+            p, pe = pairs[(fb, fg)]
+            st, (t, te) = two_prod_split(p, halves(p), fa, halves(fa), f"t{n}{m}")
+            tail = sp.Symbol(f"t{n}{m}_tail")
+            steps += [*st, Let(tail, te + pe * fa)]
+            terms.append((sign, t, tail))
+        st, (hi, lo) = exact_sum([sg * t for sg, t, _ in terms], f"q{n}")
+        tails = sp.Symbol(f"q{n}_tails")
+        out = sp.Symbol(f"q{n}_r")
+        steps += [*st, Let(tails, sum(sg * tl for sg, _, tl in terms)), Let(out, hi + (lo + tails))]
+        raw.append(out)
+    steps.append(Let(s, CopySign1(raw[0])))
     return Kernel(
         name=f"euler_to_quat_{seq}",
         summary=f"q = q{seq[2]}(gamma) q{seq[1]}(beta) q{seq[0]}(alpha) (extrinsic {seq!r}), w >= 0.",
         inputs=(Input("angles", (3,), ANGLES, (Finite(MAX_MAGNITUDE),)),),
-        steps=(Let(s, CopySign1(q[0])),),
-        outputs=(("q", (4,), tuple(s * c for c in q)),),
+        steps=tuple(steps),
+        outputs=(("q", (4,), tuple(s * c for c in raw)),),
     )
 
 
