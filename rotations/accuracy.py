@@ -538,9 +538,6 @@ CHUNK = 1 << 16
 ABOVE_LIMIT: dict[str, str] = {}
 #: Functions the search finds worse than scipy's worst (within :data:`LIMIT_EPS`), likewise pending.
 WORSE_THAN_SCIPY = {
-    "Rotation.__mul__": "1.5-1.6 eps at 10**6, scipy's unnormalised product 1.2: the compensated product with a "
-                        "double-double norm measured 0.5 eps but made the single-input path 5x slower "
-                        "(interpreted Python, above the speed floor); a cheaper accurate form is open",
     "Rotation.apply": "R(q) rounded first, 1/|q|^2 plain: 2.4-2.8 eps at 10**6 against scipy's 2.7-2.8, worse on one "
                       "seed of three and on chapter 9's (|q|^2 in double-double measured 2.3-2.6 but made N = 1 twice "
                       "as slow, 0.54x scipy, floor 0.5x); the expanded q v q* it replaces reached 4.1 eps",

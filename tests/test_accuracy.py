@@ -152,10 +152,22 @@ def test_small_search_no_worse_than_scipy(small_search):
     assert not worse, "\n" + accuracy.format_found(worse)
 
 
+#: Per accuracy.WORSE_THAN_SCIPY entry, a search (N, seed) on which ours is worse than scipy's worst: such a
+#: function may be worse on one large search only (Rotation.apply: 2.48 eps against scipy's 2.08-2.28 at
+#: 10**6, seed 3; below scipy on seeds 1 and 2 and on the small search), so the small search cannot show it.
+WORSE_THAN_SCIPY_WITNESS = {"Rotation.apply": (1_000_000, 3)}
+
+
+def test_every_function_worse_than_scipy_has_a_witness_search():
+    assert set(WORSE_THAN_SCIPY_WITNESS) == set(accuracy.WORSE_THAN_SCIPY)
+
+
 @pytest.mark.xfail(strict=True, reason="accuracy.WORSE_THAN_SCIPY: a fix pending outside this branch (remove the entry when it lands)")
-def test_small_search_of_the_functions_worse_than_scipy(small_search):
-    found, _ = small_search
-    rows = [f for f in found if f.function in accuracy.WORSE_THAN_SCIPY]
+def test_witness_searches_of_the_functions_worse_than_scipy():
+    rows = []
+    with np.errstate(all="ignore"):
+        for name, (n, seed) in WORSE_THAN_SCIPY_WITNESS.items():
+            rows += accuracy.search(n, seed, names=[name], paths=("batch",))[0]
     assert rows and all(f.worst <= f.scipy_worst for f in rows)
 
 

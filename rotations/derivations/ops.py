@@ -19,7 +19,7 @@ from __future__ import annotations
 import sympy as sp
 from sympy.algebras.quaternion import Quaternion
 
-from .eft import unit_steps
+from .eft import sum_of_squares, unit_steps
 from .kernel import Branch, CopySign1, Kernel, Let, kernel_factory
 from .quaternion import P, Q, X, hamilton, rotate
 from .series import even_taylor
@@ -112,20 +112,41 @@ def davenport_identity_holds() -> bool:
     return sp.expand((q.T * K * q)[0, 0] - gain) == 0
 
 
+#: Below this ``|1 - |h|^2|`` the composition corrects to first order; the next term, ``3 d^2/8``, is then
+#: under 2**-61, and a product of unit quaternions is unit to a few eps (the other branch is a fallback).
+FIRST_ORDER_TOL = sp.Rational(1, 2**30)
+
+
 @kernel_factory
 def compose_kernel() -> Kernel:
-    """The plain Hamilton product renormalised by ``1/sqrt``.  The search (issue 10) measured it at
-    1.45 eps against ``pq/|pq|`` (scipy's unnormalised product 1.12-1.21); compensated dot products
-    and a double-double norm (:func:`~rotations.derivations.eft.unit_steps`) measured 0.5 eps but made
-    the single-input path (interpreted Python) five times slower, 3.4 -> 18 us, above the speed floor."""
+    """The plain Hamilton product ``h`` moved onto the unit sphere by ``h - h d/2``, ``d = |h|^2 - 1``
+    from :func:`~rotations.derivations.eft.sum_of_squares` (``h/|h| = h (1 - d/2 + O(d^2))``): the
+    correction is below an ulp, so each component rounds once after the product, and the product's
+    rounding along ``h`` (which changes ``|h|``) is removed.  The search (issue 10) measured ``h/sqrt``
+    (three more roundings) at 1.45-1.6 eps against ``pq/|pq|``, scipy's unnormalised product at
+    1.12-1.21; compensated dot products and a double-double norm
+    (:func:`~rotations.derivations.eft.unit_steps`) measured 0.5 eps but made the single-input path
+    (interpreted Python) five times slower, 3.4 -> 18 us, above the speed floor."""
     h = sp.symbols("h0 h1 h2 h3")
-    nrm = sp.Symbol("h_norm")
+    sg, off, dev, half, nrm = sp.symbols("h_sg h_off h_dev h_half h_norm")
+    c, r = sp.symbols("hc0:4"), sp.symbols("r0:4")
+    sq, (n2, n2l) = sum_of_squares(h, "hn")
     return Kernel(
         name="quat_compose",
-        summary="r = +-(p q)/|p q|: the Hamilton product renormalised, sign chosen so that w >= 0.",
+        summary="r = +-(p q)/|p q|: the Hamilton product renormalised (to first order in |pq|^2 - 1), sign chosen so that w >= 0.",
         inputs=(("p", (4,), P), ("q", (4,), Q)),
-        steps=(*(Let(s, e) for s, e in zip(h, hamilton())), Let(nrm, CopySign1(h[0]) / sp.sqrt(sum(c**2 for c in h)))),
-        outputs=(("r", (4,), tuple(nrm * c for c in h)),),
+        steps=(
+            *(Let(s, e) for s, e in zip(h, hamilton())),
+            Let(sg, CopySign1(h[0])),
+            *sq,
+            Let(off, n2 - 1),  # exact near 1 (Sterbenz), before the low part is added
+            Let(dev, off + n2l),
+            Let(half, dev / 2),
+            *(Let(ci, half * hi) for ci, hi in zip(c, h)),
+            Let(nrm, sg / sp.sqrt(n2)),
+            Branch(r, sp.Abs(dev) <= FIRST_ORDER_TOL, tuple(sg * (hi - ci) for hi, ci in zip(h, c)), tuple(nrm * hi for hi in h)),
+        ),
+        outputs=(("r", (4,), r),),
     )
 
 

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: e9df519f419dcf50d51a5a95d6c2882cd24fc7a6e52d0a3fb8f335ba2e06dac3
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 8d1447f3a19d25a10242abf9a145479c072533812ec7a460464121ea47df336e
 """Generated kernels: rot_x, rot_y, rot_z, euler_to_matrix, matrix_to_euler."""
 import math
 

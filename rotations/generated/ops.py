@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/ops.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: e9df519f419dcf50d51a5a95d6c2882cd24fc7a6e52d0a3fb8f335ba2e06dac3
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 8d1447f3a19d25a10242abf9a145479c072533812ec7a460464121ea47df336e
 """Generated kernels: quat_compose, quat_inverse, quat_apply, quat_apply_inverse, quat_slerp, quat_magnitude, quat_normalize, quat_mean_matrix, attitude_profile, davenport_matrix, align_residual, polar_rotation, uniform_quat, shortest_arc."""
 import math
 
@@ -14,7 +14,7 @@ BLOCK = 512
 
 @jit
 def quat_compose(p, q, r):
-    """r = +-(p q)/|p q|: the Hamilton product renormalised, sign chosen so that w >= 0.
+    """r = +-(p q)/|p q|: the Hamilton product renormalised (to first order in |pq|^2 - 1), sign chosen so that w >= 0.
 
     Batch path. Inputs p (n, 4), q (n, 4) (rows flattened C-order); outputs r (n, 4), written in place.
     Derived in ``rotations.derivations.ops.compose_kernel``.
@@ -33,21 +33,196 @@ def quat_compose(p, q, r):
         h1 = pw*qx + px*qw + py*qz - pz*qy
         h2 = pw*qy - px*qz + py*qw + pz*qx
         h3 = pw*qz + px*qy - py*qx + pz*qw
-        h_norm = math.copysign(1.0, h0)/math.sqrt(h0*h0 + h1*h1 + h2*h2 + h3*h3)
-        r[i, 0] = h0*h_norm
-        r[i, 1] = h1*h_norm
-        r[i, 2] = h2*h_norm
-        r[i, 3] = h3*h_norm
+        h_sg = math.copysign(1.0, h0)
+        hn0_c = 134217729.0*h0
+        hn0_d = -h0 + hn0_c
+        hn0_ah = hn0_c - hn0_d
+        hn0_al = h0 - hn0_ah
+        hn0_p = h0*h0
+        hn0_m1 = hn0_ah*hn0_ah
+        hn0_e1 = hn0_m1 - hn0_p
+        hn0_m2 = 2*hn0_ah*hn0_al
+        hn0_e2 = hn0_e1 + hn0_m2
+        hn0_m3 = hn0_al*hn0_al
+        hn0_e = hn0_e2 + hn0_m3
+        hn1_c = 134217729.0*h1
+        hn1_d = -h1 + hn1_c
+        hn1_ah = hn1_c - hn1_d
+        hn1_al = h1 - hn1_ah
+        hn1_p = h1*h1
+        hn1_m1 = hn1_ah*hn1_ah
+        hn1_e1 = hn1_m1 - hn1_p
+        hn1_m2 = 2*hn1_ah*hn1_al
+        hn1_e2 = hn1_e1 + hn1_m2
+        hn1_m3 = hn1_al*hn1_al
+        hn1_e = hn1_e2 + hn1_m3
+        hn2_c = 134217729.0*h2
+        hn2_d = -h2 + hn2_c
+        hn2_ah = hn2_c - hn2_d
+        hn2_al = h2 - hn2_ah
+        hn2_p = h2*h2
+        hn2_m1 = hn2_ah*hn2_ah
+        hn2_e1 = hn2_m1 - hn2_p
+        hn2_m2 = 2*hn2_ah*hn2_al
+        hn2_e2 = hn2_e1 + hn2_m2
+        hn2_m3 = hn2_al*hn2_al
+        hn2_e = hn2_e2 + hn2_m3
+        hn3_c = 134217729.0*h3
+        hn3_d = -h3 + hn3_c
+        hn3_ah = hn3_c - hn3_d
+        hn3_al = h3 - hn3_ah
+        hn3_p = h3*h3
+        hn3_m1 = hn3_ah*hn3_ah
+        hn3_e1 = hn3_m1 - hn3_p
+        hn3_m2 = 2*hn3_ah*hn3_al
+        hn3_e2 = hn3_e1 + hn3_m2
+        hn3_m3 = hn3_al*hn3_al
+        hn3_e = hn3_e2 + hn3_m3
+        hns0_s = hn0_p + hn1_p
+        hns0_bb = -hn0_p + hns0_s
+        hns0_t1 = -hns0_bb + hns0_s
+        hns0_t2 = hn0_p - hns0_t1
+        hns0_t3 = hn1_p - hns0_bb
+        hns0_e = hns0_t2 + hns0_t3
+        hns1_s = hn2_p + hns0_s
+        hns1_bb = -hns0_s + hns1_s
+        hns1_t1 = -hns1_bb + hns1_s
+        hns1_t2 = hns0_s - hns1_t1
+        hns1_t3 = hn2_p - hns1_bb
+        hns1_e = hns1_t2 + hns1_t3
+        hns2_s = hn3_p + hns1_s
+        hns2_bb = -hns1_s + hns2_s
+        hns2_t1 = -hns2_bb + hns2_s
+        hns2_t2 = hns1_s - hns2_t1
+        hns2_t3 = hn3_p - hns2_bb
+        hns2_e = hns2_t2 + hns2_t3
+        hn_l0 = hn0_e + hn1_e
+        hn_l1 = hn2_e + hn_l0
+        hn_l2 = hn3_e + hn_l1
+        hn_l3 = hn_l2 + hns0_e
+        hn_l4 = hn_l3 + hns1_e
+        hn_lo = hn_l4 + hns2_e
+        h_off = hns2_s - 1
+        h_dev = h_off + hn_lo
+        h_half = (1/2)*h_dev
+        hc0 = h0*h_half
+        hc1 = h1*h_half
+        hc2 = h2*h_half
+        hc3 = h3*h_half
+        h_norm = h_sg/math.sqrt(hns2_s)
+        _c1 = (abs(h_dev) <= 1/1073741824)
+        r0_then = h_sg*(h0 - hc0)
+        r1_then = h_sg*(h1 - hc1)
+        r2_then = h_sg*(h2 - hc2)
+        r3_then = h_sg*(h3 - hc3)
+        r0_else = h0*h_norm
+        r1_else = h1*h_norm
+        r2_else = h2*h_norm
+        r3_else = h3*h_norm
+        r0 = r0_then if _c1 else r0_else
+        r1 = r1_then if _c1 else r1_else
+        r2 = r2_then if _c1 else r2_else
+        r3 = r3_then if _c1 else r3_else
+        r[i, 0] = r0
+        r[i, 1] = r1
+        r[i, 2] = r2
+        r[i, 3] = r3
 
 
 def quat_compose_scalar(pw, px, py, pz, qw, qx, qy, qz):
-    """r = +-(p q)/|p q|: the Hamilton product renormalised, sign chosen so that w >= 0. Single-input path (floats in, one tuple of floats per output)."""
+    """r = +-(p q)/|p q|: the Hamilton product renormalised (to first order in |pq|^2 - 1), sign chosen so that w >= 0. Single-input path (floats in, one tuple of floats per output)."""
     h0 = pw*qw - px*qx - py*qy - pz*qz
     h1 = pw*qx + px*qw + py*qz - pz*qy
     h2 = pw*qy - px*qz + py*qw + pz*qx
     h3 = pw*qz + px*qy - py*qx + pz*qw
-    h_norm = math.copysign(1.0, h0)/math.sqrt(h0*h0 + h1*h1 + h2*h2 + h3*h3)
-    return (h0*h_norm, h1*h_norm, h2*h_norm, h3*h_norm),
+    h_sg = math.copysign(1.0, h0)
+    hn0_c = 134217729.0*h0
+    hn0_d = -h0 + hn0_c
+    hn0_ah = hn0_c - hn0_d
+    hn0_al = h0 - hn0_ah
+    hn0_p = h0*h0
+    hn0_m1 = hn0_ah*hn0_ah
+    hn0_e1 = hn0_m1 - hn0_p
+    hn0_m2 = 2*hn0_ah*hn0_al
+    hn0_e2 = hn0_e1 + hn0_m2
+    hn0_m3 = hn0_al*hn0_al
+    hn0_e = hn0_e2 + hn0_m3
+    hn1_c = 134217729.0*h1
+    hn1_d = -h1 + hn1_c
+    hn1_ah = hn1_c - hn1_d
+    hn1_al = h1 - hn1_ah
+    hn1_p = h1*h1
+    hn1_m1 = hn1_ah*hn1_ah
+    hn1_e1 = hn1_m1 - hn1_p
+    hn1_m2 = 2*hn1_ah*hn1_al
+    hn1_e2 = hn1_e1 + hn1_m2
+    hn1_m3 = hn1_al*hn1_al
+    hn1_e = hn1_e2 + hn1_m3
+    hn2_c = 134217729.0*h2
+    hn2_d = -h2 + hn2_c
+    hn2_ah = hn2_c - hn2_d
+    hn2_al = h2 - hn2_ah
+    hn2_p = h2*h2
+    hn2_m1 = hn2_ah*hn2_ah
+    hn2_e1 = hn2_m1 - hn2_p
+    hn2_m2 = 2*hn2_ah*hn2_al
+    hn2_e2 = hn2_e1 + hn2_m2
+    hn2_m3 = hn2_al*hn2_al
+    hn2_e = hn2_e2 + hn2_m3
+    hn3_c = 134217729.0*h3
+    hn3_d = -h3 + hn3_c
+    hn3_ah = hn3_c - hn3_d
+    hn3_al = h3 - hn3_ah
+    hn3_p = h3*h3
+    hn3_m1 = hn3_ah*hn3_ah
+    hn3_e1 = hn3_m1 - hn3_p
+    hn3_m2 = 2*hn3_ah*hn3_al
+    hn3_e2 = hn3_e1 + hn3_m2
+    hn3_m3 = hn3_al*hn3_al
+    hn3_e = hn3_e2 + hn3_m3
+    hns0_s = hn0_p + hn1_p
+    hns0_bb = -hn0_p + hns0_s
+    hns0_t1 = -hns0_bb + hns0_s
+    hns0_t2 = hn0_p - hns0_t1
+    hns0_t3 = hn1_p - hns0_bb
+    hns0_e = hns0_t2 + hns0_t3
+    hns1_s = hn2_p + hns0_s
+    hns1_bb = -hns0_s + hns1_s
+    hns1_t1 = -hns1_bb + hns1_s
+    hns1_t2 = hns0_s - hns1_t1
+    hns1_t3 = hn2_p - hns1_bb
+    hns1_e = hns1_t2 + hns1_t3
+    hns2_s = hn3_p + hns1_s
+    hns2_bb = -hns1_s + hns2_s
+    hns2_t1 = -hns2_bb + hns2_s
+    hns2_t2 = hns1_s - hns2_t1
+    hns2_t3 = hn3_p - hns2_bb
+    hns2_e = hns2_t2 + hns2_t3
+    hn_l0 = hn0_e + hn1_e
+    hn_l1 = hn2_e + hn_l0
+    hn_l2 = hn3_e + hn_l1
+    hn_l3 = hn_l2 + hns0_e
+    hn_l4 = hn_l3 + hns1_e
+    hn_lo = hn_l4 + hns2_e
+    h_off = hns2_s - 1
+    h_dev = h_off + hn_lo
+    h_half = (1/2)*h_dev
+    hc0 = h0*h_half
+    hc1 = h1*h_half
+    hc2 = h2*h_half
+    hc3 = h3*h_half
+    h_norm = h_sg/math.sqrt(hns2_s)
+    if (abs(h_dev) <= 1/1073741824):
+        r0 = h_sg*(h0 - hc0)
+        r1 = h_sg*(h1 - hc1)
+        r2 = h_sg*(h2 - hc2)
+        r3 = h_sg*(h3 - hc3)
+    else:
+        r0 = h0*h_norm
+        r1 = h1*h_norm
+        r2 = h2*h_norm
+        r3 = h3*h_norm
+    return (r0, r1, r2, r3),
 
 
 
