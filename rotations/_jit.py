@@ -51,27 +51,34 @@ def _no_locator(exc: RuntimeError) -> bool:
     return "no locator available" in str(exc)
 
 
-def _njit(fn, location):
-    """``numba.njit`` with the package's options, cached in ``location`` ("numba": numba's own choice)."""
+def _njit(fn, location, options):
+    """``numba.njit`` with ``options``, cached in ``location`` ("numba": numba's own choice)."""
     if location is None:
-        return numba.njit(cache=False, **OPTIONS)(fn)
+        return numba.njit(cache=False, **options)(fn)
     saved = config.CACHE_DIR
     if location != "numba":
         config.CACHE_DIR = location  # read once, when the cache is set up for this function
     try:
-        return numba.njit(cache=True, **OPTIONS)(fn)
+        return numba.njit(cache=True, **options)(fn)
     finally:
         config.CACHE_DIR = saved
 
 
-def jit(fn):
-    """Compile ``fn`` with the package's numba options, cached on disk where any cache can be written."""
+def jit(fn=None, *, inline=False):
+    """Compile ``fn`` with the package's numba options, cached on disk where any cache can be written.
+
+    ``@jit(inline=True)``: numba inlines the function into its compiled callers (``inline="always"``),
+    so that the loops that call it can vectorise.  numba's cache does not see a callee change: after
+    editing an inlined function, delete the cache (``__pycache__/*.nbi``, ``*.nbc``)."""
+    if fn is None:
+        return lambda f: jit(f, inline=inline)
+    options = {**OPTIONS, "inline": "always"} if inline else OPTIONS
     global cache_location, _warned
     # each fallback is tried once per process: the first function that cannot cache moves every
     # later one to the next location
     while True:
         try:
-            return _njit(fn, cache_location)
+            return _njit(fn, cache_location, options)
         except RuntimeError as exc:
             if cache_location is None or not _no_locator(exc):
                 raise

@@ -137,16 +137,18 @@ def test_phased_batch_path_matches_the_scalar_path_on_a_synthetic_kernel():
         outputs=(("out", (2, 2), (a, b, c, k)), ("s", (), (a * b,))),
     )
     text = render_kernel(kernel)
+    from rotations import _trig
     from rotations._jit import OPTIONS
 
     # exec'd source has no file to cache beside: compile it with the package's options, uncached
-    namespace = {"math": math, "np": np, "jit": numba.njit(**OPTIONS), "BLOCK": BLOCK}
+    namespace = {"math": math, "np": np, "jit": numba.njit(**OPTIONS), "BLOCK": BLOCK, "_trig": _trig}
     exec(text, namespace)
     batch, scalar = namespace["synthetic"], namespace["synthetic_scalar"]
     src = text.split("def synthetic_scalar")[0]
     for line in src.splitlines():
-        if "math.sin(" in line or "math.atan2(" in line or "math.tan(" in line:
-            assert line.strip().startswith("_f") or "= math." in line  # a hoisted call, alone on its line
+        if "sincos_reduced(" in line or "math.atan2(" in line or "math.tan(" in line:
+            assert line.strip().startswith("_f") or "= math." in line or "= _trig." in line  # a hoisted call, alone on its line
+    assert "_trig.sincos_reduced(t)" in src and "if not abs(t) <= _trig.LIMIT:" in src  # libm redoes rows beyond its range
     assert src.count("for j in range(block)") >= 5  # copy in, arithmetic, calls, arithmetic, calls, ...
 
     rng = np.random.default_rng(7)
@@ -154,6 +156,7 @@ def test_phased_batch_path_matches_the_scalar_path_on_a_synthetic_kernel():
     x = rng.normal(size=(n, 2))
     x[::5, 1] = rng.normal(size=x[::5, 1].shape) * 1e-3  # some rows on the Taylor side
     ang = rng.uniform(-4, 4, n)
+    ang[::7] = rng.uniform(-1e7, 1e7, ang[::7].size)  # beyond rotations._trig.LIMIT
     out, s = np.empty((n, 4)), np.empty(n)
     batch(x, ang, out, s)
     for i in range(0, n, 37):

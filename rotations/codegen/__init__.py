@@ -75,6 +75,7 @@ def _build(factory: Callable[[], Kernel]) -> Kernel:
 def render_module(name: str, factories) -> str:
     kernels = [_build(f) for f in factories]
     rules = sorted({type(r).__name__ for k in kernels for i in k.inputs for r in i.rules})
+    body = "\n\n\n".join(render_kernel(k) for k in kernels)
     header = [
         "# GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).",
         f"# Derived in rotations/derivations/{name}.py; printed by rotations/codegen/emit.py.",
@@ -84,12 +85,12 @@ def render_module(name: str, factories) -> str:
         "",
         "import numpy as np",
         "",
+        *(["from .. import _trig"] if "_trig." in body else []),
         "from .._jit import jit",
         f"from ..spec import Arg, {', '.join(rules)}, Signature",
         "",
         f"BLOCK = {BLOCK}",
     ]
-    body = "\n\n\n".join(render_kernel(k) for k in kernels)
     return "\n".join(header) + "\n\n\n" + body + "\n\n" + "\n".join(_signatures(kernels)) + "\n"
 
 

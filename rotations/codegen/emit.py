@@ -8,11 +8,14 @@
 
   - a branch evaluates both sides on guarded arguments and selects (``a if c else b``), so the
     loop body has no control flow;
-  - every call into libm (``sin``, ``atan2``, ...) is hoisted into a loop of its own.  A row's
+  - every call into libm (``atan2``, ``asin``, ...) is hoisted into a loop of its own.  A row's
     work is split into *phases* at those calls and each phase runs over a block of
     :data:`BLOCK` rows, handing values to the next phase through small scratch arrays.  The
     arithmetic phases then vectorise, and the calls no longer force every live value out of
-    registers;
+    registers.  Sine and cosine are :mod:`rotations._trig`'s (plain arithmetic, printed
+    ``_trig.sin``/``_trig.cos`` on the single-input path): their phase computes one
+    ``_trig.sincos_reduced`` per argument, which vectorises, and a loop after it redoes with libm
+    the rows whose argument is beyond ``_trig.LIMIT``;
   - in a phased kernel, ``(n, k)`` inputs and outputs are copied to and from ``(k, BLOCK)``
     scratch columns, because loops that stride through interleaved rows do not vectorise.
 
@@ -51,6 +54,12 @@ class _ScalarPrinter(PythonCodePrinter):
             base = self.parenthesize(expr.base, precedence(expr), strict=True)
             return f"{base}*{base}"
         return super()._print_Pow(expr, rational=rational)
+
+    def _print_sin(self, expr):
+        return f"_trig.sin({self._print(expr.args[0])})"
+
+    def _print_cos(self, expr):
+        return f"_trig.cos({self._print(expr.args[0])})"
 
     def _print_Rational(self, expr):
         return f"{expr.p}/{expr.q}" if expr.q != 1 else f"{expr.p}.0"
@@ -123,11 +132,21 @@ def _groups(steps):
 # call) or "store" (an output element).
 
 #: Functions that are calls into libm, not single instructions: each runs in a phase of its own.
-_LIBM = frozenset({"math.sin", "math.cos", "math.tan", "math.asin", "math.acos", "math.atan", "math.atan2", "math.hypot", "math.exp", "math.log"})
+_LIBM = frozenset({"_trig.sin", "_trig.cos", "math.tan", "math.asin", "math.acos", "math.atan", "math.atan2", "math.hypot", "math.exp", "math.log"})
 _NAME = re.compile(r"[A-Za-z_][A-Za-z_0-9]*")
 #: Names the batch function itself binds; no kernel symbol may use them.
 _RESERVED = frozenset({"i", "j", "col", "lo", "rows", "block", "np", "math", "jit", "BLOCK"})
 _DTYPE = {"bool": "np.bool_", "int": "np.int64"}
+#: The single-input path's sine and cosine (rotations._trig): index in sincos_reduced's pair.
+_TRIG = {"_trig.sin": 0, "_trig.cos": 1}
+
+
+def _trig_arg(source: str) -> tuple[int, str] | None:
+    """``(0 for sin / 1 for cos, argument text)`` of a line that is one such call, else None."""
+    node = ast.parse(source, mode="eval").body
+    if isinstance(node, ast.Call) and ast.unparse(node.func) in _TRIG:
+        return _TRIG[ast.unparse(node.func)], ast.unparse(node.args[0])
+    return None
 
 
 def _first_max(keys: list[str]) -> str:
@@ -302,18 +321,46 @@ def _batch_function(kernel: Kernel, ins: list[str]) -> list[str]:
 
     if gather:
         v += copy_loop(gather, lambda name: f"{name}_b[col, j] = {name}[i, col]")
+    fixup: list[tuple[str, list[str | None]]] = []
+    def loop_head(here, lp, stores):
+        out = [f"{ind[:-4]}for j in range(block):"]
+        if any(loads[s].endswith("[i]") for s in loads if s in here) or stores:
+            out.append(f"{ind}i = lo + j")
+        out += [f"{ind}{s} = {src}" for s, src in loads.items() if s in here]
+        return out + [f"{ind}{d} = {d}_b[j]" for d in crossing if home[d] != lp and d in here]
+
     for lp in order:
         mine = [line for line, loop in zip(lines, loops) if loop == lp]
         here = {d for _, src, _ in mine for d in _NAME.findall(src)}
-        v.append(f"{ind[:-4]}for j in range(block):")
-        if any(loads[s].endswith("[i]") for s in loads if s in here) or any(t.endswith("[i]") for t, _, _ in mine):
-            v.append(f"{ind}i = lo + j")
-        v += [f"{ind}{s} = {src}" for s, src in loads.items() if s in here]
-        v += [f"{ind}{d} = {d}_b[j]" for d in crossing if home[d] != lp and d in here]
+        v += loop_head(here, lp, any(t.endswith("[i]") for t, _, _ in mine))
+        # sine and cosine: one sincos_reduced per argument (vectorised), then a loop that redoes
+        # the rows beyond its range with libm; every call's users are in later loops (_phase_of)
+        trig: dict[str, list[str | None]] = {}
         for target, source, kind in mine:
-            v.append(f"{ind}{target} = {source}")
+            call = _trig_arg(source) if kind == "call" else None
+            if call is not None:
+                trig.setdefault(call[1], [None, None])[call[0]] = target
+        for target, source, kind in mine:
+            call = _trig_arg(source) if kind == "call" else None
+            if call is None:
+                v.append(f"{ind}{target} = {source}")
+            elif call[1] in trig:
+                pair = trig.pop(call[1])
+                fixup.append((call[1], pair))
+                if None in pair:
+                    v.append(f"{ind}{target} = _trig.sincos_reduced({call[1]})[{call[0]}]")
+                else:
+                    v.append(f"{ind}{pair[0]}, {pair[1]} = _trig.sincos_reduced({call[1]})")
+                if not all(t is None or t in crossing for t in pair):  # pragma: no cover - see _phase_of
+                    raise ValueError(f"kernel {kernel.name}: a sine or cosine is used in the loop that computes it")
             if target in crossing:
                 v.append(f"{ind}{target}_b[j] = {target}")
+        if fixup:
+            v += loop_head({d for arg, _ in fixup for d in _NAME.findall(arg)}, lp, False)
+            for arg, pair in fixup:
+                v.append(f"{ind}if not abs({arg}) <= _trig.LIMIT:")
+                v += [f"{ind}{INDENT}{t}_b[j] = math.{fn}({arg})" for t, fn in zip(pair, ("sin", "cos")) if t is not None]
+            fixup.clear()
     if scatter:
         v += copy_loop(scatter, lambda name: f"{name}[i, col] = {name}_b[col, j]")
     return v

@@ -1,11 +1,12 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/axis_angle.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 8d1447f3a19d25a10242abf9a145479c072533812ec7a460464121ea47df336e
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: ba4a10478fe0cbabdcaf4dd336e7f5f5fd2f2bbd306ae0ae901d0fd0a523a7c5
 """Generated kernels: axis_angle_to_matrix, matrix_to_axis_angle."""
 import math
 
 import numpy as np
 
+from .. import _trig
 from .._jit import jit
 from ..spec import Arg, Finite, IsRotation, NonZero, Signature
 
@@ -33,10 +34,15 @@ def axis_angle_to_matrix(axis, angle, R):
         for j in range(block):
             i = lo + j
             t = angle[i]
-            sh = math.sin(1 / 2 * t)
+            sh, ch = _trig.sincos_reduced(1 / 2 * t)
             sh_b[j] = sh
-            ch = math.cos(1 / 2 * t)
             ch_b[j] = ch
+        for j in range(block):
+            i = lo + j
+            t = angle[i]
+            if not abs(1 / 2 * t) <= _trig.LIMIT:
+                sh_b[j] = math.sin(1 / 2 * t)
+                ch_b[j] = math.cos(1 / 2 * t)
         for j in range(block):
             u0 = axis_b[0, j]
             u1 = axis_b[1, j]
@@ -92,8 +98,8 @@ def axis_angle_to_matrix_scalar(u0, u1, u2, t):
     uh1 = u1/m
     uh2 = u2/m
     n = math.sqrt(uh0*uh0 + uh1*uh1 + uh2*uh2)
-    sh = math.sin((1/2)*t)
-    ch = math.cos((1/2)*t)
+    sh = _trig.sin((1/2)*t)
+    ch = _trig.cos((1/2)*t)
     g = sh/n
     x0 = g*uh0
     x1 = g*uh1

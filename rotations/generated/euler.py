@@ -1,11 +1,12 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 8d1447f3a19d25a10242abf9a145479c072533812ec7a460464121ea47df336e
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: ba4a10478fe0cbabdcaf4dd336e7f5f5fd2f2bbd306ae0ae901d0fd0a523a7c5
 """Generated kernels: rot_x, rot_y, rot_z, euler_to_matrix, matrix_to_euler."""
 import math
 
 import numpy as np
 
+from .. import _trig
 from .._jit import jit
 from ..spec import Arg, Finite, IsRotation, Signature
 
@@ -34,10 +35,15 @@ def rot_x(angle, R):
         for j in range(block):
             i = lo + j
             a = angle[i]
-            _1 = math.cos(a)
+            _2, _1 = _trig.sincos_reduced(a)
             _1_b[j] = _1
-            _2 = math.sin(a)
             _2_b[j] = _2
+        for j in range(block):
+            i = lo + j
+            a = angle[i]
+            if not abs(a) <= _trig.LIMIT:
+                _2_b[j] = math.sin(a)
+                _1_b[j] = math.cos(a)
         for j in range(block):
             _1 = _1_b[j]
             _2 = _2_b[j]
@@ -53,8 +59,8 @@ def rot_x(angle, R):
 
 def rot_x_scalar(a):
     """The elementary rotation Rx(a) about X. Single-input path (floats in, one tuple of floats per output)."""
-    _1 = math.cos(a)
-    _2 = math.sin(a)
+    _1 = _trig.cos(a)
+    _2 = _trig.sin(a)
     return (1, 0, 0, 0, _1, -_2, 0, _2, _1),
 
 
@@ -81,10 +87,15 @@ def rot_y(angle, R):
         for j in range(block):
             i = lo + j
             a = angle[i]
-            _1 = math.cos(a)
+            _2, _1 = _trig.sincos_reduced(a)
             _1_b[j] = _1
-            _2 = math.sin(a)
             _2_b[j] = _2
+        for j in range(block):
+            i = lo + j
+            a = angle[i]
+            if not abs(a) <= _trig.LIMIT:
+                _2_b[j] = math.sin(a)
+                _1_b[j] = math.cos(a)
         for j in range(block):
             _1 = _1_b[j]
             _2 = _2_b[j]
@@ -100,8 +111,8 @@ def rot_y(angle, R):
 
 def rot_y_scalar(a):
     """The elementary rotation Ry(a) about Y. Single-input path (floats in, one tuple of floats per output)."""
-    _1 = math.cos(a)
-    _2 = math.sin(a)
+    _1 = _trig.cos(a)
+    _2 = _trig.sin(a)
     return (_1, 0, _2, 0, 1, 0, -_2, 0, _1),
 
 
@@ -128,10 +139,15 @@ def rot_z(angle, R):
         for j in range(block):
             i = lo + j
             a = angle[i]
-            _1 = math.cos(a)
+            _2, _1 = _trig.sincos_reduced(a)
             _1_b[j] = _1
-            _2 = math.sin(a)
             _2_b[j] = _2
+        for j in range(block):
+            i = lo + j
+            a = angle[i]
+            if not abs(a) <= _trig.LIMIT:
+                _2_b[j] = math.sin(a)
+                _1_b[j] = math.cos(a)
         for j in range(block):
             _1 = _1_b[j]
             _2 = _2_b[j]
@@ -147,8 +163,8 @@ def rot_z(angle, R):
 
 def rot_z_scalar(a):
     """The elementary rotation Rz(a) about Z. Single-input path (floats in, one tuple of floats per output)."""
-    _1 = math.cos(a)
-    _2 = math.sin(a)
+    _1 = _trig.cos(a)
+    _2 = _trig.sin(a)
     return (_1, -_2, 0, _2, _1, 0, 0, 0, 1),
 
 
@@ -179,18 +195,28 @@ def euler_to_matrix(angles, R):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
             gamma = angles_b[2, j]
-            _1 = math.cos(beta)
+            _5, _1 = _trig.sincos_reduced(beta)
             _1_b[j] = _1
-            _2 = math.cos(gamma)
+            _3, _2 = _trig.sincos_reduced(gamma)
             _2_b[j] = _2
-            _3 = math.sin(gamma)
             _3_b[j] = _3
-            _4 = math.cos(alpha)
+            _6, _4 = _trig.sincos_reduced(alpha)
             _4_b[j] = _4
-            _5 = math.sin(beta)
             _5_b[j] = _5
-            _6 = math.sin(alpha)
             _6_b[j] = _6
+        for j in range(block):
+            alpha = angles_b[0, j]
+            beta = angles_b[1, j]
+            gamma = angles_b[2, j]
+            if not abs(beta) <= _trig.LIMIT:
+                _5_b[j] = math.sin(beta)
+                _1_b[j] = math.cos(beta)
+            if not abs(gamma) <= _trig.LIMIT:
+                _3_b[j] = math.sin(gamma)
+                _2_b[j] = math.cos(gamma)
+            if not abs(alpha) <= _trig.LIMIT:
+                _6_b[j] = math.sin(alpha)
+                _4_b[j] = math.cos(alpha)
         for j in range(block):
             _1 = _1_b[j]
             _2 = _2_b[j]
@@ -218,12 +244,12 @@ def euler_to_matrix(angles, R):
 
 def euler_to_matrix_scalar(alpha, beta, gamma):
     """R = Rz(gamma) Ry(beta) Rx(alpha). Single-input path (floats in, one tuple of floats per output)."""
-    _1 = math.cos(beta)
-    _2 = math.cos(gamma)
-    _3 = math.sin(gamma)
-    _4 = math.cos(alpha)
-    _5 = math.sin(beta)
-    _6 = math.sin(alpha)
+    _1 = _trig.cos(beta)
+    _2 = _trig.cos(gamma)
+    _3 = _trig.sin(gamma)
+    _4 = _trig.cos(alpha)
+    _5 = _trig.sin(beta)
+    _6 = _trig.sin(alpha)
     _7 = _2*_6
     _8 = _3*_6
     _9 = _2*_4

@@ -1,11 +1,12 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler_seq.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 8d1447f3a19d25a10242abf9a145479c072533812ec7a460464121ea47df336e
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: ba4a10478fe0cbabdcaf4dd336e7f5f5fd2f2bbd306ae0ae901d0fd0a523a7c5
 """Generated kernels: euler_to_matrix_xyx, matrix_to_euler_xyx, euler_to_quat_xyx, quat_to_euler_xyx, euler_to_quat_xyz, quat_to_euler_xyz, euler_to_matrix_xzx, matrix_to_euler_xzx, euler_to_quat_xzx, quat_to_euler_xzx, euler_to_matrix_xzy, matrix_to_euler_xzy, euler_to_quat_xzy, quat_to_euler_xzy, euler_to_matrix_yxy, matrix_to_euler_yxy, euler_to_quat_yxy, quat_to_euler_yxy, euler_to_matrix_yxz, matrix_to_euler_yxz, euler_to_quat_yxz, quat_to_euler_yxz, euler_to_matrix_yzx, matrix_to_euler_yzx, euler_to_quat_yzx, quat_to_euler_yzx, euler_to_matrix_yzy, matrix_to_euler_yzy, euler_to_quat_yzy, quat_to_euler_yzy, euler_to_matrix_zxy, matrix_to_euler_zxy, euler_to_quat_zxy, quat_to_euler_zxy, euler_to_matrix_zxz, matrix_to_euler_zxz, euler_to_quat_zxz, quat_to_euler_zxz, euler_to_matrix_zyx, matrix_to_euler_zyx, euler_to_quat_zyx, quat_to_euler_zyx, euler_to_matrix_zyz, matrix_to_euler_zyz, euler_to_quat_zyz, quat_to_euler_zyz, matrix_to_euler_XYX, quat_to_euler_XYX, matrix_to_euler_ZYX, quat_to_euler_ZYX, matrix_to_euler_XZX, quat_to_euler_XZX, matrix_to_euler_YZX, quat_to_euler_YZX, matrix_to_euler_YXY, quat_to_euler_YXY, matrix_to_euler_ZXY, quat_to_euler_ZXY, matrix_to_euler_XZY, quat_to_euler_XZY, matrix_to_euler_YZY, quat_to_euler_YZY, matrix_to_euler_YXZ, quat_to_euler_YXZ, matrix_to_euler_ZXZ, quat_to_euler_ZXZ, matrix_to_euler_XYZ, quat_to_euler_XYZ, matrix_to_euler_ZYZ, quat_to_euler_ZYZ."""
 import math
 
 import numpy as np
 
+from .. import _trig
 from .._jit import jit
 from ..spec import Arg, Finite, IsRotation, NonZero, Rescaled, Signature
 
@@ -38,18 +39,28 @@ def euler_to_matrix_xyx(angles, R):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
             gamma = angles_b[2, j]
-            _1 = math.cos(beta)
+            _3, _1 = _trig.sincos_reduced(beta)
             _1_b[j] = _1
-            _2 = math.sin(alpha)
+            _2, _4 = _trig.sincos_reduced(alpha)
             _2_b[j] = _2
-            _3 = math.sin(beta)
             _3_b[j] = _3
-            _4 = math.cos(alpha)
             _4_b[j] = _4
-            _5 = math.sin(gamma)
+            _5, _6 = _trig.sincos_reduced(gamma)
             _5_b[j] = _5
-            _6 = math.cos(gamma)
             _6_b[j] = _6
+        for j in range(block):
+            alpha = angles_b[0, j]
+            beta = angles_b[1, j]
+            gamma = angles_b[2, j]
+            if not abs(beta) <= _trig.LIMIT:
+                _3_b[j] = math.sin(beta)
+                _1_b[j] = math.cos(beta)
+            if not abs(alpha) <= _trig.LIMIT:
+                _2_b[j] = math.sin(alpha)
+                _4_b[j] = math.cos(alpha)
+            if not abs(gamma) <= _trig.LIMIT:
+                _5_b[j] = math.sin(gamma)
+                _6_b[j] = math.cos(gamma)
         for j in range(block):
             _1 = _1_b[j]
             _2 = _2_b[j]
@@ -77,12 +88,12 @@ def euler_to_matrix_xyx(angles, R):
 
 def euler_to_matrix_xyx_scalar(alpha, beta, gamma):
     """R = Rx(gamma) Ry(beta) Rx(alpha) (extrinsic 'xyx'). Single-input path (floats in, one tuple of floats per output)."""
-    _1 = math.cos(beta)
-    _2 = math.sin(alpha)
-    _3 = math.sin(beta)
-    _4 = math.cos(alpha)
-    _5 = math.sin(gamma)
-    _6 = math.cos(gamma)
+    _1 = _trig.cos(beta)
+    _2 = _trig.sin(alpha)
+    _3 = _trig.sin(beta)
+    _4 = _trig.cos(alpha)
+    _5 = _trig.sin(gamma)
+    _6 = _trig.cos(gamma)
     _7 = _2*_5
     _8 = _2*_6
     _9 = _4*_5
@@ -207,18 +218,28 @@ def euler_to_quat_xyx(angles, q):
             h_a = h_a_b[j]
             h_b = h_b_b[j]
             h_g = h_g_b[j]
-            s_a = math.sin(h_a)
+            s_a, c_a = _trig.sincos_reduced(h_a)
             s_a_b[j] = s_a
-            c_a = math.cos(h_a)
             c_a_b[j] = c_a
-            s_b = math.sin(h_b)
+            s_b, c_b = _trig.sincos_reduced(h_b)
             s_b_b[j] = s_b
-            c_b = math.cos(h_b)
             c_b_b[j] = c_b
-            s_g = math.sin(h_g)
+            s_g, c_g = _trig.sincos_reduced(h_g)
             s_g_b[j] = s_g
-            c_g = math.cos(h_g)
             c_g_b[j] = c_g
+        for j in range(block):
+            h_a = h_a_b[j]
+            h_b = h_b_b[j]
+            h_g = h_g_b[j]
+            if not abs(h_a) <= _trig.LIMIT:
+                s_a_b[j] = math.sin(h_a)
+                c_a_b[j] = math.cos(h_a)
+            if not abs(h_b) <= _trig.LIMIT:
+                s_b_b[j] = math.sin(h_b)
+                c_b_b[j] = math.cos(h_b)
+            if not abs(h_g) <= _trig.LIMIT:
+                s_g_b[j] = math.sin(h_g)
+                c_g_b[j] = math.cos(h_g)
         for j in range(block):
             s_a = s_a_b[j]
             c_a = c_a_b[j]
@@ -434,14 +455,14 @@ def euler_to_quat_xyx(angles, q):
 def euler_to_quat_xyx_scalar(alpha, beta, gamma):
     """q = qx(gamma) qy(beta) qx(alpha) (extrinsic 'xyx'), w >= 0. Single-input path (floats in, one tuple of floats per output)."""
     h_a = (1/2)*alpha
-    s_a = math.sin(h_a)
-    c_a = math.cos(h_a)
+    s_a = _trig.sin(h_a)
+    c_a = _trig.cos(h_a)
     h_b = (1/2)*beta
-    s_b = math.sin(h_b)
-    c_b = math.cos(h_b)
+    s_b = _trig.sin(h_b)
+    c_b = _trig.cos(h_b)
     h_g = (1/2)*gamma
-    s_g = math.sin(h_g)
-    c_g = math.cos(h_g)
+    s_g = _trig.sin(h_g)
+    c_g = _trig.cos(h_g)
     sp_c_b_cx = 134217729.0*c_b
     sp_c_b_dx = -c_b + sp_c_b_cx
     sp_c_b_xh = sp_c_b_cx - sp_c_b_dx
@@ -991,18 +1012,28 @@ def euler_to_quat_xyz(angles, q):
             h_a = h_a_b[j]
             h_b = h_b_b[j]
             h_g = h_g_b[j]
-            s_a = math.sin(h_a)
+            s_a, c_a = _trig.sincos_reduced(h_a)
             s_a_b[j] = s_a
-            c_a = math.cos(h_a)
             c_a_b[j] = c_a
-            s_b = math.sin(h_b)
+            s_b, c_b = _trig.sincos_reduced(h_b)
             s_b_b[j] = s_b
-            c_b = math.cos(h_b)
             c_b_b[j] = c_b
-            s_g = math.sin(h_g)
+            s_g, c_g = _trig.sincos_reduced(h_g)
             s_g_b[j] = s_g
-            c_g = math.cos(h_g)
             c_g_b[j] = c_g
+        for j in range(block):
+            h_a = h_a_b[j]
+            h_b = h_b_b[j]
+            h_g = h_g_b[j]
+            if not abs(h_a) <= _trig.LIMIT:
+                s_a_b[j] = math.sin(h_a)
+                c_a_b[j] = math.cos(h_a)
+            if not abs(h_b) <= _trig.LIMIT:
+                s_b_b[j] = math.sin(h_b)
+                c_b_b[j] = math.cos(h_b)
+            if not abs(h_g) <= _trig.LIMIT:
+                s_g_b[j] = math.sin(h_g)
+                c_g_b[j] = math.cos(h_g)
         for j in range(block):
             s_a = s_a_b[j]
             c_a = c_a_b[j]
@@ -1218,14 +1249,14 @@ def euler_to_quat_xyz(angles, q):
 def euler_to_quat_xyz_scalar(alpha, beta, gamma):
     """q = qz(gamma) qy(beta) qx(alpha) (extrinsic 'xyz'), w >= 0. Single-input path (floats in, one tuple of floats per output)."""
     h_a = (1/2)*alpha
-    s_a = math.sin(h_a)
-    c_a = math.cos(h_a)
+    s_a = _trig.sin(h_a)
+    c_a = _trig.cos(h_a)
     h_b = (1/2)*beta
-    s_b = math.sin(h_b)
-    c_b = math.cos(h_b)
+    s_b = _trig.sin(h_b)
+    c_b = _trig.cos(h_b)
     h_g = (1/2)*gamma
-    s_g = math.sin(h_g)
-    c_g = math.cos(h_g)
+    s_g = _trig.sin(h_g)
+    c_g = _trig.cos(h_g)
     sp_c_b_cx = 134217729.0*c_b
     sp_c_b_dx = -c_b + sp_c_b_cx
     sp_c_b_xh = sp_c_b_cx - sp_c_b_dx
@@ -1762,18 +1793,28 @@ def euler_to_matrix_xzx(angles, R):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
             gamma = angles_b[2, j]
-            _1 = math.cos(beta)
+            _2, _1 = _trig.sincos_reduced(beta)
             _1_b[j] = _1
-            _2 = math.sin(beta)
             _2_b[j] = _2
-            _3 = math.cos(alpha)
+            _4, _3 = _trig.sincos_reduced(alpha)
             _3_b[j] = _3
-            _4 = math.sin(alpha)
             _4_b[j] = _4
-            _5 = math.cos(gamma)
+            _6, _5 = _trig.sincos_reduced(gamma)
             _5_b[j] = _5
-            _6 = math.sin(gamma)
             _6_b[j] = _6
+        for j in range(block):
+            alpha = angles_b[0, j]
+            beta = angles_b[1, j]
+            gamma = angles_b[2, j]
+            if not abs(beta) <= _trig.LIMIT:
+                _2_b[j] = math.sin(beta)
+                _1_b[j] = math.cos(beta)
+            if not abs(alpha) <= _trig.LIMIT:
+                _4_b[j] = math.sin(alpha)
+                _3_b[j] = math.cos(alpha)
+            if not abs(gamma) <= _trig.LIMIT:
+                _6_b[j] = math.sin(gamma)
+                _5_b[j] = math.cos(gamma)
         for j in range(block):
             _1 = _1_b[j]
             _2 = _2_b[j]
@@ -1801,12 +1842,12 @@ def euler_to_matrix_xzx(angles, R):
 
 def euler_to_matrix_xzx_scalar(alpha, beta, gamma):
     """R = Rx(gamma) Rz(beta) Rx(alpha) (extrinsic 'xzx'). Single-input path (floats in, one tuple of floats per output)."""
-    _1 = math.cos(beta)
-    _2 = math.sin(beta)
-    _3 = math.cos(alpha)
-    _4 = math.sin(alpha)
-    _5 = math.cos(gamma)
-    _6 = math.sin(gamma)
+    _1 = _trig.cos(beta)
+    _2 = _trig.sin(beta)
+    _3 = _trig.cos(alpha)
+    _4 = _trig.sin(alpha)
+    _5 = _trig.cos(gamma)
+    _6 = _trig.sin(gamma)
     _7 = _4*_6
     _8 = _3*_6
     _9 = _4*_5
@@ -1931,18 +1972,28 @@ def euler_to_quat_xzx(angles, q):
             h_a = h_a_b[j]
             h_b = h_b_b[j]
             h_g = h_g_b[j]
-            s_a = math.sin(h_a)
+            s_a, c_a = _trig.sincos_reduced(h_a)
             s_a_b[j] = s_a
-            c_a = math.cos(h_a)
             c_a_b[j] = c_a
-            s_b = math.sin(h_b)
+            s_b, c_b = _trig.sincos_reduced(h_b)
             s_b_b[j] = s_b
-            c_b = math.cos(h_b)
             c_b_b[j] = c_b
-            s_g = math.sin(h_g)
+            s_g, c_g = _trig.sincos_reduced(h_g)
             s_g_b[j] = s_g
-            c_g = math.cos(h_g)
             c_g_b[j] = c_g
+        for j in range(block):
+            h_a = h_a_b[j]
+            h_b = h_b_b[j]
+            h_g = h_g_b[j]
+            if not abs(h_a) <= _trig.LIMIT:
+                s_a_b[j] = math.sin(h_a)
+                c_a_b[j] = math.cos(h_a)
+            if not abs(h_b) <= _trig.LIMIT:
+                s_b_b[j] = math.sin(h_b)
+                c_b_b[j] = math.cos(h_b)
+            if not abs(h_g) <= _trig.LIMIT:
+                s_g_b[j] = math.sin(h_g)
+                c_g_b[j] = math.cos(h_g)
         for j in range(block):
             s_a = s_a_b[j]
             c_a = c_a_b[j]
@@ -2158,14 +2209,14 @@ def euler_to_quat_xzx(angles, q):
 def euler_to_quat_xzx_scalar(alpha, beta, gamma):
     """q = qx(gamma) qz(beta) qx(alpha) (extrinsic 'xzx'), w >= 0. Single-input path (floats in, one tuple of floats per output)."""
     h_a = (1/2)*alpha
-    s_a = math.sin(h_a)
-    c_a = math.cos(h_a)
+    s_a = _trig.sin(h_a)
+    c_a = _trig.cos(h_a)
     h_b = (1/2)*beta
-    s_b = math.sin(h_b)
-    c_b = math.cos(h_b)
+    s_b = _trig.sin(h_b)
+    c_b = _trig.cos(h_b)
     h_g = (1/2)*gamma
-    s_g = math.sin(h_g)
-    c_g = math.cos(h_g)
+    s_g = _trig.sin(h_g)
+    c_g = _trig.cos(h_g)
     sp_c_b_cx = 134217729.0*c_b
     sp_c_b_dx = -c_b + sp_c_b_cx
     sp_c_b_xh = sp_c_b_cx - sp_c_b_dx
@@ -2702,18 +2753,28 @@ def euler_to_matrix_xzy(angles, R):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
             gamma = angles_b[2, j]
-            _1 = math.cos(beta)
+            _6, _1 = _trig.sincos_reduced(beta)
             _1_b[j] = _1
-            _2 = math.cos(gamma)
+            _4, _2 = _trig.sincos_reduced(gamma)
             _2_b[j] = _2
-            _3 = math.sin(alpha)
+            _3, _7 = _trig.sincos_reduced(alpha)
             _3_b[j] = _3
-            _4 = math.sin(gamma)
             _4_b[j] = _4
-            _6 = math.sin(beta)
             _6_b[j] = _6
-            _7 = math.cos(alpha)
             _7_b[j] = _7
+        for j in range(block):
+            alpha = angles_b[0, j]
+            beta = angles_b[1, j]
+            gamma = angles_b[2, j]
+            if not abs(beta) <= _trig.LIMIT:
+                _6_b[j] = math.sin(beta)
+                _1_b[j] = math.cos(beta)
+            if not abs(gamma) <= _trig.LIMIT:
+                _4_b[j] = math.sin(gamma)
+                _2_b[j] = math.cos(gamma)
+            if not abs(alpha) <= _trig.LIMIT:
+                _3_b[j] = math.sin(alpha)
+                _7_b[j] = math.cos(alpha)
         for j in range(block):
             _1 = _1_b[j]
             _2 = _2_b[j]
@@ -2741,13 +2802,13 @@ def euler_to_matrix_xzy(angles, R):
 
 def euler_to_matrix_xzy_scalar(alpha, beta, gamma):
     """R = Ry(gamma) Rz(beta) Rx(alpha) (extrinsic 'xzy'). Single-input path (floats in, one tuple of floats per output)."""
-    _1 = math.cos(beta)
-    _2 = math.cos(gamma)
-    _3 = math.sin(alpha)
-    _4 = math.sin(gamma)
+    _1 = _trig.cos(beta)
+    _2 = _trig.cos(gamma)
+    _3 = _trig.sin(alpha)
+    _4 = _trig.sin(gamma)
     _5 = _3*_4
-    _6 = math.sin(beta)
-    _7 = math.cos(alpha)
+    _6 = _trig.sin(beta)
+    _7 = _trig.cos(alpha)
     _8 = _4*_7
     _9 = _2*_3
     return (_1*_2, -_2*_6*_7 + _5, _6*_9 + _8, _6, _1*_7, -_1*_3, -_1*_4, _6*_8 + _9, _2*_7 - _5*_6),
@@ -2871,18 +2932,28 @@ def euler_to_quat_xzy(angles, q):
             h_a = h_a_b[j]
             h_b = h_b_b[j]
             h_g = h_g_b[j]
-            s_a = math.sin(h_a)
+            s_a, c_a = _trig.sincos_reduced(h_a)
             s_a_b[j] = s_a
-            c_a = math.cos(h_a)
             c_a_b[j] = c_a
-            s_b = math.sin(h_b)
+            s_b, c_b = _trig.sincos_reduced(h_b)
             s_b_b[j] = s_b
-            c_b = math.cos(h_b)
             c_b_b[j] = c_b
-            s_g = math.sin(h_g)
+            s_g, c_g = _trig.sincos_reduced(h_g)
             s_g_b[j] = s_g
-            c_g = math.cos(h_g)
             c_g_b[j] = c_g
+        for j in range(block):
+            h_a = h_a_b[j]
+            h_b = h_b_b[j]
+            h_g = h_g_b[j]
+            if not abs(h_a) <= _trig.LIMIT:
+                s_a_b[j] = math.sin(h_a)
+                c_a_b[j] = math.cos(h_a)
+            if not abs(h_b) <= _trig.LIMIT:
+                s_b_b[j] = math.sin(h_b)
+                c_b_b[j] = math.cos(h_b)
+            if not abs(h_g) <= _trig.LIMIT:
+                s_g_b[j] = math.sin(h_g)
+                c_g_b[j] = math.cos(h_g)
         for j in range(block):
             s_a = s_a_b[j]
             c_a = c_a_b[j]
@@ -3098,14 +3169,14 @@ def euler_to_quat_xzy(angles, q):
 def euler_to_quat_xzy_scalar(alpha, beta, gamma):
     """q = qy(gamma) qz(beta) qx(alpha) (extrinsic 'xzy'), w >= 0. Single-input path (floats in, one tuple of floats per output)."""
     h_a = (1/2)*alpha
-    s_a = math.sin(h_a)
-    c_a = math.cos(h_a)
+    s_a = _trig.sin(h_a)
+    c_a = _trig.cos(h_a)
     h_b = (1/2)*beta
-    s_b = math.sin(h_b)
-    c_b = math.cos(h_b)
+    s_b = _trig.sin(h_b)
+    c_b = _trig.cos(h_b)
     h_g = (1/2)*gamma
-    s_g = math.sin(h_g)
-    c_g = math.cos(h_g)
+    s_g = _trig.sin(h_g)
+    c_g = _trig.cos(h_g)
     sp_c_b_cx = 134217729.0*c_b
     sp_c_b_dx = -c_b + sp_c_b_cx
     sp_c_b_xh = sp_c_b_cx - sp_c_b_dx
@@ -3642,18 +3713,28 @@ def euler_to_matrix_yxy(angles, R):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
             gamma = angles_b[2, j]
-            _1 = math.cos(alpha)
+            _4, _1 = _trig.sincos_reduced(alpha)
             _1_b[j] = _1
-            _2 = math.cos(gamma)
+            _5, _2 = _trig.sincos_reduced(gamma)
             _2_b[j] = _2
-            _3 = math.cos(beta)
+            _7, _3 = _trig.sincos_reduced(beta)
             _3_b[j] = _3
-            _4 = math.sin(alpha)
             _4_b[j] = _4
-            _5 = math.sin(gamma)
             _5_b[j] = _5
-            _7 = math.sin(beta)
             _7_b[j] = _7
+        for j in range(block):
+            alpha = angles_b[0, j]
+            beta = angles_b[1, j]
+            gamma = angles_b[2, j]
+            if not abs(alpha) <= _trig.LIMIT:
+                _4_b[j] = math.sin(alpha)
+                _1_b[j] = math.cos(alpha)
+            if not abs(gamma) <= _trig.LIMIT:
+                _5_b[j] = math.sin(gamma)
+                _2_b[j] = math.cos(gamma)
+            if not abs(beta) <= _trig.LIMIT:
+                _7_b[j] = math.sin(beta)
+                _3_b[j] = math.cos(beta)
         for j in range(block):
             _1 = _1_b[j]
             _2 = _2_b[j]
@@ -3681,13 +3762,13 @@ def euler_to_matrix_yxy(angles, R):
 
 def euler_to_matrix_yxy_scalar(alpha, beta, gamma):
     """R = Ry(gamma) Rx(beta) Ry(alpha) (extrinsic 'yxy'). Single-input path (floats in, one tuple of floats per output)."""
-    _1 = math.cos(alpha)
-    _2 = math.cos(gamma)
-    _3 = math.cos(beta)
-    _4 = math.sin(alpha)
-    _5 = math.sin(gamma)
+    _1 = _trig.cos(alpha)
+    _2 = _trig.cos(gamma)
+    _3 = _trig.cos(beta)
+    _4 = _trig.sin(alpha)
+    _5 = _trig.sin(gamma)
     _6 = _4*_5
-    _7 = math.sin(beta)
+    _7 = _trig.sin(beta)
     _8 = _2*_4
     _9 = _1*_5
     return (_1*_2 - _3*_6, _5*_7, _3*_9 + _8, _4*_7, _3, -_1*_7, -_3*_8 - _9, _2*_7, _1*_2*_3 - _6),
@@ -3811,18 +3892,28 @@ def euler_to_quat_yxy(angles, q):
             h_a = h_a_b[j]
             h_b = h_b_b[j]
             h_g = h_g_b[j]
-            s_a = math.sin(h_a)
+            s_a, c_a = _trig.sincos_reduced(h_a)
             s_a_b[j] = s_a
-            c_a = math.cos(h_a)
             c_a_b[j] = c_a
-            s_b = math.sin(h_b)
+            s_b, c_b = _trig.sincos_reduced(h_b)
             s_b_b[j] = s_b
-            c_b = math.cos(h_b)
             c_b_b[j] = c_b
-            s_g = math.sin(h_g)
+            s_g, c_g = _trig.sincos_reduced(h_g)
             s_g_b[j] = s_g
-            c_g = math.cos(h_g)
             c_g_b[j] = c_g
+        for j in range(block):
+            h_a = h_a_b[j]
+            h_b = h_b_b[j]
+            h_g = h_g_b[j]
+            if not abs(h_a) <= _trig.LIMIT:
+                s_a_b[j] = math.sin(h_a)
+                c_a_b[j] = math.cos(h_a)
+            if not abs(h_b) <= _trig.LIMIT:
+                s_b_b[j] = math.sin(h_b)
+                c_b_b[j] = math.cos(h_b)
+            if not abs(h_g) <= _trig.LIMIT:
+                s_g_b[j] = math.sin(h_g)
+                c_g_b[j] = math.cos(h_g)
         for j in range(block):
             s_a = s_a_b[j]
             c_a = c_a_b[j]
@@ -4038,14 +4129,14 @@ def euler_to_quat_yxy(angles, q):
 def euler_to_quat_yxy_scalar(alpha, beta, gamma):
     """q = qy(gamma) qx(beta) qy(alpha) (extrinsic 'yxy'), w >= 0. Single-input path (floats in, one tuple of floats per output)."""
     h_a = (1/2)*alpha
-    s_a = math.sin(h_a)
-    c_a = math.cos(h_a)
+    s_a = _trig.sin(h_a)
+    c_a = _trig.cos(h_a)
     h_b = (1/2)*beta
-    s_b = math.sin(h_b)
-    c_b = math.cos(h_b)
+    s_b = _trig.sin(h_b)
+    c_b = _trig.cos(h_b)
     h_g = (1/2)*gamma
-    s_g = math.sin(h_g)
-    c_g = math.cos(h_g)
+    s_g = _trig.sin(h_g)
+    c_g = _trig.cos(h_g)
     sp_c_b_cx = 134217729.0*c_b
     sp_c_b_dx = -c_b + sp_c_b_cx
     sp_c_b_xh = sp_c_b_cx - sp_c_b_dx
@@ -4582,18 +4673,28 @@ def euler_to_matrix_yxz(angles, R):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
             gamma = angles_b[2, j]
-            _1 = math.cos(alpha)
+            _4, _1 = _trig.sincos_reduced(alpha)
             _1_b[j] = _1
-            _2 = math.cos(gamma)
+            _5, _2 = _trig.sincos_reduced(gamma)
             _2_b[j] = _2
-            _3 = math.sin(beta)
+            _3, _7 = _trig.sincos_reduced(beta)
             _3_b[j] = _3
-            _4 = math.sin(alpha)
             _4_b[j] = _4
-            _5 = math.sin(gamma)
             _5_b[j] = _5
-            _7 = math.cos(beta)
             _7_b[j] = _7
+        for j in range(block):
+            alpha = angles_b[0, j]
+            beta = angles_b[1, j]
+            gamma = angles_b[2, j]
+            if not abs(alpha) <= _trig.LIMIT:
+                _4_b[j] = math.sin(alpha)
+                _1_b[j] = math.cos(alpha)
+            if not abs(gamma) <= _trig.LIMIT:
+                _5_b[j] = math.sin(gamma)
+                _2_b[j] = math.cos(gamma)
+            if not abs(beta) <= _trig.LIMIT:
+                _3_b[j] = math.sin(beta)
+                _7_b[j] = math.cos(beta)
         for j in range(block):
             _1 = _1_b[j]
             _2 = _2_b[j]
@@ -4621,13 +4722,13 @@ def euler_to_matrix_yxz(angles, R):
 
 def euler_to_matrix_yxz_scalar(alpha, beta, gamma):
     """R = Rz(gamma) Rx(beta) Ry(alpha) (extrinsic 'yxz'). Single-input path (floats in, one tuple of floats per output)."""
-    _1 = math.cos(alpha)
-    _2 = math.cos(gamma)
-    _3 = math.sin(beta)
-    _4 = math.sin(alpha)
-    _5 = math.sin(gamma)
+    _1 = _trig.cos(alpha)
+    _2 = _trig.cos(gamma)
+    _3 = _trig.sin(beta)
+    _4 = _trig.sin(alpha)
+    _5 = _trig.sin(gamma)
     _6 = _4*_5
-    _7 = math.cos(beta)
+    _7 = _trig.cos(beta)
     _8 = _2*_4
     _9 = _1*_5
     return (_1*_2 - _3*_6, -_5*_7, _3*_9 + _8, _3*_8 + _9, _2*_7, -_1*_2*_3 + _6, -_4*_7, _3, _1*_7),
@@ -4751,18 +4852,28 @@ def euler_to_quat_yxz(angles, q):
             h_a = h_a_b[j]
             h_b = h_b_b[j]
             h_g = h_g_b[j]
-            s_a = math.sin(h_a)
+            s_a, c_a = _trig.sincos_reduced(h_a)
             s_a_b[j] = s_a
-            c_a = math.cos(h_a)
             c_a_b[j] = c_a
-            s_b = math.sin(h_b)
+            s_b, c_b = _trig.sincos_reduced(h_b)
             s_b_b[j] = s_b
-            c_b = math.cos(h_b)
             c_b_b[j] = c_b
-            s_g = math.sin(h_g)
+            s_g, c_g = _trig.sincos_reduced(h_g)
             s_g_b[j] = s_g
-            c_g = math.cos(h_g)
             c_g_b[j] = c_g
+        for j in range(block):
+            h_a = h_a_b[j]
+            h_b = h_b_b[j]
+            h_g = h_g_b[j]
+            if not abs(h_a) <= _trig.LIMIT:
+                s_a_b[j] = math.sin(h_a)
+                c_a_b[j] = math.cos(h_a)
+            if not abs(h_b) <= _trig.LIMIT:
+                s_b_b[j] = math.sin(h_b)
+                c_b_b[j] = math.cos(h_b)
+            if not abs(h_g) <= _trig.LIMIT:
+                s_g_b[j] = math.sin(h_g)
+                c_g_b[j] = math.cos(h_g)
         for j in range(block):
             s_a = s_a_b[j]
             c_a = c_a_b[j]
@@ -4978,14 +5089,14 @@ def euler_to_quat_yxz(angles, q):
 def euler_to_quat_yxz_scalar(alpha, beta, gamma):
     """q = qz(gamma) qx(beta) qy(alpha) (extrinsic 'yxz'), w >= 0. Single-input path (floats in, one tuple of floats per output)."""
     h_a = (1/2)*alpha
-    s_a = math.sin(h_a)
-    c_a = math.cos(h_a)
+    s_a = _trig.sin(h_a)
+    c_a = _trig.cos(h_a)
     h_b = (1/2)*beta
-    s_b = math.sin(h_b)
-    c_b = math.cos(h_b)
+    s_b = _trig.sin(h_b)
+    c_b = _trig.cos(h_b)
     h_g = (1/2)*gamma
-    s_g = math.sin(h_g)
-    c_g = math.cos(h_g)
+    s_g = _trig.sin(h_g)
+    c_g = _trig.cos(h_g)
     sp_c_b_cx = 134217729.0*c_b
     sp_c_b_dx = -c_b + sp_c_b_cx
     sp_c_b_xh = sp_c_b_cx - sp_c_b_dx
@@ -5522,18 +5633,28 @@ def euler_to_matrix_yzx(angles, R):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
             gamma = angles_b[2, j]
-            _1 = math.cos(alpha)
+            _4, _1 = _trig.sincos_reduced(alpha)
             _1_b[j] = _1
-            _2 = math.cos(beta)
+            _3, _2 = _trig.sincos_reduced(beta)
             _2_b[j] = _2
-            _3 = math.sin(beta)
             _3_b[j] = _3
-            _4 = math.sin(alpha)
             _4_b[j] = _4
-            _5 = math.sin(gamma)
+            _5, _7 = _trig.sincos_reduced(gamma)
             _5_b[j] = _5
-            _7 = math.cos(gamma)
             _7_b[j] = _7
+        for j in range(block):
+            alpha = angles_b[0, j]
+            beta = angles_b[1, j]
+            gamma = angles_b[2, j]
+            if not abs(alpha) <= _trig.LIMIT:
+                _4_b[j] = math.sin(alpha)
+                _1_b[j] = math.cos(alpha)
+            if not abs(beta) <= _trig.LIMIT:
+                _3_b[j] = math.sin(beta)
+                _2_b[j] = math.cos(beta)
+            if not abs(gamma) <= _trig.LIMIT:
+                _5_b[j] = math.sin(gamma)
+                _7_b[j] = math.cos(gamma)
         for j in range(block):
             _1 = _1_b[j]
             _2 = _2_b[j]
@@ -5561,13 +5682,13 @@ def euler_to_matrix_yzx(angles, R):
 
 def euler_to_matrix_yzx_scalar(alpha, beta, gamma):
     """R = Rx(gamma) Rz(beta) Ry(alpha) (extrinsic 'yzx'). Single-input path (floats in, one tuple of floats per output)."""
-    _1 = math.cos(alpha)
-    _2 = math.cos(beta)
-    _3 = math.sin(beta)
-    _4 = math.sin(alpha)
-    _5 = math.sin(gamma)
+    _1 = _trig.cos(alpha)
+    _2 = _trig.cos(beta)
+    _3 = _trig.sin(beta)
+    _4 = _trig.sin(alpha)
+    _5 = _trig.sin(gamma)
     _6 = _4*_5
-    _7 = math.cos(gamma)
+    _7 = _trig.cos(gamma)
     _8 = _1*_7
     _9 = _4*_7
     return (_1*_2, -_3, _2*_4, _3*_8 + _6, _2*_7, -_1*_5 + _3*_9, _1*_3*_5 - _9, _2*_5, _3*_6 + _8),
@@ -5691,18 +5812,28 @@ def euler_to_quat_yzx(angles, q):
             h_a = h_a_b[j]
             h_b = h_b_b[j]
             h_g = h_g_b[j]
-            s_a = math.sin(h_a)
+            s_a, c_a = _trig.sincos_reduced(h_a)
             s_a_b[j] = s_a
-            c_a = math.cos(h_a)
             c_a_b[j] = c_a
-            s_b = math.sin(h_b)
+            s_b, c_b = _trig.sincos_reduced(h_b)
             s_b_b[j] = s_b
-            c_b = math.cos(h_b)
             c_b_b[j] = c_b
-            s_g = math.sin(h_g)
+            s_g, c_g = _trig.sincos_reduced(h_g)
             s_g_b[j] = s_g
-            c_g = math.cos(h_g)
             c_g_b[j] = c_g
+        for j in range(block):
+            h_a = h_a_b[j]
+            h_b = h_b_b[j]
+            h_g = h_g_b[j]
+            if not abs(h_a) <= _trig.LIMIT:
+                s_a_b[j] = math.sin(h_a)
+                c_a_b[j] = math.cos(h_a)
+            if not abs(h_b) <= _trig.LIMIT:
+                s_b_b[j] = math.sin(h_b)
+                c_b_b[j] = math.cos(h_b)
+            if not abs(h_g) <= _trig.LIMIT:
+                s_g_b[j] = math.sin(h_g)
+                c_g_b[j] = math.cos(h_g)
         for j in range(block):
             s_a = s_a_b[j]
             c_a = c_a_b[j]
@@ -5918,14 +6049,14 @@ def euler_to_quat_yzx(angles, q):
 def euler_to_quat_yzx_scalar(alpha, beta, gamma):
     """q = qx(gamma) qz(beta) qy(alpha) (extrinsic 'yzx'), w >= 0. Single-input path (floats in, one tuple of floats per output)."""
     h_a = (1/2)*alpha
-    s_a = math.sin(h_a)
-    c_a = math.cos(h_a)
+    s_a = _trig.sin(h_a)
+    c_a = _trig.cos(h_a)
     h_b = (1/2)*beta
-    s_b = math.sin(h_b)
-    c_b = math.cos(h_b)
+    s_b = _trig.sin(h_b)
+    c_b = _trig.cos(h_b)
     h_g = (1/2)*gamma
-    s_g = math.sin(h_g)
-    c_g = math.cos(h_g)
+    s_g = _trig.sin(h_g)
+    c_g = _trig.cos(h_g)
     sp_c_b_cx = 134217729.0*c_b
     sp_c_b_dx = -c_b + sp_c_b_cx
     sp_c_b_xh = sp_c_b_cx - sp_c_b_dx
@@ -6462,18 +6593,28 @@ def euler_to_matrix_yzy(angles, R):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
             gamma = angles_b[2, j]
-            _1 = math.sin(alpha)
+            _1, _4 = _trig.sincos_reduced(alpha)
             _1_b[j] = _1
-            _2 = math.sin(gamma)
+            _2, _6 = _trig.sincos_reduced(gamma)
             _2_b[j] = _2
-            _4 = math.cos(alpha)
             _4_b[j] = _4
-            _5 = math.cos(beta)
+            _7, _5 = _trig.sincos_reduced(beta)
             _5_b[j] = _5
-            _6 = math.cos(gamma)
             _6_b[j] = _6
-            _7 = math.sin(beta)
             _7_b[j] = _7
+        for j in range(block):
+            alpha = angles_b[0, j]
+            beta = angles_b[1, j]
+            gamma = angles_b[2, j]
+            if not abs(alpha) <= _trig.LIMIT:
+                _1_b[j] = math.sin(alpha)
+                _4_b[j] = math.cos(alpha)
+            if not abs(gamma) <= _trig.LIMIT:
+                _2_b[j] = math.sin(gamma)
+                _6_b[j] = math.cos(gamma)
+            if not abs(beta) <= _trig.LIMIT:
+                _7_b[j] = math.sin(beta)
+                _5_b[j] = math.cos(beta)
         for j in range(block):
             _1 = _1_b[j]
             _2 = _2_b[j]
@@ -6501,13 +6642,13 @@ def euler_to_matrix_yzy(angles, R):
 
 def euler_to_matrix_yzy_scalar(alpha, beta, gamma):
     """R = Ry(gamma) Rz(beta) Ry(alpha) (extrinsic 'yzy'). Single-input path (floats in, one tuple of floats per output)."""
-    _1 = math.sin(alpha)
-    _2 = math.sin(gamma)
+    _1 = _trig.sin(alpha)
+    _2 = _trig.sin(gamma)
     _3 = _1*_2
-    _4 = math.cos(alpha)
-    _5 = math.cos(beta)
-    _6 = math.cos(gamma)
-    _7 = math.sin(beta)
+    _4 = _trig.cos(alpha)
+    _5 = _trig.cos(beta)
+    _6 = _trig.cos(gamma)
+    _7 = _trig.sin(beta)
     _8 = _2*_4
     _9 = _1*_6
     return (-_3 + _4*_5*_6, -_6*_7, _5*_9 + _8, _4*_7, _5, _1*_7, -_5*_8 - _9, _2*_7, -_3*_5 + _4*_6),
@@ -6631,18 +6772,28 @@ def euler_to_quat_yzy(angles, q):
             h_a = h_a_b[j]
             h_b = h_b_b[j]
             h_g = h_g_b[j]
-            s_a = math.sin(h_a)
+            s_a, c_a = _trig.sincos_reduced(h_a)
             s_a_b[j] = s_a
-            c_a = math.cos(h_a)
             c_a_b[j] = c_a
-            s_b = math.sin(h_b)
+            s_b, c_b = _trig.sincos_reduced(h_b)
             s_b_b[j] = s_b
-            c_b = math.cos(h_b)
             c_b_b[j] = c_b
-            s_g = math.sin(h_g)
+            s_g, c_g = _trig.sincos_reduced(h_g)
             s_g_b[j] = s_g
-            c_g = math.cos(h_g)
             c_g_b[j] = c_g
+        for j in range(block):
+            h_a = h_a_b[j]
+            h_b = h_b_b[j]
+            h_g = h_g_b[j]
+            if not abs(h_a) <= _trig.LIMIT:
+                s_a_b[j] = math.sin(h_a)
+                c_a_b[j] = math.cos(h_a)
+            if not abs(h_b) <= _trig.LIMIT:
+                s_b_b[j] = math.sin(h_b)
+                c_b_b[j] = math.cos(h_b)
+            if not abs(h_g) <= _trig.LIMIT:
+                s_g_b[j] = math.sin(h_g)
+                c_g_b[j] = math.cos(h_g)
         for j in range(block):
             s_a = s_a_b[j]
             c_a = c_a_b[j]
@@ -6858,14 +7009,14 @@ def euler_to_quat_yzy(angles, q):
 def euler_to_quat_yzy_scalar(alpha, beta, gamma):
     """q = qy(gamma) qz(beta) qy(alpha) (extrinsic 'yzy'), w >= 0. Single-input path (floats in, one tuple of floats per output)."""
     h_a = (1/2)*alpha
-    s_a = math.sin(h_a)
-    c_a = math.cos(h_a)
+    s_a = _trig.sin(h_a)
+    c_a = _trig.cos(h_a)
     h_b = (1/2)*beta
-    s_b = math.sin(h_b)
-    c_b = math.cos(h_b)
+    s_b = _trig.sin(h_b)
+    c_b = _trig.cos(h_b)
     h_g = (1/2)*gamma
-    s_g = math.sin(h_g)
-    c_g = math.cos(h_g)
+    s_g = _trig.sin(h_g)
+    c_g = _trig.cos(h_g)
     sp_c_b_cx = 134217729.0*c_b
     sp_c_b_dx = -c_b + sp_c_b_cx
     sp_c_b_xh = sp_c_b_cx - sp_c_b_dx
@@ -7402,18 +7553,28 @@ def euler_to_matrix_zxy(angles, R):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
             gamma = angles_b[2, j]
-            _1 = math.cos(alpha)
+            _5, _1 = _trig.sincos_reduced(alpha)
             _1_b[j] = _1
-            _2 = math.cos(gamma)
+            _6, _2 = _trig.sincos_reduced(gamma)
             _2_b[j] = _2
-            _4 = math.sin(beta)
+            _4, _9 = _trig.sincos_reduced(beta)
             _4_b[j] = _4
-            _5 = math.sin(alpha)
             _5_b[j] = _5
-            _6 = math.sin(gamma)
             _6_b[j] = _6
-            _9 = math.cos(beta)
             _9_b[j] = _9
+        for j in range(block):
+            alpha = angles_b[0, j]
+            beta = angles_b[1, j]
+            gamma = angles_b[2, j]
+            if not abs(alpha) <= _trig.LIMIT:
+                _5_b[j] = math.sin(alpha)
+                _1_b[j] = math.cos(alpha)
+            if not abs(gamma) <= _trig.LIMIT:
+                _6_b[j] = math.sin(gamma)
+                _2_b[j] = math.cos(gamma)
+            if not abs(beta) <= _trig.LIMIT:
+                _4_b[j] = math.sin(beta)
+                _9_b[j] = math.cos(beta)
         for j in range(block):
             _1 = _1_b[j]
             _2 = _2_b[j]
@@ -7441,15 +7602,15 @@ def euler_to_matrix_zxy(angles, R):
 
 def euler_to_matrix_zxy_scalar(alpha, beta, gamma):
     """R = Ry(gamma) Rx(beta) Rz(alpha) (extrinsic 'zxy'). Single-input path (floats in, one tuple of floats per output)."""
-    _1 = math.cos(alpha)
-    _2 = math.cos(gamma)
+    _1 = _trig.cos(alpha)
+    _2 = _trig.cos(gamma)
     _3 = _1*_2
-    _4 = math.sin(beta)
-    _5 = math.sin(alpha)
-    _6 = math.sin(gamma)
+    _4 = _trig.sin(beta)
+    _5 = _trig.sin(alpha)
+    _6 = _trig.sin(gamma)
     _7 = _5*_6
     _8 = _2*_5
-    _9 = math.cos(beta)
+    _9 = _trig.cos(beta)
     return (_3 + _4*_7, _1*_4*_6 - _8, _6*_9, _5*_9, _1*_9, -_4, -_1*_6 + _4*_8, _3*_4 + _7, _2*_9),
 
 
@@ -7571,18 +7732,28 @@ def euler_to_quat_zxy(angles, q):
             h_a = h_a_b[j]
             h_b = h_b_b[j]
             h_g = h_g_b[j]
-            s_a = math.sin(h_a)
+            s_a, c_a = _trig.sincos_reduced(h_a)
             s_a_b[j] = s_a
-            c_a = math.cos(h_a)
             c_a_b[j] = c_a
-            s_b = math.sin(h_b)
+            s_b, c_b = _trig.sincos_reduced(h_b)
             s_b_b[j] = s_b
-            c_b = math.cos(h_b)
             c_b_b[j] = c_b
-            s_g = math.sin(h_g)
+            s_g, c_g = _trig.sincos_reduced(h_g)
             s_g_b[j] = s_g
-            c_g = math.cos(h_g)
             c_g_b[j] = c_g
+        for j in range(block):
+            h_a = h_a_b[j]
+            h_b = h_b_b[j]
+            h_g = h_g_b[j]
+            if not abs(h_a) <= _trig.LIMIT:
+                s_a_b[j] = math.sin(h_a)
+                c_a_b[j] = math.cos(h_a)
+            if not abs(h_b) <= _trig.LIMIT:
+                s_b_b[j] = math.sin(h_b)
+                c_b_b[j] = math.cos(h_b)
+            if not abs(h_g) <= _trig.LIMIT:
+                s_g_b[j] = math.sin(h_g)
+                c_g_b[j] = math.cos(h_g)
         for j in range(block):
             s_a = s_a_b[j]
             c_a = c_a_b[j]
@@ -7798,14 +7969,14 @@ def euler_to_quat_zxy(angles, q):
 def euler_to_quat_zxy_scalar(alpha, beta, gamma):
     """q = qy(gamma) qx(beta) qz(alpha) (extrinsic 'zxy'), w >= 0. Single-input path (floats in, one tuple of floats per output)."""
     h_a = (1/2)*alpha
-    s_a = math.sin(h_a)
-    c_a = math.cos(h_a)
+    s_a = _trig.sin(h_a)
+    c_a = _trig.cos(h_a)
     h_b = (1/2)*beta
-    s_b = math.sin(h_b)
-    c_b = math.cos(h_b)
+    s_b = _trig.sin(h_b)
+    c_b = _trig.cos(h_b)
     h_g = (1/2)*gamma
-    s_g = math.sin(h_g)
-    c_g = math.cos(h_g)
+    s_g = _trig.sin(h_g)
+    c_g = _trig.cos(h_g)
     sp_c_b_cx = 134217729.0*c_b
     sp_c_b_dx = -c_b + sp_c_b_cx
     sp_c_b_xh = sp_c_b_cx - sp_c_b_dx
@@ -8342,18 +8513,28 @@ def euler_to_matrix_zxz(angles, R):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
             gamma = angles_b[2, j]
-            _1 = math.cos(alpha)
+            _4, _1 = _trig.sincos_reduced(alpha)
             _1_b[j] = _1
-            _2 = math.cos(gamma)
+            _5, _2 = _trig.sincos_reduced(gamma)
             _2_b[j] = _2
-            _3 = math.cos(beta)
+            _9, _3 = _trig.sincos_reduced(beta)
             _3_b[j] = _3
-            _4 = math.sin(alpha)
             _4_b[j] = _4
-            _5 = math.sin(gamma)
             _5_b[j] = _5
-            _9 = math.sin(beta)
             _9_b[j] = _9
+        for j in range(block):
+            alpha = angles_b[0, j]
+            beta = angles_b[1, j]
+            gamma = angles_b[2, j]
+            if not abs(alpha) <= _trig.LIMIT:
+                _4_b[j] = math.sin(alpha)
+                _1_b[j] = math.cos(alpha)
+            if not abs(gamma) <= _trig.LIMIT:
+                _5_b[j] = math.sin(gamma)
+                _2_b[j] = math.cos(gamma)
+            if not abs(beta) <= _trig.LIMIT:
+                _9_b[j] = math.sin(beta)
+                _3_b[j] = math.cos(beta)
         for j in range(block):
             _1 = _1_b[j]
             _2 = _2_b[j]
@@ -8381,15 +8562,15 @@ def euler_to_matrix_zxz(angles, R):
 
 def euler_to_matrix_zxz_scalar(alpha, beta, gamma):
     """R = Rz(gamma) Rx(beta) Rz(alpha) (extrinsic 'zxz'). Single-input path (floats in, one tuple of floats per output)."""
-    _1 = math.cos(alpha)
-    _2 = math.cos(gamma)
-    _3 = math.cos(beta)
-    _4 = math.sin(alpha)
-    _5 = math.sin(gamma)
+    _1 = _trig.cos(alpha)
+    _2 = _trig.cos(gamma)
+    _3 = _trig.cos(beta)
+    _4 = _trig.sin(alpha)
+    _5 = _trig.sin(gamma)
     _6 = _4*_5
     _7 = _2*_4
     _8 = _1*_5
-    _9 = math.sin(beta)
+    _9 = _trig.sin(beta)
     return (_1*_2 - _3*_6, -_3*_8 - _7, _5*_9, _3*_7 + _8, _1*_2*_3 - _6, -_2*_9, _4*_9, _1*_9, _3),
 
 
@@ -8511,18 +8692,28 @@ def euler_to_quat_zxz(angles, q):
             h_a = h_a_b[j]
             h_b = h_b_b[j]
             h_g = h_g_b[j]
-            s_a = math.sin(h_a)
+            s_a, c_a = _trig.sincos_reduced(h_a)
             s_a_b[j] = s_a
-            c_a = math.cos(h_a)
             c_a_b[j] = c_a
-            s_b = math.sin(h_b)
+            s_b, c_b = _trig.sincos_reduced(h_b)
             s_b_b[j] = s_b
-            c_b = math.cos(h_b)
             c_b_b[j] = c_b
-            s_g = math.sin(h_g)
+            s_g, c_g = _trig.sincos_reduced(h_g)
             s_g_b[j] = s_g
-            c_g = math.cos(h_g)
             c_g_b[j] = c_g
+        for j in range(block):
+            h_a = h_a_b[j]
+            h_b = h_b_b[j]
+            h_g = h_g_b[j]
+            if not abs(h_a) <= _trig.LIMIT:
+                s_a_b[j] = math.sin(h_a)
+                c_a_b[j] = math.cos(h_a)
+            if not abs(h_b) <= _trig.LIMIT:
+                s_b_b[j] = math.sin(h_b)
+                c_b_b[j] = math.cos(h_b)
+            if not abs(h_g) <= _trig.LIMIT:
+                s_g_b[j] = math.sin(h_g)
+                c_g_b[j] = math.cos(h_g)
         for j in range(block):
             s_a = s_a_b[j]
             c_a = c_a_b[j]
@@ -8738,14 +8929,14 @@ def euler_to_quat_zxz(angles, q):
 def euler_to_quat_zxz_scalar(alpha, beta, gamma):
     """q = qz(gamma) qx(beta) qz(alpha) (extrinsic 'zxz'), w >= 0. Single-input path (floats in, one tuple of floats per output)."""
     h_a = (1/2)*alpha
-    s_a = math.sin(h_a)
-    c_a = math.cos(h_a)
+    s_a = _trig.sin(h_a)
+    c_a = _trig.cos(h_a)
     h_b = (1/2)*beta
-    s_b = math.sin(h_b)
-    c_b = math.cos(h_b)
+    s_b = _trig.sin(h_b)
+    c_b = _trig.cos(h_b)
     h_g = (1/2)*gamma
-    s_g = math.sin(h_g)
-    c_g = math.cos(h_g)
+    s_g = _trig.sin(h_g)
+    c_g = _trig.cos(h_g)
     sp_c_b_cx = 134217729.0*c_b
     sp_c_b_dx = -c_b + sp_c_b_cx
     sp_c_b_xh = sp_c_b_cx - sp_c_b_dx
@@ -9282,18 +9473,28 @@ def euler_to_matrix_zyx(angles, R):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
             gamma = angles_b[2, j]
-            _1 = math.cos(alpha)
+            _3, _1 = _trig.sincos_reduced(alpha)
             _1_b[j] = _1
-            _2 = math.cos(beta)
+            _4, _2 = _trig.sincos_reduced(beta)
             _2_b[j] = _2
-            _3 = math.sin(alpha)
             _3_b[j] = _3
-            _4 = math.sin(beta)
             _4_b[j] = _4
-            _5 = math.cos(gamma)
+            _7, _5 = _trig.sincos_reduced(gamma)
             _5_b[j] = _5
-            _7 = math.sin(gamma)
             _7_b[j] = _7
+        for j in range(block):
+            alpha = angles_b[0, j]
+            beta = angles_b[1, j]
+            gamma = angles_b[2, j]
+            if not abs(alpha) <= _trig.LIMIT:
+                _3_b[j] = math.sin(alpha)
+                _1_b[j] = math.cos(alpha)
+            if not abs(beta) <= _trig.LIMIT:
+                _4_b[j] = math.sin(beta)
+                _2_b[j] = math.cos(beta)
+            if not abs(gamma) <= _trig.LIMIT:
+                _7_b[j] = math.sin(gamma)
+                _5_b[j] = math.cos(gamma)
         for j in range(block):
             _1 = _1_b[j]
             _2 = _2_b[j]
@@ -9321,13 +9522,13 @@ def euler_to_matrix_zyx(angles, R):
 
 def euler_to_matrix_zyx_scalar(alpha, beta, gamma):
     """R = Rx(gamma) Ry(beta) Rz(alpha) (extrinsic 'zyx'). Single-input path (floats in, one tuple of floats per output)."""
-    _1 = math.cos(alpha)
-    _2 = math.cos(beta)
-    _3 = math.sin(alpha)
-    _4 = math.sin(beta)
-    _5 = math.cos(gamma)
+    _1 = _trig.cos(alpha)
+    _2 = _trig.cos(beta)
+    _3 = _trig.sin(alpha)
+    _4 = _trig.sin(beta)
+    _5 = _trig.cos(gamma)
     _6 = _3*_5
-    _7 = math.sin(gamma)
+    _7 = _trig.sin(gamma)
     _8 = _1*_7
     _9 = _3*_7
     return (_1*_2, -_2*_3, _4, _4*_8 + _6, _1*_5 - _4*_9, -_2*_7, -_1*_4*_5 + _9, _4*_6 + _8, _2*_5),
@@ -9451,18 +9652,28 @@ def euler_to_quat_zyx(angles, q):
             h_a = h_a_b[j]
             h_b = h_b_b[j]
             h_g = h_g_b[j]
-            s_a = math.sin(h_a)
+            s_a, c_a = _trig.sincos_reduced(h_a)
             s_a_b[j] = s_a
-            c_a = math.cos(h_a)
             c_a_b[j] = c_a
-            s_b = math.sin(h_b)
+            s_b, c_b = _trig.sincos_reduced(h_b)
             s_b_b[j] = s_b
-            c_b = math.cos(h_b)
             c_b_b[j] = c_b
-            s_g = math.sin(h_g)
+            s_g, c_g = _trig.sincos_reduced(h_g)
             s_g_b[j] = s_g
-            c_g = math.cos(h_g)
             c_g_b[j] = c_g
+        for j in range(block):
+            h_a = h_a_b[j]
+            h_b = h_b_b[j]
+            h_g = h_g_b[j]
+            if not abs(h_a) <= _trig.LIMIT:
+                s_a_b[j] = math.sin(h_a)
+                c_a_b[j] = math.cos(h_a)
+            if not abs(h_b) <= _trig.LIMIT:
+                s_b_b[j] = math.sin(h_b)
+                c_b_b[j] = math.cos(h_b)
+            if not abs(h_g) <= _trig.LIMIT:
+                s_g_b[j] = math.sin(h_g)
+                c_g_b[j] = math.cos(h_g)
         for j in range(block):
             s_a = s_a_b[j]
             c_a = c_a_b[j]
@@ -9678,14 +9889,14 @@ def euler_to_quat_zyx(angles, q):
 def euler_to_quat_zyx_scalar(alpha, beta, gamma):
     """q = qx(gamma) qy(beta) qz(alpha) (extrinsic 'zyx'), w >= 0. Single-input path (floats in, one tuple of floats per output)."""
     h_a = (1/2)*alpha
-    s_a = math.sin(h_a)
-    c_a = math.cos(h_a)
+    s_a = _trig.sin(h_a)
+    c_a = _trig.cos(h_a)
     h_b = (1/2)*beta
-    s_b = math.sin(h_b)
-    c_b = math.cos(h_b)
+    s_b = _trig.sin(h_b)
+    c_b = _trig.cos(h_b)
     h_g = (1/2)*gamma
-    s_g = math.sin(h_g)
-    c_g = math.cos(h_g)
+    s_g = _trig.sin(h_g)
+    c_g = _trig.cos(h_g)
     sp_c_b_cx = 134217729.0*c_b
     sp_c_b_dx = -c_b + sp_c_b_cx
     sp_c_b_xh = sp_c_b_cx - sp_c_b_dx
@@ -10222,18 +10433,28 @@ def euler_to_matrix_zyz(angles, R):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
             gamma = angles_b[2, j]
-            _1 = math.sin(alpha)
+            _1, _4 = _trig.sincos_reduced(alpha)
             _1_b[j] = _1
-            _2 = math.sin(gamma)
+            _2, _6 = _trig.sincos_reduced(gamma)
             _2_b[j] = _2
-            _4 = math.cos(alpha)
             _4_b[j] = _4
-            _5 = math.cos(beta)
+            _9, _5 = _trig.sincos_reduced(beta)
             _5_b[j] = _5
-            _6 = math.cos(gamma)
             _6_b[j] = _6
-            _9 = math.sin(beta)
             _9_b[j] = _9
+        for j in range(block):
+            alpha = angles_b[0, j]
+            beta = angles_b[1, j]
+            gamma = angles_b[2, j]
+            if not abs(alpha) <= _trig.LIMIT:
+                _1_b[j] = math.sin(alpha)
+                _4_b[j] = math.cos(alpha)
+            if not abs(gamma) <= _trig.LIMIT:
+                _2_b[j] = math.sin(gamma)
+                _6_b[j] = math.cos(gamma)
+            if not abs(beta) <= _trig.LIMIT:
+                _9_b[j] = math.sin(beta)
+                _5_b[j] = math.cos(beta)
         for j in range(block):
             _1 = _1_b[j]
             _2 = _2_b[j]
@@ -10261,15 +10482,15 @@ def euler_to_matrix_zyz(angles, R):
 
 def euler_to_matrix_zyz_scalar(alpha, beta, gamma):
     """R = Rz(gamma) Ry(beta) Rz(alpha) (extrinsic 'zyz'). Single-input path (floats in, one tuple of floats per output)."""
-    _1 = math.sin(alpha)
-    _2 = math.sin(gamma)
+    _1 = _trig.sin(alpha)
+    _2 = _trig.sin(gamma)
     _3 = _1*_2
-    _4 = math.cos(alpha)
-    _5 = math.cos(beta)
-    _6 = math.cos(gamma)
+    _4 = _trig.cos(alpha)
+    _5 = _trig.cos(beta)
+    _6 = _trig.cos(gamma)
     _7 = _2*_4
     _8 = _1*_6
-    _9 = math.sin(beta)
+    _9 = _trig.sin(beta)
     return (-_3 + _4*_5*_6, -_5*_8 - _7, _6*_9, _5*_7 + _8, -_3*_5 + _4*_6, _2*_9, -_4*_9, _1*_9, _5),
 
 
@@ -10391,18 +10612,28 @@ def euler_to_quat_zyz(angles, q):
             h_a = h_a_b[j]
             h_b = h_b_b[j]
             h_g = h_g_b[j]
-            s_a = math.sin(h_a)
+            s_a, c_a = _trig.sincos_reduced(h_a)
             s_a_b[j] = s_a
-            c_a = math.cos(h_a)
             c_a_b[j] = c_a
-            s_b = math.sin(h_b)
+            s_b, c_b = _trig.sincos_reduced(h_b)
             s_b_b[j] = s_b
-            c_b = math.cos(h_b)
             c_b_b[j] = c_b
-            s_g = math.sin(h_g)
+            s_g, c_g = _trig.sincos_reduced(h_g)
             s_g_b[j] = s_g
-            c_g = math.cos(h_g)
             c_g_b[j] = c_g
+        for j in range(block):
+            h_a = h_a_b[j]
+            h_b = h_b_b[j]
+            h_g = h_g_b[j]
+            if not abs(h_a) <= _trig.LIMIT:
+                s_a_b[j] = math.sin(h_a)
+                c_a_b[j] = math.cos(h_a)
+            if not abs(h_b) <= _trig.LIMIT:
+                s_b_b[j] = math.sin(h_b)
+                c_b_b[j] = math.cos(h_b)
+            if not abs(h_g) <= _trig.LIMIT:
+                s_g_b[j] = math.sin(h_g)
+                c_g_b[j] = math.cos(h_g)
         for j in range(block):
             s_a = s_a_b[j]
             c_a = c_a_b[j]
@@ -10618,14 +10849,14 @@ def euler_to_quat_zyz(angles, q):
 def euler_to_quat_zyz_scalar(alpha, beta, gamma):
     """q = qz(gamma) qy(beta) qz(alpha) (extrinsic 'zyz'), w >= 0. Single-input path (floats in, one tuple of floats per output)."""
     h_a = (1/2)*alpha
-    s_a = math.sin(h_a)
-    c_a = math.cos(h_a)
+    s_a = _trig.sin(h_a)
+    c_a = _trig.cos(h_a)
     h_b = (1/2)*beta
-    s_b = math.sin(h_b)
-    c_b = math.cos(h_b)
+    s_b = _trig.sin(h_b)
+    c_b = _trig.cos(h_b)
     h_g = (1/2)*gamma
-    s_g = math.sin(h_g)
-    c_g = math.cos(h_g)
+    s_g = _trig.sin(h_g)
+    c_g = _trig.cos(h_g)
     sp_c_b_cx = 134217729.0*c_b
     sp_c_b_dx = -c_b + sp_c_b_cx
     sp_c_b_xh = sp_c_b_cx - sp_c_b_dx

@@ -1,11 +1,12 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/jacobians.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 8d1447f3a19d25a10242abf9a145479c072533812ec7a460464121ea47df336e
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: ba4a10478fe0cbabdcaf4dd336e7f5f5fd2f2bbd306ae0ae901d0fd0a523a7c5
 """Generated kernels: left_jacobian, right_jacobian, left_jacobian_inv, right_jacobian_inv, euler_rates_matrix."""
 import math
 
 import numpy as np
 
+from .. import _trig
 from .._jit import jit
 from ..spec import Arg, Finite, NormBelow, Signature
 
@@ -68,10 +69,14 @@ def left_jacobian(w, J):
             h_b[j] = h
         for j in range(block):
             h = h_b[j]
-            s0 = math.sin(h)
+            s0, c0 = _trig.sincos_reduced(h)
             s0_b[j] = s0
-            c0 = math.cos(h)
             c0_b[j] = c0
+        for j in range(block):
+            h = h_b[j]
+            if not abs(h) <= _trig.LIMIT:
+                s0_b[j] = math.sin(h)
+                c0_b[j] = math.cos(h)
         for j in range(block):
             w0 = w_b[0, j]
             w1 = w_b[1, j]
@@ -263,8 +268,8 @@ def left_jacobian_scalar(w0, w1, w2):
     t_rl = (1/2)*t_d3/t_r
     h = (1/2)*t_r
     h_lo = (1/2)*t_rl
-    s0 = math.sin(h)
-    c0 = math.cos(h)
+    s0 = _trig.sin(h)
+    c0 = _trig.cos(h)
     s1 = c0*h_lo + s0
     c1 = c0 - h_lo*s0
     if (t2 < 1/100000000):
@@ -345,10 +350,14 @@ def right_jacobian(w, J):
             h_b[j] = h
         for j in range(block):
             h = h_b[j]
-            s0 = math.sin(h)
+            s0, c0 = _trig.sincos_reduced(h)
             s0_b[j] = s0
-            c0 = math.cos(h)
             c0_b[j] = c0
+        for j in range(block):
+            h = h_b[j]
+            if not abs(h) <= _trig.LIMIT:
+                s0_b[j] = math.sin(h)
+                c0_b[j] = math.cos(h)
         for j in range(block):
             w0 = w_b[0, j]
             w1 = w_b[1, j]
@@ -540,8 +549,8 @@ def right_jacobian_scalar(w0, w1, w2):
     t_rl = (1/2)*t_d3/t_r
     h = (1/2)*t_r
     h_lo = (1/2)*t_rl
-    s0 = math.sin(h)
-    c0 = math.cos(h)
+    s0 = _trig.sin(h)
+    c0 = _trig.cos(h)
     s1 = c0*h_lo + s0
     c1 = c0 - h_lo*s0
     if (t2 < 1/100000000):
@@ -622,10 +631,14 @@ def left_jacobian_inv(w, J):
             h_b[j] = h
         for j in range(block):
             h = h_b[j]
-            s0 = math.sin(h)
+            s0, c0 = _trig.sincos_reduced(h)
             s0_b[j] = s0
-            c0 = math.cos(h)
             c0_b[j] = c0
+        for j in range(block):
+            h = h_b[j]
+            if not abs(h) <= _trig.LIMIT:
+                s0_b[j] = math.sin(h)
+                c0_b[j] = math.cos(h)
         for j in range(block):
             w0 = w_b[0, j]
             w1 = w_b[1, j]
@@ -819,8 +832,8 @@ def left_jacobian_inv_scalar(w0, w1, w2):
     t_rl = (1/2)*t_d3/t_r
     h = (1/2)*t_r
     h_lo = (1/2)*t_rl
-    s0 = math.sin(h)
-    c0 = math.cos(h)
+    s0 = _trig.sin(h)
+    c0 = _trig.cos(h)
     s1 = c0*h_lo + s0
     c1 = c0 - h_lo*s0
     if (t2 < 1/100000000):
@@ -903,10 +916,14 @@ def right_jacobian_inv(w, J):
             h_b[j] = h
         for j in range(block):
             h = h_b[j]
-            s0 = math.sin(h)
+            s0, c0 = _trig.sincos_reduced(h)
             s0_b[j] = s0
-            c0 = math.cos(h)
             c0_b[j] = c0
+        for j in range(block):
+            h = h_b[j]
+            if not abs(h) <= _trig.LIMIT:
+                s0_b[j] = math.sin(h)
+                c0_b[j] = math.cos(h)
         for j in range(block):
             w0 = w_b[0, j]
             w1 = w_b[1, j]
@@ -1100,8 +1117,8 @@ def right_jacobian_inv_scalar(w0, w1, w2):
     t_rl = (1/2)*t_d3/t_r
     h = (1/2)*t_r
     h_lo = (1/2)*t_rl
-    s0 = math.sin(h)
-    c0 = math.cos(h)
+    s0 = _trig.sin(h)
+    c0 = _trig.cos(h)
     s1 = c0*h_lo + s0
     c1 = c0 - h_lo*s0
     if (t2 < 1/100000000):
@@ -1156,14 +1173,21 @@ def euler_rates_matrix(angles, E):
         for j in range(block):
             beta = angles_b[1, j]
             gamma = angles_b[2, j]
-            _1 = math.cos(beta)
+            _f4, _1 = _trig.sincos_reduced(beta)
             _1_b[j] = _1
-            _2 = math.cos(gamma)
+            _3, _2 = _trig.sincos_reduced(gamma)
             _2_b[j] = _2
-            _3 = math.sin(gamma)
             _3_b[j] = _3
-            _f4 = math.sin(beta)
             _f4_b[j] = _f4
+        for j in range(block):
+            beta = angles_b[1, j]
+            gamma = angles_b[2, j]
+            if not abs(beta) <= _trig.LIMIT:
+                _f4_b[j] = math.sin(beta)
+                _1_b[j] = math.cos(beta)
+            if not abs(gamma) <= _trig.LIMIT:
+                _3_b[j] = math.sin(gamma)
+                _2_b[j] = math.cos(gamma)
         for j in range(block):
             _1 = _1_b[j]
             _2 = _2_b[j]
@@ -1182,10 +1206,10 @@ def euler_rates_matrix(angles, E):
 
 def euler_rates_matrix_scalar(alpha, beta, gamma):
     """E with w = E (alpha', beta', gamma') for R = Rz(gamma) Ry(beta) Rx(alpha), [w]x = R' R^T; det E = cos(beta). Single-input path (floats in, one tuple of floats per output)."""
-    _1 = math.cos(beta)
-    _2 = math.cos(gamma)
-    _3 = math.sin(gamma)
-    return (_1*_2, -_3, 0, _1*_3, _2, 0, -math.sin(beta), 0, 1),
+    _1 = _trig.cos(beta)
+    _2 = _trig.cos(gamma)
+    _3 = _trig.sin(gamma)
+    return (_1*_2, -_3, 0, _1*_3, _2, 0, -_trig.sin(beta), 0, 1),
 
 
 #: Each kernel's inputs (name, trailing shape, rules) and outputs, from its Kernel spec; read by rotations._api.

@@ -1,11 +1,12 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/ops.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 8d1447f3a19d25a10242abf9a145479c072533812ec7a460464121ea47df336e
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: ba4a10478fe0cbabdcaf4dd336e7f5f5fd2f2bbd306ae0ae901d0fd0a523a7c5
 """Generated kernels: quat_compose, quat_inverse, quat_apply, quat_apply_inverse, quat_slerp, quat_magnitude, quat_normalize, quat_mean_matrix, attitude_profile, davenport_matrix, align_residual, polar_rotation, uniform_quat, shortest_arc."""
 import math
 
 import numpy as np
 
+from .. import _trig
 from .._jit import jit
 from ..spec import Arg, Finite, Signature
 
@@ -419,10 +420,17 @@ def quat_slerp(p, q, t, r):
         for j in range(block):
             a = a_b[j]
             a_e = a_e_b[j]
-            _f2 = math.sin(a_e)
+            _f2 = _trig.sincos_reduced(a_e)[0]
             _f2_b[j] = _f2
-            e0 = math.cos(a)
+            e0 = _trig.sincos_reduced(a)[1]
             e0_b[j] = e0
+        for j in range(block):
+            a = a_b[j]
+            a_e = a_e_b[j]
+            if not abs(a_e) <= _trig.LIMIT:
+                _f2_b[j] = math.sin(a_e)
+            if not abs(a) <= _trig.LIMIT:
+                e0_b[j] = math.cos(a)
         for j in range(block):
             i = lo + j
             pw = p_b[0, j]
@@ -488,8 +496,8 @@ def quat_slerp_scalar(pw, px, py, pz, qw, qx, qy, qz, tau):
     if (a2 < 1/100000000):
         sa = 1 - 1/6*a2
     else:
-        sa = math.sin(a)/a
-    e0 = math.cos(a)
+        sa = _trig.sin(a)/a
+    e0 = _trig.cos(a)
     e1 = d1*k*sa*sg*tau
     e2 = d2*k*sa*sg*tau
     e3 = d3*k*sa*sg*tau
@@ -1180,16 +1188,26 @@ def uniform_quat(u, q):
             u2 = u_b[1, j]
             _2 = _2_b[j]
             _4 = _4_b[j]
-            _f1 = math.sin(2 * math.pi * u2)
+            _f1 = _trig.sincos_reduced(2 * math.pi * u2)[0]
             _f1_b[j] = _f1
-            _f2 = math.sin(_2)
+            _f2, _f3 = _trig.sincos_reduced(_2)
             _f2_b[j] = _f2
-            _f3 = math.cos(_2)
             _f3_b[j] = _f3
-            _f4 = math.sin(_4)
+            _f4, _f5 = _trig.sincos_reduced(_4)
             _f4_b[j] = _f4
-            _f5 = math.cos(_4)
             _f5_b[j] = _f5
+        for j in range(block):
+            u2 = u_b[1, j]
+            _2 = _2_b[j]
+            _4 = _4_b[j]
+            if not abs(2 * math.pi * u2) <= _trig.LIMIT:
+                _f1_b[j] = math.sin(2 * math.pi * u2)
+            if not abs(_2) <= _trig.LIMIT:
+                _f2_b[j] = math.sin(_2)
+                _f3_b[j] = math.cos(_2)
+            if not abs(_4) <= _trig.LIMIT:
+                _f4_b[j] = math.sin(_4)
+                _f5_b[j] = math.cos(_4)
         for j in range(block):
             u1 = u_b[0, j]
             _f1 = _f1_b[j]
@@ -1216,13 +1234,13 @@ def uniform_quat_scalar(u1, u2, u3):
     """Shoemake: (sqrt(1-u1) sin 2pi u2, sqrt(1-u1) cos 2pi u2, sqrt(u1) sin 2pi u3, sqrt(u1) cos 2pi u3), w >= 0. Single-input path (floats in, one tuple of floats per output)."""
     r1 = math.sqrt(1 - u1)
     r2 = math.sqrt(u1)
-    sg = math.copysign(1.0, math.sin(2*math.pi*u2))
+    sg = math.copysign(1.0, _trig.sin(2*math.pi*u2))
     _1 = 2*math.pi
     _2 = _1*u2
     _3 = r1*sg
     _4 = _1*u3
     _5 = r2*sg
-    return (_3*math.sin(_2), _3*math.cos(_2), _5*math.sin(_4), _5*math.cos(_4)),
+    return (_3*_trig.sin(_2), _3*_trig.cos(_2), _5*_trig.sin(_4), _5*_trig.cos(_4)),
 
 
 

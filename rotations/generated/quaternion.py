@@ -1,11 +1,12 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/quaternion.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 8d1447f3a19d25a10242abf9a145479c072533812ec7a460464121ea47df336e
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: ba4a10478fe0cbabdcaf4dd336e7f5f5fd2f2bbd306ae0ae901d0fd0a523a7c5
 """Generated kernels: quat_multiply, quat_to_matrix, matrix_to_quat, rotvec_to_quat, quat_to_rotvec."""
 import math
 
 import numpy as np
 
+from .. import _trig
 from .._jit import jit
 from ..spec import Arg, Finite, IsRotation, NonZero, Rescaled, Signature
 
@@ -1811,10 +1812,14 @@ def rotvec_to_quat(w, q):
             h_b[j] = h
         for j in range(block):
             h = h_b[j]
-            s0 = math.sin(h)
+            s0, c0 = _trig.sincos_reduced(h)
             s0_b[j] = s0
-            c0 = math.cos(h)
             c0_b[j] = c0
+        for j in range(block):
+            h = h_b[j]
+            if not abs(h) <= _trig.LIMIT:
+                s0_b[j] = math.sin(h)
+                c0_b[j] = math.cos(h)
         for j in range(block):
             w0 = w_b[0, j]
             w1 = w_b[1, j]
@@ -1992,8 +1997,8 @@ def rotvec_to_quat_scalar(w0, w1, w2):
     t_rl = (1/2)*t_d3/t_r
     h = (1/2)*t_r
     h_lo = (1/2)*t_rl
-    s0 = math.sin(h)
-    c0 = math.cos(h)
+    s0 = _trig.sin(h)
+    c0 = _trig.cos(h)
     s1 = c0*h_lo + s0
     c1 = c0 - h_lo*s0
     if (t2 < 1/100000000):
