@@ -537,11 +537,9 @@ CHUNK = 1 << 16
 #: notice when the fix lands).
 ABOVE_LIMIT: dict[str, str] = {}
 #: Functions the search finds worse than scipy's worst (within :data:`LIMIT_EPS`), likewise pending.
-WORSE_THAN_SCIPY = {
-    "Rotation.apply": "R(q) rounded first, 1/|q|^2 plain: 2.4-2.8 eps at 10**6 against scipy's 2.7-2.8, worse on one "
-                      "seed of three and on chapter 9's (|q|^2 in double-double measured 2.3-2.6 but made N = 1 twice "
-                      "as slow, 0.54x scipy, floor 0.5x); the expanded q v q* it replaces reached 4.1 eps",
-}
+#: ``Rotation.apply`` was (2.48 eps against scipy's 2.28 on the 10**6 search of seed 3) until its
+#: kernel took ``|q|^2 - 1`` exactly (``rotations.derivations.ops._rotated``): 1.6-1.7 eps now.
+WORSE_THAN_SCIPY: dict[str, str] = {}
 N_REFINE = 24  # candidates refined per function and path
 REFINE_ROUNDS = 4
 REFINE_TRIES = 24  # perturbations per candidate per round

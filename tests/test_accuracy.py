@@ -154,22 +154,38 @@ def test_small_search_no_worse_than_scipy(small_search):
     assert not worse, "\n" + accuracy.format_found(worse)
 
 
-#: Per accuracy.WORSE_THAN_SCIPY entry, a search (N, seed) on which ours is worse than scipy's worst: such a
-#: function may be worse on one large search only (Rotation.apply: 2.48 eps against scipy's 2.08-2.28 at
-#: 10**6, seed 3; below scipy on seeds 1 and 2 and on the small search), so the small search cannot show it.
-WORSE_THAN_SCIPY_WITNESS = {"Rotation.apply": (1_000_000, 3)}
+#: Searches (N, seed) on which a function was found worse than scipy's worst, one per accuracy.WORSE_THAN_SCIPY
+#: entry and one per function fixed since: such a function may be worse on one large search only, which the
+#: small search cannot show.  Rotation.apply was at 2.48 eps against scipy's 2.28 here (below scipy on seeds 1
+#: and 2 and on the small search) until its kernel took |q|^2 - 1 exactly; this search now guards the fix.
+WITNESS_SEARCHES = {"Rotation.apply": (1_000_000, 3)}
 
 
 def test_every_function_worse_than_scipy_has_a_witness_search():
-    assert set(WORSE_THAN_SCIPY_WITNESS) == set(accuracy.WORSE_THAN_SCIPY)
+    assert set(accuracy.WORSE_THAN_SCIPY) <= set(WITNESS_SEARCHES)
 
 
-@pytest.mark.xfail(strict=True, reason="accuracy.WORSE_THAN_SCIPY: a fix pending outside this branch (remove the entry when it lands)")
-def test_witness_searches_of_the_functions_worse_than_scipy():
+def _witness_rows(names):
     rows = []
     with np.errstate(all="ignore"):
-        for name, (n, seed) in WORSE_THAN_SCIPY_WITNESS.items():
+        for name in names:
+            n, seed = WITNESS_SEARCHES[name]
             rows += accuracy.search(n, seed, names=[name], paths=("batch",))[0]
+    return rows
+
+
+def test_witness_searches_no_worse_than_scipy():
+    names = [name for name in WITNESS_SEARCHES if name not in accuracy.WORSE_THAN_SCIPY]
+    rows = _witness_rows(names)
+    assert {f.function for f in rows} == set(names) and all(f.tried >= WITNESS_SEARCHES[f.function][0] for f in rows)
+    worse = [f for f in rows if not f.worst <= f.scipy_worst]
+    assert not worse, "\n" + accuracy.format_found(worse)
+
+
+@pytest.mark.skipif(not accuracy.WORSE_THAN_SCIPY, reason="accuracy.WORSE_THAN_SCIPY is empty: every witness search is checked above")
+@pytest.mark.xfail(strict=True, reason="accuracy.WORSE_THAN_SCIPY: a fix pending outside this branch (remove the entry when it lands)")
+def test_witness_searches_of_the_functions_worse_than_scipy():
+    rows = _witness_rows(list(accuracy.WORSE_THAN_SCIPY))
     assert rows and all(f.worst <= f.scipy_worst for f in rows)
 
 

@@ -516,3 +516,5 @@ def test_derivations_of_the_object_kernels():
     assert ops.davenport_identity_holds()
     assert ops.slerp_endpoints_hold()
     assert not ops.slerp_endpoints_hold(end=(1, 2, 2, 5))  # the check can fail
+    assert ops.apply_kernel_holds() and ops.apply_kernel_holds(inverse=True)
+    assert not ops.apply_kernel_holds(kernel=ops._rotated(ops.Q, inverse=True))  # R^T v is not R v

@@ -97,6 +97,23 @@ def split(a: sp.Symbol, prefix: str, tag: str = "a"):
     return [Let(c, SPLIT * a), Let(d, c - a), Let(h, c - d), Let(lo, a - h)], (h, lo)
 
 
+#: ``3 * 2**25``: adding and subtracting it rounds any ``|a| <= 2**25`` to a multiple of ``2**-26``.
+GRID = sp.Integer(3 * 2**25)
+
+
+def grid_split(a: sp.Symbol, prefix: str):
+    """Steps binding ``(h, l)``, ``h + l == a`` exactly, ``h = (a + GRID) - GRID`` the nearest
+    multiple of ``2**-26`` and ``|l| <= 2**-27`` (for ``|a| <= 2**25``: ``a + GRID`` then lies in
+    ``[2**26, 2**27)``, where the spacing is ``2**-26``, and the subtraction is exact by Sterbenz).
+
+    Unlike :func:`split`, the grid is the same for every operand: for ``|a|, |b| <= 1`` the product
+    ``h_a h_b`` is an integer multiple of ``2**-52`` below ``2**52`` of them, hence exact, and so is
+    every sum of such products below 2 in magnitude.  Three operations, where :func:`split` takes four.
+    """
+    t, h, lo = _syms(prefix, "t h l")
+    return [Let(t, a + GRID), Let(h, t - GRID), Let(lo, a - h)], (h, lo)
+
+
 def two_prod_split(a: sp.Symbol, a_split, b: sp.Symbol, b_split, prefix: str):
     """:func:`two_prod` from the operands' :func:`split` halves (computed once where an operand is
     shared by several products)."""

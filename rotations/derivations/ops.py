@@ -4,7 +4,7 @@ Everything is built from the Hamilton product and ``q (0, v) q*`` of
 :mod:`rotations.derivations.quaternion`:
 
 * composition is the Hamilton product, renormalised and sign-fixed (``w >= 0``);
-* ``apply`` is ``q (0, v) q*`` for a unit ``q`` (and ``q* (0, v) q`` for the inverse);
+* ``apply`` is ``q (0, v) q* / |q|^2`` (and ``q* (0, v) q / |q|^2`` for the inverse), through ``R(q)``;
 * interpolation is ``slerp(p, q; t) = p exp(t log(p* q))`` with the quaternion exp and log of
   :func:`quat_exp` / :func:`quat_log`, on the shorter arc;
 * the averaging matrix ``M = w q q^T`` and Davenport's matrix ``K(B)`` (Wahba's problem) are read
@@ -19,7 +19,7 @@ from __future__ import annotations
 import sympy as sp
 from sympy.algebras.quaternion import Quaternion
 
-from .eft import sum_of_squares, unit_steps
+from .eft import grid_split, sum_of_squares, unit_steps
 from .kernel import Branch, CopySign1, Kernel, Let, kernel_factory
 from .quaternion import P, Q, X, hamilton, rotate
 from .series import even_taylor
@@ -161,21 +161,129 @@ def inverse_kernel() -> Kernel:
     )
 
 
+#: ``-g = 1/|q|^2 - 1`` in :func:`_rotated`.
+NEG_SCALE = sp.Symbol("neg_g")
+
+
+class _SplitSquares:
+    """Signed sums of squares of ``q`` (the diagonal of ``J(q)``, the Jacobian of :func:`rotate`, and
+    ``d = |q|^2 - 1``) as kernel steps, each an exact part ``E`` plus a small correction ``C``.
+
+    Each component is :func:`~rotations.derivations.eft.grid_split` into ``h + l``.  For
+    ``|q_k| <= 1`` the squares ``h_k^2`` and every sum and difference of them are multiples of
+    ``2**-52`` below 2, hence exact, and ``q_k^2 - h_k^2 = l_k (h_k + q_k)`` is below ``2**-25``, so
+    the roundings in ``C`` are near ``2**-78``: ``E + C`` is the sum to about ``2**-75``, and
+    ``d = (E - 1) + C`` to about ``2**-100`` near the unit sphere (``E - 1`` is exact).  The terms are
+    summed as a pairwise tree; a node shared by two sums (``w^2 + x^2`` in ``J_00`` and in ``d``) is
+    bound once.  ``values`` maps every bound symbol to a polynomial in ``q`` and the grid halves
+    ``h`` (``l = q - h``), which :func:`apply_kernel_holds` checks.
+    """
+
+    def __init__(self, q):
+        self.q, self.steps, self.values, self._memo = q, [], {}, {}
+        self.h, self.squares = [], []
+        for k, a in enumerate(q):
+            st, (h, lo) = grid_split(a, f"sp{k}")
+            self.steps += st
+            self.values.update({h: h, lo: a - h})
+            self.h.append(h)
+            self.squares.append((self.let(h * h, "sqE"), self.let(lo * (h + a), "sqC")))
+        E, C = self.signed_sum(sum(c**2 for c in q))
+        self.d = self.let(self.let(E - 1, "n1_") + C, "d")
+
+    def let(self, expr, prefix):
+        """The symbol bound to ``expr`` (one rounding), bound now unless an earlier step did."""
+        if expr not in self._memo:
+            s = sp.Symbol(f"{prefix}{len(self._memo):02d}")
+            self.steps.append(Let(s, expr))
+            self.values[s] = sp.expand(expr.xreplace(self.values))
+            self._memo[expr] = s
+        return self._memo[expr]
+
+    def signed_sum(self, form):
+        """``(E, C)`` with ``E + C = form``, a sum of the squares ``q_k^2`` with coefficients +-1
+        (the first +1), summed pairwise in the order of ``q``."""
+        coef = sp.Poly(form, *self.q).as_dict()
+        powers = [tuple(2 * (j == k) for j in range(len(self.q))) for k in range(len(self.q))]
+        if set(coef) - set(powers) or not set(coef.values()) <= {1, -1} or coef.get(powers[0]) != 1:
+            raise ValueError(f"{form} is not a signed sum of the squares starting with +{self.q[0]}**2")
+        parts = [(coef[p], *self.squares[k]) for k, p in enumerate(powers) if p in coef]
+        while len(parts) > 1:
+            parts = [(s1, self.let(e1 + s1 * s2 * e2, "sE"), self.let(c1 + s1 * s2 * c2, "sC"))
+                     for (s1, e1, c1), (s2, e2, c2) in zip(parts[::2], parts[1::2])]
+        return parts[0][1:]
+
+
 def _rotated(q, inverse: bool) -> tuple[tuple, tuple]:
-    """Steps and the components of ``R(q) v`` (``R(q)^T v`` if ``inverse``): the nine entries of
-    ``R(q) = (q x q*)/|q|^2`` rounded first (the quadratic forms of :func:`rotate`'s Jacobian times
-    ``1/|q|^2``), then a 3-term dot product per component.  The search (issue 10) measured the
-    expanded ``q (0, v) q*`` (eight products per component, ``|q| = 1`` assumed) at up to 4.1 eps
-    against ``R(q/|q|) v``, scipy at 2.5-2.9 and this form at 2.2 (with ``|q|^2`` in double-double,
-    2.0, but the single-input path twice as slow)."""
-    M = rotate(q, X).jacobian(X)
-    n2, f = sp.symbols("n2 f")
+    """Steps and the components of ``R(q) v`` (``R(q)^T v`` if ``inverse``), ``R(q) = J(q)/|q|^2``
+    with ``J`` the Jacobian of :func:`rotate` (nine quadratic forms in ``q``), as
+    ``u = s (1 - g)``, ``s = J v``, ``g = 1 - 1/|q|^2 = d/(1 + d)``, ``d = |q|^2 - 1``: exact for
+    every ``q``.  A stored quaternion is unit to within an eps, so there ``g s`` is below an ulp of
+    ``s``; its accuracy rests on ``d``:
+
+    * ``d`` and the diagonal of ``J`` (signed sums of squares) come from :class:`_SplitSquares`,
+      an exact part plus a correction below ``2**-24``, so ``d`` is exact to about ``2**-100`` and
+      each diagonal entry rounds once;
+    * an off-diagonal entry ``2 q_a q_b +- 2 q_c q_d`` rounds three times;
+    * per component, ``s = (a + b) + c`` (``a, b, c`` the three products of a row) and
+      ``u = (a + b) + (c - g s)``: the correction joins the last product before the last addition,
+      instead of a rounding of its own (of ``s - g s``) or a correction of each entry.
+
+    No fused multiply-add: both paths round alike.  The search (issue 10, three seeds of ``10**6``
+    inputs) measured the expanded ``q (0, v) q*`` (eight products per component, ``|q| = 1``
+    assumed) at up to 4.1 eps against ``R(q/|q|) v``; the rounded entries of ``J`` times a rounded
+    ``1/|q|^2`` at up to 2.5 (scipy 2.3 to 2.8, worse than scipy on one seed; with ``|q|^2`` in
+    double-double as well the single-input path, interpreted Python, was twice as slow); this form
+    at 1.6-1.7; with the correction on each entry instead 1.7-1.8, 20 % slower; with the
+    off-diagonals exact as well (their products split the same way) 1.6, 40 % slower."""
+    s = _SplitSquares(q)
+    ng = NEG_SCALE  # -g: the correction is then one product and one addition
+    s.steps.append(Let(ng, -s.d / (s.d + 1)))
     m = sp.symbols("m0:9")
+    for mi, e in zip(m, rotate(q, X).jacobian(X)):
+        coef = sp.Poly(e, *q).as_dict()
+        if all(max(p) == 2 for p in coef):  # a diagonal entry
+            E, C = s.signed_sum(e)
+            s.steps.append(Let(mi, E + C))
+            continue
+        # positive term first, so that no negation is needed
+        (p1, c1), (p2, c2) = sorted(coef.items(), key=lambda t: (-t[1], t[0]))
+        if len(coef) != 2 or abs(c1) != 2 or abs(c2) != 2 or c1 < 0:
+            raise ValueError(f"{e}: not 2 q_a q_b +- 2 q_c q_d")
+        a, b = (s.let(2 * sp.Mul(*(x**k for x, k in zip(q, p))), "p") for p in (p1, p2))
+        s.steps.append(Let(mi, a + sp.sign(c1 * c2) * b))
     Mr = sp.Matrix(3, 3, m)
     if inverse:
         Mr = Mr.T
-    steps = (Let(n2, sum(c**2 for c in q)), Let(f, 1 / n2), *(Let(s, f * e) for s, e in zip(m, M)))
-    return steps, tuple(Mr * sp.Matrix(X))
+    out = []
+    for i in range(3):
+        ab, c, k = sp.symbols(f"ab{i} c{i} ck{i}")
+        s.steps += [Let(ab, Mr[i, 0] * X[0] + Mr[i, 1] * X[1]), Let(c, Mr[i, 2] * X[2]), Let(k, c + ng * (ab + c))]
+        out.append(ab + k)
+    return tuple(s.steps), tuple(out)
+
+
+def apply_kernel_holds(inverse: bool = False, kernel=None) -> bool:
+    """The steps of :func:`_rotated` (or ``kernel``, a pair ``(steps, outputs)``) compute what they
+    claim, identically in ``q``, ``v``, the grid halves ``h`` and ``g``: each exact part on the
+    diagonal is a polynomial in ``h`` alone (so exact in floating point) and with its correction the
+    entry of ``J``; the outputs are ``(1 - g) J v`` (``(1 - g) J^T v`` if ``inverse``); and ``-g``
+    is bound to ``1/|q|^2 - 1``."""
+    s = _SplitSquares(Q)
+    J = rotate(Q, X).jacobian(X)
+    for k in range(3):
+        E, C = s.signed_sum(J[k, k])
+        if not s.values[E].free_symbols <= set(s.h) or sp.expand(s.values[E] + s.values[C] - J[k, k]) != 0:
+            return False
+    steps, outputs = kernel or _rotated(Q, inverse)
+    vals = {}
+    for st in steps:  # the grid halves and the scale stay symbols
+        vals[st.target] = st.target if st.target in s.h or st.target == NEG_SCALE else sp.expand(st.expr.xreplace(vals))
+    want = (1 + NEG_SCALE) * (J.T if inverse else J) * sp.Matrix(X)
+    if any(sp.expand(o.xreplace(vals) - w) != 0 for o, w in zip(outputs, want)):
+        return False
+    scale = next(st.expr for st in steps if st.target == NEG_SCALE).xreplace(vals)
+    return sp.simplify(scale - (1 / sum(c**2 for c in Q) - 1)) == 0
 
 
 @kernel_factory
@@ -183,7 +291,7 @@ def apply_kernel() -> Kernel:
     steps, u = _rotated(Q, inverse=False)
     return Kernel(
         name="quat_apply",
-        summary="v' = R(q) v = q (0, v) q* / |q|^2 (the vector rotated by q; R(q) rounded first).",
+        summary="v' = R(q) v = q (0, v) q* / |q|^2 (the vector rotated by q; |q|^2 - 1 exact, the scale joining the last product).",
         inputs=(("q", (4,), Q), ("v", (3,), X)),
         steps=steps,
         outputs=(("u", (3,), u),),
@@ -195,7 +303,7 @@ def apply_inverse_kernel() -> Kernel:
     steps, u = _rotated(Q, inverse=True)
     return Kernel(
         name="quat_apply_inverse",
-        summary="v' = R(q)^T v = q* (0, v) q / |q|^2 (the vector rotated by the inverse of q).",
+        summary="v' = R(q)^T v = q* (0, v) q / |q|^2 (the vector rotated by the inverse of q; as quat_apply).",
         inputs=(("q", (4,), Q), ("v", (3,), X)),
         steps=steps,
         outputs=(("u", (3,), u),),

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/axis_angle.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 8d1447f3a19d25a10242abf9a145479c072533812ec7a460464121ea47df336e
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 88580cfd928eb80058b2c8ea4ed6bc56fa2aa6b2fd65ee790459795974247d8d
 """Generated kernels: axis_angle_to_matrix, matrix_to_axis_angle."""
 import math
 

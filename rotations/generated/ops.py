@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/ops.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 8d1447f3a19d25a10242abf9a145479c072533812ec7a460464121ea47df336e
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 88580cfd928eb80058b2c8ea4ed6bc56fa2aa6b2fd65ee790459795974247d8d
 """Generated kernels: quat_compose, quat_inverse, quat_apply, quat_apply_inverse, quat_slerp, quat_magnitude, quat_normalize, quat_mean_matrix, attitude_profile, davenport_matrix, align_residual, polar_rotation, uniform_quat, shortest_arc."""
 import math
 
@@ -253,7 +253,7 @@ def quat_inverse_scalar(qw, qx, qy, qz):
 
 @jit
 def quat_apply(q, v, u):
-    """v' = R(q) v = q (0, v) q* / |q|^2 (the vector rotated by q; R(q) rounded first).
+    """v' = R(q) v = q (0, v) q* / |q|^2 (the vector rotated by q; |q|^2 - 1 exact, the scale joining the last product).
 
     Batch path. Inputs q (n, 4), v (n, 3) (rows flattened C-order); outputs u (n, 3), written in place.
     Derived in ``rotations.derivations.ops.apply_kernel``.
@@ -267,42 +267,146 @@ def quat_apply(q, v, u):
         x0 = v[i, 0]
         x1 = v[i, 1]
         x2 = v[i, 2]
-        n2 = qw*qw + qx*qx + qy*qy + qz*qz
-        f = 1/n2
-        m0 = f*(qw*qw + qx*qx - qy*qy - qz*qz)
-        m1 = f*(-2*qw*qz + 2*qx*qy)
-        m2 = f*(2*qw*qy + 2*qx*qz)
-        m3 = f*(2*qw*qz + 2*qx*qy)
-        m4 = f*(qw*qw - qx*qx + qy*qy - qz*qz)
-        m5 = f*(-2*qw*qx + 2*qy*qz)
-        m6 = f*(-2*qw*qy + 2*qx*qz)
-        m7 = f*(2*qw*qx + 2*qy*qz)
-        m8 = f*(qw*qw - qx*qx - qy*qy + qz*qz)
-        u[i, 0] = m0*x0 + m1*x1 + m2*x2
-        u[i, 1] = m3*x0 + m4*x1 + m5*x2
-        u[i, 2] = m6*x0 + m7*x1 + m8*x2
+        sp0_t = qw + 100663296.0
+        sp0_h = sp0_t - 100663296.0
+        sp0_l = qw - sp0_h
+        sqE00 = sp0_h*sp0_h
+        sqC01 = sp0_l*(qw + sp0_h)
+        sp1_t = qx + 100663296.0
+        sp1_h = sp1_t - 100663296.0
+        sp1_l = qx - sp1_h
+        sqE02 = sp1_h*sp1_h
+        sqC03 = sp1_l*(qx + sp1_h)
+        sp2_t = qy + 100663296.0
+        sp2_h = sp2_t - 100663296.0
+        sp2_l = qy - sp2_h
+        sqE04 = sp2_h*sp2_h
+        sqC05 = sp2_l*(qy + sp2_h)
+        sp3_t = qz + 100663296.0
+        sp3_h = sp3_t - 100663296.0
+        sp3_l = qz - sp3_h
+        sqE06 = sp3_h*sp3_h
+        sqC07 = sp3_l*(qz + sp3_h)
+        sE08 = sqE00 + sqE02
+        sC09 = sqC01 + sqC03
+        sE10 = sqE04 + sqE06
+        sC11 = sqC05 + sqC07
+        sE12 = sE08 + sE10
+        sC13 = sC09 + sC11
+        n1_14 = sE12 - 1
+        d15 = n1_14 + sC13
+        neg_g = -d15/(d15 + 1)
+        sE16 = sE08 - sE10
+        sC17 = sC09 - sC11
+        m0 = sC17 + sE16
+        p18 = 2*qx*qy
+        p19 = 2*qw*qz
+        m1 = p18 - p19
+        p20 = 2*qx*qz
+        p21 = 2*qw*qy
+        m2 = p20 + p21
+        m3 = p18 + p19
+        sE22 = sqE00 - sqE02
+        sC23 = sqC01 - sqC03
+        sE24 = sqE04 - sqE06
+        sC25 = sqC05 - sqC07
+        sE26 = sE22 + sE24
+        sC27 = sC23 + sC25
+        m4 = sC27 + sE26
+        p28 = 2*qy*qz
+        p29 = 2*qw*qx
+        m5 = p28 - p29
+        m6 = p20 - p21
+        m7 = p28 + p29
+        sE30 = sE22 - sE24
+        sC31 = sC23 - sC25
+        m8 = sC31 + sE30
+        ab0 = m0*x0 + m1*x1
+        c0 = m2*x2
+        ck0 = c0 + neg_g*(ab0 + c0)
+        ab1 = m3*x0 + m4*x1
+        c1 = m5*x2
+        ck1 = c1 + neg_g*(ab1 + c1)
+        ab2 = m6*x0 + m7*x1
+        c2 = m8*x2
+        ck2 = c2 + neg_g*(ab2 + c2)
+        u[i, 0] = ab0 + ck0
+        u[i, 1] = ab1 + ck1
+        u[i, 2] = ab2 + ck2
 
 
 def quat_apply_scalar(qw, qx, qy, qz, x0, x1, x2):
-    """v' = R(q) v = q (0, v) q* / |q|^2 (the vector rotated by q; R(q) rounded first). Single-input path (floats in, one tuple of floats per output)."""
-    n2 = qw*qw + qx*qx + qy*qy + qz*qz
-    f = 1/n2
-    m0 = f*(qw*qw + qx*qx - qy*qy - qz*qz)
-    m1 = f*(-2*qw*qz + 2*qx*qy)
-    m2 = f*(2*qw*qy + 2*qx*qz)
-    m3 = f*(2*qw*qz + 2*qx*qy)
-    m4 = f*(qw*qw - qx*qx + qy*qy - qz*qz)
-    m5 = f*(-2*qw*qx + 2*qy*qz)
-    m6 = f*(-2*qw*qy + 2*qx*qz)
-    m7 = f*(2*qw*qx + 2*qy*qz)
-    m8 = f*(qw*qw - qx*qx - qy*qy + qz*qz)
-    return (m0*x0 + m1*x1 + m2*x2, m3*x0 + m4*x1 + m5*x2, m6*x0 + m7*x1 + m8*x2),
+    """v' = R(q) v = q (0, v) q* / |q|^2 (the vector rotated by q; |q|^2 - 1 exact, the scale joining the last product). Single-input path (floats in, one tuple of floats per output)."""
+    sp0_t = qw + 100663296.0
+    sp0_h = sp0_t - 100663296.0
+    sp0_l = qw - sp0_h
+    sqE00 = sp0_h*sp0_h
+    sqC01 = sp0_l*(qw + sp0_h)
+    sp1_t = qx + 100663296.0
+    sp1_h = sp1_t - 100663296.0
+    sp1_l = qx - sp1_h
+    sqE02 = sp1_h*sp1_h
+    sqC03 = sp1_l*(qx + sp1_h)
+    sp2_t = qy + 100663296.0
+    sp2_h = sp2_t - 100663296.0
+    sp2_l = qy - sp2_h
+    sqE04 = sp2_h*sp2_h
+    sqC05 = sp2_l*(qy + sp2_h)
+    sp3_t = qz + 100663296.0
+    sp3_h = sp3_t - 100663296.0
+    sp3_l = qz - sp3_h
+    sqE06 = sp3_h*sp3_h
+    sqC07 = sp3_l*(qz + sp3_h)
+    sE08 = sqE00 + sqE02
+    sC09 = sqC01 + sqC03
+    sE10 = sqE04 + sqE06
+    sC11 = sqC05 + sqC07
+    sE12 = sE08 + sE10
+    sC13 = sC09 + sC11
+    n1_14 = sE12 - 1
+    d15 = n1_14 + sC13
+    neg_g = -d15/(d15 + 1)
+    sE16 = sE08 - sE10
+    sC17 = sC09 - sC11
+    m0 = sC17 + sE16
+    p18 = 2*qx*qy
+    p19 = 2*qw*qz
+    m1 = p18 - p19
+    p20 = 2*qx*qz
+    p21 = 2*qw*qy
+    m2 = p20 + p21
+    m3 = p18 + p19
+    sE22 = sqE00 - sqE02
+    sC23 = sqC01 - sqC03
+    sE24 = sqE04 - sqE06
+    sC25 = sqC05 - sqC07
+    sE26 = sE22 + sE24
+    sC27 = sC23 + sC25
+    m4 = sC27 + sE26
+    p28 = 2*qy*qz
+    p29 = 2*qw*qx
+    m5 = p28 - p29
+    m6 = p20 - p21
+    m7 = p28 + p29
+    sE30 = sE22 - sE24
+    sC31 = sC23 - sC25
+    m8 = sC31 + sE30
+    ab0 = m0*x0 + m1*x1
+    c0 = m2*x2
+    ck0 = c0 + neg_g*(ab0 + c0)
+    ab1 = m3*x0 + m4*x1
+    c1 = m5*x2
+    ck1 = c1 + neg_g*(ab1 + c1)
+    ab2 = m6*x0 + m7*x1
+    c2 = m8*x2
+    ck2 = c2 + neg_g*(ab2 + c2)
+    return (ab0 + ck0, ab1 + ck1, ab2 + ck2),
 
 
 
 @jit
 def quat_apply_inverse(q, v, u):
-    """v' = R(q)^T v = q* (0, v) q / |q|^2 (the vector rotated by the inverse of q).
+    """v' = R(q)^T v = q* (0, v) q / |q|^2 (the vector rotated by the inverse of q; as quat_apply).
 
     Batch path. Inputs q (n, 4), v (n, 3) (rows flattened C-order); outputs u (n, 3), written in place.
     Derived in ``rotations.derivations.ops.apply_inverse_kernel``.
@@ -316,36 +420,140 @@ def quat_apply_inverse(q, v, u):
         x0 = v[i, 0]
         x1 = v[i, 1]
         x2 = v[i, 2]
-        n2 = qw*qw + qx*qx + qy*qy + qz*qz
-        f = 1/n2
-        m0 = f*(qw*qw + qx*qx - qy*qy - qz*qz)
-        m1 = f*(-2*qw*qz + 2*qx*qy)
-        m2 = f*(2*qw*qy + 2*qx*qz)
-        m3 = f*(2*qw*qz + 2*qx*qy)
-        m4 = f*(qw*qw - qx*qx + qy*qy - qz*qz)
-        m5 = f*(-2*qw*qx + 2*qy*qz)
-        m6 = f*(-2*qw*qy + 2*qx*qz)
-        m7 = f*(2*qw*qx + 2*qy*qz)
-        m8 = f*(qw*qw - qx*qx - qy*qy + qz*qz)
-        u[i, 0] = m0*x0 + m3*x1 + m6*x2
-        u[i, 1] = m1*x0 + m4*x1 + m7*x2
-        u[i, 2] = m2*x0 + m5*x1 + m8*x2
+        sp0_t = qw + 100663296.0
+        sp0_h = sp0_t - 100663296.0
+        sp0_l = qw - sp0_h
+        sqE00 = sp0_h*sp0_h
+        sqC01 = sp0_l*(qw + sp0_h)
+        sp1_t = qx + 100663296.0
+        sp1_h = sp1_t - 100663296.0
+        sp1_l = qx - sp1_h
+        sqE02 = sp1_h*sp1_h
+        sqC03 = sp1_l*(qx + sp1_h)
+        sp2_t = qy + 100663296.0
+        sp2_h = sp2_t - 100663296.0
+        sp2_l = qy - sp2_h
+        sqE04 = sp2_h*sp2_h
+        sqC05 = sp2_l*(qy + sp2_h)
+        sp3_t = qz + 100663296.0
+        sp3_h = sp3_t - 100663296.0
+        sp3_l = qz - sp3_h
+        sqE06 = sp3_h*sp3_h
+        sqC07 = sp3_l*(qz + sp3_h)
+        sE08 = sqE00 + sqE02
+        sC09 = sqC01 + sqC03
+        sE10 = sqE04 + sqE06
+        sC11 = sqC05 + sqC07
+        sE12 = sE08 + sE10
+        sC13 = sC09 + sC11
+        n1_14 = sE12 - 1
+        d15 = n1_14 + sC13
+        neg_g = -d15/(d15 + 1)
+        sE16 = sE08 - sE10
+        sC17 = sC09 - sC11
+        m0 = sC17 + sE16
+        p18 = 2*qx*qy
+        p19 = 2*qw*qz
+        m1 = p18 - p19
+        p20 = 2*qx*qz
+        p21 = 2*qw*qy
+        m2 = p20 + p21
+        m3 = p18 + p19
+        sE22 = sqE00 - sqE02
+        sC23 = sqC01 - sqC03
+        sE24 = sqE04 - sqE06
+        sC25 = sqC05 - sqC07
+        sE26 = sE22 + sE24
+        sC27 = sC23 + sC25
+        m4 = sC27 + sE26
+        p28 = 2*qy*qz
+        p29 = 2*qw*qx
+        m5 = p28 - p29
+        m6 = p20 - p21
+        m7 = p28 + p29
+        sE30 = sE22 - sE24
+        sC31 = sC23 - sC25
+        m8 = sC31 + sE30
+        ab0 = m0*x0 + m3*x1
+        c0 = m6*x2
+        ck0 = c0 + neg_g*(ab0 + c0)
+        ab1 = m1*x0 + m4*x1
+        c1 = m7*x2
+        ck1 = c1 + neg_g*(ab1 + c1)
+        ab2 = m2*x0 + m5*x1
+        c2 = m8*x2
+        ck2 = c2 + neg_g*(ab2 + c2)
+        u[i, 0] = ab0 + ck0
+        u[i, 1] = ab1 + ck1
+        u[i, 2] = ab2 + ck2
 
 
 def quat_apply_inverse_scalar(qw, qx, qy, qz, x0, x1, x2):
-    """v' = R(q)^T v = q* (0, v) q / |q|^2 (the vector rotated by the inverse of q). Single-input path (floats in, one tuple of floats per output)."""
-    n2 = qw*qw + qx*qx + qy*qy + qz*qz
-    f = 1/n2
-    m0 = f*(qw*qw + qx*qx - qy*qy - qz*qz)
-    m1 = f*(-2*qw*qz + 2*qx*qy)
-    m2 = f*(2*qw*qy + 2*qx*qz)
-    m3 = f*(2*qw*qz + 2*qx*qy)
-    m4 = f*(qw*qw - qx*qx + qy*qy - qz*qz)
-    m5 = f*(-2*qw*qx + 2*qy*qz)
-    m6 = f*(-2*qw*qy + 2*qx*qz)
-    m7 = f*(2*qw*qx + 2*qy*qz)
-    m8 = f*(qw*qw - qx*qx - qy*qy + qz*qz)
-    return (m0*x0 + m3*x1 + m6*x2, m1*x0 + m4*x1 + m7*x2, m2*x0 + m5*x1 + m8*x2),
+    """v' = R(q)^T v = q* (0, v) q / |q|^2 (the vector rotated by the inverse of q; as quat_apply). Single-input path (floats in, one tuple of floats per output)."""
+    sp0_t = qw + 100663296.0
+    sp0_h = sp0_t - 100663296.0
+    sp0_l = qw - sp0_h
+    sqE00 = sp0_h*sp0_h
+    sqC01 = sp0_l*(qw + sp0_h)
+    sp1_t = qx + 100663296.0
+    sp1_h = sp1_t - 100663296.0
+    sp1_l = qx - sp1_h
+    sqE02 = sp1_h*sp1_h
+    sqC03 = sp1_l*(qx + sp1_h)
+    sp2_t = qy + 100663296.0
+    sp2_h = sp2_t - 100663296.0
+    sp2_l = qy - sp2_h
+    sqE04 = sp2_h*sp2_h
+    sqC05 = sp2_l*(qy + sp2_h)
+    sp3_t = qz + 100663296.0
+    sp3_h = sp3_t - 100663296.0
+    sp3_l = qz - sp3_h
+    sqE06 = sp3_h*sp3_h
+    sqC07 = sp3_l*(qz + sp3_h)
+    sE08 = sqE00 + sqE02
+    sC09 = sqC01 + sqC03
+    sE10 = sqE04 + sqE06
+    sC11 = sqC05 + sqC07
+    sE12 = sE08 + sE10
+    sC13 = sC09 + sC11
+    n1_14 = sE12 - 1
+    d15 = n1_14 + sC13
+    neg_g = -d15/(d15 + 1)
+    sE16 = sE08 - sE10
+    sC17 = sC09 - sC11
+    m0 = sC17 + sE16
+    p18 = 2*qx*qy
+    p19 = 2*qw*qz
+    m1 = p18 - p19
+    p20 = 2*qx*qz
+    p21 = 2*qw*qy
+    m2 = p20 + p21
+    m3 = p18 + p19
+    sE22 = sqE00 - sqE02
+    sC23 = sqC01 - sqC03
+    sE24 = sqE04 - sqE06
+    sC25 = sqC05 - sqC07
+    sE26 = sE22 + sE24
+    sC27 = sC23 + sC25
+    m4 = sC27 + sE26
+    p28 = 2*qy*qz
+    p29 = 2*qw*qx
+    m5 = p28 - p29
+    m6 = p20 - p21
+    m7 = p28 + p29
+    sE30 = sE22 - sE24
+    sC31 = sC23 - sC25
+    m8 = sC31 + sE30
+    ab0 = m0*x0 + m3*x1
+    c0 = m6*x2
+    ck0 = c0 + neg_g*(ab0 + c0)
+    ab1 = m1*x0 + m4*x1
+    c1 = m7*x2
+    ck1 = c1 + neg_g*(ab1 + c1)
+    ab2 = m2*x0 + m5*x1
+    c2 = m8*x2
+    ck2 = c2 + neg_g*(ab2 + c2)
+    return (ab0 + ck0, ab1 + ck1, ab2 + ck2),
 
 
 
