@@ -232,10 +232,11 @@ def _rotated(q, inverse: bool) -> tuple[tuple, tuple]:
     No fused multiply-add: both paths round alike.  The search (issue 10, three seeds of ``10**6``
     inputs) measured the expanded ``q (0, v) q*`` (eight products per component, ``|q| = 1``
     assumed) at up to 4.1 eps against ``R(q/|q|) v``; the rounded entries of ``J`` times a rounded
-    ``1/|q|^2`` at up to 2.5 (scipy 2.3 to 2.8, worse than scipy on one seed; with ``|q|^2`` in
+    ``1/|q|^2`` at 2.4 to 2.8 (scipy 2.3 to 2.8; 2.48 against 2.28 on seed 3; with ``|q|^2`` in
     double-double as well the single-input path, interpreted Python, was twice as slow); this form
-    at 1.6-1.7; with the correction on each entry instead 1.7-1.8, 20 % slower; with the
-    off-diagonals exact as well (their products split the same way) 1.6, 40 % slower."""
+    at 1.60-1.68 (the inverse 1.66-1.83); with the correction on each entry instead 1.69-1.77, for a
+    fifth more time per row of a batch; with the off-diagonals exact as well (their products split
+    the same way) 1.63 on seed 3, for half as much again per row and 40 % more per single call."""
     s = _SplitSquares(q)
     ng = NEG_SCALE  # -g: the correction is then one product and one addition
     s.steps.append(Let(ng, -s.d / (s.d + 1)))

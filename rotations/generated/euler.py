@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 88580cfd928eb80058b2c8ea4ed6bc56fa2aa6b2fd65ee790459795974247d8d
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 7483186bdea4b61c0ba1b8a6bfaf3d1be458df321a9dccf9f1075d107c3cf3d6
 """Generated kernels: rot_x, rot_y, rot_z, euler_to_matrix, matrix_to_euler."""
 import math
 
