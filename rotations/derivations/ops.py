@@ -188,7 +188,8 @@ class _SplitSquares:
             self.values.update({h: h, lo: a - h})
             self.h.append(h)
             self.squares.append((self.let(h * h, "sqE"), self.let(lo * (h + a), "sqC")))
-        E, C = self.signed_sum(sum(c**2 for c in q))
+        #: ``|q|^2`` as ``(E, C)``
+        self.norm2 = E, C = self.signed_sum(sum(c**2 for c in q))
         self.d = self.let(self.let(E - 1, "n1_") + C, "d")
 
     def let(self, expr, prefix):
@@ -217,9 +218,11 @@ class _SplitSquares:
 def _rotated(q, inverse: bool) -> tuple[tuple, tuple]:
     """Steps and the components of ``R(q) v`` (``R(q)^T v`` if ``inverse``), ``R(q) = J(q)/|q|^2``
     with ``J`` the Jacobian of :func:`rotate` (nine quadratic forms in ``q``), as
-    ``u = s (1 - g)``, ``s = J v``, ``g = 1 - 1/|q|^2 = d/(1 + d)``, ``d = |q|^2 - 1``: exact for
-    every ``q``.  A stored quaternion is unit to within an eps, so there ``g s`` is below an ulp of
-    ``s``; its accuracy rests on ``d``:
+    ``u = s (1 - g)``, ``s = J v``, ``g = 1 - 1/|q|^2 = d/|q|^2``, ``d = |q|^2 - 1``.  A stored
+    quaternion is unit to within an eps, so there ``g s`` is below an ulp of ``s`` and the accuracy
+    rests on ``d`` (the identity holds for every ``q``, but for ``|q|^2 > 2`` the addition of ``-g s``,
+    ``g -> 1``, cancels: on 20,000 random inputs against an 80-bit reference, 2.4 eps or less for
+    ``|q|^2`` from ``10**-4`` to 2, 4.6 at 4, 124 at 100; only stored quaternions reach this kernel):
 
     * ``d`` and the diagonal of ``J`` (signed sums of squares) come from :class:`_SplitSquares`,
       an exact part plus a correction below ``2**-24``, so ``d`` is exact to about ``2**-100`` and
@@ -239,7 +242,7 @@ def _rotated(q, inverse: bool) -> tuple[tuple, tuple]:
     the same way) 1.63 on seed 3, for half as much again per row and 40 % more per single call."""
     s = _SplitSquares(q)
     ng = NEG_SCALE  # -g: the correction is then one product and one addition
-    s.steps.append(Let(ng, -s.d / (s.d + 1)))
+    s.steps.append(Let(ng, -s.d / sum(s.norm2)))  # |q|^2 = E + C, not 1 + d: accurate for small q too
     m = sp.symbols("m0:9")
     for mi, e in zip(m, rotate(q, X).jacobian(X)):
         coef = sp.Poly(e, *q).as_dict()

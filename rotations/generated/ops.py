@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/ops.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 7483186bdea4b61c0ba1b8a6bfaf3d1be458df321a9dccf9f1075d107c3cf3d6
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: eb3ce3af29a113862704014b31330058afdf7d7766ddb1916812a6b2227af00d
 """Generated kernels: quat_compose, quat_inverse, quat_apply, quat_apply_inverse, quat_slerp, quat_magnitude, quat_normalize, quat_mean_matrix, attitude_profile, davenport_matrix, align_residual, polar_rotation, uniform_quat, shortest_arc."""
 import math
 
@@ -295,7 +295,7 @@ def quat_apply(q, v, u):
         sC13 = sC09 + sC11
         n1_14 = sE12 - 1
         d15 = n1_14 + sC13
-        neg_g = -d15/(d15 + 1)
+        neg_g = -d15/(sC13 + sE12)
         sE16 = sE08 - sE10
         sC17 = sC09 - sC11
         m0 = sC17 + sE16
@@ -365,7 +365,7 @@ def quat_apply_scalar(qw, qx, qy, qz, x0, x1, x2):
     sC13 = sC09 + sC11
     n1_14 = sE12 - 1
     d15 = n1_14 + sC13
-    neg_g = -d15/(d15 + 1)
+    neg_g = -d15/(sC13 + sE12)
     sE16 = sE08 - sE10
     sC17 = sC09 - sC11
     m0 = sC17 + sE16
@@ -448,7 +448,7 @@ def quat_apply_inverse(q, v, u):
         sC13 = sC09 + sC11
         n1_14 = sE12 - 1
         d15 = n1_14 + sC13
-        neg_g = -d15/(d15 + 1)
+        neg_g = -d15/(sC13 + sE12)
         sE16 = sE08 - sE10
         sC17 = sC09 - sC11
         m0 = sC17 + sE16
@@ -518,7 +518,7 @@ def quat_apply_inverse_scalar(qw, qx, qy, qz, x0, x1, x2):
     sC13 = sC09 + sC11
     n1_14 = sE12 - 1
     d15 = n1_14 + sC13
-    neg_g = -d15/(d15 + 1)
+    neg_g = -d15/(sC13 + sE12)
     sE16 = sE08 - sE10
     sC17 = sC09 - sC11
     m0 = sC17 + sE16

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/so3.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 7483186bdea4b61c0ba1b8a6bfaf3d1be458df321a9dccf9f1075d107c3cf3d6
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: eb3ce3af29a113862704014b31330058afdf7d7766ddb1916812a6b2227af00d
 """Generated kernels: hat, exp_map, log_map, rotation_residual."""
 import math
 
