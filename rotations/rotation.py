@@ -111,6 +111,13 @@ def _weights(weights, name: str, batch: tuple[int, ...]) -> np.ndarray:
 # --------------------------------------------------------------------------- kernel runners
 
 
+def _scalar(name: str):
+    """The generated kernel ``name``'s single-input function compiled (floats in, one tuple of floats
+    per output): the functions' single path, the interpreter's floats (tests/test_fused.py) in a
+    fraction of its time."""
+    return _api.RUNNERS[name].scalar
+
+
 def _rows(a: np.ndarray, k: int) -> np.ndarray:
     return a.reshape(-1, k) if k else a.reshape(-1)
 
@@ -142,6 +149,10 @@ def _sum_rows(kernel, ins, k: int) -> np.ndarray:
     output), block by block.  The kernel writes each block transposed, into ``k`` contiguous rows of a
     scratch buffer, so that each entry's sum is one contiguous (pairwise, vectorised) NumPy sum."""
     n = ins[0].shape[0]
+    if n <= _CHUNK:  # one block, summed where it was written
+        buf = np.empty((k, n))
+        kernel(*ins, buf.T if k > 1 else buf[0])
+        return buf.sum(axis=1)
     total = np.zeros(k)
     buf = np.empty((k, min(n, _CHUNK)))
     for lo in range(0, n, _CHUNK):
@@ -161,10 +172,31 @@ def _symmetric4(upper: np.ndarray) -> np.ndarray:
     return upper[_SYM4]
 
 
+try:  # NumPy's symmetric eigen-solver itself (LAPACK's syevd), the gufunc that np.linalg.eigh wraps
+    from numpy.linalg._umath_linalg import eigh_lo as _eigh_lo
+except ImportError:  # pragma: no cover - a NumPy that moved it: the public wrapper
+    _eigh_lo = None
+
+
+def _no_convergence(err: str, flag: int) -> None:
+    raise np.linalg.LinAlgError("Eigenvalues did not converge")
+
+
+def _eigh(M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``np.linalg.eigh(M)`` of one real symmetric ``M``: ascending eigenvalues and the eigenvectors
+    as columns.  The gufunc under the same floating-point settings as ``eigh``; on a 4x4 matrix
+    ``eigh``'s own checks and conversions (for any dtype, stacks, complex input) cost more than
+    the solver, and ``M`` here is always a float64 4x4 array."""
+    if _eigh_lo is None:  # pragma: no cover
+        return np.linalg.eigh(M)
+    with np.errstate(call=_no_convergence, invalid="call", over="ignore", divide="ignore", under="ignore"):
+        return _eigh_lo(M, signature="d->dd")
+
+
 def _top_eigenvector(M: np.ndarray) -> np.ndarray:
     """Unit eigenvector of the largest eigenvalue of a symmetric 4x4 ``M``, canonical (``w >= 0``)."""
-    _, vecs = np.linalg.eigh(M)
-    return np.array(_ops.quat_normalize_scalar(*vecs[:, -1].tolist())[0])
+    _, vecs = _eigh(M)
+    return np.array(_scalar("quat_normalize")(*vecs[:, -1].tolist())[0])
 
 
 # --------------------------------------------------------------------------- the object
@@ -180,8 +212,9 @@ def _new(q: np.ndarray) -> Rotation:
 
 
 def _from_rotvecs(w: np.ndarray) -> Rotation:
-    """A batch Rotation of validated rotation vectors ``w`` (owned, not shared with the caller) whose
-    quaternions are computed on first use: ``as_matrix`` of it is then one kernel (``exp_map``)."""
+    """Rotations (single or a batch) of validated rotation vectors ``w`` (owned, not shared with the
+    caller) whose quaternions are computed on first use: ``as_matrix`` of it is then one kernel
+    (``exp_map``), on one rotation as on a batch."""
     r = object.__new__(Rotation)
     w.flags.writeable = False
     object.__setattr__(r, "_qc", None)
@@ -217,7 +250,8 @@ class Rotation:
            [ 0.,  0.,  1.]])
     """
 
-    # _qc: the unit quaternions, or None until first use when built from rotation vectors _rv
+    # _qc: the unit quaternions, or None until first use when built from rotation vectors _rv (kept:
+    # as_matrix of such a rotation is exp_map of its vector, whatever was asked of it before)
     __slots__ = ("_qc", "_rv")
 
     def __init__(self, q, *, scalar_first=True):
@@ -241,6 +275,8 @@ class Rotation:
         raise AttributeError("Rotation is immutable")
 
     def __reduce__(self):
+        if self._rv is not None:
+            return (_from_rotvecs, (np.array(self._rv),))
         return (_new, (np.array(self._q),))
 
     # ------------------------------------------------------------------ constructors
@@ -305,13 +341,11 @@ class Rotation:
         if degrees is False:
             vals = _plain(w, 3)
             if vals is not None and _within(vals, _BIG):
-                return _new(np.array(_quat.rotvec_to_quat_scalar(*vals)[0]))
+                return _from_rotvecs(np.array(vals))
         deg = _flag(degrees, "degrees")
         a = _real(w, "w", (3,), math.inf if deg else _BIG)
         if deg:
             a = _real(np.deg2rad(a), "w (in radians)", (3,), _BIG)
-        if a.ndim == 1:
-            return _new(np.array(_quat.rotvec_to_quat_scalar(*a.tolist())[0]))
         return _from_rotvecs(np.array(a, dtype=_F64, order="C"))
 
     @classmethod
@@ -531,7 +565,7 @@ class Rotation:
         else:
             Bm = _sum_rows(_ops.attitude_profile, [A2, B2, w], 9)
             K = _symmetric4(np.array(_ops.davenport_matrix_scalar(*Bm.tolist())[0]))
-            vals, vecs = np.linalg.eigh(K)
+            vals, vecs = _eigh(K)
             if vals[3] - vals[2] <= 1e-10 * max(abs(vals[3]), abs(vals[0]), np.finfo(float).tiny):
                 warnings.warn("align_vectors: the optimal rotation is not unique (e.g. all vectors parallel)", UserWarning, stacklevel=2)
             q = np.array(_ops.quat_normalize_scalar(*vecs[:, -1].tolist())[0])
@@ -564,10 +598,12 @@ class Rotation:
                [0., 1., 0.],
                [0., 0., 1.]])
         """
-        q = self._qc
-        if q is None:  # built from rotation vectors: Rodrigues' formula on them directly
-            w = self._rv
+        w = self._rv
+        if w is not None:  # built from rotation vectors: Rodrigues' formula on them directly, always
+            if w.ndim == 1:  # exp_map's compiled single path (w was validated when built)
+                return np.array(_scalar("exp_map")(*w.tolist())[0]).reshape(3, 3)
             return _call(_so3.exp_map, [_rows(w, 3)], w.shape[:-1], (3, 3))
+        q = self._qc
         if q.ndim == 1:
             return np.array(_quat.quat_to_matrix_scalar(*q.tolist())[0]).reshape(3, 3)
         return _call(_quat.quat_to_matrix, [_rows(q, 4)], q.shape[:-1], (3, 3))
@@ -748,7 +784,8 @@ class Rotation:
         else:
             if not q.shape[0]:
                 raise ValueError("mean of an empty Rotation")
-            w = np.broadcast_to(1.0, (math.prod(batch),))
+            w = np.empty(math.prod(batch))  # contiguous: broadcast_to costs more than the fill
+            w.fill(1.0)
         if q.ndim == 1:
             return self
         M = _symmetric4(_sum_rows(_ops.quat_mean_matrix, [_rows(q, 4), w], 10))
@@ -779,6 +816,8 @@ class Rotation:
         if isinstance(index, Rotation) or isinstance(index, (str, bytes)):
             raise TypeError(f"index must be an integer, slice or array index, got {type(index).__name__}")
         rows = np.arange(math.prod(self.shape)).reshape(self.shape)[index]
+        if self._rv is not None:  # the rows keep their rotation vectors (and so their matrices)
+            return _from_rotvecs(self._rv.reshape(-1, 3)[rows])
         return _new(q.reshape(-1, 4)[rows])
 
     def __iter__(self):

@@ -54,6 +54,33 @@ def test_lazy_rotvec_batch_is_the_same_rotation(rng):
     np.testing.assert_allclose(r.as_matrix(), R, atol=0)
 
 
+def test_lazy_rotvec_single_is_the_batch_row(rng):
+    """A single rotation from a rotation vector is lazy too: its matrix is exp_map's (not the
+    quaternion's), bit for bit the batch path's row, and it owns its data."""
+    w = rng.normal(size=(7, 3)) * 2.0
+    batch = Rotation.from_rotvec(w)
+    for i in range(7):
+        for wi in (w[i], list(w[i]), tuple(w[i])):
+            one = Rotation.from_rotvec(wi)
+            np.testing.assert_array_equal(one.as_matrix(), batch.as_matrix()[i])
+            np.testing.assert_array_equal(one.as_matrix(), rot.exp_map(w[i]))
+            np.testing.assert_array_equal(one.as_quat(), batch.as_quat()[i])
+            np.testing.assert_array_equal(one.as_rotvec(), batch.as_rotvec()[i])
+            assert one.shape == () and one.single
+    # whatever was asked before (as_quat above), through indexing and pickling: exp_map's matrix
+    np.testing.assert_array_equal(batch.as_matrix(), rot.exp_map(w))
+    np.testing.assert_array_equal(batch[2].as_matrix(), rot.exp_map(w[2]))
+    np.testing.assert_array_equal(batch[1:3].as_matrix(), rot.exp_map(w[1:3]))
+    np.testing.assert_array_equal(pickle.loads(pickle.dumps(batch)).as_matrix(), rot.exp_map(w))
+    np.testing.assert_array_equal(pickle.loads(pickle.dumps(batch[0])).as_quat(), batch.as_quat()[0])
+    v = w[0].copy()
+    one = Rotation.from_rotvec(v)
+    v[0] = 7.0
+    np.testing.assert_array_equal(one.as_matrix(), rot.exp_map(w[0]))
+    with pytest.raises(TypeError, match="single rotation has no len"):
+        len(one)
+
+
 @pytest.mark.parametrize("first", [True, False])
 def test_from_quat_scalar_first_flag(rng, first):
     q = rng.normal(size=(5, 4))
@@ -220,6 +247,20 @@ def test_mean_matches_scipy(rng):
     # more rows than one block of the accumulation
     big = Rotation.from_rotvec(0.2 * rng.normal(size=(40_000, 3)))
     np.testing.assert_allclose(big.mean().as_matrix(), SR.from_quat(big.as_quat(), scalar_first=True).mean().as_matrix(), atol=1e-12)
+
+
+def test_eigen_solver_is_numpys_eigh(rng):
+    """The averaging and Davenport matrices go to LAPACK without np.linalg.eigh's wrapper: the
+    same eigenvalues and eigenvectors, bit for bit."""
+    from rotations import rotation as rotation_module
+
+    for _ in range(20):
+        A = rng.normal(size=(4, 4))
+        M = A @ A.T
+        vals, vecs = rotation_module._eigh(M)
+        ref = np.linalg.eigh(M)
+        np.testing.assert_array_equal(vals, ref.eigenvalues)
+        np.testing.assert_array_equal(vecs, ref.eigenvectors)
 
 
 def test_mean_is_sign_invariant_and_symmetric():
