@@ -4,8 +4,12 @@ A runner is built from its kernel's :class:`~rotations.spec.Signature` (printed 
 generated module from the derivation's Kernel spec).  A call converts the arguments, applies each
 argument's rules (:mod:`rotations.spec`) and runs one of the kernel's two printed paths:
 
-* a single input given as plain floats (or any single input) — the rules' Python predicates, then
-  the ``*_scalar`` function (plain :mod:`math`, compiled: the call costs under a microsecond);
+* a single input (a float64 array of the argument's shape, or plain nested lists of floats) — one
+  compiled call, the generated ``*_single`` function: the rules' compiled screen on that one row
+  and the printed scalar formula, writing into outputs of their own shapes (the whole public call
+  costs about a microsecond).  An input the screen does not pass goes to the rules' Python
+  predicates (which raise with their message, or transform it) and the ``*_scalar`` function
+  compiled;
 * a batch — a chunk of rows at a time, the compiled batch function writing into preallocated
   outputs and, at once, the rules' one compiled screen over the same rows (still in cache); a chunk
   that fails sends the call to the raising path (every rule over the whole batch, then the kernel).
@@ -23,14 +27,17 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from . import generated
-from ._jit import jit
 from ._threads import get_num_threads, run_parts
 from .spec import ATOL, Arg, screen, screen_args, screen_rows
+from .spec import _bind as _bind_screens
 
 if TYPE_CHECKING:
     from numpy.typing import NDArray
 
 _F64 = np.float64
+#: The dtype the compiled single path takes without conversion (an identity test: a byte-swapped or
+#: other float64 dtype takes the conversion path).
+_F64_DTYPE = np.dtype(np.float64)
 #: Python ints beyond this magnitude are left to NumPy's conversion (the fast path takes exact ones).
 _INT_LIMIT = 2**62
 
@@ -161,32 +168,68 @@ def broadcast(arrays: list[NDArray[np.float64]], args: tuple[Arg, ...]) -> tuple
     return out, batch
 
 
+def _as_floats(x: Any) -> list[float]:
+    """A single input as the compiled single path took it (an array, or a float) as the raising path's floats."""
+    return x.ravel().tolist() if type(x) is np.ndarray else [x]
+
+
 class Runner:
     """Validate, convert and run one generated kernel: the body of one public function."""
 
-    __slots__ = ("module", "name", "args", "scalar", "out_shapes", "uses_atol", "singles")
+    __slots__ = ("module", "name", "args", "scalar", "single", "out_shapes", "uses_atol", "singles", "shapes")
 
     def __init__(self, module: ModuleType, name: str) -> None:
         sig = module.SIGNATURES[name]
         self.module, self.name = module, name
         self.args: tuple[Arg, ...] = sig.inputs
-        # the single-input path's kernel compiled: the printed *_scalar function, the same floats as
-        # the interpreter's (tests/test_fused.py) in 0.3-0.5 us instead of up to 25 us
-        self.scalar = jit(getattr(module, name + "_scalar"))  # type: ignore[no-untyped-call]
+        self.shapes: tuple[tuple[int, ...], ...] = tuple(a.shape for a in self.args)
+        # the single-input path: screen and formula in one compiled call (the printed *_single)
+        self.single = getattr(module, name + "_single")
+        # the raising path's kernel: the printed *_scalar function compiled (the one *_single calls),
+        # the same floats as the interpreter's (tests/test_fused.py) in 0.3-0.5 us, not up to 25 us
+        self.scalar = getattr(module, name + "_scalar_jit")
         self.out_shapes: tuple[tuple[int, ...], ...] = tuple(shape for _, shape in sig.outputs)
         self.uses_atol: bool = sig.uses_atol
-        # the single-input path's rules as bound methods: it runs in microseconds
+        # the raising path's rules as bound methods
         self.singles = tuple((a.name, tuple(r.single for r in a.rules)) for a in self.args)
+        _bind_screens()  # the compiled single path reaches the screen's rotation residual
 
     def __call__(self, *values: object, atol: object = ATOL) -> Any:
         tol = check_atol(atol) if self.uses_atol else ATOL
-        singles = []
-        for x, arg in zip(values, self.args):
-            vals = _plain(x, arg.shape)
+        for x, shape in zip(values, self.shapes):
+            # what the compiled single path takes as it is (one compiled variant, no conversion)
+            if type(x) is np.ndarray:
+                if x.shape == shape and shape and x.dtype is _F64_DTYPE and x.flags.carray:
+                    continue
+            elif not shape and (type(x) is float or type(x) is _F64):
+                continue
+            return self._converted(values, tol)
+        return self._run_single(values, tol)
+
+    def _converted(self, values: tuple[object, ...], atol: float) -> Any:
+        """A call with an input the compiled single path does not take as it is: plain nested lists
+        of floats become arrays for it; anything else takes the array path, which decides."""
+        ins: list[Any] = []
+        for x, shape in zip(values, self.shapes):
+            vals = _plain(x, shape)
             if vals is None:
-                return self._arrays(values, tol)
-            singles.append(vals)
-        return self._single(singles, tol)
+                return self._arrays(values, atol)
+            ins.append(np.array(vals).reshape(shape) if shape else vals[0])
+        return self._run_single(ins, atol)
+
+    def _run_single(self, ins: Any, atol: float) -> Any:
+        """The compiled single path on inputs it takes as they are; the rules decide where its screen refuses."""
+        shapes = self.out_shapes
+        if len(shapes) == 1:
+            out = np.empty(shapes[0])
+            if self.single(*ins, atol, out):
+                return out if shapes[0] else out[()]
+        else:
+            outs = [np.empty(s) for s in shapes]
+            if self.single(*ins, atol, *outs):
+                return tuple(o if s else o[()] for o, s in zip(outs, shapes))
+        # refused or to be transformed: the rules' Python predicates raise or transform
+        return self._single([_as_floats(x) for x in ins], atol)
 
     def _single(self, singles: list[list[float]], atol: float) -> Any:
         flat: list[float] = []
@@ -272,6 +315,67 @@ def validated(x: object, arg: Arg, atol: float = ATOL) -> NDArray[np.float64]:
     return f.reshape(batch + arg.shape)
 
 
+class _ArrayToArray(Runner):
+    """A runner of one array input and one array output (most kernels): the same call as
+    :class:`Runner`'s, its single path without the loops over arguments and outputs (a third of
+    the call's time)."""
+
+    __slots__ = ("shape", "out_shape")
+
+    def __init__(self, module: ModuleType, name: str) -> None:
+        super().__init__(module, name)
+        ((self.shape,), (self.out_shape,)) = self.shapes, self.out_shapes
+
+    def __call__(self, *values: object, atol: object = ATOL) -> Any:
+        tol = check_atol(atol) if self.uses_atol else ATOL
+        if len(values) == 1:
+            x = values[0]
+            if type(x) is np.ndarray and x.shape == self.shape and x.dtype is _F64_DTYPE and x.flags.carray:
+                out = np.empty(self.out_shape)
+                if self.single(x, tol, out):
+                    return out
+                return self._single([_as_floats(x)], tol)
+        return super().__call__(*values, atol=tol)
+
+
+class _TwoToArray(Runner):
+    """A runner of two inputs (arrays, or an array and a float) and one array output, as :class:`_ArrayToArray`."""
+
+    __slots__ = ("shape0", "shape1", "out_shape")
+
+    def __init__(self, module: ModuleType, name: str) -> None:
+        super().__init__(module, name)
+        ((self.shape0, self.shape1), (self.out_shape,)) = self.shapes, self.out_shapes
+
+    def __call__(self, *values: object, atol: object = ATOL) -> Any:
+        tol = check_atol(atol) if self.uses_atol else ATOL
+        if len(values) == 2:
+            x, y = values
+            if (
+                type(x) is np.ndarray and x.shape == self.shape0 and x.dtype is _F64_DTYPE and x.flags.carray
+                and (
+                    (type(y) is np.ndarray and y.shape == self.shape1 and y.dtype is _F64_DTYPE and y.flags.carray)
+                    if self.shape1 else (type(y) is float or type(y) is _F64)
+                )
+            ):
+                out = np.empty(self.out_shape)
+                if self.single(x, y, tol, out):
+                    return out
+                return self._single([_as_floats(x), _as_floats(y)], tol)
+        return super().__call__(*values, atol=tol)
+
+
+def _runner(module: ModuleType, name: str) -> Runner:
+    """The runner of kernel ``name``, of the class whose single path fits its signature."""
+    sig = module.SIGNATURES[name]
+    if len(sig.outputs) == 1 and sig.outputs[0][1]:
+        if len(sig.inputs) == 1 and sig.inputs[0].shape:
+            return _ArrayToArray(module, name)
+        if len(sig.inputs) == 2 and sig.inputs[0].shape:
+            return _TwoToArray(module, name)
+    return Runner(module, name)
+
+
 class _Runners(dict[str, Runner]):
     """Kernel name -> its runner, built on first use: importing the package reads no signature, so
     ``python -m rotations.codegen`` still runs when the generated files are stale."""
@@ -279,7 +383,7 @@ class _Runners(dict[str, Runner]):
     def __missing__(self, name: str) -> Runner:
         for module in generated.MODULES:
             if name in module.SIGNATURES:
-                runner = self[name] = Runner(module, name)
+                runner = self[name] = _runner(module, name)
                 return runner
         raise KeyError(f"no generated kernel is named {name!r}")
 

@@ -366,6 +366,21 @@ def _first_failing(f, k, code, p, atol):  # type: ignore[no-untyped-def]
     return -1
 
 
+@jit
+def screen_one(x, k, plan, atol):  # type: ignore[no-untyped-def]
+    """Whether one input ``x`` (a C-contiguous array of ``k`` entries, any shape) passes every rule of
+    ``plan`` (:attr:`Arg.plan`): the batch screen on one row, for the generated ``*_single`` paths."""
+    return _screen(x.reshape(k), k, 0, 1, plan[0], plan[1], atol)
+
+
+@jit
+def screen_value(v, plan, atol):  # type: ignore[no-untyped-def]
+    """:func:`screen_one` of one float (an input of shape ``()``)."""
+    x = np.empty(1)
+    x[0] = v
+    return _screen(x, 1, 0, 1, plan[0], plan[1], atol)
+
+
 #: The compiled screen, ``screen_rows(flat, k, lo, hi, codes, params, atol)`` with ``flat, k, codes,
 #: params`` from :func:`screen_args`: for callers that screen many chunks of one array (``rotations._api``).
 screen_rows = _screen

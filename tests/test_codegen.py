@@ -81,11 +81,17 @@ def test_source_hash_tracks_derivations(tmp_path, monkeypatch):
     fake = tmp_path / "rotations"
     shutil.copytree(codegen.PACKAGE / "derivations", fake / "derivations")
     shutil.copytree(codegen.PACKAGE / "codegen", fake / "codegen")
+    shutil.copy(codegen.PACKAGE / "spec.py", fake / "spec.py")
     monkeypatch.setattr(codegen, "PACKAGE", fake)
     assert codegen.source_hash() == before
     with open(fake / "derivations" / "so3.py", "a") as fh:
         fh.write("\n# a change\n")
-    assert codegen.source_hash() != before
+    changed = codegen.source_hash()
+    assert changed != before
+    # the compiled single paths embed spec.py's screen: a change there is a new hash too
+    with open(fake / "spec.py", "a") as fh:
+        fh.write("\n# a change\n")
+    assert codegen.source_hash() != changed
 
 
 def test_sympy_is_pinned_exactly():
@@ -137,10 +143,12 @@ def test_phased_batch_path_matches_the_scalar_path_on_a_synthetic_kernel():
         outputs=(("out", (2, 2), (a, b, c, k)), ("s", (), (a * b,))),
     )
     text = render_kernel(kernel)
+    # exec'd source has no file to cache beside: compile it with the package's options, uncached
+    from rotations import spec
     from rotations._jit import OPTIONS
 
-    # exec'd source has no file to cache beside: compile it with the package's options, uncached
-    namespace = {"math": math, "np": np, "jit": numba.njit(**OPTIONS), "BLOCK": BLOCK}
+    spec._bind()
+    namespace = {"math": math, "np": np, "jit": numba.njit(**OPTIONS), "BLOCK": BLOCK, "screen_one": spec.screen_one, "screen_value": spec.screen_value}
     exec(text, namespace)
     batch, scalar = namespace["synthetic"], namespace["synthetic_scalar"]
     src = text.split("def synthetic_scalar")[0]
@@ -156,6 +164,16 @@ def test_phased_batch_path_matches_the_scalar_path_on_a_synthetic_kernel():
     ang = rng.uniform(-4, 4, n)
     out, s = np.empty((n, 4)), np.empty(n)
     batch(x, ang, out, s)
+    single = namespace["synthetic_single"]
+    o, so = np.empty((2, 2)), np.empty(())
     for i in range(0, n, 37):
         (o0, o1, o2, o3), (si,) = scalar(x[i, 0], x[i, 1], ang[i])
         assert out[i].tolist() == [o0, o1, o2, o3] and s[i] == si
+        # the compiled single path: the same lines on one input, a (2, 2) and a () output
+        assert single(x[i].copy(), float(ang[i]), spec.ATOL, o, so)
+        assert o.ravel().tolist() == [o0, o1, o2, o3] and so[()] == si
+    # its screen: the default rule (finite) of either input refuses, leaving the outputs untouched
+    o[:], so[()] = 7.0, 7.0
+    assert not single(np.array([np.nan, 1.0]), 0.5, spec.ATOL, o, so)
+    assert not single(np.array([1.0, 1.0]), math.inf, spec.ATOL, o, so)
+    assert (o == 7.0).all() and so[()] == 7.0

@@ -126,3 +126,61 @@ def test_compiled_single_path_is_the_interpreted_scalar_bit_for_bit(name, rng):
             expected = interpreted(*vals)
         got = runner.scalar(*vals)
         assert [[float(v) for v in o] for o in got] == [[float(v) for v in o] for o in expected], (name, vals)
+
+
+def _single_inputs(sig, vals):
+    """The floats ``vals`` as one input per argument: an array of its shape, a float for shape ()."""
+    ins, k = [], 0
+    for a in sig.inputs:
+        n = a.size
+        ins.append(np.array(vals[k : k + n]).reshape(a.shape) if a.shape else vals[k])
+        k += n
+    return ins
+
+
+@pytest.mark.parametrize("name", sorted(n for m in rot.generated.MODULES for n in m.SIGNATURES))
+def test_one_compiled_single_call_is_the_scalar_path_and_the_batch_row(name, rng):
+    """The public single call is one compiled call, the printed ``*_single`` (the inputs' screen,
+    then the scalar path's lines): on valid inputs it computes, bit for bit what the interpreted
+    ``*_scalar`` function and the batch path's row give, and the runner returns the same.  Its plan
+    is the arguments' ``Arg.plan``; it is compiled once, whatever layout or list the caller passes."""
+    runner = api.RUNNERS[name]
+    sig = runner.module.SIGNATURES[name]
+    printed = getattr(runner.module, f"_{name}_plan")
+    assert len(printed) == len(sig.inputs)
+    for (codes, params), arg in zip(printed, sig.inputs):
+        np.testing.assert_array_equal(codes, arg.plan[0])
+        np.testing.assert_array_equal(params, arg.plan[1])
+        assert codes.dtype == np.int64 and params.dtype == np.float64
+    interpreted = getattr(runner.module, name + "_scalar")
+    for _ in range(20):
+        vals = _valid_floats(sig, rng)
+        try:
+            expected = interpreted(*vals)
+        except ValueError:  # uniform_quat's u in [0, 1)
+            vals = [abs(v) % 1.0 for v in vals]
+            expected = interpreted(*vals)
+        ins = _single_inputs(sig, vals)
+        outs = [np.full(shape, np.nan) for _, shape in sig.outputs]
+        assert runner.single(*ins, spec.ATOL, *outs), (name, vals)
+        assert [o.ravel().tolist() for o in outs] == [list(e) for e in expected], (name, vals)
+        got = runner(*ins)
+        got = got if isinstance(got, tuple) else (got,)
+        batch = runner(*[np.stack([x, x]) if np.ndim(x) else np.array([x, x]) for x in ins])
+        batch = batch if isinstance(batch, tuple) else (batch,)
+        for g, o, b in zip(got, outs, batch):
+            assert type(g) is (np.ndarray if o.shape else np.float64)
+            np.testing.assert_array_equal(g, o)
+            np.testing.assert_array_equal(b[0], o)
+        # lists, read-only and non-contiguous arrays are converted for the one compiled variant
+        lists = [x.tolist() if isinstance(x, np.ndarray) else x for x in ins]
+        frozen = [np.array(x) for x in ins]
+        for x in frozen:
+            x.flags.writeable = False
+        strided = [np.repeat(x, 2).reshape(x.shape + (2,))[..., 0] if isinstance(x, np.ndarray) else x for x in ins]
+        for variant in (lists, frozen, strided):
+            again = runner(*variant)
+            again = again if isinstance(again, tuple) else (again,)
+            for g, o in zip(again, outs):
+                np.testing.assert_array_equal(g, o)
+    assert len(runner.single.signatures) == 1, runner.single.signatures

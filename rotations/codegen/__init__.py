@@ -43,13 +43,20 @@ def modules() -> dict[str, tuple[Callable[[], Kernel], ...]]:
     }
 
 
+def _hashed_sources() -> list[tuple[str, Path]]:
+    """The derivation and generator sources, and ``spec.py``: the generated single paths call its
+    compiled screen, and numba's on-disk cache of a function is invalidated only by its own file
+    (a new hash in the header then recompiles what embeds a changed screen)."""
+    found = [(f"{folder}/{p.name}", p) for folder in ("derivations", "codegen") for p in sorted((PACKAGE / folder).glob("*.py"))]
+    return found + [("spec.py", PACKAGE / "spec.py")]
+
+
 def source_hash() -> str:
-    """sha256 over the derivation and generator sources (sorted by path, newline-normalised)."""
+    """sha256 over the derivation and generator sources and spec.py (sorted by path, newline-normalised)."""
     h = hashlib.sha256()
-    for folder in ("derivations", "codegen"):
-        for path in sorted((PACKAGE / folder).glob("*.py")):
-            h.update(f"{folder}/{path.name}\n".encode())
-            h.update(path.read_text(encoding="utf-8").replace("\r\n", "\n").encode())
+    for name, path in _hashed_sources():
+        h.update(f"{name}\n".encode())
+        h.update(path.read_text(encoding="utf-8").replace("\r\n", "\n").encode())
     return h.hexdigest()
 
 
@@ -75,17 +82,18 @@ def _build(factory: Callable[[], Kernel]) -> Kernel:
 def render_module(name: str, factories) -> str:
     kernels = [_build(f) for f in factories]
     rules = sorted({type(r).__name__ for k in kernels for i in k.inputs for r in i.rules})
+    screens = sorted({"screen_one" if i.shape else "screen_value" for k in kernels for i in k.inputs})
     header = [
         "# GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).",
         f"# Derived in rotations/derivations/{name}.py; printed by rotations/codegen/emit.py.",
-        f"# SymPy {sp.__version__}; sha256 of derivations/*.py + codegen/*.py: {source_hash()}",
+        f"# SymPy {sp.__version__}; sha256 of derivations/*.py + codegen/*.py + spec.py: {source_hash()}",
         f'"""Generated kernels: {", ".join(k.name for k in kernels)}."""',
         "import math",
         "",
         "import numpy as np",
         "",
         "from .._jit import jit",
-        f"from ..spec import Arg, {', '.join(rules)}, Signature",
+        f"from ..spec import Arg, {', '.join(rules)}, Signature, {', '.join(screens)}",
         "",
         f"BLOCK = {BLOCK}",
     ]

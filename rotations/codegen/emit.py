@@ -1,7 +1,14 @@
-"""Print a :class:`~rotations.derivations.kernel.Kernel` as two Python functions.
+"""Print a :class:`~rotations.derivations.kernel.Kernel` as three Python functions.
 
 * ``name_scalar(*floats)`` — the single-input path: the expressions printed for :mod:`math`, with
   plain ``if`` for branches, returning one tuple of floats per output.
+* ``name_single(inputs..., atol, outputs...)`` — for one input per argument (an array of the
+  argument's shape, a float for shape ``()``): the inputs' rules' compiled screen
+  (:func:`rotations.spec.screen_one`, the batch screen on one row, with the plan printed beside
+  it), then ``name_scalar`` compiled (``name_scalar_jit``), its floats stored into outputs of
+  their own shapes.  The public functions' single call is this one compiled call; it returns
+  False (outputs untouched) where a rule refuses or would transform an input, and the caller then
+  takes the raising path.
 * ``name(inputs..., outputs...)`` — the batch path, compiled by numba: arguments are C-contiguous
   float64 arrays of shape ``(n, k)``, outputs are written in place.  It runs the *same printed
   lines* row by row, with three changes that let the compiler vectorise it:
@@ -126,7 +133,7 @@ def _groups(steps):
 _LIBM = frozenset({"math.sin", "math.cos", "math.tan", "math.asin", "math.acos", "math.atan", "math.atan2", "math.hypot", "math.exp", "math.log"})
 _NAME = re.compile(r"[A-Za-z_][A-Za-z_0-9]*")
 #: Names the batch function itself binds; no kernel symbol may use them.
-_RESERVED = frozenset({"i", "j", "col", "lo", "rows", "block", "np", "math", "jit", "BLOCK"})
+_RESERVED = frozenset({"i", "j", "col", "lo", "rows", "block", "np", "math", "jit", "BLOCK", "atol", "res", "screen_one", "screen_value"})
 _DTYPE = {"bool": "np.bool_", "int": "np.int64"}
 
 
@@ -348,8 +355,59 @@ def _output_exprs(kernel: Kernel) -> list:
     return [e for _name, _shape, elems in kernel.outputs for e in elems]
 
 
+def _element(name: str, shape: tuple[int, ...], k: int) -> str:
+    """Element ``k`` (row-major) of a single input or output of ``shape``: ``R[1, 2]``, ``w[0]``, ``t[()]``."""
+    index, rest = [], k
+    for n in reversed(shape):
+        index.append(rest % n)
+        rest //= n
+    return f"{name}[{', '.join(map(str, reversed(index))) or '()'}]"
+
+
+def _plan_text(plan) -> str:
+    """A screen plan (:attr:`rotations.spec.Arg.plan`: rule codes, parameters) as Python source."""
+    codes, params = plan
+    nums = ", ".join("math.inf" if p == math.inf else repr(float(p)) for p in params)
+    return f"(np.array([{', '.join(str(int(c)) for c in codes)}], np.int64), np.array([{nums}], np.float64))"
+
+
+def _single_function(kernel: Kernel, ins: list[str], outs: list[str]) -> list[str]:
+    """The scalar path compiled (``name_scalar_jit``) and ``name_single``: the inputs' screen, then
+    that compiled scalar path on the input elements, stored into the outputs; True if it computed."""
+    plan = f"_{kernel.name}_plan"
+    shapes = ", ".join(f"{a.name} {tuple(a.shape)}" if a.shape else f"{a.name} (float)" for a in kernel.inputs)
+    oshapes = ", ".join(f"{n} {tuple(s)}" for n, s, _ in kernel.outputs)
+    screens = [
+        f"screen_one({a.name}, {math.prod(a.shape)}, {plan}[{j}], atol)" if a.shape else f"screen_value({a.name}, {plan}[{j}], atol)"
+        for j, a in enumerate(kernel.inputs)
+    ]
+    elements = [_element(a.name, a.shape, k) if a.shape else a.name for a in kernel.inputs for k in range(max(1, math.prod(a.shape)))]
+    v = [
+        "#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.",
+        f"{kernel.name}_scalar_jit = jit({kernel.name}_scalar)",
+        "#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.",
+        f"{plan} = ({', '.join(_plan_text(a.arg().plan) for a in kernel.inputs)},)",
+        "",
+        "",
+        "@jit",
+        f"def {kernel.name}_single({', '.join(ins + ['atol'] + outs)}):",
+        f'{INDENT}"""{kernel.summary}',
+        "",
+        f"{INDENT}Single-input path, compiled. Inputs {shapes}, screened by their rules; outputs {oshapes}, written in",
+        f"{INDENT}place. False (outputs untouched) where a rule refuses or would transform an input.",
+        f'{INDENT}"""',
+        f"{INDENT}if not ({' and '.join(screens)}):",
+        f"{INDENT * 2}return False",
+        f"{INDENT}res = {kernel.name}_scalar_jit({', '.join(elements)})",
+    ]
+    for j, (name, shape, elems) in enumerate(kernel.outputs):
+        v += [f"{INDENT}{_element(name, shape, k)} = res[{j}][{k}]" for k in range(len(elems))]
+    return v + [f"{INDENT}return True"]
+
+
 def render_kernel(kernel: Kernel) -> str:
-    """Both functions for one kernel as source text: the batch path, then the single-input path."""
+    """The three functions of one kernel as source text: the batch path, the single-input path
+    (interpreted) and the compiled single-input path."""
     ins = [a.name for a in kernel.inputs]
     outs = [name for name, _, _ in kernel.outputs]
     symbols = {str(s) for a in kernel.inputs for s in a.symbols}
@@ -388,4 +446,5 @@ def render_kernel(kernel: Kernel) -> str:
         k += len(elems)
         groups.append("(" + ", ".join(items) + ("," if len(items) == 1 else "") + ")")
     s_lines.append(f"{INDENT}return " + ", ".join(groups) + ("," if len(groups) == 1 else ""))
-    return "\n".join(v) + "\n\n\n" + "\n".join(s_lines) + "\n"
+    single = _single_function(kernel, ins, outs)
+    return "\n".join(v) + "\n\n\n" + "\n".join(s_lines) + "\n\n\n" + "\n".join(single) + "\n"

@@ -1,13 +1,13 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/axis_angle.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 8d1447f3a19d25a10242abf9a145479c072533812ec7a460464121ea47df336e
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py: 26a3e076fa1ef38e7b611747cd9f096e5cac88f8ea705e863d9d4839b7c9bbae
 """Generated kernels: axis_angle_to_matrix, matrix_to_axis_angle."""
 import math
 
 import numpy as np
 
 from .._jit import jit
-from ..spec import Arg, Finite, IsRotation, NonZero, Signature
+from ..spec import Arg, Finite, IsRotation, NonZero, Signature, screen_one, screen_value
 
 BLOCK = 512
 
@@ -117,6 +117,34 @@ def axis_angle_to_matrix_scalar(u0, u1, u2, t):
     _4 = 2*x0
     _5 = _1*x0
     return (d0_3, -_2 + 2*x0*x1, _3 + _4*x2, _2 + _4*x1, d1_3, -_5 + 2*x1*x2, -_3 + 2*x0*x2, _5 + 2*x1*x2, d2_3),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+axis_angle_to_matrix_scalar_jit = jit(axis_angle_to_matrix_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_axis_angle_to_matrix_plan = ((np.array([0, 1], np.int64), np.array([math.inf, 0.0], np.float64)), (np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def axis_angle_to_matrix_single(axis, angle, atol, R):
+    """R(q) of the unit quaternion q = (cos(t/2), sin(t/2) v), v = axis/|axis|.
+
+    Single-input path, compiled. Inputs axis (3,), angle (float), screened by their rules; outputs R (3, 3), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(axis, 3, _axis_angle_to_matrix_plan[0], atol) and screen_value(angle, _axis_angle_to_matrix_plan[1], atol)):
+        return False
+    res = axis_angle_to_matrix_scalar_jit(axis[0], axis[1], axis[2], angle)
+    R[0, 0] = res[0][0]
+    R[0, 1] = res[0][1]
+    R[0, 2] = res[0][2]
+    R[1, 0] = res[0][3]
+    R[1, 1] = res[0][4]
+    R[1, 2] = res[0][5]
+    R[2, 0] = res[0][6]
+    R[2, 1] = res[0][7]
+    R[2, 2] = res[0][8]
+    return True
 
 
 
@@ -278,6 +306,29 @@ def matrix_to_axis_angle_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         v1 = e1
         v2 = e2
     return (v0, v1, v2), (theta_,)
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+matrix_to_axis_angle_scalar_jit = jit(matrix_to_axis_angle_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_matrix_to_axis_angle_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def matrix_to_axis_angle_single(R, atol, axis, angle):
+    """Unit axis from vee(R - R^T) (from the symmetric part near pi) and t = atan2(|vee|/2, (tr R - 1)/2).
+
+    Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs axis (3,), angle (), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(R, 9, _matrix_to_axis_angle_plan[0], atol)):
+        return False
+    res = matrix_to_axis_angle_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    axis[0] = res[0][0]
+    axis[1] = res[0][1]
+    axis[2] = res[0][2]
+    angle[()] = res[1][0]
+    return True
 
 
 #: Each kernel's inputs (name, trailing shape, rules) and outputs, from its Kernel spec; read by rotations._api.

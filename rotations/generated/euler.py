@@ -1,13 +1,13 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 8d1447f3a19d25a10242abf9a145479c072533812ec7a460464121ea47df336e
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py: 26a3e076fa1ef38e7b611747cd9f096e5cac88f8ea705e863d9d4839b7c9bbae
 """Generated kernels: rot_x, rot_y, rot_z, euler_to_matrix, matrix_to_euler."""
 import math
 
 import numpy as np
 
 from .._jit import jit
-from ..spec import Arg, Finite, IsRotation, Signature
+from ..spec import Arg, Finite, IsRotation, Signature, screen_one, screen_value
 
 BLOCK = 512
 
@@ -58,6 +58,34 @@ def rot_x_scalar(a):
     return (1, 0, 0, 0, _1, -_2, 0, _2, _1),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+rot_x_scalar_jit = jit(rot_x_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_rot_x_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def rot_x_single(angle, atol, R):
+    """The elementary rotation Rx(a) about X.
+
+    Single-input path, compiled. Inputs angle (float), screened by their rules; outputs R (3, 3), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_value(angle, _rot_x_plan[0], atol)):
+        return False
+    res = rot_x_scalar_jit(angle)
+    R[0, 0] = res[0][0]
+    R[0, 1] = res[0][1]
+    R[0, 2] = res[0][2]
+    R[1, 0] = res[0][3]
+    R[1, 1] = res[0][4]
+    R[1, 2] = res[0][5]
+    R[2, 0] = res[0][6]
+    R[2, 1] = res[0][7]
+    R[2, 2] = res[0][8]
+    return True
+
+
 
 @jit
 def rot_y(angle, R):
@@ -105,6 +133,34 @@ def rot_y_scalar(a):
     return (_1, 0, _2, 0, 1, 0, -_2, 0, _1),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+rot_y_scalar_jit = jit(rot_y_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_rot_y_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def rot_y_single(angle, atol, R):
+    """The elementary rotation Ry(a) about Y.
+
+    Single-input path, compiled. Inputs angle (float), screened by their rules; outputs R (3, 3), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_value(angle, _rot_y_plan[0], atol)):
+        return False
+    res = rot_y_scalar_jit(angle)
+    R[0, 0] = res[0][0]
+    R[0, 1] = res[0][1]
+    R[0, 2] = res[0][2]
+    R[1, 0] = res[0][3]
+    R[1, 1] = res[0][4]
+    R[1, 2] = res[0][5]
+    R[2, 0] = res[0][6]
+    R[2, 1] = res[0][7]
+    R[2, 2] = res[0][8]
+    return True
+
+
 
 @jit
 def rot_z(angle, R):
@@ -150,6 +206,34 @@ def rot_z_scalar(a):
     _1 = math.cos(a)
     _2 = math.sin(a)
     return (_1, -_2, 0, _2, _1, 0, 0, 0, 1),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+rot_z_scalar_jit = jit(rot_z_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_rot_z_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def rot_z_single(angle, atol, R):
+    """The elementary rotation Rz(a) about Z.
+
+    Single-input path, compiled. Inputs angle (float), screened by their rules; outputs R (3, 3), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_value(angle, _rot_z_plan[0], atol)):
+        return False
+    res = rot_z_scalar_jit(angle)
+    R[0, 0] = res[0][0]
+    R[0, 1] = res[0][1]
+    R[0, 2] = res[0][2]
+    R[1, 0] = res[0][3]
+    R[1, 1] = res[0][4]
+    R[1, 2] = res[0][5]
+    R[2, 0] = res[0][6]
+    R[2, 1] = res[0][7]
+    R[2, 2] = res[0][8]
+    return True
 
 
 
@@ -230,6 +314,34 @@ def euler_to_matrix_scalar(alpha, beta, gamma):
     return (_1*_2, -_3*_4 + _5*_7, _5*_9 + _8, _1*_3, _5*_8 + _9, _3*_4*_5 - _7, -_5, _1*_6, _1*_4),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+euler_to_matrix_scalar_jit = jit(euler_to_matrix_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_euler_to_matrix_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def euler_to_matrix_single(angles, atol, R):
+    """R = Rz(gamma) Ry(beta) Rx(alpha).
+
+    Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs R (3, 3), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(angles, 3, _euler_to_matrix_plan[0], atol)):
+        return False
+    res = euler_to_matrix_scalar_jit(angles[0], angles[1], angles[2])
+    R[0, 0] = res[0][0]
+    R[0, 1] = res[0][1]
+    R[0, 2] = res[0][2]
+    R[1, 0] = res[0][3]
+    R[1, 1] = res[0][4]
+    R[1, 2] = res[0][5]
+    R[2, 0] = res[0][6]
+    R[2, 1] = res[0][7]
+    R[2, 2] = res[0][8]
+    return True
+
+
 
 @jit
 def matrix_to_euler(R, angles):
@@ -306,6 +418,28 @@ def matrix_to_euler_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         c_g = 1
         s_g = 0
     return (math.atan2(-c_g*r12 + r02*s_g, c_g*r11 - r01*s_g), math.atan2(-r20, h), math.atan2(s_g, c_g)),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+matrix_to_euler_scalar_jit = jit(matrix_to_euler_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_matrix_to_euler_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def matrix_to_euler_single(R, atol, angles):
+    """(alpha, beta, gamma) with beta = atan2(-R31, hypot(R11, R21)) in [-pi/2, pi/2].
+
+    Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(R, 9, _matrix_to_euler_plan[0], atol)):
+        return False
+    res = matrix_to_euler_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
 
 
 #: Each kernel's inputs (name, trailing shape, rules) and outputs, from its Kernel spec; read by rotations._api.

@@ -1,13 +1,13 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler_seq.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 8d1447f3a19d25a10242abf9a145479c072533812ec7a460464121ea47df336e
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py: 26a3e076fa1ef38e7b611747cd9f096e5cac88f8ea705e863d9d4839b7c9bbae
 """Generated kernels: euler_to_matrix_xyx, matrix_to_euler_xyx, euler_to_quat_xyx, quat_to_euler_xyx, euler_to_quat_xyz, quat_to_euler_xyz, euler_to_matrix_xzx, matrix_to_euler_xzx, euler_to_quat_xzx, quat_to_euler_xzx, euler_to_matrix_xzy, matrix_to_euler_xzy, euler_to_quat_xzy, quat_to_euler_xzy, euler_to_matrix_yxy, matrix_to_euler_yxy, euler_to_quat_yxy, quat_to_euler_yxy, euler_to_matrix_yxz, matrix_to_euler_yxz, euler_to_quat_yxz, quat_to_euler_yxz, euler_to_matrix_yzx, matrix_to_euler_yzx, euler_to_quat_yzx, quat_to_euler_yzx, euler_to_matrix_yzy, matrix_to_euler_yzy, euler_to_quat_yzy, quat_to_euler_yzy, euler_to_matrix_zxy, matrix_to_euler_zxy, euler_to_quat_zxy, quat_to_euler_zxy, euler_to_matrix_zxz, matrix_to_euler_zxz, euler_to_quat_zxz, quat_to_euler_zxz, euler_to_matrix_zyx, matrix_to_euler_zyx, euler_to_quat_zyx, quat_to_euler_zyx, euler_to_matrix_zyz, matrix_to_euler_zyz, euler_to_quat_zyz, quat_to_euler_zyz, matrix_to_euler_XYX, quat_to_euler_XYX, matrix_to_euler_ZYX, quat_to_euler_ZYX, matrix_to_euler_XZX, quat_to_euler_XZX, matrix_to_euler_YZX, quat_to_euler_YZX, matrix_to_euler_YXY, quat_to_euler_YXY, matrix_to_euler_ZXY, quat_to_euler_ZXY, matrix_to_euler_XZY, quat_to_euler_XZY, matrix_to_euler_YZY, quat_to_euler_YZY, matrix_to_euler_YXZ, quat_to_euler_YXZ, matrix_to_euler_ZXZ, quat_to_euler_ZXZ, matrix_to_euler_XYZ, quat_to_euler_XYZ, matrix_to_euler_ZYZ, quat_to_euler_ZYZ."""
 import math
 
 import numpy as np
 
 from .._jit import jit
-from ..spec import Arg, Finite, IsRotation, NonZero, Rescaled, Signature
+from ..spec import Arg, Finite, IsRotation, NonZero, Rescaled, Signature, screen_one
 
 BLOCK = 512
 
@@ -89,6 +89,34 @@ def euler_to_matrix_xyx_scalar(alpha, beta, gamma):
     return (_1, _2*_3, _3*_4, _3*_5, -_1*_7 + _4*_6, -_1*_9 - _8, -_3*_6, _1*_8 + _9, _1*_4*_6 - _7),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+euler_to_matrix_xyx_scalar_jit = jit(euler_to_matrix_xyx_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_euler_to_matrix_xyx_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def euler_to_matrix_xyx_single(angles, atol, R):
+    """R = Rx(gamma) Ry(beta) Rx(alpha) (extrinsic 'xyx').
+
+    Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs R (3, 3), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(angles, 3, _euler_to_matrix_xyx_plan[0], atol)):
+        return False
+    res = euler_to_matrix_xyx_scalar_jit(angles[0], angles[1], angles[2])
+    R[0, 0] = res[0][0]
+    R[0, 1] = res[0][1]
+    R[0, 2] = res[0][2]
+    R[1, 0] = res[0][3]
+    R[1, 1] = res[0][4]
+    R[1, 2] = res[0][5]
+    R[2, 0] = res[0][6]
+    R[2, 1] = res[0][7]
+    R[2, 2] = res[0][8]
+    return True
+
+
 
 @jit
 def matrix_to_euler_xyx(R, angles):
@@ -165,6 +193,28 @@ def matrix_to_euler_xyx_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         c_g = 1
         s_g = 0
     return (math.atan2(-c_g*r12 - r22*s_g, c_g*r11 + r21*s_g), math.atan2(h, r00), math.atan2(s_g, c_g)),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+matrix_to_euler_xyx_scalar_jit = jit(matrix_to_euler_xyx_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_matrix_to_euler_xyx_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def matrix_to_euler_xyx_single(R, atol, angles):
+    """Euler angles of extrinsic 'xyx', beta in [0, pi], gamma = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(R, 9, _matrix_to_euler_xyx_plan[0], atol)):
+        return False
+    res = matrix_to_euler_xyx_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
 
 
 
@@ -640,6 +690,29 @@ def euler_to_quat_xyx_scalar(alpha, beta, gamma):
     return (q0_r*s, q1_r*s, q2_r*s, q3_r*s),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+euler_to_quat_xyx_scalar_jit = jit(euler_to_quat_xyx_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_euler_to_quat_xyx_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def euler_to_quat_xyx_single(angles, atol, q):
+    """q = qx(gamma) qy(beta) qx(alpha) (extrinsic 'xyx'), w >= 0.
+
+    Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs q (4,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(angles, 3, _euler_to_quat_xyx_plan[0], atol)):
+        return False
+    res = euler_to_quat_xyx_scalar_jit(angles[0], angles[1], angles[2])
+    q[0] = res[0][0]
+    q[1] = res[0][1]
+    q[2] = res[0][2]
+    q[3] = res[0][3]
+    return True
+
+
 
 @jit
 def quat_to_euler_xyx(q, angles):
@@ -949,6 +1022,28 @@ def quat_to_euler_xyx_scalar(qw, qx, qy, qz):
     ga_th = ga_th_H + ga_th_v
     ga = ga_th*math.copysign(1.0, y_g1)
     return (al, beta, ga),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_to_euler_xyx_scalar_jit = jit(quat_to_euler_xyx_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_to_euler_xyx_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def quat_to_euler_xyx_single(q, atol, angles):
+    """Euler angles of extrinsic 'xyx' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_to_euler_xyx_plan[0], atol)):
+        return False
+    res = quat_to_euler_xyx_scalar_jit(q[0], q[1], q[2], q[3])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
 
 
 
@@ -1424,6 +1519,29 @@ def euler_to_quat_xyz_scalar(alpha, beta, gamma):
     return (q0_r*s, q1_r*s, q2_r*s, q3_r*s),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+euler_to_quat_xyz_scalar_jit = jit(euler_to_quat_xyz_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_euler_to_quat_xyz_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def euler_to_quat_xyz_single(angles, atol, q):
+    """q = qz(gamma) qy(beta) qx(alpha) (extrinsic 'xyz'), w >= 0.
+
+    Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs q (4,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(angles, 3, _euler_to_quat_xyz_plan[0], atol)):
+        return False
+    res = euler_to_quat_xyz_scalar_jit(angles[0], angles[1], angles[2])
+    q[0] = res[0][0]
+    q[1] = res[0][1]
+    q[2] = res[0][2]
+    q[3] = res[0][3]
+    return True
+
+
 
 @jit
 def quat_to_euler_xyz(q, angles):
@@ -1735,6 +1853,28 @@ def quat_to_euler_xyz_scalar(qw, qx, qy, qz):
     return (al, beta, ga),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_to_euler_xyz_scalar_jit = jit(quat_to_euler_xyz_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_to_euler_xyz_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def quat_to_euler_xyz_single(q, atol, angles):
+    """Euler angles of extrinsic 'xyz' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_to_euler_xyz_plan[0], atol)):
+        return False
+    res = quat_to_euler_xyz_scalar_jit(q[0], q[1], q[2], q[3])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
+
+
 
 @jit
 def euler_to_matrix_xzx(angles, R):
@@ -1813,6 +1953,34 @@ def euler_to_matrix_xzx_scalar(alpha, beta, gamma):
     return (_1, -_2*_3, _2*_4, _2*_5, _1*_3*_5 - _7, -_1*_9 - _8, _2*_6, _1*_8 + _9, -_1*_7 + _3*_5),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+euler_to_matrix_xzx_scalar_jit = jit(euler_to_matrix_xzx_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_euler_to_matrix_xzx_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def euler_to_matrix_xzx_single(angles, atol, R):
+    """R = Rx(gamma) Rz(beta) Rx(alpha) (extrinsic 'xzx').
+
+    Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs R (3, 3), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(angles, 3, _euler_to_matrix_xzx_plan[0], atol)):
+        return False
+    res = euler_to_matrix_xzx_scalar_jit(angles[0], angles[1], angles[2])
+    R[0, 0] = res[0][0]
+    R[0, 1] = res[0][1]
+    R[0, 2] = res[0][2]
+    R[1, 0] = res[0][3]
+    R[1, 1] = res[0][4]
+    R[1, 2] = res[0][5]
+    R[2, 0] = res[0][6]
+    R[2, 1] = res[0][7]
+    R[2, 2] = res[0][8]
+    return True
+
+
 
 @jit
 def matrix_to_euler_xzx(R, angles):
@@ -1889,6 +2057,28 @@ def matrix_to_euler_xzx_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         c_g = 1
         s_g = 0
     return (math.atan2(c_g*r21 - r11*s_g, c_g*r22 - r12*s_g), math.atan2(h, r00), math.atan2(s_g, c_g)),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+matrix_to_euler_xzx_scalar_jit = jit(matrix_to_euler_xzx_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_matrix_to_euler_xzx_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def matrix_to_euler_xzx_single(R, atol, angles):
+    """Euler angles of extrinsic 'xzx', beta in [0, pi], gamma = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(R, 9, _matrix_to_euler_xzx_plan[0], atol)):
+        return False
+    res = matrix_to_euler_xzx_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
 
 
 
@@ -2364,6 +2554,29 @@ def euler_to_quat_xzx_scalar(alpha, beta, gamma):
     return (q0_r*s, q1_r*s, q2_r*s, q3_r*s),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+euler_to_quat_xzx_scalar_jit = jit(euler_to_quat_xzx_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_euler_to_quat_xzx_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def euler_to_quat_xzx_single(angles, atol, q):
+    """q = qx(gamma) qz(beta) qx(alpha) (extrinsic 'xzx'), w >= 0.
+
+    Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs q (4,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(angles, 3, _euler_to_quat_xzx_plan[0], atol)):
+        return False
+    res = euler_to_quat_xzx_scalar_jit(angles[0], angles[1], angles[2])
+    q[0] = res[0][0]
+    q[1] = res[0][1]
+    q[2] = res[0][2]
+    q[3] = res[0][3]
+    return True
+
+
 
 @jit
 def quat_to_euler_xzx(q, angles):
@@ -2675,6 +2888,28 @@ def quat_to_euler_xzx_scalar(qw, qx, qy, qz):
     return (al, beta, ga),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_to_euler_xzx_scalar_jit = jit(quat_to_euler_xzx_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_to_euler_xzx_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def quat_to_euler_xzx_single(q, atol, angles):
+    """Euler angles of extrinsic 'xzx' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_to_euler_xzx_plan[0], atol)):
+        return False
+    res = quat_to_euler_xzx_scalar_jit(q[0], q[1], q[2], q[3])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
+
+
 
 @jit
 def euler_to_matrix_xzy(angles, R):
@@ -2753,6 +2988,34 @@ def euler_to_matrix_xzy_scalar(alpha, beta, gamma):
     return (_1*_2, -_2*_6*_7 + _5, _6*_9 + _8, _6, _1*_7, -_1*_3, -_1*_4, _6*_8 + _9, _2*_7 - _5*_6),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+euler_to_matrix_xzy_scalar_jit = jit(euler_to_matrix_xzy_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_euler_to_matrix_xzy_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def euler_to_matrix_xzy_single(angles, atol, R):
+    """R = Ry(gamma) Rz(beta) Rx(alpha) (extrinsic 'xzy').
+
+    Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs R (3, 3), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(angles, 3, _euler_to_matrix_xzy_plan[0], atol)):
+        return False
+    res = euler_to_matrix_xzy_scalar_jit(angles[0], angles[1], angles[2])
+    R[0, 0] = res[0][0]
+    R[0, 1] = res[0][1]
+    R[0, 2] = res[0][2]
+    R[1, 0] = res[0][3]
+    R[1, 1] = res[0][4]
+    R[1, 2] = res[0][5]
+    R[2, 0] = res[0][6]
+    R[2, 1] = res[0][7]
+    R[2, 2] = res[0][8]
+    return True
+
+
 
 @jit
 def matrix_to_euler_xzy(R, angles):
@@ -2829,6 +3092,28 @@ def matrix_to_euler_xzy_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         c_g = 1
         s_g = 0
     return (math.atan2(c_g*r21 + r01*s_g, c_g*r22 + r02*s_g), math.atan2(r10, h), math.atan2(s_g, c_g)),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+matrix_to_euler_xzy_scalar_jit = jit(matrix_to_euler_xzy_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_matrix_to_euler_xzy_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def matrix_to_euler_xzy_single(R, atol, angles):
+    """Euler angles of extrinsic 'xzy', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(R, 9, _matrix_to_euler_xzy_plan[0], atol)):
+        return False
+    res = matrix_to_euler_xzy_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
 
 
 
@@ -3304,6 +3589,29 @@ def euler_to_quat_xzy_scalar(alpha, beta, gamma):
     return (q0_r*s, q1_r*s, q2_r*s, q3_r*s),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+euler_to_quat_xzy_scalar_jit = jit(euler_to_quat_xzy_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_euler_to_quat_xzy_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def euler_to_quat_xzy_single(angles, atol, q):
+    """q = qy(gamma) qz(beta) qx(alpha) (extrinsic 'xzy'), w >= 0.
+
+    Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs q (4,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(angles, 3, _euler_to_quat_xzy_plan[0], atol)):
+        return False
+    res = euler_to_quat_xzy_scalar_jit(angles[0], angles[1], angles[2])
+    q[0] = res[0][0]
+    q[1] = res[0][1]
+    q[2] = res[0][2]
+    q[3] = res[0][3]
+    return True
+
+
 
 @jit
 def quat_to_euler_xzy(q, angles):
@@ -3615,6 +3923,28 @@ def quat_to_euler_xzy_scalar(qw, qx, qy, qz):
     return (al, beta, -ga),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_to_euler_xzy_scalar_jit = jit(quat_to_euler_xzy_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_to_euler_xzy_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def quat_to_euler_xzy_single(q, atol, angles):
+    """Euler angles of extrinsic 'xzy' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_to_euler_xzy_plan[0], atol)):
+        return False
+    res = quat_to_euler_xzy_scalar_jit(q[0], q[1], q[2], q[3])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
+
+
 
 @jit
 def euler_to_matrix_yxy(angles, R):
@@ -3693,6 +4023,34 @@ def euler_to_matrix_yxy_scalar(alpha, beta, gamma):
     return (_1*_2 - _3*_6, _5*_7, _3*_9 + _8, _4*_7, _3, -_1*_7, -_3*_8 - _9, _2*_7, _1*_2*_3 - _6),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+euler_to_matrix_yxy_scalar_jit = jit(euler_to_matrix_yxy_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_euler_to_matrix_yxy_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def euler_to_matrix_yxy_single(angles, atol, R):
+    """R = Ry(gamma) Rx(beta) Ry(alpha) (extrinsic 'yxy').
+
+    Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs R (3, 3), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(angles, 3, _euler_to_matrix_yxy_plan[0], atol)):
+        return False
+    res = euler_to_matrix_yxy_scalar_jit(angles[0], angles[1], angles[2])
+    R[0, 0] = res[0][0]
+    R[0, 1] = res[0][1]
+    R[0, 2] = res[0][2]
+    R[1, 0] = res[0][3]
+    R[1, 1] = res[0][4]
+    R[1, 2] = res[0][5]
+    R[2, 0] = res[0][6]
+    R[2, 1] = res[0][7]
+    R[2, 2] = res[0][8]
+    return True
+
+
 
 @jit
 def matrix_to_euler_yxy(R, angles):
@@ -3769,6 +4127,28 @@ def matrix_to_euler_yxy_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         c_g = 1
         s_g = 0
     return (math.atan2(c_g*r02 - r22*s_g, c_g*r00 - r20*s_g), math.atan2(h, r11), math.atan2(s_g, c_g)),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+matrix_to_euler_yxy_scalar_jit = jit(matrix_to_euler_yxy_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_matrix_to_euler_yxy_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def matrix_to_euler_yxy_single(R, atol, angles):
+    """Euler angles of extrinsic 'yxy', beta in [0, pi], gamma = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(R, 9, _matrix_to_euler_yxy_plan[0], atol)):
+        return False
+    res = matrix_to_euler_yxy_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
 
 
 
@@ -4244,6 +4624,29 @@ def euler_to_quat_yxy_scalar(alpha, beta, gamma):
     return (q0_r*s, q1_r*s, q2_r*s, q3_r*s),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+euler_to_quat_yxy_scalar_jit = jit(euler_to_quat_yxy_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_euler_to_quat_yxy_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def euler_to_quat_yxy_single(angles, atol, q):
+    """q = qy(gamma) qx(beta) qy(alpha) (extrinsic 'yxy'), w >= 0.
+
+    Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs q (4,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(angles, 3, _euler_to_quat_yxy_plan[0], atol)):
+        return False
+    res = euler_to_quat_yxy_scalar_jit(angles[0], angles[1], angles[2])
+    q[0] = res[0][0]
+    q[1] = res[0][1]
+    q[2] = res[0][2]
+    q[3] = res[0][3]
+    return True
+
+
 
 @jit
 def quat_to_euler_yxy(q, angles):
@@ -4555,6 +4958,28 @@ def quat_to_euler_yxy_scalar(qw, qx, qy, qz):
     return (al, beta, ga),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_to_euler_yxy_scalar_jit = jit(quat_to_euler_yxy_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_to_euler_yxy_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def quat_to_euler_yxy_single(q, atol, angles):
+    """Euler angles of extrinsic 'yxy' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_to_euler_yxy_plan[0], atol)):
+        return False
+    res = quat_to_euler_yxy_scalar_jit(q[0], q[1], q[2], q[3])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
+
+
 
 @jit
 def euler_to_matrix_yxz(angles, R):
@@ -4633,6 +5058,34 @@ def euler_to_matrix_yxz_scalar(alpha, beta, gamma):
     return (_1*_2 - _3*_6, -_5*_7, _3*_9 + _8, _3*_8 + _9, _2*_7, -_1*_2*_3 + _6, -_4*_7, _3, _1*_7),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+euler_to_matrix_yxz_scalar_jit = jit(euler_to_matrix_yxz_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_euler_to_matrix_yxz_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def euler_to_matrix_yxz_single(angles, atol, R):
+    """R = Rz(gamma) Rx(beta) Ry(alpha) (extrinsic 'yxz').
+
+    Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs R (3, 3), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(angles, 3, _euler_to_matrix_yxz_plan[0], atol)):
+        return False
+    res = euler_to_matrix_yxz_scalar_jit(angles[0], angles[1], angles[2])
+    R[0, 0] = res[0][0]
+    R[0, 1] = res[0][1]
+    R[0, 2] = res[0][2]
+    R[1, 0] = res[0][3]
+    R[1, 1] = res[0][4]
+    R[1, 2] = res[0][5]
+    R[2, 0] = res[0][6]
+    R[2, 1] = res[0][7]
+    R[2, 2] = res[0][8]
+    return True
+
+
 
 @jit
 def matrix_to_euler_yxz(R, angles):
@@ -4709,6 +5162,28 @@ def matrix_to_euler_yxz_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         c_g = 1
         s_g = 0
     return (math.atan2(c_g*r02 + r12*s_g, c_g*r00 + r10*s_g), math.atan2(r21, h), math.atan2(s_g, c_g)),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+matrix_to_euler_yxz_scalar_jit = jit(matrix_to_euler_yxz_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_matrix_to_euler_yxz_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def matrix_to_euler_yxz_single(R, atol, angles):
+    """Euler angles of extrinsic 'yxz', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(R, 9, _matrix_to_euler_yxz_plan[0], atol)):
+        return False
+    res = matrix_to_euler_yxz_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
 
 
 
@@ -5184,6 +5659,29 @@ def euler_to_quat_yxz_scalar(alpha, beta, gamma):
     return (q0_r*s, q1_r*s, q2_r*s, q3_r*s),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+euler_to_quat_yxz_scalar_jit = jit(euler_to_quat_yxz_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_euler_to_quat_yxz_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def euler_to_quat_yxz_single(angles, atol, q):
+    """q = qz(gamma) qx(beta) qy(alpha) (extrinsic 'yxz'), w >= 0.
+
+    Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs q (4,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(angles, 3, _euler_to_quat_yxz_plan[0], atol)):
+        return False
+    res = euler_to_quat_yxz_scalar_jit(angles[0], angles[1], angles[2])
+    q[0] = res[0][0]
+    q[1] = res[0][1]
+    q[2] = res[0][2]
+    q[3] = res[0][3]
+    return True
+
+
 
 @jit
 def quat_to_euler_yxz(q, angles):
@@ -5495,6 +5993,28 @@ def quat_to_euler_yxz_scalar(qw, qx, qy, qz):
     return (al, beta, -ga),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_to_euler_yxz_scalar_jit = jit(quat_to_euler_yxz_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_to_euler_yxz_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def quat_to_euler_yxz_single(q, atol, angles):
+    """Euler angles of extrinsic 'yxz' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_to_euler_yxz_plan[0], atol)):
+        return False
+    res = quat_to_euler_yxz_scalar_jit(q[0], q[1], q[2], q[3])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
+
+
 
 @jit
 def euler_to_matrix_yzx(angles, R):
@@ -5573,6 +6093,34 @@ def euler_to_matrix_yzx_scalar(alpha, beta, gamma):
     return (_1*_2, -_3, _2*_4, _3*_8 + _6, _2*_7, -_1*_5 + _3*_9, _1*_3*_5 - _9, _2*_5, _3*_6 + _8),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+euler_to_matrix_yzx_scalar_jit = jit(euler_to_matrix_yzx_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_euler_to_matrix_yzx_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def euler_to_matrix_yzx_single(angles, atol, R):
+    """R = Rx(gamma) Rz(beta) Ry(alpha) (extrinsic 'yzx').
+
+    Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs R (3, 3), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(angles, 3, _euler_to_matrix_yzx_plan[0], atol)):
+        return False
+    res = euler_to_matrix_yzx_scalar_jit(angles[0], angles[1], angles[2])
+    R[0, 0] = res[0][0]
+    R[0, 1] = res[0][1]
+    R[0, 2] = res[0][2]
+    R[1, 0] = res[0][3]
+    R[1, 1] = res[0][4]
+    R[1, 2] = res[0][5]
+    R[2, 0] = res[0][6]
+    R[2, 1] = res[0][7]
+    R[2, 2] = res[0][8]
+    return True
+
+
 
 @jit
 def matrix_to_euler_yzx(R, angles):
@@ -5649,6 +6197,28 @@ def matrix_to_euler_yzx_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         c_g = 1
         s_g = 0
     return (math.atan2(-c_g*r20 + r10*s_g, c_g*r22 - r12*s_g), math.atan2(-r01, h), math.atan2(s_g, c_g)),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+matrix_to_euler_yzx_scalar_jit = jit(matrix_to_euler_yzx_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_matrix_to_euler_yzx_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def matrix_to_euler_yzx_single(R, atol, angles):
+    """Euler angles of extrinsic 'yzx', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(R, 9, _matrix_to_euler_yzx_plan[0], atol)):
+        return False
+    res = matrix_to_euler_yzx_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
 
 
 
@@ -6124,6 +6694,29 @@ def euler_to_quat_yzx_scalar(alpha, beta, gamma):
     return (q0_r*s, q1_r*s, q2_r*s, q3_r*s),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+euler_to_quat_yzx_scalar_jit = jit(euler_to_quat_yzx_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_euler_to_quat_yzx_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def euler_to_quat_yzx_single(angles, atol, q):
+    """q = qx(gamma) qz(beta) qy(alpha) (extrinsic 'yzx'), w >= 0.
+
+    Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs q (4,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(angles, 3, _euler_to_quat_yzx_plan[0], atol)):
+        return False
+    res = euler_to_quat_yzx_scalar_jit(angles[0], angles[1], angles[2])
+    q[0] = res[0][0]
+    q[1] = res[0][1]
+    q[2] = res[0][2]
+    q[3] = res[0][3]
+    return True
+
+
 
 @jit
 def quat_to_euler_yzx(q, angles):
@@ -6435,6 +7028,28 @@ def quat_to_euler_yzx_scalar(qw, qx, qy, qz):
     return (al, beta, ga),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_to_euler_yzx_scalar_jit = jit(quat_to_euler_yzx_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_to_euler_yzx_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def quat_to_euler_yzx_single(q, atol, angles):
+    """Euler angles of extrinsic 'yzx' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_to_euler_yzx_plan[0], atol)):
+        return False
+    res = quat_to_euler_yzx_scalar_jit(q[0], q[1], q[2], q[3])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
+
+
 
 @jit
 def euler_to_matrix_yzy(angles, R):
@@ -6513,6 +7128,34 @@ def euler_to_matrix_yzy_scalar(alpha, beta, gamma):
     return (-_3 + _4*_5*_6, -_6*_7, _5*_9 + _8, _4*_7, _5, _1*_7, -_5*_8 - _9, _2*_7, -_3*_5 + _4*_6),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+euler_to_matrix_yzy_scalar_jit = jit(euler_to_matrix_yzy_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_euler_to_matrix_yzy_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def euler_to_matrix_yzy_single(angles, atol, R):
+    """R = Ry(gamma) Rz(beta) Ry(alpha) (extrinsic 'yzy').
+
+    Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs R (3, 3), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(angles, 3, _euler_to_matrix_yzy_plan[0], atol)):
+        return False
+    res = euler_to_matrix_yzy_scalar_jit(angles[0], angles[1], angles[2])
+    R[0, 0] = res[0][0]
+    R[0, 1] = res[0][1]
+    R[0, 2] = res[0][2]
+    R[1, 0] = res[0][3]
+    R[1, 1] = res[0][4]
+    R[1, 2] = res[0][5]
+    R[2, 0] = res[0][6]
+    R[2, 1] = res[0][7]
+    R[2, 2] = res[0][8]
+    return True
+
+
 
 @jit
 def matrix_to_euler_yzy(R, angles):
@@ -6589,6 +7232,28 @@ def matrix_to_euler_yzy_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         c_g = 1
         s_g = 0
     return (math.atan2(-c_g*r20 - r00*s_g, c_g*r22 + r02*s_g), math.atan2(h, r11), math.atan2(s_g, c_g)),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+matrix_to_euler_yzy_scalar_jit = jit(matrix_to_euler_yzy_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_matrix_to_euler_yzy_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def matrix_to_euler_yzy_single(R, atol, angles):
+    """Euler angles of extrinsic 'yzy', beta in [0, pi], gamma = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(R, 9, _matrix_to_euler_yzy_plan[0], atol)):
+        return False
+    res = matrix_to_euler_yzy_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
 
 
 
@@ -7064,6 +7729,29 @@ def euler_to_quat_yzy_scalar(alpha, beta, gamma):
     return (q0_r*s, q1_r*s, q2_r*s, q3_r*s),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+euler_to_quat_yzy_scalar_jit = jit(euler_to_quat_yzy_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_euler_to_quat_yzy_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def euler_to_quat_yzy_single(angles, atol, q):
+    """q = qy(gamma) qz(beta) qy(alpha) (extrinsic 'yzy'), w >= 0.
+
+    Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs q (4,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(angles, 3, _euler_to_quat_yzy_plan[0], atol)):
+        return False
+    res = euler_to_quat_yzy_scalar_jit(angles[0], angles[1], angles[2])
+    q[0] = res[0][0]
+    q[1] = res[0][1]
+    q[2] = res[0][2]
+    q[3] = res[0][3]
+    return True
+
+
 
 @jit
 def quat_to_euler_yzy(q, angles):
@@ -7375,6 +8063,28 @@ def quat_to_euler_yzy_scalar(qw, qx, qy, qz):
     return (al, beta, ga),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_to_euler_yzy_scalar_jit = jit(quat_to_euler_yzy_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_to_euler_yzy_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def quat_to_euler_yzy_single(q, atol, angles):
+    """Euler angles of extrinsic 'yzy' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_to_euler_yzy_plan[0], atol)):
+        return False
+    res = quat_to_euler_yzy_scalar_jit(q[0], q[1], q[2], q[3])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
+
+
 
 @jit
 def euler_to_matrix_zxy(angles, R):
@@ -7453,6 +8163,34 @@ def euler_to_matrix_zxy_scalar(alpha, beta, gamma):
     return (_3 + _4*_7, _1*_4*_6 - _8, _6*_9, _5*_9, _1*_9, -_4, -_1*_6 + _4*_8, _3*_4 + _7, _2*_9),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+euler_to_matrix_zxy_scalar_jit = jit(euler_to_matrix_zxy_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_euler_to_matrix_zxy_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def euler_to_matrix_zxy_single(angles, atol, R):
+    """R = Ry(gamma) Rx(beta) Rz(alpha) (extrinsic 'zxy').
+
+    Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs R (3, 3), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(angles, 3, _euler_to_matrix_zxy_plan[0], atol)):
+        return False
+    res = euler_to_matrix_zxy_scalar_jit(angles[0], angles[1], angles[2])
+    R[0, 0] = res[0][0]
+    R[0, 1] = res[0][1]
+    R[0, 2] = res[0][2]
+    R[1, 0] = res[0][3]
+    R[1, 1] = res[0][4]
+    R[1, 2] = res[0][5]
+    R[2, 0] = res[0][6]
+    R[2, 1] = res[0][7]
+    R[2, 2] = res[0][8]
+    return True
+
+
 
 @jit
 def matrix_to_euler_zxy(R, angles):
@@ -7529,6 +8267,28 @@ def matrix_to_euler_zxy_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         c_g = 1
         s_g = 0
     return (math.atan2(-c_g*r01 + r21*s_g, c_g*r00 - r20*s_g), math.atan2(-r12, h), math.atan2(s_g, c_g)),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+matrix_to_euler_zxy_scalar_jit = jit(matrix_to_euler_zxy_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_matrix_to_euler_zxy_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def matrix_to_euler_zxy_single(R, atol, angles):
+    """Euler angles of extrinsic 'zxy', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(R, 9, _matrix_to_euler_zxy_plan[0], atol)):
+        return False
+    res = matrix_to_euler_zxy_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
 
 
 
@@ -8004,6 +8764,29 @@ def euler_to_quat_zxy_scalar(alpha, beta, gamma):
     return (q0_r*s, q1_r*s, q2_r*s, q3_r*s),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+euler_to_quat_zxy_scalar_jit = jit(euler_to_quat_zxy_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_euler_to_quat_zxy_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def euler_to_quat_zxy_single(angles, atol, q):
+    """q = qy(gamma) qx(beta) qz(alpha) (extrinsic 'zxy'), w >= 0.
+
+    Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs q (4,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(angles, 3, _euler_to_quat_zxy_plan[0], atol)):
+        return False
+    res = euler_to_quat_zxy_scalar_jit(angles[0], angles[1], angles[2])
+    q[0] = res[0][0]
+    q[1] = res[0][1]
+    q[2] = res[0][2]
+    q[3] = res[0][3]
+    return True
+
+
 
 @jit
 def quat_to_euler_zxy(q, angles):
@@ -8315,6 +9098,28 @@ def quat_to_euler_zxy_scalar(qw, qx, qy, qz):
     return (al, beta, ga),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_to_euler_zxy_scalar_jit = jit(quat_to_euler_zxy_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_to_euler_zxy_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def quat_to_euler_zxy_single(q, atol, angles):
+    """Euler angles of extrinsic 'zxy' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_to_euler_zxy_plan[0], atol)):
+        return False
+    res = quat_to_euler_zxy_scalar_jit(q[0], q[1], q[2], q[3])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
+
+
 
 @jit
 def euler_to_matrix_zxz(angles, R):
@@ -8393,6 +9198,34 @@ def euler_to_matrix_zxz_scalar(alpha, beta, gamma):
     return (_1*_2 - _3*_6, -_3*_8 - _7, _5*_9, _3*_7 + _8, _1*_2*_3 - _6, -_2*_9, _4*_9, _1*_9, _3),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+euler_to_matrix_zxz_scalar_jit = jit(euler_to_matrix_zxz_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_euler_to_matrix_zxz_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def euler_to_matrix_zxz_single(angles, atol, R):
+    """R = Rz(gamma) Rx(beta) Rz(alpha) (extrinsic 'zxz').
+
+    Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs R (3, 3), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(angles, 3, _euler_to_matrix_zxz_plan[0], atol)):
+        return False
+    res = euler_to_matrix_zxz_scalar_jit(angles[0], angles[1], angles[2])
+    R[0, 0] = res[0][0]
+    R[0, 1] = res[0][1]
+    R[0, 2] = res[0][2]
+    R[1, 0] = res[0][3]
+    R[1, 1] = res[0][4]
+    R[1, 2] = res[0][5]
+    R[2, 0] = res[0][6]
+    R[2, 1] = res[0][7]
+    R[2, 2] = res[0][8]
+    return True
+
+
 
 @jit
 def matrix_to_euler_zxz(R, angles):
@@ -8469,6 +9302,28 @@ def matrix_to_euler_zxz_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         c_g = 1
         s_g = 0
     return (math.atan2(-c_g*r01 - r11*s_g, c_g*r00 + r10*s_g), math.atan2(h, r22), math.atan2(s_g, c_g)),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+matrix_to_euler_zxz_scalar_jit = jit(matrix_to_euler_zxz_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_matrix_to_euler_zxz_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def matrix_to_euler_zxz_single(R, atol, angles):
+    """Euler angles of extrinsic 'zxz', beta in [0, pi], gamma = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(R, 9, _matrix_to_euler_zxz_plan[0], atol)):
+        return False
+    res = matrix_to_euler_zxz_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
 
 
 
@@ -8944,6 +9799,29 @@ def euler_to_quat_zxz_scalar(alpha, beta, gamma):
     return (q0_r*s, q1_r*s, q2_r*s, q3_r*s),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+euler_to_quat_zxz_scalar_jit = jit(euler_to_quat_zxz_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_euler_to_quat_zxz_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def euler_to_quat_zxz_single(angles, atol, q):
+    """q = qz(gamma) qx(beta) qz(alpha) (extrinsic 'zxz'), w >= 0.
+
+    Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs q (4,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(angles, 3, _euler_to_quat_zxz_plan[0], atol)):
+        return False
+    res = euler_to_quat_zxz_scalar_jit(angles[0], angles[1], angles[2])
+    q[0] = res[0][0]
+    q[1] = res[0][1]
+    q[2] = res[0][2]
+    q[3] = res[0][3]
+    return True
+
+
 
 @jit
 def quat_to_euler_zxz(q, angles):
@@ -9255,6 +10133,28 @@ def quat_to_euler_zxz_scalar(qw, qx, qy, qz):
     return (al, beta, ga),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_to_euler_zxz_scalar_jit = jit(quat_to_euler_zxz_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_to_euler_zxz_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def quat_to_euler_zxz_single(q, atol, angles):
+    """Euler angles of extrinsic 'zxz' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_to_euler_zxz_plan[0], atol)):
+        return False
+    res = quat_to_euler_zxz_scalar_jit(q[0], q[1], q[2], q[3])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
+
+
 
 @jit
 def euler_to_matrix_zyx(angles, R):
@@ -9333,6 +10233,34 @@ def euler_to_matrix_zyx_scalar(alpha, beta, gamma):
     return (_1*_2, -_2*_3, _4, _4*_8 + _6, _1*_5 - _4*_9, -_2*_7, -_1*_4*_5 + _9, _4*_6 + _8, _2*_5),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+euler_to_matrix_zyx_scalar_jit = jit(euler_to_matrix_zyx_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_euler_to_matrix_zyx_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def euler_to_matrix_zyx_single(angles, atol, R):
+    """R = Rx(gamma) Ry(beta) Rz(alpha) (extrinsic 'zyx').
+
+    Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs R (3, 3), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(angles, 3, _euler_to_matrix_zyx_plan[0], atol)):
+        return False
+    res = euler_to_matrix_zyx_scalar_jit(angles[0], angles[1], angles[2])
+    R[0, 0] = res[0][0]
+    R[0, 1] = res[0][1]
+    R[0, 2] = res[0][2]
+    R[1, 0] = res[0][3]
+    R[1, 1] = res[0][4]
+    R[1, 2] = res[0][5]
+    R[2, 0] = res[0][6]
+    R[2, 1] = res[0][7]
+    R[2, 2] = res[0][8]
+    return True
+
+
 
 @jit
 def matrix_to_euler_zyx(R, angles):
@@ -9409,6 +10337,28 @@ def matrix_to_euler_zyx_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         c_g = 1
         s_g = 0
     return (math.atan2(c_g*r10 + r20*s_g, c_g*r11 + r21*s_g), math.atan2(r02, h), math.atan2(s_g, c_g)),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+matrix_to_euler_zyx_scalar_jit = jit(matrix_to_euler_zyx_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_matrix_to_euler_zyx_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def matrix_to_euler_zyx_single(R, atol, angles):
+    """Euler angles of extrinsic 'zyx', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(R, 9, _matrix_to_euler_zyx_plan[0], atol)):
+        return False
+    res = matrix_to_euler_zyx_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
 
 
 
@@ -9884,6 +10834,29 @@ def euler_to_quat_zyx_scalar(alpha, beta, gamma):
     return (q0_r*s, q1_r*s, q2_r*s, q3_r*s),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+euler_to_quat_zyx_scalar_jit = jit(euler_to_quat_zyx_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_euler_to_quat_zyx_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def euler_to_quat_zyx_single(angles, atol, q):
+    """q = qx(gamma) qy(beta) qz(alpha) (extrinsic 'zyx'), w >= 0.
+
+    Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs q (4,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(angles, 3, _euler_to_quat_zyx_plan[0], atol)):
+        return False
+    res = euler_to_quat_zyx_scalar_jit(angles[0], angles[1], angles[2])
+    q[0] = res[0][0]
+    q[1] = res[0][1]
+    q[2] = res[0][2]
+    q[3] = res[0][3]
+    return True
+
+
 
 @jit
 def quat_to_euler_zyx(q, angles):
@@ -10195,6 +11168,28 @@ def quat_to_euler_zyx_scalar(qw, qx, qy, qz):
     return (al, beta, -ga),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_to_euler_zyx_scalar_jit = jit(quat_to_euler_zyx_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_to_euler_zyx_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def quat_to_euler_zyx_single(q, atol, angles):
+    """Euler angles of extrinsic 'zyx' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_to_euler_zyx_plan[0], atol)):
+        return False
+    res = quat_to_euler_zyx_scalar_jit(q[0], q[1], q[2], q[3])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
+
+
 
 @jit
 def euler_to_matrix_zyz(angles, R):
@@ -10273,6 +11268,34 @@ def euler_to_matrix_zyz_scalar(alpha, beta, gamma):
     return (-_3 + _4*_5*_6, -_5*_8 - _7, _6*_9, _5*_7 + _8, -_3*_5 + _4*_6, _2*_9, -_4*_9, _1*_9, _5),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+euler_to_matrix_zyz_scalar_jit = jit(euler_to_matrix_zyz_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_euler_to_matrix_zyz_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def euler_to_matrix_zyz_single(angles, atol, R):
+    """R = Rz(gamma) Ry(beta) Rz(alpha) (extrinsic 'zyz').
+
+    Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs R (3, 3), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(angles, 3, _euler_to_matrix_zyz_plan[0], atol)):
+        return False
+    res = euler_to_matrix_zyz_scalar_jit(angles[0], angles[1], angles[2])
+    R[0, 0] = res[0][0]
+    R[0, 1] = res[0][1]
+    R[0, 2] = res[0][2]
+    R[1, 0] = res[0][3]
+    R[1, 1] = res[0][4]
+    R[1, 2] = res[0][5]
+    R[2, 0] = res[0][6]
+    R[2, 1] = res[0][7]
+    R[2, 2] = res[0][8]
+    return True
+
+
 
 @jit
 def matrix_to_euler_zyz(R, angles):
@@ -10349,6 +11372,28 @@ def matrix_to_euler_zyz_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         c_g = 1
         s_g = 0
     return (math.atan2(c_g*r10 - r00*s_g, c_g*r11 - r01*s_g), math.atan2(h, r22), math.atan2(s_g, c_g)),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+matrix_to_euler_zyz_scalar_jit = jit(matrix_to_euler_zyz_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_matrix_to_euler_zyz_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def matrix_to_euler_zyz_single(R, atol, angles):
+    """Euler angles of extrinsic 'zyz', beta in [0, pi], gamma = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(R, 9, _matrix_to_euler_zyz_plan[0], atol)):
+        return False
+    res = matrix_to_euler_zyz_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
 
 
 
@@ -10824,6 +11869,29 @@ def euler_to_quat_zyz_scalar(alpha, beta, gamma):
     return (q0_r*s, q1_r*s, q2_r*s, q3_r*s),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+euler_to_quat_zyz_scalar_jit = jit(euler_to_quat_zyz_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_euler_to_quat_zyz_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def euler_to_quat_zyz_single(angles, atol, q):
+    """q = qz(gamma) qy(beta) qz(alpha) (extrinsic 'zyz'), w >= 0.
+
+    Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs q (4,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(angles, 3, _euler_to_quat_zyz_plan[0], atol)):
+        return False
+    res = euler_to_quat_zyz_scalar_jit(angles[0], angles[1], angles[2])
+    q[0] = res[0][0]
+    q[1] = res[0][1]
+    q[2] = res[0][2]
+    q[3] = res[0][3]
+    return True
+
+
 
 @jit
 def quat_to_euler_zyz(q, angles):
@@ -11135,6 +12203,28 @@ def quat_to_euler_zyz_scalar(qw, qx, qy, qz):
     return (al, beta, ga),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_to_euler_zyz_scalar_jit = jit(quat_to_euler_zyz_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_to_euler_zyz_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def quat_to_euler_zyz_single(q, atol, angles):
+    """Euler angles of extrinsic 'zyz' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_to_euler_zyz_plan[0], atol)):
+        return False
+    res = quat_to_euler_zyz_scalar_jit(q[0], q[1], q[2], q[3])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
+
+
 
 @jit
 def matrix_to_euler_XYX(R, angles):
@@ -11236,6 +12326,28 @@ def matrix_to_euler_XYX_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         a_1 = 0
         g_1 = a_0*g_1_s
     return (g_1, math.atan2(h, r00), a_1),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+matrix_to_euler_XYX_scalar_jit = jit(matrix_to_euler_XYX_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_matrix_to_euler_XYX_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def matrix_to_euler_XYX_single(R, atol, angles):
+    """Euler angles of intrinsic 'XYX' (its order), beta in [0, pi], the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(R, 9, _matrix_to_euler_XYX_plan[0], atol)):
+        return False
+    res = matrix_to_euler_XYX_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
 
 
 
@@ -11549,6 +12661,28 @@ def quat_to_euler_XYX_scalar(qw, qx, qy, qz):
     return (ga, beta, al),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_to_euler_XYX_scalar_jit = jit(quat_to_euler_XYX_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_to_euler_XYX_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def quat_to_euler_XYX_single(q, atol, angles):
+    """Euler angles of intrinsic 'XYX' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_to_euler_XYX_plan[0], atol)):
+        return False
+    res = quat_to_euler_XYX_scalar_jit(q[0], q[1], q[2], q[3])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
+
+
 
 @jit
 def matrix_to_euler_ZYX(R, angles):
@@ -11650,6 +12784,28 @@ def matrix_to_euler_ZYX_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         a_1 = 0
         g_1 = a_0*g_1_s
     return (g_1, math.atan2(-r20, h), a_1),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+matrix_to_euler_ZYX_scalar_jit = jit(matrix_to_euler_ZYX_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_matrix_to_euler_ZYX_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def matrix_to_euler_ZYX_single(R, atol, angles):
+    """Euler angles of intrinsic 'ZYX' (its order), beta in [-pi/2, pi/2], the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(R, 9, _matrix_to_euler_ZYX_plan[0], atol)):
+        return False
+    res = matrix_to_euler_ZYX_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
 
 
 
@@ -11963,6 +13119,28 @@ def quat_to_euler_ZYX_scalar(qw, qx, qy, qz):
     return (ga, beta, al),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_to_euler_ZYX_scalar_jit = jit(quat_to_euler_ZYX_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_to_euler_ZYX_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def quat_to_euler_ZYX_single(q, atol, angles):
+    """Euler angles of intrinsic 'ZYX' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_to_euler_ZYX_plan[0], atol)):
+        return False
+    res = quat_to_euler_ZYX_scalar_jit(q[0], q[1], q[2], q[3])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
+
+
 
 @jit
 def matrix_to_euler_XZX(R, angles):
@@ -12064,6 +13242,28 @@ def matrix_to_euler_XZX_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         a_1 = 0
         g_1 = a_0*g_1_s
     return (g_1, math.atan2(h, r00), a_1),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+matrix_to_euler_XZX_scalar_jit = jit(matrix_to_euler_XZX_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_matrix_to_euler_XZX_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def matrix_to_euler_XZX_single(R, atol, angles):
+    """Euler angles of intrinsic 'XZX' (its order), beta in [0, pi], the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(R, 9, _matrix_to_euler_XZX_plan[0], atol)):
+        return False
+    res = matrix_to_euler_XZX_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
 
 
 
@@ -12377,6 +13577,28 @@ def quat_to_euler_XZX_scalar(qw, qx, qy, qz):
     return (ga, beta, al),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_to_euler_XZX_scalar_jit = jit(quat_to_euler_XZX_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_to_euler_XZX_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def quat_to_euler_XZX_single(q, atol, angles):
+    """Euler angles of intrinsic 'XZX' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_to_euler_XZX_plan[0], atol)):
+        return False
+    res = quat_to_euler_XZX_scalar_jit(q[0], q[1], q[2], q[3])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
+
+
 
 @jit
 def matrix_to_euler_YZX(R, angles):
@@ -12478,6 +13700,28 @@ def matrix_to_euler_YZX_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         a_1 = 0
         g_1 = a_0*g_1_s
     return (g_1, math.atan2(r10, h), a_1),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+matrix_to_euler_YZX_scalar_jit = jit(matrix_to_euler_YZX_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_matrix_to_euler_YZX_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def matrix_to_euler_YZX_single(R, atol, angles):
+    """Euler angles of intrinsic 'YZX' (its order), beta in [-pi/2, pi/2], the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(R, 9, _matrix_to_euler_YZX_plan[0], atol)):
+        return False
+    res = matrix_to_euler_YZX_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
 
 
 
@@ -12791,6 +14035,28 @@ def quat_to_euler_YZX_scalar(qw, qx, qy, qz):
     return (-ga, beta, al),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_to_euler_YZX_scalar_jit = jit(quat_to_euler_YZX_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_to_euler_YZX_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def quat_to_euler_YZX_single(q, atol, angles):
+    """Euler angles of intrinsic 'YZX' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_to_euler_YZX_plan[0], atol)):
+        return False
+    res = quat_to_euler_YZX_scalar_jit(q[0], q[1], q[2], q[3])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
+
+
 
 @jit
 def matrix_to_euler_YXY(R, angles):
@@ -12892,6 +14158,28 @@ def matrix_to_euler_YXY_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         a_1 = 0
         g_1 = a_0*g_1_s
     return (g_1, math.atan2(h, r11), a_1),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+matrix_to_euler_YXY_scalar_jit = jit(matrix_to_euler_YXY_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_matrix_to_euler_YXY_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def matrix_to_euler_YXY_single(R, atol, angles):
+    """Euler angles of intrinsic 'YXY' (its order), beta in [0, pi], the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(R, 9, _matrix_to_euler_YXY_plan[0], atol)):
+        return False
+    res = matrix_to_euler_YXY_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
 
 
 
@@ -13205,6 +14493,28 @@ def quat_to_euler_YXY_scalar(qw, qx, qy, qz):
     return (ga, beta, al),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_to_euler_YXY_scalar_jit = jit(quat_to_euler_YXY_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_to_euler_YXY_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def quat_to_euler_YXY_single(q, atol, angles):
+    """Euler angles of intrinsic 'YXY' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_to_euler_YXY_plan[0], atol)):
+        return False
+    res = quat_to_euler_YXY_scalar_jit(q[0], q[1], q[2], q[3])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
+
+
 
 @jit
 def matrix_to_euler_ZXY(R, angles):
@@ -13306,6 +14616,28 @@ def matrix_to_euler_ZXY_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         a_1 = 0
         g_1 = a_0*g_1_s
     return (g_1, math.atan2(r21, h), a_1),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+matrix_to_euler_ZXY_scalar_jit = jit(matrix_to_euler_ZXY_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_matrix_to_euler_ZXY_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def matrix_to_euler_ZXY_single(R, atol, angles):
+    """Euler angles of intrinsic 'ZXY' (its order), beta in [-pi/2, pi/2], the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(R, 9, _matrix_to_euler_ZXY_plan[0], atol)):
+        return False
+    res = matrix_to_euler_ZXY_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
 
 
 
@@ -13619,6 +14951,28 @@ def quat_to_euler_ZXY_scalar(qw, qx, qy, qz):
     return (-ga, beta, al),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_to_euler_ZXY_scalar_jit = jit(quat_to_euler_ZXY_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_to_euler_ZXY_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def quat_to_euler_ZXY_single(q, atol, angles):
+    """Euler angles of intrinsic 'ZXY' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_to_euler_ZXY_plan[0], atol)):
+        return False
+    res = quat_to_euler_ZXY_scalar_jit(q[0], q[1], q[2], q[3])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
+
+
 
 @jit
 def matrix_to_euler_XZY(R, angles):
@@ -13720,6 +15074,28 @@ def matrix_to_euler_XZY_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         a_1 = 0
         g_1 = a_0*g_1_s
     return (g_1, math.atan2(-r01, h), a_1),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+matrix_to_euler_XZY_scalar_jit = jit(matrix_to_euler_XZY_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_matrix_to_euler_XZY_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def matrix_to_euler_XZY_single(R, atol, angles):
+    """Euler angles of intrinsic 'XZY' (its order), beta in [-pi/2, pi/2], the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(R, 9, _matrix_to_euler_XZY_plan[0], atol)):
+        return False
+    res = matrix_to_euler_XZY_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
 
 
 
@@ -14033,6 +15409,28 @@ def quat_to_euler_XZY_scalar(qw, qx, qy, qz):
     return (ga, beta, al),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_to_euler_XZY_scalar_jit = jit(quat_to_euler_XZY_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_to_euler_XZY_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def quat_to_euler_XZY_single(q, atol, angles):
+    """Euler angles of intrinsic 'XZY' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_to_euler_XZY_plan[0], atol)):
+        return False
+    res = quat_to_euler_XZY_scalar_jit(q[0], q[1], q[2], q[3])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
+
+
 
 @jit
 def matrix_to_euler_YZY(R, angles):
@@ -14134,6 +15532,28 @@ def matrix_to_euler_YZY_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         a_1 = 0
         g_1 = a_0*g_1_s
     return (g_1, math.atan2(h, r11), a_1),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+matrix_to_euler_YZY_scalar_jit = jit(matrix_to_euler_YZY_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_matrix_to_euler_YZY_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def matrix_to_euler_YZY_single(R, atol, angles):
+    """Euler angles of intrinsic 'YZY' (its order), beta in [0, pi], the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(R, 9, _matrix_to_euler_YZY_plan[0], atol)):
+        return False
+    res = matrix_to_euler_YZY_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
 
 
 
@@ -14447,6 +15867,28 @@ def quat_to_euler_YZY_scalar(qw, qx, qy, qz):
     return (ga, beta, al),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_to_euler_YZY_scalar_jit = jit(quat_to_euler_YZY_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_to_euler_YZY_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def quat_to_euler_YZY_single(q, atol, angles):
+    """Euler angles of intrinsic 'YZY' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_to_euler_YZY_plan[0], atol)):
+        return False
+    res = quat_to_euler_YZY_scalar_jit(q[0], q[1], q[2], q[3])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
+
+
 
 @jit
 def matrix_to_euler_YXZ(R, angles):
@@ -14548,6 +15990,28 @@ def matrix_to_euler_YXZ_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         a_1 = 0
         g_1 = a_0*g_1_s
     return (g_1, math.atan2(-r12, h), a_1),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+matrix_to_euler_YXZ_scalar_jit = jit(matrix_to_euler_YXZ_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_matrix_to_euler_YXZ_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def matrix_to_euler_YXZ_single(R, atol, angles):
+    """Euler angles of intrinsic 'YXZ' (its order), beta in [-pi/2, pi/2], the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(R, 9, _matrix_to_euler_YXZ_plan[0], atol)):
+        return False
+    res = matrix_to_euler_YXZ_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
 
 
 
@@ -14861,6 +16325,28 @@ def quat_to_euler_YXZ_scalar(qw, qx, qy, qz):
     return (ga, beta, al),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_to_euler_YXZ_scalar_jit = jit(quat_to_euler_YXZ_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_to_euler_YXZ_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def quat_to_euler_YXZ_single(q, atol, angles):
+    """Euler angles of intrinsic 'YXZ' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_to_euler_YXZ_plan[0], atol)):
+        return False
+    res = quat_to_euler_YXZ_scalar_jit(q[0], q[1], q[2], q[3])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
+
+
 
 @jit
 def matrix_to_euler_ZXZ(R, angles):
@@ -14962,6 +16448,28 @@ def matrix_to_euler_ZXZ_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         a_1 = 0
         g_1 = a_0*g_1_s
     return (g_1, math.atan2(h, r22), a_1),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+matrix_to_euler_ZXZ_scalar_jit = jit(matrix_to_euler_ZXZ_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_matrix_to_euler_ZXZ_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def matrix_to_euler_ZXZ_single(R, atol, angles):
+    """Euler angles of intrinsic 'ZXZ' (its order), beta in [0, pi], the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(R, 9, _matrix_to_euler_ZXZ_plan[0], atol)):
+        return False
+    res = matrix_to_euler_ZXZ_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
 
 
 
@@ -15275,6 +16783,28 @@ def quat_to_euler_ZXZ_scalar(qw, qx, qy, qz):
     return (ga, beta, al),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_to_euler_ZXZ_scalar_jit = jit(quat_to_euler_ZXZ_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_to_euler_ZXZ_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def quat_to_euler_ZXZ_single(q, atol, angles):
+    """Euler angles of intrinsic 'ZXZ' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_to_euler_ZXZ_plan[0], atol)):
+        return False
+    res = quat_to_euler_ZXZ_scalar_jit(q[0], q[1], q[2], q[3])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
+
+
 
 @jit
 def matrix_to_euler_XYZ(R, angles):
@@ -15376,6 +16906,28 @@ def matrix_to_euler_XYZ_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         a_1 = 0
         g_1 = a_0*g_1_s
     return (g_1, math.atan2(r02, h), a_1),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+matrix_to_euler_XYZ_scalar_jit = jit(matrix_to_euler_XYZ_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_matrix_to_euler_XYZ_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def matrix_to_euler_XYZ_single(R, atol, angles):
+    """Euler angles of intrinsic 'XYZ' (its order), beta in [-pi/2, pi/2], the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(R, 9, _matrix_to_euler_XYZ_plan[0], atol)):
+        return False
+    res = matrix_to_euler_XYZ_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
 
 
 
@@ -15689,6 +17241,28 @@ def quat_to_euler_XYZ_scalar(qw, qx, qy, qz):
     return (-ga, beta, al),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_to_euler_XYZ_scalar_jit = jit(quat_to_euler_XYZ_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_to_euler_XYZ_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def quat_to_euler_XYZ_single(q, atol, angles):
+    """Euler angles of intrinsic 'XYZ' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_to_euler_XYZ_plan[0], atol)):
+        return False
+    res = quat_to_euler_XYZ_scalar_jit(q[0], q[1], q[2], q[3])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
+
+
 
 @jit
 def matrix_to_euler_ZYZ(R, angles):
@@ -15790,6 +17364,28 @@ def matrix_to_euler_ZYZ_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         a_1 = 0
         g_1 = a_0*g_1_s
     return (g_1, math.atan2(h, r22), a_1),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+matrix_to_euler_ZYZ_scalar_jit = jit(matrix_to_euler_ZYZ_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_matrix_to_euler_ZYZ_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def matrix_to_euler_ZYZ_single(R, atol, angles):
+    """Euler angles of intrinsic 'ZYZ' (its order), beta in [0, pi], the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(R, 9, _matrix_to_euler_ZYZ_plan[0], atol)):
+        return False
+    res = matrix_to_euler_ZYZ_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
 
 
 
@@ -16101,6 +17697,28 @@ def quat_to_euler_ZYZ_scalar(qw, qx, qy, qz):
     ga_th = ga_th_H + ga_th_v
     ga = ga_th*math.copysign(1.0, y_g1)
     return (ga, beta, al),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_to_euler_ZYZ_scalar_jit = jit(quat_to_euler_ZYZ_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_to_euler_ZYZ_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def quat_to_euler_ZYZ_single(q, atol, angles):
+    """Euler angles of intrinsic 'ZYZ' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_to_euler_ZYZ_plan[0], atol)):
+        return False
+    res = quat_to_euler_ZYZ_scalar_jit(q[0], q[1], q[2], q[3])
+    angles[0] = res[0][0]
+    angles[1] = res[0][1]
+    angles[2] = res[0][2]
+    return True
 
 
 #: Each kernel's inputs (name, trailing shape, rules) and outputs, from its Kernel spec; read by rotations._api.

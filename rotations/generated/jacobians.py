@@ -1,13 +1,13 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/jacobians.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 8d1447f3a19d25a10242abf9a145479c072533812ec7a460464121ea47df336e
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py: 26a3e076fa1ef38e7b611747cd9f096e5cac88f8ea705e863d9d4839b7c9bbae
 """Generated kernels: left_jacobian, right_jacobian, left_jacobian_inv, right_jacobian_inv, euler_rates_matrix."""
 import math
 
 import numpy as np
 
 from .._jit import jit
-from ..spec import Arg, Finite, NormBelow, Signature
+from ..spec import Arg, Finite, NormBelow, Signature, screen_one
 
 BLOCK = 512
 
@@ -288,6 +288,34 @@ def left_jacobian_scalar(w0, w1, w2):
     return (b*(-_2 - _3) + 1, -_4 + b*w0*w1, _5 + _6*w2, _4 + _6*w1, b*(-_3 - _7) + 1, -_8 + b*w1*w2, -_5 + b*w0*w2, _8 + b*w1*w2, b*(-_2 - _7) + 1),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+left_jacobian_scalar_jit = jit(left_jacobian_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_left_jacobian_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def left_jacobian_single(w, atol, J):
+    """J_l = I + a S + b S^2, a = (1 - cos t)/t^2 = 2 K^2 with exp_map's K = sin(t/2)/t, b = (t - sin t)/t^3 = (1 - 2 K cos(t/2))/t^2 (Taylor below t^2 = 1).
+
+    Single-input path, compiled. Inputs w (3,), screened by their rules; outputs J (3, 3), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(w, 3, _left_jacobian_plan[0], atol)):
+        return False
+    res = left_jacobian_scalar_jit(w[0], w[1], w[2])
+    J[0, 0] = res[0][0]
+    J[0, 1] = res[0][1]
+    J[0, 2] = res[0][2]
+    J[1, 0] = res[0][3]
+    J[1, 1] = res[0][4]
+    J[1, 2] = res[0][5]
+    J[2, 0] = res[0][6]
+    J[2, 1] = res[0][7]
+    J[2, 2] = res[0][8]
+    return True
+
+
 
 @jit
 def right_jacobian(w, J):
@@ -563,6 +591,34 @@ def right_jacobian_scalar(w0, w1, w2):
     _7 = w0*w0
     _8 = a*w0
     return (b*(-_2 - _3) + 1, _4 + _5*w1, -_6 + b*w0*w2, -_4 + b*w0*w1, b*(-_3 - _7) + 1, _8 + b*w1*w2, _5*w2 + _6, -_8 + b*w1*w2, b*(-_2 - _7) + 1),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+right_jacobian_scalar_jit = jit(right_jacobian_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_right_jacobian_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def right_jacobian_single(w, atol, J):
+    """J_r = I - a S + b S^2, a = (1 - cos t)/t^2 = 2 K^2 with exp_map's K = sin(t/2)/t, b = (t - sin t)/t^3 = (1 - 2 K cos(t/2))/t^2 (Taylor below t^2 = 1).
+
+    Single-input path, compiled. Inputs w (3,), screened by their rules; outputs J (3, 3), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(w, 3, _right_jacobian_plan[0], atol)):
+        return False
+    res = right_jacobian_scalar_jit(w[0], w[1], w[2])
+    J[0, 0] = res[0][0]
+    J[0, 1] = res[0][1]
+    J[0, 2] = res[0][2]
+    J[1, 0] = res[0][3]
+    J[1, 1] = res[0][4]
+    J[1, 2] = res[0][5]
+    J[2, 0] = res[0][6]
+    J[2, 1] = res[0][7]
+    J[2, 2] = res[0][8]
+    return True
 
 
 
@@ -846,6 +902,34 @@ def left_jacobian_inv_scalar(w0, w1, w2):
     return (c*(-_2 - _3) + 1, _4 + _6, -_7 + _8, -_4 + _6, c*(-_3 - _9) + 1, _10 + _11, _7 + _8, -_10 + _11, c*(-_2 - _9) + 1),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+left_jacobian_inv_scalar_jit = jit(left_jacobian_inv_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_left_jacobian_inv_plan = ((np.array([0, 3], np.int64), np.array([1e+150, 39.47841760435743], np.float64)),)
+
+
+@jit
+def left_jacobian_inv_single(w, atol, J):
+    """J_l^-1 = I - S/2 + c S^2, c = (1 - (t/2) cot(t/2))/t^2 = (2K - cos(t/2))/(2K t^2) with exp_map's K = sin(t/2)/t (Taylor below t^2 = 1); |w| < 2 pi.
+
+    Single-input path, compiled. Inputs w (3,), screened by their rules; outputs J (3, 3), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(w, 3, _left_jacobian_inv_plan[0], atol)):
+        return False
+    res = left_jacobian_inv_scalar_jit(w[0], w[1], w[2])
+    J[0, 0] = res[0][0]
+    J[0, 1] = res[0][1]
+    J[0, 2] = res[0][2]
+    J[1, 0] = res[0][3]
+    J[1, 1] = res[0][4]
+    J[1, 2] = res[0][5]
+    J[2, 0] = res[0][6]
+    J[2, 1] = res[0][7]
+    J[2, 2] = res[0][8]
+    return True
+
+
 
 @jit
 def right_jacobian_inv(w, J):
@@ -1127,6 +1211,34 @@ def right_jacobian_inv_scalar(w0, w1, w2):
     return (c*(-_2 - _3) + 1, -_4 + _6, _7 + _8, _4 + _6, c*(-_3 - _9) + 1, -_10 + _11, -_7 + _8, _10 + _11, c*(-_2 - _9) + 1),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+right_jacobian_inv_scalar_jit = jit(right_jacobian_inv_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_right_jacobian_inv_plan = ((np.array([0, 3], np.int64), np.array([1e+150, 39.47841760435743], np.float64)),)
+
+
+@jit
+def right_jacobian_inv_single(w, atol, J):
+    """J_r^-1 = I + S/2 + c S^2, c = (1 - (t/2) cot(t/2))/t^2 = (2K - cos(t/2))/(2K t^2) with exp_map's K = sin(t/2)/t (Taylor below t^2 = 1); |w| < 2 pi.
+
+    Single-input path, compiled. Inputs w (3,), screened by their rules; outputs J (3, 3), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(w, 3, _right_jacobian_inv_plan[0], atol)):
+        return False
+    res = right_jacobian_inv_scalar_jit(w[0], w[1], w[2])
+    J[0, 0] = res[0][0]
+    J[0, 1] = res[0][1]
+    J[0, 2] = res[0][2]
+    J[1, 0] = res[0][3]
+    J[1, 1] = res[0][4]
+    J[1, 2] = res[0][5]
+    J[2, 0] = res[0][6]
+    J[2, 1] = res[0][7]
+    J[2, 2] = res[0][8]
+    return True
+
+
 
 @jit
 def euler_rates_matrix(angles, E):
@@ -1186,6 +1298,34 @@ def euler_rates_matrix_scalar(alpha, beta, gamma):
     _2 = math.cos(gamma)
     _3 = math.sin(gamma)
     return (_1*_2, -_3, 0, _1*_3, _2, 0, -math.sin(beta), 0, 1),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+euler_rates_matrix_scalar_jit = jit(euler_rates_matrix_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_euler_rates_matrix_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def euler_rates_matrix_single(angles, atol, E):
+    """E with w = E (alpha', beta', gamma') for R = Rz(gamma) Ry(beta) Rx(alpha), [w]x = R' R^T; det E = cos(beta).
+
+    Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs E (3, 3), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(angles, 3, _euler_rates_matrix_plan[0], atol)):
+        return False
+    res = euler_rates_matrix_scalar_jit(angles[0], angles[1], angles[2])
+    E[0, 0] = res[0][0]
+    E[0, 1] = res[0][1]
+    E[0, 2] = res[0][2]
+    E[1, 0] = res[0][3]
+    E[1, 1] = res[0][4]
+    E[1, 2] = res[0][5]
+    E[2, 0] = res[0][6]
+    E[2, 1] = res[0][7]
+    E[2, 2] = res[0][8]
+    return True
 
 
 #: Each kernel's inputs (name, trailing shape, rules) and outputs, from its Kernel spec; read by rotations._api.

@@ -1,13 +1,13 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/ops.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 8d1447f3a19d25a10242abf9a145479c072533812ec7a460464121ea47df336e
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py: 26a3e076fa1ef38e7b611747cd9f096e5cac88f8ea705e863d9d4839b7c9bbae
 """Generated kernels: quat_compose, quat_inverse, quat_apply, quat_apply_inverse, quat_slerp, quat_magnitude, quat_normalize, quat_mean_matrix, attitude_profile, davenport_matrix, align_residual, polar_rotation, uniform_quat, shortest_arc."""
 import math
 
 import numpy as np
 
 from .._jit import jit
-from ..spec import Arg, Finite, Signature
+from ..spec import Arg, Finite, Signature, screen_one, screen_value
 
 BLOCK = 512
 
@@ -225,6 +225,29 @@ def quat_compose_scalar(pw, px, py, pz, qw, qx, qy, qz):
     return (r0, r1, r2, r3),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_compose_scalar_jit = jit(quat_compose_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_compose_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([math.inf], np.float64)),)
+
+
+@jit
+def quat_compose_single(p, q, atol, r):
+    """r = +-(p q)/|p q|: the Hamilton product renormalised (to first order in |pq|^2 - 1), sign chosen so that w >= 0.
+
+    Single-input path, compiled. Inputs p (4,), q (4,), screened by their rules; outputs r (4,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(p, 4, _quat_compose_plan[0], atol) and screen_one(q, 4, _quat_compose_plan[1], atol)):
+        return False
+    res = quat_compose_scalar_jit(p[0], p[1], p[2], p[3], q[0], q[1], q[2], q[3])
+    r[0] = res[0][0]
+    r[1] = res[0][1]
+    r[2] = res[0][2]
+    r[3] = res[0][3]
+    return True
+
+
 
 @jit
 def quat_inverse(q, r):
@@ -248,6 +271,29 @@ def quat_inverse(q, r):
 def quat_inverse_scalar(qw, qx, qy, qz):
     """q* = (w, -x, -y, -z): the inverse of a unit quaternion (w >= 0 is kept). Single-input path (floats in, one tuple of floats per output)."""
     return (qw, -qx, -qy, -qz),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_inverse_scalar_jit = jit(quat_inverse_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_inverse_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)),)
+
+
+@jit
+def quat_inverse_single(q, atol, r):
+    """q* = (w, -x, -y, -z): the inverse of a unit quaternion (w >= 0 is kept).
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs r (4,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_inverse_plan[0], atol)):
+        return False
+    res = quat_inverse_scalar_jit(q[0], q[1], q[2], q[3])
+    r[0] = res[0][0]
+    r[1] = res[0][1]
+    r[2] = res[0][2]
+    r[3] = res[0][3]
+    return True
 
 
 
@@ -299,6 +345,28 @@ def quat_apply_scalar(qw, qx, qy, qz, x0, x1, x2):
     return (m0*x0 + m1*x1 + m2*x2, m3*x0 + m4*x1 + m5*x2, m6*x0 + m7*x1 + m8*x2),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_apply_scalar_jit = jit(quat_apply_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_apply_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([math.inf], np.float64)),)
+
+
+@jit
+def quat_apply_single(q, v, atol, u):
+    """v' = R(q) v = q (0, v) q* / |q|^2 (the vector rotated by q; R(q) rounded first).
+
+    Single-input path, compiled. Inputs q (4,), v (3,), screened by their rules; outputs u (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_apply_plan[0], atol) and screen_one(v, 3, _quat_apply_plan[1], atol)):
+        return False
+    res = quat_apply_scalar_jit(q[0], q[1], q[2], q[3], v[0], v[1], v[2])
+    u[0] = res[0][0]
+    u[1] = res[0][1]
+    u[2] = res[0][2]
+    return True
+
+
 
 @jit
 def quat_apply_inverse(q, v, u):
@@ -346,6 +414,28 @@ def quat_apply_inverse_scalar(qw, qx, qy, qz, x0, x1, x2):
     m7 = f*(2*qw*qx + 2*qy*qz)
     m8 = f*(qw*qw - qx*qx - qy*qy + qz*qz)
     return (m0*x0 + m3*x1 + m6*x2, m1*x0 + m4*x1 + m7*x2, m2*x0 + m5*x1 + m8*x2),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_apply_inverse_scalar_jit = jit(quat_apply_inverse_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_apply_inverse_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([math.inf], np.float64)),)
+
+
+@jit
+def quat_apply_inverse_single(q, v, atol, u):
+    """v' = R(q)^T v = q* (0, v) q / |q|^2 (the vector rotated by the inverse of q).
+
+    Single-input path, compiled. Inputs q (4,), v (3,), screened by their rules; outputs u (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_apply_inverse_plan[0], atol) and screen_one(v, 3, _quat_apply_inverse_plan[1], atol)):
+        return False
+    res = quat_apply_inverse_scalar_jit(q[0], q[1], q[2], q[3], v[0], v[1], v[2])
+    u[0] = res[0][0]
+    u[1] = res[0][1]
+    u[2] = res[0][2]
+    return True
 
 
 
@@ -501,6 +591,29 @@ def quat_slerp_scalar(pw, px, py, pz, qw, qx, qy, qz, tau):
     return (h0*h_norm, h1*h_norm, h2*h_norm, h3*h_norm),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_slerp_scalar_jit = jit(quat_slerp_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_slerp_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([math.inf], np.float64)),)
+
+
+@jit
+def quat_slerp_single(p, q, t, atol, r):
+    """p exp(t log(+-p* q)) on the shorter arc, renormalised with w >= 0.
+
+    Single-input path, compiled. Inputs p (4,), q (4,), t (float), screened by their rules; outputs r (4,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(p, 4, _quat_slerp_plan[0], atol) and screen_one(q, 4, _quat_slerp_plan[1], atol) and screen_value(t, _quat_slerp_plan[2], atol)):
+        return False
+    res = quat_slerp_scalar_jit(p[0], p[1], p[2], p[3], q[0], q[1], q[2], q[3], t)
+    r[0] = res[0][0]
+    r[1] = res[0][1]
+    r[2] = res[0][2]
+    r[3] = res[0][3]
+    return True
+
+
 
 @jit
 def quat_magnitude(q, angle):
@@ -534,6 +647,26 @@ def quat_magnitude(q, angle):
 def quat_magnitude_scalar(qw, qx, qy, qz):
     """Rotation angle 2 atan2(|v|, |w|) in [0, pi] of a quaternion (w, v). Single-input path (floats in, one tuple of floats per output)."""
     return (2*math.atan2(math.sqrt(qx*qx + qy*qy + qz*qz), abs(qw)),),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_magnitude_scalar_jit = jit(quat_magnitude_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_magnitude_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)),)
+
+
+@jit
+def quat_magnitude_single(q, atol, angle):
+    """Rotation angle 2 atan2(|v|, |w|) in [0, pi] of a quaternion (w, v).
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angle (), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_magnitude_plan[0], atol)):
+        return False
+    res = quat_magnitude_scalar_jit(q[0], q[1], q[2], q[3])
+    angle[()] = res[0][0]
+    return True
 
 
 
@@ -934,6 +1067,29 @@ def quat_normalize_scalar(qw, qx, qy, qz):
     return (r0, r1, r2, r3),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_normalize_scalar_jit = jit(quat_normalize_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_normalize_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)),)
+
+
+@jit
+def quat_normalize_single(q, atol, r):
+    """q/|q| with the sign chosen so that w >= 0 (the canonical unit quaternion), |q| in double-double; q kept if |q|^2 is within 1 eps of 1.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs r (4,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_normalize_plan[0], atol)):
+        return False
+    res = quat_normalize_scalar_jit(q[0], q[1], q[2], q[3])
+    r[0] = res[0][0]
+    r[1] = res[0][1]
+    r[2] = res[0][2]
+    r[3] = res[0][3]
+    return True
+
+
 
 @jit
 def quat_mean_matrix(q, weight, m):
@@ -968,6 +1124,35 @@ def quat_mean_matrix_scalar(qw, qx, qy, qz, wt):
     _1 = qw*wt
     _2 = qx*wt
     return (qw*qw*wt, _1*qx, _1*qy, _1*qz, qx*qx*wt, _2*qy, _2*qz, qy*qy*wt, qy*qz*wt, qz*qz*wt),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_mean_matrix_scalar_jit = jit(quat_mean_matrix_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_mean_matrix_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([math.inf], np.float64)),)
+
+
+@jit
+def quat_mean_matrix_single(q, weight, atol, m):
+    """Upper triangle (row by row) of w q q^T, the averaging matrix's term of one rotation.
+
+    Single-input path, compiled. Inputs q (4,), weight (float), screened by their rules; outputs m (10,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_mean_matrix_plan[0], atol) and screen_value(weight, _quat_mean_matrix_plan[1], atol)):
+        return False
+    res = quat_mean_matrix_scalar_jit(q[0], q[1], q[2], q[3], weight)
+    m[0] = res[0][0]
+    m[1] = res[0][1]
+    m[2] = res[0][2]
+    m[3] = res[0][3]
+    m[4] = res[0][4]
+    m[5] = res[0][5]
+    m[6] = res[0][6]
+    m[7] = res[0][7]
+    m[8] = res[0][8]
+    m[9] = res[0][9]
+    return True
 
 
 
@@ -1009,6 +1194,34 @@ def attitude_profile_scalar(a0, a1, a2, b0, b1, b2, wt):
     return (_1*b0, _1*b1, _1*b2, _2*b0, _2*b1, _2*b2, _3*b0, _3*b1, _3*b2),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+attitude_profile_scalar_jit = jit(attitude_profile_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_attitude_profile_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([math.inf], np.float64)),)
+
+
+@jit
+def attitude_profile_single(a, b, weight, atol, B):
+    """w a b^T, one observation's term of Wahba's attitude profile matrix B (row-major).
+
+    Single-input path, compiled. Inputs a (3,), b (3,), weight (float), screened by their rules; outputs B (3, 3), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(a, 3, _attitude_profile_plan[0], atol) and screen_one(b, 3, _attitude_profile_plan[1], atol) and screen_value(weight, _attitude_profile_plan[2], atol)):
+        return False
+    res = attitude_profile_scalar_jit(a[0], a[1], a[2], b[0], b[1], b[2], weight)
+    B[0, 0] = res[0][0]
+    B[0, 1] = res[0][1]
+    B[0, 2] = res[0][2]
+    B[1, 0] = res[0][3]
+    B[1, 1] = res[0][4]
+    B[1, 2] = res[0][5]
+    B[2, 0] = res[0][6]
+    B[2, 1] = res[0][7]
+    B[2, 2] = res[0][8]
+    return True
+
+
 
 @jit
 def davenport_matrix(B, K):
@@ -1045,6 +1258,35 @@ def davenport_matrix_scalar(B00, B01, B02, B10, B11, B12, B20, B21, B22):
     """Upper triangle (row by row) of Davenport's K(B): sum_i w_i a_i . R(q) b_i = q^T K q. Single-input path (floats in, one tuple of floats per output)."""
     _1 = B11 + B22
     return (B00 + _1, -B12 + B21, B02 - B20, -B01 + B10, B00 - _1, B01 + B10, B02 + B20, -B00 + B11 - B22, B12 + B21, -B00 - B11 + B22),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+davenport_matrix_scalar_jit = jit(davenport_matrix_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_davenport_matrix_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)),)
+
+
+@jit
+def davenport_matrix_single(B, atol, K):
+    """Upper triangle (row by row) of Davenport's K(B): sum_i w_i a_i . R(q) b_i = q^T K q.
+
+    Single-input path, compiled. Inputs B (3, 3), screened by their rules; outputs K (10,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(B, 9, _davenport_matrix_plan[0], atol)):
+        return False
+    res = davenport_matrix_scalar_jit(B[0, 0], B[0, 1], B[0, 2], B[1, 0], B[1, 1], B[1, 2], B[2, 0], B[2, 1], B[2, 2])
+    K[0] = res[0][0]
+    K[1] = res[0][1]
+    K[2] = res[0][2]
+    K[3] = res[0][3]
+    K[4] = res[0][4]
+    K[5] = res[0][5]
+    K[6] = res[0][6]
+    K[7] = res[0][7]
+    K[8] = res[0][8]
+    K[9] = res[0][9]
+    return True
 
 
 
@@ -1090,6 +1332,26 @@ def align_residual_scalar(qw, qx, qy, qz, a0, a1, a2, b0, b1, b2, wt):
     _7 = qy*qy
     _8 = qz*qz
     return (wt*((-_1*b0 - _2*b0 - _4*b1 - _5*qw - _6*b2*qx + _7*b0 + _8*b0 + a0 + 2*b1*qw*qz)*(-_1*b0 - _2*b0 - _4*b1 - _5*qw - _6*b2*qx + _7*b0 + _8*b0 + a0 + 2*b1*qw*qz) + (-_1*b1 + _2*b1 - _4*b0 - _5*qz - _6*b0*qw - _7*b1 + _8*b1 + a1 + 2*b2*qw*qx)*(-_1*b1 + _2*b1 - _4*b0 - _5*qz - _6*b0*qw - _7*b1 + _8*b1 + a1 + 2*b2*qw*qx) + (-_1*b2 + _2*b2 - _3*b1*qz - _6*b0*qx + _7*b2 - _8*b2 + a2 + 2*b0*qw*qy - 2*b1*qw*qx)*(-_1*b2 + _2*b2 - _3*b1*qz - _6*b0*qx + _7*b2 - _8*b2 + a2 + 2*b0*qw*qy - 2*b1*qw*qx)),),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+align_residual_scalar_jit = jit(align_residual_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_align_residual_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([math.inf], np.float64)),)
+
+
+@jit
+def align_residual_single(q, a, b, weight, atol, e):
+    """w |a - q (0, b) q*|^2 for a unit q: one observation's squared alignment error.
+
+    Single-input path, compiled. Inputs q (4,), a (3,), b (3,), weight (float), screened by their rules; outputs e (), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _align_residual_plan[0], atol) and screen_one(a, 3, _align_residual_plan[1], atol) and screen_one(b, 3, _align_residual_plan[2], atol) and screen_value(weight, _align_residual_plan[3], atol)):
+        return False
+    res = align_residual_scalar_jit(q[0], q[1], q[2], q[3], a[0], a[1], a[2], b[0], b[1], b[2], weight)
+    e[()] = res[0][0]
+    return True
 
 
 
@@ -1142,6 +1404,34 @@ def polar_rotation_scalar(u00, u01, u02, u10, u11, u12, u20, u21, u22, v00, v01,
     _2 = d*u12
     _3 = d*u22
     return (_1*v20 + u00*v00 + u01*v10, _1*v21 + u00*v01 + u01*v11, _1*v22 + u00*v02 + u01*v12, _2*v20 + u10*v00 + u11*v10, _2*v21 + u10*v01 + u11*v11, _2*v22 + u10*v02 + u11*v12, _3*v20 + u20*v00 + u21*v10, _3*v21 + u20*v01 + u21*v11, _3*v22 + u20*v02 + u21*v12),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+polar_rotation_scalar_jit = jit(polar_rotation_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_polar_rotation_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([math.inf], np.float64)),)
+
+
+@jit
+def polar_rotation_single(U, Vt, atol, R):
+    """U diag(1, 1, d) Vt with d = sign(det U det Vt): the nearest rotation to U S Vt.
+
+    Single-input path, compiled. Inputs U (3, 3), Vt (3, 3), screened by their rules; outputs R (3, 3), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(U, 9, _polar_rotation_plan[0], atol) and screen_one(Vt, 9, _polar_rotation_plan[1], atol)):
+        return False
+    res = polar_rotation_scalar_jit(U[0, 0], U[0, 1], U[0, 2], U[1, 0], U[1, 1], U[1, 2], U[2, 0], U[2, 1], U[2, 2], Vt[0, 0], Vt[0, 1], Vt[0, 2], Vt[1, 0], Vt[1, 1], Vt[1, 2], Vt[2, 0], Vt[2, 1], Vt[2, 2])
+    R[0, 0] = res[0][0]
+    R[0, 1] = res[0][1]
+    R[0, 2] = res[0][2]
+    R[1, 0] = res[0][3]
+    R[1, 1] = res[0][4]
+    R[1, 2] = res[0][5]
+    R[2, 0] = res[0][6]
+    R[2, 1] = res[0][7]
+    R[2, 2] = res[0][8]
+    return True
 
 
 
@@ -1225,6 +1515,29 @@ def uniform_quat_scalar(u1, u2, u3):
     return (_3*math.sin(_2), _3*math.cos(_2), _5*math.sin(_4), _5*math.cos(_4)),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+uniform_quat_scalar_jit = jit(uniform_quat_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_uniform_quat_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)),)
+
+
+@jit
+def uniform_quat_single(u, atol, q):
+    """Shoemake: (sqrt(1-u1) sin 2pi u2, sqrt(1-u1) cos 2pi u2, sqrt(u1) sin 2pi u3, sqrt(u1) cos 2pi u3), w >= 0.
+
+    Single-input path, compiled. Inputs u (3,), screened by their rules; outputs q (4,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(u, 3, _uniform_quat_plan[0], atol)):
+        return False
+    res = uniform_quat_scalar_jit(u[0], u[1], u[2])
+    q[0] = res[0][0]
+    q[1] = res[0][1]
+    q[2] = res[0][2]
+    q[3] = res[0][3]
+    return True
+
+
 
 @jit
 def shortest_arc(a, b, h):
@@ -1250,6 +1563,29 @@ def shortest_arc(a, b, h):
 def shortest_arc_scalar(a0, a1, a2, b0, b1, b2):
     """(|a||b| + a.b, b x a): the unnormalised quaternion of the shortest rotation taking b onto a. Single-input path (floats in, one tuple of floats per output)."""
     return (a0*b0 + a1*b1 + a2*b2 + math.sqrt(a0*a0 + a1*a1 + a2*a2)*math.sqrt(b0*b0 + b1*b1 + b2*b2), -a1*b2 + a2*b1, a0*b2 - a2*b0, -a0*b1 + a1*b0),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+shortest_arc_scalar_jit = jit(shortest_arc_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_shortest_arc_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([math.inf], np.float64)),)
+
+
+@jit
+def shortest_arc_single(a, b, atol, h):
+    """(|a||b| + a.b, b x a): the unnormalised quaternion of the shortest rotation taking b onto a.
+
+    Single-input path, compiled. Inputs a (3,), b (3,), screened by their rules; outputs h (4,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(a, 3, _shortest_arc_plan[0], atol) and screen_one(b, 3, _shortest_arc_plan[1], atol)):
+        return False
+    res = shortest_arc_scalar_jit(a[0], a[1], a[2], b[0], b[1], b[2])
+    h[0] = res[0][0]
+    h[1] = res[0][1]
+    h[2] = res[0][2]
+    h[3] = res[0][3]
+    return True
 
 
 #: Each kernel's inputs (name, trailing shape, rules) and outputs, from its Kernel spec; read by rotations._api.

@@ -1,13 +1,13 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/quaternion.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 8d1447f3a19d25a10242abf9a145479c072533812ec7a460464121ea47df336e
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py: 26a3e076fa1ef38e7b611747cd9f096e5cac88f8ea705e863d9d4839b7c9bbae
 """Generated kernels: quat_multiply, quat_to_matrix, matrix_to_quat, rotvec_to_quat, quat_to_rotvec."""
 import math
 
 import numpy as np
 
 from .._jit import jit
-from ..spec import Arg, Finite, IsRotation, NonZero, Rescaled, Signature
+from ..spec import Arg, Finite, IsRotation, NonZero, Rescaled, Signature, screen_one
 
 BLOCK = 512
 
@@ -808,6 +808,29 @@ def quat_multiply_scalar(pw, px, py, pz, qw, qx, qy, qz):
     return (r0, r1, r2, r3),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_multiply_scalar_jit = jit(quat_multiply_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_multiply_plan = ((np.array([0, 1], np.int64), np.array([1e+150, 0.0], np.float64)), (np.array([0, 1], np.int64), np.array([1e+150, 0.0], np.float64)),)
+
+
+@jit
+def quat_multiply_single(p, q, atol, r):
+    """Hamilton product p q (scalar first), each component a compensated dot product (one rounding).
+
+    Single-input path, compiled. Inputs p (4,), q (4,), screened by their rules; outputs r (4,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(p, 4, _quat_multiply_plan[0], atol) and screen_one(q, 4, _quat_multiply_plan[1], atol)):
+        return False
+    res = quat_multiply_scalar_jit(p[0], p[1], p[2], p[3], q[0], q[1], q[2], q[3])
+    r[0] = res[0][0]
+    r[1] = res[0][1]
+    r[2] = res[0][2]
+    r[3] = res[0][3]
+    return True
+
+
 
 @jit
 def quat_to_matrix(q, R):
@@ -1000,6 +1023,34 @@ def quat_to_matrix_scalar(qw, qx, qy, qz):
     _11 = -_1
     _12 = _7*qx
     return (f*(_1 + _3 + _6), f*(-_8 + 2*qx*qy), f*(_10*qz + _9), f*(_10*qy + _8), f*(_11 + _2 + _6), f*(-_12 + 2*qy*qz), f*(-_9 + 2*qx*qz), f*(_12 + 2*qy*qz), f*(_11 + _3 + _4 + _5)),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_to_matrix_scalar_jit = jit(quat_to_matrix_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_to_matrix_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def quat_to_matrix_single(q, atol, R):
+    """R(q) = (q x q*) / |q|^2 as a matrix, |q|^2 in double-double.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs R (3, 3), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_to_matrix_plan[0], atol)):
+        return False
+    res = quat_to_matrix_scalar_jit(q[0], q[1], q[2], q[3])
+    R[0, 0] = res[0][0]
+    R[0, 1] = res[0][1]
+    R[0, 2] = res[0][2]
+    R[1, 0] = res[0][3]
+    R[1, 1] = res[0][4]
+    R[1, 2] = res[0][5]
+    R[2, 0] = res[0][6]
+    R[2, 1] = res[0][7]
+    R[2, 2] = res[0][8]
+    return True
 
 
 
@@ -1754,6 +1805,29 @@ def matrix_to_quat_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     return (q0, q1, q2, q3),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+matrix_to_quat_scalar_jit = jit(matrix_to_quat_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_matrix_to_quat_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def matrix_to_quat_single(R, atol, q):
+    """q = +-K[:, j]/|K[:, j]|, j = argmax diag K(R), sign chosen so that w >= 0; K and the norm in double-double, one rounding.
+
+    Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs q (4,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(R, 9, _matrix_to_quat_plan[0], atol)):
+        return False
+    res = matrix_to_quat_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    q[0] = res[0][0]
+    q[1] = res[0][1]
+    q[2] = res[0][2]
+    q[3] = res[0][3]
+    return True
+
+
 
 @jit
 def rotvec_to_quat(w, q):
@@ -2007,6 +2081,29 @@ def rotvec_to_quat_scalar(w0, w1, w2):
     x2 = K*w2
     sg = math.copysign(1.0, C)
     return (C*sg, sg*x0, sg*x1, sg*x2),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+rotvec_to_quat_scalar_jit = jit(rotvec_to_quat_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_rotvec_to_quat_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def rotvec_to_quat_single(w, atol, q):
+    """q = (cos(t/2), sin(t/2)/t w), t = |w| in double-double, with w >= 0.
+
+    Single-input path, compiled. Inputs w (3,), screened by their rules; outputs q (4,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(w, 3, _rotvec_to_quat_plan[0], atol)):
+        return False
+    res = rotvec_to_quat_scalar_jit(w[0], w[1], w[2])
+    q[0] = res[0][0]
+    q[1] = res[0][1]
+    q[2] = res[0][2]
+    q[3] = res[0][3]
+    return True
 
 
 
@@ -2877,6 +2974,28 @@ def quat_to_rotvec_scalar(qw, qx, qy, qz):
         w1 = u1
         w2 = u2
     return (w0, w1, w2),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_to_rotvec_scalar_jit = jit(quat_to_rotvec_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_to_rotvec_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def quat_to_rotvec_single(q, atol, w):
+    """w = 2 atan2(|v|, |q_w|)/|v| sign(q_w) v, |v| in double-double, |w| <= pi exactly.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs w (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_to_rotvec_plan[0], atol)):
+        return False
+    res = quat_to_rotvec_scalar_jit(q[0], q[1], q[2], q[3])
+    w[0] = res[0][0]
+    w[1] = res[0][1]
+    w[2] = res[0][2]
+    return True
 
 
 #: Each kernel's inputs (name, trailing shape, rules) and outputs, from its Kernel spec; read by rotations._api.

@@ -1,13 +1,13 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/so3.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 8d1447f3a19d25a10242abf9a145479c072533812ec7a460464121ea47df336e
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py: 26a3e076fa1ef38e7b611747cd9f096e5cac88f8ea705e863d9d4839b7c9bbae
 """Generated kernels: hat, exp_map, log_map, rotation_residual."""
 import math
 
 import numpy as np
 
 from .._jit import jit
-from ..spec import Arg, Finite, IsRotation, Signature
+from ..spec import Arg, Finite, IsRotation, Signature, screen_one
 
 BLOCK = 512
 
@@ -38,6 +38,34 @@ def hat(w, S):
 def hat_scalar(w0, w1, w2):
     """[w]x, the skew-symmetric matrix with hat(w) v = w x v. Single-input path (floats in, one tuple of floats per output)."""
     return (0, -w2, w1, w2, 0, -w0, -w1, w0, 0),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+hat_scalar_jit = jit(hat_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_hat_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)),)
+
+
+@jit
+def hat_single(w, atol, S):
+    """[w]x, the skew-symmetric matrix with hat(w) v = w x v.
+
+    Single-input path, compiled. Inputs w (3,), screened by their rules; outputs S (3, 3), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(w, 3, _hat_plan[0], atol)):
+        return False
+    res = hat_scalar_jit(w[0], w[1], w[2])
+    S[0, 0] = res[0][0]
+    S[0, 1] = res[0][1]
+    S[0, 2] = res[0][2]
+    S[1, 0] = res[0][3]
+    S[1, 1] = res[0][4]
+    S[1, 2] = res[0][5]
+    S[2, 0] = res[0][6]
+    S[2, 1] = res[0][7]
+    S[2, 2] = res[0][8]
+    return True
 
 
 
@@ -332,6 +360,34 @@ def exp_map_scalar(w0, w1, w2):
     _5 = 2*x0
     _6 = _2*x0
     return (d0_3, -_3 + 2*x0*x1, _4 + _5*x2, _3 + _5*x1, d1_3, -_6 + 2*x1*x2, -_4 + 2*x0*x2, _6 + 2*x1*x2, d2_3),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+exp_map_scalar_jit = jit(exp_map_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_exp_map_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def exp_map_single(w, atol, R):
+    """R(q) of the half-angle quaternion q = (cos(t/2), sin(t/2)/t w), t = |w| in double-double.
+
+    Single-input path, compiled. Inputs w (3,), screened by their rules; outputs R (3, 3), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(w, 3, _exp_map_plan[0], atol)):
+        return False
+    res = exp_map_scalar_jit(w[0], w[1], w[2])
+    R[0, 0] = res[0][0]
+    R[0, 1] = res[0][1]
+    R[0, 2] = res[0][2]
+    R[1, 0] = res[0][3]
+    R[1, 1] = res[0][4]
+    R[1, 2] = res[0][5]
+    R[2, 0] = res[0][6]
+    R[2, 1] = res[0][7]
+    R[2, 2] = res[0][8]
+    return True
 
 
 
@@ -1494,6 +1550,28 @@ def log_map_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     return (w0, w1, w2),
 
 
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+log_map_scalar_jit = jit(log_map_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_log_map_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def log_map_single(R, atol, w):
+    """w = theta v, theta = atan2(|vee(R - R^T)|/2, (tr R - 1)/2), v along vee(R - R^T) (near pi: the symmetric part's pivot column); |w| <= pi.
+
+    Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs w (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(R, 9, _log_map_plan[0], atol)):
+        return False
+    res = log_map_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    w[0] = res[0][0]
+    w[1] = res[0][1]
+    w[2] = res[0][2]
+    return True
+
+
 
 @jit
 def rotation_residual(R, err, det):
@@ -1520,6 +1598,27 @@ def rotation_residual(R, err, det):
 def rotation_residual_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     """(|R R^T - I|_F, det R) Single-input path (floats in, one tuple of floats per output)."""
     return (math.sqrt(2*(r00*r10 + r01*r11 + r02*r12)*(r00*r10 + r01*r11 + r02*r12) + 2*(r00*r20 + r01*r21 + r02*r22)*(r00*r20 + r01*r21 + r02*r22) + 2*(r10*r20 + r11*r21 + r12*r22)*(r10*r20 + r11*r21 + r12*r22) + (r00*r00 + r01*r01 + r02*r02 - 1)*(r00*r00 + r01*r01 + r02*r02 - 1) + (r10*r10 + r11*r11 + r12*r12 - 1)*(r10*r10 + r11*r11 + r12*r12 - 1) + (r20*r20 + r21*r21 + r22*r22 - 1)*(r20*r20 + r21*r21 + r22*r22 - 1)),), (r00*r11*r22 - r00*r12*r21 - r01*r10*r22 + r01*r12*r20 + r02*r10*r21 - r02*r11*r20,)
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+rotation_residual_scalar_jit = jit(rotation_residual_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_rotation_residual_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)),)
+
+
+@jit
+def rotation_residual_single(R, atol, err, det):
+    """(|R R^T - I|_F, det R)
+
+    Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs err (), det (), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(R, 9, _rotation_residual_plan[0], atol)):
+        return False
+    res = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    err[()] = res[0][0]
+    det[()] = res[1][0]
+    return True
 
 
 #: Each kernel's inputs (name, trailing shape, rules) and outputs, from its Kernel spec; read by rotations._api.
