@@ -227,7 +227,7 @@ class Runner:
         else:
             outs = [np.empty(s) for s in shapes]
             if self.single(*ins, atol, *outs):
-                return tuple(o if s else o[()] for o, s in zip(outs, shapes))
+                return tuple([o if s else o[()] for o, s in zip(outs, shapes)])
         # refused or to be transformed: the rules' Python predicates raise or transform
         return self._single([_as_floats(x) for x in ins], atol)
 
@@ -315,22 +315,25 @@ def validated(x: object, arg: Arg, atol: float = ATOL) -> NDArray[np.float64]:
     return f.reshape(batch + arg.shape)
 
 
-class _ArrayToArray(Runner):
-    """A runner of one array input and one array output (most kernels): the same call as
-    :class:`Runner`'s, its single path without the loops over arguments and outputs (a third of
-    the call's time)."""
+class _OneArray(Runner):
+    """A runner of one array input (most kernels): the same call as :class:`Runner`'s, its single
+    path without the loop over arguments, and for one array output (``out_shape``, else None)
+    without the loop over outputs (together a third of the call's time)."""
 
     __slots__ = ("shape", "out_shape")
 
     def __init__(self, module: ModuleType, name: str) -> None:
         super().__init__(module, name)
-        ((self.shape,), (self.out_shape,)) = self.shapes, self.out_shapes
+        (self.shape,) = self.shapes
+        self.out_shape = self.out_shapes[0] if len(self.out_shapes) == 1 and self.out_shapes[0] else None
 
     def __call__(self, *values: object, atol: object = ATOL) -> Any:
         tol = check_atol(atol) if self.uses_atol else ATOL
         if len(values) == 1:
             x = values[0]
             if type(x) is np.ndarray and x.shape == self.shape and x.dtype is _F64_DTYPE and x.flags.carray:
+                if self.out_shape is None:
+                    return self._run_single(values, tol)
                 out = np.empty(self.out_shape)
                 if self.single(x, tol, out):
                     return out
@@ -339,7 +342,7 @@ class _ArrayToArray(Runner):
 
 
 class _TwoToArray(Runner):
-    """A runner of two inputs (arrays, or an array and a float) and one array output, as :class:`_ArrayToArray`."""
+    """A runner of two inputs (arrays, or an array and a float) and one array output, as :class:`_OneArray`."""
 
     __slots__ = ("shape0", "shape1", "out_shape")
 
@@ -368,11 +371,10 @@ class _TwoToArray(Runner):
 def _runner(module: ModuleType, name: str) -> Runner:
     """The runner of kernel ``name``, of the class whose single path fits its signature."""
     sig = module.SIGNATURES[name]
-    if len(sig.outputs) == 1 and sig.outputs[0][1]:
-        if len(sig.inputs) == 1 and sig.inputs[0].shape:
-            return _ArrayToArray(module, name)
-        if len(sig.inputs) == 2 and sig.inputs[0].shape:
-            return _TwoToArray(module, name)
+    if len(sig.inputs) == 1 and sig.inputs[0].shape:
+        return _OneArray(module, name)
+    if len(sig.inputs) == 2 and sig.inputs[0].shape and len(sig.outputs) == 1 and sig.outputs[0][1]:
+        return _TwoToArray(module, name)
     return Runner(module, name)
 
 
