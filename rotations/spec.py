@@ -7,7 +7,8 @@ them.  So the argument's name, trailing shape and rules are written once, in the
 
 A rule is one class here, and each rule's semantics is written once in it:
 
-* :meth:`Check.ok` — the predicate on one input's floats (the single-input path, plain Python);
+* :meth:`Check.ok` — the predicate on one input's floats (the single-input path's raising step,
+  plain Python: it runs where the compiled screen of that one input, :func:`screen_one`, refused);
 * :meth:`Check.first_bad` — the same predicate over the ``(n, k)`` rows of a batch, compiled:
   ``-1`` when every row passes, else the first failing row (the batch path, which raises with it);
 * :meth:`Check.message` — the one error text, built from the failing input's (or row's) floats.
@@ -15,7 +16,8 @@ A rule is one class here, and each rule's semantics is written once in it:
 The batch predicate is written once per rule as a compiled count of the failing rows in ``[lo, hi)``
 (``_count_*`` below, each named by its rule's :attr:`Check.code`).  :func:`screen` runs every rule of
 an argument over a block of ``SCREEN_ROWS`` rows while it is in L1 before moving on (one pass over
-memory, no temporaries); :meth:`Check.first_bad` runs one rule's count to find the first failing row.
+memory, no temporaries); :meth:`Check.first_bad` runs one rule's count to find the first failing row;
+:func:`screen_one` is the screen of one input, called by the generated compiled single paths.
 
 :class:`Rescaled` is not a check but a transform (quaternions whose squared norm would under- or
 overflow are divided by their largest component); it runs before the checks that follow it.

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py: 26a3e076fa1ef38e7b611747cd9f096e5cac88f8ea705e863d9d4839b7c9bbae
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py: 0b7a79ff79c2f9d83c08ce0410c8ff37779c89bd10e31f7d2a7a8d4dcc3a53ba
 """Generated kernels: rot_x, rot_y, rot_z, euler_to_matrix, matrix_to_euler."""
 import math
 
