@@ -7,7 +7,8 @@ them.  So the argument's name, trailing shape and rules are written once, in the
 
 A rule is one class here, and each rule's semantics is written once in it:
 
-* :meth:`Check.ok` — the predicate on one input's floats (the single-input path, plain Python);
+* :meth:`Check.ok` — the predicate on one input's floats (the single-input path's raising step,
+  plain Python: it runs where the compiled screen of that one input, :func:`screen_one`, refused);
 * :meth:`Check.first_bad` — the same predicate over the ``(n, k)`` rows of a batch, compiled:
   ``-1`` when every row passes, else the first failing row (the batch path, which raises with it);
 * :meth:`Check.message` — the one error text, built from the failing input's (or row's) floats.
@@ -15,7 +16,8 @@ A rule is one class here, and each rule's semantics is written once in it:
 The batch predicate is written once per rule as a compiled count of the failing rows in ``[lo, hi)``
 (``_count_*`` below, each named by its rule's :attr:`Check.code`).  :func:`screen` runs every rule of
 an argument over a block of ``SCREEN_ROWS`` rows while it is in L1 before moving on (one pass over
-memory, no temporaries); :meth:`Check.first_bad` runs one rule's count to find the first failing row.
+memory, no temporaries); :meth:`Check.first_bad` runs one rule's count to find the first failing row;
+:func:`screen_one` is the screen of one input, called by the generated compiled single paths.
 
 :class:`Rescaled` is not a check but a transform (quaternions whose squared norm would under- or
 overflow are divided by their largest component); it runs before the checks that follow it.
@@ -364,6 +366,21 @@ def _first_failing(f, k, code, p, atol):  # type: ignore[no-untyped-def]
                 if _count(f, k, i, i + 1, code, p, atol):
                     return i
     return -1
+
+
+@jit
+def screen_one(x, k, plan, atol):  # type: ignore[no-untyped-def]
+    """Whether one input ``x`` (a C-contiguous array of ``k`` entries, any shape) passes every rule of
+    ``plan`` (:attr:`Arg.plan`): the batch screen on one row, for the generated ``*_single`` paths."""
+    return _screen(x.reshape(k), k, 0, 1, plan[0], plan[1], atol)
+
+
+@jit
+def screen_value(v, plan, atol):  # type: ignore[no-untyped-def]
+    """:func:`screen_one` of one float (an input of shape ``()``)."""
+    x = np.empty(1)
+    x[0] = v
+    return _screen(x, 1, 0, 1, plan[0], plan[1], atol)
 
 
 #: The compiled screen, ``screen_rows(flat, k, lo, hi, codes, params, atol)`` with ``flat, k, codes,

@@ -81,11 +81,23 @@ def test_source_hash_tracks_derivations(tmp_path, monkeypatch):
     fake = tmp_path / "rotations"
     shutil.copytree(codegen.PACKAGE / "derivations", fake / "derivations")
     shutil.copytree(codegen.PACKAGE / "codegen", fake / "codegen")
+    shutil.copy(codegen.PACKAGE / "spec.py", fake / "spec.py")
+    shutil.copy(codegen.PACKAGE / "_trig.py", fake / "_trig.py")
     monkeypatch.setattr(codegen, "PACKAGE", fake)
     assert codegen.source_hash() == before
     with open(fake / "derivations" / "so3.py", "a") as fh:
         fh.write("\n# a change\n")
-    assert codegen.source_hash() != before
+    changed = codegen.source_hash()
+    assert changed != before
+    # the compiled single paths embed spec.py's screen: a change there is a new hash too
+    with open(fake / "spec.py", "a") as fh:
+        fh.write("\n# a change\n")
+    assert codegen.source_hash() != changed
+    changed = codegen.source_hash()
+    # every kernel with a sine inlines rotations._trig's: likewise
+    with open(fake / "_trig.py", "a") as fh:
+        fh.write("\n# a change\n")
+    assert codegen.source_hash() != changed
 
 
 def test_sympy_is_pinned_exactly():
@@ -137,11 +149,13 @@ def test_phased_batch_path_matches_the_scalar_path_on_a_synthetic_kernel():
         outputs=(("out", (2, 2), (a, b, c, k)), ("s", (), (a * b,))),
     )
     text = render_kernel(kernel)
-    from rotations import _trig
+    # exec'd source has no file to cache beside: compile it with the package's options, uncached
+    from rotations import _trig, spec
     from rotations._jit import OPTIONS
 
-    # exec'd source has no file to cache beside: compile it with the package's options, uncached
-    namespace = {"math": math, "np": np, "jit": numba.njit(**OPTIONS), "BLOCK": BLOCK, "_trig": _trig}
+    spec._bind()
+    namespace = {"math": math, "np": np, "jit": numba.njit(**OPTIONS), "BLOCK": BLOCK, "_trig": _trig,
+                 "screen_one": spec.screen_one, "screen_value": spec.screen_value}
     exec(text, namespace)
     batch, scalar = namespace["synthetic"], namespace["synthetic_scalar"]
     src = text.split("def synthetic_scalar")[0]
@@ -159,6 +173,16 @@ def test_phased_batch_path_matches_the_scalar_path_on_a_synthetic_kernel():
     ang[::7] = rng.uniform(-1e7, 1e7, ang[::7].size)  # beyond rotations._trig.LIMIT
     out, s = np.empty((n, 4)), np.empty(n)
     batch(x, ang, out, s)
+    single = namespace["synthetic_single"]
+    o, so = np.empty((2, 2)), np.empty(())
     for i in range(0, n, 37):
         (o0, o1, o2, o3), (si,) = scalar(x[i, 0], x[i, 1], ang[i])
         assert out[i].tolist() == [o0, o1, o2, o3] and s[i] == si
+        # the compiled single path: the same lines on one input, a (2, 2) and a () output
+        assert single(x[i].copy(), float(ang[i]), spec.ATOL, o, so)
+        assert o.ravel().tolist() == [o0, o1, o2, o3] and so[()] == si
+    # its screen: the default rule (finite) of either input refuses, leaving the outputs untouched
+    o[:], so[()] = 7.0, 7.0
+    assert not single(np.array([np.nan, 1.0]), 0.5, spec.ATOL, o, so)
+    assert not single(np.array([1.0, 1.0]), math.inf, spec.ATOL, o, so)
+    assert (o == 7.0).all() and so[()] == 7.0

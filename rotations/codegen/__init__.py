@@ -43,13 +43,21 @@ def modules() -> dict[str, tuple[Callable[[], Kernel], ...]]:
     }
 
 
+def _hashed_sources() -> list[tuple[str, Path]]:
+    """The derivation and generator sources, ``spec.py`` and ``_trig.py``: the generated single paths
+    call spec's compiled screen and every kernel with a sine inlines _trig's, and numba's on-disk
+    cache of a function is invalidated only by its own file (a new hash in the header then
+    recompiles what embeds a changed screen or sine)."""
+    found = [(f"{folder}/{p.name}", p) for folder in ("derivations", "codegen") for p in sorted((PACKAGE / folder).glob("*.py"))]
+    return found + [(name, PACKAGE / name) for name in ("spec.py", "_trig.py")]
+
+
 def source_hash() -> str:
-    """sha256 over the derivation and generator sources (sorted by path, newline-normalised)."""
+    """sha256 over :func:`_hashed_sources` (sorted by path, newline-normalised)."""
     h = hashlib.sha256()
-    for folder in ("derivations", "codegen"):
-        for path in sorted((PACKAGE / folder).glob("*.py")):
-            h.update(f"{folder}/{path.name}\n".encode())
-            h.update(path.read_text(encoding="utf-8").replace("\r\n", "\n").encode())
+    for name, path in _hashed_sources():
+        h.update(f"{name}\n".encode())
+        h.update(path.read_text(encoding="utf-8").replace("\r\n", "\n").encode())
     return h.hexdigest()
 
 
@@ -75,11 +83,12 @@ def _build(factory: Callable[[], Kernel]) -> Kernel:
 def render_module(name: str, factories) -> str:
     kernels = [_build(f) for f in factories]
     rules = sorted({type(r).__name__ for k in kernels for i in k.inputs for r in i.rules})
+    screens = sorted({"screen_one" if i.shape else "screen_value" for k in kernels for i in k.inputs})
     body = "\n\n\n".join(render_kernel(k) for k in kernels)
     header = [
         "# GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).",
         f"# Derived in rotations/derivations/{name}.py; printed by rotations/codegen/emit.py.",
-        f"# SymPy {sp.__version__}; sha256 of derivations/*.py + codegen/*.py: {source_hash()}",
+        f"# SymPy {sp.__version__}; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: {source_hash()}",
         f'"""Generated kernels: {", ".join(k.name for k in kernels)}."""',
         "import math",
         "",
@@ -87,7 +96,7 @@ def render_module(name: str, factories) -> str:
         "",
         *(["from .. import _trig"] if "_trig." in body else []),
         "from .._jit import jit",
-        f"from ..spec import Arg, {', '.join(rules)}, Signature",
+        f"from ..spec import Arg, {', '.join(rules)}, Signature, {', '.join(screens)}",
         "",
         f"BLOCK = {BLOCK}",
     ]
