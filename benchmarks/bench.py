@@ -111,6 +111,11 @@ CASES = {
         lambda p, q: (Rotation.from_quat(p, scalar_first=True) * Rotation.from_quat(q, scalar_first=True)).as_quat(scalar_first=True),
         "quat_pair",
     ),
+    "angle_between": (
+        lambda R1, R2: rot.angle_between(R1, R2),
+        lambda R1, R2: (Rotation.from_matrix(R1).inv() * Rotation.from_matrix(R2)).magnitude(),
+        "matrix_pair",
+    ),
 }
 
 
@@ -174,6 +179,8 @@ def make_inputs(kind: str, n: int, seed: int = 5):
         x = (q,)
     elif kind == "quat_pair":
         x = (q, np.roll(q, 1, axis=0))
+    elif kind == "matrix_pair":  # the second rotation's quaternion has its components rotated: another rotation
+        x = (np.ascontiguousarray(r.as_matrix()), np.ascontiguousarray(Rotation.from_quat(np.roll(q, 1, axis=1), scalar_first=True).as_matrix()))
     elif kind == "axis_angle":
         w = r.as_rotvec()
         t = np.linalg.norm(w, axis=1)

@@ -40,6 +40,7 @@ __all__ = [
     "vee",
     "exp_map",
     "log_map",
+    "angle_between",
     "rot_x",
     "rot_y",
     "rot_z",
@@ -195,6 +196,45 @@ def log_map(R: ArrayLike, *, atol: float = ATOL) -> FloatArray:
     array([0. , 0. , 0.5])
     """
     return cast(FloatArray, _K["log_map"](R, atol=atol))
+
+
+def angle_between(R1: ArrayLike, R2: ArrayLike, *, atol: float = ATOL) -> FloatArray | np.float64:
+    """Geodesic distance on SO(3): the angle in ``[0, pi]`` of the relative rotation ``R1^T R2``.
+
+    Computed as ``2 atan2(|D|_F^2, 2 |vee(R1^T D - D^T R1)|)`` with ``D = R2 - R1`` (derived in
+    ``rotations.derivations.so3``): accurate to a few eps at every angle, where
+    ``arccos((tr(R1^T R2) - 1)/2)`` loses half the digits near 0 and near pi, and insensitive to
+    first order to the inputs' departure from orthogonality (it measures the angle between the
+    nearest rotations).  Symmetric in its arguments up to rounding.
+
+    Parameters
+    ----------
+    R1, R2 : array_like, shape (..., 3, 3)
+        Rotation matrices: ``|R R^T - I|_F <= atol`` and ``det R > 0``; batch shapes broadcast.
+    atol : float, optional
+        Tolerance of the rotation check (default :data:`ATOL`).
+
+    Returns
+    -------
+    ndarray, shape (...), or ``np.float64`` for a single pair
+
+    Raises
+    ------
+    ValueError
+        If an argument has the wrong shape, a NaN/inf entry or is not a rotation (the message names
+        it and gives the index of the first bad matrix of a batch), if the batch shapes do not
+        broadcast; if ``atol`` is negative or not finite.
+    TypeError
+        If an argument or ``atol`` is not real numeric.
+
+    Examples
+    --------
+    >>> round(float(angle_between(rot_z(0.25), rot_z(1.0))), 12)
+    0.75
+    >>> angle_between(np.eye(3), [rot_x(0.5), rot_y(np.pi)]).round(12)
+    array([0.5       , 3.14159265])
+    """
+    return cast("FloatArray | np.float64", _K["angle_between"](R1, R2, atol=atol))
 
 
 #: The elementary rotations differ only in the axis: one docstring for the three.

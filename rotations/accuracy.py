@@ -62,7 +62,11 @@ References, precisely (error = max absolute entry difference / eps, eps = 2**-52
   ``w - 2 pi w/|w|``, the antipodal reference (``-axis``, ``-q``) is accepted too.  Non-zero
   components of ``w`` are kept >= 1e-150 so that the rounded matrix keeps the axis (entries in the
   normal range); ``matrix_to_euler``'s angles are compared modulo 2 pi, for ``|beta| < pi/2`` only,
-  its recomposition everywhere.
+  its recomposition everywhere;
+* ``angle_between`` gets ``round(exp(w1))`` and ``round(exp(w1) exp(d))`` and is compared with the
+  geodesic distance between the rotations nearest to those float64 matrices (their polar factors,
+  by Newton's iteration in 50 digits): the rounding of the matrices moves the distance by up to
+  ~3 eps from ``|d|``, an error of the inputs, not of the function.
 
 What the search cannot do: it samples, so it proves nothing about the inputs it did not try; the
 80-bit screen only ranks (only mpmath figures are reported); and it measures the error of one
@@ -991,6 +995,75 @@ def _mq_mp(args, p, outs):
     return _mp_err(outs[0], [q, _mp_neg(q)] if _mp_near_pi(wp) else [q])
 
 
+def _pair_from_w(params):
+    """``R1 = round(exp(w1))`` and ``R2 = round(exp(w1) exp(d))`` (rounded from 80 bits): rotations
+    up to rounding.  The reference is the angle between the rotations nearest to these float64
+    matrices (their polar factors), not ``|d|``: the matrices' rounding moves that by up to ~3 eps,
+    which no function of them can recover."""
+    E1 = _ld_exp(params["w1"])
+    R1, R2 = E1.astype(np.float64), (E1 @ _ld_exp(params["d"])).astype(np.float64)
+    return (R1, R2), {"R1": R1, "R2": R2}
+
+
+def _mp_pair_from_w(p):
+    E1 = mp_exp(_mpv(p["w1"]))
+    return _round(E1), _round(E1 * mp_exp(_mpv(p["d"])))
+
+
+def _ld_polar(R):
+    """The nearest rotation to nearly orthogonal matrices: two Newton-Schulz steps
+    ``Q (3 I - Q^T Q)/2`` (quadratic: an eps-sized defect becomes 1e-32, below 80-bit rounding)."""
+    Q = _ld(R)
+    for _ in range(2):
+        Q = Q @ (3 * np.eye(3, dtype=LD) - np.swapaxes(Q, -1, -2) @ Q) / 2
+    return Q
+
+
+def _ld_distance(R1, R2):
+    """The angle of ``P1^T P2`` for the polar factors, in 80 bits: ``2 atan2(|D|^2, 2 |vee(P1^T D - D^T P1)|)``
+    with ``D = P2 - P1`` (for exact rotations every formula agrees; this one keeps the digits at 0 and pi)."""
+    P1, P2 = _ld_polar(R1), _ld_polar(R2)
+    D = P2 - P1
+    X = np.swapaxes(P1, -1, -2) @ D
+    X = X - np.swapaxes(X, -1, -2)
+    a = np.stack([X[:, 2, 1], X[:, 0, 2], X[:, 1, 0]], axis=-1)
+    return 2 * np.arctan2(np.sum(D * D, axis=(1, 2)), 2 * _ld_norm(a))
+
+
+def mp_polar(R):
+    """The rotation nearest (Frobenius) to a nearly orthogonal ``R``: Newton's ``Q <- (Q + Q^-T)/2``
+    until it moves by less than 1e-45 (quadratic convergence: three or four steps from an eps)."""
+    Q = mp.matrix(R)
+    for _ in range(12):
+        N = (Q + mp.inverse(Q).T) / 2
+        done = max(abs(x) for x in _flat(N - Q)) < mp.mpf(10) ** -45
+        Q = N
+        if done:
+            break
+    return Q
+
+
+def mp_distance(R1, R2):
+    """Geodesic distance between the rotations nearest to ``R1`` and ``R2``: ``atan2(|a|, c)`` for
+    ``M = P1^T P2``, ``a = vee(M - M^T)/2``, ``c = (tr M - 1)/2`` (exact rotations to 45 digits)."""
+    M = mp_polar(R1).T * mp_polar(R2)
+    a = [(M[2, 1] - M[1, 2]) / 2, (M[0, 2] - M[2, 0]) / 2, (M[1, 0] - M[0, 1]) / 2]
+    return mp.atan2(mp.sqrt(sum(x * x for x in a)), (M[0, 0] + M[1, 1] + M[2, 2] - 1) / 2)
+
+
+def _distance_ld(ctx, outs):
+    return _abs_err(np.asarray(outs[0])[:, None], _ld_distance(ctx["R1"], ctx["R2"])[:, None])
+
+
+def _distance_mp(args, p, outs):
+    return err_eps([outs[0]], [mp_distance(*(mp.matrix(np.asarray(a).tolist()) for a in args))])
+
+
+def _scipy_distance(args):
+    R = _scipy()
+    return ((R.from_matrix(args[0]).inv() * R.from_matrix(args[1])).magnitude(),)
+
+
 def _rq_ld(ctx, outs):
     ref = _ld_rotvec_quat(ctx["w"])
     e = _abs_err(outs[0], ref)
@@ -1139,6 +1212,13 @@ def families() -> list[Family]:
             scipy=lambda args: (R().from_matrix(args[0]).as_rotvec(),),
             exact_inputs=_mp_matrix_from_w,
             domain="R = round(exp(w)), w as for exp_map with non-zero components >= 1e-150",
+        ),
+        Family(
+            "angle_between", rot.angle_between,
+            lambda rng, n: {"w1": sample_rotvecs(rng, n, tiny_exp=-150), "d": sample_rotvecs(rng, n, tiny_exp=-150)},
+            _pair_from_w, {"angle": (_distance_ld, _distance_mp)},
+            scipy=_scipy_distance, exact_inputs=_mp_pair_from_w,
+            domain="R1 = round(exp(w1)), R2 = round(exp(w1) exp(d)), w1 and d as for log_map; reference: the angle between the float64 matrices' polar factors",
         ),
         _elementary_family("rot_x", rot.rot_x, _ld_rx, mp_rx, "x"),
         _elementary_family("rot_y", rot.rot_y, _ld_ry, mp_ry, "y"),

@@ -126,6 +126,7 @@ CASES = [
     ("quat_multiply", lambda r: (r.normal(size=4), r.normal(size=4))),
     ("rotvec_to_quat", lambda r: (r.normal(size=3),)),
     ("quat_to_rotvec", lambda r: (r.normal(size=4),)),
+    ("angle_between", lambda r: (rot.exp_map(r.normal(size=3)), rot.exp_map(r.normal(size=3)))),
 ]
 
 
@@ -191,6 +192,8 @@ VECTOR_FUNCS = ["hat", "exp_map", "euler_to_matrix", "rotvec_to_quat"]
 MATRIX_FUNCS = ["log_map", "matrix_to_euler", "matrix_to_axis_angle", "matrix_to_quat", "vee"]
 QUAT_FUNCS = ["quat_to_matrix", "quat_to_rotvec"]
 ANGLE_FUNCS = ["rot_x", "rot_y", "rot_z"]
+#: Functions of two arguments: ``_call`` passes a valid second one.
+PAIR_FUNCS = ["axis_angle_to_matrix", "quat_multiply", "angle_between"]
 
 
 def _call(name, x):
@@ -199,6 +202,8 @@ def _call(name, x):
         return fn(x, 0.5)
     if name == "quat_multiply":
         return fn(x, [1.0, 0, 0, 0])
+    if name == "angle_between":
+        return fn(x, np.eye(3))
     return fn(x)
 
 
@@ -212,10 +217,10 @@ BAD_SHAPES = {
 def _family(name):
     if name in QUAT_FUNCS + ["quat_multiply"]:
         return 4
-    return (3, 3) if name in MATRIX_FUNCS else 3
+    return (3, 3) if name in MATRIX_FUNCS + ["angle_between"] else 3
 
 
-@pytest.mark.parametrize("name", VECTOR_FUNCS + MATRIX_FUNCS + QUAT_FUNCS + ["axis_angle_to_matrix", "quat_multiply"])
+@pytest.mark.parametrize("name", VECTOR_FUNCS + MATRIX_FUNCS + QUAT_FUNCS + PAIR_FUNCS)
 @pytest.mark.parametrize("k", range(5))
 def test_wrong_trailing_shape(name, k):
     shape = BAD_SHAPES[_family(name)][k]
@@ -223,11 +228,11 @@ def test_wrong_trailing_shape(name, k):
         _call(name, np.ones(shape))
 
 
-@pytest.mark.parametrize("name", VECTOR_FUNCS + MATRIX_FUNCS + QUAT_FUNCS + ANGLE_FUNCS + ["axis_angle_to_matrix", "quat_multiply"])
+@pytest.mark.parametrize("name", VECTOR_FUNCS + MATRIX_FUNCS + QUAT_FUNCS + ANGLE_FUNCS + PAIR_FUNCS)
 @pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
 @pytest.mark.parametrize("batched", [False, True])
 def test_non_finite(name, bad, batched):
-    if name in MATRIX_FUNCS:
+    if name in MATRIX_FUNCS + ["angle_between"]:
         x = np.eye(3)
     elif name in QUAT_FUNCS + ["quat_multiply"]:
         x = np.array([1.0, 0, 0, 0])
@@ -243,7 +248,7 @@ def test_non_finite(name, bad, batched):
         _call(name, x)
 
 
-@pytest.mark.parametrize("name", VECTOR_FUNCS + MATRIX_FUNCS + QUAT_FUNCS + ANGLE_FUNCS + ["axis_angle_to_matrix", "quat_multiply"])
+@pytest.mark.parametrize("name", VECTOR_FUNCS + MATRIX_FUNCS + QUAT_FUNCS + ANGLE_FUNCS + PAIR_FUNCS)
 @pytest.mark.parametrize("bad", ["abc", None, [["a", "b", "c"]], [1 + 2j, 0, 0], {"x": 1}])
 def test_non_numeric_raises_type_error(name, bad):
     with pytest.raises(TypeError):
@@ -409,7 +414,7 @@ def _public_functions():
 def _valid_args(fn):
     """Valid positional arguments of fn, by its parameter names."""
     vec, quat = [0.1, 0.2, 0.3], [1.0, 0, 0, 0]
-    valid = {"w": vec, "angles": vec, "axis": vec, "angle": 0.5, "R": np.eye(3), "S": np.zeros((3, 3)), "p": quat, "q": quat}
+    valid = {"w": vec, "angles": vec, "axis": vec, "angle": 0.5, "R": np.eye(3), "R1": np.eye(3), "R2": np.eye(3), "S": np.zeros((3, 3)), "p": quat, "q": quat}
     import inspect
 
     params = [p for p in inspect.signature(fn).parameters.values() if p.default is inspect.Parameter.empty]
@@ -459,7 +464,7 @@ def test_runner_argument_names_are_the_public_parameter_names():
         names = [a.name for a in runner.args]
         assert params[: len(names)] == names, fn.__name__  # options such as seq= may follow
         assert ("atol" in params) == runner.uses_atol, fn.__name__
-    assert checked >= 14
+    assert checked >= 15
 
 
 def test_docstring_examples():
@@ -467,3 +472,99 @@ def test_docstring_examples():
 
     result = doctest.testmod(rot, optionflags=doctest.NORMALIZE_WHITESPACE)
     assert result.attempted >= 18 and result.failed == 0
+
+
+# ---------------------------------------------------------------- angle_between (the geodesic distance)
+def _naive_distance(R1, R2):
+    return np.arccos(np.clip((np.trace(np.swapaxes(R1, -1, -2) @ R2, axis1=-2, axis2=-1) - 1) / 2, -1, 1))
+
+
+def test_angle_between_matches_the_50_digit_reference(rng):
+    """Against the accuracy module's mpmath reference (polar factors of the float64 inputs, 50 digits),
+    at tiny angles and near pi where arccos((tr - 1)/2) loses half the digits, and at random ones."""
+    import mpmath
+
+    from rotations.accuracy import EPS as eps
+    from rotations.accuracy import mp_distance
+
+    base = rot.exp_map(rng.normal(size=(12, 3)))
+    axes = rng.normal(size=(12, 3))
+    axes /= np.linalg.norm(axes, axis=1, keepdims=True)
+    angles = np.array([1e-300, 1e-12, 1e-8, 1e-4, 0.1, 0.5, 1.0, 2.0, 3.0, np.pi - 1e-6, np.pi - 1e-10, np.pi])
+    R1, R2 = base, base @ rot.exp_map(angles[:, None] * axes)
+    got = rot.angle_between(R1, R2)
+    naive_err = 0.0
+    for i in range(len(angles)):
+        ref = mp_distance(mpmath.matrix(R1[i].tolist()), mpmath.matrix(R2[i].tolist()))
+        assert abs(float(mpmath.mpf(float(got[i])) - ref)) <= 4 * eps, (angles[i], got[i], ref)
+        naive_err = max(naive_err, abs(float(mpmath.mpf(float(_naive_distance(R1[i], R2[i]))) - ref)))
+    assert naive_err > 1e3 * eps  # the naive formula does lose the digits on these inputs
+
+
+def test_angle_between_matches_scipy(rng):
+    from scipy.spatial.transform import Rotation
+
+    R1, R2 = rot.exp_map(rng.normal(size=(50, 3))), rot.exp_map(rng.normal(size=(50, 3)))
+    want = (Rotation.from_matrix(R1).inv() * Rotation.from_matrix(R2)).magnitude()
+    np.testing.assert_allclose(rot.angle_between(R1, R2), want, rtol=0, atol=1e-14)
+
+
+def test_angle_between_exact_values_and_symmetry(rng):
+    eye = np.eye(3)
+    assert rot.angle_between(eye, eye) == 0.0
+    assert rot.angle_between(eye, rot.rot_x(np.pi)) == np.pi  # 2 fl(pi/2) = fl(pi)
+    assert type(rot.angle_between(eye, eye)) is np.float64
+    # an ulp off the identity on the diagonal (a normal, not tangent, direction) is no rotation at all
+    near = eye.copy()
+    near[0, 0] = 1 - 2**-53
+    assert rot.angle_between(eye, near) == 0.0
+    R1, R2 = rot.exp_map(rng.normal(size=(20, 3))), rot.exp_map(rng.normal(size=(20, 3)))
+    np.testing.assert_allclose(rot.angle_between(R1, R2), rot.angle_between(R2, R1), rtol=0, atol=4 * EPS)
+
+
+def test_angle_between_paths_are_bit_identical(rng):
+    w = np.concatenate([rng.normal(size=(40, 3)), 1e-9 * rng.normal(size=(10, 3)), (np.pi - 1e-9) * np.eye(3)])
+    R1 = rot.exp_map(rng.normal(size=(len(w), 3)))
+    R2 = R1 @ rot.exp_map(w)
+    batch = rot.angle_between(R1, R2)
+    single = np.array([rot.angle_between(a, b) for a, b in zip(R1, R2)])
+    lists = np.array([rot.angle_between(a.tolist(), b.tolist()) for a, b in zip(R1, R2)])
+    np.testing.assert_array_equal(batch, single)
+    np.testing.assert_array_equal(batch, lists)
+
+
+def test_angle_between_broadcasts(rng):
+    R1 = rot.exp_map(rng.normal(size=(4, 1, 3)))
+    R2 = rot.exp_map(rng.normal(size=(5, 3)))
+    out = rot.angle_between(R1, R2)
+    assert out.shape == (4, 5)
+    assert out[2, 3] == rot.angle_between(R1[2, 0], R2[3])
+    assert rot.angle_between(np.eye(3), R2).shape == (5,)
+    assert rot.angle_between(np.zeros((0, 3, 3)), np.eye(3)).shape == (0,)
+    with pytest.raises(ValueError, match=r"^cannot broadcast R1 batch shape \(2,\) with R2 batch shape \(3,\)$"):
+        rot.angle_between(np.stack([np.eye(3)] * 2), np.stack([np.eye(3)] * 3))
+
+
+@pytest.mark.parametrize("which", ["R1", "R2"])
+@pytest.mark.parametrize("batched", [False, True])
+def test_angle_between_bad_input_names_the_argument(which, batched):
+    good = np.stack([np.eye(3)] * 2) if batched else np.eye(3)
+    at = r" \(at index \(1,\)\)" if batched else ""
+    cases = [
+        (np.diag([1.0, 1.0, -1.0]), ValueError, rf"^{which} is not a rotation: det = -1 \(a reflection or singular matrix\){at}$"),
+        (2 * np.eye(3), ValueError, rf"^{which} is not a rotation: \|R R\^T - I\|_F = 5.2 exceeds atol = 1e-06{at}$"),
+        (np.full((3, 3), np.nan), ValueError, rf"^{which} contains NaN or inf{at}$"),
+    ]
+    for bad, exc, msg in cases:
+        x = np.stack([np.eye(3), bad]) if batched else bad
+        args = (x, good) if which == "R1" else (good, x)
+        with pytest.raises(exc, match=msg):
+            rot.angle_between(*args)
+    args = (np.ones(9), good) if which == "R1" else (good, np.ones(9))
+    with pytest.raises(ValueError, match=rf"^{which} must have shape \(\.\.\., 3, 3\), got \(9,\)$"):
+        rot.angle_between(*args)
+    near = rot.rot_x(0.3) + 1e-5
+    args = (near, good) if which == "R1" else (good, near)
+    with pytest.raises(ValueError, match="exceeds atol = 1e-06"):
+        rot.angle_between(*args)
+    assert rot.angle_between(*args, atol=1e-3) == pytest.approx(0.3, abs=1e-4)

@@ -87,3 +87,18 @@ def test_quaternion_identities():
     for i in range(3):
         for j in range(3):
             assert sp.expand(sp.fraction(sp.together(lhs[i, j] - rhs[i, j]))[0]) == 0, (i, j)
+
+
+def test_geodesic_distance_identities():
+    """What angle_between rests on: the skew part of R1^T R2 from D = R2 - R1 (any matrices), the
+    chord |D|^2 = 4 (1 - cos t), tan(t/2) = (1 - cos t)/sin t, and the half-angle form's zero
+    first-order sensitivity to perturbations normal to SO(3) (the trace form's is not zero)."""
+    assert so3.relative_skew_identity()
+    assert so3.relative_skew_identity(so3.Rm, so3.Rm.T)  # any two matrices, not only rotations
+    assert so3.chordal_identity()
+    assert so3.half_angle_distance_holds()
+    t = so3.theta
+    s = {n: sp.Symbol(n, real=True) for n in ("s00", "s11", "s22")}
+    assert so3.normal_sensitivity("half_angle") == 0
+    assert sp.simplify(so3.normal_sensitivity("trace") + sp.sin(t) * s["s22"] / 2) == 0
+    assert sp.simplify(so3.normal_sensitivity("small_angle") - sp.sin(t) * (s["s00"] + s["s11"]) / 2) == 0

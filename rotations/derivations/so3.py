@@ -326,4 +326,184 @@ def hat_kernel() -> Kernel:
     )
 
 
-KERNELS = (hat_kernel, exp_kernel, log_kernel, residual_kernel)
+# --- the geodesic distance: the angle of R1^T R2 -------------------------------------------------
+R2_SYMBOLS = sp.symbols("q00 q01 q02 q10 q11 q12 q20 q21 q22", real=True)
+R2m = sp.Matrix(3, 3, R2_SYMBOLS)
+
+
+def relative_skew_identity(R1: sp.Matrix = Rm, R2: sp.Matrix = R2m) -> bool:
+    """``M - M^T = R1^T D - D^T R1`` for ``M = R1^T R2``, ``D = R2 - R1``: an identity of any two
+    matrices (no orthogonality used).  So the antisymmetric part is a sum of products with ``D``,
+    each of the size of the angle: no cancellation at small angles, where ``R1^T R2`` rounded first
+    would leave only its absolute error of an eps (relative ``eps/theta``)."""
+    D = R2 - R1
+    M = R1.T * R2
+    return sp.expand((M - M.T) - (R1.T * D - D.T * R1)) == sp.zeros(3)
+
+
+def chordal_identity(t=theta) -> bool:
+    """``|R2 - R1|_F^2 = |I - M|_F^2 = 4 (1 - cos t)`` for rotations with ``R1^T R2 = Rz(t)`` (every
+    relative rotation is conjugate to one about z; the norm is invariant under both)."""
+    Rz = sp.Matrix([[sp.cos(t), -sp.sin(t), 0], [sp.sin(t), sp.cos(t), 0], [0, 0, 1]])
+    E = sp.eye(3) - Rz
+    return sp.simplify(sum(e**2 for e in E) - 4 * (1 - sp.cos(t))) == 0
+
+
+def half_angle_distance(chord2, skew_norm):
+    """``t = 2 atan2(|D|_F^2, 2 |vee(M - M^T)|)``: ``tan(t/2) = (1 - cos t)/sin t`` with
+    ``|D|_F^2 = 4 (1 - cos t)`` and ``|vee(M - M^T)| = 2 sin t``.  Both arguments are non-negative,
+    so ``t`` is in ``[0, pi]``; ``t = pi`` gives ``2 fl(pi/2) = fl(pi)`` exactly."""
+    return 2 * sp.atan2(chord2, 2 * skew_norm)
+
+
+def half_angle_distance_holds(t=theta) -> bool:
+    """:func:`half_angle_distance` of ``4 (1 - cos t)`` and ``2 sin t`` is ``t`` on ``(0, pi)``:
+    ``tan`` of half of it is ``(1 - cos t)/sin t = tan(t/2)`` (both half-angles in ``(0, pi/2)``)."""
+    tan_half = (4 * (1 - sp.cos(t))) / (2 * (2 * sp.sin(t)))
+    return sp.simplify(sp.expand_trig(tan_half.subs(t, 2 * sp.Symbol("u", positive=True)))
+                       - sp.tan(sp.Symbol("u", positive=True))) == 0
+
+
+def _rz(t):
+    return sp.Matrix([[sp.cos(t), -sp.sin(t), 0], [sp.sin(t), sp.cos(t), 0], [0, 0, 1]])
+
+
+def small_angle_distance(chord2, skew_norm):
+    """``t = atan2(|vee(M - M^T)|, 2 - |D|_F^2 / 2)`` (``= atan2(2 sin t, 2 cos t)``), the form used
+    at small angles: there :func:`half_angle_distance` divides the chord's square by the skew
+    part, and an input that is a rotation only up to rounding gives ``D`` a component normal to
+    SO(3) that the skew part does not see (``R2 = R1`` but for one ulp on the diagonal would give
+    ``2 atan2(ulp**2, 0) = pi``).  Here that component enters only through ``cos t``, at second order."""
+    return sp.atan2(skew_norm, 2 - chord2 / 2)
+
+
+#: Below this ``|D|_F^2 = 8 sin(t/2)**2`` (``t`` about 0.18) the distance is :func:`small_angle_distance`.
+#: The half-angle form's error from a normal component ``N`` is about ``|N|^2/t``, below an eps for
+#: ``t`` well above 1e-15; the small-angle form's is about ``t |N| / 2``: both are far below an eps here.
+SMALL_CHORD2 = sp.Rational(1, 4)
+
+
+def _rz(t):
+    return sp.Matrix([[sp.cos(t), -sp.sin(t), 0], [sp.sin(t), sp.cos(t), 0], [0, 0, 1]])
+
+
+def normal_sensitivity(formula: str, t=theta) -> sp.Expr:
+    """First-order change of a distance formula when ``R2 = Rz(t)`` becomes ``Rz(t) (I + e S)``, ``S``
+    symmetric (the directions normal to SO(3): an input that is a rotation only up to rounding), with
+    ``R1 = I``, for ``t`` in ``(0, pi)``.  ``formula``: ``"half_angle"`` (:func:`half_angle_distance`),
+    ``"small_angle"`` (:func:`small_angle_distance`) or ``"trace"`` (``atan2(|vee(M - M^T)|/2, (tr M - 1)/2)``).
+    The half-angle form's is 0: its gradient lies in the tangent space, so it measures the angle of
+    the nearest rotation to first order and the inputs' rounding off SO(3) does not enter; the
+    trace form's is ``-sin(t) S_zz / 2``, the small-angle form's ``sin(t) (S_xx + S_yy)/2``: both
+    vanish with ``t``."""
+    e = sp.Symbol("e", real=True)
+    S = sp.Matrix(3, 3, lambda i, j: sp.Symbol(f"s{min(i, j)}{max(i, j)}", real=True))
+    M = _rz(t) * (sp.eye(3) + e * S)
+    skew = sp.sqrt(sum(x**2 for x in vee(M - M.T)))
+    chord2 = sum(x**2 for x in M - sp.eye(3))
+    if formula == "half_angle":
+        f = half_angle_distance(chord2, skew)
+    elif formula == "small_angle":
+        f = small_angle_distance(chord2, skew)
+    elif formula == "trace":
+        f = sp.atan2(skew / 2, (M.trace() - 1) / 2)
+    else:
+        raise ValueError(f"formula must be 'half_angle', 'small_angle' or 'trace', got {formula!r}")
+    d = sp.diff(f, e).subs(e, 0)
+    u = sp.Symbol("u", positive=True)  # t = 2u with u in (0, pi/2): sin t > 0
+    return sp.simplify(sp.expand_trig(sp.simplify(d.subs(t, 2 * u)).subs(sp.Abs(sp.sin(2 * u)), sp.sin(2 * u)))).subs(u, t / 2)
+
+
+def _skew_terms(R1: sp.Matrix, d: sp.Matrix):
+    """``vee(R1^T d - d^T R1)`` as three lists of ``(sign, r, d)``: six products per component."""
+    out = []
+    for comp in vee(R1.T * d - d.T * R1):
+        terms = []
+        for t in sp.Add.make_args(sp.expand(comp)):
+            c, rest = t.as_coeff_Mul()
+            r, dd_ = sorted(rest.args, key=lambda x: x in set(d))  # (entry of R1, entry of d)
+            terms.append((int(c), r, dd_))
+        out.append(terms)
+    return out
+
+
+@kernel_factory
+def distance_kernel() -> Kernel:
+    """:func:`half_angle_distance` of ``|D|_F^2`` and ``|vee(R1^T D - D^T R1)|``, ``D = R2 - R1``
+    (:func:`relative_skew_identity`, :func:`chordal_identity`, :func:`normal_sensitivity`), and
+    :func:`small_angle_distance` below :data:`SMALL_CHORD2`.
+
+    Every quantity is carried in double-double (:mod:`.eft`): ``D = R2 - R1`` exactly
+    (``two_sum``), the skew part's six products per component exactly (``two_prod``, Dot2), ``|D|^2``
+    and the skew part's norm as double-double sums of squares and square root; ``atan2`` of the
+    high parts is corrected to first order in the low parts.  The plain-arithmetic version
+    measured 3.3 eps at 10**6 (seed 2; scipy 3.27): the roundings of ``D``, of the six-term sums and
+    of the norms each cost about an eps near ``theta = 2 pi/3``."""
+    from .eft import split, two_prod_split
+
+    R1, R2 = Rm, R2m
+    d = sp.Matrix(3, 3, sp.symbols("dh0:9"))
+    dl = sp.symbols("dl0:9")
+    a = sp.symbols("da0:3")
+    one, zero = sp.Integer(1), sp.Integer(0)
+    steps: list = []
+    for i, (qi, ri) in enumerate(zip(R2, R1)):
+        neg = sp.Symbol(f"dn{i}")
+        st, (hi, lo) = two_sum(qi, neg, f"dd{i}")
+        steps += [Let(neg, -ri), *st, Let(d[i], hi), Let(dl[i], lo)]
+    halves = {}
+    for i, x in enumerate((*R1, *d)):
+        st, h = split(x, f"sp{i}", "a")
+        steps += st
+        halves[x] = h
+    low = dict(zip(d, dl))
+    for k, terms in enumerate(_skew_terms(R1, d)):
+        acc, errs, tails = None, [], []
+        for j, (sign, r, dd_) in enumerate(terms):
+            st, (p, pe) = two_prod_split(r, halves[r], dd_, halves[dd_], f"ap{k}{j}")
+            steps += st
+            if sign < 0:
+                q, qe = sp.symbols(f"ap{k}{j}_n ap{k}{j}_ne")
+                steps += [Let(q, -p), Let(qe, -pe)]
+                p, pe = q, qe
+            errs.append(pe)
+            tails.append(sign * r * low[dd_])
+            if acc is None:
+                acc = p
+            else:
+                st, (acc, f) = two_sum(acc, p, f"as{k}{j}")
+                steps += st
+                errs.append(f)
+        tail = sp.Symbol(f"at{k}")
+        steps += [Let(tail, sp.Add(*errs, *tails, evaluate=False)), Let(a[k], acc + tail)]
+    # |D|^2 = sum (dh + dl)^2 = sum dh^2 + 2 sum dh dl (+ dl^2, below 2**-100 of it)
+    csq, (c_hi, c_lo0) = sum_of_squares(tuple(d), "ch")
+    c_lo = sp.Symbol("ch_lo2")
+    steps += [*csq, Let(c_lo, c_lo0 + 2 * sp.Add(*(x * y for x, y in zip(d, dl)), evaluate=False))]
+    # |a| = s + s_lo in double-double (guarded where a = 0 or its squares underflow)
+    asq, (a_hi, a_lo) = sum_of_squares(a, "an")
+    a_g = sp.symbols("an_g an_lg")
+    art, (s_r, s_rl) = sqrt_dd(*a_g, "as")
+    s_, sl = sp.symbols("sk sk_lo")
+    steps += [*asq, Branch(a_g, a_hi > 0, (a_hi, a_lo), (one, zero)), *art, Branch((s_, sl), a_hi > 0, (s_r, s_rl), (zero, zero))]
+    # atan2(y + y_lo, x + x_lo) = atan2(y, x) + (x y_lo - y x_lo)/(x^2 + y^2) to first order
+    y, yl, x, xl, t0, den, ang = sp.symbols("at_y at_ylo at_x at_xlo at_t0 at_den d_angle")
+    small = c_hi < SMALL_CHORD2
+    # small angles: atan2(|a|, 2 - |D|^2/2); otherwise 2 atan2(|D|^2, 2 |a|)
+    steps += [
+        Branch((y, yl, x, xl), small, (s_, sl, 2 - c_hi / 2, -c_lo / 2), (c_hi, c_lo, 2 * s_, 2 * sl)),
+        Let(t0, sp.atan2(y, x)),
+        Let(den, x * x + y * y),
+        # den = 0 only where y = x = 0 (R1 = R2 on the half-angle side cannot happen: |D|^2 >= 1/4 there)
+        Branch((ang,), small, (t0 + (x * yl - y * xl) / den,), (2 * (t0 + (x * yl - y * xl) / den),)),
+    ]
+    return Kernel(
+        name="angle_between",
+        summary="theta = 2 atan2(|D|_F^2, 2 |vee(R1^T D - D^T R1)|), D = R2 - R1 (below |D|_F^2 = 1/4: "
+        "atan2(|vee(...)|, 2 - |D|_F^2/2)), in double-double: the angle in [0, pi] of R1^T R2.",
+        inputs=(Input("R1", (3, 3), R_SYMBOLS, (Finite(), IsRotation())), Input("R2", (3, 3), R2_SYMBOLS, (Finite(), IsRotation()))),
+        steps=tuple(steps),
+        outputs=(("angle", (), (ang,)),),
+    )
+
+KERNELS = (hat_kernel, exp_kernel, log_kernel, residual_kernel, distance_kernel)

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/axis_angle.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: ba4a10478fe0cbabdcaf4dd336e7f5f5fd2f2bbd306ae0ae901d0fd0a523a7c5
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: e6aff3b51d983c718597c98385dc588eca29d31e1b78b20ae97a6c7d1d91920b
 """Generated kernels: axis_angle_to_matrix, matrix_to_axis_angle."""
 import math
 
