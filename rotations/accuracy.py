@@ -388,6 +388,16 @@ def measure() -> list[Measurement]:
 
     out += _measure("log_map", rot.log_map, inv, {"rotvec": log_err})
 
+    # angle_between: R1 = round(exp(w0)) for a fixed w0 (and the identity), R2 = round(exp(w0) exp(w));
+    # reference: the angle between the polar factors of the float64 pair (mp_distance).
+    E0 = mp_exp(_mpv([0.3, -1.2, 2.1]))
+    pairs = []
+    for c in rv:
+        for base, bl in ((E0, "R1=exp(0.3,-1.2,2.1)"), (mp.eye(3), "R1=I")):
+            R1, R2 = _round(base), _round(base * c.data["R"])
+            pairs.append(Case(f"{c.label}, {bl}", (R1, R2), c.theta, {"ref": mp_distance(mp.matrix(R1.tolist()), mp.matrix(R2.tolist()))}))
+    out += _measure("angle_between", rot.angle_between, pairs, {"angle": lambda c, o: err_eps([o[0]], [c.data["ref"]])})
+
     # axis_angle_to_matrix: forward; axes of several scales (the function normalises).
     aa = []
     for c in rv:

@@ -185,13 +185,19 @@ def angle_times_unit_steps(v, n, nl, ang, ang_lo, sg, out, prefix: str):
     return steps
 
 
-def dot_steps(terms, out: sp.Symbol, prefix: str):
+def dot_steps(terms, out: sp.Symbol, prefix: str, halves=None, low=()):
     """Steps binding ``out = fl(sum of sign * a * b over terms)`` from the exact products and sums
     (``two_prod``, ``two_sum``; Ogita, Rump and Oishi's Dot2): one final rounding, as if computed
-    in twice the precision.  ``terms``: ``(sign, a, b)`` with ``sign`` +1 or -1 and ``a``, ``b`` symbols."""
+    in twice the precision.  ``terms``: ``(sign, a, b)`` with ``sign`` +1 or -1 and ``a``, ``b`` symbols.
+    ``halves``: ``{symbol: its split(...) halves}`` for operands shared by several products (split
+    once by the caller); ``low``: small expressions (the low parts of double-double operands times
+    the other factor) added to the error terms before the final rounding."""
     steps, acc, errs = [], None, []
     for i, (sign, a, b) in enumerate(terms):
-        pt, (p, pe) = two_prod(a, b, f"{prefix}{i}")
+        if halves is not None:
+            pt, (p, pe) = two_prod_split(a, halves[a], b, halves[b], f"{prefix}{i}")
+        else:
+            pt, (p, pe) = two_prod(a, b, f"{prefix}{i}")
         steps += pt
         if sign < 0:
             q, qe = _syms(f"{prefix}{i}", "n ne")
@@ -204,6 +210,7 @@ def dot_steps(terms, out: sp.Symbol, prefix: str):
             st, (acc, f) = two_sum(acc, p, f"{prefix}s{i}")
             steps += st
             errs.append(f)
+    errs += low
     tail = errs[0]
     for j, f in enumerate(errs[1:]):
         nxt = sp.Symbol(f"{prefix}_l{j}")

@@ -9,7 +9,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ..spec import MAX_MAGNITUDE, Finite, IsRotation
-from .eft import angle_times_unit_steps, clamp_to_pi_steps, sqrt_dd, sum_of_squares, two_sum
+from .eft import angle_times_unit_steps, clamp_to_pi_steps, dot_steps, split, sqrt_dd, sum_of_squares, two_sum
 from .kernel import Branch, CopySign1, Input, Kernel, Let, Pivot, kernel_factory
 from .series import even_taylor, sums_to
 
@@ -439,8 +439,6 @@ def distance_kernel() -> Kernel:
     high parts is corrected to first order in the low parts.  The plain-arithmetic version
     measured 3.3 eps at 10**6 (seed 2; scipy 3.27): the roundings of ``D``, of the six-term sums and
     of the norms each cost about an eps near ``theta = 2 pi/3``."""
-    from .eft import split, two_prod_split
-
     R1, R2 = Rm, R2m
     d = sp.Matrix(3, 3, sp.symbols("dh0:9"))
     dl = sp.symbols("dl0:9")
@@ -458,24 +456,7 @@ def distance_kernel() -> Kernel:
         halves[x] = h
     low = dict(zip(d, dl))
     for k, terms in enumerate(_skew_terms(R1, d)):
-        acc, errs, tails = None, [], []
-        for j, (sign, r, dd_) in enumerate(terms):
-            st, (p, pe) = two_prod_split(r, halves[r], dd_, halves[dd_], f"ap{k}{j}")
-            steps += st
-            if sign < 0:
-                q, qe = sp.symbols(f"ap{k}{j}_n ap{k}{j}_ne")
-                steps += [Let(q, -p), Let(qe, -pe)]
-                p, pe = q, qe
-            errs.append(pe)
-            tails.append(sign * r * low[dd_])
-            if acc is None:
-                acc = p
-            else:
-                st, (acc, f) = two_sum(acc, p, f"as{k}{j}")
-                steps += st
-                errs.append(f)
-        tail = sp.Symbol(f"at{k}")
-        steps += [Let(tail, sp.Add(*errs, *tails, evaluate=False)), Let(a[k], acc + tail)]
+        steps += dot_steps(terms, a[k], f"ap{k}", halves=halves, low=[sign * r * low[dd_] for sign, r, dd_ in terms])
     # |D|^2 = sum (dh + dl)^2 = sum dh^2 + 2 sum dh dl (+ dl^2, below 2**-100 of it)
     csq, (c_hi, c_lo0) = sum_of_squares(tuple(d), "ch")
     c_lo = sp.Symbol("ch_lo2")
@@ -494,7 +475,7 @@ def distance_kernel() -> Kernel:
         Branch((y, yl, x, xl), small, (s_, sl, 2 - c_hi / 2, -c_lo / 2), (c_hi, c_lo, 2 * s_, 2 * sl)),
         Let(t0, sp.atan2(y, x)),
         Let(den, x * x + y * y),
-        # den = 0 only where y = x = 0 (R1 = R2 on the half-angle side cannot happen: |D|^2 >= 1/4 there)
+        # den >= 1/16 on both sides: x is about 2 on the small-angle one, y = |D|^2 >= 1/4 on the other
         Branch((ang,), small, (t0 + (x * yl - y * xl) / den,), (2 * (t0 + (x * yl - y * xl) / den),)),
     ]
     return Kernel(
@@ -505,5 +486,6 @@ def distance_kernel() -> Kernel:
         steps=tuple(steps),
         outputs=(("angle", (), (ang,)),),
     )
+
 
 KERNELS = (hat_kernel, exp_kernel, log_kernel, residual_kernel, distance_kernel)

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/quaternion.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: e6aff3b51d983c718597c98385dc588eca29d31e1b78b20ae97a6c7d1d91920b
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py: 67f0ef52cc21b5be884d9a45edb83e57dbdec5014babfda83aad94c4a612f4a5
 """Generated kernels: quat_multiply, quat_to_matrix, matrix_to_quat, rotvec_to_quat, quat_to_rotvec."""
 import math
 
