@@ -28,6 +28,7 @@ import warnings
 import numpy as np
 
 from . import _api, euler_to_quat, matrix_to_quat, quat_to_euler
+from ._jit import jit
 from .generated import ops as _ops
 from .generated import quaternion as _quat
 from .generated import so3 as _so3
@@ -68,17 +69,35 @@ def _within(vals, bound: float) -> bool:
     return True
 
 
-def _real(x, name: str, trailing: tuple[int, ...], bound: float = math.inf) -> np.ndarray:
-    """``x`` as a float64 array of shape ``(...) + trailing`` with every ``|entry| < bound``, or raise."""
+@jit
+def _copy_within(src, dst, bound):  # type: ignore[no-untyped-def]
+    """``dst[:] = src`` (flat float64) and whether every ``|src[i]| < bound`` (NaN fails): one pass."""
+    outside = 0
+    for i in range(src.shape[0]):
+        v = src[i]
+        dst[i] = v
+        outside += 0 if abs(v) < bound else 1  # a select, so that the loop vectorises
+    return outside == 0
+
+
+def _real(x, name: str, trailing: tuple[int, ...], bound: float = math.inf, *, copy: bool = False) -> np.ndarray:
+    """``x`` as a float64 array of shape ``(...) + trailing`` with every ``|entry| < bound``, or raise.
+
+    ``copy``: always a new C-contiguous array, owned by the caller, copied and checked in one
+    compiled pass (an object that keeps its input must not share the caller's array)."""
     if isinstance(x, Rotation):
         raise TypeError(f"{name} must be a real numeric array, got {type(x).__name__}")
     # the functions' own conversion: masked arrays, ragged nesting, integers beyond int64, shapes
     arr = _api.as_real(x, name, trailing)
-    if arr.size and not (-bound < arr.min() and arr.max() < bound):
-        if not np.isfinite(arr).all():
-            raise ValueError(f"{name} contains NaN or inf")
-        raise ValueError(f"{name} has an entry of magnitude above {bound:g}")
-    return arr
+    if copy:
+        out = np.empty(arr.shape)
+        if _copy_within(np.ascontiguousarray(arr).reshape(-1), out.reshape(-1), bound):
+            return out
+    elif not arr.size or (-bound < arr.min() and arr.max() < bound):
+        return arr
+    if not np.isfinite(arr).all():
+        raise ValueError(f"{name} contains NaN or inf")
+    raise ValueError(f"{name} has an entry of magnitude above {bound:g}")
 
 
 def _flag(x, name: str) -> bool:
@@ -342,11 +361,9 @@ class Rotation:
             vals = _plain(w, 3)
             if vals is not None and _within(vals, _BIG):
                 return _from_rotvecs(np.array(vals))
-        deg = _flag(degrees, "degrees")
-        a = _real(w, "w", (3,), math.inf if deg else _BIG)
-        if deg:
-            a = _real(np.deg2rad(a), "w (in radians)", (3,), _BIG)
-        return _from_rotvecs(np.array(a, dtype=_F64, order="C"))
+        if not _flag(degrees, "degrees"):
+            return _from_rotvecs(_real(w, "w", (3,), _BIG, copy=True))
+        return _from_rotvecs(_real(np.deg2rad(_real(w, "w", (3,))), "w (in radians)", (3,), _BIG, copy=True))
 
     @classmethod
     def from_matrix(cls, R, *, orthonormalize=False, atol=_ATOL) -> Rotation:

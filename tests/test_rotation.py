@@ -2,6 +2,7 @@
 tests, the distribution of ``Rotation.random``, and bad input."""
 import math
 import pickle
+import re
 
 import numpy as np
 import pytest
@@ -396,6 +397,23 @@ def test_immutable_and_picklable():
     assert r.as_quat()[0, 0] != 5.0
     back = pickle.loads(pickle.dumps(r))
     np.testing.assert_array_equal(back.as_quat(), r.as_quat())
+
+
+@pytest.mark.parametrize("degrees", [False, True])
+def test_from_rotvec_owns_its_vectors(degrees):
+    """The batch keeps its rotation vectors (as_matrix is exp_map of them): a copy, checked as it is
+    made, that a change to the caller's array, even a non-contiguous one, does not reach."""
+    base = np.random.default_rng(5).normal(size=(6, 4))
+    w = base[:, 1:]  # a strided view
+    r = Rotation.from_rotvec(w, degrees=degrees)
+    R = r.as_matrix()
+    w[:] = 0.0
+    np.testing.assert_array_equal(r.as_matrix(), R)
+    assert not np.array_equal(R, np.broadcast_to(np.eye(3), R.shape))
+    for bad, message in ((np.nan, "contains NaN or inf"), (1e151 * (57.3 if degrees else 1), "magnitude above 1e+150")):
+        w[2, 1] = bad
+        with pytest.raises(ValueError, match=re.escape(message)):
+            Rotation.from_rotvec(w, degrees=degrees)
 
 
 # --------------------------------------------------------------------------- Rotation.random is uniform

@@ -50,6 +50,7 @@ CASES = {
     "matrix_to_axis_angle": (lambda rng, n: (_matrices(rng, n),), {}),
     "quat_to_matrix": (lambda rng, n: (rng.normal(size=(n, 4)),), {}),
     "matrix_to_quat": (lambda rng, n: (_matrices(rng, n),), {}),
+    "angle_between": (lambda rng, n: (_matrices(rng, n), _matrices(rng, n)), {}),
     "quat_multiply": (lambda rng, n: (rng.normal(size=(n, 4)), rng.normal(size=(n, 4))), {}),
     "rotvec_to_quat": (lambda rng, n: (_rotvecs(rng, n),), {}),
     "quat_to_rotvec": (lambda rng, n: (rng.normal(size=(n, 4)),), {}),
