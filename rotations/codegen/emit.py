@@ -45,6 +45,12 @@ from ..derivations.kernel import Branch, Kernel, Let, Pivot
 #: Rows per block of a phased batch kernel: its scratch arrays (one per value that crosses a
 #: phase) stay in L1/L2 between the phases.
 BLOCK = 512
+#: Kernels of at least this many printed lines walk blocks of columns even without a libm call:
+#: the compiler vectorises their one loop over unit-stride columns, not over interleaved rows.
+#: Measured at 10^6 rows, one thread: quat_multiply (388 lines) 34 -> 20 ms, matrix_to_quat (367)
+#: 43 -> 29, quat_to_matrix (91) 29 -> 23, the composition (98) 20 -> 12, apply (66) 22 -> 11;
+#: hat (9 lines) 13 -> 21, where the copies cost more than the arithmetic they let vectorise.
+COLUMN_LINES = 32
 INDENT = "    "
 
 
@@ -285,8 +291,8 @@ def _phase_of(lines) -> list[int]:
 
 
 def _batch_function(kernel: Kernel, ins: list[str]) -> list[str]:
-    """The batch function's body.  Without libm calls it is one loop over the rows.  With them it
-    walks blocks of rows; within a block, the phases run one after another, and the rows of
+    """The batch function's body.  Without libm calls, and under :data:`COLUMN_LINES` lines, it is
+    one loop over the rows.  Otherwise it walks blocks of rows; within a block, the phases run one after another, and the rows of
     ``(n, k)`` inputs and outputs are copied to and from ``(k, BLOCK)`` scratch first and last:
     the compiler vectorises loops over unit-stride columns, not over interleaved rows."""
     def element(name, shape, k, phased):
@@ -297,7 +303,7 @@ def _batch_function(kernel: Kernel, ins: list[str]) -> list[str]:
     lines = _flat_lines(kernel, [element(*o, False) for o in outputs])
     loops = _phase_of(lines)
     order = sorted(set(loops))
-    phased = len(order) > 1
+    phased = len(order) > 1 or len(lines) >= COLUMN_LINES
     if phased:  # the store targets move to the scratch; the phases did not depend on their spelling
         moved = {element(*o, False): element(*o, True) for o in outputs}
         lines = [(moved.get(t, t), s, kind) for t, s, kind in lines]
