@@ -334,7 +334,6 @@ def _batch_function(kernel: Kernel, ins: list[str]) -> list[str]:
 
     if gather:
         v += copy_loop(gather, lambda name: f"{name}_b[col, j] = {name}[i, col]")
-    fixup: list[tuple[str, list[str | None]]] = []
     def loop_head(here, lp, stores):
         out = [f"{ind[:-4]}for j in range(block):"]
         if any(loads[s].endswith("[i]") for s in loads if s in here) or stores:
@@ -348,18 +347,18 @@ def _batch_function(kernel: Kernel, ins: list[str]) -> list[str]:
         v += loop_head(here, lp, any(t.endswith("[i]") for t, _, _ in mine))
         # sine and cosine: one sincos_reduced per argument (vectorised), then a loop that redoes
         # the rows beyond its range with libm; every call's users are in later loops (_phase_of)
-        trig: dict[str, list[str | None]] = {}
-        for target, source, kind in mine:
-            call = _trig_arg(source) if kind == "call" else None
+        calls = [_trig_arg(source) if kind == "call" else None for _, source, kind in mine]
+        trig: dict[str, list[str | None]] = {}  # argument -> (sine, cosine) targets, first use first
+        for (target, _, _), call in zip(mine, calls):
             if call is not None:
                 trig.setdefault(call[1], [None, None])[call[0]] = target
-        for target, source, kind in mine:
-            call = _trig_arg(source) if kind == "call" else None
+        printed: set[str] = set()
+        for (target, source, _), call in zip(mine, calls):
             if call is None:
                 v.append(f"{ind}{target} = {source}")
-            elif call[1] in trig:
-                pair = trig.pop(call[1])
-                fixup.append((call[1], pair))
+            elif call[1] not in printed:
+                printed.add(call[1])
+                pair = trig[call[1]]
                 if None in pair:
                     v.append(f"{ind}{target} = _trig.sincos_reduced({call[1]})[{call[0]}]")
                 else:
@@ -368,12 +367,11 @@ def _batch_function(kernel: Kernel, ins: list[str]) -> list[str]:
                     raise ValueError(f"kernel {kernel.name}: a sine or cosine is used in the loop that computes it")
             if target in crossing:
                 v.append(f"{ind}{target}_b[j] = {target}")
-        if fixup:
-            v += loop_head({d for arg, _ in fixup for d in _NAME.findall(arg)}, lp, False)
-            for arg, pair in fixup:
+        if trig:
+            v += loop_head({d for arg in trig for d in _NAME.findall(arg)}, lp, False)
+            for arg, pair in trig.items():
                 v.append(f"{ind}if not abs({arg}) <= _trig.LIMIT:")
                 v += [f"{ind}{INDENT}{t}_b[j] = math.{fn}({arg})" for t, fn in zip(pair, ("sin", "cos")) if t is not None]
-            fixup.clear()
     if scatter:
         v += copy_loop(scatter, lambda name: f"{name}[i, col] = {name}_b[col, j]")
     return v
