@@ -20,8 +20,9 @@ peer that installs here and has the conversion (``benchmarks/peers.py``: pytrans
 numpy-quaternion, quaternionic, transforms3d at N = 1 only, roma on torch; the ``bench`` extra),
 over two floors (a compiled loop that reads every input and writes a new output, and a copy into
 a pre-allocated array), and, where the batch is split, ours on every thread; at N >= 10^6 a
-``validation:`` line gives the share validation adds to the kernel alone (ours on one thread over
-the generated kernel on the same rows, process CPU time; target <= 15 %).  Its targets are
+``validation:`` line, for every function and Euler sequence, gives the share validation adds to
+the kernel alone (ours on one thread over the generated kernel printed without its screen, on the
+same rows, process CPU time; target <= 15 %).  Its targets are
 reported on their own lines, outside OVERALL.
 
 Every Euler row (issue 14: all 24 sequences both ways, matrix and quaternion) has the floor 0.5 at
@@ -35,6 +36,7 @@ The exit status is always 0.
 from __future__ import annotations
 
 import argparse
+import functools
 import gc
 import inspect
 import json
@@ -54,6 +56,8 @@ from scipy.spatial.transform import Slerp as ScipySlerp
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 import rotations as rot  # noqa: E402
 import rotations.generated as gen  # noqa: E402
+from rotations import codegen  # noqa: E402
+from rotations.codegen import emit  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import peers as peer_libs  # noqa: E402
@@ -336,13 +340,29 @@ def time_others(name: str, ours, args, n: int, quick: bool) -> dict:
 VALIDATION_TARGET = 0.15
 
 
+@functools.cache
+def unscreened_kernel(kernel_name: str):
+    """The generated batch kernel ``kernel_name`` printed without its rules' screen and compiled
+    (not cached on disk): the kernel alone, which no public path runs."""
+    import numba
+
+    for module, factories in codegen.modules().items():
+        for factory in factories:
+            kernel = factory()
+            if kernel.name == kernel_name:
+                namespace = dict(vars(getattr(gen, module)), jit=lambda f: numba.njit(**rot._jit.OPTIONS)(f))
+                exec(compile(emit.render_batch(kernel, screen=False), f"<{kernel_name}, unscreened>", "exec"), namespace)
+                return namespace[kernel_name]
+    raise KeyError(kernel_name)
+
+
 def _kernel_only(name: str, args):
-    """The row's generated kernel alone on the same inputs (outputs allocated, no conversion or
-    check): the denominator of the validation share."""
+    """The row's generated kernel alone (printed without its screen) on the same inputs, outputs
+    allocated, no conversion or check: the denominator of the validation share."""
     runner = rot._api.RUNNERS[EULER_ROWS.get(name, (name, ""))[0]]
     n = int(np.prod(np.shape(args[0])[: np.ndim(args[0]) - len(runner.args[0].shape)]))
     flat = [rot._api._rows(np.asarray(a, dtype=np.float64), n, g) for a, g in zip(args, runner.args)]
-    kernel = getattr(runner.module, runner.name)
+    kernel = unscreened_kernel(runner.name)
 
     def run():
         kernel(*flat, *[np.empty((n, int(np.prod(s))) if s else (n,)) for s in runner.out_shapes])
@@ -522,7 +542,7 @@ def run(sizes=FULL_SIZES, quick: bool = False, names=None, memory: bool = True, 
                 row["mem_ok"] = bool(row["mem_ratio"] <= MEMORY_FLOOR)
             if others:
                 row.update(time_others(name, ours, args, n, quick))
-                if n >= 1_000_000 and name not in EULER_ROWS:
+                if n >= 1_000_000:  # every function, each Euler sequence too
                     row["validation"] = validation_share(name, ours, args, n, quick)
             rows.append(row)
             if log:

@@ -10,8 +10,8 @@ argument's rules (:mod:`rotations.spec`) and runs one of the kernel's two printe
   costs about a microsecond).  An input the screen does not pass goes to the rules' Python
   predicates (which raise with their message, or transform it) and the ``*_scalar`` function
   compiled;
-* a batch — a chunk of rows at a time, the compiled batch function writing into preallocated
-  outputs and, at once, the rules' one compiled screen over the same rows (still in cache); a chunk
+* a batch — the compiled batch function, one part of the rows per thread, writing into
+  preallocated outputs and screening each block of rows against the rules in the same pass; a row
   that fails sends the call to the raising path (every rule over the whole batch, then the kernel).
 
 Either path raises the rule's own message, naming the argument (and the index of the first bad row
@@ -28,22 +28,21 @@ import numpy as np
 
 from . import generated
 from ._threads import get_num_threads, run_parts
-from .spec import ATOL, Arg, screen, screen_args, screen_rows
+from .spec import ATOL, Arg
 from .spec import _bind as _bind_screens
 
 if TYPE_CHECKING:
     from numpy.typing import NDArray
 
 _F64 = np.float64
-#: The dtype the compiled single path takes without conversion (an identity test: a byte-swapped or
-#: other float64 dtype takes the conversion path).
+#: The dtype the compiled single path takes without conversion (:func:`_as_is`).
 _F64_DTYPE = np.dtype(np.float64)
 #: Python ints beyond this magnitude are left to NumPy's conversion (the fast path takes exact ones).
 _INT_LIMIT = 2**62
 
 
-#: Rows per chunk of a large batch: each chunk is computed and then screened by the rules while it
-#: is in cache (a multiple of the kernels' BLOCK, so chunking does not move a block boundary).
+#: The unit of a thread's part of a batch (a multiple of the kernels' BLOCK, so that splitting does
+#: not move a block boundary).
 CHUNK_ROWS = 8192
 #: Rows each thread gets at least: smaller batches run on one thread.  Measured on this 2-core machine
 #: (idle): 2 threads over 1 at 8704 rows split 8192 + 512, 0.86-0.99x; at 12288 rows (8192 + 4096)
@@ -148,11 +147,10 @@ def _pack(results: tuple[tuple[float, ...], ...], out_shapes: tuple[tuple[int, .
 
 
 def _rows(a: NDArray[np.float64], n: int, arg: Arg) -> NDArray[np.float64]:
-    """``a`` as the C-contiguous ``(n, k)`` (or ``(n,)``) array a kernel takes; a view when possible."""
+    """``a`` as the ``(n, k)`` (or ``(n,)``) rows a kernel takes: a view wherever one exists (the
+    kernels read any strides: a reversed, sliced or broadcast input is not copied), else a copy."""
     shape = (n, arg.size) if arg.shape else (n,)
-    if a.shape == shape and a.flags.c_contiguous:
-        return a
-    return np.ascontiguousarray(a).reshape(shape)
+    return a if a.shape == shape else a.reshape(shape)
 
 
 def broadcast(arrays: list[NDArray[np.float64]], args: tuple[Arg, ...]) -> tuple[list[NDArray[np.float64]], tuple[int, ...]]:
@@ -166,6 +164,15 @@ def broadcast(arrays: list[NDArray[np.float64]], args: tuple[Arg, ...]) -> tuple
         raise ValueError("cannot broadcast " + " with ".join(f"{g.name} batch shape {b}" for g, b in zip(args, batches))) from None
     out = [a if a.shape[: a.ndim - len(g.shape)] == batch else np.broadcast_to(a, batch + g.shape) for a, g in zip(arrays, args)]
     return out, batch
+
+
+def _as_is(x: object, shape: tuple[int, ...]) -> bool:
+    """Whether the compiled single path takes ``x`` as it is (one compiled variant, no conversion):
+    a C-contiguous float64 array of exactly ``shape``, or a float where ``shape`` is ``()``.  An
+    identity test on the dtype: a byte-swapped or other float64 dtype takes the conversion path."""
+    if type(x) is np.ndarray:
+        return x.shape == shape and bool(shape) and x.dtype is _F64_DTYPE and bool(x.flags.carray)
+    return not shape and (type(x) is float or type(x) is _F64)
 
 
 def _as_floats(x: Any) -> list[float]:
@@ -197,13 +204,8 @@ class Runner:
     def __call__(self, *values: object, atol: object = ATOL) -> Any:
         tol = check_atol(atol) if self.uses_atol else ATOL
         for x, shape in zip(values, self.shapes):
-            # what the compiled single path takes as it is (one compiled variant, no conversion)
-            if type(x) is np.ndarray:
-                if x.shape == shape and shape and x.dtype is _F64_DTYPE and x.flags.carray:
-                    continue
-            elif not shape and (type(x) is float or type(x) is _F64):
-                continue
-            return self._converted(values, tol)
+            if not _as_is(x, shape):
+                return self._converted(values, tol)
         return self._run_single(values, tol)
 
     def _converted(self, values: tuple[object, ...], atol: float) -> Any:
@@ -262,40 +264,15 @@ class Runner:
         return outs[0] if len(outs) == 1 else tuple(outs)
 
     def _fused(self, kernel: Any, flat: list[NDArray[np.float64]], oflat: list[NDArray[np.float64]], n: int, atol: float) -> bool:
-        """Compute and screen ``CHUNK_ROWS`` rows at a time, split into one part per thread; False as
-        soon as a chunk fails a rule (the caller then takes the raising path, which rewrites the outputs).
+        """Compute and screen the rows in one pass, one part per thread; False when any row fails a
+        rule (the caller then takes the raising path, which rewrites the outputs).
 
-        The kernel runs on a chunk first and the rules' compiled screen (every rule of every argument)
-        right after it, on the rows the kernel has just brought into cache: the kernel's reads from
-        memory overlap its arithmetic, a screen's would not.  The kernels are straight-line
-        arithmetic (no data-dependent index or loop), so a bad row costs nothing but its garbage
-        output, discarded with the call.  A batch of one chunk, and a part's short last chunk, are
-        screened first: no garbage is computed where the screen costs little either way (and the
-        tests' interpreted run of small kernel calls never sees a bad row)."""
-        args = self.args
-        if n <= CHUNK_ROWS:
-            if not all(screen(f, arg, atol) for f, arg in zip(flat, args)):
-                return False
-            kernel(*flat, *oflat)
-            return True
-        failed: list[int] = []  # the first part to meet a bad row stops the others
-        checks = [screen_args(f, arg) for f, arg in zip(flat, args)]  # bound once, not per chunk
-
+        The generated batch kernel screens every block of rows against its inputs' rules while the
+        block is in L1 (the rules' printed predicates, :meth:`rotations.spec.Rule.printed`) and
+        returns how many failed.  The kernels are straight-line arithmetic (no data-dependent index
+        or loop), so a bad row costs nothing but its garbage output, discarded with the call."""
         def work(lo: int, hi: int) -> bool:
-            for c in range(lo, hi, CHUNK_ROWS):
-                if failed:
-                    return False
-                e = min(c + CHUNK_ROWS, hi)
-                whole = e - c == CHUNK_ROWS  # a part's short last chunk is screened first, as one chunk
-                if whole:
-                    kernel(*[f[c:e] for f in flat], *[o[c:e] for o in oflat])
-                for rows, k, codes, params in checks:
-                    if not screen_rows(rows, k, c, e, codes, params, atol):
-                        failed.append(c)
-                        return False
-                if not whole:
-                    kernel(*[f[c:e] for f in flat], *[o[c:e] for o in oflat])
-            return True
+            return bool(kernel(*[f[lo:hi] for f in flat], *[o[lo:hi] for o in oflat], atol) == 0)
 
         return run_parts(work, part_bounds(n))
 
@@ -331,7 +308,7 @@ class _OneArray(Runner):
         tol = check_atol(atol) if self.uses_atol else ATOL
         if len(values) == 1:
             x = values[0]
-            if type(x) is np.ndarray and x.shape == self.shape and x.dtype is _F64_DTYPE and x.flags.carray:
+            if _as_is(x, self.shape):
                 if self.out_shape is None:
                     return self._run_single(values, tol)
                 out = np.empty(self.out_shape)
@@ -354,13 +331,7 @@ class _TwoToArray(Runner):
         tol = check_atol(atol) if self.uses_atol else ATOL
         if len(values) == 2:
             x, y = values
-            if (
-                type(x) is np.ndarray and x.shape == self.shape0 and x.dtype is _F64_DTYPE and x.flags.carray
-                and (
-                    (type(y) is np.ndarray and y.shape == self.shape1 and y.dtype is _F64_DTYPE and y.flags.carray)
-                    if self.shape1 else (type(y) is float or type(y) is _F64)
-                )
-            ):
+            if _as_is(x, self.shape0) and _as_is(y, self.shape1):
                 out = np.empty(self.out_shape)
                 if self.single(x, y, tol, out):
                     return out

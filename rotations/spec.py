@@ -15,9 +15,13 @@ A rule is one class here, and each rule's semantics is written once in it:
 
 The batch predicate is written once per rule as a compiled count of the failing rows in ``[lo, hi)``
 (``_count_*`` below, each named by its rule's :attr:`Check.code`).  :func:`screen` runs every rule of
-an argument over a block of ``SCREEN_ROWS`` rows while it is in L1 before moving on (one pass over
-memory, no temporaries); :meth:`Check.first_bad` runs one rule's count to find the first failing row;
-:func:`screen_one` is the screen of one input, called by the generated compiled single paths.
+an argument over a block of ``SCREEN_ROWS`` rows while it is in L1 before moving on;
+:meth:`Check.first_bad` runs one rule's count to find the first failing row; :func:`screen_one` is
+the screen of one input, called by the generated compiled single paths.
+
+The batch kernels screen their own rows: :meth:`Rule.printed` is each rule's predicate as source,
+which the code generator prints into the kernel's pass over a block of rows (one pass over memory,
+no temporaries); the kernel returns how many rows failed.
 
 :class:`Rescaled` is not a check but a transform (quaternions whose squared norm would under- or
 overflow are divided by their largest component); it runs before the checks that follow it.
@@ -79,6 +83,14 @@ class Rule:
         then leaves ``other`` out: one predicate less over every row)."""
         return False
 
+    def printed(self, elems: list[str], tag: str) -> tuple[list[str], str]:
+        """The compiled predicate as source for the generated batch kernels, which screen each block
+        of rows while computing it: ``(statements, boolean expression)`` over one row's elements
+        ``elems`` (``tag`` keeps the statements' names apart).  Branch-free (``&``, ``|``), so that
+        the loop over rows vectorises; it passes exactly the rows :func:`_count` passes
+        (``tests/test_fused.py``)."""
+        raise NotImplementedError
+
     def single(self, vals: list[float], name: str, atol: float) -> list[float]:
         raise NotImplementedError
 
@@ -135,6 +147,10 @@ class Finite(Check):
                 return False
         return True
 
+    def printed(self, elems: list[str], tag: str) -> tuple[list[str], str]:
+        bound = "math.inf" if self.bound == math.inf else repr(self.bound)
+        return [], " & ".join(f"(abs({e}) < {bound})" for e in elems)  # NaN fails: every comparison is False
+
     def message(self, vals: list[float], name: str, atol: float) -> str:
         if not all(math.isfinite(v) for v in vals):
             return f"{name} contains NaN or inf"
@@ -149,6 +165,9 @@ class NonZero(Check):
 
     def ok(self, vals: list[float], atol: float) -> bool:
         return any(vals)
+
+    def printed(self, elems: list[str], tag: str) -> tuple[list[str], str]:
+        return [], "(" + " | ".join(f"({e} != 0)" for e in elems) + ")"
 
     def message(self, vals: list[float], name: str, atol: float) -> str:
         return f"{name} must be non-zero, got all zeros"
@@ -176,6 +195,10 @@ class IsRotation(Check):
         _bind()
         (err,), (det,) = _rotation_residual(*vals)
         return bool(err <= atol and det > 0)
+
+    def printed(self, elems: list[str], tag: str) -> tuple[list[str], str]:
+        # the generated residual, compiled (every generated module that screens a rotation imports it)
+        return [f"(_err_{tag},), (_det_{tag},) = rotation_residual_scalar_jit({', '.join(elems)})"], f"(_err_{tag} <= atol) & (_det_{tag} > 0)"
 
     def message(self, vals: list[float], name: str, atol: float) -> str:
         (err,), (det,) = _so3().rotation_residual_scalar(*vals)
@@ -205,6 +228,10 @@ class NormBelow(Check):
             s += v * v
         return s < self.bound * self.bound
 
+    def printed(self, elems: list[str], tag: str) -> tuple[list[str], str]:
+        # the sum in order, as ok's (0.0 + x*x is x*x exactly)
+        return [], f"({' + '.join(f'{e}*{e}' for e in elems)} < {self.param!r})"
+
     def message(self, vals: list[float], name: str, atol: float) -> str:
         return f"{name} must have norm below {self.bound!r}, got {math.sqrt(sum(v * v for v in vals))!r}"
 
@@ -222,6 +249,11 @@ class Rescaled(Rule):
 
     def implies(self, other: Rule) -> bool:  # entries of magnitude <= Q_HUGE, one of them >= Q_TINY > 0
         return isinstance(other, NonZero) or (isinstance(other, Finite) and Q_HUGE < other.bound)
+
+    def printed(self, elems: list[str], tag: str) -> tuple[list[str], str]:
+        # every entry <= Q_HUGE (NaN fails) and one >= Q_TINY: the largest magnitude in range
+        huge = " & ".join(f"(abs({e}) <= {Q_HUGE!r})" for e in elems)
+        return [], f"{huge} & (" + " | ".join(f"(abs({e}) >= {Q_TINY!r})" for e in elems) + ")"
 
     def single(self, vals: list[float], name: str, atol: float) -> list[float]:
         m = max(map(abs, vals))
@@ -251,11 +283,15 @@ class Arg:
     def size(self) -> int:
         return math.prod(self.shape)
 
+    @property
+    def screened(self) -> tuple[Rule, ...]:
+        """The rules a screen tests, in order: those no other rule of this argument implies."""
+        return tuple(r for r in self.rules if not any(o is not r and o.implies(r) for o in self.rules))
+
     @functools.cached_property
     def plan(self) -> tuple[NDArray[np.int64], NDArray[np.float64]]:
-        """The rules as the compiled screen reads them: their codes and parameters, without the
-        rules another one implies."""
-        rules = [r for r in self.rules if not any(o is not r and o.implies(r) for o in self.rules)]
+        """The :attr:`screened` rules as the compiled screen reads them: their codes and parameters."""
+        rules = self.screened
         return np.array([r.code for r in rules], np.int64), np.array([r.param for r in rules], np.float64)
 
 
@@ -381,19 +417,6 @@ def screen_value(v, plan, atol):  # type: ignore[no-untyped-def]
     x = np.empty(1)
     x[0] = v
     return _screen(x, 1, 0, 1, plan[0], plan[1], atol)
-
-
-#: The compiled screen, ``screen_rows(flat, k, lo, hi, codes, params, atol)`` with ``flat, k, codes,
-#: params`` from :func:`screen_args`: for callers that screen many chunks of one array (``rotations._api``).
-screen_rows = _screen
-
-
-def screen_args(rows: Rows, arg: Arg) -> tuple[Rows, int, NDArray[np.int64], NDArray[np.float64]]:
-    """The arguments of :data:`screen_rows` for ``rows`` and ``arg``, before ``lo, hi, atol``: the flat
-    rows, the row width and the plan."""
-    _bind()
-    codes, params = arg.plan
-    return rows.reshape(-1), arg.size, codes, params
 
 
 def screen(rows: Rows, arg: Arg, atol: float, lo: int = 0, hi: int = -1) -> bool:

@@ -10,7 +10,7 @@ from rotations import generated  # noqa: F401  (the modules wrapped below)
 INTERPRETED_ROWS = 256
 
 
-def _checked(name, kernel, n_inputs):
+def _checked(name, kernel, n_inputs, n_outputs):
     """``kernel`` (compiled), plus, on small batches, its printed source run by the interpreter.
 
     Compiled code does not report floating-point events to ``np.errstate``, and the compiler may
@@ -19,7 +19,9 @@ def _checked(name, kernel, n_inputs):
     for: run as Python over NumPy scalars under ``np.errstate(all="raise")``, a division by zero,
     a sqrt of a negative or an overflow on any row, on either side of any branch, raises.  Its
     outputs must equal the compiled ones bit for bit: the compiler does not change the rounding.
-    The interpreted run writes into NaN-filled outputs, so an element it skipped cannot pass.
+    The interpreted run writes into NaN-filled outputs, so an element it skipped cannot pass, and
+    its count of rows failing the printed screen must be the compiled one.  It runs on batches whose
+    every row passes the screen: a failing row's outputs are meaningless (the API discards them).
     """
     source = kernel.py_func
 
@@ -27,14 +29,16 @@ def _checked(name, kernel, n_inputs):
     def run(*args):
         result = kernel(*args)
         n = args[0].shape[0]
-        if n <= INTERPRETED_ROWS:
+        if n <= INTERPRETED_ROWS and result == 0:
+            arrays = n_inputs + n_outputs
             copies = [np.array(a, copy=True) for a in args[:n_inputs]]
-            copies += [np.full_like(a, np.nan) for a in args[n_inputs:]]
+            copies += [np.full_like(a, np.nan) for a in args[n_inputs:arrays]]
             with np.errstate(all="raise", under="ignore"):
                 try:
-                    source(*copies)
+                    count = source(*copies, *args[arrays:])
                 except (FloatingPointError, ZeroDivisionError, ValueError, OverflowError) as exc:
                     raise FloatingPointError(f"generated kernel {name}, run as Python: {exc!r}") from exc
+            assert count == 0, f"{name}: the interpreted screen failed {count} rows the compiled one passed"
             for compiled, interpreted in zip(args, copies):
                 np.testing.assert_array_equal(compiled, interpreted, err_msg=f"{name}: compiled and interpreted outputs differ")
         return result
@@ -49,7 +53,7 @@ def _kernels_checked_as_printed():
         mod = getattr(generated, module)
         for factory in factories:
             kernel = factory()
-            mp.setattr(mod, kernel.name, _checked(f"{module}.{kernel.name}", getattr(mod, kernel.name), len(kernel.inputs)))
+            mp.setattr(mod, kernel.name, _checked(f"{module}.{kernel.name}", getattr(mod, kernel.name), len(kernel.inputs), len(kernel.outputs)))
     yield
     mp.undo()
 

@@ -29,7 +29,7 @@ def test_check_fails_after_hand_edit(tmp_path):
     shutil.copytree(codegen.GENERATED, out)
     target = out / "so3.py"
     text = target.read_text()
-    edited = text.replace("def exp_map(w, R):", "def exp_map(w, R):  # tweaked by hand", 1)
+    edited = text.replace("def exp_map(w, R, atol=ATOL):", "def exp_map(w, R, atol=ATOL):  # tweaked by hand", 1)
     assert edited != text
     target.write_text(edited)
     result = _run("--check", "--out", str(out))
@@ -112,14 +112,40 @@ def test_generated_code_has_no_piecewise_or_select():
         assert "select(" not in text and "Piecewise" not in text
 
 
-def test_generated_kernels_are_checked_as_printed():
-    """conftest runs every small batch through the kernel's printed source too: an overflow in
-    it (here |w|^2 of 1e200, which the public API rejects before calling the kernel) fails the
-    test that caused it, although the compiled loop itself reports nothing."""
-    from rotations.generated import so3
+def _compiled(text):
+    """Exec'd generated source, compiled with the package's options (uncached: it has no file)."""
+    import math
 
-    with pytest.raises(FloatingPointError, match="so3.exp_map, run as Python"):
-        so3.exp_map(np.full((4, 3), 1e200), np.empty((4, 9)))
+    import numba
+
+    from rotations import _trig, spec
+    from rotations._jit import OPTIONS
+    from rotations.codegen.emit import BLOCK
+
+    spec._bind()
+    namespace = {"math": math, "np": np, "jit": numba.njit(**OPTIONS), "BLOCK": BLOCK, "_trig": _trig, "ATOL": spec.ATOL,
+                 "screen_one": spec.screen_one, "screen_value": spec.screen_value}
+    exec(text, namespace)
+    return namespace
+
+
+def test_generated_kernels_are_checked_as_printed():
+    """conftest runs every small batch that passes the screen through the kernel's printed source
+    too: an overflow in it (here x*x of 1e200, which the default rule, finite, lets through) fails
+    the test that caused it, although the compiled loop itself reports nothing."""
+    import sympy as sp
+    from conftest import _checked
+
+    from rotations.codegen.emit import render_kernel
+    from rotations.derivations.kernel import Kernel
+
+    x = sp.Symbol("x")
+    kernel = Kernel(name="square", summary="test kernel", inputs=(("v", (1,), (x,)),), steps=(), outputs=(("s", (), (x * x,)),))
+    checked = _checked("square", _compiled(render_kernel(kernel))["square"], 1, 1)
+    assert checked(np.full((4, 1), 3.0), np.empty(4)) == 0
+    with pytest.raises(FloatingPointError, match="square, run as Python"):
+        checked(np.full((4, 1), 1e200), np.empty(4))
+    assert checked(np.full((4, 1), np.inf), np.empty(4)) == 4  # refused by the screen: nothing to run as Python
 
 
 def test_phased_batch_path_matches_the_scalar_path_on_a_synthetic_kernel():
@@ -129,7 +155,6 @@ def test_phased_batch_path_matches_the_scalar_path_on_a_synthetic_kernel():
     for bit, and every libm call sits in a loop of its own."""
     import math
 
-    import numba
     import sympy as sp
 
     from rotations.codegen.emit import BLOCK, render_kernel
@@ -149,14 +174,9 @@ def test_phased_batch_path_matches_the_scalar_path_on_a_synthetic_kernel():
         outputs=(("out", (2, 2), (a, b, c, k)), ("s", (), (a * b,))),
     )
     text = render_kernel(kernel)
-    # exec'd source has no file to cache beside: compile it with the package's options, uncached
-    from rotations import _trig, spec
-    from rotations._jit import OPTIONS
+    namespace = _compiled(text)
+    from rotations import spec
 
-    spec._bind()
-    namespace = {"math": math, "np": np, "jit": numba.njit(**OPTIONS), "BLOCK": BLOCK, "_trig": _trig,
-                 "screen_one": spec.screen_one, "screen_value": spec.screen_value}
-    exec(text, namespace)
     batch, scalar = namespace["synthetic"], namespace["synthetic_scalar"]
     src = text.split("def synthetic_scalar")[0]
     for line in src.splitlines():
@@ -172,7 +192,10 @@ def test_phased_batch_path_matches_the_scalar_path_on_a_synthetic_kernel():
     ang = rng.uniform(-4, 4, n)
     ang[::7] = rng.uniform(-1e7, 1e7, ang[::7].size)  # beyond rotations._trig.LIMIT
     out, s = np.empty((n, 4)), np.empty(n)
-    batch(x, ang, out, s)
+    assert batch(x, ang, out, s) == 0  # every row passes the screen printed into the pass
+    bad_x, bad_ang = x.copy(), ang.copy()
+    bad_x[[3, BLOCK + 1], 0], bad_ang[[5, n - 1]] = np.nan, np.inf
+    assert batch(bad_x, ang, np.empty((n, 4)), np.empty(n)) == 2 and batch(bad_x, bad_ang, np.empty((n, 4)), np.empty(n)) == 4
     single = namespace["synthetic_single"]
     o, so = np.empty((2, 2)), np.empty(())
     for i in range(0, n, 37):

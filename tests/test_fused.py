@@ -12,7 +12,7 @@ import rotations as rot
 import rotations._api as api
 from rotations import spec
 
-SPECIALS = (0.0, -0.0, np.nan, np.inf, -np.inf, 1e-200, 1e200, 1e151, -1e149, 7.0, 1.0)
+SPECIALS = (0.0, -0.0, np.nan, np.inf, -np.inf, 1e-200, 1e200, 1e151, -1e150, -1e149, 7.0, 1.0, 1e-100, 1e-101)
 
 
 def _args():
@@ -24,13 +24,13 @@ def _args():
     return list(seen.values())
 
 
-def _spoiled(arg, rng, n=600):
-    """Valid-looking rows of ``arg``'s shape, a third of them with a special value or a zero row."""
+def _spoiled(arg, rng, n=600, bad=1 / 3):
+    """Valid rows of ``arg``'s shape (within every rule), a share ``bad`` of them with a special value or a zero row."""
     if arg.shape == (3, 3):
         rows = rot.quat_to_matrix(rng.normal(size=(n, 4))).reshape(n, 9)
     else:
-        rows = rng.normal(size=(n, arg.size))
-    for i in rng.choice(n, n // 3, replace=False):
+        rows = rng.normal(size=(n, arg.size)) / 2  # norms below the inverse Jacobians' 2 pi
+    for i in rng.choice(n, int(n * bad), replace=False):
         if rng.random() < 0.2:
             rows[i] = 0.0
         else:
@@ -58,6 +58,29 @@ def test_screen_passes_only_what_every_rule_passes(arg, rng):
                 one = rows[i : i + 1]
                 assert spec.screen(one, arg, spec.ATOL) == _rules_pass(arg, one), (arg, one)
             assert not spec.screen(rows, arg, spec.ATOL)  # a third of them are bad
+
+
+def _kernels():
+    return [(module, name) for module in rot.generated.MODULES for name in module.SIGNATURES]
+
+
+@pytest.mark.parametrize("module, name", _kernels(), ids=lambda v: v if isinstance(v, str) else v.__name__.rsplit(".", 1)[-1])
+def test_kernel_counts_exactly_the_rows_the_screen_refuses(module, name, rng):
+    """Every generated batch kernel screens its rows in its own pass (the rules' printed
+    predicates): the count it returns is the number of rows :func:`spec.screen` refuses, row by
+    row, with one input spoiled at a time and the others valid."""
+    sig = module.SIGNATURES[name]
+    n = 600
+    for spoil in range(len(sig.inputs)):
+        ins = []
+        for k, arg in enumerate(sig.inputs):
+            rows = _spoiled(arg, rng, n) if k == spoil else _spoiled(arg, rng, n, bad=0)
+            ins.append(rows)
+        outs = [np.empty((n, int(np.prod(s))) if s else (n,)) for _, s in sig.outputs]
+        with np.errstate(all="ignore"):  # spoiled rows make garbage, as they may
+            expected = sum(not all(spec.screen(x[i : i + 1], a, spec.ATOL) for x, a in zip(ins, sig.inputs)) for i in range(n))
+            count = getattr(module, name)(*ins, *outs, spec.ATOL)
+        assert 0 < expected < n and count == expected, (name, sig.inputs[spoil], count, expected)
 
 
 def test_plan_leaves_out_only_implied_rules():

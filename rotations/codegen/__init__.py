@@ -96,7 +96,9 @@ def render_module(name: str, factories) -> str:
         "",
         *(["from .. import _trig"] if "_trig." in body else []),
         "from .._jit import jit",
-        f"from ..spec import Arg, {', '.join(rules)}, Signature, {', '.join(screens)}",
+        f"from ..spec import ATOL, Arg, {', '.join(rules)}, Signature, {', '.join(screens)}",
+        # the rotation screen's residual: so3's own kernel, compiled (spec.IsRotation.printed)
+        *(["from .so3 import rotation_residual_scalar_jit"] if name != "so3" and "rotation_residual_scalar_jit(" in body else []),
         "",
         f"BLOCK = {BLOCK}",
     ]

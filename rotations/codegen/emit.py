@@ -148,7 +148,7 @@ def _groups(steps):
 _LIBM = frozenset({"_trig.sin", "_trig.cos", "math.tan", "math.asin", "math.acos", "math.atan", "math.atan2", "math.hypot", "math.exp", "math.log"})
 _NAME = re.compile(r"[A-Za-z_][A-Za-z_0-9]*")
 #: Names the batch function itself binds; no kernel symbol may use them.
-_RESERVED = frozenset({"i", "j", "col", "lo", "rows", "block", "np", "math", "jit", "BLOCK", "atol", "res", "screen_one", "screen_value"})
+_RESERVED = frozenset({"i", "j", "col", "lo", "rows", "block", "np", "math", "jit", "BLOCK", "ATOL", "atol", "bad", "res", "screen_one", "screen_value"})
 _DTYPE = {"bool": "np.bool_", "int": "np.int64"}
 #: The single-input path's sine and cosine (rotations._trig): index in sincos_reduced's pair.
 _TRIG = {"_trig.sin": 0, "_trig.cos": 1}
@@ -290,11 +290,15 @@ def _phase_of(lines) -> list[int]:
     return loops
 
 
-def _batch_function(kernel: Kernel, ins: list[str]) -> list[str]:
+def _batch_function(kernel: Kernel, ins: list[str], screen: bool = True) -> list[str]:
     """The batch function's body.  Without libm calls, and under :data:`COLUMN_LINES` lines, it is
     one loop over the rows.  Otherwise it walks blocks of rows; within a block, the phases run one after another, and the rows of
     ``(n, k)`` inputs and outputs are copied to and from ``(k, BLOCK)`` scratch first and last:
-    the compiler vectorises loops over unit-stride columns, not over interleaved rows."""
+    the compiler vectorises loops over unit-stride columns, not over interleaved rows.
+
+    With ``screen``, every row is also tested against its inputs' rules (:meth:`rotations.spec.Rule.printed`)
+    in the same pass: in the one loop, or in a loop over the block's scratch columns right after they
+    are gathered (in L1); the function returns the number of rows that fail."""
     def element(name, shape, k, phased):
         """Element k of a row: through the (k, BLOCK) scratch when phased, for (n, k) arrays."""
         return f"{name}[i]" if not shape else f"{name}_b[{k}, j]" if phased else f"{name}[i, {k}]"
@@ -314,12 +318,27 @@ def _batch_function(kernel: Kernel, ins: list[str]) -> list[str]:
     defined_at = {t: k for k, (t, _, _) in enumerate(lines)}
     # in order of definition: the printed text must not depend on set (hash) order
     crossing = sorted({d for (_, src, _), lp in zip(lines, loops) for d in _NAME.findall(src) if d in home and home[d] != lp}, key=defined_at.get)
-    v = [f"{INDENT}rows = {ins[0]}.shape[0]"]
+    gather = [(a.name, math.prod(a.shape)) for a in kernel.inputs if a.shape and used & {str(s) for s in a.symbols}]
+    gathered = {name for name, _ in gather}
+
+    def screen_lines(ind):
+        """Every row's rules (every input's, the implied ones left out), counted into ``bad``."""
+        out, tests = [], []
+        for a in kernel.inputs:
+            elems = [element(a.name, a.shape, k, phased and a.name in gathered) for k in range(len(a.symbols))]
+            for n, rule in enumerate(a.arg().screened):
+                stmts, test = rule.printed(elems, f"{a.name}{n}")
+                out += [f"{ind}{line}" for line in stmts]
+                tests.append(test)
+        return out + [f"{ind}bad += not ({' & '.join(tests)})"]
+
+    v = [f"{INDENT}rows = {ins[0]}.shape[0]"] + ([f"{INDENT}bad = 0"] if screen else [])
+    end = [f"{INDENT}return bad"] if screen else []
     if not phased:
         v.append(f"{INDENT}for i in range(rows):")
+        v += screen_lines(INDENT * 2) if screen else []
         v += [f"{INDENT * 2}{s} = {src}" for s, src in loads.items() if s in used]
-        return v + [f"{INDENT * 2}{t} = {src}" for t, src, _ in lines]
-    gather = [(a.name, math.prod(a.shape)) for a in kernel.inputs if a.shape and used & {str(s) for s in a.symbols}]
+        return v + [f"{INDENT * 2}{t} = {src}" for t, src, _ in lines] + end
     scatter = [(name, math.prod(shape)) for name, shape, _ in kernel.outputs if shape]
     v += [f"{INDENT}{name}_b = np.empty(({k}, BLOCK))" for name, k in gather + scatter]
     v += [f"{INDENT}{d}_b = np.empty(BLOCK{', ' + _DTYPE[kinds[d]] if kinds[d] in _DTYPE else ''})" for d in crossing]
@@ -334,6 +353,11 @@ def _batch_function(kernel: Kernel, ins: list[str]) -> list[str]:
 
     if gather:
         v += copy_loop(gather, lambda name: f"{name}_b[col, j] = {name}[i, col]")
+    if screen:
+        v.append(f"{ind[:-4]}for j in range(block):")
+        v += [f"{ind}i = lo + j"] if len(gathered) < len(kernel.inputs) else []
+        v += screen_lines(ind)
+
     def loop_head(here, lp, stores):
         out = [f"{ind[:-4]}for j in range(block):"]
         if any(loads[s].endswith("[i]") for s in loads if s in here) or stores:
@@ -374,7 +398,7 @@ def _batch_function(kernel: Kernel, ins: list[str]) -> list[str]:
                 v += [f"{ind}{INDENT}{t}_b[j] = math.{fn}({arg})" for t, fn in zip(pair, ("sin", "cos")) if t is not None]
     if scatter:
         v += copy_loop(scatter, lambda name: f"{name}[i, col] = {name}_b[col, j]")
-    return v
+    return v + end
 
 
 def _scalar_body(kernel: Kernel, names: _Names, ind: str) -> list[str]:
@@ -456,9 +480,7 @@ def _single_function(kernel: Kernel, ins: list[str], outs: list[str]) -> list[st
     return v + [f"{INDENT}return True"]
 
 
-def render_kernel(kernel: Kernel) -> str:
-    """The three functions of one kernel as source text: the batch path, the single-input path
-    (interpreted) and the compiled single-input path."""
+def _check_names(kernel: Kernel) -> None:
     ins = [a.name for a in kernel.inputs]
     outs = [name for name, _, _ in kernel.outputs]
     symbols = {str(s) for a in kernel.inputs for s in a.symbols}
@@ -467,20 +489,44 @@ def render_kernel(kernel: Kernel) -> str:
     clash = (symbols & (set(ins + outs) | _RESERVED)) | (set(ins + outs) & _RESERVED)
     if clash:
         raise ValueError(f"kernel {kernel.name}: symbol names {sorted(clash)} shadow its array arguments or loop variables")
+
+
+def render_batch(kernel: Kernel, screen: bool = True) -> str:
+    """The batch function's source.  ``screen=False`` leaves the rules' screen out: the kernel alone,
+    which the benchmark compiles to measure what the screen costs (no public path runs it)."""
+    _check_names(kernel)
+    ins = [a.name for a in kernel.inputs]
+    outs = [name for name, _, _ in kernel.outputs]
     shapes = ", ".join(f"{a.name} {(('n',) + tuple(a.shape))}".replace("'", "") for a in kernel.inputs)
     oshapes = ", ".join(f"{n} (n, {math.prod(s)})" if s else f"{n} (n,)" for n, s, _ in kernel.outputs)
-
+    rules = "; ".join(f"{a.name}: " + ", ".join(type(r).__name__ for r in a.arg().screened) for a in kernel.inputs)
     v: list[str] = [
         # rotations._jit holds the numba options and the cache fallback (read-only installs).
         "@jit",
-        f"def {kernel.name}({', '.join(ins + outs)}):",
+        f"def {kernel.name}({', '.join(ins + outs + (['atol=ATOL'] if screen else []))}):",
         f'{INDENT}"""{kernel.summary}',
         "",
         f"{INDENT}Batch path. Inputs {shapes} (rows flattened C-order); outputs {oshapes}, written in place.",
+        *(
+            [
+                f"{INDENT}Returns the number of rows whose inputs fail their rules ({rules}; ``atol`` the rotation",
+                f"{INDENT}tolerance), screened in the same pass; those rows' outputs are meaningless.",
+            ]
+            if screen
+            else []
+        ),
         f"{INDENT}Derived in ``{kernel.derivation}``.",
         f'{INDENT}"""',
     ]
-    v += _batch_function(kernel, ins)
+    return "\n".join(v + _batch_function(kernel, ins, screen))
+
+
+def render_kernel(kernel: Kernel) -> str:
+    """The three functions of one kernel as source text: the batch path (screening its rows), the
+    single-input path (interpreted) and the compiled single-input path."""
+    ins = [a.name for a in kernel.inputs]
+    outs = [name for name, _, _ in kernel.outputs]
+    batch = render_batch(kernel)
 
     args = [str(s) for a in kernel.inputs for s in a.symbols]
     s_lines: list[str] = [
@@ -498,4 +544,4 @@ def render_kernel(kernel: Kernel) -> str:
         groups.append("(" + ", ".join(items) + ("," if len(items) == 1 else "") + ")")
     s_lines.append(f"{INDENT}return " + ", ".join(groups) + ("," if len(groups) == 1 else ""))
     single = _single_function(kernel, ins, outs)
-    return "\n".join(v) + "\n\n\n" + "\n".join(s_lines) + "\n\n\n" + "\n".join(single) + "\n"
+    return batch + "\n\n\n" + "\n".join(s_lines) + "\n\n\n" + "\n".join(single) + "\n"

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/axis_angle.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 2ae3e7c7587c55c5027149295eb8a15342a1c0963332d9b16a8158d4db6db56c
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 0ed05deab7fa1a894fd6d211e1939e386487547d2e85e16a31d9f5aa0679742d
 """Generated kernels: axis_angle_to_matrix, matrix_to_axis_angle."""
 import math
 
@@ -8,19 +8,23 @@ import numpy as np
 
 from .. import _trig
 from .._jit import jit
-from ..spec import Arg, Finite, IsRotation, NonZero, Signature, screen_one, screen_value
+from ..spec import ATOL, Arg, Finite, IsRotation, NonZero, Signature, screen_one, screen_value
+from .so3 import rotation_residual_scalar_jit
 
 BLOCK = 512
 
 
 @jit
-def axis_angle_to_matrix(axis, angle, R):
+def axis_angle_to_matrix(axis, angle, R, atol=ATOL):
     """R(q) of the unit quaternion q = (cos(t/2), sin(t/2) v), v = axis/|axis|.
 
     Batch path. Inputs axis (n, 3), angle (n,) (rows flattened C-order); outputs R (n, 9), written in place.
+    Returns the number of rows whose inputs fail their rules (axis: Finite, NonZero; angle: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.axis_angle.to_matrix_kernel``.
     """
     rows = axis.shape[0]
+    bad = 0
     axis_b = np.empty((3, BLOCK))
     R_b = np.empty((9, BLOCK))
     sh_b = np.empty(BLOCK)
@@ -31,6 +35,9 @@ def axis_angle_to_matrix(axis, angle, R):
             i = lo + j
             for col in range(3):
                 axis_b[col, j] = axis[i, col]
+        for j in range(block):
+            i = lo + j
+            bad += not ((abs(axis_b[0, j]) < math.inf) & (abs(axis_b[1, j]) < math.inf) & (abs(axis_b[2, j]) < math.inf) & ((axis_b[0, j] != 0) | (axis_b[1, j] != 0) | (axis_b[2, j] != 0)) & (abs(angle[i]) < 1e+150))
         for j in range(block):
             i = lo + j
             t = angle[i]
@@ -89,6 +96,7 @@ def axis_angle_to_matrix(axis, angle, R):
             i = lo + j
             for col in range(9):
                 R[i, col] = R_b[col, j]
+    return bad
 
 
 def axis_angle_to_matrix_scalar(u0, u1, u2, t):
@@ -155,13 +163,16 @@ def axis_angle_to_matrix_single(axis, angle, atol, R):
 
 
 @jit
-def matrix_to_axis_angle(R, axis, angle):
+def matrix_to_axis_angle(R, axis, angle, atol=ATOL):
     """Unit axis from vee(R - R^T) (from the symmetric part near pi) and t = atan2(|vee|/2, (tr R - 1)/2).
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs axis (n, 3), angle (n,), written in place.
+    Returns the number of rows whose inputs fail their rules (R: IsRotation; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.axis_angle.from_matrix_kernel``.
     """
     rows = R.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     axis_b = np.empty((3, BLOCK))
     c_b = np.empty(BLOCK)
@@ -173,6 +184,9 @@ def matrix_to_axis_angle(R, axis, angle):
             i = lo + j
             for col in range(9):
                 R_b[col, j] = R[i, col]
+        for j in range(block):
+            (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R_b[0, j], R_b[1, j], R_b[2, j], R_b[3, j], R_b[4, j], R_b[5, j], R_b[6, j], R_b[7, j], R_b[8, j])
+            bad += not ((_err_R0 <= atol) & (_det_R0 > 0))
         for j in range(block):
             r00 = R_b[0, j]
             r01 = R_b[1, j]
@@ -258,6 +272,7 @@ def matrix_to_axis_angle(R, axis, angle):
             i = lo + j
             for col in range(3):
                 axis[i, col] = axis_b[col, j]
+    return bad
 
 
 def matrix_to_axis_angle_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 2ae3e7c7587c55c5027149295eb8a15342a1c0963332d9b16a8158d4db6db56c
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 0ed05deab7fa1a894fd6d211e1939e386487547d2e85e16a31d9f5aa0679742d
 """Generated kernels: rot_x, rot_y, rot_z, euler_to_matrix, matrix_to_euler."""
 import math
 
@@ -8,24 +8,31 @@ import numpy as np
 
 from .. import _trig
 from .._jit import jit
-from ..spec import Arg, Finite, IsRotation, Signature, screen_one, screen_value
+from ..spec import ATOL, Arg, Finite, IsRotation, Signature, screen_one, screen_value
+from .so3 import rotation_residual_scalar_jit
 
 BLOCK = 512
 
 
 @jit
-def rot_x(angle, R):
+def rot_x(angle, R, atol=ATOL):
     """The elementary rotation Rx(a) about X.
 
     Batch path. Inputs angle (n,) (rows flattened C-order); outputs R (n, 9), written in place.
+    Returns the number of rows whose inputs fail their rules (angle: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler.rot_x_kernel``.
     """
     rows = angle.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     _1_b = np.empty(BLOCK)
     _2_b = np.empty(BLOCK)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            bad += not ((abs(angle[i]) < 1e+150))
         for j in range(block):
             R_b[0, j] = 1
             R_b[1, j] = 0
@@ -55,6 +62,7 @@ def rot_x(angle, R):
             i = lo + j
             for col in range(9):
                 R[i, col] = R_b[col, j]
+    return bad
 
 
 def rot_x_scalar(a):
@@ -94,18 +102,24 @@ def rot_x_single(angle, atol, R):
 
 
 @jit
-def rot_y(angle, R):
+def rot_y(angle, R, atol=ATOL):
     """The elementary rotation Ry(a) about Y.
 
     Batch path. Inputs angle (n,) (rows flattened C-order); outputs R (n, 9), written in place.
+    Returns the number of rows whose inputs fail their rules (angle: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler.rot_y_kernel``.
     """
     rows = angle.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     _1_b = np.empty(BLOCK)
     _2_b = np.empty(BLOCK)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            bad += not ((abs(angle[i]) < 1e+150))
         for j in range(block):
             R_b[1, j] = 0
             R_b[3, j] = 0
@@ -135,6 +149,7 @@ def rot_y(angle, R):
             i = lo + j
             for col in range(9):
                 R[i, col] = R_b[col, j]
+    return bad
 
 
 def rot_y_scalar(a):
@@ -174,18 +189,24 @@ def rot_y_single(angle, atol, R):
 
 
 @jit
-def rot_z(angle, R):
+def rot_z(angle, R, atol=ATOL):
     """The elementary rotation Rz(a) about Z.
 
     Batch path. Inputs angle (n,) (rows flattened C-order); outputs R (n, 9), written in place.
+    Returns the number of rows whose inputs fail their rules (angle: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler.rot_z_kernel``.
     """
     rows = angle.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     _1_b = np.empty(BLOCK)
     _2_b = np.empty(BLOCK)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            bad += not ((abs(angle[i]) < 1e+150))
         for j in range(block):
             R_b[2, j] = 0
             R_b[5, j] = 0
@@ -215,6 +236,7 @@ def rot_z(angle, R):
             i = lo + j
             for col in range(9):
                 R[i, col] = R_b[col, j]
+    return bad
 
 
 def rot_z_scalar(a):
@@ -254,13 +276,16 @@ def rot_z_single(angle, atol, R):
 
 
 @jit
-def euler_to_matrix(angles, R):
+def euler_to_matrix(angles, R, atol=ATOL):
     """R = Rz(gamma) Ry(beta) Rx(alpha).
 
     Batch path. Inputs angles (n, 3) (rows flattened C-order); outputs R (n, 9), written in place.
+    Returns the number of rows whose inputs fail their rules (angles: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler.to_matrix_kernel``.
     """
     rows = angles.shape[0]
+    bad = 0
     angles_b = np.empty((3, BLOCK))
     R_b = np.empty((9, BLOCK))
     _1_b = np.empty(BLOCK)
@@ -275,6 +300,8 @@ def euler_to_matrix(angles, R):
             i = lo + j
             for col in range(3):
                 angles_b[col, j] = angles[i, col]
+        for j in range(block):
+            bad += not ((abs(angles_b[0, j]) < 1e+150) & (abs(angles_b[1, j]) < 1e+150) & (abs(angles_b[2, j]) < 1e+150))
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
@@ -324,6 +351,7 @@ def euler_to_matrix(angles, R):
             i = lo + j
             for col in range(9):
                 R[i, col] = R_b[col, j]
+    return bad
 
 
 def euler_to_matrix_scalar(alpha, beta, gamma):
@@ -370,13 +398,16 @@ def euler_to_matrix_single(angles, atol, R):
 
 
 @jit
-def matrix_to_euler(R, angles):
+def matrix_to_euler(R, angles, atol=ATOL):
     """(alpha, beta, gamma) with beta = atan2(-R31, hypot(R11, R21)) in [-pi/2, pi/2].
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (R: IsRotation; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler.from_matrix_kernel``.
     """
     rows = R.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     angles_b = np.empty((3, BLOCK))
     h_b = np.empty(BLOCK)
@@ -391,6 +422,9 @@ def matrix_to_euler(R, angles):
             i = lo + j
             for col in range(9):
                 R_b[col, j] = R[i, col]
+        for j in range(block):
+            (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R_b[0, j], R_b[1, j], R_b[2, j], R_b[3, j], R_b[4, j], R_b[5, j], R_b[6, j], R_b[7, j], R_b[8, j])
+            bad += not ((_err_R0 <= atol) & (_det_R0 > 0))
         for j in range(block):
             r00 = R_b[0, j]
             r10 = R_b[3, j]
@@ -432,6 +466,7 @@ def matrix_to_euler(R, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def matrix_to_euler_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):

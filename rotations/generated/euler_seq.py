@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler_seq.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 2ae3e7c7587c55c5027149295eb8a15342a1c0963332d9b16a8158d4db6db56c
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 0ed05deab7fa1a894fd6d211e1939e386487547d2e85e16a31d9f5aa0679742d
 """Generated kernels: euler_to_matrix_xyx, matrix_to_euler_xyx, euler_to_quat_xyx, quat_to_euler_xyx, euler_to_quat_xyz, quat_to_euler_xyz, euler_to_matrix_xzx, matrix_to_euler_xzx, euler_to_quat_xzx, quat_to_euler_xzx, euler_to_matrix_xzy, matrix_to_euler_xzy, euler_to_quat_xzy, quat_to_euler_xzy, euler_to_matrix_yxy, matrix_to_euler_yxy, euler_to_quat_yxy, quat_to_euler_yxy, euler_to_matrix_yxz, matrix_to_euler_yxz, euler_to_quat_yxz, quat_to_euler_yxz, euler_to_matrix_yzx, matrix_to_euler_yzx, euler_to_quat_yzx, quat_to_euler_yzx, euler_to_matrix_yzy, matrix_to_euler_yzy, euler_to_quat_yzy, quat_to_euler_yzy, euler_to_matrix_zxy, matrix_to_euler_zxy, euler_to_quat_zxy, quat_to_euler_zxy, euler_to_matrix_zxz, matrix_to_euler_zxz, euler_to_quat_zxz, quat_to_euler_zxz, euler_to_matrix_zyx, matrix_to_euler_zyx, euler_to_quat_zyx, quat_to_euler_zyx, euler_to_matrix_zyz, matrix_to_euler_zyz, euler_to_quat_zyz, quat_to_euler_zyz, matrix_to_euler_XYX, quat_to_euler_XYX, matrix_to_euler_ZYX, quat_to_euler_ZYX, matrix_to_euler_XZX, quat_to_euler_XZX, matrix_to_euler_YZX, quat_to_euler_YZX, matrix_to_euler_YXY, quat_to_euler_YXY, matrix_to_euler_ZXY, quat_to_euler_ZXY, matrix_to_euler_XZY, quat_to_euler_XZY, matrix_to_euler_YZY, quat_to_euler_YZY, matrix_to_euler_YXZ, quat_to_euler_YXZ, matrix_to_euler_ZXZ, quat_to_euler_ZXZ, matrix_to_euler_XYZ, quat_to_euler_XYZ, matrix_to_euler_ZYZ, quat_to_euler_ZYZ."""
 import math
 
@@ -8,19 +8,23 @@ import numpy as np
 
 from .. import _trig
 from .._jit import jit
-from ..spec import Arg, Finite, IsRotation, NonZero, Rescaled, Signature, screen_one
+from ..spec import ATOL, Arg, Finite, IsRotation, NonZero, Rescaled, Signature, screen_one
+from .so3 import rotation_residual_scalar_jit
 
 BLOCK = 512
 
 
 @jit
-def euler_to_matrix_xyx(angles, R):
+def euler_to_matrix_xyx(angles, R, atol=ATOL):
     """R = Rx(gamma) Ry(beta) Rx(alpha) (extrinsic 'xyx').
 
     Batch path. Inputs angles (n, 3) (rows flattened C-order); outputs R (n, 9), written in place.
+    Returns the number of rows whose inputs fail their rules (angles: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.to_matrix_xyx_kernel``.
     """
     rows = angles.shape[0]
+    bad = 0
     angles_b = np.empty((3, BLOCK))
     R_b = np.empty((9, BLOCK))
     _1_b = np.empty(BLOCK)
@@ -35,6 +39,8 @@ def euler_to_matrix_xyx(angles, R):
             i = lo + j
             for col in range(3):
                 angles_b[col, j] = angles[i, col]
+        for j in range(block):
+            bad += not ((abs(angles_b[0, j]) < 1e+150) & (abs(angles_b[1, j]) < 1e+150) & (abs(angles_b[2, j]) < 1e+150))
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
@@ -84,6 +90,7 @@ def euler_to_matrix_xyx(angles, R):
             i = lo + j
             for col in range(9):
                 R[i, col] = R_b[col, j]
+    return bad
 
 
 def euler_to_matrix_xyx_scalar(alpha, beta, gamma):
@@ -130,13 +137,16 @@ def euler_to_matrix_xyx_single(angles, atol, R):
 
 
 @jit
-def matrix_to_euler_xyx(R, angles):
+def matrix_to_euler_xyx(R, angles, atol=ATOL):
     """Euler angles of extrinsic 'xyx', beta in [0, pi], gamma = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (R: IsRotation; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_matrix_xyx_kernel``.
     """
     rows = R.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     angles_b = np.empty((3, BLOCK))
     h_b = np.empty(BLOCK)
@@ -151,6 +161,9 @@ def matrix_to_euler_xyx(R, angles):
             i = lo + j
             for col in range(9):
                 R_b[col, j] = R[i, col]
+        for j in range(block):
+            (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R_b[0, j], R_b[1, j], R_b[2, j], R_b[3, j], R_b[4, j], R_b[5, j], R_b[6, j], R_b[7, j], R_b[8, j])
+            bad += not ((_err_R0 <= atol) & (_det_R0 > 0))
         for j in range(block):
             r10 = R_b[3, j]
             r20 = R_b[6, j]
@@ -192,6 +205,7 @@ def matrix_to_euler_xyx(R, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def matrix_to_euler_xyx_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
@@ -230,13 +244,16 @@ def matrix_to_euler_xyx_single(R, atol, angles):
 
 
 @jit
-def euler_to_quat_xyx(angles, q):
+def euler_to_quat_xyx(angles, q, atol=ATOL):
     """q = qx(gamma) qy(beta) qx(alpha) (extrinsic 'xyx'), w >= 0.
 
     Batch path. Inputs angles (n, 3) (rows flattened C-order); outputs q (n, 4), written in place.
+    Returns the number of rows whose inputs fail their rules (angles: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.to_quat_xyx_kernel``.
     """
     rows = angles.shape[0]
+    bad = 0
     angles_b = np.empty((3, BLOCK))
     q_b = np.empty((4, BLOCK))
     h_a_b = np.empty(BLOCK)
@@ -254,6 +271,8 @@ def euler_to_quat_xyx(angles, q):
             i = lo + j
             for col in range(3):
                 angles_b[col, j] = angles[i, col]
+        for j in range(block):
+            bad += not ((abs(angles_b[0, j]) < 1e+150) & (abs(angles_b[1, j]) < 1e+150) & (abs(angles_b[2, j]) < 1e+150))
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
@@ -500,6 +519,7 @@ def euler_to_quat_xyx(angles, q):
             i = lo + j
             for col in range(4):
                 q[i, col] = q_b[col, j]
+    return bad
 
 
 def euler_to_quat_xyx_scalar(alpha, beta, gamma):
@@ -736,13 +756,16 @@ def euler_to_quat_xyx_single(angles, atol, q):
 
 
 @jit
-def quat_to_euler_xyx(q, angles):
+def quat_to_euler_xyx(q, angles, atol=ATOL):
     """Euler angles of extrinsic 'xyx' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Rescaled; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_quat_xyx_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
     s_ab_b = np.empty(BLOCK)
@@ -763,6 +786,8 @@ def quat_to_euler_xyx(q, angles):
             i = lo + j
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -930,6 +955,7 @@ def quat_to_euler_xyx(q, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def quat_to_euler_xyx_scalar(qw, qx, qy, qz):
@@ -1069,13 +1095,16 @@ def quat_to_euler_xyx_single(q, atol, angles):
 
 
 @jit
-def euler_to_quat_xyz(angles, q):
+def euler_to_quat_xyz(angles, q, atol=ATOL):
     """q = qz(gamma) qy(beta) qx(alpha) (extrinsic 'xyz'), w >= 0.
 
     Batch path. Inputs angles (n, 3) (rows flattened C-order); outputs q (n, 4), written in place.
+    Returns the number of rows whose inputs fail their rules (angles: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.to_quat_xyz_kernel``.
     """
     rows = angles.shape[0]
+    bad = 0
     angles_b = np.empty((3, BLOCK))
     q_b = np.empty((4, BLOCK))
     h_a_b = np.empty(BLOCK)
@@ -1093,6 +1122,8 @@ def euler_to_quat_xyz(angles, q):
             i = lo + j
             for col in range(3):
                 angles_b[col, j] = angles[i, col]
+        for j in range(block):
+            bad += not ((abs(angles_b[0, j]) < 1e+150) & (abs(angles_b[1, j]) < 1e+150) & (abs(angles_b[2, j]) < 1e+150))
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
@@ -1339,6 +1370,7 @@ def euler_to_quat_xyz(angles, q):
             i = lo + j
             for col in range(4):
                 q[i, col] = q_b[col, j]
+    return bad
 
 
 def euler_to_quat_xyz_scalar(alpha, beta, gamma):
@@ -1575,13 +1607,16 @@ def euler_to_quat_xyz_single(angles, atol, q):
 
 
 @jit
-def quat_to_euler_xyz(q, angles):
+def quat_to_euler_xyz(q, angles, atol=ATOL):
     """Euler angles of extrinsic 'xyz' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Rescaled; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_quat_xyz_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
     s_ab_b = np.empty(BLOCK)
@@ -1602,6 +1637,8 @@ def quat_to_euler_xyz(q, angles):
             i = lo + j
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -1769,6 +1806,7 @@ def quat_to_euler_xyz(q, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def quat_to_euler_xyz_scalar(qw, qx, qy, qz):
@@ -1908,13 +1946,16 @@ def quat_to_euler_xyz_single(q, atol, angles):
 
 
 @jit
-def euler_to_matrix_xzx(angles, R):
+def euler_to_matrix_xzx(angles, R, atol=ATOL):
     """R = Rx(gamma) Rz(beta) Rx(alpha) (extrinsic 'xzx').
 
     Batch path. Inputs angles (n, 3) (rows flattened C-order); outputs R (n, 9), written in place.
+    Returns the number of rows whose inputs fail their rules (angles: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.to_matrix_xzx_kernel``.
     """
     rows = angles.shape[0]
+    bad = 0
     angles_b = np.empty((3, BLOCK))
     R_b = np.empty((9, BLOCK))
     _1_b = np.empty(BLOCK)
@@ -1929,6 +1970,8 @@ def euler_to_matrix_xzx(angles, R):
             i = lo + j
             for col in range(3):
                 angles_b[col, j] = angles[i, col]
+        for j in range(block):
+            bad += not ((abs(angles_b[0, j]) < 1e+150) & (abs(angles_b[1, j]) < 1e+150) & (abs(angles_b[2, j]) < 1e+150))
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
@@ -1978,6 +2021,7 @@ def euler_to_matrix_xzx(angles, R):
             i = lo + j
             for col in range(9):
                 R[i, col] = R_b[col, j]
+    return bad
 
 
 def euler_to_matrix_xzx_scalar(alpha, beta, gamma):
@@ -2024,13 +2068,16 @@ def euler_to_matrix_xzx_single(angles, atol, R):
 
 
 @jit
-def matrix_to_euler_xzx(R, angles):
+def matrix_to_euler_xzx(R, angles, atol=ATOL):
     """Euler angles of extrinsic 'xzx', beta in [0, pi], gamma = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (R: IsRotation; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_matrix_xzx_kernel``.
     """
     rows = R.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     angles_b = np.empty((3, BLOCK))
     h_b = np.empty(BLOCK)
@@ -2045,6 +2092,9 @@ def matrix_to_euler_xzx(R, angles):
             i = lo + j
             for col in range(9):
                 R_b[col, j] = R[i, col]
+        for j in range(block):
+            (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R_b[0, j], R_b[1, j], R_b[2, j], R_b[3, j], R_b[4, j], R_b[5, j], R_b[6, j], R_b[7, j], R_b[8, j])
+            bad += not ((_err_R0 <= atol) & (_det_R0 > 0))
         for j in range(block):
             r10 = R_b[3, j]
             r20 = R_b[6, j]
@@ -2086,6 +2136,7 @@ def matrix_to_euler_xzx(R, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def matrix_to_euler_xzx_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
@@ -2124,13 +2175,16 @@ def matrix_to_euler_xzx_single(R, atol, angles):
 
 
 @jit
-def euler_to_quat_xzx(angles, q):
+def euler_to_quat_xzx(angles, q, atol=ATOL):
     """q = qx(gamma) qz(beta) qx(alpha) (extrinsic 'xzx'), w >= 0.
 
     Batch path. Inputs angles (n, 3) (rows flattened C-order); outputs q (n, 4), written in place.
+    Returns the number of rows whose inputs fail their rules (angles: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.to_quat_xzx_kernel``.
     """
     rows = angles.shape[0]
+    bad = 0
     angles_b = np.empty((3, BLOCK))
     q_b = np.empty((4, BLOCK))
     h_a_b = np.empty(BLOCK)
@@ -2148,6 +2202,8 @@ def euler_to_quat_xzx(angles, q):
             i = lo + j
             for col in range(3):
                 angles_b[col, j] = angles[i, col]
+        for j in range(block):
+            bad += not ((abs(angles_b[0, j]) < 1e+150) & (abs(angles_b[1, j]) < 1e+150) & (abs(angles_b[2, j]) < 1e+150))
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
@@ -2394,6 +2450,7 @@ def euler_to_quat_xzx(angles, q):
             i = lo + j
             for col in range(4):
                 q[i, col] = q_b[col, j]
+    return bad
 
 
 def euler_to_quat_xzx_scalar(alpha, beta, gamma):
@@ -2630,13 +2687,16 @@ def euler_to_quat_xzx_single(angles, atol, q):
 
 
 @jit
-def quat_to_euler_xzx(q, angles):
+def quat_to_euler_xzx(q, angles, atol=ATOL):
     """Euler angles of extrinsic 'xzx' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Rescaled; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_quat_xzx_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
     s_ab_b = np.empty(BLOCK)
@@ -2657,6 +2717,8 @@ def quat_to_euler_xzx(q, angles):
             i = lo + j
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -2824,6 +2886,7 @@ def quat_to_euler_xzx(q, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def quat_to_euler_xzx_scalar(qw, qx, qy, qz):
@@ -2963,13 +3026,16 @@ def quat_to_euler_xzx_single(q, atol, angles):
 
 
 @jit
-def euler_to_matrix_xzy(angles, R):
+def euler_to_matrix_xzy(angles, R, atol=ATOL):
     """R = Ry(gamma) Rz(beta) Rx(alpha) (extrinsic 'xzy').
 
     Batch path. Inputs angles (n, 3) (rows flattened C-order); outputs R (n, 9), written in place.
+    Returns the number of rows whose inputs fail their rules (angles: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.to_matrix_xzy_kernel``.
     """
     rows = angles.shape[0]
+    bad = 0
     angles_b = np.empty((3, BLOCK))
     R_b = np.empty((9, BLOCK))
     _1_b = np.empty(BLOCK)
@@ -2984,6 +3050,8 @@ def euler_to_matrix_xzy(angles, R):
             i = lo + j
             for col in range(3):
                 angles_b[col, j] = angles[i, col]
+        for j in range(block):
+            bad += not ((abs(angles_b[0, j]) < 1e+150) & (abs(angles_b[1, j]) < 1e+150) & (abs(angles_b[2, j]) < 1e+150))
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
@@ -3033,6 +3101,7 @@ def euler_to_matrix_xzy(angles, R):
             i = lo + j
             for col in range(9):
                 R[i, col] = R_b[col, j]
+    return bad
 
 
 def euler_to_matrix_xzy_scalar(alpha, beta, gamma):
@@ -3079,13 +3148,16 @@ def euler_to_matrix_xzy_single(angles, atol, R):
 
 
 @jit
-def matrix_to_euler_xzy(R, angles):
+def matrix_to_euler_xzy(R, angles, atol=ATOL):
     """Euler angles of extrinsic 'xzy', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (R: IsRotation; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_matrix_xzy_kernel``.
     """
     rows = R.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     angles_b = np.empty((3, BLOCK))
     h_b = np.empty(BLOCK)
@@ -3100,6 +3172,9 @@ def matrix_to_euler_xzy(R, angles):
             i = lo + j
             for col in range(9):
                 R_b[col, j] = R[i, col]
+        for j in range(block):
+            (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R_b[0, j], R_b[1, j], R_b[2, j], R_b[3, j], R_b[4, j], R_b[5, j], R_b[6, j], R_b[7, j], R_b[8, j])
+            bad += not ((_err_R0 <= atol) & (_det_R0 > 0))
         for j in range(block):
             r00 = R_b[0, j]
             r20 = R_b[6, j]
@@ -3141,6 +3216,7 @@ def matrix_to_euler_xzy(R, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def matrix_to_euler_xzy_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
@@ -3179,13 +3255,16 @@ def matrix_to_euler_xzy_single(R, atol, angles):
 
 
 @jit
-def euler_to_quat_xzy(angles, q):
+def euler_to_quat_xzy(angles, q, atol=ATOL):
     """q = qy(gamma) qz(beta) qx(alpha) (extrinsic 'xzy'), w >= 0.
 
     Batch path. Inputs angles (n, 3) (rows flattened C-order); outputs q (n, 4), written in place.
+    Returns the number of rows whose inputs fail their rules (angles: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.to_quat_xzy_kernel``.
     """
     rows = angles.shape[0]
+    bad = 0
     angles_b = np.empty((3, BLOCK))
     q_b = np.empty((4, BLOCK))
     h_a_b = np.empty(BLOCK)
@@ -3203,6 +3282,8 @@ def euler_to_quat_xzy(angles, q):
             i = lo + j
             for col in range(3):
                 angles_b[col, j] = angles[i, col]
+        for j in range(block):
+            bad += not ((abs(angles_b[0, j]) < 1e+150) & (abs(angles_b[1, j]) < 1e+150) & (abs(angles_b[2, j]) < 1e+150))
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
@@ -3449,6 +3530,7 @@ def euler_to_quat_xzy(angles, q):
             i = lo + j
             for col in range(4):
                 q[i, col] = q_b[col, j]
+    return bad
 
 
 def euler_to_quat_xzy_scalar(alpha, beta, gamma):
@@ -3685,13 +3767,16 @@ def euler_to_quat_xzy_single(angles, atol, q):
 
 
 @jit
-def quat_to_euler_xzy(q, angles):
+def quat_to_euler_xzy(q, angles, atol=ATOL):
     """Euler angles of extrinsic 'xzy' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Rescaled; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_quat_xzy_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
     s_ab_b = np.empty(BLOCK)
@@ -3712,6 +3797,8 @@ def quat_to_euler_xzy(q, angles):
             i = lo + j
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -3879,6 +3966,7 @@ def quat_to_euler_xzy(q, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def quat_to_euler_xzy_scalar(qw, qx, qy, qz):
@@ -4018,13 +4106,16 @@ def quat_to_euler_xzy_single(q, atol, angles):
 
 
 @jit
-def euler_to_matrix_yxy(angles, R):
+def euler_to_matrix_yxy(angles, R, atol=ATOL):
     """R = Ry(gamma) Rx(beta) Ry(alpha) (extrinsic 'yxy').
 
     Batch path. Inputs angles (n, 3) (rows flattened C-order); outputs R (n, 9), written in place.
+    Returns the number of rows whose inputs fail their rules (angles: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.to_matrix_yxy_kernel``.
     """
     rows = angles.shape[0]
+    bad = 0
     angles_b = np.empty((3, BLOCK))
     R_b = np.empty((9, BLOCK))
     _1_b = np.empty(BLOCK)
@@ -4039,6 +4130,8 @@ def euler_to_matrix_yxy(angles, R):
             i = lo + j
             for col in range(3):
                 angles_b[col, j] = angles[i, col]
+        for j in range(block):
+            bad += not ((abs(angles_b[0, j]) < 1e+150) & (abs(angles_b[1, j]) < 1e+150) & (abs(angles_b[2, j]) < 1e+150))
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
@@ -4088,6 +4181,7 @@ def euler_to_matrix_yxy(angles, R):
             i = lo + j
             for col in range(9):
                 R[i, col] = R_b[col, j]
+    return bad
 
 
 def euler_to_matrix_yxy_scalar(alpha, beta, gamma):
@@ -4134,13 +4228,16 @@ def euler_to_matrix_yxy_single(angles, atol, R):
 
 
 @jit
-def matrix_to_euler_yxy(R, angles):
+def matrix_to_euler_yxy(R, angles, atol=ATOL):
     """Euler angles of extrinsic 'yxy', beta in [0, pi], gamma = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (R: IsRotation; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_matrix_yxy_kernel``.
     """
     rows = R.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     angles_b = np.empty((3, BLOCK))
     h_b = np.empty(BLOCK)
@@ -4155,6 +4252,9 @@ def matrix_to_euler_yxy(R, angles):
             i = lo + j
             for col in range(9):
                 R_b[col, j] = R[i, col]
+        for j in range(block):
+            (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R_b[0, j], R_b[1, j], R_b[2, j], R_b[3, j], R_b[4, j], R_b[5, j], R_b[6, j], R_b[7, j], R_b[8, j])
+            bad += not ((_err_R0 <= atol) & (_det_R0 > 0))
         for j in range(block):
             r01 = R_b[1, j]
             r21 = R_b[7, j]
@@ -4196,6 +4296,7 @@ def matrix_to_euler_yxy(R, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def matrix_to_euler_yxy_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
@@ -4234,13 +4335,16 @@ def matrix_to_euler_yxy_single(R, atol, angles):
 
 
 @jit
-def euler_to_quat_yxy(angles, q):
+def euler_to_quat_yxy(angles, q, atol=ATOL):
     """q = qy(gamma) qx(beta) qy(alpha) (extrinsic 'yxy'), w >= 0.
 
     Batch path. Inputs angles (n, 3) (rows flattened C-order); outputs q (n, 4), written in place.
+    Returns the number of rows whose inputs fail their rules (angles: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.to_quat_yxy_kernel``.
     """
     rows = angles.shape[0]
+    bad = 0
     angles_b = np.empty((3, BLOCK))
     q_b = np.empty((4, BLOCK))
     h_a_b = np.empty(BLOCK)
@@ -4258,6 +4362,8 @@ def euler_to_quat_yxy(angles, q):
             i = lo + j
             for col in range(3):
                 angles_b[col, j] = angles[i, col]
+        for j in range(block):
+            bad += not ((abs(angles_b[0, j]) < 1e+150) & (abs(angles_b[1, j]) < 1e+150) & (abs(angles_b[2, j]) < 1e+150))
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
@@ -4504,6 +4610,7 @@ def euler_to_quat_yxy(angles, q):
             i = lo + j
             for col in range(4):
                 q[i, col] = q_b[col, j]
+    return bad
 
 
 def euler_to_quat_yxy_scalar(alpha, beta, gamma):
@@ -4740,13 +4847,16 @@ def euler_to_quat_yxy_single(angles, atol, q):
 
 
 @jit
-def quat_to_euler_yxy(q, angles):
+def quat_to_euler_yxy(q, angles, atol=ATOL):
     """Euler angles of extrinsic 'yxy' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Rescaled; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_quat_yxy_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
     s_ab_b = np.empty(BLOCK)
@@ -4767,6 +4877,8 @@ def quat_to_euler_yxy(q, angles):
             i = lo + j
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -4934,6 +5046,7 @@ def quat_to_euler_yxy(q, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def quat_to_euler_yxy_scalar(qw, qx, qy, qz):
@@ -5073,13 +5186,16 @@ def quat_to_euler_yxy_single(q, atol, angles):
 
 
 @jit
-def euler_to_matrix_yxz(angles, R):
+def euler_to_matrix_yxz(angles, R, atol=ATOL):
     """R = Rz(gamma) Rx(beta) Ry(alpha) (extrinsic 'yxz').
 
     Batch path. Inputs angles (n, 3) (rows flattened C-order); outputs R (n, 9), written in place.
+    Returns the number of rows whose inputs fail their rules (angles: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.to_matrix_yxz_kernel``.
     """
     rows = angles.shape[0]
+    bad = 0
     angles_b = np.empty((3, BLOCK))
     R_b = np.empty((9, BLOCK))
     _1_b = np.empty(BLOCK)
@@ -5094,6 +5210,8 @@ def euler_to_matrix_yxz(angles, R):
             i = lo + j
             for col in range(3):
                 angles_b[col, j] = angles[i, col]
+        for j in range(block):
+            bad += not ((abs(angles_b[0, j]) < 1e+150) & (abs(angles_b[1, j]) < 1e+150) & (abs(angles_b[2, j]) < 1e+150))
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
@@ -5143,6 +5261,7 @@ def euler_to_matrix_yxz(angles, R):
             i = lo + j
             for col in range(9):
                 R[i, col] = R_b[col, j]
+    return bad
 
 
 def euler_to_matrix_yxz_scalar(alpha, beta, gamma):
@@ -5189,13 +5308,16 @@ def euler_to_matrix_yxz_single(angles, atol, R):
 
 
 @jit
-def matrix_to_euler_yxz(R, angles):
+def matrix_to_euler_yxz(R, angles, atol=ATOL):
     """Euler angles of extrinsic 'yxz', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (R: IsRotation; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_matrix_yxz_kernel``.
     """
     rows = R.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     angles_b = np.empty((3, BLOCK))
     h_b = np.empty(BLOCK)
@@ -5210,6 +5332,9 @@ def matrix_to_euler_yxz(R, angles):
             i = lo + j
             for col in range(9):
                 R_b[col, j] = R[i, col]
+        for j in range(block):
+            (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R_b[0, j], R_b[1, j], R_b[2, j], R_b[3, j], R_b[4, j], R_b[5, j], R_b[6, j], R_b[7, j], R_b[8, j])
+            bad += not ((_err_R0 <= atol) & (_det_R0 > 0))
         for j in range(block):
             r01 = R_b[1, j]
             r11 = R_b[4, j]
@@ -5251,6 +5376,7 @@ def matrix_to_euler_yxz(R, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def matrix_to_euler_yxz_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
@@ -5289,13 +5415,16 @@ def matrix_to_euler_yxz_single(R, atol, angles):
 
 
 @jit
-def euler_to_quat_yxz(angles, q):
+def euler_to_quat_yxz(angles, q, atol=ATOL):
     """q = qz(gamma) qx(beta) qy(alpha) (extrinsic 'yxz'), w >= 0.
 
     Batch path. Inputs angles (n, 3) (rows flattened C-order); outputs q (n, 4), written in place.
+    Returns the number of rows whose inputs fail their rules (angles: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.to_quat_yxz_kernel``.
     """
     rows = angles.shape[0]
+    bad = 0
     angles_b = np.empty((3, BLOCK))
     q_b = np.empty((4, BLOCK))
     h_a_b = np.empty(BLOCK)
@@ -5313,6 +5442,8 @@ def euler_to_quat_yxz(angles, q):
             i = lo + j
             for col in range(3):
                 angles_b[col, j] = angles[i, col]
+        for j in range(block):
+            bad += not ((abs(angles_b[0, j]) < 1e+150) & (abs(angles_b[1, j]) < 1e+150) & (abs(angles_b[2, j]) < 1e+150))
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
@@ -5559,6 +5690,7 @@ def euler_to_quat_yxz(angles, q):
             i = lo + j
             for col in range(4):
                 q[i, col] = q_b[col, j]
+    return bad
 
 
 def euler_to_quat_yxz_scalar(alpha, beta, gamma):
@@ -5795,13 +5927,16 @@ def euler_to_quat_yxz_single(angles, atol, q):
 
 
 @jit
-def quat_to_euler_yxz(q, angles):
+def quat_to_euler_yxz(q, angles, atol=ATOL):
     """Euler angles of extrinsic 'yxz' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Rescaled; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_quat_yxz_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
     s_ab_b = np.empty(BLOCK)
@@ -5822,6 +5957,8 @@ def quat_to_euler_yxz(q, angles):
             i = lo + j
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -5989,6 +6126,7 @@ def quat_to_euler_yxz(q, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def quat_to_euler_yxz_scalar(qw, qx, qy, qz):
@@ -6128,13 +6266,16 @@ def quat_to_euler_yxz_single(q, atol, angles):
 
 
 @jit
-def euler_to_matrix_yzx(angles, R):
+def euler_to_matrix_yzx(angles, R, atol=ATOL):
     """R = Rx(gamma) Rz(beta) Ry(alpha) (extrinsic 'yzx').
 
     Batch path. Inputs angles (n, 3) (rows flattened C-order); outputs R (n, 9), written in place.
+    Returns the number of rows whose inputs fail their rules (angles: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.to_matrix_yzx_kernel``.
     """
     rows = angles.shape[0]
+    bad = 0
     angles_b = np.empty((3, BLOCK))
     R_b = np.empty((9, BLOCK))
     _1_b = np.empty(BLOCK)
@@ -6149,6 +6290,8 @@ def euler_to_matrix_yzx(angles, R):
             i = lo + j
             for col in range(3):
                 angles_b[col, j] = angles[i, col]
+        for j in range(block):
+            bad += not ((abs(angles_b[0, j]) < 1e+150) & (abs(angles_b[1, j]) < 1e+150) & (abs(angles_b[2, j]) < 1e+150))
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
@@ -6198,6 +6341,7 @@ def euler_to_matrix_yzx(angles, R):
             i = lo + j
             for col in range(9):
                 R[i, col] = R_b[col, j]
+    return bad
 
 
 def euler_to_matrix_yzx_scalar(alpha, beta, gamma):
@@ -6244,13 +6388,16 @@ def euler_to_matrix_yzx_single(angles, atol, R):
 
 
 @jit
-def matrix_to_euler_yzx(R, angles):
+def matrix_to_euler_yzx(R, angles, atol=ATOL):
     """Euler angles of extrinsic 'yzx', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (R: IsRotation; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_matrix_yzx_kernel``.
     """
     rows = R.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     angles_b = np.empty((3, BLOCK))
     h_b = np.empty(BLOCK)
@@ -6265,6 +6412,9 @@ def matrix_to_euler_yzx(R, angles):
             i = lo + j
             for col in range(9):
                 R_b[col, j] = R[i, col]
+        for j in range(block):
+            (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R_b[0, j], R_b[1, j], R_b[2, j], R_b[3, j], R_b[4, j], R_b[5, j], R_b[6, j], R_b[7, j], R_b[8, j])
+            bad += not ((_err_R0 <= atol) & (_det_R0 > 0))
         for j in range(block):
             r11 = R_b[4, j]
             r21 = R_b[7, j]
@@ -6306,6 +6456,7 @@ def matrix_to_euler_yzx(R, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def matrix_to_euler_yzx_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
@@ -6344,13 +6495,16 @@ def matrix_to_euler_yzx_single(R, atol, angles):
 
 
 @jit
-def euler_to_quat_yzx(angles, q):
+def euler_to_quat_yzx(angles, q, atol=ATOL):
     """q = qx(gamma) qz(beta) qy(alpha) (extrinsic 'yzx'), w >= 0.
 
     Batch path. Inputs angles (n, 3) (rows flattened C-order); outputs q (n, 4), written in place.
+    Returns the number of rows whose inputs fail their rules (angles: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.to_quat_yzx_kernel``.
     """
     rows = angles.shape[0]
+    bad = 0
     angles_b = np.empty((3, BLOCK))
     q_b = np.empty((4, BLOCK))
     h_a_b = np.empty(BLOCK)
@@ -6368,6 +6522,8 @@ def euler_to_quat_yzx(angles, q):
             i = lo + j
             for col in range(3):
                 angles_b[col, j] = angles[i, col]
+        for j in range(block):
+            bad += not ((abs(angles_b[0, j]) < 1e+150) & (abs(angles_b[1, j]) < 1e+150) & (abs(angles_b[2, j]) < 1e+150))
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
@@ -6614,6 +6770,7 @@ def euler_to_quat_yzx(angles, q):
             i = lo + j
             for col in range(4):
                 q[i, col] = q_b[col, j]
+    return bad
 
 
 def euler_to_quat_yzx_scalar(alpha, beta, gamma):
@@ -6850,13 +7007,16 @@ def euler_to_quat_yzx_single(angles, atol, q):
 
 
 @jit
-def quat_to_euler_yzx(q, angles):
+def quat_to_euler_yzx(q, angles, atol=ATOL):
     """Euler angles of extrinsic 'yzx' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Rescaled; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_quat_yzx_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
     s_ab_b = np.empty(BLOCK)
@@ -6877,6 +7037,8 @@ def quat_to_euler_yzx(q, angles):
             i = lo + j
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -7044,6 +7206,7 @@ def quat_to_euler_yzx(q, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def quat_to_euler_yzx_scalar(qw, qx, qy, qz):
@@ -7183,13 +7346,16 @@ def quat_to_euler_yzx_single(q, atol, angles):
 
 
 @jit
-def euler_to_matrix_yzy(angles, R):
+def euler_to_matrix_yzy(angles, R, atol=ATOL):
     """R = Ry(gamma) Rz(beta) Ry(alpha) (extrinsic 'yzy').
 
     Batch path. Inputs angles (n, 3) (rows flattened C-order); outputs R (n, 9), written in place.
+    Returns the number of rows whose inputs fail their rules (angles: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.to_matrix_yzy_kernel``.
     """
     rows = angles.shape[0]
+    bad = 0
     angles_b = np.empty((3, BLOCK))
     R_b = np.empty((9, BLOCK))
     _1_b = np.empty(BLOCK)
@@ -7204,6 +7370,8 @@ def euler_to_matrix_yzy(angles, R):
             i = lo + j
             for col in range(3):
                 angles_b[col, j] = angles[i, col]
+        for j in range(block):
+            bad += not ((abs(angles_b[0, j]) < 1e+150) & (abs(angles_b[1, j]) < 1e+150) & (abs(angles_b[2, j]) < 1e+150))
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
@@ -7253,6 +7421,7 @@ def euler_to_matrix_yzy(angles, R):
             i = lo + j
             for col in range(9):
                 R[i, col] = R_b[col, j]
+    return bad
 
 
 def euler_to_matrix_yzy_scalar(alpha, beta, gamma):
@@ -7299,13 +7468,16 @@ def euler_to_matrix_yzy_single(angles, atol, R):
 
 
 @jit
-def matrix_to_euler_yzy(R, angles):
+def matrix_to_euler_yzy(R, angles, atol=ATOL):
     """Euler angles of extrinsic 'yzy', beta in [0, pi], gamma = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (R: IsRotation; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_matrix_yzy_kernel``.
     """
     rows = R.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     angles_b = np.empty((3, BLOCK))
     h_b = np.empty(BLOCK)
@@ -7320,6 +7492,9 @@ def matrix_to_euler_yzy(R, angles):
             i = lo + j
             for col in range(9):
                 R_b[col, j] = R[i, col]
+        for j in range(block):
+            (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R_b[0, j], R_b[1, j], R_b[2, j], R_b[3, j], R_b[4, j], R_b[5, j], R_b[6, j], R_b[7, j], R_b[8, j])
+            bad += not ((_err_R0 <= atol) & (_det_R0 > 0))
         for j in range(block):
             r01 = R_b[1, j]
             r21 = R_b[7, j]
@@ -7361,6 +7536,7 @@ def matrix_to_euler_yzy(R, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def matrix_to_euler_yzy_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
@@ -7399,13 +7575,16 @@ def matrix_to_euler_yzy_single(R, atol, angles):
 
 
 @jit
-def euler_to_quat_yzy(angles, q):
+def euler_to_quat_yzy(angles, q, atol=ATOL):
     """q = qy(gamma) qz(beta) qy(alpha) (extrinsic 'yzy'), w >= 0.
 
     Batch path. Inputs angles (n, 3) (rows flattened C-order); outputs q (n, 4), written in place.
+    Returns the number of rows whose inputs fail their rules (angles: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.to_quat_yzy_kernel``.
     """
     rows = angles.shape[0]
+    bad = 0
     angles_b = np.empty((3, BLOCK))
     q_b = np.empty((4, BLOCK))
     h_a_b = np.empty(BLOCK)
@@ -7423,6 +7602,8 @@ def euler_to_quat_yzy(angles, q):
             i = lo + j
             for col in range(3):
                 angles_b[col, j] = angles[i, col]
+        for j in range(block):
+            bad += not ((abs(angles_b[0, j]) < 1e+150) & (abs(angles_b[1, j]) < 1e+150) & (abs(angles_b[2, j]) < 1e+150))
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
@@ -7669,6 +7850,7 @@ def euler_to_quat_yzy(angles, q):
             i = lo + j
             for col in range(4):
                 q[i, col] = q_b[col, j]
+    return bad
 
 
 def euler_to_quat_yzy_scalar(alpha, beta, gamma):
@@ -7905,13 +8087,16 @@ def euler_to_quat_yzy_single(angles, atol, q):
 
 
 @jit
-def quat_to_euler_yzy(q, angles):
+def quat_to_euler_yzy(q, angles, atol=ATOL):
     """Euler angles of extrinsic 'yzy' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Rescaled; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_quat_yzy_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
     s_ab_b = np.empty(BLOCK)
@@ -7932,6 +8117,8 @@ def quat_to_euler_yzy(q, angles):
             i = lo + j
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -8099,6 +8286,7 @@ def quat_to_euler_yzy(q, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def quat_to_euler_yzy_scalar(qw, qx, qy, qz):
@@ -8238,13 +8426,16 @@ def quat_to_euler_yzy_single(q, atol, angles):
 
 
 @jit
-def euler_to_matrix_zxy(angles, R):
+def euler_to_matrix_zxy(angles, R, atol=ATOL):
     """R = Ry(gamma) Rx(beta) Rz(alpha) (extrinsic 'zxy').
 
     Batch path. Inputs angles (n, 3) (rows flattened C-order); outputs R (n, 9), written in place.
+    Returns the number of rows whose inputs fail their rules (angles: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.to_matrix_zxy_kernel``.
     """
     rows = angles.shape[0]
+    bad = 0
     angles_b = np.empty((3, BLOCK))
     R_b = np.empty((9, BLOCK))
     _1_b = np.empty(BLOCK)
@@ -8259,6 +8450,8 @@ def euler_to_matrix_zxy(angles, R):
             i = lo + j
             for col in range(3):
                 angles_b[col, j] = angles[i, col]
+        for j in range(block):
+            bad += not ((abs(angles_b[0, j]) < 1e+150) & (abs(angles_b[1, j]) < 1e+150) & (abs(angles_b[2, j]) < 1e+150))
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
@@ -8308,6 +8501,7 @@ def euler_to_matrix_zxy(angles, R):
             i = lo + j
             for col in range(9):
                 R[i, col] = R_b[col, j]
+    return bad
 
 
 def euler_to_matrix_zxy_scalar(alpha, beta, gamma):
@@ -8354,13 +8548,16 @@ def euler_to_matrix_zxy_single(angles, atol, R):
 
 
 @jit
-def matrix_to_euler_zxy(R, angles):
+def matrix_to_euler_zxy(R, angles, atol=ATOL):
     """Euler angles of extrinsic 'zxy', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (R: IsRotation; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_matrix_zxy_kernel``.
     """
     rows = R.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     angles_b = np.empty((3, BLOCK))
     h_b = np.empty(BLOCK)
@@ -8375,6 +8572,9 @@ def matrix_to_euler_zxy(R, angles):
             i = lo + j
             for col in range(9):
                 R_b[col, j] = R[i, col]
+        for j in range(block):
+            (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R_b[0, j], R_b[1, j], R_b[2, j], R_b[3, j], R_b[4, j], R_b[5, j], R_b[6, j], R_b[7, j], R_b[8, j])
+            bad += not ((_err_R0 <= atol) & (_det_R0 > 0))
         for j in range(block):
             r02 = R_b[2, j]
             r22 = R_b[8, j]
@@ -8416,6 +8616,7 @@ def matrix_to_euler_zxy(R, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def matrix_to_euler_zxy_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
@@ -8454,13 +8655,16 @@ def matrix_to_euler_zxy_single(R, atol, angles):
 
 
 @jit
-def euler_to_quat_zxy(angles, q):
+def euler_to_quat_zxy(angles, q, atol=ATOL):
     """q = qy(gamma) qx(beta) qz(alpha) (extrinsic 'zxy'), w >= 0.
 
     Batch path. Inputs angles (n, 3) (rows flattened C-order); outputs q (n, 4), written in place.
+    Returns the number of rows whose inputs fail their rules (angles: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.to_quat_zxy_kernel``.
     """
     rows = angles.shape[0]
+    bad = 0
     angles_b = np.empty((3, BLOCK))
     q_b = np.empty((4, BLOCK))
     h_a_b = np.empty(BLOCK)
@@ -8478,6 +8682,8 @@ def euler_to_quat_zxy(angles, q):
             i = lo + j
             for col in range(3):
                 angles_b[col, j] = angles[i, col]
+        for j in range(block):
+            bad += not ((abs(angles_b[0, j]) < 1e+150) & (abs(angles_b[1, j]) < 1e+150) & (abs(angles_b[2, j]) < 1e+150))
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
@@ -8724,6 +8930,7 @@ def euler_to_quat_zxy(angles, q):
             i = lo + j
             for col in range(4):
                 q[i, col] = q_b[col, j]
+    return bad
 
 
 def euler_to_quat_zxy_scalar(alpha, beta, gamma):
@@ -8960,13 +9167,16 @@ def euler_to_quat_zxy_single(angles, atol, q):
 
 
 @jit
-def quat_to_euler_zxy(q, angles):
+def quat_to_euler_zxy(q, angles, atol=ATOL):
     """Euler angles of extrinsic 'zxy' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Rescaled; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_quat_zxy_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
     s_ab_b = np.empty(BLOCK)
@@ -8987,6 +9197,8 @@ def quat_to_euler_zxy(q, angles):
             i = lo + j
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -9154,6 +9366,7 @@ def quat_to_euler_zxy(q, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def quat_to_euler_zxy_scalar(qw, qx, qy, qz):
@@ -9293,13 +9506,16 @@ def quat_to_euler_zxy_single(q, atol, angles):
 
 
 @jit
-def euler_to_matrix_zxz(angles, R):
+def euler_to_matrix_zxz(angles, R, atol=ATOL):
     """R = Rz(gamma) Rx(beta) Rz(alpha) (extrinsic 'zxz').
 
     Batch path. Inputs angles (n, 3) (rows flattened C-order); outputs R (n, 9), written in place.
+    Returns the number of rows whose inputs fail their rules (angles: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.to_matrix_zxz_kernel``.
     """
     rows = angles.shape[0]
+    bad = 0
     angles_b = np.empty((3, BLOCK))
     R_b = np.empty((9, BLOCK))
     _1_b = np.empty(BLOCK)
@@ -9314,6 +9530,8 @@ def euler_to_matrix_zxz(angles, R):
             i = lo + j
             for col in range(3):
                 angles_b[col, j] = angles[i, col]
+        for j in range(block):
+            bad += not ((abs(angles_b[0, j]) < 1e+150) & (abs(angles_b[1, j]) < 1e+150) & (abs(angles_b[2, j]) < 1e+150))
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
@@ -9363,6 +9581,7 @@ def euler_to_matrix_zxz(angles, R):
             i = lo + j
             for col in range(9):
                 R[i, col] = R_b[col, j]
+    return bad
 
 
 def euler_to_matrix_zxz_scalar(alpha, beta, gamma):
@@ -9409,13 +9628,16 @@ def euler_to_matrix_zxz_single(angles, atol, R):
 
 
 @jit
-def matrix_to_euler_zxz(R, angles):
+def matrix_to_euler_zxz(R, angles, atol=ATOL):
     """Euler angles of extrinsic 'zxz', beta in [0, pi], gamma = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (R: IsRotation; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_matrix_zxz_kernel``.
     """
     rows = R.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     angles_b = np.empty((3, BLOCK))
     h_b = np.empty(BLOCK)
@@ -9430,6 +9652,9 @@ def matrix_to_euler_zxz(R, angles):
             i = lo + j
             for col in range(9):
                 R_b[col, j] = R[i, col]
+        for j in range(block):
+            (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R_b[0, j], R_b[1, j], R_b[2, j], R_b[3, j], R_b[4, j], R_b[5, j], R_b[6, j], R_b[7, j], R_b[8, j])
+            bad += not ((_err_R0 <= atol) & (_det_R0 > 0))
         for j in range(block):
             r02 = R_b[2, j]
             r12 = R_b[5, j]
@@ -9471,6 +9696,7 @@ def matrix_to_euler_zxz(R, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def matrix_to_euler_zxz_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
@@ -9509,13 +9735,16 @@ def matrix_to_euler_zxz_single(R, atol, angles):
 
 
 @jit
-def euler_to_quat_zxz(angles, q):
+def euler_to_quat_zxz(angles, q, atol=ATOL):
     """q = qz(gamma) qx(beta) qz(alpha) (extrinsic 'zxz'), w >= 0.
 
     Batch path. Inputs angles (n, 3) (rows flattened C-order); outputs q (n, 4), written in place.
+    Returns the number of rows whose inputs fail their rules (angles: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.to_quat_zxz_kernel``.
     """
     rows = angles.shape[0]
+    bad = 0
     angles_b = np.empty((3, BLOCK))
     q_b = np.empty((4, BLOCK))
     h_a_b = np.empty(BLOCK)
@@ -9533,6 +9762,8 @@ def euler_to_quat_zxz(angles, q):
             i = lo + j
             for col in range(3):
                 angles_b[col, j] = angles[i, col]
+        for j in range(block):
+            bad += not ((abs(angles_b[0, j]) < 1e+150) & (abs(angles_b[1, j]) < 1e+150) & (abs(angles_b[2, j]) < 1e+150))
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
@@ -9779,6 +10010,7 @@ def euler_to_quat_zxz(angles, q):
             i = lo + j
             for col in range(4):
                 q[i, col] = q_b[col, j]
+    return bad
 
 
 def euler_to_quat_zxz_scalar(alpha, beta, gamma):
@@ -10015,13 +10247,16 @@ def euler_to_quat_zxz_single(angles, atol, q):
 
 
 @jit
-def quat_to_euler_zxz(q, angles):
+def quat_to_euler_zxz(q, angles, atol=ATOL):
     """Euler angles of extrinsic 'zxz' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Rescaled; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_quat_zxz_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
     s_ab_b = np.empty(BLOCK)
@@ -10042,6 +10277,8 @@ def quat_to_euler_zxz(q, angles):
             i = lo + j
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -10209,6 +10446,7 @@ def quat_to_euler_zxz(q, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def quat_to_euler_zxz_scalar(qw, qx, qy, qz):
@@ -10348,13 +10586,16 @@ def quat_to_euler_zxz_single(q, atol, angles):
 
 
 @jit
-def euler_to_matrix_zyx(angles, R):
+def euler_to_matrix_zyx(angles, R, atol=ATOL):
     """R = Rx(gamma) Ry(beta) Rz(alpha) (extrinsic 'zyx').
 
     Batch path. Inputs angles (n, 3) (rows flattened C-order); outputs R (n, 9), written in place.
+    Returns the number of rows whose inputs fail their rules (angles: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.to_matrix_zyx_kernel``.
     """
     rows = angles.shape[0]
+    bad = 0
     angles_b = np.empty((3, BLOCK))
     R_b = np.empty((9, BLOCK))
     _1_b = np.empty(BLOCK)
@@ -10369,6 +10610,8 @@ def euler_to_matrix_zyx(angles, R):
             i = lo + j
             for col in range(3):
                 angles_b[col, j] = angles[i, col]
+        for j in range(block):
+            bad += not ((abs(angles_b[0, j]) < 1e+150) & (abs(angles_b[1, j]) < 1e+150) & (abs(angles_b[2, j]) < 1e+150))
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
@@ -10418,6 +10661,7 @@ def euler_to_matrix_zyx(angles, R):
             i = lo + j
             for col in range(9):
                 R[i, col] = R_b[col, j]
+    return bad
 
 
 def euler_to_matrix_zyx_scalar(alpha, beta, gamma):
@@ -10464,13 +10708,16 @@ def euler_to_matrix_zyx_single(angles, atol, R):
 
 
 @jit
-def matrix_to_euler_zyx(R, angles):
+def matrix_to_euler_zyx(R, angles, atol=ATOL):
     """Euler angles of extrinsic 'zyx', beta in [-pi/2, pi/2], gamma = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (R: IsRotation; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_matrix_zyx_kernel``.
     """
     rows = R.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     angles_b = np.empty((3, BLOCK))
     h_b = np.empty(BLOCK)
@@ -10485,6 +10732,9 @@ def matrix_to_euler_zyx(R, angles):
             i = lo + j
             for col in range(9):
                 R_b[col, j] = R[i, col]
+        for j in range(block):
+            (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R_b[0, j], R_b[1, j], R_b[2, j], R_b[3, j], R_b[4, j], R_b[5, j], R_b[6, j], R_b[7, j], R_b[8, j])
+            bad += not ((_err_R0 <= atol) & (_det_R0 > 0))
         for j in range(block):
             r12 = R_b[5, j]
             r22 = R_b[8, j]
@@ -10526,6 +10776,7 @@ def matrix_to_euler_zyx(R, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def matrix_to_euler_zyx_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
@@ -10564,13 +10815,16 @@ def matrix_to_euler_zyx_single(R, atol, angles):
 
 
 @jit
-def euler_to_quat_zyx(angles, q):
+def euler_to_quat_zyx(angles, q, atol=ATOL):
     """q = qx(gamma) qy(beta) qz(alpha) (extrinsic 'zyx'), w >= 0.
 
     Batch path. Inputs angles (n, 3) (rows flattened C-order); outputs q (n, 4), written in place.
+    Returns the number of rows whose inputs fail their rules (angles: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.to_quat_zyx_kernel``.
     """
     rows = angles.shape[0]
+    bad = 0
     angles_b = np.empty((3, BLOCK))
     q_b = np.empty((4, BLOCK))
     h_a_b = np.empty(BLOCK)
@@ -10588,6 +10842,8 @@ def euler_to_quat_zyx(angles, q):
             i = lo + j
             for col in range(3):
                 angles_b[col, j] = angles[i, col]
+        for j in range(block):
+            bad += not ((abs(angles_b[0, j]) < 1e+150) & (abs(angles_b[1, j]) < 1e+150) & (abs(angles_b[2, j]) < 1e+150))
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
@@ -10834,6 +11090,7 @@ def euler_to_quat_zyx(angles, q):
             i = lo + j
             for col in range(4):
                 q[i, col] = q_b[col, j]
+    return bad
 
 
 def euler_to_quat_zyx_scalar(alpha, beta, gamma):
@@ -11070,13 +11327,16 @@ def euler_to_quat_zyx_single(angles, atol, q):
 
 
 @jit
-def quat_to_euler_zyx(q, angles):
+def quat_to_euler_zyx(q, angles, atol=ATOL):
     """Euler angles of extrinsic 'zyx' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Rescaled; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_quat_zyx_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
     s_ab_b = np.empty(BLOCK)
@@ -11097,6 +11357,8 @@ def quat_to_euler_zyx(q, angles):
             i = lo + j
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -11264,6 +11526,7 @@ def quat_to_euler_zyx(q, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def quat_to_euler_zyx_scalar(qw, qx, qy, qz):
@@ -11403,13 +11666,16 @@ def quat_to_euler_zyx_single(q, atol, angles):
 
 
 @jit
-def euler_to_matrix_zyz(angles, R):
+def euler_to_matrix_zyz(angles, R, atol=ATOL):
     """R = Rz(gamma) Ry(beta) Rz(alpha) (extrinsic 'zyz').
 
     Batch path. Inputs angles (n, 3) (rows flattened C-order); outputs R (n, 9), written in place.
+    Returns the number of rows whose inputs fail their rules (angles: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.to_matrix_zyz_kernel``.
     """
     rows = angles.shape[0]
+    bad = 0
     angles_b = np.empty((3, BLOCK))
     R_b = np.empty((9, BLOCK))
     _1_b = np.empty(BLOCK)
@@ -11424,6 +11690,8 @@ def euler_to_matrix_zyz(angles, R):
             i = lo + j
             for col in range(3):
                 angles_b[col, j] = angles[i, col]
+        for j in range(block):
+            bad += not ((abs(angles_b[0, j]) < 1e+150) & (abs(angles_b[1, j]) < 1e+150) & (abs(angles_b[2, j]) < 1e+150))
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
@@ -11473,6 +11741,7 @@ def euler_to_matrix_zyz(angles, R):
             i = lo + j
             for col in range(9):
                 R[i, col] = R_b[col, j]
+    return bad
 
 
 def euler_to_matrix_zyz_scalar(alpha, beta, gamma):
@@ -11519,13 +11788,16 @@ def euler_to_matrix_zyz_single(angles, atol, R):
 
 
 @jit
-def matrix_to_euler_zyz(R, angles):
+def matrix_to_euler_zyz(R, angles, atol=ATOL):
     """Euler angles of extrinsic 'zyz', beta in [0, pi], gamma = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (R: IsRotation; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_matrix_zyz_kernel``.
     """
     rows = R.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     angles_b = np.empty((3, BLOCK))
     h_b = np.empty(BLOCK)
@@ -11540,6 +11812,9 @@ def matrix_to_euler_zyz(R, angles):
             i = lo + j
             for col in range(9):
                 R_b[col, j] = R[i, col]
+        for j in range(block):
+            (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R_b[0, j], R_b[1, j], R_b[2, j], R_b[3, j], R_b[4, j], R_b[5, j], R_b[6, j], R_b[7, j], R_b[8, j])
+            bad += not ((_err_R0 <= atol) & (_det_R0 > 0))
         for j in range(block):
             r02 = R_b[2, j]
             r12 = R_b[5, j]
@@ -11581,6 +11856,7 @@ def matrix_to_euler_zyz(R, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def matrix_to_euler_zyz_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
@@ -11619,13 +11895,16 @@ def matrix_to_euler_zyz_single(R, atol, angles):
 
 
 @jit
-def euler_to_quat_zyz(angles, q):
+def euler_to_quat_zyz(angles, q, atol=ATOL):
     """q = qz(gamma) qy(beta) qz(alpha) (extrinsic 'zyz'), w >= 0.
 
     Batch path. Inputs angles (n, 3) (rows flattened C-order); outputs q (n, 4), written in place.
+    Returns the number of rows whose inputs fail their rules (angles: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.to_quat_zyz_kernel``.
     """
     rows = angles.shape[0]
+    bad = 0
     angles_b = np.empty((3, BLOCK))
     q_b = np.empty((4, BLOCK))
     h_a_b = np.empty(BLOCK)
@@ -11643,6 +11922,8 @@ def euler_to_quat_zyz(angles, q):
             i = lo + j
             for col in range(3):
                 angles_b[col, j] = angles[i, col]
+        for j in range(block):
+            bad += not ((abs(angles_b[0, j]) < 1e+150) & (abs(angles_b[1, j]) < 1e+150) & (abs(angles_b[2, j]) < 1e+150))
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
@@ -11889,6 +12170,7 @@ def euler_to_quat_zyz(angles, q):
             i = lo + j
             for col in range(4):
                 q[i, col] = q_b[col, j]
+    return bad
 
 
 def euler_to_quat_zyz_scalar(alpha, beta, gamma):
@@ -12125,13 +12407,16 @@ def euler_to_quat_zyz_single(angles, atol, q):
 
 
 @jit
-def quat_to_euler_zyz(q, angles):
+def quat_to_euler_zyz(q, angles, atol=ATOL):
     """Euler angles of extrinsic 'zyz' straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Rescaled; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_quat_zyz_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
     s_ab_b = np.empty(BLOCK)
@@ -12152,6 +12437,8 @@ def quat_to_euler_zyz(q, angles):
             i = lo + j
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -12319,6 +12606,7 @@ def quat_to_euler_zyz(q, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def quat_to_euler_zyz_scalar(qw, qx, qy, qz):
@@ -12458,13 +12746,16 @@ def quat_to_euler_zyz_single(q, atol, angles):
 
 
 @jit
-def matrix_to_euler_XYX(R, angles):
+def matrix_to_euler_XYX(R, angles, atol=ATOL):
     """Euler angles of intrinsic 'XYX' (its order), beta in [0, pi], the third angle = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (R: IsRotation; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_matrix_XYX_kernel``.
     """
     rows = R.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     angles_b = np.empty((3, BLOCK))
     h_b = np.empty(BLOCK)
@@ -12479,6 +12770,9 @@ def matrix_to_euler_XYX(R, angles):
             i = lo + j
             for col in range(9):
                 R_b[col, j] = R[i, col]
+        for j in range(block):
+            (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R_b[0, j], R_b[1, j], R_b[2, j], R_b[3, j], R_b[4, j], R_b[5, j], R_b[6, j], R_b[7, j], R_b[8, j])
+            bad += not ((_err_R0 <= atol) & (_det_R0 > 0))
         for j in range(block):
             r10 = R_b[3, j]
             r20 = R_b[6, j]
@@ -12533,6 +12827,7 @@ def matrix_to_euler_XYX(R, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def matrix_to_euler_XYX_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
@@ -12583,13 +12878,16 @@ def matrix_to_euler_XYX_single(R, atol, angles):
 
 
 @jit
-def quat_to_euler_XYX(q, angles):
+def quat_to_euler_XYX(q, angles, atol=ATOL):
     """Euler angles of intrinsic 'XYX' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Rescaled; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_quat_XYX_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
     s_ab_b = np.empty(BLOCK)
@@ -12610,6 +12908,8 @@ def quat_to_euler_XYX(q, angles):
             i = lo + j
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -12777,6 +13077,7 @@ def quat_to_euler_XYX(q, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def quat_to_euler_XYX_scalar(qw, qx, qy, qz):
@@ -12916,13 +13217,16 @@ def quat_to_euler_XYX_single(q, atol, angles):
 
 
 @jit
-def matrix_to_euler_ZYX(R, angles):
+def matrix_to_euler_ZYX(R, angles, atol=ATOL):
     """Euler angles of intrinsic 'ZYX' (its order), beta in [-pi/2, pi/2], the third angle = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (R: IsRotation; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_matrix_ZYX_kernel``.
     """
     rows = R.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     angles_b = np.empty((3, BLOCK))
     h_b = np.empty(BLOCK)
@@ -12937,6 +13241,9 @@ def matrix_to_euler_ZYX(R, angles):
             i = lo + j
             for col in range(9):
                 R_b[col, j] = R[i, col]
+        for j in range(block):
+            (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R_b[0, j], R_b[1, j], R_b[2, j], R_b[3, j], R_b[4, j], R_b[5, j], R_b[6, j], R_b[7, j], R_b[8, j])
+            bad += not ((_err_R0 <= atol) & (_det_R0 > 0))
         for j in range(block):
             r00 = R_b[0, j]
             r10 = R_b[3, j]
@@ -12991,6 +13298,7 @@ def matrix_to_euler_ZYX(R, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def matrix_to_euler_ZYX_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
@@ -13041,13 +13349,16 @@ def matrix_to_euler_ZYX_single(R, atol, angles):
 
 
 @jit
-def quat_to_euler_ZYX(q, angles):
+def quat_to_euler_ZYX(q, angles, atol=ATOL):
     """Euler angles of intrinsic 'ZYX' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Rescaled; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_quat_ZYX_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
     s_ab_b = np.empty(BLOCK)
@@ -13068,6 +13379,8 @@ def quat_to_euler_ZYX(q, angles):
             i = lo + j
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -13235,6 +13548,7 @@ def quat_to_euler_ZYX(q, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def quat_to_euler_ZYX_scalar(qw, qx, qy, qz):
@@ -13374,13 +13688,16 @@ def quat_to_euler_ZYX_single(q, atol, angles):
 
 
 @jit
-def matrix_to_euler_XZX(R, angles):
+def matrix_to_euler_XZX(R, angles, atol=ATOL):
     """Euler angles of intrinsic 'XZX' (its order), beta in [0, pi], the third angle = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (R: IsRotation; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_matrix_XZX_kernel``.
     """
     rows = R.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     angles_b = np.empty((3, BLOCK))
     h_b = np.empty(BLOCK)
@@ -13395,6 +13712,9 @@ def matrix_to_euler_XZX(R, angles):
             i = lo + j
             for col in range(9):
                 R_b[col, j] = R[i, col]
+        for j in range(block):
+            (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R_b[0, j], R_b[1, j], R_b[2, j], R_b[3, j], R_b[4, j], R_b[5, j], R_b[6, j], R_b[7, j], R_b[8, j])
+            bad += not ((_err_R0 <= atol) & (_det_R0 > 0))
         for j in range(block):
             r10 = R_b[3, j]
             r20 = R_b[6, j]
@@ -13449,6 +13769,7 @@ def matrix_to_euler_XZX(R, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def matrix_to_euler_XZX_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
@@ -13499,13 +13820,16 @@ def matrix_to_euler_XZX_single(R, atol, angles):
 
 
 @jit
-def quat_to_euler_XZX(q, angles):
+def quat_to_euler_XZX(q, angles, atol=ATOL):
     """Euler angles of intrinsic 'XZX' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Rescaled; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_quat_XZX_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
     s_ab_b = np.empty(BLOCK)
@@ -13526,6 +13850,8 @@ def quat_to_euler_XZX(q, angles):
             i = lo + j
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -13693,6 +14019,7 @@ def quat_to_euler_XZX(q, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def quat_to_euler_XZX_scalar(qw, qx, qy, qz):
@@ -13832,13 +14159,16 @@ def quat_to_euler_XZX_single(q, atol, angles):
 
 
 @jit
-def matrix_to_euler_YZX(R, angles):
+def matrix_to_euler_YZX(R, angles, atol=ATOL):
     """Euler angles of intrinsic 'YZX' (its order), beta in [-pi/2, pi/2], the third angle = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (R: IsRotation; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_matrix_YZX_kernel``.
     """
     rows = R.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     angles_b = np.empty((3, BLOCK))
     h_b = np.empty(BLOCK)
@@ -13853,6 +14183,9 @@ def matrix_to_euler_YZX(R, angles):
             i = lo + j
             for col in range(9):
                 R_b[col, j] = R[i, col]
+        for j in range(block):
+            (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R_b[0, j], R_b[1, j], R_b[2, j], R_b[3, j], R_b[4, j], R_b[5, j], R_b[6, j], R_b[7, j], R_b[8, j])
+            bad += not ((_err_R0 <= atol) & (_det_R0 > 0))
         for j in range(block):
             r00 = R_b[0, j]
             r20 = R_b[6, j]
@@ -13907,6 +14240,7 @@ def matrix_to_euler_YZX(R, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def matrix_to_euler_YZX_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
@@ -13957,13 +14291,16 @@ def matrix_to_euler_YZX_single(R, atol, angles):
 
 
 @jit
-def quat_to_euler_YZX(q, angles):
+def quat_to_euler_YZX(q, angles, atol=ATOL):
     """Euler angles of intrinsic 'YZX' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Rescaled; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_quat_YZX_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
     s_ab_b = np.empty(BLOCK)
@@ -13984,6 +14321,8 @@ def quat_to_euler_YZX(q, angles):
             i = lo + j
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -14151,6 +14490,7 @@ def quat_to_euler_YZX(q, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def quat_to_euler_YZX_scalar(qw, qx, qy, qz):
@@ -14290,13 +14630,16 @@ def quat_to_euler_YZX_single(q, atol, angles):
 
 
 @jit
-def matrix_to_euler_YXY(R, angles):
+def matrix_to_euler_YXY(R, angles, atol=ATOL):
     """Euler angles of intrinsic 'YXY' (its order), beta in [0, pi], the third angle = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (R: IsRotation; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_matrix_YXY_kernel``.
     """
     rows = R.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     angles_b = np.empty((3, BLOCK))
     h_b = np.empty(BLOCK)
@@ -14311,6 +14654,9 @@ def matrix_to_euler_YXY(R, angles):
             i = lo + j
             for col in range(9):
                 R_b[col, j] = R[i, col]
+        for j in range(block):
+            (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R_b[0, j], R_b[1, j], R_b[2, j], R_b[3, j], R_b[4, j], R_b[5, j], R_b[6, j], R_b[7, j], R_b[8, j])
+            bad += not ((_err_R0 <= atol) & (_det_R0 > 0))
         for j in range(block):
             r01 = R_b[1, j]
             r21 = R_b[7, j]
@@ -14365,6 +14711,7 @@ def matrix_to_euler_YXY(R, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def matrix_to_euler_YXY_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
@@ -14415,13 +14762,16 @@ def matrix_to_euler_YXY_single(R, atol, angles):
 
 
 @jit
-def quat_to_euler_YXY(q, angles):
+def quat_to_euler_YXY(q, angles, atol=ATOL):
     """Euler angles of intrinsic 'YXY' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Rescaled; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_quat_YXY_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
     s_ab_b = np.empty(BLOCK)
@@ -14442,6 +14792,8 @@ def quat_to_euler_YXY(q, angles):
             i = lo + j
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -14609,6 +14961,7 @@ def quat_to_euler_YXY(q, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def quat_to_euler_YXY_scalar(qw, qx, qy, qz):
@@ -14748,13 +15101,16 @@ def quat_to_euler_YXY_single(q, atol, angles):
 
 
 @jit
-def matrix_to_euler_ZXY(R, angles):
+def matrix_to_euler_ZXY(R, angles, atol=ATOL):
     """Euler angles of intrinsic 'ZXY' (its order), beta in [-pi/2, pi/2], the third angle = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (R: IsRotation; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_matrix_ZXY_kernel``.
     """
     rows = R.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     angles_b = np.empty((3, BLOCK))
     h_b = np.empty(BLOCK)
@@ -14769,6 +15125,9 @@ def matrix_to_euler_ZXY(R, angles):
             i = lo + j
             for col in range(9):
                 R_b[col, j] = R[i, col]
+        for j in range(block):
+            (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R_b[0, j], R_b[1, j], R_b[2, j], R_b[3, j], R_b[4, j], R_b[5, j], R_b[6, j], R_b[7, j], R_b[8, j])
+            bad += not ((_err_R0 <= atol) & (_det_R0 > 0))
         for j in range(block):
             r01 = R_b[1, j]
             r11 = R_b[4, j]
@@ -14823,6 +15182,7 @@ def matrix_to_euler_ZXY(R, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def matrix_to_euler_ZXY_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
@@ -14873,13 +15233,16 @@ def matrix_to_euler_ZXY_single(R, atol, angles):
 
 
 @jit
-def quat_to_euler_ZXY(q, angles):
+def quat_to_euler_ZXY(q, angles, atol=ATOL):
     """Euler angles of intrinsic 'ZXY' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Rescaled; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_quat_ZXY_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
     s_ab_b = np.empty(BLOCK)
@@ -14900,6 +15263,8 @@ def quat_to_euler_ZXY(q, angles):
             i = lo + j
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -15067,6 +15432,7 @@ def quat_to_euler_ZXY(q, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def quat_to_euler_ZXY_scalar(qw, qx, qy, qz):
@@ -15206,13 +15572,16 @@ def quat_to_euler_ZXY_single(q, atol, angles):
 
 
 @jit
-def matrix_to_euler_XZY(R, angles):
+def matrix_to_euler_XZY(R, angles, atol=ATOL):
     """Euler angles of intrinsic 'XZY' (its order), beta in [-pi/2, pi/2], the third angle = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (R: IsRotation; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_matrix_XZY_kernel``.
     """
     rows = R.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     angles_b = np.empty((3, BLOCK))
     h_b = np.empty(BLOCK)
@@ -15227,6 +15596,9 @@ def matrix_to_euler_XZY(R, angles):
             i = lo + j
             for col in range(9):
                 R_b[col, j] = R[i, col]
+        for j in range(block):
+            (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R_b[0, j], R_b[1, j], R_b[2, j], R_b[3, j], R_b[4, j], R_b[5, j], R_b[6, j], R_b[7, j], R_b[8, j])
+            bad += not ((_err_R0 <= atol) & (_det_R0 > 0))
         for j in range(block):
             r11 = R_b[4, j]
             r21 = R_b[7, j]
@@ -15281,6 +15653,7 @@ def matrix_to_euler_XZY(R, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def matrix_to_euler_XZY_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
@@ -15331,13 +15704,16 @@ def matrix_to_euler_XZY_single(R, atol, angles):
 
 
 @jit
-def quat_to_euler_XZY(q, angles):
+def quat_to_euler_XZY(q, angles, atol=ATOL):
     """Euler angles of intrinsic 'XZY' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Rescaled; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_quat_XZY_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
     s_ab_b = np.empty(BLOCK)
@@ -15358,6 +15734,8 @@ def quat_to_euler_XZY(q, angles):
             i = lo + j
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -15525,6 +15903,7 @@ def quat_to_euler_XZY(q, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def quat_to_euler_XZY_scalar(qw, qx, qy, qz):
@@ -15664,13 +16043,16 @@ def quat_to_euler_XZY_single(q, atol, angles):
 
 
 @jit
-def matrix_to_euler_YZY(R, angles):
+def matrix_to_euler_YZY(R, angles, atol=ATOL):
     """Euler angles of intrinsic 'YZY' (its order), beta in [0, pi], the third angle = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (R: IsRotation; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_matrix_YZY_kernel``.
     """
     rows = R.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     angles_b = np.empty((3, BLOCK))
     h_b = np.empty(BLOCK)
@@ -15685,6 +16067,9 @@ def matrix_to_euler_YZY(R, angles):
             i = lo + j
             for col in range(9):
                 R_b[col, j] = R[i, col]
+        for j in range(block):
+            (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R_b[0, j], R_b[1, j], R_b[2, j], R_b[3, j], R_b[4, j], R_b[5, j], R_b[6, j], R_b[7, j], R_b[8, j])
+            bad += not ((_err_R0 <= atol) & (_det_R0 > 0))
         for j in range(block):
             r01 = R_b[1, j]
             r21 = R_b[7, j]
@@ -15739,6 +16124,7 @@ def matrix_to_euler_YZY(R, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def matrix_to_euler_YZY_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
@@ -15789,13 +16175,16 @@ def matrix_to_euler_YZY_single(R, atol, angles):
 
 
 @jit
-def quat_to_euler_YZY(q, angles):
+def quat_to_euler_YZY(q, angles, atol=ATOL):
     """Euler angles of intrinsic 'YZY' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Rescaled; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_quat_YZY_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
     s_ab_b = np.empty(BLOCK)
@@ -15816,6 +16205,8 @@ def quat_to_euler_YZY(q, angles):
             i = lo + j
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -15983,6 +16374,7 @@ def quat_to_euler_YZY(q, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def quat_to_euler_YZY_scalar(qw, qx, qy, qz):
@@ -16122,13 +16514,16 @@ def quat_to_euler_YZY_single(q, atol, angles):
 
 
 @jit
-def matrix_to_euler_YXZ(R, angles):
+def matrix_to_euler_YXZ(R, angles, atol=ATOL):
     """Euler angles of intrinsic 'YXZ' (its order), beta in [-pi/2, pi/2], the third angle = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (R: IsRotation; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_matrix_YXZ_kernel``.
     """
     rows = R.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     angles_b = np.empty((3, BLOCK))
     h_b = np.empty(BLOCK)
@@ -16143,6 +16538,9 @@ def matrix_to_euler_YXZ(R, angles):
             i = lo + j
             for col in range(9):
                 R_b[col, j] = R[i, col]
+        for j in range(block):
+            (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R_b[0, j], R_b[1, j], R_b[2, j], R_b[3, j], R_b[4, j], R_b[5, j], R_b[6, j], R_b[7, j], R_b[8, j])
+            bad += not ((_err_R0 <= atol) & (_det_R0 > 0))
         for j in range(block):
             r02 = R_b[2, j]
             r22 = R_b[8, j]
@@ -16197,6 +16595,7 @@ def matrix_to_euler_YXZ(R, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def matrix_to_euler_YXZ_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
@@ -16247,13 +16646,16 @@ def matrix_to_euler_YXZ_single(R, atol, angles):
 
 
 @jit
-def quat_to_euler_YXZ(q, angles):
+def quat_to_euler_YXZ(q, angles, atol=ATOL):
     """Euler angles of intrinsic 'YXZ' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Rescaled; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_quat_YXZ_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
     s_ab_b = np.empty(BLOCK)
@@ -16274,6 +16676,8 @@ def quat_to_euler_YXZ(q, angles):
             i = lo + j
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -16441,6 +16845,7 @@ def quat_to_euler_YXZ(q, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def quat_to_euler_YXZ_scalar(qw, qx, qy, qz):
@@ -16580,13 +16985,16 @@ def quat_to_euler_YXZ_single(q, atol, angles):
 
 
 @jit
-def matrix_to_euler_ZXZ(R, angles):
+def matrix_to_euler_ZXZ(R, angles, atol=ATOL):
     """Euler angles of intrinsic 'ZXZ' (its order), beta in [0, pi], the third angle = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (R: IsRotation; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_matrix_ZXZ_kernel``.
     """
     rows = R.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     angles_b = np.empty((3, BLOCK))
     h_b = np.empty(BLOCK)
@@ -16601,6 +17009,9 @@ def matrix_to_euler_ZXZ(R, angles):
             i = lo + j
             for col in range(9):
                 R_b[col, j] = R[i, col]
+        for j in range(block):
+            (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R_b[0, j], R_b[1, j], R_b[2, j], R_b[3, j], R_b[4, j], R_b[5, j], R_b[6, j], R_b[7, j], R_b[8, j])
+            bad += not ((_err_R0 <= atol) & (_det_R0 > 0))
         for j in range(block):
             r02 = R_b[2, j]
             r12 = R_b[5, j]
@@ -16655,6 +17066,7 @@ def matrix_to_euler_ZXZ(R, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def matrix_to_euler_ZXZ_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
@@ -16705,13 +17117,16 @@ def matrix_to_euler_ZXZ_single(R, atol, angles):
 
 
 @jit
-def quat_to_euler_ZXZ(q, angles):
+def quat_to_euler_ZXZ(q, angles, atol=ATOL):
     """Euler angles of intrinsic 'ZXZ' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Rescaled; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_quat_ZXZ_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
     s_ab_b = np.empty(BLOCK)
@@ -16732,6 +17147,8 @@ def quat_to_euler_ZXZ(q, angles):
             i = lo + j
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -16899,6 +17316,7 @@ def quat_to_euler_ZXZ(q, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def quat_to_euler_ZXZ_scalar(qw, qx, qy, qz):
@@ -17038,13 +17456,16 @@ def quat_to_euler_ZXZ_single(q, atol, angles):
 
 
 @jit
-def matrix_to_euler_XYZ(R, angles):
+def matrix_to_euler_XYZ(R, angles, atol=ATOL):
     """Euler angles of intrinsic 'XYZ' (its order), beta in [-pi/2, pi/2], the third angle = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (R: IsRotation; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_matrix_XYZ_kernel``.
     """
     rows = R.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     angles_b = np.empty((3, BLOCK))
     h_b = np.empty(BLOCK)
@@ -17059,6 +17480,9 @@ def matrix_to_euler_XYZ(R, angles):
             i = lo + j
             for col in range(9):
                 R_b[col, j] = R[i, col]
+        for j in range(block):
+            (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R_b[0, j], R_b[1, j], R_b[2, j], R_b[3, j], R_b[4, j], R_b[5, j], R_b[6, j], R_b[7, j], R_b[8, j])
+            bad += not ((_err_R0 <= atol) & (_det_R0 > 0))
         for j in range(block):
             r12 = R_b[5, j]
             r22 = R_b[8, j]
@@ -17113,6 +17537,7 @@ def matrix_to_euler_XYZ(R, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def matrix_to_euler_XYZ_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
@@ -17163,13 +17588,16 @@ def matrix_to_euler_XYZ_single(R, atol, angles):
 
 
 @jit
-def quat_to_euler_XYZ(q, angles):
+def quat_to_euler_XYZ(q, angles, atol=ATOL):
     """Euler angles of intrinsic 'XYZ' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Rescaled; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_quat_XYZ_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
     s_ab_b = np.empty(BLOCK)
@@ -17190,6 +17618,8 @@ def quat_to_euler_XYZ(q, angles):
             i = lo + j
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -17357,6 +17787,7 @@ def quat_to_euler_XYZ(q, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def quat_to_euler_XYZ_scalar(qw, qx, qy, qz):
@@ -17496,13 +17927,16 @@ def quat_to_euler_XYZ_single(q, atol, angles):
 
 
 @jit
-def matrix_to_euler_ZYZ(R, angles):
+def matrix_to_euler_ZYZ(R, angles, atol=ATOL):
     """Euler angles of intrinsic 'ZYZ' (its order), beta in [0, pi], the third angle = 0 at gimbal lock.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (R: IsRotation; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_matrix_ZYZ_kernel``.
     """
     rows = R.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     angles_b = np.empty((3, BLOCK))
     h_b = np.empty(BLOCK)
@@ -17517,6 +17951,9 @@ def matrix_to_euler_ZYZ(R, angles):
             i = lo + j
             for col in range(9):
                 R_b[col, j] = R[i, col]
+        for j in range(block):
+            (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R_b[0, j], R_b[1, j], R_b[2, j], R_b[3, j], R_b[4, j], R_b[5, j], R_b[6, j], R_b[7, j], R_b[8, j])
+            bad += not ((_err_R0 <= atol) & (_det_R0 > 0))
         for j in range(block):
             r02 = R_b[2, j]
             r12 = R_b[5, j]
@@ -17571,6 +18008,7 @@ def matrix_to_euler_ZYZ(R, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def matrix_to_euler_ZYZ_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
@@ -17621,13 +18059,16 @@ def matrix_to_euler_ZYZ_single(R, atol, angles):
 
 
 @jit
-def quat_to_euler_ZYZ(q, angles):
+def quat_to_euler_ZYZ(q, angles, atol=ATOL):
     """Euler angles of intrinsic 'ZYZ' (its order) straight from q (Bernardes & Viollet 2022), the third angle = 0 at gimbal lock.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angles (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Rescaled; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.euler_seq.from_quat_ZYZ_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     angles_b = np.empty((3, BLOCK))
     s_ab_b = np.empty(BLOCK)
@@ -17648,6 +18089,8 @@ def quat_to_euler_ZYZ(q, angles):
             i = lo + j
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -17815,6 +18258,7 @@ def quat_to_euler_ZYZ(q, angles):
             i = lo + j
             for col in range(3):
                 angles[i, col] = angles_b[col, j]
+    return bad
 
 
 def quat_to_euler_ZYZ_scalar(qw, qx, qy, qz):

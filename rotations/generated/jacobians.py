@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/jacobians.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 2ae3e7c7587c55c5027149295eb8a15342a1c0963332d9b16a8158d4db6db56c
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 0ed05deab7fa1a894fd6d211e1939e386487547d2e85e16a31d9f5aa0679742d
 """Generated kernels: left_jacobian, right_jacobian, left_jacobian_inv, right_jacobian_inv, euler_rates_matrix."""
 import math
 
@@ -8,19 +8,22 @@ import numpy as np
 
 from .. import _trig
 from .._jit import jit
-from ..spec import Arg, Finite, NormBelow, Signature, screen_one
+from ..spec import ATOL, Arg, Finite, NormBelow, Signature, screen_one
 
 BLOCK = 512
 
 
 @jit
-def left_jacobian(w, J):
+def left_jacobian(w, J, atol=ATOL):
     """J_l = I + a S + b S^2, a = (1 - cos t)/t^2 = 2 K^2 with exp_map's K = sin(t/2)/t, b = (t - sin t)/t^3 = (1 - 2 K cos(t/2))/t^2 (Taylor below t^2 = 1).
 
     Batch path. Inputs w (n, 3) (rows flattened C-order); outputs J (n, 9), written in place.
+    Returns the number of rows whose inputs fail their rules (w: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.jacobians.left_jacobian_kernel``.
     """
     rows = w.shape[0]
+    bad = 0
     w_b = np.empty((3, BLOCK))
     J_b = np.empty((9, BLOCK))
     n0_p_b = np.empty(BLOCK)
@@ -41,6 +44,8 @@ def left_jacobian(w, J):
             i = lo + j
             for col in range(3):
                 w_b[col, j] = w[i, col]
+        for j in range(block):
+            bad += not ((abs(w_b[0, j]) < 1e+150) & (abs(w_b[1, j]) < 1e+150) & (abs(w_b[2, j]) < 1e+150))
         for j in range(block):
             w0 = w_b[0, j]
             w1 = w_b[1, j]
@@ -190,6 +195,7 @@ def left_jacobian(w, J):
             i = lo + j
             for col in range(9):
                 J[i, col] = J_b[col, j]
+    return bad
 
 
 def left_jacobian_scalar(w0, w1, w2):
@@ -323,13 +329,16 @@ def left_jacobian_single(w, atol, J):
 
 
 @jit
-def right_jacobian(w, J):
+def right_jacobian(w, J, atol=ATOL):
     """J_r = I - a S + b S^2, a = (1 - cos t)/t^2 = 2 K^2 with exp_map's K = sin(t/2)/t, b = (t - sin t)/t^3 = (1 - 2 K cos(t/2))/t^2 (Taylor below t^2 = 1).
 
     Batch path. Inputs w (n, 3) (rows flattened C-order); outputs J (n, 9), written in place.
+    Returns the number of rows whose inputs fail their rules (w: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.jacobians.right_jacobian_kernel``.
     """
     rows = w.shape[0]
+    bad = 0
     w_b = np.empty((3, BLOCK))
     J_b = np.empty((9, BLOCK))
     n0_p_b = np.empty(BLOCK)
@@ -350,6 +359,8 @@ def right_jacobian(w, J):
             i = lo + j
             for col in range(3):
                 w_b[col, j] = w[i, col]
+        for j in range(block):
+            bad += not ((abs(w_b[0, j]) < 1e+150) & (abs(w_b[1, j]) < 1e+150) & (abs(w_b[2, j]) < 1e+150))
         for j in range(block):
             w0 = w_b[0, j]
             w1 = w_b[1, j]
@@ -499,6 +510,7 @@ def right_jacobian(w, J):
             i = lo + j
             for col in range(9):
                 J[i, col] = J_b[col, j]
+    return bad
 
 
 def right_jacobian_scalar(w0, w1, w2):
@@ -632,13 +644,16 @@ def right_jacobian_single(w, atol, J):
 
 
 @jit
-def left_jacobian_inv(w, J):
+def left_jacobian_inv(w, J, atol=ATOL):
     """J_l^-1 = I - S/2 + c S^2, c = (1 - (t/2) cot(t/2))/t^2 = (2K - cos(t/2))/(2K t^2) with exp_map's K = sin(t/2)/t (Taylor below t^2 = 1); |w| < 2 pi.
 
     Batch path. Inputs w (n, 3) (rows flattened C-order); outputs J (n, 9), written in place.
+    Returns the number of rows whose inputs fail their rules (w: Finite, NormBelow; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.jacobians.left_jacobian_inv_kernel``.
     """
     rows = w.shape[0]
+    bad = 0
     w_b = np.empty((3, BLOCK))
     J_b = np.empty((9, BLOCK))
     n0_p_b = np.empty(BLOCK)
@@ -659,6 +674,8 @@ def left_jacobian_inv(w, J):
             i = lo + j
             for col in range(3):
                 w_b[col, j] = w[i, col]
+        for j in range(block):
+            bad += not ((abs(w_b[0, j]) < 1e+150) & (abs(w_b[1, j]) < 1e+150) & (abs(w_b[2, j]) < 1e+150) & (w_b[0, j]*w_b[0, j] + w_b[1, j]*w_b[1, j] + w_b[2, j]*w_b[2, j] < 39.47841760435743))
         for j in range(block):
             w0 = w_b[0, j]
             w1 = w_b[1, j]
@@ -810,6 +827,7 @@ def left_jacobian_inv(w, J):
             i = lo + j
             for col in range(9):
                 J[i, col] = J_b[col, j]
+    return bad
 
 
 def left_jacobian_inv_scalar(w0, w1, w2):
@@ -945,13 +963,16 @@ def left_jacobian_inv_single(w, atol, J):
 
 
 @jit
-def right_jacobian_inv(w, J):
+def right_jacobian_inv(w, J, atol=ATOL):
     """J_r^-1 = I + S/2 + c S^2, c = (1 - (t/2) cot(t/2))/t^2 = (2K - cos(t/2))/(2K t^2) with exp_map's K = sin(t/2)/t (Taylor below t^2 = 1); |w| < 2 pi.
 
     Batch path. Inputs w (n, 3) (rows flattened C-order); outputs J (n, 9), written in place.
+    Returns the number of rows whose inputs fail their rules (w: Finite, NormBelow; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.jacobians.right_jacobian_inv_kernel``.
     """
     rows = w.shape[0]
+    bad = 0
     w_b = np.empty((3, BLOCK))
     J_b = np.empty((9, BLOCK))
     n0_p_b = np.empty(BLOCK)
@@ -972,6 +993,8 @@ def right_jacobian_inv(w, J):
             i = lo + j
             for col in range(3):
                 w_b[col, j] = w[i, col]
+        for j in range(block):
+            bad += not ((abs(w_b[0, j]) < 1e+150) & (abs(w_b[1, j]) < 1e+150) & (abs(w_b[2, j]) < 1e+150) & (w_b[0, j]*w_b[0, j] + w_b[1, j]*w_b[1, j] + w_b[2, j]*w_b[2, j] < 39.47841760435743))
         for j in range(block):
             w0 = w_b[0, j]
             w1 = w_b[1, j]
@@ -1123,6 +1146,7 @@ def right_jacobian_inv(w, J):
             i = lo + j
             for col in range(9):
                 J[i, col] = J_b[col, j]
+    return bad
 
 
 def right_jacobian_inv_scalar(w0, w1, w2):
@@ -1258,13 +1282,16 @@ def right_jacobian_inv_single(w, atol, J):
 
 
 @jit
-def euler_rates_matrix(angles, E):
+def euler_rates_matrix(angles, E, atol=ATOL):
     """E with w = E (alpha', beta', gamma') for R = Rz(gamma) Ry(beta) Rx(alpha), [w]x = R' R^T; det E = cos(beta).
 
     Batch path. Inputs angles (n, 3) (rows flattened C-order); outputs E (n, 9), written in place.
+    Returns the number of rows whose inputs fail their rules (angles: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.jacobians.euler_rates_kernel``.
     """
     rows = angles.shape[0]
+    bad = 0
     angles_b = np.empty((3, BLOCK))
     E_b = np.empty((9, BLOCK))
     _1_b = np.empty(BLOCK)
@@ -1277,6 +1304,8 @@ def euler_rates_matrix(angles, E):
             i = lo + j
             for col in range(3):
                 angles_b[col, j] = angles[i, col]
+        for j in range(block):
+            bad += not ((abs(angles_b[0, j]) < 1e+150) & (abs(angles_b[1, j]) < 1e+150) & (abs(angles_b[2, j]) < 1e+150))
         for j in range(block):
             E_b[2, j] = 0
             E_b[5, j] = 0
@@ -1314,6 +1343,7 @@ def euler_rates_matrix(angles, E):
             i = lo + j
             for col in range(9):
                 E[i, col] = E_b[col, j]
+    return bad
 
 
 def euler_rates_matrix_scalar(alpha, beta, gamma):

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/ops.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 2ae3e7c7587c55c5027149295eb8a15342a1c0963332d9b16a8158d4db6db56c
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 0ed05deab7fa1a894fd6d211e1939e386487547d2e85e16a31d9f5aa0679742d
 """Generated kernels: quat_compose, quat_inverse, quat_apply, quat_apply_inverse, quat_slerp, quat_magnitude, quat_normalize, quat_mean_matrix, attitude_profile, davenport_matrix, align_residual, polar_rotation, uniform_quat, shortest_arc."""
 import math
 
@@ -8,19 +8,22 @@ import numpy as np
 
 from .. import _trig
 from .._jit import jit
-from ..spec import Arg, Finite, Signature, screen_one, screen_value
+from ..spec import ATOL, Arg, Finite, Signature, screen_one, screen_value
 
 BLOCK = 512
 
 
 @jit
-def quat_compose(p, q, r):
+def quat_compose(p, q, r, atol=ATOL):
     """r = +-(p q)/|p q|: the Hamilton product renormalised (to first order in |pq|^2 - 1), sign chosen so that w >= 0.
 
     Batch path. Inputs p (n, 4), q (n, 4) (rows flattened C-order); outputs r (n, 4), written in place.
+    Returns the number of rows whose inputs fail their rules (p: Finite; q: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.ops.compose_kernel``.
     """
     rows = p.shape[0]
+    bad = 0
     p_b = np.empty((4, BLOCK))
     q_b = np.empty((4, BLOCK))
     r_b = np.empty((4, BLOCK))
@@ -32,6 +35,8 @@ def quat_compose(p, q, r):
                 p_b[col, j] = p[i, col]
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(p_b[0, j]) < math.inf) & (abs(p_b[1, j]) < math.inf) & (abs(p_b[2, j]) < math.inf) & (abs(p_b[3, j]) < math.inf) & (abs(q_b[0, j]) < math.inf) & (abs(q_b[1, j]) < math.inf) & (abs(q_b[2, j]) < math.inf) & (abs(q_b[3, j]) < math.inf))
         for j in range(block):
             pw = p_b[0, j]
             px = p_b[1, j]
@@ -143,6 +148,7 @@ def quat_compose(p, q, r):
             i = lo + j
             for col in range(4):
                 r[i, col] = r_b[col, j]
+    return bad
 
 
 def quat_compose_scalar(pw, px, py, pz, qw, qx, qy, qz):
@@ -266,14 +272,18 @@ def quat_compose_single(p, q, atol, r):
 
 
 @jit
-def quat_inverse(q, r):
+def quat_inverse(q, r, atol=ATOL):
     """q* = (w, -x, -y, -z): the inverse of a unit quaternion (w >= 0 is kept).
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs r (n, 4), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.ops.inverse_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     for i in range(rows):
+        bad += not ((abs(q[i, 0]) < math.inf) & (abs(q[i, 1]) < math.inf) & (abs(q[i, 2]) < math.inf) & (abs(q[i, 3]) < math.inf))
         qw = q[i, 0]
         qx = q[i, 1]
         qy = q[i, 2]
@@ -282,6 +292,7 @@ def quat_inverse(q, r):
         r[i, 1] = -qx
         r[i, 2] = -qy
         r[i, 3] = -qz
+    return bad
 
 
 def quat_inverse_scalar(qw, qx, qy, qz):
@@ -314,13 +325,16 @@ def quat_inverse_single(q, atol, r):
 
 
 @jit
-def quat_apply(q, v, u):
+def quat_apply(q, v, u, atol=ATOL):
     """v' = R(q) v = q (0, v) q* / |q|^2 (the vector rotated by q; |q|^2 - 1 exact, the scale joining the last product).
 
     Batch path. Inputs q (n, 4), v (n, 3) (rows flattened C-order); outputs u (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Finite; v: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.ops.apply_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     v_b = np.empty((3, BLOCK))
     u_b = np.empty((3, BLOCK))
@@ -332,6 +346,8 @@ def quat_apply(q, v, u):
                 q_b[col, j] = q[i, col]
             for col in range(3):
                 v_b[col, j] = v[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) < math.inf) & (abs(q_b[1, j]) < math.inf) & (abs(q_b[2, j]) < math.inf) & (abs(q_b[3, j]) < math.inf) & (abs(v_b[0, j]) < math.inf) & (abs(v_b[1, j]) < math.inf) & (abs(v_b[2, j]) < math.inf))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -410,6 +426,7 @@ def quat_apply(q, v, u):
             i = lo + j
             for col in range(3):
                 u[i, col] = u_b[col, j]
+    return bad
 
 
 def quat_apply_scalar(qw, qx, qy, qz, x0, x1, x2):
@@ -504,13 +521,16 @@ def quat_apply_single(q, v, atol, u):
 
 
 @jit
-def quat_apply_inverse(q, v, u):
+def quat_apply_inverse(q, v, u, atol=ATOL):
     """v' = R(q)^T v = q* (0, v) q / |q|^2 (the vector rotated by the inverse of q; as quat_apply).
 
     Batch path. Inputs q (n, 4), v (n, 3) (rows flattened C-order); outputs u (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Finite; v: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.ops.apply_inverse_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     v_b = np.empty((3, BLOCK))
     u_b = np.empty((3, BLOCK))
@@ -522,6 +542,8 @@ def quat_apply_inverse(q, v, u):
                 q_b[col, j] = q[i, col]
             for col in range(3):
                 v_b[col, j] = v[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) < math.inf) & (abs(q_b[1, j]) < math.inf) & (abs(q_b[2, j]) < math.inf) & (abs(q_b[3, j]) < math.inf) & (abs(v_b[0, j]) < math.inf) & (abs(v_b[1, j]) < math.inf) & (abs(v_b[2, j]) < math.inf))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -600,6 +622,7 @@ def quat_apply_inverse(q, v, u):
             i = lo + j
             for col in range(3):
                 u[i, col] = u_b[col, j]
+    return bad
 
 
 def quat_apply_inverse_scalar(qw, qx, qy, qz, x0, x1, x2):
@@ -694,13 +717,16 @@ def quat_apply_inverse_single(q, v, atol, u):
 
 
 @jit
-def quat_slerp(p, q, t, r):
+def quat_slerp(p, q, t, r, atol=ATOL):
     """p exp(t log(+-p* q)) on the shorter arc, renormalised with w >= 0.
 
     Batch path. Inputs p (n, 4), q (n, 4), t (n,) (rows flattened C-order); outputs r (n, 4), written in place.
+    Returns the number of rows whose inputs fail their rules (p: Finite; q: Finite; t: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.ops.slerp_kernel``.
     """
     rows = p.shape[0]
+    bad = 0
     p_b = np.empty((4, BLOCK))
     q_b = np.empty((4, BLOCK))
     r_b = np.empty((4, BLOCK))
@@ -724,6 +750,9 @@ def quat_slerp(p, q, t, r):
                 p_b[col, j] = p[i, col]
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            i = lo + j
+            bad += not ((abs(p_b[0, j]) < math.inf) & (abs(p_b[1, j]) < math.inf) & (abs(p_b[2, j]) < math.inf) & (abs(p_b[3, j]) < math.inf) & (abs(q_b[0, j]) < math.inf) & (abs(q_b[1, j]) < math.inf) & (abs(q_b[2, j]) < math.inf) & (abs(q_b[3, j]) < math.inf) & (abs(t[i]) < math.inf))
         for j in range(block):
             pw = p_b[0, j]
             px = p_b[1, j]
@@ -818,6 +847,7 @@ def quat_slerp(p, q, t, r):
             i = lo + j
             for col in range(4):
                 r[i, col] = r_b[col, j]
+    return bad
 
 
 def quat_slerp_scalar(pw, px, py, pz, qw, qx, qy, qz, tau):
@@ -877,13 +907,16 @@ def quat_slerp_single(p, q, t, atol, r):
 
 
 @jit
-def quat_magnitude(q, angle):
+def quat_magnitude(q, angle, atol=ATOL):
     """Rotation angle 2 atan2(|v|, |w|) in [0, pi] of a quaternion (w, v).
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs angle (n,), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.ops.magnitude_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     _f1_b = np.empty(BLOCK)
     for lo in range(0, rows, BLOCK):
@@ -892,6 +925,8 @@ def quat_magnitude(q, angle):
             i = lo + j
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) < math.inf) & (abs(q_b[1, j]) < math.inf) & (abs(q_b[2, j]) < math.inf) & (abs(q_b[3, j]) < math.inf))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -903,6 +938,7 @@ def quat_magnitude(q, angle):
             i = lo + j
             _f1 = _f1_b[j]
             angle[i] = 2 * _f1
+    return bad
 
 
 def quat_magnitude_scalar(qw, qx, qy, qz):
@@ -932,13 +968,16 @@ def quat_magnitude_single(q, atol, angle):
 
 
 @jit
-def quat_normalize(q, r):
+def quat_normalize(q, r, atol=ATOL):
     """q/|q| with the sign chosen so that w >= 0 (the canonical unit quaternion), |q| in double-double; q kept if |q|^2 is within 1 eps of 1.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs r (n, 4), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.ops.normalize_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     r_b = np.empty((4, BLOCK))
     for lo in range(0, rows, BLOCK):
@@ -947,6 +986,8 @@ def quat_normalize(q, r):
             i = lo + j
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) < math.inf) & (abs(q_b[1, j]) < math.inf) & (abs(q_b[2, j]) < math.inf) & (abs(q_b[3, j]) < math.inf))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -1148,6 +1189,7 @@ def quat_normalize(q, r):
             i = lo + j
             for col in range(4):
                 r[i, col] = r_b[col, j]
+    return bad
 
 
 def quat_normalize_scalar(qw, qx, qy, qz):
@@ -1365,14 +1407,18 @@ def quat_normalize_single(q, atol, r):
 
 
 @jit
-def quat_mean_matrix(q, weight, m):
+def quat_mean_matrix(q, weight, m, atol=ATOL):
     """Upper triangle (row by row) of w q q^T, the averaging matrix's term of one rotation.
 
     Batch path. Inputs q (n, 4), weight (n,) (rows flattened C-order); outputs m (n, 10), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Finite; weight: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.ops.mean_matrix_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     for i in range(rows):
+        bad += not ((abs(q[i, 0]) < math.inf) & (abs(q[i, 1]) < math.inf) & (abs(q[i, 2]) < math.inf) & (abs(q[i, 3]) < math.inf) & (abs(weight[i]) < math.inf))
         qw = q[i, 0]
         qx = q[i, 1]
         qy = q[i, 2]
@@ -1390,6 +1436,7 @@ def quat_mean_matrix(q, weight, m):
         m[i, 7] = qy*qy*wt
         m[i, 8] = qy*qz*wt
         m[i, 9] = qz*qz*wt
+    return bad
 
 
 def quat_mean_matrix_scalar(qw, qx, qy, qz, wt):
@@ -1430,14 +1477,18 @@ def quat_mean_matrix_single(q, weight, atol, m):
 
 
 @jit
-def attitude_profile(a, b, weight, B):
+def attitude_profile(a, b, weight, B, atol=ATOL):
     """w a b^T, one observation's term of Wahba's attitude profile matrix B (row-major).
 
     Batch path. Inputs a (n, 3), b (n, 3), weight (n,) (rows flattened C-order); outputs B (n, 9), written in place.
+    Returns the number of rows whose inputs fail their rules (a: Finite; b: Finite; weight: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.ops.profile_kernel``.
     """
     rows = a.shape[0]
+    bad = 0
     for i in range(rows):
+        bad += not ((abs(a[i, 0]) < math.inf) & (abs(a[i, 1]) < math.inf) & (abs(a[i, 2]) < math.inf) & (abs(b[i, 0]) < math.inf) & (abs(b[i, 1]) < math.inf) & (abs(b[i, 2]) < math.inf) & (abs(weight[i]) < math.inf))
         a0 = a[i, 0]
         a1 = a[i, 1]
         a2 = a[i, 2]
@@ -1457,6 +1508,7 @@ def attitude_profile(a, b, weight, B):
         B[i, 6] = _3*b0
         B[i, 7] = _3*b1
         B[i, 8] = _3*b2
+    return bad
 
 
 def attitude_profile_scalar(a0, a1, a2, b0, b1, b2, wt):
@@ -1497,14 +1549,18 @@ def attitude_profile_single(a, b, weight, atol, B):
 
 
 @jit
-def davenport_matrix(B, K):
+def davenport_matrix(B, K, atol=ATOL):
     """Upper triangle (row by row) of Davenport's K(B): sum_i w_i a_i . R(q) b_i = q^T K q.
 
     Batch path. Inputs B (n, 3, 3) (rows flattened C-order); outputs K (n, 10), written in place.
+    Returns the number of rows whose inputs fail their rules (B: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.ops.davenport_kernel``.
     """
     rows = B.shape[0]
+    bad = 0
     for i in range(rows):
+        bad += not ((abs(B[i, 0]) < math.inf) & (abs(B[i, 1]) < math.inf) & (abs(B[i, 2]) < math.inf) & (abs(B[i, 3]) < math.inf) & (abs(B[i, 4]) < math.inf) & (abs(B[i, 5]) < math.inf) & (abs(B[i, 6]) < math.inf) & (abs(B[i, 7]) < math.inf) & (abs(B[i, 8]) < math.inf))
         B00 = B[i, 0]
         B01 = B[i, 1]
         B02 = B[i, 2]
@@ -1525,6 +1581,7 @@ def davenport_matrix(B, K):
         K[i, 7] = -B00 + B11 - B22
         K[i, 8] = B12 + B21
         K[i, 9] = -B00 - B11 + B22
+    return bad
 
 
 def davenport_matrix_scalar(B00, B01, B02, B10, B11, B12, B20, B21, B22):
@@ -1564,14 +1621,18 @@ def davenport_matrix_single(B, atol, K):
 
 
 @jit
-def align_residual(q, a, b, weight, e):
+def align_residual(q, a, b, weight, e, atol=ATOL):
     """w |a - q (0, b) q*|^2 for a unit q: one observation's squared alignment error.
 
     Batch path. Inputs q (n, 4), a (n, 3), b (n, 3), weight (n,) (rows flattened C-order); outputs e (n,), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Finite; a: Finite; b: Finite; weight: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.ops.residual_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     for i in range(rows):
+        bad += not ((abs(q[i, 0]) < math.inf) & (abs(q[i, 1]) < math.inf) & (abs(q[i, 2]) < math.inf) & (abs(q[i, 3]) < math.inf) & (abs(a[i, 0]) < math.inf) & (abs(a[i, 1]) < math.inf) & (abs(a[i, 2]) < math.inf) & (abs(b[i, 0]) < math.inf) & (abs(b[i, 1]) < math.inf) & (abs(b[i, 2]) < math.inf) & (abs(weight[i]) < math.inf))
         qw = q[i, 0]
         qx = q[i, 1]
         qy = q[i, 2]
@@ -1592,6 +1653,7 @@ def align_residual(q, a, b, weight, e):
         _7 = qy*qy
         _8 = qz*qz
         e[i] = wt*((-_1*b0 - _2*b0 - _4*b1 - _5*qw - _6*b2*qx + _7*b0 + _8*b0 + a0 + 2*b1*qw*qz)*(-_1*b0 - _2*b0 - _4*b1 - _5*qw - _6*b2*qx + _7*b0 + _8*b0 + a0 + 2*b1*qw*qz) + (-_1*b1 + _2*b1 - _4*b0 - _5*qz - _6*b0*qw - _7*b1 + _8*b1 + a1 + 2*b2*qw*qx)*(-_1*b1 + _2*b1 - _4*b0 - _5*qz - _6*b0*qw - _7*b1 + _8*b1 + a1 + 2*b2*qw*qx) + (-_1*b2 + _2*b2 - _3*b1*qz - _6*b0*qx + _7*b2 - _8*b2 + a2 + 2*b0*qw*qy - 2*b1*qw*qx)*(-_1*b2 + _2*b2 - _3*b1*qz - _6*b0*qx + _7*b2 - _8*b2 + a2 + 2*b0*qw*qy - 2*b1*qw*qx))
+    return bad
 
 
 def align_residual_scalar(qw, qx, qy, qz, a0, a1, a2, b0, b1, b2, wt):
@@ -1629,14 +1691,18 @@ def align_residual_single(q, a, b, weight, atol, e):
 
 
 @jit
-def polar_rotation(U, Vt, R):
+def polar_rotation(U, Vt, R, atol=ATOL):
     """U diag(1, 1, d) Vt with d = sign(det U det Vt): the nearest rotation to U S Vt.
 
     Batch path. Inputs U (n, 3, 3), Vt (n, 3, 3) (rows flattened C-order); outputs R (n, 9), written in place.
+    Returns the number of rows whose inputs fail their rules (U: Finite; Vt: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.ops.polar_kernel``.
     """
     rows = U.shape[0]
+    bad = 0
     for i in range(rows):
+        bad += not ((abs(U[i, 0]) < math.inf) & (abs(U[i, 1]) < math.inf) & (abs(U[i, 2]) < math.inf) & (abs(U[i, 3]) < math.inf) & (abs(U[i, 4]) < math.inf) & (abs(U[i, 5]) < math.inf) & (abs(U[i, 6]) < math.inf) & (abs(U[i, 7]) < math.inf) & (abs(U[i, 8]) < math.inf) & (abs(Vt[i, 0]) < math.inf) & (abs(Vt[i, 1]) < math.inf) & (abs(Vt[i, 2]) < math.inf) & (abs(Vt[i, 3]) < math.inf) & (abs(Vt[i, 4]) < math.inf) & (abs(Vt[i, 5]) < math.inf) & (abs(Vt[i, 6]) < math.inf) & (abs(Vt[i, 7]) < math.inf) & (abs(Vt[i, 8]) < math.inf))
         u00 = U[i, 0]
         u01 = U[i, 1]
         u02 = U[i, 2]
@@ -1668,6 +1734,7 @@ def polar_rotation(U, Vt, R):
         R[i, 6] = _3*v20 + u20*v00 + u21*v10
         R[i, 7] = _3*v21 + u20*v01 + u21*v11
         R[i, 8] = _3*v22 + u20*v02 + u21*v12
+    return bad
 
 
 def polar_rotation_scalar(u00, u01, u02, u10, u11, u12, u20, u21, u22, v00, v01, v02, v10, v11, v12, v20, v21, v22):
@@ -1709,13 +1776,16 @@ def polar_rotation_single(U, Vt, atol, R):
 
 
 @jit
-def uniform_quat(u, q):
+def uniform_quat(u, q, atol=ATOL):
     """Shoemake: (sqrt(1-u1) sin 2pi u2, sqrt(1-u1) cos 2pi u2, sqrt(u1) sin 2pi u3, sqrt(u1) cos 2pi u3), w >= 0.
 
     Batch path. Inputs u (n, 3) (rows flattened C-order); outputs q (n, 4), written in place.
+    Returns the number of rows whose inputs fail their rules (u: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.ops.uniform_kernel``.
     """
     rows = u.shape[0]
+    bad = 0
     u_b = np.empty((3, BLOCK))
     q_b = np.empty((4, BLOCK))
     _f1_b = np.empty(BLOCK)
@@ -1731,6 +1801,8 @@ def uniform_quat(u, q):
             i = lo + j
             for col in range(3):
                 u_b[col, j] = u[i, col]
+        for j in range(block):
+            bad += not ((abs(u_b[0, j]) < math.inf) & (abs(u_b[1, j]) < math.inf) & (abs(u_b[2, j]) < math.inf))
         for j in range(block):
             u2 = u_b[1, j]
             u3 = u_b[2, j]
@@ -1783,6 +1855,7 @@ def uniform_quat(u, q):
             i = lo + j
             for col in range(4):
                 q[i, col] = q_b[col, j]
+    return bad
 
 
 def uniform_quat_scalar(u1, u2, u3):
@@ -1823,14 +1896,18 @@ def uniform_quat_single(u, atol, q):
 
 
 @jit
-def shortest_arc(a, b, h):
+def shortest_arc(a, b, h, atol=ATOL):
     """(|a||b| + a.b, b x a): the unnormalised quaternion of the shortest rotation taking b onto a.
 
     Batch path. Inputs a (n, 3), b (n, 3) (rows flattened C-order); outputs h (n, 4), written in place.
+    Returns the number of rows whose inputs fail their rules (a: Finite; b: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.ops.shortest_arc_kernel``.
     """
     rows = a.shape[0]
+    bad = 0
     for i in range(rows):
+        bad += not ((abs(a[i, 0]) < math.inf) & (abs(a[i, 1]) < math.inf) & (abs(a[i, 2]) < math.inf) & (abs(b[i, 0]) < math.inf) & (abs(b[i, 1]) < math.inf) & (abs(b[i, 2]) < math.inf))
         a0 = a[i, 0]
         a1 = a[i, 1]
         a2 = a[i, 2]
@@ -1841,6 +1918,7 @@ def shortest_arc(a, b, h):
         h[i, 1] = -a1*b2 + a2*b1
         h[i, 2] = a0*b2 - a2*b0
         h[i, 3] = -a0*b1 + a1*b0
+    return bad
 
 
 def shortest_arc_scalar(a0, a1, a2, b0, b1, b2):

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/quaternion.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 2ae3e7c7587c55c5027149295eb8a15342a1c0963332d9b16a8158d4db6db56c
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 0ed05deab7fa1a894fd6d211e1939e386487547d2e85e16a31d9f5aa0679742d
 """Generated kernels: quat_multiply, quat_to_matrix, matrix_to_quat, rotvec_to_quat, quat_to_rotvec."""
 import math
 
@@ -8,19 +8,23 @@ import numpy as np
 
 from .. import _trig
 from .._jit import jit
-from ..spec import Arg, Finite, IsRotation, NonZero, Rescaled, Signature, screen_one
+from ..spec import ATOL, Arg, Finite, IsRotation, NonZero, Rescaled, Signature, screen_one
+from .so3 import rotation_residual_scalar_jit
 
 BLOCK = 512
 
 
 @jit
-def quat_multiply(p, q, r):
+def quat_multiply(p, q, r, atol=ATOL):
     """Hamilton product p q (scalar first), each component a compensated dot product (one rounding).
 
     Batch path. Inputs p (n, 4), q (n, 4) (rows flattened C-order); outputs r (n, 4), written in place.
+    Returns the number of rows whose inputs fail their rules (p: Finite, NonZero; q: Finite, NonZero; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.quaternion.multiply_kernel``.
     """
     rows = p.shape[0]
+    bad = 0
     p_b = np.empty((4, BLOCK))
     q_b = np.empty((4, BLOCK))
     r_b = np.empty((4, BLOCK))
@@ -32,6 +36,8 @@ def quat_multiply(p, q, r):
                 p_b[col, j] = p[i, col]
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(p_b[0, j]) < 1e+150) & (abs(p_b[1, j]) < 1e+150) & (abs(p_b[2, j]) < 1e+150) & (abs(p_b[3, j]) < 1e+150) & ((p_b[0, j] != 0) | (p_b[1, j] != 0) | (p_b[2, j] != 0) | (p_b[3, j] != 0)) & (abs(q_b[0, j]) < 1e+150) & (abs(q_b[1, j]) < 1e+150) & (abs(q_b[2, j]) < 1e+150) & (abs(q_b[3, j]) < 1e+150) & ((q_b[0, j] != 0) | (q_b[1, j] != 0) | (q_b[2, j] != 0) | (q_b[3, j] != 0)))
         for j in range(block):
             pw = p_b[0, j]
             px = p_b[1, j]
@@ -433,6 +439,7 @@ def quat_multiply(p, q, r):
             i = lo + j
             for col in range(4):
                 r[i, col] = r_b[col, j]
+    return bad
 
 
 def quat_multiply_scalar(pw, px, py, pz, qw, qx, qy, qz):
@@ -849,13 +856,16 @@ def quat_multiply_single(p, q, atol, r):
 
 
 @jit
-def quat_to_matrix(q, R):
+def quat_to_matrix(q, R, atol=ATOL):
     """R(q) = (q x q*) / |q|^2 as a matrix, |q|^2 in double-double.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs R (n, 9), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Rescaled; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.quaternion.to_matrix_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     R_b = np.empty((9, BLOCK))
     for lo in range(0, rows, BLOCK):
@@ -864,6 +874,8 @@ def quat_to_matrix(q, R):
             i = lo + j
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -964,6 +976,7 @@ def quat_to_matrix(q, R):
             i = lo + j
             for col in range(9):
                 R[i, col] = R_b[col, j]
+    return bad
 
 
 def quat_to_matrix_scalar(qw, qx, qy, qz):
@@ -1083,13 +1096,16 @@ def quat_to_matrix_single(q, atol, R):
 
 
 @jit
-def matrix_to_quat(R, q):
+def matrix_to_quat(R, q, atol=ATOL):
     """q = +-K[:, j]/|K[:, j]|, j = argmax diag K(R), sign chosen so that w >= 0; K and the norm in double-double, one rounding.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs q (n, 4), written in place.
+    Returns the number of rows whose inputs fail their rules (R: IsRotation; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.quaternion.from_matrix_kernel``.
     """
     rows = R.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     q_b = np.empty((4, BLOCK))
     for lo in range(0, rows, BLOCK):
@@ -1098,6 +1114,9 @@ def matrix_to_quat(R, q):
             i = lo + j
             for col in range(9):
                 R_b[col, j] = R[i, col]
+        for j in range(block):
+            (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R_b[0, j], R_b[1, j], R_b[2, j], R_b[3, j], R_b[4, j], R_b[5, j], R_b[6, j], R_b[7, j], R_b[8, j])
+            bad += not ((_err_R0 <= atol) & (_det_R0 > 0))
         for j in range(block):
             r00 = R_b[0, j]
             r01 = R_b[1, j]
@@ -1479,6 +1498,7 @@ def matrix_to_quat(R, q):
             i = lo + j
             for col in range(4):
                 q[i, col] = q_b[col, j]
+    return bad
 
 
 def matrix_to_quat_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
@@ -1870,13 +1890,16 @@ def matrix_to_quat_single(R, atol, q):
 
 
 @jit
-def rotvec_to_quat(w, q):
+def rotvec_to_quat(w, q, atol=ATOL):
     """q = (cos(t/2), sin(t/2)/t w), t = |w| in double-double, with w >= 0.
 
     Batch path. Inputs w (n, 3) (rows flattened C-order); outputs q (n, 4), written in place.
+    Returns the number of rows whose inputs fail their rules (w: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.quaternion.from_rotvec_kernel``.
     """
     rows = w.shape[0]
+    bad = 0
     w_b = np.empty((3, BLOCK))
     q_b = np.empty((4, BLOCK))
     n0_p_b = np.empty(BLOCK)
@@ -1897,6 +1920,8 @@ def rotvec_to_quat(w, q):
             i = lo + j
             for col in range(3):
                 w_b[col, j] = w[i, col]
+        for j in range(block):
+            bad += not ((abs(w_b[0, j]) < 1e+150) & (abs(w_b[1, j]) < 1e+150) & (abs(w_b[2, j]) < 1e+150))
         for j in range(block):
             w0 = w_b[0, j]
             w1 = w_b[1, j]
@@ -2032,6 +2057,7 @@ def rotvec_to_quat(w, q):
             i = lo + j
             for col in range(4):
                 q[i, col] = q_b[col, j]
+    return bad
 
 
 def rotvec_to_quat_scalar(w0, w1, w2):
@@ -2152,13 +2178,16 @@ def rotvec_to_quat_single(w, atol, q):
 
 
 @jit
-def quat_to_rotvec(q, w):
+def quat_to_rotvec(q, w, atol=ATOL):
     """w = 2 atan2(|v|, |q_w|)/|v| sign(q_w) v, |v| in double-double, |w| <= pi exactly.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs w (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Rescaled; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.quaternion.to_rotvec_kernel``.
     """
     rows = q.shape[0]
+    bad = 0
     q_b = np.empty((4, BLOCK))
     w_b = np.empty((3, BLOCK))
     n0_p_b = np.empty(BLOCK)
@@ -2178,6 +2207,8 @@ def quat_to_rotvec(q, w):
             i = lo + j
             for col in range(4):
                 q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
         for j in range(block):
             qx = q_b[1, j]
             qy = q_b[2, j]
@@ -2618,6 +2649,7 @@ def quat_to_rotvec(q, w):
             i = lo + j
             for col in range(3):
                 w[i, col] = w_b[col, j]
+    return bad
 
 
 def quat_to_rotvec_scalar(qw, qx, qy, qz):

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/so3.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 2ae3e7c7587c55c5027149295eb8a15342a1c0963332d9b16a8158d4db6db56c
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 0ed05deab7fa1a894fd6d211e1939e386487547d2e85e16a31d9f5aa0679742d
 """Generated kernels: hat, exp_map, log_map, rotation_residual, angle_between."""
 import math
 
@@ -8,20 +8,24 @@ import numpy as np
 
 from .. import _trig
 from .._jit import jit
-from ..spec import Arg, Finite, IsRotation, Signature, screen_one
+from ..spec import ATOL, Arg, Finite, IsRotation, Signature, screen_one
 
 BLOCK = 512
 
 
 @jit
-def hat(w, S):
+def hat(w, S, atol=ATOL):
     """[w]x, the skew-symmetric matrix with hat(w) v = w x v.
 
     Batch path. Inputs w (n, 3) (rows flattened C-order); outputs S (n, 9), written in place.
+    Returns the number of rows whose inputs fail their rules (w: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.so3.hat_kernel``.
     """
     rows = w.shape[0]
+    bad = 0
     for i in range(rows):
+        bad += not ((abs(w[i, 0]) < math.inf) & (abs(w[i, 1]) < math.inf) & (abs(w[i, 2]) < math.inf))
         w0 = w[i, 0]
         w1 = w[i, 1]
         w2 = w[i, 2]
@@ -34,6 +38,7 @@ def hat(w, S):
         S[i, 6] = -w1
         S[i, 7] = w0
         S[i, 8] = 0
+    return bad
 
 
 def hat_scalar(w0, w1, w2):
@@ -71,13 +76,16 @@ def hat_single(w, atol, S):
 
 
 @jit
-def exp_map(w, R):
+def exp_map(w, R, atol=ATOL):
     """R(q) of the half-angle quaternion q = (cos(t/2), sin(t/2)/t w), t = |w| in double-double.
 
     Batch path. Inputs w (n, 3) (rows flattened C-order); outputs R (n, 9), written in place.
+    Returns the number of rows whose inputs fail their rules (w: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.so3.exp_kernel``.
     """
     rows = w.shape[0]
+    bad = 0
     w_b = np.empty((3, BLOCK))
     R_b = np.empty((9, BLOCK))
     n0_p_b = np.empty(BLOCK)
@@ -98,6 +106,8 @@ def exp_map(w, R):
             i = lo + j
             for col in range(3):
                 w_b[col, j] = w[i, col]
+        for j in range(block):
+            bad += not ((abs(w_b[0, j]) < 1e+150) & (abs(w_b[1, j]) < 1e+150) & (abs(w_b[2, j]) < 1e+150))
         for j in range(block):
             w0 = w_b[0, j]
             w1 = w_b[1, j]
@@ -255,6 +265,7 @@ def exp_map(w, R):
             i = lo + j
             for col in range(9):
                 R[i, col] = R_b[col, j]
+    return bad
 
 
 def exp_map_scalar(w0, w1, w2):
@@ -397,13 +408,16 @@ def exp_map_single(w, atol, R):
 
 
 @jit
-def log_map(R, w):
+def log_map(R, w, atol=ATOL):
     """w = theta v, theta = atan2(|vee(R - R^T)|/2, (tr R - 1)/2), v along vee(R - R^T) (near pi: the symmetric part's pivot column); |w| <= pi.
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs w (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (R: IsRotation; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.so3.log_kernel``.
     """
     rows = R.shape[0]
+    bad = 0
     R_b = np.empty((9, BLOCK))
     w_b = np.empty((3, BLOCK))
     a0_b = np.empty(BLOCK)
@@ -430,6 +444,9 @@ def log_map(R, w):
             i = lo + j
             for col in range(9):
                 R_b[col, j] = R[i, col]
+        for j in range(block):
+            (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R_b[0, j], R_b[1, j], R_b[2, j], R_b[3, j], R_b[4, j], R_b[5, j], R_b[6, j], R_b[7, j], R_b[8, j])
+            bad += not ((_err_R0 <= atol) & (_det_R0 > 0))
         for j in range(block):
             r00 = R_b[0, j]
             r01 = R_b[1, j]
@@ -1028,6 +1045,7 @@ def log_map(R, w):
             i = lo + j
             for col in range(3):
                 w[i, col] = w_b[col, j]
+    return bad
 
 
 def log_map_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
@@ -1579,14 +1597,18 @@ def log_map_single(R, atol, w):
 
 
 @jit
-def rotation_residual(R, err, det):
+def rotation_residual(R, err, det, atol=ATOL):
     """(|R R^T - I|_F, det R)
 
     Batch path. Inputs R (n, 3, 3) (rows flattened C-order); outputs err (n,), det (n,), written in place.
+    Returns the number of rows whose inputs fail their rules (R: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.so3.residual_kernel``.
     """
     rows = R.shape[0]
+    bad = 0
     for i in range(rows):
+        bad += not ((abs(R[i, 0]) < math.inf) & (abs(R[i, 1]) < math.inf) & (abs(R[i, 2]) < math.inf) & (abs(R[i, 3]) < math.inf) & (abs(R[i, 4]) < math.inf) & (abs(R[i, 5]) < math.inf) & (abs(R[i, 6]) < math.inf) & (abs(R[i, 7]) < math.inf) & (abs(R[i, 8]) < math.inf))
         r00 = R[i, 0]
         r01 = R[i, 1]
         r02 = R[i, 2]
@@ -1598,6 +1620,7 @@ def rotation_residual(R, err, det):
         r22 = R[i, 8]
         err[i] = math.sqrt(2*(r00*r10 + r01*r11 + r02*r12)*(r00*r10 + r01*r11 + r02*r12) + 2*(r00*r20 + r01*r21 + r02*r22)*(r00*r20 + r01*r21 + r02*r22) + 2*(r10*r20 + r11*r21 + r12*r22)*(r10*r20 + r11*r21 + r12*r22) + (r00*r00 + r01*r01 + r02*r02 - 1)*(r00*r00 + r01*r01 + r02*r02 - 1) + (r10*r10 + r11*r11 + r12*r12 - 1)*(r10*r10 + r11*r11 + r12*r12 - 1) + (r20*r20 + r21*r21 + r22*r22 - 1)*(r20*r20 + r21*r21 + r22*r22 - 1))
         det[i] = r00*r11*r22 - r00*r12*r21 - r01*r10*r22 + r01*r12*r20 + r02*r10*r21 - r02*r11*r20
+    return bad
 
 
 def rotation_residual_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
@@ -1628,13 +1651,16 @@ def rotation_residual_single(R, atol, err, det):
 
 
 @jit
-def angle_between(R1, R2, angle):
+def angle_between(R1, R2, angle, atol=ATOL):
     """theta = 2 atan2(|D|_F^2, 2 |vee(R1^T D - D^T R1)|), D = R2 - R1 (below |D|_F^2 = 1/4: atan2(|vee(...)|, 2 - |D|_F^2/2)), in double-double: the angle in [0, pi] of R1^T R2.
 
     Batch path. Inputs R1 (n, 3, 3), R2 (n, 3, 3) (rows flattened C-order); outputs angle (n,), written in place.
+    Returns the number of rows whose inputs fail their rules (R1: IsRotation; R2: IsRotation; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.so3.distance_kernel``.
     """
     rows = R1.shape[0]
+    bad = 0
     R1_b = np.empty((9, BLOCK))
     R2_b = np.empty((9, BLOCK))
     dh0_b = np.empty(BLOCK)
@@ -1696,6 +1722,10 @@ def angle_between(R1, R2, angle):
                 R1_b[col, j] = R1[i, col]
             for col in range(9):
                 R2_b[col, j] = R2[i, col]
+        for j in range(block):
+            (_err_R10,), (_det_R10,) = rotation_residual_scalar_jit(R1_b[0, j], R1_b[1, j], R1_b[2, j], R1_b[3, j], R1_b[4, j], R1_b[5, j], R1_b[6, j], R1_b[7, j], R1_b[8, j])
+            (_err_R20,), (_det_R20,) = rotation_residual_scalar_jit(R2_b[0, j], R2_b[1, j], R2_b[2, j], R2_b[3, j], R2_b[4, j], R2_b[5, j], R2_b[6, j], R2_b[7, j], R2_b[8, j])
+            bad += not ((_err_R10 <= atol) & (_det_R10 > 0) & (_err_R20 <= atol) & (_det_R20 > 0))
         for j in range(block):
             r00 = R1_b[0, j]
             r01 = R1_b[1, j]
@@ -2559,6 +2589,7 @@ def angle_between(R1, R2, angle):
             d_angle_else = 2*at_t0 + 2*(at_x*at_ylo - at_xlo*at_y)/at_den
             d_angle = d_angle_then if _c4 else d_angle_else
             angle[i] = d_angle
+    return bad
 
 
 def angle_between_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22, q00, q01, q02, q10, q11, q12, q20, q21, q22):
