@@ -1,4 +1,4 @@
-"""Sine and cosine in plain arithmetic: the same bits on every CPU, and loops over them vectorise.
+"""Sine, cosine and arctangent in plain arithmetic: the same bits on every CPU, and loops over them vectorise.
 
 The generated kernels call :func:`sin` and :func:`cos` on their single-input path and
 :func:`sincos_reduced` on their batch path, where a libm call would keep the
@@ -16,6 +16,21 @@ below), made branch-free:
 * the kernels' minimax polynomials on ``[-pi/4, pi/4]`` (``|sin x - S(x)| < 2^-58``,
   ``|cos x - C(x)| < 2^-58``), with the tail ``y1`` carried to first order;
 * the quadrant ``n mod 4`` picks sin or cos and a sign by selects.
+
+The arctangent (:func:`atan2`, :func:`atan`; :func:`atan2_reduced` on the batch path, where libm's
+``atan2`` took 20 ns a call, most of ``matrix_to_euler``'s time) is computed to about twice the
+working precision and rounded once:
+
+* ``t = min(|x|, |y|) / max(|x|, |y|)`` in ``[0, 1]`` as a double pair (the quotient's remainder by
+  Dekker's product);
+* ``atan t = atan(c) + atan(z)`` with ``c = k/16`` the nearest sixteenth (a table of ``atan(k/16)``
+  as double pairs) and ``z = (t - c) / (1 + c t)``, ``|z| <= 1/32``, also a double pair; ``atan z`` is
+  its Taylor series to ``z^13`` (the next term is below ``2^-74 |z|``);
+* the octant's ``pi/2 - a``, ``pi - a``, ``pi/2 + a`` with pi and pi/2 as double pairs, one TwoSum,
+  one last rounding, and the sign of ``y``.
+
+``max(|x|, |y|)`` outside ``[2^-960, 2^960]`` (zeros, infinities, NaN, and where the products
+would under- or overflow) goes to :mod:`math`, as the sine's large arguments do.
 
 Arguments beyond :data:`LIMIT` (``|x| > 2^19 pi/2``), and non-finite ones, go to :mod:`math`
 (Payne–Hanek reduction): :func:`sin`/:func:`cos` branch, and a batch kernel's loop over
@@ -35,6 +50,8 @@ on 4·10^6 arguments: see ``tests/test_trig.py``.
 from __future__ import annotations
 
 import math
+
+import numpy as np
 
 from ._jit import jit
 
@@ -157,3 +174,111 @@ def cos(x):
     (1.0, 0.5000000000000001)
     """
     return sincos_reduced(x)[1] if abs(x) <= LIMIT else math.cos(x)
+
+
+# --- the arctangent ------------------------------------------------------------------------------
+
+#: ``max(|x|, |y|)`` in this range: :func:`atan2_reduced`'s products neither overflow nor lose
+#: bits to underflow; outside it (and for NaN) :mod:`math` decides.
+ATAN2_MIN, ATAN2_MAX = 2.0**-960, 2.0**960
+
+#: ``atan(k/16)``, ``k = 0..16``, as double pairs ``hi + lo`` (50-digit mpmath; tests/test_trig.py).
+_ATAN_HI = np.array([0.0, 0.06241880999595735, 0.12435499454676144, 0.18534794999569476, 0.24497866312686414, 0.3028848683749714,
+                     0.35877067027057225, 0.4124104415973873, 0.4636476090008061, 0.5123894603107377, 0.5585993153435624,
+                     0.6022873461349642, 0.6435011087932844, 0.6823165548747481, 0.7188299996216245, 0.7531512809621944,
+                     0.7853981633974483])
+_ATAN_LO = np.array([0.0, -1.5490756308295046e-18, -3.1253241424539383e-18, 4.180692268843079e-18, 1.0698755618734451e-17,
+                     -1.1010827903001369e-17, -2.4623815582638635e-17, -1.587652227770689e-17, 2.2698777452961687e-17,
+                     -2.5462781472855804e-17, -5.4556305485916264e-18, 2.950430737228402e-17, 1.5834785051444286e-17,
+                     6.943223671560008e-18, -2.1478388444456983e-17, -2.4256934659182068e-17, 3.061616997868383e-17])
+_PI_HI, _PI_LO = 3.141592653589793, 1.2246467991473532e-16
+_PIO2_HI, _PIO2_LO = 1.5707963267948966, 6.123233995736766e-17
+
+
+@jit(inline=True)
+def _two_prod(a, b):
+    """``(p, e)`` with ``p + e = a b`` exactly (Dekker: 26-bit halves, no FMA)."""
+    p = a * b
+    ca = 134217729.0 * a
+    ah = ca - (ca - a)
+    al = a - ah
+    cb = 134217729.0 * b
+    bh = cb - (cb - b)
+    bl = b - bh
+    return p, ((ah * bh - p) + ah * bl + al * bh) + al * bl
+
+
+@jit(inline=True)
+def _two_sum(a, b):
+    """``(s, e)`` with ``s + e = a + b`` exactly (Knuth's TwoSum)."""
+    s = a + b
+    bb = s - a
+    return s, (a - (s - bb)) + (b - bb)
+
+
+@jit(inline=True)
+def atan2_in_range(y, x):
+    """Whether :func:`atan2_reduced` computes ``atan2(y, x)``: ``max(|x|, |y|)`` in ``[ATAN2_MIN, ATAN2_MAX]``."""
+    m = max(abs(x), abs(y))
+    return (m >= ATAN2_MIN) & (m <= ATAN2_MAX)
+
+
+@jit(inline=True)
+def atan2_reduced(y, x):
+    """``atan2(y, x)`` in arithmetic only, where :func:`atan2_in_range` (else meaningless, finite or not)."""
+    ax, ay = abs(x), abs(y)
+    swap = ay > ax
+    num = ax if swap else ay
+    den = ay if swap else ax
+    den = den if den > 0 else 1.0  # (out of range) keeps the division below finite
+    t = num / den
+    p, pe = _two_prod(t, den)
+    tl = ((num - p) - pe) / den  # t + tl = num / den to about 2^-106
+    k = int(t * 16.0 + 0.5)
+    k = min(max(k, 0), 16)  # (out of range: NaN or inf) a valid index
+    c = k * 0.0625
+    n_hi, n_lo = _two_sum(t - c, tl)  # t - c is exact: c/2 <= t <= 2c, or c = 0
+    q = c * t  # c has 5 bits: Dekker's product with c unsplit
+    ct = 134217729.0 * t
+    th = ct - (ct - t)
+    qe = (c * th - q) + c * (t - th)
+    d_hi = 1.0 + q  # q <= 1: exact Fast2Sum
+    d_lo = ((1.0 - d_hi) + q) + (qe + c * tl)
+    z = n_hi / d_hi
+    zp, zpe = _two_prod(z, d_hi)
+    z_lo = ((((n_hi - zp) - zpe) + n_lo) - z * d_lo) / d_hi  # z + z_lo = (t - c) / (1 + c t) to about 2^-104
+    z2 = z * z
+    tail = z * z2 * (-1.0 / 3.0 + z2 * (0.2 + z2 * (-1.0 / 7.0 + z2 * (1.0 / 9.0 + z2 * (-1.0 / 11.0 + z2 * (1.0 / 13.0))))))
+    a_hi, a_e = _two_sum(_ATAN_HI[k], z)
+    a_lo = a_e + (_ATAN_LO[k] + (z_lo + tail))  # atan t = a_hi + a_lo
+    negx = math.copysign(1.0, x) < 0.0
+    sign = -1.0 if swap != negx else 1.0
+    base_hi = _PIO2_HI if swap else (_PI_HI if negx else 0.0)
+    base_lo = _PIO2_LO if swap else (_PI_LO if negx else 0.0)
+    s, e = _two_sum(base_hi, sign * a_hi)
+    return math.copysign(s + (e + (base_lo + sign * a_lo)), y)
+
+
+@jit
+def atan2(y, x):
+    """``atan2(y, x)`` for every pair of floats: :func:`atan2_reduced` where :func:`atan2_in_range`,
+    else :func:`math.atan2`.
+
+    Examples
+    --------
+    >>> atan2(1.0, -1.0) == 3 * math.pi / 4, atan2(-0.0, -1.0)
+    (True, -3.141592653589793)
+    """
+    return atan2_reduced(y, x) if atan2_in_range(y, x) else math.atan2(y, x)
+
+
+@jit
+def atan(x):
+    """``atan(x)`` for every float: ``atan2(x, 1)`` by :func:`atan2_reduced` where in range, else :func:`math.atan`.
+
+    Examples
+    --------
+    >>> atan(1.0) == math.pi / 4, atan(-0.0)
+    (True, -0.0)
+    """
+    return atan2_reduced(x, 1.0) if atan2_in_range(x, 1.0) else math.atan(x)

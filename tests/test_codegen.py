@@ -1,6 +1,7 @@
 """Drift and determinism of the generated code: it must be exactly what the derivations print."""
 from __future__ import annotations
 
+import math
 import os
 import shutil
 import subprocess
@@ -182,7 +183,8 @@ def test_phased_batch_path_matches_the_scalar_path_on_a_synthetic_kernel():
     for line in src.splitlines():
         if "sincos_reduced(" in line or "math.atan2(" in line or "math.tan(" in line:
             assert line.strip().startswith("_f") or "= math." in line or "= _trig." in line  # a hoisted call, alone on its line
-    assert "_trig.sincos_reduced(t)" in src and "if not abs(t) <= _trig.LIMIT:" in src  # libm redoes rows beyond its range
+    assert "_trig.sincos_reduced(t)" in src and "if not (abs(t) <= _trig.LIMIT):" in src  # libm redoes rows beyond its range
+    assert "_trig.atan2_reduced(a, " in src and "math.atan2(a, " in src and "redo_b[n_redo] = j" in src  # listed first, then redone
     assert src.count("for j in range(block)") >= 5  # copy in, arithmetic, calls, arithmetic, calls, ...
 
     rng = np.random.default_rng(7)
@@ -209,3 +211,37 @@ def test_phased_batch_path_matches_the_scalar_path_on_a_synthetic_kernel():
     assert not single(np.array([np.nan, 1.0]), 0.5, spec.ATOL, o, so)
     assert not single(np.array([1.0, 1.0]), math.inf, spec.ATOL, o, so)
     assert (o == 7.0).all() and so[()] == 7.0
+
+
+@pytest.mark.parametrize("name", ["log_map", "quat_multiply", "axis_angle_to_matrix", "matrix_to_euler"])
+def test_unscreened_batch_is_the_same_kernel_without_its_screen(name, rng):
+    """``render_batch(kernel, screen=False)`` (what the benchmark's validation share divides by)
+    prints the kernel's lines without a rule: the same outputs bit for bit, and no return count."""
+    from rotations import generated
+    from rotations.codegen.emit import render_batch
+
+    module, kernel = next((m, f()) for m, fs in codegen.modules().items() for f in fs if f().name == name)
+    screened, plain = render_batch(kernel), render_batch(kernel, screen=False)
+    assert "bad +=" in screened and "return bad" in screened
+    assert "bad" not in plain and "atol" not in plain and "rotation_residual" not in plain
+    mod = getattr(generated, module)
+    namespace = dict(vars(mod), **_compiled("")) | {"rotation_residual_scalar_jit": generated.so3.rotation_residual_scalar_jit}
+    exec(plain, namespace)
+    sig = mod.SIGNATURES[name]
+    n = 700
+    ins = [_valid_rows(a, rng, n) for a in sig.inputs]
+    outs = [np.empty((n, math.prod(s)) if s else (n,)) for _, s in sig.outputs]
+    twins = [np.empty_like(o) for o in outs]
+    assert getattr(mod, name)(*ins, *outs) == 0
+    assert namespace[name](*ins, *twins) is None
+    for a, b in zip(outs, twins):
+        np.testing.assert_array_equal(a, b)
+
+
+def _valid_rows(arg, rng, n):
+    """``n`` valid rows for ``arg``: rotation matrices, or small normal entries."""
+    import rotations as rot
+
+    if arg.shape == (3, 3):
+        return rot.exp_map(rng.normal(size=(n, 3))).reshape(n, 9)
+    return rng.normal(size=(n, math.prod(arg.shape))) / 2 if arg.shape else rng.normal(size=n)

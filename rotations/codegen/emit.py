@@ -19,10 +19,12 @@
     work is split into *phases* at those calls and each phase runs over a block of
     :data:`BLOCK` rows, handing values to the next phase through small scratch arrays.  The
     arithmetic phases then vectorise, and the calls no longer force every live value out of
-    registers.  Sine and cosine are :mod:`rotations._trig`'s (plain arithmetic, printed
-    ``_trig.sin``/``_trig.cos`` on the single-input path): their phase computes one
-    ``_trig.sincos_reduced`` per argument, which vectorises, and a loop after it redoes with libm
-    the rows whose argument is beyond ``_trig.LIMIT``;
+    registers.  Sine, cosine and arctangent are :mod:`rotations._trig`'s (plain arithmetic,
+    printed ``_trig.sin``, ``_trig.cos``, ``_trig.atan``, ``_trig.atan2`` on the single-input
+    path): their phase computes one ``_trig.sincos_reduced`` per sine or cosine argument and one
+    ``_trig.atan2_reduced`` per arctangent, which vectorise; a loop after it lists the rows whose
+    arguments are outside their range (beyond ``_trig.LIMIT``, outside ``_trig.atan2_in_range``),
+    and a last loop redoes those with libm;
   - in a phased kernel, ``(n, k)`` inputs and outputs are copied to and from ``(k, BLOCK)``
     scratch columns, because loops that stride through interleaved rows do not vectorise.
 
@@ -73,6 +75,12 @@ class _ScalarPrinter(PythonCodePrinter):
 
     def _print_cos(self, expr):
         return f"_trig.cos({self._print(expr.args[0])})"
+
+    def _print_atan(self, expr):
+        return f"_trig.atan({self._print(expr.args[0])})"
+
+    def _print_atan2(self, expr):
+        return f"_trig.atan2({self._print(expr.args[0])}, {self._print(expr.args[1])})"
 
     def _print_Rational(self, expr):
         return f"{expr.p}/{expr.q}" if expr.q != 1 else f"{expr.p}.0"
@@ -145,20 +153,24 @@ def _groups(steps):
 # call) or "store" (an output element).
 
 #: Functions that are calls into libm, not single instructions: each runs in a phase of its own.
-_LIBM = frozenset({"_trig.sin", "_trig.cos", "math.tan", "math.asin", "math.acos", "math.atan", "math.atan2", "math.hypot", "math.exp", "math.log"})
+_LIBM = frozenset({"_trig.sin", "_trig.cos", "_trig.atan", "_trig.atan2", "math.tan", "math.asin", "math.acos", "math.hypot", "math.exp", "math.log"})
 _NAME = re.compile(r"[A-Za-z_][A-Za-z_0-9]*")
 #: Names the batch function itself binds; no kernel symbol may use them.
-_RESERVED = frozenset({"i", "j", "col", "lo", "rows", "block", "np", "math", "jit", "BLOCK", "ATOL", "atol", "bad", "res", "screen_one", "screen_value"})
+_RESERVED = frozenset({"i", "j", "col", "lo", "rows", "block", "np", "math", "jit", "BLOCK", "ATOL", "atol", "bad", "res", "screen_one", "screen_value",
+                       "redo_b", "n_redo", "r_redo"})
 _DTYPE = {"bool": "np.bool_", "int": "np.int64"}
 #: The single-input path's sine and cosine (rotations._trig): index in sincos_reduced's pair.
 _TRIG = {"_trig.sin": 0, "_trig.cos": 1}
+#: rotations._trig's functions in arithmetic only: the batch path prints their reduced form and
+#: redoes with libm the rows outside its range.
+_ARITH = frozenset(_TRIG) | {"_trig.atan", "_trig.atan2"}
 
 
-def _trig_arg(source: str) -> tuple[int, str] | None:
-    """``(0 for sin / 1 for cos, argument text)`` of a line that is one such call, else None."""
+def _arith_call(source: str) -> tuple[str, list[str]] | None:
+    """``(function, argument texts)`` of a line that is one call of :data:`_ARITH`, else None."""
     node = ast.parse(source, mode="eval").body
-    if isinstance(node, ast.Call) and ast.unparse(node.func) in _TRIG:
-        return _TRIG[ast.unparse(node.func)], ast.unparse(node.args[0])
+    if isinstance(node, ast.Call) and ast.unparse(node.func) in _ARITH:
+        return ast.unparse(node.func), [ast.unparse(a) for a in node.args]
     return None
 
 
@@ -342,6 +354,8 @@ def _batch_function(kernel: Kernel, ins: list[str], screen: bool = True) -> list
     scatter = [(name, math.prod(shape)) for name, shape, _ in kernel.outputs if shape]
     v += [f"{INDENT}{name}_b = np.empty(({k}, BLOCK))" for name, k in gather + scatter]
     v += [f"{INDENT}{d}_b = np.empty(BLOCK{', ' + _DTYPE[kinds[d]] if kinds[d] in _DTYPE else ''})" for d in crossing]
+    alloc_end = len(v)
+    redo_rows = False  # whether a loop redoes rows with libm (it lists them in redo_b)
     v += [f"{INDENT}for lo in range(0, rows, BLOCK):", f"{INDENT * 2}block = min(BLOCK, rows - lo)"]
     ind = INDENT * 3
 
@@ -369,35 +383,52 @@ def _batch_function(kernel: Kernel, ins: list[str], screen: bool = True) -> list
         mine = [line for line, loop in zip(lines, loops) if loop == lp]
         here = {d for _, src, _ in mine for d in _NAME.findall(src)}
         v += loop_head(here, lp, any(t.endswith("[i]") for t, _, _ in mine))
-        # sine and cosine: one sincos_reduced per argument (vectorised), then a loop that redoes
-        # the rows beyond its range with libm; every call's users are in later loops (_phase_of)
-        calls = [_trig_arg(source) if kind == "call" else None for _, source, kind in mine]
+        # rotations._trig's functions in arithmetic (vectorised): one sincos_reduced per sine or
+        # cosine argument, atan2_reduced per arctangent; then a loop that redoes with libm the rows
+        # outside their range.  Every call's users are in later loops (_phase_of)
+        calls = [_arith_call(source) if kind == "call" else None for _, source, kind in mine]
         trig: dict[str, list[str | None]] = {}  # argument -> (sine, cosine) targets, first use first
         for (target, _, _), call in zip(mine, calls):
-            if call is not None:
-                trig.setdefault(call[1], [None, None])[call[0]] = target
+            if call is not None and call[0] in _TRIG:
+                trig.setdefault(call[1][0], [None, None])[_TRIG[call[0]]] = target
+        fixups: list[tuple[list[str], str, list[str]]] = []  # (argument texts, condition, libm lines)
         printed: set[str] = set()
         for (target, source, _), call in zip(mine, calls):
             if call is None:
                 v.append(f"{ind}{target} = {source}")
-            elif call[1] not in printed:
-                printed.add(call[1])
-                pair = trig[call[1]]
-                if None in pair:
-                    v.append(f"{ind}{target} = _trig.sincos_reduced({call[1]})[{call[0]}]")
-                else:
-                    v.append(f"{ind}{pair[0]}, {pair[1]} = _trig.sincos_reduced({call[1]})")
-                if not all(t is None or t in crossing for t in pair):  # pragma: no cover - see _phase_of
-                    raise ValueError(f"kernel {kernel.name}: a sine or cosine is used in the loop that computes it")
+            elif call[0] in _TRIG:
+                arg = call[1][0]
+                if arg not in printed:
+                    printed.add(arg)
+                    pair = trig[arg]
+                    if None in pair:
+                        v.append(f"{ind}{target} = _trig.sincos_reduced({arg})[{_TRIG[call[0]]}]")
+                    else:
+                        v.append(f"{ind}{pair[0]}, {pair[1]} = _trig.sincos_reduced({arg})")
+                    redo = [f"{t}_b[j] = math.{fn}({arg})" for t, fn in zip(pair, ("sin", "cos")) if t is not None]
+                    fixups.append(([arg], f"(abs({arg}) <= _trig.LIMIT)", redo))
+            else:  # atan(a) is atan2(a, 1) in arithmetic
+                yx = ", ".join(call[1] if call[0] == "_trig.atan2" else [call[1][0], "1.0"])
+                v.append(f"{ind}{target} = _trig.atan2_reduced({yx})")
+                fixups.append((call[1], f"_trig.atan2_in_range({yx})", [f"{target}_b[j] = math.{call[0][6:]}({', '.join(call[1])})"]))
+            if call is not None and target not in crossing:  # pragma: no cover - see _phase_of
+                raise ValueError(f"kernel {kernel.name}: {call[0]}'s value is used in the loop that computes it")
             if target in crossing:
                 v.append(f"{ind}{target}_b[j] = {target}")
-        if trig:
-            v += loop_head({d for arg in trig for d in _NAME.findall(arg)}, lp, False)
-            for arg, pair in trig.items():
-                v.append(f"{ind}if not abs({arg}) <= _trig.LIMIT:")
-                v += [f"{ind}{INDENT}{t}_b[j] = math.{fn}({arg})" for t, fn in zip(pair, ("sin", "cos")) if t is not None]
+        if fixups:
+            # the rows outside the range listed first, then redone: a loop with the libm calls
+            # behind a branch had the compiler call libm on every row (it speculates the call)
+            head = loop_head({d for args, _, _ in fixups for a in args for d in _NAME.findall(a)}, lp, False)
+            v += [f"{ind[:-4]}n_redo = 0", *head, f"{ind}redo_b[n_redo] = j", f"{ind}n_redo += not ({' & '.join(c for _, c, _ in fixups)})"]
+            v += [f"{ind[:-4]}for r_redo in range(n_redo):", f"{ind}j = redo_b[r_redo]", *head[1:]]
+            for _, cond, redo in fixups:
+                v.append(f"{ind}if not {cond}:")
+                v += [f"{ind}{INDENT}{line}" for line in redo]
+            redo_rows = True
     if scatter:
         v += copy_loop(scatter, lambda name: f"{name}[i, col] = {name}_b[col, j]")
+    if redo_rows:
+        v.insert(alloc_end, f"{INDENT}redo_b = np.empty(BLOCK, np.int64)")
     return v + end
 
 

@@ -407,8 +407,9 @@ def _offset(t: sp.Symbol, pick: tuple, out: sp.Symbol, change: tuple | None = No
 
 
 def atan2_steps(y: sp.Symbol, x: sp.Symbol, out: sp.Symbol) -> list:
-    """``out = atan2(y, x)`` from one ``atan`` on ``[0, 1]`` (glibc's ``atan`` costs about 0.6 of its
-    ``atan2``, and the arithmetic around it vectorises): ``t = atan(min/max)`` of ``(|x|, |y|)``,
+    """``out = atan2(y, x)`` from one ``atan`` on ``[0, 1]`` (chosen when the kernels called glibc, whose
+    ``atan`` costs about 0.6 of its ``atan2``; :mod:`rotations._trig`'s ``atan`` is its ``atan2`` at
+    ``x = 1``, so the two now cost the same): ``t = atan(min/max)`` of ``(|x|, |y|)``,
     then by octant ``t``, ``pi/2 - t``, ``pi/2 + t`` or ``pi - t`` with the offset rounded once
     (:data:`PI_LO`), and the sign of ``y`` (so ``atan2(+-0, x < 0) = +-pi`` as in C).  The quotient
     rounds once and ``atan``'s slope is <= 1: within about 1.5 eps of the exact angle."""

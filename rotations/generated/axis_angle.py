@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/axis_angle.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 0ed05deab7fa1a894fd6d211e1939e386487547d2e85e16a31d9f5aa0679742d
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 497da3ae0b28ca6e8cdc1760844f7b909149aad4f2f2591187e733206e6f5c49
 """Generated kernels: axis_angle_to_matrix, matrix_to_axis_angle."""
 import math
 
@@ -29,6 +29,7 @@ def axis_angle_to_matrix(axis, angle, R, atol=ATOL):
     R_b = np.empty((9, BLOCK))
     sh_b = np.empty(BLOCK)
     ch_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -44,10 +45,17 @@ def axis_angle_to_matrix(axis, angle, R, atol=ATOL):
             sh, ch = _trig.sincos_reduced(1 / 2 * t)
             sh_b[j] = sh
             ch_b[j] = ch
+        n_redo = 0
         for j in range(block):
             i = lo + j
             t = angle[i]
-            if not abs(1 / 2 * t) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(1 / 2 * t) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            i = lo + j
+            t = angle[i]
+            if not (abs(1 / 2 * t) <= _trig.LIMIT):
                 sh_b[j] = math.sin(1 / 2 * t)
                 ch_b[j] = math.cos(1 / 2 * t)
         for j in range(block):
@@ -178,6 +186,7 @@ def matrix_to_axis_angle(R, axis, angle, atol=ATOL):
     c_b = np.empty(BLOCK)
     s_b = np.empty(BLOCK)
     theta__b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -262,8 +271,20 @@ def matrix_to_axis_angle(R, axis, angle, atol=ATOL):
         for j in range(block):
             c = c_b[j]
             s = s_b[j]
-            theta_ = math.atan2(s, c)
+            theta_ = _trig.atan2_reduced(s, c)
             theta__b[j] = theta_
+        n_redo = 0
+        for j in range(block):
+            c = c_b[j]
+            s = s_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(s, c))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            c = c_b[j]
+            s = s_b[j]
+            if not _trig.atan2_in_range(s, c):
+                theta__b[j] = math.atan2(s, c)
         for j in range(block):
             i = lo + j
             theta_ = theta__b[j]
@@ -296,7 +317,7 @@ def matrix_to_axis_angle_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
         e1 = 0
         e2 = 0
         s = 0
-    theta_ = math.atan2(s, c)
+    theta_ = _trig.atan2(s, c)
     _k2_0 = -c + r00
     _k2_1 = -c + r11
     _k2_2 = -c + r22

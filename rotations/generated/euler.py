@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 0ed05deab7fa1a894fd6d211e1939e386487547d2e85e16a31d9f5aa0679742d
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 497da3ae0b28ca6e8cdc1760844f7b909149aad4f2f2591187e733206e6f5c49
 """Generated kernels: rot_x, rot_y, rot_z, euler_to_matrix, matrix_to_euler."""
 import math
 
@@ -28,6 +28,7 @@ def rot_x(angle, R, atol=ATOL):
     R_b = np.empty((9, BLOCK))
     _1_b = np.empty(BLOCK)
     _2_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -45,10 +46,17 @@ def rot_x(angle, R, atol=ATOL):
             _2, _1 = _trig.sincos_reduced(a)
             _1_b[j] = _1
             _2_b[j] = _2
+        n_redo = 0
         for j in range(block):
             i = lo + j
             a = angle[i]
-            if not abs(a) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(a) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            i = lo + j
+            a = angle[i]
+            if not (abs(a) <= _trig.LIMIT):
                 _2_b[j] = math.sin(a)
                 _1_b[j] = math.cos(a)
         for j in range(block):
@@ -115,6 +123,7 @@ def rot_y(angle, R, atol=ATOL):
     R_b = np.empty((9, BLOCK))
     _1_b = np.empty(BLOCK)
     _2_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -132,10 +141,17 @@ def rot_y(angle, R, atol=ATOL):
             _2, _1 = _trig.sincos_reduced(a)
             _1_b[j] = _1
             _2_b[j] = _2
+        n_redo = 0
         for j in range(block):
             i = lo + j
             a = angle[i]
-            if not abs(a) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(a) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            i = lo + j
+            a = angle[i]
+            if not (abs(a) <= _trig.LIMIT):
                 _2_b[j] = math.sin(a)
                 _1_b[j] = math.cos(a)
         for j in range(block):
@@ -202,6 +218,7 @@ def rot_z(angle, R, atol=ATOL):
     R_b = np.empty((9, BLOCK))
     _1_b = np.empty(BLOCK)
     _2_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -219,10 +236,17 @@ def rot_z(angle, R, atol=ATOL):
             _2, _1 = _trig.sincos_reduced(a)
             _1_b[j] = _1
             _2_b[j] = _2
+        n_redo = 0
         for j in range(block):
             i = lo + j
             a = angle[i]
-            if not abs(a) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(a) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            i = lo + j
+            a = angle[i]
+            if not (abs(a) <= _trig.LIMIT):
                 _2_b[j] = math.sin(a)
                 _1_b[j] = math.cos(a)
         for j in range(block):
@@ -294,6 +318,7 @@ def euler_to_matrix(angles, R, atol=ATOL):
     _4_b = np.empty(BLOCK)
     _5_b = np.empty(BLOCK)
     _6_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -315,17 +340,25 @@ def euler_to_matrix(angles, R, atol=ATOL):
             _4_b[j] = _4
             _5_b[j] = _5
             _6_b[j] = _6
+        n_redo = 0
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
             gamma = angles_b[2, j]
-            if not abs(beta) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(beta) <= _trig.LIMIT) & (abs(gamma) <= _trig.LIMIT) & (abs(alpha) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            alpha = angles_b[0, j]
+            beta = angles_b[1, j]
+            gamma = angles_b[2, j]
+            if not (abs(beta) <= _trig.LIMIT):
                 _5_b[j] = math.sin(beta)
                 _1_b[j] = math.cos(beta)
-            if not abs(gamma) <= _trig.LIMIT:
+            if not (abs(gamma) <= _trig.LIMIT):
                 _3_b[j] = math.sin(gamma)
                 _2_b[j] = math.cos(gamma)
-            if not abs(alpha) <= _trig.LIMIT:
+            if not (abs(alpha) <= _trig.LIMIT):
                 _6_b[j] = math.sin(alpha)
                 _4_b[j] = math.cos(alpha)
         for j in range(block):
@@ -416,6 +449,7 @@ def matrix_to_euler(R, angles, atol=ATOL):
     _f1_b = np.empty(BLOCK)
     _f2_b = np.empty(BLOCK)
     _f3_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -449,12 +483,40 @@ def matrix_to_euler(R, angles, atol=ATOL):
             h = h_b[j]
             c_g = c_g_b[j]
             s_g = s_g_b[j]
-            _f1 = math.atan2(-c_g * r12 + r02 * s_g, c_g * r11 - r01 * s_g)
+            _f1 = _trig.atan2_reduced(-c_g * r12 + r02 * s_g, c_g * r11 - r01 * s_g)
             _f1_b[j] = _f1
-            _f2 = math.atan2(-r20, h)
+            _f2 = _trig.atan2_reduced(-r20, h)
             _f2_b[j] = _f2
-            _f3 = math.atan2(s_g, c_g)
+            _f3 = _trig.atan2_reduced(s_g, c_g)
             _f3_b[j] = _f3
+        n_redo = 0
+        for j in range(block):
+            r01 = R_b[1, j]
+            r02 = R_b[2, j]
+            r11 = R_b[4, j]
+            r12 = R_b[5, j]
+            r20 = R_b[6, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(-c_g * r12 + r02 * s_g, c_g * r11 - r01 * s_g) & _trig.atan2_in_range(-r20, h) & _trig.atan2_in_range(s_g, c_g))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r01 = R_b[1, j]
+            r02 = R_b[2, j]
+            r11 = R_b[4, j]
+            r12 = R_b[5, j]
+            r20 = R_b[6, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            if not _trig.atan2_in_range(-c_g * r12 + r02 * s_g, c_g * r11 - r01 * s_g):
+                _f1_b[j] = math.atan2(-c_g * r12 + r02 * s_g, c_g * r11 - r01 * s_g)
+            if not _trig.atan2_in_range(-r20, h):
+                _f2_b[j] = math.atan2(-r20, h)
+            if not _trig.atan2_in_range(s_g, c_g):
+                _f3_b[j] = math.atan2(s_g, c_g)
         for j in range(block):
             _f1 = _f1_b[j]
             _f2 = _f2_b[j]
@@ -478,7 +540,7 @@ def matrix_to_euler_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         c_g = 1
         s_g = 0
-    return (math.atan2(-c_g*r12 + r02*s_g, c_g*r11 - r01*s_g), math.atan2(-r20, h), math.atan2(s_g, c_g)),
+    return (_trig.atan2(-c_g*r12 + r02*s_g, c_g*r11 - r01*s_g), _trig.atan2(-r20, h), _trig.atan2(s_g, c_g)),
 
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.

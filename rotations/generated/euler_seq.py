@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler_seq.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 0ed05deab7fa1a894fd6d211e1939e386487547d2e85e16a31d9f5aa0679742d
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 497da3ae0b28ca6e8cdc1760844f7b909149aad4f2f2591187e733206e6f5c49
 """Generated kernels: euler_to_matrix_xyx, matrix_to_euler_xyx, euler_to_quat_xyx, quat_to_euler_xyx, euler_to_quat_xyz, quat_to_euler_xyz, euler_to_matrix_xzx, matrix_to_euler_xzx, euler_to_quat_xzx, quat_to_euler_xzx, euler_to_matrix_xzy, matrix_to_euler_xzy, euler_to_quat_xzy, quat_to_euler_xzy, euler_to_matrix_yxy, matrix_to_euler_yxy, euler_to_quat_yxy, quat_to_euler_yxy, euler_to_matrix_yxz, matrix_to_euler_yxz, euler_to_quat_yxz, quat_to_euler_yxz, euler_to_matrix_yzx, matrix_to_euler_yzx, euler_to_quat_yzx, quat_to_euler_yzx, euler_to_matrix_yzy, matrix_to_euler_yzy, euler_to_quat_yzy, quat_to_euler_yzy, euler_to_matrix_zxy, matrix_to_euler_zxy, euler_to_quat_zxy, quat_to_euler_zxy, euler_to_matrix_zxz, matrix_to_euler_zxz, euler_to_quat_zxz, quat_to_euler_zxz, euler_to_matrix_zyx, matrix_to_euler_zyx, euler_to_quat_zyx, quat_to_euler_zyx, euler_to_matrix_zyz, matrix_to_euler_zyz, euler_to_quat_zyz, quat_to_euler_zyz, matrix_to_euler_XYX, quat_to_euler_XYX, matrix_to_euler_ZYX, quat_to_euler_ZYX, matrix_to_euler_XZX, quat_to_euler_XZX, matrix_to_euler_YZX, quat_to_euler_YZX, matrix_to_euler_YXY, quat_to_euler_YXY, matrix_to_euler_ZXY, quat_to_euler_ZXY, matrix_to_euler_XZY, quat_to_euler_XZY, matrix_to_euler_YZY, quat_to_euler_YZY, matrix_to_euler_YXZ, quat_to_euler_YXZ, matrix_to_euler_ZXZ, quat_to_euler_ZXZ, matrix_to_euler_XYZ, quat_to_euler_XYZ, matrix_to_euler_ZYZ, quat_to_euler_ZYZ."""
 import math
 
@@ -33,6 +33,7 @@ def euler_to_matrix_xyx(angles, R, atol=ATOL):
     _4_b = np.empty(BLOCK)
     _5_b = np.empty(BLOCK)
     _6_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -54,17 +55,25 @@ def euler_to_matrix_xyx(angles, R, atol=ATOL):
             _5, _6 = _trig.sincos_reduced(gamma)
             _5_b[j] = _5
             _6_b[j] = _6
+        n_redo = 0
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
             gamma = angles_b[2, j]
-            if not abs(beta) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(beta) <= _trig.LIMIT) & (abs(alpha) <= _trig.LIMIT) & (abs(gamma) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            alpha = angles_b[0, j]
+            beta = angles_b[1, j]
+            gamma = angles_b[2, j]
+            if not (abs(beta) <= _trig.LIMIT):
                 _3_b[j] = math.sin(beta)
                 _1_b[j] = math.cos(beta)
-            if not abs(alpha) <= _trig.LIMIT:
+            if not (abs(alpha) <= _trig.LIMIT):
                 _2_b[j] = math.sin(alpha)
                 _4_b[j] = math.cos(alpha)
-            if not abs(gamma) <= _trig.LIMIT:
+            if not (abs(gamma) <= _trig.LIMIT):
                 _5_b[j] = math.sin(gamma)
                 _6_b[j] = math.cos(gamma)
         for j in range(block):
@@ -155,6 +164,7 @@ def matrix_to_euler_xyx(R, angles, atol=ATOL):
     _f1_b = np.empty(BLOCK)
     _f2_b = np.empty(BLOCK)
     _f3_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -188,12 +198,40 @@ def matrix_to_euler_xyx(R, angles, atol=ATOL):
             h = h_b[j]
             c_g = c_g_b[j]
             s_g = s_g_b[j]
-            _f1 = math.atan2(-c_g * r12 - r22 * s_g, c_g * r11 + r21 * s_g)
+            _f1 = _trig.atan2_reduced(-c_g * r12 - r22 * s_g, c_g * r11 + r21 * s_g)
             _f1_b[j] = _f1
-            _f2 = math.atan2(h, r00)
+            _f2 = _trig.atan2_reduced(h, r00)
             _f2_b[j] = _f2
-            _f3 = math.atan2(s_g, c_g)
+            _f3 = _trig.atan2_reduced(s_g, c_g)
             _f3_b[j] = _f3
+        n_redo = 0
+        for j in range(block):
+            r00 = R_b[0, j]
+            r11 = R_b[4, j]
+            r12 = R_b[5, j]
+            r21 = R_b[7, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(-c_g * r12 - r22 * s_g, c_g * r11 + r21 * s_g) & _trig.atan2_in_range(h, r00) & _trig.atan2_in_range(s_g, c_g))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r00 = R_b[0, j]
+            r11 = R_b[4, j]
+            r12 = R_b[5, j]
+            r21 = R_b[7, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            if not _trig.atan2_in_range(-c_g * r12 - r22 * s_g, c_g * r11 + r21 * s_g):
+                _f1_b[j] = math.atan2(-c_g * r12 - r22 * s_g, c_g * r11 + r21 * s_g)
+            if not _trig.atan2_in_range(h, r00):
+                _f2_b[j] = math.atan2(h, r00)
+            if not _trig.atan2_in_range(s_g, c_g):
+                _f3_b[j] = math.atan2(s_g, c_g)
         for j in range(block):
             _f1 = _f1_b[j]
             _f2 = _f2_b[j]
@@ -217,7 +255,7 @@ def matrix_to_euler_xyx_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         c_g = 1
         s_g = 0
-    return (math.atan2(-c_g*r12 - r22*s_g, c_g*r11 + r21*s_g), math.atan2(h, r00), math.atan2(s_g, c_g)),
+    return (_trig.atan2(-c_g*r12 - r22*s_g, c_g*r11 + r21*s_g), _trig.atan2(h, r00), _trig.atan2(s_g, c_g)),
 
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
@@ -265,6 +303,7 @@ def euler_to_quat_xyx(angles, q, atol=ATOL):
     h_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -296,17 +335,25 @@ def euler_to_quat_xyx(angles, q, atol=ATOL):
             s_g, c_g = _trig.sincos_reduced(h_g)
             s_g_b[j] = s_g
             c_g_b[j] = c_g
+        n_redo = 0
         for j in range(block):
             h_a = h_a_b[j]
             h_b = h_b_b[j]
             h_g = h_g_b[j]
-            if not abs(h_a) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(h_a) <= _trig.LIMIT) & (abs(h_b) <= _trig.LIMIT) & (abs(h_g) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            h_a = h_a_b[j]
+            h_b = h_b_b[j]
+            h_g = h_g_b[j]
+            if not (abs(h_a) <= _trig.LIMIT):
                 s_a_b[j] = math.sin(h_a)
                 c_a_b[j] = math.cos(h_a)
-            if not abs(h_b) <= _trig.LIMIT:
+            if not (abs(h_b) <= _trig.LIMIT):
                 s_b_b[j] = math.sin(h_b)
                 c_b_b[j] = math.cos(h_b)
-            if not abs(h_g) <= _trig.LIMIT:
+            if not (abs(h_g) <= _trig.LIMIT):
                 s_g_b[j] = math.sin(h_g)
                 c_g_b[j] = math.cos(h_g)
         for j in range(block):
@@ -780,6 +827,7 @@ def quat_to_euler_xyx(q, angles, atol=ATOL):
     al_t_b = np.empty(BLOCK)
     ga_r_b = np.empty(BLOCK)
     ga_t_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -873,12 +921,30 @@ def quat_to_euler_xyx(q, angles, atol=ATOL):
             r_b = r_b_b[j]
             al_r = al_r_b[j]
             ga_r = ga_r_b[j]
-            t_b = math.atan(r_b)
+            t_b = _trig.atan2_reduced(r_b, 1.0)
             t_b_b[j] = t_b
-            al_t = math.atan(al_r)
+            al_t = _trig.atan2_reduced(al_r, 1.0)
             al_t_b[j] = al_t
-            ga_t = math.atan(ga_r)
+            ga_t = _trig.atan2_reduced(ga_r, 1.0)
             ga_t_b[j] = ga_t
+        n_redo = 0
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(r_b, 1.0) & _trig.atan2_in_range(al_r, 1.0) & _trig.atan2_in_range(ga_r, 1.0))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            if not _trig.atan2_in_range(r_b, 1.0):
+                t_b_b[j] = math.atan(r_b)
+            if not _trig.atan2_in_range(al_r, 1.0):
+                al_t_b[j] = math.atan(al_r)
+            if not _trig.atan2_in_range(ga_r, 1.0):
+                ga_t_b[j] = math.atan(ga_r)
         for j in range(block):
             s_ab = s_ab_b[j]
             s_cd = s_cd_b[j]
@@ -973,7 +1039,7 @@ def quat_to_euler_xyx_scalar(qw, qx, qy, qz):
         lo_b = s_cd
         hi_b = s_ab
     r_b = math.sqrt(lo_b/hi_b)
-    t_b = math.atan(r_b)
+    t_b = _trig.atan(r_b)
     if (s_cd > s_ab):
         half_b_H = (1/2)*math.pi
         half_b_L = 6.1232339957367660e-17
@@ -1018,7 +1084,7 @@ def quat_to_euler_xyx_scalar(qw, qx, qy, qz):
         al_r = al_lo/al_hi
     else:
         al_r = 0
-    al_t = math.atan(al_r)
+    al_t = _trig.atan(al_r)
     if (abs(y_a1) > abs(x_a1)):
         al_th_H0 = (1/2)*math.pi
         al_th_L0 = 6.1232339957367660e-17
@@ -1048,7 +1114,7 @@ def quat_to_euler_xyx_scalar(qw, qx, qy, qz):
         ga_r = ga_lo/ga_hi
     else:
         ga_r = 0
-    ga_t = math.atan(ga_r)
+    ga_t = _trig.atan(ga_r)
     if (abs(y_g1) > abs(x_g1)):
         ga_th_H0 = (1/2)*math.pi
         ga_th_L0 = 6.1232339957367660e-17
@@ -1116,6 +1182,7 @@ def euler_to_quat_xyz(angles, q, atol=ATOL):
     h_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -1147,17 +1214,25 @@ def euler_to_quat_xyz(angles, q, atol=ATOL):
             s_g, c_g = _trig.sincos_reduced(h_g)
             s_g_b[j] = s_g
             c_g_b[j] = c_g
+        n_redo = 0
         for j in range(block):
             h_a = h_a_b[j]
             h_b = h_b_b[j]
             h_g = h_g_b[j]
-            if not abs(h_a) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(h_a) <= _trig.LIMIT) & (abs(h_b) <= _trig.LIMIT) & (abs(h_g) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            h_a = h_a_b[j]
+            h_b = h_b_b[j]
+            h_g = h_g_b[j]
+            if not (abs(h_a) <= _trig.LIMIT):
                 s_a_b[j] = math.sin(h_a)
                 c_a_b[j] = math.cos(h_a)
-            if not abs(h_b) <= _trig.LIMIT:
+            if not (abs(h_b) <= _trig.LIMIT):
                 s_b_b[j] = math.sin(h_b)
                 c_b_b[j] = math.cos(h_b)
-            if not abs(h_g) <= _trig.LIMIT:
+            if not (abs(h_g) <= _trig.LIMIT):
                 s_g_b[j] = math.sin(h_g)
                 c_g_b[j] = math.cos(h_g)
         for j in range(block):
@@ -1631,6 +1706,7 @@ def quat_to_euler_xyz(q, angles, atol=ATOL):
     al_t_b = np.empty(BLOCK)
     ga_r_b = np.empty(BLOCK)
     ga_t_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -1724,12 +1800,30 @@ def quat_to_euler_xyz(q, angles, atol=ATOL):
             r_b = r_b_b[j]
             al_r = al_r_b[j]
             ga_r = ga_r_b[j]
-            t_b = math.atan(r_b)
+            t_b = _trig.atan2_reduced(r_b, 1.0)
             t_b_b[j] = t_b
-            al_t = math.atan(al_r)
+            al_t = _trig.atan2_reduced(al_r, 1.0)
             al_t_b[j] = al_t
-            ga_t = math.atan(ga_r)
+            ga_t = _trig.atan2_reduced(ga_r, 1.0)
             ga_t_b[j] = ga_t
+        n_redo = 0
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(r_b, 1.0) & _trig.atan2_in_range(al_r, 1.0) & _trig.atan2_in_range(ga_r, 1.0))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            if not _trig.atan2_in_range(r_b, 1.0):
+                t_b_b[j] = math.atan(r_b)
+            if not _trig.atan2_in_range(al_r, 1.0):
+                al_t_b[j] = math.atan(al_r)
+            if not _trig.atan2_in_range(ga_r, 1.0):
+                ga_t_b[j] = math.atan(ga_r)
         for j in range(block):
             s_ab = s_ab_b[j]
             s_cd = s_cd_b[j]
@@ -1824,7 +1918,7 @@ def quat_to_euler_xyz_scalar(qw, qx, qy, qz):
         lo_b = s_cd
         hi_b = s_ab
     r_b = math.sqrt(lo_b/hi_b)
-    t_b = math.atan(r_b)
+    t_b = _trig.atan(r_b)
     if (s_cd > s_ab):
         half_b_H = (1/4)*math.pi
         half_b_L = 3.0616169978683830e-17
@@ -1869,7 +1963,7 @@ def quat_to_euler_xyz_scalar(qw, qx, qy, qz):
         al_r = al_lo/al_hi
     else:
         al_r = 0
-    al_t = math.atan(al_r)
+    al_t = _trig.atan(al_r)
     if (abs(y_a1) > abs(x_a1)):
         al_th_H0 = (1/2)*math.pi
         al_th_L0 = 6.1232339957367660e-17
@@ -1899,7 +1993,7 @@ def quat_to_euler_xyz_scalar(qw, qx, qy, qz):
         ga_r = ga_lo/ga_hi
     else:
         ga_r = 0
-    ga_t = math.atan(ga_r)
+    ga_t = _trig.atan(ga_r)
     if (abs(y_g1) > abs(x_g1)):
         ga_th_H0 = (1/2)*math.pi
         ga_th_L0 = 6.1232339957367660e-17
@@ -1964,6 +2058,7 @@ def euler_to_matrix_xzx(angles, R, atol=ATOL):
     _4_b = np.empty(BLOCK)
     _5_b = np.empty(BLOCK)
     _6_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -1985,17 +2080,25 @@ def euler_to_matrix_xzx(angles, R, atol=ATOL):
             _6, _5 = _trig.sincos_reduced(gamma)
             _5_b[j] = _5
             _6_b[j] = _6
+        n_redo = 0
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
             gamma = angles_b[2, j]
-            if not abs(beta) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(beta) <= _trig.LIMIT) & (abs(alpha) <= _trig.LIMIT) & (abs(gamma) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            alpha = angles_b[0, j]
+            beta = angles_b[1, j]
+            gamma = angles_b[2, j]
+            if not (abs(beta) <= _trig.LIMIT):
                 _2_b[j] = math.sin(beta)
                 _1_b[j] = math.cos(beta)
-            if not abs(alpha) <= _trig.LIMIT:
+            if not (abs(alpha) <= _trig.LIMIT):
                 _4_b[j] = math.sin(alpha)
                 _3_b[j] = math.cos(alpha)
-            if not abs(gamma) <= _trig.LIMIT:
+            if not (abs(gamma) <= _trig.LIMIT):
                 _6_b[j] = math.sin(gamma)
                 _5_b[j] = math.cos(gamma)
         for j in range(block):
@@ -2086,6 +2189,7 @@ def matrix_to_euler_xzx(R, angles, atol=ATOL):
     _f1_b = np.empty(BLOCK)
     _f2_b = np.empty(BLOCK)
     _f3_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -2119,12 +2223,40 @@ def matrix_to_euler_xzx(R, angles, atol=ATOL):
             h = h_b[j]
             c_g = c_g_b[j]
             s_g = s_g_b[j]
-            _f1 = math.atan2(c_g * r21 - r11 * s_g, c_g * r22 - r12 * s_g)
+            _f1 = _trig.atan2_reduced(c_g * r21 - r11 * s_g, c_g * r22 - r12 * s_g)
             _f1_b[j] = _f1
-            _f2 = math.atan2(h, r00)
+            _f2 = _trig.atan2_reduced(h, r00)
             _f2_b[j] = _f2
-            _f3 = math.atan2(s_g, c_g)
+            _f3 = _trig.atan2_reduced(s_g, c_g)
             _f3_b[j] = _f3
+        n_redo = 0
+        for j in range(block):
+            r00 = R_b[0, j]
+            r11 = R_b[4, j]
+            r12 = R_b[5, j]
+            r21 = R_b[7, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(c_g * r21 - r11 * s_g, c_g * r22 - r12 * s_g) & _trig.atan2_in_range(h, r00) & _trig.atan2_in_range(s_g, c_g))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r00 = R_b[0, j]
+            r11 = R_b[4, j]
+            r12 = R_b[5, j]
+            r21 = R_b[7, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            if not _trig.atan2_in_range(c_g * r21 - r11 * s_g, c_g * r22 - r12 * s_g):
+                _f1_b[j] = math.atan2(c_g * r21 - r11 * s_g, c_g * r22 - r12 * s_g)
+            if not _trig.atan2_in_range(h, r00):
+                _f2_b[j] = math.atan2(h, r00)
+            if not _trig.atan2_in_range(s_g, c_g):
+                _f3_b[j] = math.atan2(s_g, c_g)
         for j in range(block):
             _f1 = _f1_b[j]
             _f2 = _f2_b[j]
@@ -2148,7 +2280,7 @@ def matrix_to_euler_xzx_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         c_g = 1
         s_g = 0
-    return (math.atan2(c_g*r21 - r11*s_g, c_g*r22 - r12*s_g), math.atan2(h, r00), math.atan2(s_g, c_g)),
+    return (_trig.atan2(c_g*r21 - r11*s_g, c_g*r22 - r12*s_g), _trig.atan2(h, r00), _trig.atan2(s_g, c_g)),
 
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
@@ -2196,6 +2328,7 @@ def euler_to_quat_xzx(angles, q, atol=ATOL):
     h_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -2227,17 +2360,25 @@ def euler_to_quat_xzx(angles, q, atol=ATOL):
             s_g, c_g = _trig.sincos_reduced(h_g)
             s_g_b[j] = s_g
             c_g_b[j] = c_g
+        n_redo = 0
         for j in range(block):
             h_a = h_a_b[j]
             h_b = h_b_b[j]
             h_g = h_g_b[j]
-            if not abs(h_a) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(h_a) <= _trig.LIMIT) & (abs(h_b) <= _trig.LIMIT) & (abs(h_g) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            h_a = h_a_b[j]
+            h_b = h_b_b[j]
+            h_g = h_g_b[j]
+            if not (abs(h_a) <= _trig.LIMIT):
                 s_a_b[j] = math.sin(h_a)
                 c_a_b[j] = math.cos(h_a)
-            if not abs(h_b) <= _trig.LIMIT:
+            if not (abs(h_b) <= _trig.LIMIT):
                 s_b_b[j] = math.sin(h_b)
                 c_b_b[j] = math.cos(h_b)
-            if not abs(h_g) <= _trig.LIMIT:
+            if not (abs(h_g) <= _trig.LIMIT):
                 s_g_b[j] = math.sin(h_g)
                 c_g_b[j] = math.cos(h_g)
         for j in range(block):
@@ -2711,6 +2852,7 @@ def quat_to_euler_xzx(q, angles, atol=ATOL):
     al_t_b = np.empty(BLOCK)
     ga_r_b = np.empty(BLOCK)
     ga_t_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -2804,12 +2946,30 @@ def quat_to_euler_xzx(q, angles, atol=ATOL):
             r_b = r_b_b[j]
             al_r = al_r_b[j]
             ga_r = ga_r_b[j]
-            t_b = math.atan(r_b)
+            t_b = _trig.atan2_reduced(r_b, 1.0)
             t_b_b[j] = t_b
-            al_t = math.atan(al_r)
+            al_t = _trig.atan2_reduced(al_r, 1.0)
             al_t_b[j] = al_t
-            ga_t = math.atan(ga_r)
+            ga_t = _trig.atan2_reduced(ga_r, 1.0)
             ga_t_b[j] = ga_t
+        n_redo = 0
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(r_b, 1.0) & _trig.atan2_in_range(al_r, 1.0) & _trig.atan2_in_range(ga_r, 1.0))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            if not _trig.atan2_in_range(r_b, 1.0):
+                t_b_b[j] = math.atan(r_b)
+            if not _trig.atan2_in_range(al_r, 1.0):
+                al_t_b[j] = math.atan(al_r)
+            if not _trig.atan2_in_range(ga_r, 1.0):
+                ga_t_b[j] = math.atan(ga_r)
         for j in range(block):
             s_ab = s_ab_b[j]
             s_cd = s_cd_b[j]
@@ -2904,7 +3064,7 @@ def quat_to_euler_xzx_scalar(qw, qx, qy, qz):
         lo_b = s_cd
         hi_b = s_ab
     r_b = math.sqrt(lo_b/hi_b)
-    t_b = math.atan(r_b)
+    t_b = _trig.atan(r_b)
     if (s_cd > s_ab):
         half_b_H = (1/2)*math.pi
         half_b_L = 6.1232339957367660e-17
@@ -2949,7 +3109,7 @@ def quat_to_euler_xzx_scalar(qw, qx, qy, qz):
         al_r = al_lo/al_hi
     else:
         al_r = 0
-    al_t = math.atan(al_r)
+    al_t = _trig.atan(al_r)
     if (abs(y_a1) > abs(x_a1)):
         al_th_H0 = (1/2)*math.pi
         al_th_L0 = 6.1232339957367660e-17
@@ -2979,7 +3139,7 @@ def quat_to_euler_xzx_scalar(qw, qx, qy, qz):
         ga_r = ga_lo/ga_hi
     else:
         ga_r = 0
-    ga_t = math.atan(ga_r)
+    ga_t = _trig.atan(ga_r)
     if (abs(y_g1) > abs(x_g1)):
         ga_th_H0 = (1/2)*math.pi
         ga_th_L0 = 6.1232339957367660e-17
@@ -3044,6 +3204,7 @@ def euler_to_matrix_xzy(angles, R, atol=ATOL):
     _4_b = np.empty(BLOCK)
     _6_b = np.empty(BLOCK)
     _7_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -3065,17 +3226,25 @@ def euler_to_matrix_xzy(angles, R, atol=ATOL):
             _4_b[j] = _4
             _6_b[j] = _6
             _7_b[j] = _7
+        n_redo = 0
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
             gamma = angles_b[2, j]
-            if not abs(beta) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(beta) <= _trig.LIMIT) & (abs(gamma) <= _trig.LIMIT) & (abs(alpha) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            alpha = angles_b[0, j]
+            beta = angles_b[1, j]
+            gamma = angles_b[2, j]
+            if not (abs(beta) <= _trig.LIMIT):
                 _6_b[j] = math.sin(beta)
                 _1_b[j] = math.cos(beta)
-            if not abs(gamma) <= _trig.LIMIT:
+            if not (abs(gamma) <= _trig.LIMIT):
                 _4_b[j] = math.sin(gamma)
                 _2_b[j] = math.cos(gamma)
-            if not abs(alpha) <= _trig.LIMIT:
+            if not (abs(alpha) <= _trig.LIMIT):
                 _3_b[j] = math.sin(alpha)
                 _7_b[j] = math.cos(alpha)
         for j in range(block):
@@ -3166,6 +3335,7 @@ def matrix_to_euler_xzy(R, angles, atol=ATOL):
     _f1_b = np.empty(BLOCK)
     _f2_b = np.empty(BLOCK)
     _f3_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -3199,12 +3369,40 @@ def matrix_to_euler_xzy(R, angles, atol=ATOL):
             h = h_b[j]
             c_g = c_g_b[j]
             s_g = s_g_b[j]
-            _f1 = math.atan2(c_g * r21 + r01 * s_g, c_g * r22 + r02 * s_g)
+            _f1 = _trig.atan2_reduced(c_g * r21 + r01 * s_g, c_g * r22 + r02 * s_g)
             _f1_b[j] = _f1
-            _f2 = math.atan2(r10, h)
+            _f2 = _trig.atan2_reduced(r10, h)
             _f2_b[j] = _f2
-            _f3 = math.atan2(s_g, c_g)
+            _f3 = _trig.atan2_reduced(s_g, c_g)
             _f3_b[j] = _f3
+        n_redo = 0
+        for j in range(block):
+            r01 = R_b[1, j]
+            r02 = R_b[2, j]
+            r10 = R_b[3, j]
+            r21 = R_b[7, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(c_g * r21 + r01 * s_g, c_g * r22 + r02 * s_g) & _trig.atan2_in_range(r10, h) & _trig.atan2_in_range(s_g, c_g))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r01 = R_b[1, j]
+            r02 = R_b[2, j]
+            r10 = R_b[3, j]
+            r21 = R_b[7, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            if not _trig.atan2_in_range(c_g * r21 + r01 * s_g, c_g * r22 + r02 * s_g):
+                _f1_b[j] = math.atan2(c_g * r21 + r01 * s_g, c_g * r22 + r02 * s_g)
+            if not _trig.atan2_in_range(r10, h):
+                _f2_b[j] = math.atan2(r10, h)
+            if not _trig.atan2_in_range(s_g, c_g):
+                _f3_b[j] = math.atan2(s_g, c_g)
         for j in range(block):
             _f1 = _f1_b[j]
             _f2 = _f2_b[j]
@@ -3228,7 +3426,7 @@ def matrix_to_euler_xzy_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         c_g = 1
         s_g = 0
-    return (math.atan2(c_g*r21 + r01*s_g, c_g*r22 + r02*s_g), math.atan2(r10, h), math.atan2(s_g, c_g)),
+    return (_trig.atan2(c_g*r21 + r01*s_g, c_g*r22 + r02*s_g), _trig.atan2(r10, h), _trig.atan2(s_g, c_g)),
 
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
@@ -3276,6 +3474,7 @@ def euler_to_quat_xzy(angles, q, atol=ATOL):
     h_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -3307,17 +3506,25 @@ def euler_to_quat_xzy(angles, q, atol=ATOL):
             s_g, c_g = _trig.sincos_reduced(h_g)
             s_g_b[j] = s_g
             c_g_b[j] = c_g
+        n_redo = 0
         for j in range(block):
             h_a = h_a_b[j]
             h_b = h_b_b[j]
             h_g = h_g_b[j]
-            if not abs(h_a) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(h_a) <= _trig.LIMIT) & (abs(h_b) <= _trig.LIMIT) & (abs(h_g) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            h_a = h_a_b[j]
+            h_b = h_b_b[j]
+            h_g = h_g_b[j]
+            if not (abs(h_a) <= _trig.LIMIT):
                 s_a_b[j] = math.sin(h_a)
                 c_a_b[j] = math.cos(h_a)
-            if not abs(h_b) <= _trig.LIMIT:
+            if not (abs(h_b) <= _trig.LIMIT):
                 s_b_b[j] = math.sin(h_b)
                 c_b_b[j] = math.cos(h_b)
-            if not abs(h_g) <= _trig.LIMIT:
+            if not (abs(h_g) <= _trig.LIMIT):
                 s_g_b[j] = math.sin(h_g)
                 c_g_b[j] = math.cos(h_g)
         for j in range(block):
@@ -3791,6 +3998,7 @@ def quat_to_euler_xzy(q, angles, atol=ATOL):
     al_t_b = np.empty(BLOCK)
     ga_r_b = np.empty(BLOCK)
     ga_t_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -3884,12 +4092,30 @@ def quat_to_euler_xzy(q, angles, atol=ATOL):
             r_b = r_b_b[j]
             al_r = al_r_b[j]
             ga_r = ga_r_b[j]
-            t_b = math.atan(r_b)
+            t_b = _trig.atan2_reduced(r_b, 1.0)
             t_b_b[j] = t_b
-            al_t = math.atan(al_r)
+            al_t = _trig.atan2_reduced(al_r, 1.0)
             al_t_b[j] = al_t
-            ga_t = math.atan(ga_r)
+            ga_t = _trig.atan2_reduced(ga_r, 1.0)
             ga_t_b[j] = ga_t
+        n_redo = 0
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(r_b, 1.0) & _trig.atan2_in_range(al_r, 1.0) & _trig.atan2_in_range(ga_r, 1.0))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            if not _trig.atan2_in_range(r_b, 1.0):
+                t_b_b[j] = math.atan(r_b)
+            if not _trig.atan2_in_range(al_r, 1.0):
+                al_t_b[j] = math.atan(al_r)
+            if not _trig.atan2_in_range(ga_r, 1.0):
+                ga_t_b[j] = math.atan(ga_r)
         for j in range(block):
             s_ab = s_ab_b[j]
             s_cd = s_cd_b[j]
@@ -3984,7 +4210,7 @@ def quat_to_euler_xzy_scalar(qw, qx, qy, qz):
         lo_b = s_cd
         hi_b = s_ab
     r_b = math.sqrt(lo_b/hi_b)
-    t_b = math.atan(r_b)
+    t_b = _trig.atan(r_b)
     if (s_cd > s_ab):
         half_b_H = (1/4)*math.pi
         half_b_L = 3.0616169978683830e-17
@@ -4029,7 +4255,7 @@ def quat_to_euler_xzy_scalar(qw, qx, qy, qz):
         al_r = al_lo/al_hi
     else:
         al_r = 0
-    al_t = math.atan(al_r)
+    al_t = _trig.atan(al_r)
     if (abs(y_a1) > abs(x_a1)):
         al_th_H0 = (1/2)*math.pi
         al_th_L0 = 6.1232339957367660e-17
@@ -4059,7 +4285,7 @@ def quat_to_euler_xzy_scalar(qw, qx, qy, qz):
         ga_r = ga_lo/ga_hi
     else:
         ga_r = 0
-    ga_t = math.atan(ga_r)
+    ga_t = _trig.atan(ga_r)
     if (abs(y_g1) > abs(x_g1)):
         ga_th_H0 = (1/2)*math.pi
         ga_th_L0 = 6.1232339957367660e-17
@@ -4124,6 +4350,7 @@ def euler_to_matrix_yxy(angles, R, atol=ATOL):
     _4_b = np.empty(BLOCK)
     _5_b = np.empty(BLOCK)
     _7_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -4145,17 +4372,25 @@ def euler_to_matrix_yxy(angles, R, atol=ATOL):
             _4_b[j] = _4
             _5_b[j] = _5
             _7_b[j] = _7
+        n_redo = 0
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
             gamma = angles_b[2, j]
-            if not abs(alpha) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(alpha) <= _trig.LIMIT) & (abs(gamma) <= _trig.LIMIT) & (abs(beta) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            alpha = angles_b[0, j]
+            beta = angles_b[1, j]
+            gamma = angles_b[2, j]
+            if not (abs(alpha) <= _trig.LIMIT):
                 _4_b[j] = math.sin(alpha)
                 _1_b[j] = math.cos(alpha)
-            if not abs(gamma) <= _trig.LIMIT:
+            if not (abs(gamma) <= _trig.LIMIT):
                 _5_b[j] = math.sin(gamma)
                 _2_b[j] = math.cos(gamma)
-            if not abs(beta) <= _trig.LIMIT:
+            if not (abs(beta) <= _trig.LIMIT):
                 _7_b[j] = math.sin(beta)
                 _3_b[j] = math.cos(beta)
         for j in range(block):
@@ -4246,6 +4481,7 @@ def matrix_to_euler_yxy(R, angles, atol=ATOL):
     _f1_b = np.empty(BLOCK)
     _f2_b = np.empty(BLOCK)
     _f3_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -4279,12 +4515,40 @@ def matrix_to_euler_yxy(R, angles, atol=ATOL):
             h = h_b[j]
             c_g = c_g_b[j]
             s_g = s_g_b[j]
-            _f1 = math.atan2(c_g * r02 - r22 * s_g, c_g * r00 - r20 * s_g)
+            _f1 = _trig.atan2_reduced(c_g * r02 - r22 * s_g, c_g * r00 - r20 * s_g)
             _f1_b[j] = _f1
-            _f2 = math.atan2(h, r11)
+            _f2 = _trig.atan2_reduced(h, r11)
             _f2_b[j] = _f2
-            _f3 = math.atan2(s_g, c_g)
+            _f3 = _trig.atan2_reduced(s_g, c_g)
             _f3_b[j] = _f3
+        n_redo = 0
+        for j in range(block):
+            r00 = R_b[0, j]
+            r02 = R_b[2, j]
+            r11 = R_b[4, j]
+            r20 = R_b[6, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(c_g * r02 - r22 * s_g, c_g * r00 - r20 * s_g) & _trig.atan2_in_range(h, r11) & _trig.atan2_in_range(s_g, c_g))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r00 = R_b[0, j]
+            r02 = R_b[2, j]
+            r11 = R_b[4, j]
+            r20 = R_b[6, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            if not _trig.atan2_in_range(c_g * r02 - r22 * s_g, c_g * r00 - r20 * s_g):
+                _f1_b[j] = math.atan2(c_g * r02 - r22 * s_g, c_g * r00 - r20 * s_g)
+            if not _trig.atan2_in_range(h, r11):
+                _f2_b[j] = math.atan2(h, r11)
+            if not _trig.atan2_in_range(s_g, c_g):
+                _f3_b[j] = math.atan2(s_g, c_g)
         for j in range(block):
             _f1 = _f1_b[j]
             _f2 = _f2_b[j]
@@ -4308,7 +4572,7 @@ def matrix_to_euler_yxy_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         c_g = 1
         s_g = 0
-    return (math.atan2(c_g*r02 - r22*s_g, c_g*r00 - r20*s_g), math.atan2(h, r11), math.atan2(s_g, c_g)),
+    return (_trig.atan2(c_g*r02 - r22*s_g, c_g*r00 - r20*s_g), _trig.atan2(h, r11), _trig.atan2(s_g, c_g)),
 
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
@@ -4356,6 +4620,7 @@ def euler_to_quat_yxy(angles, q, atol=ATOL):
     h_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -4387,17 +4652,25 @@ def euler_to_quat_yxy(angles, q, atol=ATOL):
             s_g, c_g = _trig.sincos_reduced(h_g)
             s_g_b[j] = s_g
             c_g_b[j] = c_g
+        n_redo = 0
         for j in range(block):
             h_a = h_a_b[j]
             h_b = h_b_b[j]
             h_g = h_g_b[j]
-            if not abs(h_a) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(h_a) <= _trig.LIMIT) & (abs(h_b) <= _trig.LIMIT) & (abs(h_g) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            h_a = h_a_b[j]
+            h_b = h_b_b[j]
+            h_g = h_g_b[j]
+            if not (abs(h_a) <= _trig.LIMIT):
                 s_a_b[j] = math.sin(h_a)
                 c_a_b[j] = math.cos(h_a)
-            if not abs(h_b) <= _trig.LIMIT:
+            if not (abs(h_b) <= _trig.LIMIT):
                 s_b_b[j] = math.sin(h_b)
                 c_b_b[j] = math.cos(h_b)
-            if not abs(h_g) <= _trig.LIMIT:
+            if not (abs(h_g) <= _trig.LIMIT):
                 s_g_b[j] = math.sin(h_g)
                 c_g_b[j] = math.cos(h_g)
         for j in range(block):
@@ -4871,6 +5144,7 @@ def quat_to_euler_yxy(q, angles, atol=ATOL):
     al_t_b = np.empty(BLOCK)
     ga_r_b = np.empty(BLOCK)
     ga_t_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -4964,12 +5238,30 @@ def quat_to_euler_yxy(q, angles, atol=ATOL):
             r_b = r_b_b[j]
             al_r = al_r_b[j]
             ga_r = ga_r_b[j]
-            t_b = math.atan(r_b)
+            t_b = _trig.atan2_reduced(r_b, 1.0)
             t_b_b[j] = t_b
-            al_t = math.atan(al_r)
+            al_t = _trig.atan2_reduced(al_r, 1.0)
             al_t_b[j] = al_t
-            ga_t = math.atan(ga_r)
+            ga_t = _trig.atan2_reduced(ga_r, 1.0)
             ga_t_b[j] = ga_t
+        n_redo = 0
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(r_b, 1.0) & _trig.atan2_in_range(al_r, 1.0) & _trig.atan2_in_range(ga_r, 1.0))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            if not _trig.atan2_in_range(r_b, 1.0):
+                t_b_b[j] = math.atan(r_b)
+            if not _trig.atan2_in_range(al_r, 1.0):
+                al_t_b[j] = math.atan(al_r)
+            if not _trig.atan2_in_range(ga_r, 1.0):
+                ga_t_b[j] = math.atan(ga_r)
         for j in range(block):
             s_ab = s_ab_b[j]
             s_cd = s_cd_b[j]
@@ -5064,7 +5356,7 @@ def quat_to_euler_yxy_scalar(qw, qx, qy, qz):
         lo_b = s_cd
         hi_b = s_ab
     r_b = math.sqrt(lo_b/hi_b)
-    t_b = math.atan(r_b)
+    t_b = _trig.atan(r_b)
     if (s_cd > s_ab):
         half_b_H = (1/2)*math.pi
         half_b_L = 6.1232339957367660e-17
@@ -5109,7 +5401,7 @@ def quat_to_euler_yxy_scalar(qw, qx, qy, qz):
         al_r = al_lo/al_hi
     else:
         al_r = 0
-    al_t = math.atan(al_r)
+    al_t = _trig.atan(al_r)
     if (abs(y_a1) > abs(x_a1)):
         al_th_H0 = (1/2)*math.pi
         al_th_L0 = 6.1232339957367660e-17
@@ -5139,7 +5431,7 @@ def quat_to_euler_yxy_scalar(qw, qx, qy, qz):
         ga_r = ga_lo/ga_hi
     else:
         ga_r = 0
-    ga_t = math.atan(ga_r)
+    ga_t = _trig.atan(ga_r)
     if (abs(y_g1) > abs(x_g1)):
         ga_th_H0 = (1/2)*math.pi
         ga_th_L0 = 6.1232339957367660e-17
@@ -5204,6 +5496,7 @@ def euler_to_matrix_yxz(angles, R, atol=ATOL):
     _4_b = np.empty(BLOCK)
     _5_b = np.empty(BLOCK)
     _7_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -5225,17 +5518,25 @@ def euler_to_matrix_yxz(angles, R, atol=ATOL):
             _4_b[j] = _4
             _5_b[j] = _5
             _7_b[j] = _7
+        n_redo = 0
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
             gamma = angles_b[2, j]
-            if not abs(alpha) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(alpha) <= _trig.LIMIT) & (abs(gamma) <= _trig.LIMIT) & (abs(beta) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            alpha = angles_b[0, j]
+            beta = angles_b[1, j]
+            gamma = angles_b[2, j]
+            if not (abs(alpha) <= _trig.LIMIT):
                 _4_b[j] = math.sin(alpha)
                 _1_b[j] = math.cos(alpha)
-            if not abs(gamma) <= _trig.LIMIT:
+            if not (abs(gamma) <= _trig.LIMIT):
                 _5_b[j] = math.sin(gamma)
                 _2_b[j] = math.cos(gamma)
-            if not abs(beta) <= _trig.LIMIT:
+            if not (abs(beta) <= _trig.LIMIT):
                 _3_b[j] = math.sin(beta)
                 _7_b[j] = math.cos(beta)
         for j in range(block):
@@ -5326,6 +5627,7 @@ def matrix_to_euler_yxz(R, angles, atol=ATOL):
     _f1_b = np.empty(BLOCK)
     _f2_b = np.empty(BLOCK)
     _f3_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -5359,12 +5661,40 @@ def matrix_to_euler_yxz(R, angles, atol=ATOL):
             h = h_b[j]
             c_g = c_g_b[j]
             s_g = s_g_b[j]
-            _f1 = math.atan2(c_g * r02 + r12 * s_g, c_g * r00 + r10 * s_g)
+            _f1 = _trig.atan2_reduced(c_g * r02 + r12 * s_g, c_g * r00 + r10 * s_g)
             _f1_b[j] = _f1
-            _f2 = math.atan2(r21, h)
+            _f2 = _trig.atan2_reduced(r21, h)
             _f2_b[j] = _f2
-            _f3 = math.atan2(s_g, c_g)
+            _f3 = _trig.atan2_reduced(s_g, c_g)
             _f3_b[j] = _f3
+        n_redo = 0
+        for j in range(block):
+            r00 = R_b[0, j]
+            r02 = R_b[2, j]
+            r10 = R_b[3, j]
+            r12 = R_b[5, j]
+            r21 = R_b[7, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(c_g * r02 + r12 * s_g, c_g * r00 + r10 * s_g) & _trig.atan2_in_range(r21, h) & _trig.atan2_in_range(s_g, c_g))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r00 = R_b[0, j]
+            r02 = R_b[2, j]
+            r10 = R_b[3, j]
+            r12 = R_b[5, j]
+            r21 = R_b[7, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            if not _trig.atan2_in_range(c_g * r02 + r12 * s_g, c_g * r00 + r10 * s_g):
+                _f1_b[j] = math.atan2(c_g * r02 + r12 * s_g, c_g * r00 + r10 * s_g)
+            if not _trig.atan2_in_range(r21, h):
+                _f2_b[j] = math.atan2(r21, h)
+            if not _trig.atan2_in_range(s_g, c_g):
+                _f3_b[j] = math.atan2(s_g, c_g)
         for j in range(block):
             _f1 = _f1_b[j]
             _f2 = _f2_b[j]
@@ -5388,7 +5718,7 @@ def matrix_to_euler_yxz_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         c_g = 1
         s_g = 0
-    return (math.atan2(c_g*r02 + r12*s_g, c_g*r00 + r10*s_g), math.atan2(r21, h), math.atan2(s_g, c_g)),
+    return (_trig.atan2(c_g*r02 + r12*s_g, c_g*r00 + r10*s_g), _trig.atan2(r21, h), _trig.atan2(s_g, c_g)),
 
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
@@ -5436,6 +5766,7 @@ def euler_to_quat_yxz(angles, q, atol=ATOL):
     h_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -5467,17 +5798,25 @@ def euler_to_quat_yxz(angles, q, atol=ATOL):
             s_g, c_g = _trig.sincos_reduced(h_g)
             s_g_b[j] = s_g
             c_g_b[j] = c_g
+        n_redo = 0
         for j in range(block):
             h_a = h_a_b[j]
             h_b = h_b_b[j]
             h_g = h_g_b[j]
-            if not abs(h_a) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(h_a) <= _trig.LIMIT) & (abs(h_b) <= _trig.LIMIT) & (abs(h_g) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            h_a = h_a_b[j]
+            h_b = h_b_b[j]
+            h_g = h_g_b[j]
+            if not (abs(h_a) <= _trig.LIMIT):
                 s_a_b[j] = math.sin(h_a)
                 c_a_b[j] = math.cos(h_a)
-            if not abs(h_b) <= _trig.LIMIT:
+            if not (abs(h_b) <= _trig.LIMIT):
                 s_b_b[j] = math.sin(h_b)
                 c_b_b[j] = math.cos(h_b)
-            if not abs(h_g) <= _trig.LIMIT:
+            if not (abs(h_g) <= _trig.LIMIT):
                 s_g_b[j] = math.sin(h_g)
                 c_g_b[j] = math.cos(h_g)
         for j in range(block):
@@ -5951,6 +6290,7 @@ def quat_to_euler_yxz(q, angles, atol=ATOL):
     al_t_b = np.empty(BLOCK)
     ga_r_b = np.empty(BLOCK)
     ga_t_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -6044,12 +6384,30 @@ def quat_to_euler_yxz(q, angles, atol=ATOL):
             r_b = r_b_b[j]
             al_r = al_r_b[j]
             ga_r = ga_r_b[j]
-            t_b = math.atan(r_b)
+            t_b = _trig.atan2_reduced(r_b, 1.0)
             t_b_b[j] = t_b
-            al_t = math.atan(al_r)
+            al_t = _trig.atan2_reduced(al_r, 1.0)
             al_t_b[j] = al_t
-            ga_t = math.atan(ga_r)
+            ga_t = _trig.atan2_reduced(ga_r, 1.0)
             ga_t_b[j] = ga_t
+        n_redo = 0
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(r_b, 1.0) & _trig.atan2_in_range(al_r, 1.0) & _trig.atan2_in_range(ga_r, 1.0))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            if not _trig.atan2_in_range(r_b, 1.0):
+                t_b_b[j] = math.atan(r_b)
+            if not _trig.atan2_in_range(al_r, 1.0):
+                al_t_b[j] = math.atan(al_r)
+            if not _trig.atan2_in_range(ga_r, 1.0):
+                ga_t_b[j] = math.atan(ga_r)
         for j in range(block):
             s_ab = s_ab_b[j]
             s_cd = s_cd_b[j]
@@ -6144,7 +6502,7 @@ def quat_to_euler_yxz_scalar(qw, qx, qy, qz):
         lo_b = s_cd
         hi_b = s_ab
     r_b = math.sqrt(lo_b/hi_b)
-    t_b = math.atan(r_b)
+    t_b = _trig.atan(r_b)
     if (s_cd > s_ab):
         half_b_H = (1/4)*math.pi
         half_b_L = 3.0616169978683830e-17
@@ -6189,7 +6547,7 @@ def quat_to_euler_yxz_scalar(qw, qx, qy, qz):
         al_r = al_lo/al_hi
     else:
         al_r = 0
-    al_t = math.atan(al_r)
+    al_t = _trig.atan(al_r)
     if (abs(y_a1) > abs(x_a1)):
         al_th_H0 = (1/2)*math.pi
         al_th_L0 = 6.1232339957367660e-17
@@ -6219,7 +6577,7 @@ def quat_to_euler_yxz_scalar(qw, qx, qy, qz):
         ga_r = ga_lo/ga_hi
     else:
         ga_r = 0
-    ga_t = math.atan(ga_r)
+    ga_t = _trig.atan(ga_r)
     if (abs(y_g1) > abs(x_g1)):
         ga_th_H0 = (1/2)*math.pi
         ga_th_L0 = 6.1232339957367660e-17
@@ -6284,6 +6642,7 @@ def euler_to_matrix_yzx(angles, R, atol=ATOL):
     _4_b = np.empty(BLOCK)
     _5_b = np.empty(BLOCK)
     _7_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -6305,17 +6664,25 @@ def euler_to_matrix_yzx(angles, R, atol=ATOL):
             _5, _7 = _trig.sincos_reduced(gamma)
             _5_b[j] = _5
             _7_b[j] = _7
+        n_redo = 0
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
             gamma = angles_b[2, j]
-            if not abs(alpha) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(alpha) <= _trig.LIMIT) & (abs(beta) <= _trig.LIMIT) & (abs(gamma) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            alpha = angles_b[0, j]
+            beta = angles_b[1, j]
+            gamma = angles_b[2, j]
+            if not (abs(alpha) <= _trig.LIMIT):
                 _4_b[j] = math.sin(alpha)
                 _1_b[j] = math.cos(alpha)
-            if not abs(beta) <= _trig.LIMIT:
+            if not (abs(beta) <= _trig.LIMIT):
                 _3_b[j] = math.sin(beta)
                 _2_b[j] = math.cos(beta)
-            if not abs(gamma) <= _trig.LIMIT:
+            if not (abs(gamma) <= _trig.LIMIT):
                 _5_b[j] = math.sin(gamma)
                 _7_b[j] = math.cos(gamma)
         for j in range(block):
@@ -6406,6 +6773,7 @@ def matrix_to_euler_yzx(R, angles, atol=ATOL):
     _f1_b = np.empty(BLOCK)
     _f2_b = np.empty(BLOCK)
     _f3_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -6439,12 +6807,40 @@ def matrix_to_euler_yzx(R, angles, atol=ATOL):
             h = h_b[j]
             c_g = c_g_b[j]
             s_g = s_g_b[j]
-            _f1 = math.atan2(-c_g * r20 + r10 * s_g, c_g * r22 - r12 * s_g)
+            _f1 = _trig.atan2_reduced(-c_g * r20 + r10 * s_g, c_g * r22 - r12 * s_g)
             _f1_b[j] = _f1
-            _f2 = math.atan2(-r01, h)
+            _f2 = _trig.atan2_reduced(-r01, h)
             _f2_b[j] = _f2
-            _f3 = math.atan2(s_g, c_g)
+            _f3 = _trig.atan2_reduced(s_g, c_g)
             _f3_b[j] = _f3
+        n_redo = 0
+        for j in range(block):
+            r01 = R_b[1, j]
+            r10 = R_b[3, j]
+            r12 = R_b[5, j]
+            r20 = R_b[6, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(-c_g * r20 + r10 * s_g, c_g * r22 - r12 * s_g) & _trig.atan2_in_range(-r01, h) & _trig.atan2_in_range(s_g, c_g))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r01 = R_b[1, j]
+            r10 = R_b[3, j]
+            r12 = R_b[5, j]
+            r20 = R_b[6, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            if not _trig.atan2_in_range(-c_g * r20 + r10 * s_g, c_g * r22 - r12 * s_g):
+                _f1_b[j] = math.atan2(-c_g * r20 + r10 * s_g, c_g * r22 - r12 * s_g)
+            if not _trig.atan2_in_range(-r01, h):
+                _f2_b[j] = math.atan2(-r01, h)
+            if not _trig.atan2_in_range(s_g, c_g):
+                _f3_b[j] = math.atan2(s_g, c_g)
         for j in range(block):
             _f1 = _f1_b[j]
             _f2 = _f2_b[j]
@@ -6468,7 +6864,7 @@ def matrix_to_euler_yzx_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         c_g = 1
         s_g = 0
-    return (math.atan2(-c_g*r20 + r10*s_g, c_g*r22 - r12*s_g), math.atan2(-r01, h), math.atan2(s_g, c_g)),
+    return (_trig.atan2(-c_g*r20 + r10*s_g, c_g*r22 - r12*s_g), _trig.atan2(-r01, h), _trig.atan2(s_g, c_g)),
 
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
@@ -6516,6 +6912,7 @@ def euler_to_quat_yzx(angles, q, atol=ATOL):
     h_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -6547,17 +6944,25 @@ def euler_to_quat_yzx(angles, q, atol=ATOL):
             s_g, c_g = _trig.sincos_reduced(h_g)
             s_g_b[j] = s_g
             c_g_b[j] = c_g
+        n_redo = 0
         for j in range(block):
             h_a = h_a_b[j]
             h_b = h_b_b[j]
             h_g = h_g_b[j]
-            if not abs(h_a) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(h_a) <= _trig.LIMIT) & (abs(h_b) <= _trig.LIMIT) & (abs(h_g) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            h_a = h_a_b[j]
+            h_b = h_b_b[j]
+            h_g = h_g_b[j]
+            if not (abs(h_a) <= _trig.LIMIT):
                 s_a_b[j] = math.sin(h_a)
                 c_a_b[j] = math.cos(h_a)
-            if not abs(h_b) <= _trig.LIMIT:
+            if not (abs(h_b) <= _trig.LIMIT):
                 s_b_b[j] = math.sin(h_b)
                 c_b_b[j] = math.cos(h_b)
-            if not abs(h_g) <= _trig.LIMIT:
+            if not (abs(h_g) <= _trig.LIMIT):
                 s_g_b[j] = math.sin(h_g)
                 c_g_b[j] = math.cos(h_g)
         for j in range(block):
@@ -7031,6 +7436,7 @@ def quat_to_euler_yzx(q, angles, atol=ATOL):
     al_t_b = np.empty(BLOCK)
     ga_r_b = np.empty(BLOCK)
     ga_t_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -7124,12 +7530,30 @@ def quat_to_euler_yzx(q, angles, atol=ATOL):
             r_b = r_b_b[j]
             al_r = al_r_b[j]
             ga_r = ga_r_b[j]
-            t_b = math.atan(r_b)
+            t_b = _trig.atan2_reduced(r_b, 1.0)
             t_b_b[j] = t_b
-            al_t = math.atan(al_r)
+            al_t = _trig.atan2_reduced(al_r, 1.0)
             al_t_b[j] = al_t
-            ga_t = math.atan(ga_r)
+            ga_t = _trig.atan2_reduced(ga_r, 1.0)
             ga_t_b[j] = ga_t
+        n_redo = 0
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(r_b, 1.0) & _trig.atan2_in_range(al_r, 1.0) & _trig.atan2_in_range(ga_r, 1.0))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            if not _trig.atan2_in_range(r_b, 1.0):
+                t_b_b[j] = math.atan(r_b)
+            if not _trig.atan2_in_range(al_r, 1.0):
+                al_t_b[j] = math.atan(al_r)
+            if not _trig.atan2_in_range(ga_r, 1.0):
+                ga_t_b[j] = math.atan(ga_r)
         for j in range(block):
             s_ab = s_ab_b[j]
             s_cd = s_cd_b[j]
@@ -7224,7 +7648,7 @@ def quat_to_euler_yzx_scalar(qw, qx, qy, qz):
         lo_b = s_cd
         hi_b = s_ab
     r_b = math.sqrt(lo_b/hi_b)
-    t_b = math.atan(r_b)
+    t_b = _trig.atan(r_b)
     if (s_cd > s_ab):
         half_b_H = (1/4)*math.pi
         half_b_L = 3.0616169978683830e-17
@@ -7269,7 +7693,7 @@ def quat_to_euler_yzx_scalar(qw, qx, qy, qz):
         al_r = al_lo/al_hi
     else:
         al_r = 0
-    al_t = math.atan(al_r)
+    al_t = _trig.atan(al_r)
     if (abs(y_a1) > abs(x_a1)):
         al_th_H0 = (1/2)*math.pi
         al_th_L0 = 6.1232339957367660e-17
@@ -7299,7 +7723,7 @@ def quat_to_euler_yzx_scalar(qw, qx, qy, qz):
         ga_r = ga_lo/ga_hi
     else:
         ga_r = 0
-    ga_t = math.atan(ga_r)
+    ga_t = _trig.atan(ga_r)
     if (abs(y_g1) > abs(x_g1)):
         ga_th_H0 = (1/2)*math.pi
         ga_th_L0 = 6.1232339957367660e-17
@@ -7364,6 +7788,7 @@ def euler_to_matrix_yzy(angles, R, atol=ATOL):
     _5_b = np.empty(BLOCK)
     _6_b = np.empty(BLOCK)
     _7_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -7385,17 +7810,25 @@ def euler_to_matrix_yzy(angles, R, atol=ATOL):
             _5_b[j] = _5
             _6_b[j] = _6
             _7_b[j] = _7
+        n_redo = 0
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
             gamma = angles_b[2, j]
-            if not abs(alpha) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(alpha) <= _trig.LIMIT) & (abs(gamma) <= _trig.LIMIT) & (abs(beta) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            alpha = angles_b[0, j]
+            beta = angles_b[1, j]
+            gamma = angles_b[2, j]
+            if not (abs(alpha) <= _trig.LIMIT):
                 _1_b[j] = math.sin(alpha)
                 _4_b[j] = math.cos(alpha)
-            if not abs(gamma) <= _trig.LIMIT:
+            if not (abs(gamma) <= _trig.LIMIT):
                 _2_b[j] = math.sin(gamma)
                 _6_b[j] = math.cos(gamma)
-            if not abs(beta) <= _trig.LIMIT:
+            if not (abs(beta) <= _trig.LIMIT):
                 _7_b[j] = math.sin(beta)
                 _5_b[j] = math.cos(beta)
         for j in range(block):
@@ -7486,6 +7919,7 @@ def matrix_to_euler_yzy(R, angles, atol=ATOL):
     _f1_b = np.empty(BLOCK)
     _f2_b = np.empty(BLOCK)
     _f3_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -7519,12 +7953,40 @@ def matrix_to_euler_yzy(R, angles, atol=ATOL):
             h = h_b[j]
             c_g = c_g_b[j]
             s_g = s_g_b[j]
-            _f1 = math.atan2(-c_g * r20 - r00 * s_g, c_g * r22 + r02 * s_g)
+            _f1 = _trig.atan2_reduced(-c_g * r20 - r00 * s_g, c_g * r22 + r02 * s_g)
             _f1_b[j] = _f1
-            _f2 = math.atan2(h, r11)
+            _f2 = _trig.atan2_reduced(h, r11)
             _f2_b[j] = _f2
-            _f3 = math.atan2(s_g, c_g)
+            _f3 = _trig.atan2_reduced(s_g, c_g)
             _f3_b[j] = _f3
+        n_redo = 0
+        for j in range(block):
+            r00 = R_b[0, j]
+            r02 = R_b[2, j]
+            r11 = R_b[4, j]
+            r20 = R_b[6, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(-c_g * r20 - r00 * s_g, c_g * r22 + r02 * s_g) & _trig.atan2_in_range(h, r11) & _trig.atan2_in_range(s_g, c_g))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r00 = R_b[0, j]
+            r02 = R_b[2, j]
+            r11 = R_b[4, j]
+            r20 = R_b[6, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            if not _trig.atan2_in_range(-c_g * r20 - r00 * s_g, c_g * r22 + r02 * s_g):
+                _f1_b[j] = math.atan2(-c_g * r20 - r00 * s_g, c_g * r22 + r02 * s_g)
+            if not _trig.atan2_in_range(h, r11):
+                _f2_b[j] = math.atan2(h, r11)
+            if not _trig.atan2_in_range(s_g, c_g):
+                _f3_b[j] = math.atan2(s_g, c_g)
         for j in range(block):
             _f1 = _f1_b[j]
             _f2 = _f2_b[j]
@@ -7548,7 +8010,7 @@ def matrix_to_euler_yzy_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         c_g = 1
         s_g = 0
-    return (math.atan2(-c_g*r20 - r00*s_g, c_g*r22 + r02*s_g), math.atan2(h, r11), math.atan2(s_g, c_g)),
+    return (_trig.atan2(-c_g*r20 - r00*s_g, c_g*r22 + r02*s_g), _trig.atan2(h, r11), _trig.atan2(s_g, c_g)),
 
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
@@ -7596,6 +8058,7 @@ def euler_to_quat_yzy(angles, q, atol=ATOL):
     h_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -7627,17 +8090,25 @@ def euler_to_quat_yzy(angles, q, atol=ATOL):
             s_g, c_g = _trig.sincos_reduced(h_g)
             s_g_b[j] = s_g
             c_g_b[j] = c_g
+        n_redo = 0
         for j in range(block):
             h_a = h_a_b[j]
             h_b = h_b_b[j]
             h_g = h_g_b[j]
-            if not abs(h_a) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(h_a) <= _trig.LIMIT) & (abs(h_b) <= _trig.LIMIT) & (abs(h_g) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            h_a = h_a_b[j]
+            h_b = h_b_b[j]
+            h_g = h_g_b[j]
+            if not (abs(h_a) <= _trig.LIMIT):
                 s_a_b[j] = math.sin(h_a)
                 c_a_b[j] = math.cos(h_a)
-            if not abs(h_b) <= _trig.LIMIT:
+            if not (abs(h_b) <= _trig.LIMIT):
                 s_b_b[j] = math.sin(h_b)
                 c_b_b[j] = math.cos(h_b)
-            if not abs(h_g) <= _trig.LIMIT:
+            if not (abs(h_g) <= _trig.LIMIT):
                 s_g_b[j] = math.sin(h_g)
                 c_g_b[j] = math.cos(h_g)
         for j in range(block):
@@ -8111,6 +8582,7 @@ def quat_to_euler_yzy(q, angles, atol=ATOL):
     al_t_b = np.empty(BLOCK)
     ga_r_b = np.empty(BLOCK)
     ga_t_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -8204,12 +8676,30 @@ def quat_to_euler_yzy(q, angles, atol=ATOL):
             r_b = r_b_b[j]
             al_r = al_r_b[j]
             ga_r = ga_r_b[j]
-            t_b = math.atan(r_b)
+            t_b = _trig.atan2_reduced(r_b, 1.0)
             t_b_b[j] = t_b
-            al_t = math.atan(al_r)
+            al_t = _trig.atan2_reduced(al_r, 1.0)
             al_t_b[j] = al_t
-            ga_t = math.atan(ga_r)
+            ga_t = _trig.atan2_reduced(ga_r, 1.0)
             ga_t_b[j] = ga_t
+        n_redo = 0
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(r_b, 1.0) & _trig.atan2_in_range(al_r, 1.0) & _trig.atan2_in_range(ga_r, 1.0))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            if not _trig.atan2_in_range(r_b, 1.0):
+                t_b_b[j] = math.atan(r_b)
+            if not _trig.atan2_in_range(al_r, 1.0):
+                al_t_b[j] = math.atan(al_r)
+            if not _trig.atan2_in_range(ga_r, 1.0):
+                ga_t_b[j] = math.atan(ga_r)
         for j in range(block):
             s_ab = s_ab_b[j]
             s_cd = s_cd_b[j]
@@ -8304,7 +8794,7 @@ def quat_to_euler_yzy_scalar(qw, qx, qy, qz):
         lo_b = s_cd
         hi_b = s_ab
     r_b = math.sqrt(lo_b/hi_b)
-    t_b = math.atan(r_b)
+    t_b = _trig.atan(r_b)
     if (s_cd > s_ab):
         half_b_H = (1/2)*math.pi
         half_b_L = 6.1232339957367660e-17
@@ -8349,7 +8839,7 @@ def quat_to_euler_yzy_scalar(qw, qx, qy, qz):
         al_r = al_lo/al_hi
     else:
         al_r = 0
-    al_t = math.atan(al_r)
+    al_t = _trig.atan(al_r)
     if (abs(y_a1) > abs(x_a1)):
         al_th_H0 = (1/2)*math.pi
         al_th_L0 = 6.1232339957367660e-17
@@ -8379,7 +8869,7 @@ def quat_to_euler_yzy_scalar(qw, qx, qy, qz):
         ga_r = ga_lo/ga_hi
     else:
         ga_r = 0
-    ga_t = math.atan(ga_r)
+    ga_t = _trig.atan(ga_r)
     if (abs(y_g1) > abs(x_g1)):
         ga_th_H0 = (1/2)*math.pi
         ga_th_L0 = 6.1232339957367660e-17
@@ -8444,6 +8934,7 @@ def euler_to_matrix_zxy(angles, R, atol=ATOL):
     _5_b = np.empty(BLOCK)
     _6_b = np.empty(BLOCK)
     _9_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -8465,17 +8956,25 @@ def euler_to_matrix_zxy(angles, R, atol=ATOL):
             _5_b[j] = _5
             _6_b[j] = _6
             _9_b[j] = _9
+        n_redo = 0
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
             gamma = angles_b[2, j]
-            if not abs(alpha) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(alpha) <= _trig.LIMIT) & (abs(gamma) <= _trig.LIMIT) & (abs(beta) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            alpha = angles_b[0, j]
+            beta = angles_b[1, j]
+            gamma = angles_b[2, j]
+            if not (abs(alpha) <= _trig.LIMIT):
                 _5_b[j] = math.sin(alpha)
                 _1_b[j] = math.cos(alpha)
-            if not abs(gamma) <= _trig.LIMIT:
+            if not (abs(gamma) <= _trig.LIMIT):
                 _6_b[j] = math.sin(gamma)
                 _2_b[j] = math.cos(gamma)
-            if not abs(beta) <= _trig.LIMIT:
+            if not (abs(beta) <= _trig.LIMIT):
                 _4_b[j] = math.sin(beta)
                 _9_b[j] = math.cos(beta)
         for j in range(block):
@@ -8566,6 +9065,7 @@ def matrix_to_euler_zxy(R, angles, atol=ATOL):
     _f1_b = np.empty(BLOCK)
     _f2_b = np.empty(BLOCK)
     _f3_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -8599,12 +9099,40 @@ def matrix_to_euler_zxy(R, angles, atol=ATOL):
             h = h_b[j]
             c_g = c_g_b[j]
             s_g = s_g_b[j]
-            _f1 = math.atan2(-c_g * r01 + r21 * s_g, c_g * r00 - r20 * s_g)
+            _f1 = _trig.atan2_reduced(-c_g * r01 + r21 * s_g, c_g * r00 - r20 * s_g)
             _f1_b[j] = _f1
-            _f2 = math.atan2(-r12, h)
+            _f2 = _trig.atan2_reduced(-r12, h)
             _f2_b[j] = _f2
-            _f3 = math.atan2(s_g, c_g)
+            _f3 = _trig.atan2_reduced(s_g, c_g)
             _f3_b[j] = _f3
+        n_redo = 0
+        for j in range(block):
+            r00 = R_b[0, j]
+            r01 = R_b[1, j]
+            r12 = R_b[5, j]
+            r20 = R_b[6, j]
+            r21 = R_b[7, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(-c_g * r01 + r21 * s_g, c_g * r00 - r20 * s_g) & _trig.atan2_in_range(-r12, h) & _trig.atan2_in_range(s_g, c_g))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r00 = R_b[0, j]
+            r01 = R_b[1, j]
+            r12 = R_b[5, j]
+            r20 = R_b[6, j]
+            r21 = R_b[7, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            if not _trig.atan2_in_range(-c_g * r01 + r21 * s_g, c_g * r00 - r20 * s_g):
+                _f1_b[j] = math.atan2(-c_g * r01 + r21 * s_g, c_g * r00 - r20 * s_g)
+            if not _trig.atan2_in_range(-r12, h):
+                _f2_b[j] = math.atan2(-r12, h)
+            if not _trig.atan2_in_range(s_g, c_g):
+                _f3_b[j] = math.atan2(s_g, c_g)
         for j in range(block):
             _f1 = _f1_b[j]
             _f2 = _f2_b[j]
@@ -8628,7 +9156,7 @@ def matrix_to_euler_zxy_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         c_g = 1
         s_g = 0
-    return (math.atan2(-c_g*r01 + r21*s_g, c_g*r00 - r20*s_g), math.atan2(-r12, h), math.atan2(s_g, c_g)),
+    return (_trig.atan2(-c_g*r01 + r21*s_g, c_g*r00 - r20*s_g), _trig.atan2(-r12, h), _trig.atan2(s_g, c_g)),
 
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
@@ -8676,6 +9204,7 @@ def euler_to_quat_zxy(angles, q, atol=ATOL):
     h_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -8707,17 +9236,25 @@ def euler_to_quat_zxy(angles, q, atol=ATOL):
             s_g, c_g = _trig.sincos_reduced(h_g)
             s_g_b[j] = s_g
             c_g_b[j] = c_g
+        n_redo = 0
         for j in range(block):
             h_a = h_a_b[j]
             h_b = h_b_b[j]
             h_g = h_g_b[j]
-            if not abs(h_a) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(h_a) <= _trig.LIMIT) & (abs(h_b) <= _trig.LIMIT) & (abs(h_g) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            h_a = h_a_b[j]
+            h_b = h_b_b[j]
+            h_g = h_g_b[j]
+            if not (abs(h_a) <= _trig.LIMIT):
                 s_a_b[j] = math.sin(h_a)
                 c_a_b[j] = math.cos(h_a)
-            if not abs(h_b) <= _trig.LIMIT:
+            if not (abs(h_b) <= _trig.LIMIT):
                 s_b_b[j] = math.sin(h_b)
                 c_b_b[j] = math.cos(h_b)
-            if not abs(h_g) <= _trig.LIMIT:
+            if not (abs(h_g) <= _trig.LIMIT):
                 s_g_b[j] = math.sin(h_g)
                 c_g_b[j] = math.cos(h_g)
         for j in range(block):
@@ -9191,6 +9728,7 @@ def quat_to_euler_zxy(q, angles, atol=ATOL):
     al_t_b = np.empty(BLOCK)
     ga_r_b = np.empty(BLOCK)
     ga_t_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -9284,12 +9822,30 @@ def quat_to_euler_zxy(q, angles, atol=ATOL):
             r_b = r_b_b[j]
             al_r = al_r_b[j]
             ga_r = ga_r_b[j]
-            t_b = math.atan(r_b)
+            t_b = _trig.atan2_reduced(r_b, 1.0)
             t_b_b[j] = t_b
-            al_t = math.atan(al_r)
+            al_t = _trig.atan2_reduced(al_r, 1.0)
             al_t_b[j] = al_t
-            ga_t = math.atan(ga_r)
+            ga_t = _trig.atan2_reduced(ga_r, 1.0)
             ga_t_b[j] = ga_t
+        n_redo = 0
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(r_b, 1.0) & _trig.atan2_in_range(al_r, 1.0) & _trig.atan2_in_range(ga_r, 1.0))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            if not _trig.atan2_in_range(r_b, 1.0):
+                t_b_b[j] = math.atan(r_b)
+            if not _trig.atan2_in_range(al_r, 1.0):
+                al_t_b[j] = math.atan(al_r)
+            if not _trig.atan2_in_range(ga_r, 1.0):
+                ga_t_b[j] = math.atan(ga_r)
         for j in range(block):
             s_ab = s_ab_b[j]
             s_cd = s_cd_b[j]
@@ -9384,7 +9940,7 @@ def quat_to_euler_zxy_scalar(qw, qx, qy, qz):
         lo_b = s_cd
         hi_b = s_ab
     r_b = math.sqrt(lo_b/hi_b)
-    t_b = math.atan(r_b)
+    t_b = _trig.atan(r_b)
     if (s_cd > s_ab):
         half_b_H = (1/4)*math.pi
         half_b_L = 3.0616169978683830e-17
@@ -9429,7 +9985,7 @@ def quat_to_euler_zxy_scalar(qw, qx, qy, qz):
         al_r = al_lo/al_hi
     else:
         al_r = 0
-    al_t = math.atan(al_r)
+    al_t = _trig.atan(al_r)
     if (abs(y_a1) > abs(x_a1)):
         al_th_H0 = (1/2)*math.pi
         al_th_L0 = 6.1232339957367660e-17
@@ -9459,7 +10015,7 @@ def quat_to_euler_zxy_scalar(qw, qx, qy, qz):
         ga_r = ga_lo/ga_hi
     else:
         ga_r = 0
-    ga_t = math.atan(ga_r)
+    ga_t = _trig.atan(ga_r)
     if (abs(y_g1) > abs(x_g1)):
         ga_th_H0 = (1/2)*math.pi
         ga_th_L0 = 6.1232339957367660e-17
@@ -9524,6 +10080,7 @@ def euler_to_matrix_zxz(angles, R, atol=ATOL):
     _4_b = np.empty(BLOCK)
     _5_b = np.empty(BLOCK)
     _9_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -9545,17 +10102,25 @@ def euler_to_matrix_zxz(angles, R, atol=ATOL):
             _4_b[j] = _4
             _5_b[j] = _5
             _9_b[j] = _9
+        n_redo = 0
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
             gamma = angles_b[2, j]
-            if not abs(alpha) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(alpha) <= _trig.LIMIT) & (abs(gamma) <= _trig.LIMIT) & (abs(beta) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            alpha = angles_b[0, j]
+            beta = angles_b[1, j]
+            gamma = angles_b[2, j]
+            if not (abs(alpha) <= _trig.LIMIT):
                 _4_b[j] = math.sin(alpha)
                 _1_b[j] = math.cos(alpha)
-            if not abs(gamma) <= _trig.LIMIT:
+            if not (abs(gamma) <= _trig.LIMIT):
                 _5_b[j] = math.sin(gamma)
                 _2_b[j] = math.cos(gamma)
-            if not abs(beta) <= _trig.LIMIT:
+            if not (abs(beta) <= _trig.LIMIT):
                 _9_b[j] = math.sin(beta)
                 _3_b[j] = math.cos(beta)
         for j in range(block):
@@ -9646,6 +10211,7 @@ def matrix_to_euler_zxz(R, angles, atol=ATOL):
     _f1_b = np.empty(BLOCK)
     _f2_b = np.empty(BLOCK)
     _f3_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -9679,12 +10245,40 @@ def matrix_to_euler_zxz(R, angles, atol=ATOL):
             h = h_b[j]
             c_g = c_g_b[j]
             s_g = s_g_b[j]
-            _f1 = math.atan2(-c_g * r01 - r11 * s_g, c_g * r00 + r10 * s_g)
+            _f1 = _trig.atan2_reduced(-c_g * r01 - r11 * s_g, c_g * r00 + r10 * s_g)
             _f1_b[j] = _f1
-            _f2 = math.atan2(h, r22)
+            _f2 = _trig.atan2_reduced(h, r22)
             _f2_b[j] = _f2
-            _f3 = math.atan2(s_g, c_g)
+            _f3 = _trig.atan2_reduced(s_g, c_g)
             _f3_b[j] = _f3
+        n_redo = 0
+        for j in range(block):
+            r00 = R_b[0, j]
+            r01 = R_b[1, j]
+            r10 = R_b[3, j]
+            r11 = R_b[4, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(-c_g * r01 - r11 * s_g, c_g * r00 + r10 * s_g) & _trig.atan2_in_range(h, r22) & _trig.atan2_in_range(s_g, c_g))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r00 = R_b[0, j]
+            r01 = R_b[1, j]
+            r10 = R_b[3, j]
+            r11 = R_b[4, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            if not _trig.atan2_in_range(-c_g * r01 - r11 * s_g, c_g * r00 + r10 * s_g):
+                _f1_b[j] = math.atan2(-c_g * r01 - r11 * s_g, c_g * r00 + r10 * s_g)
+            if not _trig.atan2_in_range(h, r22):
+                _f2_b[j] = math.atan2(h, r22)
+            if not _trig.atan2_in_range(s_g, c_g):
+                _f3_b[j] = math.atan2(s_g, c_g)
         for j in range(block):
             _f1 = _f1_b[j]
             _f2 = _f2_b[j]
@@ -9708,7 +10302,7 @@ def matrix_to_euler_zxz_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         c_g = 1
         s_g = 0
-    return (math.atan2(-c_g*r01 - r11*s_g, c_g*r00 + r10*s_g), math.atan2(h, r22), math.atan2(s_g, c_g)),
+    return (_trig.atan2(-c_g*r01 - r11*s_g, c_g*r00 + r10*s_g), _trig.atan2(h, r22), _trig.atan2(s_g, c_g)),
 
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
@@ -9756,6 +10350,7 @@ def euler_to_quat_zxz(angles, q, atol=ATOL):
     h_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -9787,17 +10382,25 @@ def euler_to_quat_zxz(angles, q, atol=ATOL):
             s_g, c_g = _trig.sincos_reduced(h_g)
             s_g_b[j] = s_g
             c_g_b[j] = c_g
+        n_redo = 0
         for j in range(block):
             h_a = h_a_b[j]
             h_b = h_b_b[j]
             h_g = h_g_b[j]
-            if not abs(h_a) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(h_a) <= _trig.LIMIT) & (abs(h_b) <= _trig.LIMIT) & (abs(h_g) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            h_a = h_a_b[j]
+            h_b = h_b_b[j]
+            h_g = h_g_b[j]
+            if not (abs(h_a) <= _trig.LIMIT):
                 s_a_b[j] = math.sin(h_a)
                 c_a_b[j] = math.cos(h_a)
-            if not abs(h_b) <= _trig.LIMIT:
+            if not (abs(h_b) <= _trig.LIMIT):
                 s_b_b[j] = math.sin(h_b)
                 c_b_b[j] = math.cos(h_b)
-            if not abs(h_g) <= _trig.LIMIT:
+            if not (abs(h_g) <= _trig.LIMIT):
                 s_g_b[j] = math.sin(h_g)
                 c_g_b[j] = math.cos(h_g)
         for j in range(block):
@@ -10271,6 +10874,7 @@ def quat_to_euler_zxz(q, angles, atol=ATOL):
     al_t_b = np.empty(BLOCK)
     ga_r_b = np.empty(BLOCK)
     ga_t_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -10364,12 +10968,30 @@ def quat_to_euler_zxz(q, angles, atol=ATOL):
             r_b = r_b_b[j]
             al_r = al_r_b[j]
             ga_r = ga_r_b[j]
-            t_b = math.atan(r_b)
+            t_b = _trig.atan2_reduced(r_b, 1.0)
             t_b_b[j] = t_b
-            al_t = math.atan(al_r)
+            al_t = _trig.atan2_reduced(al_r, 1.0)
             al_t_b[j] = al_t
-            ga_t = math.atan(ga_r)
+            ga_t = _trig.atan2_reduced(ga_r, 1.0)
             ga_t_b[j] = ga_t
+        n_redo = 0
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(r_b, 1.0) & _trig.atan2_in_range(al_r, 1.0) & _trig.atan2_in_range(ga_r, 1.0))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            if not _trig.atan2_in_range(r_b, 1.0):
+                t_b_b[j] = math.atan(r_b)
+            if not _trig.atan2_in_range(al_r, 1.0):
+                al_t_b[j] = math.atan(al_r)
+            if not _trig.atan2_in_range(ga_r, 1.0):
+                ga_t_b[j] = math.atan(ga_r)
         for j in range(block):
             s_ab = s_ab_b[j]
             s_cd = s_cd_b[j]
@@ -10464,7 +11086,7 @@ def quat_to_euler_zxz_scalar(qw, qx, qy, qz):
         lo_b = s_cd
         hi_b = s_ab
     r_b = math.sqrt(lo_b/hi_b)
-    t_b = math.atan(r_b)
+    t_b = _trig.atan(r_b)
     if (s_cd > s_ab):
         half_b_H = (1/2)*math.pi
         half_b_L = 6.1232339957367660e-17
@@ -10509,7 +11131,7 @@ def quat_to_euler_zxz_scalar(qw, qx, qy, qz):
         al_r = al_lo/al_hi
     else:
         al_r = 0
-    al_t = math.atan(al_r)
+    al_t = _trig.atan(al_r)
     if (abs(y_a1) > abs(x_a1)):
         al_th_H0 = (1/2)*math.pi
         al_th_L0 = 6.1232339957367660e-17
@@ -10539,7 +11161,7 @@ def quat_to_euler_zxz_scalar(qw, qx, qy, qz):
         ga_r = ga_lo/ga_hi
     else:
         ga_r = 0
-    ga_t = math.atan(ga_r)
+    ga_t = _trig.atan(ga_r)
     if (abs(y_g1) > abs(x_g1)):
         ga_th_H0 = (1/2)*math.pi
         ga_th_L0 = 6.1232339957367660e-17
@@ -10604,6 +11226,7 @@ def euler_to_matrix_zyx(angles, R, atol=ATOL):
     _4_b = np.empty(BLOCK)
     _5_b = np.empty(BLOCK)
     _7_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -10625,17 +11248,25 @@ def euler_to_matrix_zyx(angles, R, atol=ATOL):
             _7, _5 = _trig.sincos_reduced(gamma)
             _5_b[j] = _5
             _7_b[j] = _7
+        n_redo = 0
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
             gamma = angles_b[2, j]
-            if not abs(alpha) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(alpha) <= _trig.LIMIT) & (abs(beta) <= _trig.LIMIT) & (abs(gamma) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            alpha = angles_b[0, j]
+            beta = angles_b[1, j]
+            gamma = angles_b[2, j]
+            if not (abs(alpha) <= _trig.LIMIT):
                 _3_b[j] = math.sin(alpha)
                 _1_b[j] = math.cos(alpha)
-            if not abs(beta) <= _trig.LIMIT:
+            if not (abs(beta) <= _trig.LIMIT):
                 _4_b[j] = math.sin(beta)
                 _2_b[j] = math.cos(beta)
-            if not abs(gamma) <= _trig.LIMIT:
+            if not (abs(gamma) <= _trig.LIMIT):
                 _7_b[j] = math.sin(gamma)
                 _5_b[j] = math.cos(gamma)
         for j in range(block):
@@ -10726,6 +11357,7 @@ def matrix_to_euler_zyx(R, angles, atol=ATOL):
     _f1_b = np.empty(BLOCK)
     _f2_b = np.empty(BLOCK)
     _f3_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -10759,12 +11391,40 @@ def matrix_to_euler_zyx(R, angles, atol=ATOL):
             h = h_b[j]
             c_g = c_g_b[j]
             s_g = s_g_b[j]
-            _f1 = math.atan2(c_g * r10 + r20 * s_g, c_g * r11 + r21 * s_g)
+            _f1 = _trig.atan2_reduced(c_g * r10 + r20 * s_g, c_g * r11 + r21 * s_g)
             _f1_b[j] = _f1
-            _f2 = math.atan2(r02, h)
+            _f2 = _trig.atan2_reduced(r02, h)
             _f2_b[j] = _f2
-            _f3 = math.atan2(s_g, c_g)
+            _f3 = _trig.atan2_reduced(s_g, c_g)
             _f3_b[j] = _f3
+        n_redo = 0
+        for j in range(block):
+            r02 = R_b[2, j]
+            r10 = R_b[3, j]
+            r11 = R_b[4, j]
+            r20 = R_b[6, j]
+            r21 = R_b[7, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(c_g * r10 + r20 * s_g, c_g * r11 + r21 * s_g) & _trig.atan2_in_range(r02, h) & _trig.atan2_in_range(s_g, c_g))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r02 = R_b[2, j]
+            r10 = R_b[3, j]
+            r11 = R_b[4, j]
+            r20 = R_b[6, j]
+            r21 = R_b[7, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            if not _trig.atan2_in_range(c_g * r10 + r20 * s_g, c_g * r11 + r21 * s_g):
+                _f1_b[j] = math.atan2(c_g * r10 + r20 * s_g, c_g * r11 + r21 * s_g)
+            if not _trig.atan2_in_range(r02, h):
+                _f2_b[j] = math.atan2(r02, h)
+            if not _trig.atan2_in_range(s_g, c_g):
+                _f3_b[j] = math.atan2(s_g, c_g)
         for j in range(block):
             _f1 = _f1_b[j]
             _f2 = _f2_b[j]
@@ -10788,7 +11448,7 @@ def matrix_to_euler_zyx_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         c_g = 1
         s_g = 0
-    return (math.atan2(c_g*r10 + r20*s_g, c_g*r11 + r21*s_g), math.atan2(r02, h), math.atan2(s_g, c_g)),
+    return (_trig.atan2(c_g*r10 + r20*s_g, c_g*r11 + r21*s_g), _trig.atan2(r02, h), _trig.atan2(s_g, c_g)),
 
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
@@ -10836,6 +11496,7 @@ def euler_to_quat_zyx(angles, q, atol=ATOL):
     h_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -10867,17 +11528,25 @@ def euler_to_quat_zyx(angles, q, atol=ATOL):
             s_g, c_g = _trig.sincos_reduced(h_g)
             s_g_b[j] = s_g
             c_g_b[j] = c_g
+        n_redo = 0
         for j in range(block):
             h_a = h_a_b[j]
             h_b = h_b_b[j]
             h_g = h_g_b[j]
-            if not abs(h_a) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(h_a) <= _trig.LIMIT) & (abs(h_b) <= _trig.LIMIT) & (abs(h_g) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            h_a = h_a_b[j]
+            h_b = h_b_b[j]
+            h_g = h_g_b[j]
+            if not (abs(h_a) <= _trig.LIMIT):
                 s_a_b[j] = math.sin(h_a)
                 c_a_b[j] = math.cos(h_a)
-            if not abs(h_b) <= _trig.LIMIT:
+            if not (abs(h_b) <= _trig.LIMIT):
                 s_b_b[j] = math.sin(h_b)
                 c_b_b[j] = math.cos(h_b)
-            if not abs(h_g) <= _trig.LIMIT:
+            if not (abs(h_g) <= _trig.LIMIT):
                 s_g_b[j] = math.sin(h_g)
                 c_g_b[j] = math.cos(h_g)
         for j in range(block):
@@ -11351,6 +12020,7 @@ def quat_to_euler_zyx(q, angles, atol=ATOL):
     al_t_b = np.empty(BLOCK)
     ga_r_b = np.empty(BLOCK)
     ga_t_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -11444,12 +12114,30 @@ def quat_to_euler_zyx(q, angles, atol=ATOL):
             r_b = r_b_b[j]
             al_r = al_r_b[j]
             ga_r = ga_r_b[j]
-            t_b = math.atan(r_b)
+            t_b = _trig.atan2_reduced(r_b, 1.0)
             t_b_b[j] = t_b
-            al_t = math.atan(al_r)
+            al_t = _trig.atan2_reduced(al_r, 1.0)
             al_t_b[j] = al_t
-            ga_t = math.atan(ga_r)
+            ga_t = _trig.atan2_reduced(ga_r, 1.0)
             ga_t_b[j] = ga_t
+        n_redo = 0
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(r_b, 1.0) & _trig.atan2_in_range(al_r, 1.0) & _trig.atan2_in_range(ga_r, 1.0))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            if not _trig.atan2_in_range(r_b, 1.0):
+                t_b_b[j] = math.atan(r_b)
+            if not _trig.atan2_in_range(al_r, 1.0):
+                al_t_b[j] = math.atan(al_r)
+            if not _trig.atan2_in_range(ga_r, 1.0):
+                ga_t_b[j] = math.atan(ga_r)
         for j in range(block):
             s_ab = s_ab_b[j]
             s_cd = s_cd_b[j]
@@ -11544,7 +12232,7 @@ def quat_to_euler_zyx_scalar(qw, qx, qy, qz):
         lo_b = s_cd
         hi_b = s_ab
     r_b = math.sqrt(lo_b/hi_b)
-    t_b = math.atan(r_b)
+    t_b = _trig.atan(r_b)
     if (s_cd > s_ab):
         half_b_H = (1/4)*math.pi
         half_b_L = 3.0616169978683830e-17
@@ -11589,7 +12277,7 @@ def quat_to_euler_zyx_scalar(qw, qx, qy, qz):
         al_r = al_lo/al_hi
     else:
         al_r = 0
-    al_t = math.atan(al_r)
+    al_t = _trig.atan(al_r)
     if (abs(y_a1) > abs(x_a1)):
         al_th_H0 = (1/2)*math.pi
         al_th_L0 = 6.1232339957367660e-17
@@ -11619,7 +12307,7 @@ def quat_to_euler_zyx_scalar(qw, qx, qy, qz):
         ga_r = ga_lo/ga_hi
     else:
         ga_r = 0
-    ga_t = math.atan(ga_r)
+    ga_t = _trig.atan(ga_r)
     if (abs(y_g1) > abs(x_g1)):
         ga_th_H0 = (1/2)*math.pi
         ga_th_L0 = 6.1232339957367660e-17
@@ -11684,6 +12372,7 @@ def euler_to_matrix_zyz(angles, R, atol=ATOL):
     _5_b = np.empty(BLOCK)
     _6_b = np.empty(BLOCK)
     _9_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -11705,17 +12394,25 @@ def euler_to_matrix_zyz(angles, R, atol=ATOL):
             _5_b[j] = _5
             _6_b[j] = _6
             _9_b[j] = _9
+        n_redo = 0
         for j in range(block):
             alpha = angles_b[0, j]
             beta = angles_b[1, j]
             gamma = angles_b[2, j]
-            if not abs(alpha) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(alpha) <= _trig.LIMIT) & (abs(gamma) <= _trig.LIMIT) & (abs(beta) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            alpha = angles_b[0, j]
+            beta = angles_b[1, j]
+            gamma = angles_b[2, j]
+            if not (abs(alpha) <= _trig.LIMIT):
                 _1_b[j] = math.sin(alpha)
                 _4_b[j] = math.cos(alpha)
-            if not abs(gamma) <= _trig.LIMIT:
+            if not (abs(gamma) <= _trig.LIMIT):
                 _2_b[j] = math.sin(gamma)
                 _6_b[j] = math.cos(gamma)
-            if not abs(beta) <= _trig.LIMIT:
+            if not (abs(beta) <= _trig.LIMIT):
                 _9_b[j] = math.sin(beta)
                 _5_b[j] = math.cos(beta)
         for j in range(block):
@@ -11806,6 +12503,7 @@ def matrix_to_euler_zyz(R, angles, atol=ATOL):
     _f1_b = np.empty(BLOCK)
     _f2_b = np.empty(BLOCK)
     _f3_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -11839,12 +12537,40 @@ def matrix_to_euler_zyz(R, angles, atol=ATOL):
             h = h_b[j]
             c_g = c_g_b[j]
             s_g = s_g_b[j]
-            _f1 = math.atan2(c_g * r10 - r00 * s_g, c_g * r11 - r01 * s_g)
+            _f1 = _trig.atan2_reduced(c_g * r10 - r00 * s_g, c_g * r11 - r01 * s_g)
             _f1_b[j] = _f1
-            _f2 = math.atan2(h, r22)
+            _f2 = _trig.atan2_reduced(h, r22)
             _f2_b[j] = _f2
-            _f3 = math.atan2(s_g, c_g)
+            _f3 = _trig.atan2_reduced(s_g, c_g)
             _f3_b[j] = _f3
+        n_redo = 0
+        for j in range(block):
+            r00 = R_b[0, j]
+            r01 = R_b[1, j]
+            r10 = R_b[3, j]
+            r11 = R_b[4, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(c_g * r10 - r00 * s_g, c_g * r11 - r01 * s_g) & _trig.atan2_in_range(h, r22) & _trig.atan2_in_range(s_g, c_g))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r00 = R_b[0, j]
+            r01 = R_b[1, j]
+            r10 = R_b[3, j]
+            r11 = R_b[4, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            if not _trig.atan2_in_range(c_g * r10 - r00 * s_g, c_g * r11 - r01 * s_g):
+                _f1_b[j] = math.atan2(c_g * r10 - r00 * s_g, c_g * r11 - r01 * s_g)
+            if not _trig.atan2_in_range(h, r22):
+                _f2_b[j] = math.atan2(h, r22)
+            if not _trig.atan2_in_range(s_g, c_g):
+                _f3_b[j] = math.atan2(s_g, c_g)
         for j in range(block):
             _f1 = _f1_b[j]
             _f2 = _f2_b[j]
@@ -11868,7 +12594,7 @@ def matrix_to_euler_zyz_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         c_g = 1
         s_g = 0
-    return (math.atan2(c_g*r10 - r00*s_g, c_g*r11 - r01*s_g), math.atan2(h, r22), math.atan2(s_g, c_g)),
+    return (_trig.atan2(c_g*r10 - r00*s_g, c_g*r11 - r01*s_g), _trig.atan2(h, r22), _trig.atan2(s_g, c_g)),
 
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
@@ -11916,6 +12642,7 @@ def euler_to_quat_zyz(angles, q, atol=ATOL):
     h_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -11947,17 +12674,25 @@ def euler_to_quat_zyz(angles, q, atol=ATOL):
             s_g, c_g = _trig.sincos_reduced(h_g)
             s_g_b[j] = s_g
             c_g_b[j] = c_g
+        n_redo = 0
         for j in range(block):
             h_a = h_a_b[j]
             h_b = h_b_b[j]
             h_g = h_g_b[j]
-            if not abs(h_a) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(h_a) <= _trig.LIMIT) & (abs(h_b) <= _trig.LIMIT) & (abs(h_g) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            h_a = h_a_b[j]
+            h_b = h_b_b[j]
+            h_g = h_g_b[j]
+            if not (abs(h_a) <= _trig.LIMIT):
                 s_a_b[j] = math.sin(h_a)
                 c_a_b[j] = math.cos(h_a)
-            if not abs(h_b) <= _trig.LIMIT:
+            if not (abs(h_b) <= _trig.LIMIT):
                 s_b_b[j] = math.sin(h_b)
                 c_b_b[j] = math.cos(h_b)
-            if not abs(h_g) <= _trig.LIMIT:
+            if not (abs(h_g) <= _trig.LIMIT):
                 s_g_b[j] = math.sin(h_g)
                 c_g_b[j] = math.cos(h_g)
         for j in range(block):
@@ -12431,6 +13166,7 @@ def quat_to_euler_zyz(q, angles, atol=ATOL):
     al_t_b = np.empty(BLOCK)
     ga_r_b = np.empty(BLOCK)
     ga_t_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -12524,12 +13260,30 @@ def quat_to_euler_zyz(q, angles, atol=ATOL):
             r_b = r_b_b[j]
             al_r = al_r_b[j]
             ga_r = ga_r_b[j]
-            t_b = math.atan(r_b)
+            t_b = _trig.atan2_reduced(r_b, 1.0)
             t_b_b[j] = t_b
-            al_t = math.atan(al_r)
+            al_t = _trig.atan2_reduced(al_r, 1.0)
             al_t_b[j] = al_t
-            ga_t = math.atan(ga_r)
+            ga_t = _trig.atan2_reduced(ga_r, 1.0)
             ga_t_b[j] = ga_t
+        n_redo = 0
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(r_b, 1.0) & _trig.atan2_in_range(al_r, 1.0) & _trig.atan2_in_range(ga_r, 1.0))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            if not _trig.atan2_in_range(r_b, 1.0):
+                t_b_b[j] = math.atan(r_b)
+            if not _trig.atan2_in_range(al_r, 1.0):
+                al_t_b[j] = math.atan(al_r)
+            if not _trig.atan2_in_range(ga_r, 1.0):
+                ga_t_b[j] = math.atan(ga_r)
         for j in range(block):
             s_ab = s_ab_b[j]
             s_cd = s_cd_b[j]
@@ -12624,7 +13378,7 @@ def quat_to_euler_zyz_scalar(qw, qx, qy, qz):
         lo_b = s_cd
         hi_b = s_ab
     r_b = math.sqrt(lo_b/hi_b)
-    t_b = math.atan(r_b)
+    t_b = _trig.atan(r_b)
     if (s_cd > s_ab):
         half_b_H = (1/2)*math.pi
         half_b_L = 6.1232339957367660e-17
@@ -12669,7 +13423,7 @@ def quat_to_euler_zyz_scalar(qw, qx, qy, qz):
         al_r = al_lo/al_hi
     else:
         al_r = 0
-    al_t = math.atan(al_r)
+    al_t = _trig.atan(al_r)
     if (abs(y_a1) > abs(x_a1)):
         al_th_H0 = (1/2)*math.pi
         al_th_L0 = 6.1232339957367660e-17
@@ -12699,7 +13453,7 @@ def quat_to_euler_zyz_scalar(qw, qx, qy, qz):
         ga_r = ga_lo/ga_hi
     else:
         ga_r = 0
-    ga_t = math.atan(ga_r)
+    ga_t = _trig.atan(ga_r)
     if (abs(y_g1) > abs(x_g1)):
         ga_th_H0 = (1/2)*math.pi
         ga_th_L0 = 6.1232339957367660e-17
@@ -12764,6 +13518,7 @@ def matrix_to_euler_XYX(R, angles, atol=ATOL):
     a_0_b = np.empty(BLOCK)
     g_0_b = np.empty(BLOCK)
     _f3_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -12797,12 +13552,40 @@ def matrix_to_euler_XYX(R, angles, atol=ATOL):
             h = h_b[j]
             c_g = c_g_b[j]
             s_g = s_g_b[j]
-            a_0 = math.atan2(-c_g * r12 - r22 * s_g, c_g * r11 + r21 * s_g)
+            a_0 = _trig.atan2_reduced(-c_g * r12 - r22 * s_g, c_g * r11 + r21 * s_g)
             a_0_b[j] = a_0
-            g_0 = math.atan2(s_g, c_g)
+            g_0 = _trig.atan2_reduced(s_g, c_g)
             g_0_b[j] = g_0
-            _f3 = math.atan2(h, r00)
+            _f3 = _trig.atan2_reduced(h, r00)
             _f3_b[j] = _f3
+        n_redo = 0
+        for j in range(block):
+            r00 = R_b[0, j]
+            r11 = R_b[4, j]
+            r12 = R_b[5, j]
+            r21 = R_b[7, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(-c_g * r12 - r22 * s_g, c_g * r11 + r21 * s_g) & _trig.atan2_in_range(s_g, c_g) & _trig.atan2_in_range(h, r00))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r00 = R_b[0, j]
+            r11 = R_b[4, j]
+            r12 = R_b[5, j]
+            r21 = R_b[7, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            if not _trig.atan2_in_range(-c_g * r12 - r22 * s_g, c_g * r11 + r21 * s_g):
+                a_0_b[j] = math.atan2(-c_g * r12 - r22 * s_g, c_g * r11 + r21 * s_g)
+            if not _trig.atan2_in_range(s_g, c_g):
+                g_0_b[j] = math.atan2(s_g, c_g)
+            if not _trig.atan2_in_range(h, r00):
+                _f3_b[j] = math.atan2(h, r00)
         for j in range(block):
             r00 = R_b[0, j]
             h = h_b[j]
@@ -12839,8 +13622,8 @@ def matrix_to_euler_XYX_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         c_g = 1
         s_g = 0
-    a_0 = math.atan2(-c_g*r12 - r22*s_g, c_g*r11 + r21*s_g)
-    g_0 = math.atan2(s_g, c_g)
+    a_0 = _trig.atan2(-c_g*r12 - r22*s_g, c_g*r11 + r21*s_g)
+    g_0 = _trig.atan2(s_g, c_g)
     if (r00 > 0):
         g_1_s = 1
     else:
@@ -12851,7 +13634,7 @@ def matrix_to_euler_XYX_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         a_1 = 0
         g_1 = a_0*g_1_s
-    return (g_1, math.atan2(h, r00), a_1),
+    return (g_1, _trig.atan2(h, r00), a_1),
 
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
@@ -12902,6 +13685,7 @@ def quat_to_euler_XYX(q, angles, atol=ATOL):
     al_t_b = np.empty(BLOCK)
     ga_r_b = np.empty(BLOCK)
     ga_t_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -12995,12 +13779,30 @@ def quat_to_euler_XYX(q, angles, atol=ATOL):
             r_b = r_b_b[j]
             al_r = al_r_b[j]
             ga_r = ga_r_b[j]
-            t_b = math.atan(r_b)
+            t_b = _trig.atan2_reduced(r_b, 1.0)
             t_b_b[j] = t_b
-            al_t = math.atan(al_r)
+            al_t = _trig.atan2_reduced(al_r, 1.0)
             al_t_b[j] = al_t
-            ga_t = math.atan(ga_r)
+            ga_t = _trig.atan2_reduced(ga_r, 1.0)
             ga_t_b[j] = ga_t
+        n_redo = 0
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(r_b, 1.0) & _trig.atan2_in_range(al_r, 1.0) & _trig.atan2_in_range(ga_r, 1.0))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            if not _trig.atan2_in_range(r_b, 1.0):
+                t_b_b[j] = math.atan(r_b)
+            if not _trig.atan2_in_range(al_r, 1.0):
+                al_t_b[j] = math.atan(al_r)
+            if not _trig.atan2_in_range(ga_r, 1.0):
+                ga_t_b[j] = math.atan(ga_r)
         for j in range(block):
             s_ab = s_ab_b[j]
             s_cd = s_cd_b[j]
@@ -13095,7 +13897,7 @@ def quat_to_euler_XYX_scalar(qw, qx, qy, qz):
         lo_b = s_cd
         hi_b = s_ab
     r_b = math.sqrt(lo_b/hi_b)
-    t_b = math.atan(r_b)
+    t_b = _trig.atan(r_b)
     if (s_cd > s_ab):
         half_b_H = (1/2)*math.pi
         half_b_L = 6.1232339957367660e-17
@@ -13140,7 +13942,7 @@ def quat_to_euler_XYX_scalar(qw, qx, qy, qz):
         al_r = al_lo/al_hi
     else:
         al_r = 0
-    al_t = math.atan(al_r)
+    al_t = _trig.atan(al_r)
     if (abs(y_a1) > abs(x_a1)):
         al_th_H0 = (1/2)*math.pi
         al_th_L0 = 6.1232339957367660e-17
@@ -13170,7 +13972,7 @@ def quat_to_euler_XYX_scalar(qw, qx, qy, qz):
         ga_r = ga_lo/ga_hi
     else:
         ga_r = 0
-    ga_t = math.atan(ga_r)
+    ga_t = _trig.atan(ga_r)
     if (abs(y_g1) > abs(x_g1)):
         ga_th_H0 = (1/2)*math.pi
         ga_th_L0 = 6.1232339957367660e-17
@@ -13235,6 +14037,7 @@ def matrix_to_euler_ZYX(R, angles, atol=ATOL):
     a_0_b = np.empty(BLOCK)
     g_0_b = np.empty(BLOCK)
     _f3_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -13268,12 +14071,40 @@ def matrix_to_euler_ZYX(R, angles, atol=ATOL):
             h = h_b[j]
             c_g = c_g_b[j]
             s_g = s_g_b[j]
-            a_0 = math.atan2(-c_g * r12 + r02 * s_g, c_g * r11 - r01 * s_g)
+            a_0 = _trig.atan2_reduced(-c_g * r12 + r02 * s_g, c_g * r11 - r01 * s_g)
             a_0_b[j] = a_0
-            g_0 = math.atan2(s_g, c_g)
+            g_0 = _trig.atan2_reduced(s_g, c_g)
             g_0_b[j] = g_0
-            _f3 = math.atan2(-r20, h)
+            _f3 = _trig.atan2_reduced(-r20, h)
             _f3_b[j] = _f3
+        n_redo = 0
+        for j in range(block):
+            r01 = R_b[1, j]
+            r02 = R_b[2, j]
+            r11 = R_b[4, j]
+            r12 = R_b[5, j]
+            r20 = R_b[6, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(-c_g * r12 + r02 * s_g, c_g * r11 - r01 * s_g) & _trig.atan2_in_range(s_g, c_g) & _trig.atan2_in_range(-r20, h))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r01 = R_b[1, j]
+            r02 = R_b[2, j]
+            r11 = R_b[4, j]
+            r12 = R_b[5, j]
+            r20 = R_b[6, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            if not _trig.atan2_in_range(-c_g * r12 + r02 * s_g, c_g * r11 - r01 * s_g):
+                a_0_b[j] = math.atan2(-c_g * r12 + r02 * s_g, c_g * r11 - r01 * s_g)
+            if not _trig.atan2_in_range(s_g, c_g):
+                g_0_b[j] = math.atan2(s_g, c_g)
+            if not _trig.atan2_in_range(-r20, h):
+                _f3_b[j] = math.atan2(-r20, h)
         for j in range(block):
             r20 = R_b[6, j]
             h = h_b[j]
@@ -13310,8 +14141,8 @@ def matrix_to_euler_ZYX_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         c_g = 1
         s_g = 0
-    a_0 = math.atan2(-c_g*r12 + r02*s_g, c_g*r11 - r01*s_g)
-    g_0 = math.atan2(s_g, c_g)
+    a_0 = _trig.atan2(-c_g*r12 + r02*s_g, c_g*r11 - r01*s_g)
+    g_0 = _trig.atan2(s_g, c_g)
     if (-r20 > 0):
         g_1_s = -1
     else:
@@ -13322,7 +14153,7 @@ def matrix_to_euler_ZYX_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         a_1 = 0
         g_1 = a_0*g_1_s
-    return (g_1, math.atan2(-r20, h), a_1),
+    return (g_1, _trig.atan2(-r20, h), a_1),
 
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
@@ -13373,6 +14204,7 @@ def quat_to_euler_ZYX(q, angles, atol=ATOL):
     al_t_b = np.empty(BLOCK)
     ga_r_b = np.empty(BLOCK)
     ga_t_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -13466,12 +14298,30 @@ def quat_to_euler_ZYX(q, angles, atol=ATOL):
             r_b = r_b_b[j]
             al_r = al_r_b[j]
             ga_r = ga_r_b[j]
-            t_b = math.atan(r_b)
+            t_b = _trig.atan2_reduced(r_b, 1.0)
             t_b_b[j] = t_b
-            al_t = math.atan(al_r)
+            al_t = _trig.atan2_reduced(al_r, 1.0)
             al_t_b[j] = al_t
-            ga_t = math.atan(ga_r)
+            ga_t = _trig.atan2_reduced(ga_r, 1.0)
             ga_t_b[j] = ga_t
+        n_redo = 0
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(r_b, 1.0) & _trig.atan2_in_range(al_r, 1.0) & _trig.atan2_in_range(ga_r, 1.0))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            if not _trig.atan2_in_range(r_b, 1.0):
+                t_b_b[j] = math.atan(r_b)
+            if not _trig.atan2_in_range(al_r, 1.0):
+                al_t_b[j] = math.atan(al_r)
+            if not _trig.atan2_in_range(ga_r, 1.0):
+                ga_t_b[j] = math.atan(ga_r)
         for j in range(block):
             s_ab = s_ab_b[j]
             s_cd = s_cd_b[j]
@@ -13566,7 +14416,7 @@ def quat_to_euler_ZYX_scalar(qw, qx, qy, qz):
         lo_b = s_cd
         hi_b = s_ab
     r_b = math.sqrt(lo_b/hi_b)
-    t_b = math.atan(r_b)
+    t_b = _trig.atan(r_b)
     if (s_cd > s_ab):
         half_b_H = (1/4)*math.pi
         half_b_L = 3.0616169978683830e-17
@@ -13611,7 +14461,7 @@ def quat_to_euler_ZYX_scalar(qw, qx, qy, qz):
         al_r = al_lo/al_hi
     else:
         al_r = 0
-    al_t = math.atan(al_r)
+    al_t = _trig.atan(al_r)
     if (abs(y_a1) > abs(x_a1)):
         al_th_H0 = (1/2)*math.pi
         al_th_L0 = 6.1232339957367660e-17
@@ -13641,7 +14491,7 @@ def quat_to_euler_ZYX_scalar(qw, qx, qy, qz):
         ga_r = ga_lo/ga_hi
     else:
         ga_r = 0
-    ga_t = math.atan(ga_r)
+    ga_t = _trig.atan(ga_r)
     if (abs(y_g1) > abs(x_g1)):
         ga_th_H0 = (1/2)*math.pi
         ga_th_L0 = 6.1232339957367660e-17
@@ -13706,6 +14556,7 @@ def matrix_to_euler_XZX(R, angles, atol=ATOL):
     a_0_b = np.empty(BLOCK)
     g_0_b = np.empty(BLOCK)
     _f3_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -13739,12 +14590,40 @@ def matrix_to_euler_XZX(R, angles, atol=ATOL):
             h = h_b[j]
             c_g = c_g_b[j]
             s_g = s_g_b[j]
-            a_0 = math.atan2(c_g * r21 - r11 * s_g, c_g * r22 - r12 * s_g)
+            a_0 = _trig.atan2_reduced(c_g * r21 - r11 * s_g, c_g * r22 - r12 * s_g)
             a_0_b[j] = a_0
-            g_0 = math.atan2(s_g, c_g)
+            g_0 = _trig.atan2_reduced(s_g, c_g)
             g_0_b[j] = g_0
-            _f3 = math.atan2(h, r00)
+            _f3 = _trig.atan2_reduced(h, r00)
             _f3_b[j] = _f3
+        n_redo = 0
+        for j in range(block):
+            r00 = R_b[0, j]
+            r11 = R_b[4, j]
+            r12 = R_b[5, j]
+            r21 = R_b[7, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(c_g * r21 - r11 * s_g, c_g * r22 - r12 * s_g) & _trig.atan2_in_range(s_g, c_g) & _trig.atan2_in_range(h, r00))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r00 = R_b[0, j]
+            r11 = R_b[4, j]
+            r12 = R_b[5, j]
+            r21 = R_b[7, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            if not _trig.atan2_in_range(c_g * r21 - r11 * s_g, c_g * r22 - r12 * s_g):
+                a_0_b[j] = math.atan2(c_g * r21 - r11 * s_g, c_g * r22 - r12 * s_g)
+            if not _trig.atan2_in_range(s_g, c_g):
+                g_0_b[j] = math.atan2(s_g, c_g)
+            if not _trig.atan2_in_range(h, r00):
+                _f3_b[j] = math.atan2(h, r00)
         for j in range(block):
             r00 = R_b[0, j]
             h = h_b[j]
@@ -13781,8 +14660,8 @@ def matrix_to_euler_XZX_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         c_g = 1
         s_g = 0
-    a_0 = math.atan2(c_g*r21 - r11*s_g, c_g*r22 - r12*s_g)
-    g_0 = math.atan2(s_g, c_g)
+    a_0 = _trig.atan2(c_g*r21 - r11*s_g, c_g*r22 - r12*s_g)
+    g_0 = _trig.atan2(s_g, c_g)
     if (r00 > 0):
         g_1_s = 1
     else:
@@ -13793,7 +14672,7 @@ def matrix_to_euler_XZX_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         a_1 = 0
         g_1 = a_0*g_1_s
-    return (g_1, math.atan2(h, r00), a_1),
+    return (g_1, _trig.atan2(h, r00), a_1),
 
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
@@ -13844,6 +14723,7 @@ def quat_to_euler_XZX(q, angles, atol=ATOL):
     al_t_b = np.empty(BLOCK)
     ga_r_b = np.empty(BLOCK)
     ga_t_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -13937,12 +14817,30 @@ def quat_to_euler_XZX(q, angles, atol=ATOL):
             r_b = r_b_b[j]
             al_r = al_r_b[j]
             ga_r = ga_r_b[j]
-            t_b = math.atan(r_b)
+            t_b = _trig.atan2_reduced(r_b, 1.0)
             t_b_b[j] = t_b
-            al_t = math.atan(al_r)
+            al_t = _trig.atan2_reduced(al_r, 1.0)
             al_t_b[j] = al_t
-            ga_t = math.atan(ga_r)
+            ga_t = _trig.atan2_reduced(ga_r, 1.0)
             ga_t_b[j] = ga_t
+        n_redo = 0
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(r_b, 1.0) & _trig.atan2_in_range(al_r, 1.0) & _trig.atan2_in_range(ga_r, 1.0))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            if not _trig.atan2_in_range(r_b, 1.0):
+                t_b_b[j] = math.atan(r_b)
+            if not _trig.atan2_in_range(al_r, 1.0):
+                al_t_b[j] = math.atan(al_r)
+            if not _trig.atan2_in_range(ga_r, 1.0):
+                ga_t_b[j] = math.atan(ga_r)
         for j in range(block):
             s_ab = s_ab_b[j]
             s_cd = s_cd_b[j]
@@ -14037,7 +14935,7 @@ def quat_to_euler_XZX_scalar(qw, qx, qy, qz):
         lo_b = s_cd
         hi_b = s_ab
     r_b = math.sqrt(lo_b/hi_b)
-    t_b = math.atan(r_b)
+    t_b = _trig.atan(r_b)
     if (s_cd > s_ab):
         half_b_H = (1/2)*math.pi
         half_b_L = 6.1232339957367660e-17
@@ -14082,7 +14980,7 @@ def quat_to_euler_XZX_scalar(qw, qx, qy, qz):
         al_r = al_lo/al_hi
     else:
         al_r = 0
-    al_t = math.atan(al_r)
+    al_t = _trig.atan(al_r)
     if (abs(y_a1) > abs(x_a1)):
         al_th_H0 = (1/2)*math.pi
         al_th_L0 = 6.1232339957367660e-17
@@ -14112,7 +15010,7 @@ def quat_to_euler_XZX_scalar(qw, qx, qy, qz):
         ga_r = ga_lo/ga_hi
     else:
         ga_r = 0
-    ga_t = math.atan(ga_r)
+    ga_t = _trig.atan(ga_r)
     if (abs(y_g1) > abs(x_g1)):
         ga_th_H0 = (1/2)*math.pi
         ga_th_L0 = 6.1232339957367660e-17
@@ -14177,6 +15075,7 @@ def matrix_to_euler_YZX(R, angles, atol=ATOL):
     a_0_b = np.empty(BLOCK)
     g_0_b = np.empty(BLOCK)
     _f3_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -14210,12 +15109,40 @@ def matrix_to_euler_YZX(R, angles, atol=ATOL):
             h = h_b[j]
             c_g = c_g_b[j]
             s_g = s_g_b[j]
-            a_0 = math.atan2(c_g * r21 + r01 * s_g, c_g * r22 + r02 * s_g)
+            a_0 = _trig.atan2_reduced(c_g * r21 + r01 * s_g, c_g * r22 + r02 * s_g)
             a_0_b[j] = a_0
-            g_0 = math.atan2(s_g, c_g)
+            g_0 = _trig.atan2_reduced(s_g, c_g)
             g_0_b[j] = g_0
-            _f3 = math.atan2(r10, h)
+            _f3 = _trig.atan2_reduced(r10, h)
             _f3_b[j] = _f3
+        n_redo = 0
+        for j in range(block):
+            r01 = R_b[1, j]
+            r02 = R_b[2, j]
+            r10 = R_b[3, j]
+            r21 = R_b[7, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(c_g * r21 + r01 * s_g, c_g * r22 + r02 * s_g) & _trig.atan2_in_range(s_g, c_g) & _trig.atan2_in_range(r10, h))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r01 = R_b[1, j]
+            r02 = R_b[2, j]
+            r10 = R_b[3, j]
+            r21 = R_b[7, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            if not _trig.atan2_in_range(c_g * r21 + r01 * s_g, c_g * r22 + r02 * s_g):
+                a_0_b[j] = math.atan2(c_g * r21 + r01 * s_g, c_g * r22 + r02 * s_g)
+            if not _trig.atan2_in_range(s_g, c_g):
+                g_0_b[j] = math.atan2(s_g, c_g)
+            if not _trig.atan2_in_range(r10, h):
+                _f3_b[j] = math.atan2(r10, h)
         for j in range(block):
             r10 = R_b[3, j]
             h = h_b[j]
@@ -14252,8 +15179,8 @@ def matrix_to_euler_YZX_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         c_g = 1
         s_g = 0
-    a_0 = math.atan2(c_g*r21 + r01*s_g, c_g*r22 + r02*s_g)
-    g_0 = math.atan2(s_g, c_g)
+    a_0 = _trig.atan2(c_g*r21 + r01*s_g, c_g*r22 + r02*s_g)
+    g_0 = _trig.atan2(s_g, c_g)
     if (r10 > 0):
         g_1_s = 1
     else:
@@ -14264,7 +15191,7 @@ def matrix_to_euler_YZX_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         a_1 = 0
         g_1 = a_0*g_1_s
-    return (g_1, math.atan2(r10, h), a_1),
+    return (g_1, _trig.atan2(r10, h), a_1),
 
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
@@ -14315,6 +15242,7 @@ def quat_to_euler_YZX(q, angles, atol=ATOL):
     al_t_b = np.empty(BLOCK)
     ga_r_b = np.empty(BLOCK)
     ga_t_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -14408,12 +15336,30 @@ def quat_to_euler_YZX(q, angles, atol=ATOL):
             r_b = r_b_b[j]
             al_r = al_r_b[j]
             ga_r = ga_r_b[j]
-            t_b = math.atan(r_b)
+            t_b = _trig.atan2_reduced(r_b, 1.0)
             t_b_b[j] = t_b
-            al_t = math.atan(al_r)
+            al_t = _trig.atan2_reduced(al_r, 1.0)
             al_t_b[j] = al_t
-            ga_t = math.atan(ga_r)
+            ga_t = _trig.atan2_reduced(ga_r, 1.0)
             ga_t_b[j] = ga_t
+        n_redo = 0
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(r_b, 1.0) & _trig.atan2_in_range(al_r, 1.0) & _trig.atan2_in_range(ga_r, 1.0))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            if not _trig.atan2_in_range(r_b, 1.0):
+                t_b_b[j] = math.atan(r_b)
+            if not _trig.atan2_in_range(al_r, 1.0):
+                al_t_b[j] = math.atan(al_r)
+            if not _trig.atan2_in_range(ga_r, 1.0):
+                ga_t_b[j] = math.atan(ga_r)
         for j in range(block):
             s_ab = s_ab_b[j]
             s_cd = s_cd_b[j]
@@ -14508,7 +15454,7 @@ def quat_to_euler_YZX_scalar(qw, qx, qy, qz):
         lo_b = s_cd
         hi_b = s_ab
     r_b = math.sqrt(lo_b/hi_b)
-    t_b = math.atan(r_b)
+    t_b = _trig.atan(r_b)
     if (s_cd > s_ab):
         half_b_H = (1/4)*math.pi
         half_b_L = 3.0616169978683830e-17
@@ -14553,7 +15499,7 @@ def quat_to_euler_YZX_scalar(qw, qx, qy, qz):
         al_r = al_lo/al_hi
     else:
         al_r = 0
-    al_t = math.atan(al_r)
+    al_t = _trig.atan(al_r)
     if (abs(y_a1) > abs(x_a1)):
         al_th_H0 = (1/2)*math.pi
         al_th_L0 = 6.1232339957367660e-17
@@ -14583,7 +15529,7 @@ def quat_to_euler_YZX_scalar(qw, qx, qy, qz):
         ga_r = ga_lo/ga_hi
     else:
         ga_r = 0
-    ga_t = math.atan(ga_r)
+    ga_t = _trig.atan(ga_r)
     if (abs(y_g1) > abs(x_g1)):
         ga_th_H0 = (1/2)*math.pi
         ga_th_L0 = 6.1232339957367660e-17
@@ -14648,6 +15594,7 @@ def matrix_to_euler_YXY(R, angles, atol=ATOL):
     a_0_b = np.empty(BLOCK)
     g_0_b = np.empty(BLOCK)
     _f3_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -14681,12 +15628,40 @@ def matrix_to_euler_YXY(R, angles, atol=ATOL):
             h = h_b[j]
             c_g = c_g_b[j]
             s_g = s_g_b[j]
-            a_0 = math.atan2(c_g * r02 - r22 * s_g, c_g * r00 - r20 * s_g)
+            a_0 = _trig.atan2_reduced(c_g * r02 - r22 * s_g, c_g * r00 - r20 * s_g)
             a_0_b[j] = a_0
-            g_0 = math.atan2(s_g, c_g)
+            g_0 = _trig.atan2_reduced(s_g, c_g)
             g_0_b[j] = g_0
-            _f3 = math.atan2(h, r11)
+            _f3 = _trig.atan2_reduced(h, r11)
             _f3_b[j] = _f3
+        n_redo = 0
+        for j in range(block):
+            r00 = R_b[0, j]
+            r02 = R_b[2, j]
+            r11 = R_b[4, j]
+            r20 = R_b[6, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(c_g * r02 - r22 * s_g, c_g * r00 - r20 * s_g) & _trig.atan2_in_range(s_g, c_g) & _trig.atan2_in_range(h, r11))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r00 = R_b[0, j]
+            r02 = R_b[2, j]
+            r11 = R_b[4, j]
+            r20 = R_b[6, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            if not _trig.atan2_in_range(c_g * r02 - r22 * s_g, c_g * r00 - r20 * s_g):
+                a_0_b[j] = math.atan2(c_g * r02 - r22 * s_g, c_g * r00 - r20 * s_g)
+            if not _trig.atan2_in_range(s_g, c_g):
+                g_0_b[j] = math.atan2(s_g, c_g)
+            if not _trig.atan2_in_range(h, r11):
+                _f3_b[j] = math.atan2(h, r11)
         for j in range(block):
             r11 = R_b[4, j]
             h = h_b[j]
@@ -14723,8 +15698,8 @@ def matrix_to_euler_YXY_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         c_g = 1
         s_g = 0
-    a_0 = math.atan2(c_g*r02 - r22*s_g, c_g*r00 - r20*s_g)
-    g_0 = math.atan2(s_g, c_g)
+    a_0 = _trig.atan2(c_g*r02 - r22*s_g, c_g*r00 - r20*s_g)
+    g_0 = _trig.atan2(s_g, c_g)
     if (r11 > 0):
         g_1_s = 1
     else:
@@ -14735,7 +15710,7 @@ def matrix_to_euler_YXY_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         a_1 = 0
         g_1 = a_0*g_1_s
-    return (g_1, math.atan2(h, r11), a_1),
+    return (g_1, _trig.atan2(h, r11), a_1),
 
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
@@ -14786,6 +15761,7 @@ def quat_to_euler_YXY(q, angles, atol=ATOL):
     al_t_b = np.empty(BLOCK)
     ga_r_b = np.empty(BLOCK)
     ga_t_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -14879,12 +15855,30 @@ def quat_to_euler_YXY(q, angles, atol=ATOL):
             r_b = r_b_b[j]
             al_r = al_r_b[j]
             ga_r = ga_r_b[j]
-            t_b = math.atan(r_b)
+            t_b = _trig.atan2_reduced(r_b, 1.0)
             t_b_b[j] = t_b
-            al_t = math.atan(al_r)
+            al_t = _trig.atan2_reduced(al_r, 1.0)
             al_t_b[j] = al_t
-            ga_t = math.atan(ga_r)
+            ga_t = _trig.atan2_reduced(ga_r, 1.0)
             ga_t_b[j] = ga_t
+        n_redo = 0
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(r_b, 1.0) & _trig.atan2_in_range(al_r, 1.0) & _trig.atan2_in_range(ga_r, 1.0))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            if not _trig.atan2_in_range(r_b, 1.0):
+                t_b_b[j] = math.atan(r_b)
+            if not _trig.atan2_in_range(al_r, 1.0):
+                al_t_b[j] = math.atan(al_r)
+            if not _trig.atan2_in_range(ga_r, 1.0):
+                ga_t_b[j] = math.atan(ga_r)
         for j in range(block):
             s_ab = s_ab_b[j]
             s_cd = s_cd_b[j]
@@ -14979,7 +15973,7 @@ def quat_to_euler_YXY_scalar(qw, qx, qy, qz):
         lo_b = s_cd
         hi_b = s_ab
     r_b = math.sqrt(lo_b/hi_b)
-    t_b = math.atan(r_b)
+    t_b = _trig.atan(r_b)
     if (s_cd > s_ab):
         half_b_H = (1/2)*math.pi
         half_b_L = 6.1232339957367660e-17
@@ -15024,7 +16018,7 @@ def quat_to_euler_YXY_scalar(qw, qx, qy, qz):
         al_r = al_lo/al_hi
     else:
         al_r = 0
-    al_t = math.atan(al_r)
+    al_t = _trig.atan(al_r)
     if (abs(y_a1) > abs(x_a1)):
         al_th_H0 = (1/2)*math.pi
         al_th_L0 = 6.1232339957367660e-17
@@ -15054,7 +16048,7 @@ def quat_to_euler_YXY_scalar(qw, qx, qy, qz):
         ga_r = ga_lo/ga_hi
     else:
         ga_r = 0
-    ga_t = math.atan(ga_r)
+    ga_t = _trig.atan(ga_r)
     if (abs(y_g1) > abs(x_g1)):
         ga_th_H0 = (1/2)*math.pi
         ga_th_L0 = 6.1232339957367660e-17
@@ -15119,6 +16113,7 @@ def matrix_to_euler_ZXY(R, angles, atol=ATOL):
     a_0_b = np.empty(BLOCK)
     g_0_b = np.empty(BLOCK)
     _f3_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -15152,12 +16147,40 @@ def matrix_to_euler_ZXY(R, angles, atol=ATOL):
             h = h_b[j]
             c_g = c_g_b[j]
             s_g = s_g_b[j]
-            a_0 = math.atan2(c_g * r02 + r12 * s_g, c_g * r00 + r10 * s_g)
+            a_0 = _trig.atan2_reduced(c_g * r02 + r12 * s_g, c_g * r00 + r10 * s_g)
             a_0_b[j] = a_0
-            g_0 = math.atan2(s_g, c_g)
+            g_0 = _trig.atan2_reduced(s_g, c_g)
             g_0_b[j] = g_0
-            _f3 = math.atan2(r21, h)
+            _f3 = _trig.atan2_reduced(r21, h)
             _f3_b[j] = _f3
+        n_redo = 0
+        for j in range(block):
+            r00 = R_b[0, j]
+            r02 = R_b[2, j]
+            r10 = R_b[3, j]
+            r12 = R_b[5, j]
+            r21 = R_b[7, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(c_g * r02 + r12 * s_g, c_g * r00 + r10 * s_g) & _trig.atan2_in_range(s_g, c_g) & _trig.atan2_in_range(r21, h))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r00 = R_b[0, j]
+            r02 = R_b[2, j]
+            r10 = R_b[3, j]
+            r12 = R_b[5, j]
+            r21 = R_b[7, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            if not _trig.atan2_in_range(c_g * r02 + r12 * s_g, c_g * r00 + r10 * s_g):
+                a_0_b[j] = math.atan2(c_g * r02 + r12 * s_g, c_g * r00 + r10 * s_g)
+            if not _trig.atan2_in_range(s_g, c_g):
+                g_0_b[j] = math.atan2(s_g, c_g)
+            if not _trig.atan2_in_range(r21, h):
+                _f3_b[j] = math.atan2(r21, h)
         for j in range(block):
             r21 = R_b[7, j]
             h = h_b[j]
@@ -15194,8 +16217,8 @@ def matrix_to_euler_ZXY_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         c_g = 1
         s_g = 0
-    a_0 = math.atan2(c_g*r02 + r12*s_g, c_g*r00 + r10*s_g)
-    g_0 = math.atan2(s_g, c_g)
+    a_0 = _trig.atan2(c_g*r02 + r12*s_g, c_g*r00 + r10*s_g)
+    g_0 = _trig.atan2(s_g, c_g)
     if (r21 > 0):
         g_1_s = 1
     else:
@@ -15206,7 +16229,7 @@ def matrix_to_euler_ZXY_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         a_1 = 0
         g_1 = a_0*g_1_s
-    return (g_1, math.atan2(r21, h), a_1),
+    return (g_1, _trig.atan2(r21, h), a_1),
 
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
@@ -15257,6 +16280,7 @@ def quat_to_euler_ZXY(q, angles, atol=ATOL):
     al_t_b = np.empty(BLOCK)
     ga_r_b = np.empty(BLOCK)
     ga_t_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -15350,12 +16374,30 @@ def quat_to_euler_ZXY(q, angles, atol=ATOL):
             r_b = r_b_b[j]
             al_r = al_r_b[j]
             ga_r = ga_r_b[j]
-            t_b = math.atan(r_b)
+            t_b = _trig.atan2_reduced(r_b, 1.0)
             t_b_b[j] = t_b
-            al_t = math.atan(al_r)
+            al_t = _trig.atan2_reduced(al_r, 1.0)
             al_t_b[j] = al_t
-            ga_t = math.atan(ga_r)
+            ga_t = _trig.atan2_reduced(ga_r, 1.0)
             ga_t_b[j] = ga_t
+        n_redo = 0
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(r_b, 1.0) & _trig.atan2_in_range(al_r, 1.0) & _trig.atan2_in_range(ga_r, 1.0))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            if not _trig.atan2_in_range(r_b, 1.0):
+                t_b_b[j] = math.atan(r_b)
+            if not _trig.atan2_in_range(al_r, 1.0):
+                al_t_b[j] = math.atan(al_r)
+            if not _trig.atan2_in_range(ga_r, 1.0):
+                ga_t_b[j] = math.atan(ga_r)
         for j in range(block):
             s_ab = s_ab_b[j]
             s_cd = s_cd_b[j]
@@ -15450,7 +16492,7 @@ def quat_to_euler_ZXY_scalar(qw, qx, qy, qz):
         lo_b = s_cd
         hi_b = s_ab
     r_b = math.sqrt(lo_b/hi_b)
-    t_b = math.atan(r_b)
+    t_b = _trig.atan(r_b)
     if (s_cd > s_ab):
         half_b_H = (1/4)*math.pi
         half_b_L = 3.0616169978683830e-17
@@ -15495,7 +16537,7 @@ def quat_to_euler_ZXY_scalar(qw, qx, qy, qz):
         al_r = al_lo/al_hi
     else:
         al_r = 0
-    al_t = math.atan(al_r)
+    al_t = _trig.atan(al_r)
     if (abs(y_a1) > abs(x_a1)):
         al_th_H0 = (1/2)*math.pi
         al_th_L0 = 6.1232339957367660e-17
@@ -15525,7 +16567,7 @@ def quat_to_euler_ZXY_scalar(qw, qx, qy, qz):
         ga_r = ga_lo/ga_hi
     else:
         ga_r = 0
-    ga_t = math.atan(ga_r)
+    ga_t = _trig.atan(ga_r)
     if (abs(y_g1) > abs(x_g1)):
         ga_th_H0 = (1/2)*math.pi
         ga_th_L0 = 6.1232339957367660e-17
@@ -15590,6 +16632,7 @@ def matrix_to_euler_XZY(R, angles, atol=ATOL):
     a_0_b = np.empty(BLOCK)
     g_0_b = np.empty(BLOCK)
     _f3_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -15623,12 +16666,40 @@ def matrix_to_euler_XZY(R, angles, atol=ATOL):
             h = h_b[j]
             c_g = c_g_b[j]
             s_g = s_g_b[j]
-            a_0 = math.atan2(-c_g * r20 + r10 * s_g, c_g * r22 - r12 * s_g)
+            a_0 = _trig.atan2_reduced(-c_g * r20 + r10 * s_g, c_g * r22 - r12 * s_g)
             a_0_b[j] = a_0
-            g_0 = math.atan2(s_g, c_g)
+            g_0 = _trig.atan2_reduced(s_g, c_g)
             g_0_b[j] = g_0
-            _f3 = math.atan2(-r01, h)
+            _f3 = _trig.atan2_reduced(-r01, h)
             _f3_b[j] = _f3
+        n_redo = 0
+        for j in range(block):
+            r01 = R_b[1, j]
+            r10 = R_b[3, j]
+            r12 = R_b[5, j]
+            r20 = R_b[6, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(-c_g * r20 + r10 * s_g, c_g * r22 - r12 * s_g) & _trig.atan2_in_range(s_g, c_g) & _trig.atan2_in_range(-r01, h))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r01 = R_b[1, j]
+            r10 = R_b[3, j]
+            r12 = R_b[5, j]
+            r20 = R_b[6, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            if not _trig.atan2_in_range(-c_g * r20 + r10 * s_g, c_g * r22 - r12 * s_g):
+                a_0_b[j] = math.atan2(-c_g * r20 + r10 * s_g, c_g * r22 - r12 * s_g)
+            if not _trig.atan2_in_range(s_g, c_g):
+                g_0_b[j] = math.atan2(s_g, c_g)
+            if not _trig.atan2_in_range(-r01, h):
+                _f3_b[j] = math.atan2(-r01, h)
         for j in range(block):
             r01 = R_b[1, j]
             h = h_b[j]
@@ -15665,8 +16736,8 @@ def matrix_to_euler_XZY_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         c_g = 1
         s_g = 0
-    a_0 = math.atan2(-c_g*r20 + r10*s_g, c_g*r22 - r12*s_g)
-    g_0 = math.atan2(s_g, c_g)
+    a_0 = _trig.atan2(-c_g*r20 + r10*s_g, c_g*r22 - r12*s_g)
+    g_0 = _trig.atan2(s_g, c_g)
     if (-r01 > 0):
         g_1_s = -1
     else:
@@ -15677,7 +16748,7 @@ def matrix_to_euler_XZY_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         a_1 = 0
         g_1 = a_0*g_1_s
-    return (g_1, math.atan2(-r01, h), a_1),
+    return (g_1, _trig.atan2(-r01, h), a_1),
 
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
@@ -15728,6 +16799,7 @@ def quat_to_euler_XZY(q, angles, atol=ATOL):
     al_t_b = np.empty(BLOCK)
     ga_r_b = np.empty(BLOCK)
     ga_t_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -15821,12 +16893,30 @@ def quat_to_euler_XZY(q, angles, atol=ATOL):
             r_b = r_b_b[j]
             al_r = al_r_b[j]
             ga_r = ga_r_b[j]
-            t_b = math.atan(r_b)
+            t_b = _trig.atan2_reduced(r_b, 1.0)
             t_b_b[j] = t_b
-            al_t = math.atan(al_r)
+            al_t = _trig.atan2_reduced(al_r, 1.0)
             al_t_b[j] = al_t
-            ga_t = math.atan(ga_r)
+            ga_t = _trig.atan2_reduced(ga_r, 1.0)
             ga_t_b[j] = ga_t
+        n_redo = 0
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(r_b, 1.0) & _trig.atan2_in_range(al_r, 1.0) & _trig.atan2_in_range(ga_r, 1.0))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            if not _trig.atan2_in_range(r_b, 1.0):
+                t_b_b[j] = math.atan(r_b)
+            if not _trig.atan2_in_range(al_r, 1.0):
+                al_t_b[j] = math.atan(al_r)
+            if not _trig.atan2_in_range(ga_r, 1.0):
+                ga_t_b[j] = math.atan(ga_r)
         for j in range(block):
             s_ab = s_ab_b[j]
             s_cd = s_cd_b[j]
@@ -15921,7 +17011,7 @@ def quat_to_euler_XZY_scalar(qw, qx, qy, qz):
         lo_b = s_cd
         hi_b = s_ab
     r_b = math.sqrt(lo_b/hi_b)
-    t_b = math.atan(r_b)
+    t_b = _trig.atan(r_b)
     if (s_cd > s_ab):
         half_b_H = (1/4)*math.pi
         half_b_L = 3.0616169978683830e-17
@@ -15966,7 +17056,7 @@ def quat_to_euler_XZY_scalar(qw, qx, qy, qz):
         al_r = al_lo/al_hi
     else:
         al_r = 0
-    al_t = math.atan(al_r)
+    al_t = _trig.atan(al_r)
     if (abs(y_a1) > abs(x_a1)):
         al_th_H0 = (1/2)*math.pi
         al_th_L0 = 6.1232339957367660e-17
@@ -15996,7 +17086,7 @@ def quat_to_euler_XZY_scalar(qw, qx, qy, qz):
         ga_r = ga_lo/ga_hi
     else:
         ga_r = 0
-    ga_t = math.atan(ga_r)
+    ga_t = _trig.atan(ga_r)
     if (abs(y_g1) > abs(x_g1)):
         ga_th_H0 = (1/2)*math.pi
         ga_th_L0 = 6.1232339957367660e-17
@@ -16061,6 +17151,7 @@ def matrix_to_euler_YZY(R, angles, atol=ATOL):
     a_0_b = np.empty(BLOCK)
     g_0_b = np.empty(BLOCK)
     _f3_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -16094,12 +17185,40 @@ def matrix_to_euler_YZY(R, angles, atol=ATOL):
             h = h_b[j]
             c_g = c_g_b[j]
             s_g = s_g_b[j]
-            a_0 = math.atan2(-c_g * r20 - r00 * s_g, c_g * r22 + r02 * s_g)
+            a_0 = _trig.atan2_reduced(-c_g * r20 - r00 * s_g, c_g * r22 + r02 * s_g)
             a_0_b[j] = a_0
-            g_0 = math.atan2(s_g, c_g)
+            g_0 = _trig.atan2_reduced(s_g, c_g)
             g_0_b[j] = g_0
-            _f3 = math.atan2(h, r11)
+            _f3 = _trig.atan2_reduced(h, r11)
             _f3_b[j] = _f3
+        n_redo = 0
+        for j in range(block):
+            r00 = R_b[0, j]
+            r02 = R_b[2, j]
+            r11 = R_b[4, j]
+            r20 = R_b[6, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(-c_g * r20 - r00 * s_g, c_g * r22 + r02 * s_g) & _trig.atan2_in_range(s_g, c_g) & _trig.atan2_in_range(h, r11))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r00 = R_b[0, j]
+            r02 = R_b[2, j]
+            r11 = R_b[4, j]
+            r20 = R_b[6, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            if not _trig.atan2_in_range(-c_g * r20 - r00 * s_g, c_g * r22 + r02 * s_g):
+                a_0_b[j] = math.atan2(-c_g * r20 - r00 * s_g, c_g * r22 + r02 * s_g)
+            if not _trig.atan2_in_range(s_g, c_g):
+                g_0_b[j] = math.atan2(s_g, c_g)
+            if not _trig.atan2_in_range(h, r11):
+                _f3_b[j] = math.atan2(h, r11)
         for j in range(block):
             r11 = R_b[4, j]
             h = h_b[j]
@@ -16136,8 +17255,8 @@ def matrix_to_euler_YZY_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         c_g = 1
         s_g = 0
-    a_0 = math.atan2(-c_g*r20 - r00*s_g, c_g*r22 + r02*s_g)
-    g_0 = math.atan2(s_g, c_g)
+    a_0 = _trig.atan2(-c_g*r20 - r00*s_g, c_g*r22 + r02*s_g)
+    g_0 = _trig.atan2(s_g, c_g)
     if (r11 > 0):
         g_1_s = 1
     else:
@@ -16148,7 +17267,7 @@ def matrix_to_euler_YZY_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         a_1 = 0
         g_1 = a_0*g_1_s
-    return (g_1, math.atan2(h, r11), a_1),
+    return (g_1, _trig.atan2(h, r11), a_1),
 
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
@@ -16199,6 +17318,7 @@ def quat_to_euler_YZY(q, angles, atol=ATOL):
     al_t_b = np.empty(BLOCK)
     ga_r_b = np.empty(BLOCK)
     ga_t_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -16292,12 +17412,30 @@ def quat_to_euler_YZY(q, angles, atol=ATOL):
             r_b = r_b_b[j]
             al_r = al_r_b[j]
             ga_r = ga_r_b[j]
-            t_b = math.atan(r_b)
+            t_b = _trig.atan2_reduced(r_b, 1.0)
             t_b_b[j] = t_b
-            al_t = math.atan(al_r)
+            al_t = _trig.atan2_reduced(al_r, 1.0)
             al_t_b[j] = al_t
-            ga_t = math.atan(ga_r)
+            ga_t = _trig.atan2_reduced(ga_r, 1.0)
             ga_t_b[j] = ga_t
+        n_redo = 0
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(r_b, 1.0) & _trig.atan2_in_range(al_r, 1.0) & _trig.atan2_in_range(ga_r, 1.0))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            if not _trig.atan2_in_range(r_b, 1.0):
+                t_b_b[j] = math.atan(r_b)
+            if not _trig.atan2_in_range(al_r, 1.0):
+                al_t_b[j] = math.atan(al_r)
+            if not _trig.atan2_in_range(ga_r, 1.0):
+                ga_t_b[j] = math.atan(ga_r)
         for j in range(block):
             s_ab = s_ab_b[j]
             s_cd = s_cd_b[j]
@@ -16392,7 +17530,7 @@ def quat_to_euler_YZY_scalar(qw, qx, qy, qz):
         lo_b = s_cd
         hi_b = s_ab
     r_b = math.sqrt(lo_b/hi_b)
-    t_b = math.atan(r_b)
+    t_b = _trig.atan(r_b)
     if (s_cd > s_ab):
         half_b_H = (1/2)*math.pi
         half_b_L = 6.1232339957367660e-17
@@ -16437,7 +17575,7 @@ def quat_to_euler_YZY_scalar(qw, qx, qy, qz):
         al_r = al_lo/al_hi
     else:
         al_r = 0
-    al_t = math.atan(al_r)
+    al_t = _trig.atan(al_r)
     if (abs(y_a1) > abs(x_a1)):
         al_th_H0 = (1/2)*math.pi
         al_th_L0 = 6.1232339957367660e-17
@@ -16467,7 +17605,7 @@ def quat_to_euler_YZY_scalar(qw, qx, qy, qz):
         ga_r = ga_lo/ga_hi
     else:
         ga_r = 0
-    ga_t = math.atan(ga_r)
+    ga_t = _trig.atan(ga_r)
     if (abs(y_g1) > abs(x_g1)):
         ga_th_H0 = (1/2)*math.pi
         ga_th_L0 = 6.1232339957367660e-17
@@ -16532,6 +17670,7 @@ def matrix_to_euler_YXZ(R, angles, atol=ATOL):
     a_0_b = np.empty(BLOCK)
     g_0_b = np.empty(BLOCK)
     _f3_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -16565,12 +17704,40 @@ def matrix_to_euler_YXZ(R, angles, atol=ATOL):
             h = h_b[j]
             c_g = c_g_b[j]
             s_g = s_g_b[j]
-            a_0 = math.atan2(-c_g * r01 + r21 * s_g, c_g * r00 - r20 * s_g)
+            a_0 = _trig.atan2_reduced(-c_g * r01 + r21 * s_g, c_g * r00 - r20 * s_g)
             a_0_b[j] = a_0
-            g_0 = math.atan2(s_g, c_g)
+            g_0 = _trig.atan2_reduced(s_g, c_g)
             g_0_b[j] = g_0
-            _f3 = math.atan2(-r12, h)
+            _f3 = _trig.atan2_reduced(-r12, h)
             _f3_b[j] = _f3
+        n_redo = 0
+        for j in range(block):
+            r00 = R_b[0, j]
+            r01 = R_b[1, j]
+            r12 = R_b[5, j]
+            r20 = R_b[6, j]
+            r21 = R_b[7, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(-c_g * r01 + r21 * s_g, c_g * r00 - r20 * s_g) & _trig.atan2_in_range(s_g, c_g) & _trig.atan2_in_range(-r12, h))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r00 = R_b[0, j]
+            r01 = R_b[1, j]
+            r12 = R_b[5, j]
+            r20 = R_b[6, j]
+            r21 = R_b[7, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            if not _trig.atan2_in_range(-c_g * r01 + r21 * s_g, c_g * r00 - r20 * s_g):
+                a_0_b[j] = math.atan2(-c_g * r01 + r21 * s_g, c_g * r00 - r20 * s_g)
+            if not _trig.atan2_in_range(s_g, c_g):
+                g_0_b[j] = math.atan2(s_g, c_g)
+            if not _trig.atan2_in_range(-r12, h):
+                _f3_b[j] = math.atan2(-r12, h)
         for j in range(block):
             r12 = R_b[5, j]
             h = h_b[j]
@@ -16607,8 +17774,8 @@ def matrix_to_euler_YXZ_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         c_g = 1
         s_g = 0
-    a_0 = math.atan2(-c_g*r01 + r21*s_g, c_g*r00 - r20*s_g)
-    g_0 = math.atan2(s_g, c_g)
+    a_0 = _trig.atan2(-c_g*r01 + r21*s_g, c_g*r00 - r20*s_g)
+    g_0 = _trig.atan2(s_g, c_g)
     if (-r12 > 0):
         g_1_s = -1
     else:
@@ -16619,7 +17786,7 @@ def matrix_to_euler_YXZ_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         a_1 = 0
         g_1 = a_0*g_1_s
-    return (g_1, math.atan2(-r12, h), a_1),
+    return (g_1, _trig.atan2(-r12, h), a_1),
 
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
@@ -16670,6 +17837,7 @@ def quat_to_euler_YXZ(q, angles, atol=ATOL):
     al_t_b = np.empty(BLOCK)
     ga_r_b = np.empty(BLOCK)
     ga_t_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -16763,12 +17931,30 @@ def quat_to_euler_YXZ(q, angles, atol=ATOL):
             r_b = r_b_b[j]
             al_r = al_r_b[j]
             ga_r = ga_r_b[j]
-            t_b = math.atan(r_b)
+            t_b = _trig.atan2_reduced(r_b, 1.0)
             t_b_b[j] = t_b
-            al_t = math.atan(al_r)
+            al_t = _trig.atan2_reduced(al_r, 1.0)
             al_t_b[j] = al_t
-            ga_t = math.atan(ga_r)
+            ga_t = _trig.atan2_reduced(ga_r, 1.0)
             ga_t_b[j] = ga_t
+        n_redo = 0
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(r_b, 1.0) & _trig.atan2_in_range(al_r, 1.0) & _trig.atan2_in_range(ga_r, 1.0))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            if not _trig.atan2_in_range(r_b, 1.0):
+                t_b_b[j] = math.atan(r_b)
+            if not _trig.atan2_in_range(al_r, 1.0):
+                al_t_b[j] = math.atan(al_r)
+            if not _trig.atan2_in_range(ga_r, 1.0):
+                ga_t_b[j] = math.atan(ga_r)
         for j in range(block):
             s_ab = s_ab_b[j]
             s_cd = s_cd_b[j]
@@ -16863,7 +18049,7 @@ def quat_to_euler_YXZ_scalar(qw, qx, qy, qz):
         lo_b = s_cd
         hi_b = s_ab
     r_b = math.sqrt(lo_b/hi_b)
-    t_b = math.atan(r_b)
+    t_b = _trig.atan(r_b)
     if (s_cd > s_ab):
         half_b_H = (1/4)*math.pi
         half_b_L = 3.0616169978683830e-17
@@ -16908,7 +18094,7 @@ def quat_to_euler_YXZ_scalar(qw, qx, qy, qz):
         al_r = al_lo/al_hi
     else:
         al_r = 0
-    al_t = math.atan(al_r)
+    al_t = _trig.atan(al_r)
     if (abs(y_a1) > abs(x_a1)):
         al_th_H0 = (1/2)*math.pi
         al_th_L0 = 6.1232339957367660e-17
@@ -16938,7 +18124,7 @@ def quat_to_euler_YXZ_scalar(qw, qx, qy, qz):
         ga_r = ga_lo/ga_hi
     else:
         ga_r = 0
-    ga_t = math.atan(ga_r)
+    ga_t = _trig.atan(ga_r)
     if (abs(y_g1) > abs(x_g1)):
         ga_th_H0 = (1/2)*math.pi
         ga_th_L0 = 6.1232339957367660e-17
@@ -17003,6 +18189,7 @@ def matrix_to_euler_ZXZ(R, angles, atol=ATOL):
     a_0_b = np.empty(BLOCK)
     g_0_b = np.empty(BLOCK)
     _f3_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -17036,12 +18223,40 @@ def matrix_to_euler_ZXZ(R, angles, atol=ATOL):
             h = h_b[j]
             c_g = c_g_b[j]
             s_g = s_g_b[j]
-            a_0 = math.atan2(-c_g * r01 - r11 * s_g, c_g * r00 + r10 * s_g)
+            a_0 = _trig.atan2_reduced(-c_g * r01 - r11 * s_g, c_g * r00 + r10 * s_g)
             a_0_b[j] = a_0
-            g_0 = math.atan2(s_g, c_g)
+            g_0 = _trig.atan2_reduced(s_g, c_g)
             g_0_b[j] = g_0
-            _f3 = math.atan2(h, r22)
+            _f3 = _trig.atan2_reduced(h, r22)
             _f3_b[j] = _f3
+        n_redo = 0
+        for j in range(block):
+            r00 = R_b[0, j]
+            r01 = R_b[1, j]
+            r10 = R_b[3, j]
+            r11 = R_b[4, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(-c_g * r01 - r11 * s_g, c_g * r00 + r10 * s_g) & _trig.atan2_in_range(s_g, c_g) & _trig.atan2_in_range(h, r22))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r00 = R_b[0, j]
+            r01 = R_b[1, j]
+            r10 = R_b[3, j]
+            r11 = R_b[4, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            if not _trig.atan2_in_range(-c_g * r01 - r11 * s_g, c_g * r00 + r10 * s_g):
+                a_0_b[j] = math.atan2(-c_g * r01 - r11 * s_g, c_g * r00 + r10 * s_g)
+            if not _trig.atan2_in_range(s_g, c_g):
+                g_0_b[j] = math.atan2(s_g, c_g)
+            if not _trig.atan2_in_range(h, r22):
+                _f3_b[j] = math.atan2(h, r22)
         for j in range(block):
             r22 = R_b[8, j]
             h = h_b[j]
@@ -17078,8 +18293,8 @@ def matrix_to_euler_ZXZ_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         c_g = 1
         s_g = 0
-    a_0 = math.atan2(-c_g*r01 - r11*s_g, c_g*r00 + r10*s_g)
-    g_0 = math.atan2(s_g, c_g)
+    a_0 = _trig.atan2(-c_g*r01 - r11*s_g, c_g*r00 + r10*s_g)
+    g_0 = _trig.atan2(s_g, c_g)
     if (r22 > 0):
         g_1_s = 1
     else:
@@ -17090,7 +18305,7 @@ def matrix_to_euler_ZXZ_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         a_1 = 0
         g_1 = a_0*g_1_s
-    return (g_1, math.atan2(h, r22), a_1),
+    return (g_1, _trig.atan2(h, r22), a_1),
 
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
@@ -17141,6 +18356,7 @@ def quat_to_euler_ZXZ(q, angles, atol=ATOL):
     al_t_b = np.empty(BLOCK)
     ga_r_b = np.empty(BLOCK)
     ga_t_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -17234,12 +18450,30 @@ def quat_to_euler_ZXZ(q, angles, atol=ATOL):
             r_b = r_b_b[j]
             al_r = al_r_b[j]
             ga_r = ga_r_b[j]
-            t_b = math.atan(r_b)
+            t_b = _trig.atan2_reduced(r_b, 1.0)
             t_b_b[j] = t_b
-            al_t = math.atan(al_r)
+            al_t = _trig.atan2_reduced(al_r, 1.0)
             al_t_b[j] = al_t
-            ga_t = math.atan(ga_r)
+            ga_t = _trig.atan2_reduced(ga_r, 1.0)
             ga_t_b[j] = ga_t
+        n_redo = 0
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(r_b, 1.0) & _trig.atan2_in_range(al_r, 1.0) & _trig.atan2_in_range(ga_r, 1.0))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            if not _trig.atan2_in_range(r_b, 1.0):
+                t_b_b[j] = math.atan(r_b)
+            if not _trig.atan2_in_range(al_r, 1.0):
+                al_t_b[j] = math.atan(al_r)
+            if not _trig.atan2_in_range(ga_r, 1.0):
+                ga_t_b[j] = math.atan(ga_r)
         for j in range(block):
             s_ab = s_ab_b[j]
             s_cd = s_cd_b[j]
@@ -17334,7 +18568,7 @@ def quat_to_euler_ZXZ_scalar(qw, qx, qy, qz):
         lo_b = s_cd
         hi_b = s_ab
     r_b = math.sqrt(lo_b/hi_b)
-    t_b = math.atan(r_b)
+    t_b = _trig.atan(r_b)
     if (s_cd > s_ab):
         half_b_H = (1/2)*math.pi
         half_b_L = 6.1232339957367660e-17
@@ -17379,7 +18613,7 @@ def quat_to_euler_ZXZ_scalar(qw, qx, qy, qz):
         al_r = al_lo/al_hi
     else:
         al_r = 0
-    al_t = math.atan(al_r)
+    al_t = _trig.atan(al_r)
     if (abs(y_a1) > abs(x_a1)):
         al_th_H0 = (1/2)*math.pi
         al_th_L0 = 6.1232339957367660e-17
@@ -17409,7 +18643,7 @@ def quat_to_euler_ZXZ_scalar(qw, qx, qy, qz):
         ga_r = ga_lo/ga_hi
     else:
         ga_r = 0
-    ga_t = math.atan(ga_r)
+    ga_t = _trig.atan(ga_r)
     if (abs(y_g1) > abs(x_g1)):
         ga_th_H0 = (1/2)*math.pi
         ga_th_L0 = 6.1232339957367660e-17
@@ -17474,6 +18708,7 @@ def matrix_to_euler_XYZ(R, angles, atol=ATOL):
     a_0_b = np.empty(BLOCK)
     g_0_b = np.empty(BLOCK)
     _f3_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -17507,12 +18742,40 @@ def matrix_to_euler_XYZ(R, angles, atol=ATOL):
             h = h_b[j]
             c_g = c_g_b[j]
             s_g = s_g_b[j]
-            a_0 = math.atan2(c_g * r10 + r20 * s_g, c_g * r11 + r21 * s_g)
+            a_0 = _trig.atan2_reduced(c_g * r10 + r20 * s_g, c_g * r11 + r21 * s_g)
             a_0_b[j] = a_0
-            g_0 = math.atan2(s_g, c_g)
+            g_0 = _trig.atan2_reduced(s_g, c_g)
             g_0_b[j] = g_0
-            _f3 = math.atan2(r02, h)
+            _f3 = _trig.atan2_reduced(r02, h)
             _f3_b[j] = _f3
+        n_redo = 0
+        for j in range(block):
+            r02 = R_b[2, j]
+            r10 = R_b[3, j]
+            r11 = R_b[4, j]
+            r20 = R_b[6, j]
+            r21 = R_b[7, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(c_g * r10 + r20 * s_g, c_g * r11 + r21 * s_g) & _trig.atan2_in_range(s_g, c_g) & _trig.atan2_in_range(r02, h))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r02 = R_b[2, j]
+            r10 = R_b[3, j]
+            r11 = R_b[4, j]
+            r20 = R_b[6, j]
+            r21 = R_b[7, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            if not _trig.atan2_in_range(c_g * r10 + r20 * s_g, c_g * r11 + r21 * s_g):
+                a_0_b[j] = math.atan2(c_g * r10 + r20 * s_g, c_g * r11 + r21 * s_g)
+            if not _trig.atan2_in_range(s_g, c_g):
+                g_0_b[j] = math.atan2(s_g, c_g)
+            if not _trig.atan2_in_range(r02, h):
+                _f3_b[j] = math.atan2(r02, h)
         for j in range(block):
             r02 = R_b[2, j]
             h = h_b[j]
@@ -17549,8 +18812,8 @@ def matrix_to_euler_XYZ_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         c_g = 1
         s_g = 0
-    a_0 = math.atan2(c_g*r10 + r20*s_g, c_g*r11 + r21*s_g)
-    g_0 = math.atan2(s_g, c_g)
+    a_0 = _trig.atan2(c_g*r10 + r20*s_g, c_g*r11 + r21*s_g)
+    g_0 = _trig.atan2(s_g, c_g)
     if (r02 > 0):
         g_1_s = 1
     else:
@@ -17561,7 +18824,7 @@ def matrix_to_euler_XYZ_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         a_1 = 0
         g_1 = a_0*g_1_s
-    return (g_1, math.atan2(r02, h), a_1),
+    return (g_1, _trig.atan2(r02, h), a_1),
 
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
@@ -17612,6 +18875,7 @@ def quat_to_euler_XYZ(q, angles, atol=ATOL):
     al_t_b = np.empty(BLOCK)
     ga_r_b = np.empty(BLOCK)
     ga_t_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -17705,12 +18969,30 @@ def quat_to_euler_XYZ(q, angles, atol=ATOL):
             r_b = r_b_b[j]
             al_r = al_r_b[j]
             ga_r = ga_r_b[j]
-            t_b = math.atan(r_b)
+            t_b = _trig.atan2_reduced(r_b, 1.0)
             t_b_b[j] = t_b
-            al_t = math.atan(al_r)
+            al_t = _trig.atan2_reduced(al_r, 1.0)
             al_t_b[j] = al_t
-            ga_t = math.atan(ga_r)
+            ga_t = _trig.atan2_reduced(ga_r, 1.0)
             ga_t_b[j] = ga_t
+        n_redo = 0
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(r_b, 1.0) & _trig.atan2_in_range(al_r, 1.0) & _trig.atan2_in_range(ga_r, 1.0))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            if not _trig.atan2_in_range(r_b, 1.0):
+                t_b_b[j] = math.atan(r_b)
+            if not _trig.atan2_in_range(al_r, 1.0):
+                al_t_b[j] = math.atan(al_r)
+            if not _trig.atan2_in_range(ga_r, 1.0):
+                ga_t_b[j] = math.atan(ga_r)
         for j in range(block):
             s_ab = s_ab_b[j]
             s_cd = s_cd_b[j]
@@ -17805,7 +19087,7 @@ def quat_to_euler_XYZ_scalar(qw, qx, qy, qz):
         lo_b = s_cd
         hi_b = s_ab
     r_b = math.sqrt(lo_b/hi_b)
-    t_b = math.atan(r_b)
+    t_b = _trig.atan(r_b)
     if (s_cd > s_ab):
         half_b_H = (1/4)*math.pi
         half_b_L = 3.0616169978683830e-17
@@ -17850,7 +19132,7 @@ def quat_to_euler_XYZ_scalar(qw, qx, qy, qz):
         al_r = al_lo/al_hi
     else:
         al_r = 0
-    al_t = math.atan(al_r)
+    al_t = _trig.atan(al_r)
     if (abs(y_a1) > abs(x_a1)):
         al_th_H0 = (1/2)*math.pi
         al_th_L0 = 6.1232339957367660e-17
@@ -17880,7 +19162,7 @@ def quat_to_euler_XYZ_scalar(qw, qx, qy, qz):
         ga_r = ga_lo/ga_hi
     else:
         ga_r = 0
-    ga_t = math.atan(ga_r)
+    ga_t = _trig.atan(ga_r)
     if (abs(y_g1) > abs(x_g1)):
         ga_th_H0 = (1/2)*math.pi
         ga_th_L0 = 6.1232339957367660e-17
@@ -17945,6 +19227,7 @@ def matrix_to_euler_ZYZ(R, angles, atol=ATOL):
     a_0_b = np.empty(BLOCK)
     g_0_b = np.empty(BLOCK)
     _f3_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -17978,12 +19261,40 @@ def matrix_to_euler_ZYZ(R, angles, atol=ATOL):
             h = h_b[j]
             c_g = c_g_b[j]
             s_g = s_g_b[j]
-            a_0 = math.atan2(c_g * r10 - r00 * s_g, c_g * r11 - r01 * s_g)
+            a_0 = _trig.atan2_reduced(c_g * r10 - r00 * s_g, c_g * r11 - r01 * s_g)
             a_0_b[j] = a_0
-            g_0 = math.atan2(s_g, c_g)
+            g_0 = _trig.atan2_reduced(s_g, c_g)
             g_0_b[j] = g_0
-            _f3 = math.atan2(h, r22)
+            _f3 = _trig.atan2_reduced(h, r22)
             _f3_b[j] = _f3
+        n_redo = 0
+        for j in range(block):
+            r00 = R_b[0, j]
+            r01 = R_b[1, j]
+            r10 = R_b[3, j]
+            r11 = R_b[4, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(c_g * r10 - r00 * s_g, c_g * r11 - r01 * s_g) & _trig.atan2_in_range(s_g, c_g) & _trig.atan2_in_range(h, r22))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r00 = R_b[0, j]
+            r01 = R_b[1, j]
+            r10 = R_b[3, j]
+            r11 = R_b[4, j]
+            r22 = R_b[8, j]
+            h = h_b[j]
+            c_g = c_g_b[j]
+            s_g = s_g_b[j]
+            if not _trig.atan2_in_range(c_g * r10 - r00 * s_g, c_g * r11 - r01 * s_g):
+                a_0_b[j] = math.atan2(c_g * r10 - r00 * s_g, c_g * r11 - r01 * s_g)
+            if not _trig.atan2_in_range(s_g, c_g):
+                g_0_b[j] = math.atan2(s_g, c_g)
+            if not _trig.atan2_in_range(h, r22):
+                _f3_b[j] = math.atan2(h, r22)
         for j in range(block):
             r22 = R_b[8, j]
             h = h_b[j]
@@ -18020,8 +19331,8 @@ def matrix_to_euler_ZYZ_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         c_g = 1
         s_g = 0
-    a_0 = math.atan2(c_g*r10 - r00*s_g, c_g*r11 - r01*s_g)
-    g_0 = math.atan2(s_g, c_g)
+    a_0 = _trig.atan2(c_g*r10 - r00*s_g, c_g*r11 - r01*s_g)
+    g_0 = _trig.atan2(s_g, c_g)
     if (r22 > 0):
         g_1_s = 1
     else:
@@ -18032,7 +19343,7 @@ def matrix_to_euler_ZYZ_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         a_1 = 0
         g_1 = a_0*g_1_s
-    return (g_1, math.atan2(h, r22), a_1),
+    return (g_1, _trig.atan2(h, r22), a_1),
 
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
@@ -18083,6 +19394,7 @@ def quat_to_euler_ZYZ(q, angles, atol=ATOL):
     al_t_b = np.empty(BLOCK)
     ga_r_b = np.empty(BLOCK)
     ga_t_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -18176,12 +19488,30 @@ def quat_to_euler_ZYZ(q, angles, atol=ATOL):
             r_b = r_b_b[j]
             al_r = al_r_b[j]
             ga_r = ga_r_b[j]
-            t_b = math.atan(r_b)
+            t_b = _trig.atan2_reduced(r_b, 1.0)
             t_b_b[j] = t_b
-            al_t = math.atan(al_r)
+            al_t = _trig.atan2_reduced(al_r, 1.0)
             al_t_b[j] = al_t
-            ga_t = math.atan(ga_r)
+            ga_t = _trig.atan2_reduced(ga_r, 1.0)
             ga_t_b[j] = ga_t
+        n_redo = 0
+        for j in range(block):
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(r_b, 1.0) & _trig.atan2_in_range(al_r, 1.0) & _trig.atan2_in_range(ga_r, 1.0))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            r_b = r_b_b[j]
+            al_r = al_r_b[j]
+            ga_r = ga_r_b[j]
+            if not _trig.atan2_in_range(r_b, 1.0):
+                t_b_b[j] = math.atan(r_b)
+            if not _trig.atan2_in_range(al_r, 1.0):
+                al_t_b[j] = math.atan(al_r)
+            if not _trig.atan2_in_range(ga_r, 1.0):
+                ga_t_b[j] = math.atan(ga_r)
         for j in range(block):
             s_ab = s_ab_b[j]
             s_cd = s_cd_b[j]
@@ -18276,7 +19606,7 @@ def quat_to_euler_ZYZ_scalar(qw, qx, qy, qz):
         lo_b = s_cd
         hi_b = s_ab
     r_b = math.sqrt(lo_b/hi_b)
-    t_b = math.atan(r_b)
+    t_b = _trig.atan(r_b)
     if (s_cd > s_ab):
         half_b_H = (1/2)*math.pi
         half_b_L = 6.1232339957367660e-17
@@ -18321,7 +19651,7 @@ def quat_to_euler_ZYZ_scalar(qw, qx, qy, qz):
         al_r = al_lo/al_hi
     else:
         al_r = 0
-    al_t = math.atan(al_r)
+    al_t = _trig.atan(al_r)
     if (abs(y_a1) > abs(x_a1)):
         al_th_H0 = (1/2)*math.pi
         al_th_L0 = 6.1232339957367660e-17
@@ -18351,7 +19681,7 @@ def quat_to_euler_ZYZ_scalar(qw, qx, qy, qz):
         ga_r = ga_lo/ga_hi
     else:
         ga_r = 0
-    ga_t = math.atan(ga_r)
+    ga_t = _trig.atan(ga_r)
     if (abs(y_g1) > abs(x_g1)):
         ga_th_H0 = (1/2)*math.pi
         ga_th_L0 = 6.1232339957367660e-17

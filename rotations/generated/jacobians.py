@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/jacobians.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 0ed05deab7fa1a894fd6d211e1939e386487547d2e85e16a31d9f5aa0679742d
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 497da3ae0b28ca6e8cdc1760844f7b909149aad4f2f2591187e733206e6f5c49
 """Generated kernels: left_jacobian, right_jacobian, left_jacobian_inv, right_jacobian_inv, euler_rates_matrix."""
 import math
 
@@ -38,6 +38,7 @@ def left_jacobian(w, J, atol=ATOL):
     h_b = np.empty(BLOCK)
     s0_b = np.empty(BLOCK)
     c0_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -77,9 +78,15 @@ def left_jacobian(w, J, atol=ATOL):
             s0, c0 = _trig.sincos_reduced(h)
             s0_b[j] = s0
             c0_b[j] = c0
+        n_redo = 0
         for j in range(block):
             h = h_b[j]
-            if not abs(h) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(h) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            h = h_b[j]
+            if not (abs(h) <= _trig.LIMIT):
                 s0_b[j] = math.sin(h)
                 c0_b[j] = math.cos(h)
         for j in range(block):
@@ -353,6 +360,7 @@ def right_jacobian(w, J, atol=ATOL):
     h_b = np.empty(BLOCK)
     s0_b = np.empty(BLOCK)
     c0_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -392,9 +400,15 @@ def right_jacobian(w, J, atol=ATOL):
             s0, c0 = _trig.sincos_reduced(h)
             s0_b[j] = s0
             c0_b[j] = c0
+        n_redo = 0
         for j in range(block):
             h = h_b[j]
-            if not abs(h) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(h) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            h = h_b[j]
+            if not (abs(h) <= _trig.LIMIT):
                 s0_b[j] = math.sin(h)
                 c0_b[j] = math.cos(h)
         for j in range(block):
@@ -668,6 +682,7 @@ def left_jacobian_inv(w, J, atol=ATOL):
     h_b = np.empty(BLOCK)
     s0_b = np.empty(BLOCK)
     c0_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -707,9 +722,15 @@ def left_jacobian_inv(w, J, atol=ATOL):
             s0, c0 = _trig.sincos_reduced(h)
             s0_b[j] = s0
             c0_b[j] = c0
+        n_redo = 0
         for j in range(block):
             h = h_b[j]
-            if not abs(h) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(h) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            h = h_b[j]
+            if not (abs(h) <= _trig.LIMIT):
                 s0_b[j] = math.sin(h)
                 c0_b[j] = math.cos(h)
         for j in range(block):
@@ -987,6 +1008,7 @@ def right_jacobian_inv(w, J, atol=ATOL):
     h_b = np.empty(BLOCK)
     s0_b = np.empty(BLOCK)
     c0_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -1026,9 +1048,15 @@ def right_jacobian_inv(w, J, atol=ATOL):
             s0, c0 = _trig.sincos_reduced(h)
             s0_b[j] = s0
             c0_b[j] = c0
+        n_redo = 0
         for j in range(block):
             h = h_b[j]
-            if not abs(h) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(h) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            h = h_b[j]
+            if not (abs(h) <= _trig.LIMIT):
                 s0_b[j] = math.sin(h)
                 c0_b[j] = math.cos(h)
         for j in range(block):
@@ -1298,6 +1326,7 @@ def euler_rates_matrix(angles, E, atol=ATOL):
     _2_b = np.empty(BLOCK)
     _3_b = np.empty(BLOCK)
     _f4_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -1320,13 +1349,20 @@ def euler_rates_matrix(angles, E, atol=ATOL):
             _2_b[j] = _2
             _3_b[j] = _3
             _f4_b[j] = _f4
+        n_redo = 0
         for j in range(block):
             beta = angles_b[1, j]
             gamma = angles_b[2, j]
-            if not abs(beta) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(beta) <= _trig.LIMIT) & (abs(gamma) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            beta = angles_b[1, j]
+            gamma = angles_b[2, j]
+            if not (abs(beta) <= _trig.LIMIT):
                 _f4_b[j] = math.sin(beta)
                 _1_b[j] = math.cos(beta)
-            if not abs(gamma) <= _trig.LIMIT:
+            if not (abs(gamma) <= _trig.LIMIT):
                 _3_b[j] = math.sin(gamma)
                 _2_b[j] = math.cos(gamma)
         for j in range(block):

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/ops.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 0ed05deab7fa1a894fd6d211e1939e386487547d2e85e16a31d9f5aa0679742d
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 497da3ae0b28ca6e8cdc1760844f7b909149aad4f2f2591187e733206e6f5c49
 """Generated kernels: quat_compose, quat_inverse, quat_apply, quat_apply_inverse, quat_slerp, quat_magnitude, quat_normalize, quat_mean_matrix, attitude_profile, davenport_matrix, align_residual, polar_rotation, uniform_quat, shortest_arc."""
 import math
 
@@ -742,6 +742,7 @@ def quat_slerp(p, q, t, r, atol=ATOL):
     a_e_b = np.empty(BLOCK)
     _f2_b = np.empty(BLOCK)
     e0_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -775,8 +776,20 @@ def quat_slerp(p, q, t, r, atol=ATOL):
         for j in range(block):
             d0 = d0_b[j]
             s = s_b[j]
-            phi = math.atan2(s, abs(d0))
+            phi = _trig.atan2_reduced(s, abs(d0))
             phi_b[j] = phi
+        n_redo = 0
+        for j in range(block):
+            d0 = d0_b[j]
+            s = s_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(s, abs(d0)))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            d0 = d0_b[j]
+            s = s_b[j]
+            if not _trig.atan2_in_range(s, abs(d0)):
+                phi_b[j] = math.atan2(s, abs(d0))
         for j in range(block):
             i = lo + j
             tau = t[i]
@@ -796,12 +809,19 @@ def quat_slerp(p, q, t, r, atol=ATOL):
             _f2_b[j] = _f2
             e0 = _trig.sincos_reduced(a)[1]
             e0_b[j] = e0
+        n_redo = 0
         for j in range(block):
             a = a_b[j]
             a_e = a_e_b[j]
-            if not abs(a_e) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(a_e) <= _trig.LIMIT) & (abs(a) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            a = a_b[j]
+            a_e = a_e_b[j]
+            if not (abs(a_e) <= _trig.LIMIT):
                 _f2_b[j] = math.sin(a_e)
-            if not abs(a) <= _trig.LIMIT:
+            if not (abs(a) <= _trig.LIMIT):
                 e0_b[j] = math.cos(a)
         for j in range(block):
             i = lo + j
@@ -858,7 +878,7 @@ def quat_slerp_scalar(pw, px, py, pz, qw, qx, qy, qz, tau):
     d3 = pw*qz - px*qy + py*qx - pz*qw
     sg = math.copysign(1.0, d0)
     s = math.sqrt(d1*d1 + d2*d2 + d3*d3)
-    phi = math.atan2(s, abs(d0))
+    phi = _trig.atan2(s, abs(d0))
     p2 = phi*phi
     if (p2 < 1/100000000):
         k = ((1/6)*p2 + 1)/math.sqrt(d0*d0 + s*s)
@@ -919,6 +939,7 @@ def quat_magnitude(q, angle, atol=ATOL):
     bad = 0
     q_b = np.empty((4, BLOCK))
     _f1_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -932,8 +953,24 @@ def quat_magnitude(q, angle, atol=ATOL):
             qx = q_b[1, j]
             qy = q_b[2, j]
             qz = q_b[3, j]
-            _f1 = math.atan2(math.sqrt(qx * qx + qy * qy + qz * qz), abs(qw))
+            _f1 = _trig.atan2_reduced(math.sqrt(qx * qx + qy * qy + qz * qz), abs(qw))
             _f1_b[j] = _f1
+        n_redo = 0
+        for j in range(block):
+            qw = q_b[0, j]
+            qx = q_b[1, j]
+            qy = q_b[2, j]
+            qz = q_b[3, j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(math.sqrt(qx * qx + qy * qy + qz * qz), abs(qw)))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            qw = q_b[0, j]
+            qx = q_b[1, j]
+            qy = q_b[2, j]
+            qz = q_b[3, j]
+            if not _trig.atan2_in_range(math.sqrt(qx * qx + qy * qy + qz * qz), abs(qw)):
+                _f1_b[j] = math.atan2(math.sqrt(qx * qx + qy * qy + qz * qz), abs(qw))
         for j in range(block):
             i = lo + j
             _f1 = _f1_b[j]
@@ -943,7 +980,7 @@ def quat_magnitude(q, angle, atol=ATOL):
 
 def quat_magnitude_scalar(qw, qx, qy, qz):
     """Rotation angle 2 atan2(|v|, |w|) in [0, pi] of a quaternion (w, v). Single-input path (floats in, one tuple of floats per output)."""
-    return (2*math.atan2(math.sqrt(qx*qx + qy*qy + qz*qz), abs(qw)),),
+    return (2*_trig.atan2(math.sqrt(qx*qx + qy*qy + qz*qz), abs(qw)),),
 
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
@@ -1795,6 +1832,7 @@ def uniform_quat(u, q, atol=ATOL):
     _f3_b = np.empty(BLOCK)
     _f4_b = np.empty(BLOCK)
     _f5_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -1823,16 +1861,24 @@ def uniform_quat(u, q, atol=ATOL):
             _f4, _f5 = _trig.sincos_reduced(_4)
             _f4_b[j] = _f4
             _f5_b[j] = _f5
+        n_redo = 0
         for j in range(block):
             u2 = u_b[1, j]
             _2 = _2_b[j]
             _4 = _4_b[j]
-            if not abs(2 * math.pi * u2) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(2 * math.pi * u2) <= _trig.LIMIT) & (abs(_2) <= _trig.LIMIT) & (abs(_4) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            u2 = u_b[1, j]
+            _2 = _2_b[j]
+            _4 = _4_b[j]
+            if not (abs(2 * math.pi * u2) <= _trig.LIMIT):
                 _f1_b[j] = math.sin(2 * math.pi * u2)
-            if not abs(_2) <= _trig.LIMIT:
+            if not (abs(_2) <= _trig.LIMIT):
                 _f2_b[j] = math.sin(_2)
                 _f3_b[j] = math.cos(_2)
-            if not abs(_4) <= _trig.LIMIT:
+            if not (abs(_4) <= _trig.LIMIT):
                 _f4_b[j] = math.sin(_4)
                 _f5_b[j] = math.cos(_4)
         for j in range(block):

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/quaternion.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 0ed05deab7fa1a894fd6d211e1939e386487547d2e85e16a31d9f5aa0679742d
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 497da3ae0b28ca6e8cdc1760844f7b909149aad4f2f2591187e733206e6f5c49
 """Generated kernels: quat_multiply, quat_to_matrix, matrix_to_quat, rotvec_to_quat, quat_to_rotvec."""
 import math
 
@@ -1914,6 +1914,7 @@ def rotvec_to_quat(w, q, atol=ATOL):
     h_b = np.empty(BLOCK)
     s0_b = np.empty(BLOCK)
     c0_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -1953,9 +1954,15 @@ def rotvec_to_quat(w, q, atol=ATOL):
             s0, c0 = _trig.sincos_reduced(h)
             s0_b[j] = s0
             c0_b[j] = c0
+        n_redo = 0
         for j in range(block):
             h = h_b[j]
-            if not abs(h) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(h) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            h = h_b[j]
+            if not (abs(h) <= _trig.LIMIT):
                 s0_b[j] = math.sin(h)
                 c0_b[j] = math.cos(h)
         for j in range(block):
@@ -2201,6 +2208,7 @@ def quat_to_rotvec(q, w, atol=ATOL):
     _c2_b = np.empty(BLOCK, np.bool_)
     s_e_b = np.empty(BLOCK)
     phi_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -2240,8 +2248,20 @@ def quat_to_rotvec(q, w, atol=ATOL):
         for j in range(block):
             qw = q_b[0, j]
             s_e = s_e_b[j]
-            phi = math.atan2(s_e, abs(qw))
+            phi = _trig.atan2_reduced(s_e, abs(qw))
             phi_b[j] = phi
+        n_redo = 0
+        for j in range(block):
+            qw = q_b[0, j]
+            s_e = s_e_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(s_e, abs(qw)))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            qw = q_b[0, j]
+            s_e = s_e_b[j]
+            if not _trig.atan2_in_range(s_e, abs(qw)):
+                phi_b[j] = math.atan2(s_e, abs(qw))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -2732,7 +2752,7 @@ def quat_to_rotvec_scalar(qw, qx, qy, qz):
     else:
         s_e = 0
         s_elo = 0
-    phi = math.atan2(s_e, abs(qw))
+    phi = _trig.atan2(s_e, abs(qw))
     phi1 = s_elo*abs(qw)/(ns1_s + qw*qw)
     p2 = phi*phi
     k = ((1/3)*p2 + 2)/math.sqrt(ns1_s + qw*qw)

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/so3.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 0ed05deab7fa1a894fd6d211e1939e386487547d2e85e16a31d9f5aa0679742d
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 497da3ae0b28ca6e8cdc1760844f7b909149aad4f2f2591187e733206e6f5c49
 """Generated kernels: hat, exp_map, log_map, rotation_residual, angle_between."""
 import math
 
@@ -100,6 +100,7 @@ def exp_map(w, R, atol=ATOL):
     h_b = np.empty(BLOCK)
     s0_b = np.empty(BLOCK)
     c0_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -139,9 +140,15 @@ def exp_map(w, R, atol=ATOL):
             s0, c0 = _trig.sincos_reduced(h)
             s0_b[j] = s0
             c0_b[j] = c0
+        n_redo = 0
         for j in range(block):
             h = h_b[j]
-            if not abs(h) <= _trig.LIMIT:
+            redo_b[n_redo] = j
+            n_redo += not ((abs(h) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            h = h_b[j]
+            if not (abs(h) <= _trig.LIMIT):
                 s0_b[j] = math.sin(h)
                 c0_b[j] = math.cos(h)
         for j in range(block):
@@ -438,6 +445,7 @@ def log_map(R, w, atol=ATOL):
     _c2_b = np.empty(BLOCK, np.bool_)
     s_b = np.empty(BLOCK)
     theta__b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -498,8 +506,20 @@ def log_map(R, w, atol=ATOL):
         for j in range(block):
             c = c_b[j]
             s = s_b[j]
-            theta_ = math.atan2(s, c)
+            theta_ = _trig.atan2_reduced(s, c)
             theta__b[j] = theta_
+        n_redo = 0
+        for j in range(block):
+            c = c_b[j]
+            s = s_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(s, c))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            c = c_b[j]
+            s = s_b[j]
+            if not _trig.atan2_in_range(s, c):
+                theta__b[j] = math.atan2(s, c)
         for j in range(block):
             r00 = R_b[0, j]
             r01 = R_b[1, j]
@@ -1150,7 +1170,7 @@ def log_map_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     else:
         s = 0
         s_lo = 0
-    theta_ = math.atan2(s, c)
+    theta_ = _trig.atan2(s, c)
     den = c*c + s*s
     theta_lo = (c*s_lo - c_lo*s)/den
     t2 = theta_*theta_
@@ -1714,6 +1734,7 @@ def angle_between(R1, R2, angle, atol=ATOL):
     at_y_b = np.empty(BLOCK)
     at_x_b = np.empty(BLOCK)
     at_t0_b = np.empty(BLOCK)
+    redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -2310,8 +2331,20 @@ def angle_between(R1, R2, angle, atol=ATOL):
         for j in range(block):
             at_y = at_y_b[j]
             at_x = at_x_b[j]
-            at_t0 = math.atan2(at_y, at_x)
+            at_t0 = _trig.atan2_reduced(at_y, at_x)
             at_t0_b[j] = at_t0
+        n_redo = 0
+        for j in range(block):
+            at_y = at_y_b[j]
+            at_x = at_x_b[j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(at_y, at_x))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            at_y = at_y_b[j]
+            at_x = at_x_b[j]
+            if not _trig.atan2_in_range(at_y, at_x):
+                at_t0_b[j] = math.atan2(at_y, at_x)
         for j in range(block):
             i = lo + j
             dh0 = dh0_b[j]
@@ -3319,7 +3352,7 @@ def angle_between_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22, q00, q01, 
         at_ylo = ch_lo2
         at_x = 2*sk
         at_xlo = 2*sk_lo
-    at_t0 = math.atan2(at_y, at_x)
+    at_t0 = _trig.atan2(at_y, at_x)
     at_den = at_x*at_x + at_y*at_y
     if (chs7_s < 1/4):
         d_angle = at_t0 + (at_x*at_ylo - at_xlo*at_y)/at_den
