@@ -317,7 +317,9 @@ def _euler_in(angles: ArrayLike, seq: str, degrees: bool) -> tuple[object, str]:
         a = _as_real(angles, "angles", (3,))
         angles = np.deg2rad(a) if degrees else a
         if ext != seq:
-            angles = angles[..., ::-1]
+            # a view for a batch (the kernels read any strides); one triple is copied, so that it
+            # takes the compiled single path, which wants a contiguous array
+            angles = angles[..., ::-1] if angles.ndim > 1 else angles[::-1].copy()
     return angles, ext
 
 

@@ -21,6 +21,7 @@ array([0.        , 0.        , 3.14159265])
 """
 from __future__ import annotations
 
+import functools
 import math
 import numbers
 import warnings
@@ -130,10 +131,12 @@ def _weights(weights, name: str, batch: tuple[int, ...]) -> np.ndarray:
 # --------------------------------------------------------------------------- kernel runners
 
 
+@functools.cache  # a single rotation's call looks it up every time
 def _scalar(name: str):
     """The generated kernel ``name``'s single-input function compiled (floats in, one tuple of floats
     per output): the functions' single path, the interpreter's floats (tests/test_fused.py) in a
-    fraction of its time."""
+    fraction of its time (a kernel with a sine, cosine or arctangent calls rotations._trig's
+    compiled functions, which the interpreter reaches only through their dispatchers)."""
     return _api.RUNNERS[name].scalar
 
 
@@ -635,7 +638,7 @@ class Rotation:
         """
         q = self._q
         if q.ndim == 1:
-            w = np.array(_quat.quat_to_rotvec_scalar(*q.tolist())[0])
+            w = np.array(_scalar("quat_to_rotvec")(*q.tolist())[0])
         else:
             w = _call(_quat.quat_to_rotvec, [_rows(q, 4)], q.shape[:-1], (3,))
         return np.rad2deg(w) if _flag(degrees, "degrees") else w
@@ -750,7 +753,7 @@ class Rotation:
         """
         q = self._q
         if q.ndim == 1:
-            return _ops.quat_magnitude_scalar(*q.tolist())[0][0]
+            return _scalar("quat_magnitude")(*q.tolist())[0][0]
         return _call(_ops.quat_magnitude, [_rows(q, 4)], q.shape[:-1], ())
 
     def approx_equal(self, other, atol=None, *, degrees=False):
@@ -978,6 +981,6 @@ class Slerp:
         batch = t.shape
         if not batch:
             i = int(idx)
-            return _new(np.array(_ops.quat_slerp_scalar(*q[i].tolist(), *q[i + 1].tolist(), float(frac))[0]))
+            return _new(np.array(_scalar("quat_slerp")(*q[i].tolist(), *q[i + 1].tolist(), float(frac))[0]))
         p0, p1 = q[idx.reshape(-1)], q[idx.reshape(-1) + 1]
         return _new(_call(_ops.quat_slerp, [p0, p1, frac.reshape(-1)], batch, (4,)))
