@@ -602,6 +602,12 @@ def summary(results: dict) -> str:
         f"issue 16, ours (1 thread) <= {PEER_TARGET}x the fastest peer at N >= 10^6: {sum(1 for r in big if r['peers']) - len(peer_fail)}/"
         f"{sum(1 for r in big if r['peers'])} PASS" + "".join(f"; FAIL {r['name']} ({r['ours_s'] / min(r['peers'].values()):.2f}x)" for r in peer_fail)
     )
+    single = [r for r in rows if r["n"] == 1 and r.get("peers")]
+    single_fail = [r for r in single if r["ours_s"] > min(r["peers"].values())]
+    lines.append(
+        f"issue 16, N = 1: ours <= the fastest peer's single call: {len(single) - len(single_fail)}/{len(single)} PASS"
+        + "".join(f"; FAIL {r['name']} ({r['ours_s'] / min(r['peers'].values()):.2f}x {min(r['peers'], key=r['peers'].get)})" for r in single_fail)
+    )
     threaded = [r for r in big if "ours_threads_s" in r]
     floor_fail = [r for r in threaded if r["ours_threads_s"] > (EXP_FLOOR_TARGET if r["name"] == "exp_map" else FLOOR_TARGET) * r["floors"]["read/write"]]
     lines.append(
