@@ -21,8 +21,8 @@ The arctangent (:func:`atan2`, :func:`atan`; :func:`atan2_reduced` on the batch 
 ``atan2`` took 20 ns a call, most of ``matrix_to_euler``'s time) is computed to about twice the
 working precision and rounded once:
 
-* ``t = min(|x|, |y|) / max(|x|, |y|)`` in ``[0, 1]`` as a double pair (the quotient's remainder by
-  Dekker's product);
+* ``t = min(|x|, |y|) / max(|x|, |y|)`` in ``[0, 1]`` as a double pair (the quotient's remainder
+  from an exact product, :func:`fma`);
 * ``atan t = atan(c) + atan(z)`` with ``c = k/16`` the nearest sixteenth (a table of ``atan(k/16)``
   as double pairs) and ``z = (t - c) / (1 + c t)``, ``|z| <= 1/32``, also a double pair; ``atan z`` is
   its Taylor series to ``z^13`` (the next term is below ``2^-74 |z|``);
@@ -52,6 +52,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numba.core import types
+from numba.extending import intrinsic
 
 from ._jit import jit
 
@@ -195,17 +197,55 @@ _PI_HI, _PI_LO = 3.141592653589793, 1.2246467991473532e-16
 _PIO2_HI, _PIO2_LO = 1.5707963267948966, 6.123233995736766e-17
 
 
+@intrinsic
+def _llvm_fma(typingctx, a, b, c):  # type: ignore[no-untyped-def]
+    """LLVM's ``llvm.fma.f64``: one instruction where the target CPU has FMA, else libm's ``fma``."""
+    if not all(isinstance(t, types.Float) for t in (a, b, c)):
+        return None
+    sig = types.float64(types.float64, types.float64, types.float64)
+
+    def codegen(context, builder, signature, args):  # type: ignore[no-untyped-def]
+        return builder.fma(*[context.cast(builder, v, t, types.float64) for v, t in zip(args, signature.args)])
+
+    return sig, codegen
+
+
+@jit(inline=True)
+def fma(a, b, c):
+    """``a b + c`` rounded once (IEEE 754 fusedMultiplyAdd): the same bits on every CPU.
+
+    The generated kernels' error-free products are ``p = a*b`` and ``e = fma(a, b, -p)``, for which
+    ``p + e == a b`` exactly.  On a CPU with FMA (x86-64 since 2013, every AArch64) that is one
+    instruction and the loops vectorise; elsewhere it is libm's ``fma``, which is also correctly
+    rounded (glibc emulates it exactly), so only the speed differs.  Dekker's product with
+    Veltkamp's split (17 operations) gives the same ``e`` wherever ``a b`` does not underflow; it
+    made the double-double kernels compute-bound (``quat_multiply`` 16 ms at 10^6 on this
+    2-core machine, 5 ms with FMA: the read/write floor).  Called from interpreted Python it goes
+    through numba's dispatcher (about 0.2 us), so the interpreted and compiled kernels round alike.
+
+    Parameters
+    ----------
+    a, b, c : float
+
+    Returns
+    -------
+    float
+
+    Examples
+    --------
+    >>> from rotations._trig import fma
+    >>> p = 0.1 * 0.1
+    >>> fma(0.1, 0.1, -p)  # the rounding error of 0.1 * 0.1
+    -8.326672684688674e-19
+    """
+    return _llvm_fma(float(a), float(b), float(c))
+
+
 @jit(inline=True)
 def _two_prod(a, b):
-    """``(p, e)`` with ``p + e = a b`` exactly (Dekker: 26-bit halves, no FMA)."""
+    """``(p, e)`` with ``p + e = a b`` exactly (where ``a b`` does not underflow)."""
     p = a * b
-    ca = 134217729.0 * a
-    ah = ca - (ca - a)
-    al = a - ah
-    cb = 134217729.0 * b
-    bh = cb - (cb - b)
-    bl = b - bh
-    return p, ((ah * bh - p) + ah * bl + al * bh) + al * bl
+    return p, fma(a, b, -p)
 
 
 @jit(inline=True)

@@ -161,3 +161,39 @@ def test_a_batch_kernel_redoes_rows_outside_the_arctangent_range_with_libm(rng):
     for (p, q), row in zip(v.tolist(), out.tolist()):
         assert row == [math.atan2(p, q) if not _trig.atan2_in_range(p, q) else _trig.atan2(p, q), _trig.atan(p)]
         assert row == list(namespace["angles_scalar"](p, q)[0])
+
+
+@jit
+def _fma_batch(a, b, c, out):
+    for i in range(a.shape[0]):
+        out[i] = _trig.fma(a[i], b[i], c[i])
+
+
+def _fma_exact(a: float, b: float, c: float) -> float:
+    """``a b + c`` rounded once, from exact rationals (``float(Fraction)`` rounds correctly)."""
+    from fractions import Fraction
+
+    exact = Fraction(a) * Fraction(b) + Fraction(c)
+    return float(exact) if exact else (a * b + c)  # an exact zero: IEEE's sign rule, as a*b + c gives it
+
+
+def test_fma_rounds_once_on_the_vectorised_path_and_from_python(rng):
+    """Every operand scale, subnormal products and the kernels' own use (c = -fl(a b)): the compiled
+    loop and the interpreted call agree with the exact value, bit for bit."""
+    n = 4000
+    a = rng.normal(size=n) * 2.0 ** rng.integers(-500, 480, n)
+    b = rng.normal(size=n) * 2.0 ** rng.integers(-500, 480, n)
+    c = np.where(rng.random(n) < 0.5, -(a * b), rng.normal(size=n) * np.abs(a * b) * 2.0 ** rng.integers(-60, 40, n))
+    c[:50] = 0.0
+    out = np.empty(n)
+    _fma_batch(a, b, c, out)
+    exact = np.array([_fma_exact(x, y, z) for x, y, z in zip(a.tolist(), b.tolist(), c.tolist())])
+    assert np.isfinite(exact).all()
+    assert out.tobytes() == exact.tobytes()
+    assert [_trig.fma(x, y, z) for x, y, z in zip(a[:300].tolist(), b[:300].tolist(), c[:300].tolist())] == exact[:300].tolist()
+    # the error term is exact where Dekker's product is: p + e == a b
+    p = 0.1 * 0.3
+    e = _trig.fma(0.1, 0.3, -p)
+    from fractions import Fraction
+
+    assert Fraction(p) + Fraction(e) == Fraction(0.1) * Fraction(0.3) and e != 0

@@ -82,6 +82,9 @@ class _ScalarPrinter(PythonCodePrinter):
     def _print_atan2(self, expr):
         return f"_trig.atan2({self._print(expr.args[0])}, {self._print(expr.args[1])})"
 
+    def _print_fma(self, expr):
+        return f"_trig.fma({', '.join(self._print(a) for a in expr.args)})"
+
     def _print_Rational(self, expr):
         return f"{expr.p}/{expr.q}" if expr.q != 1 else f"{expr.p}.0"
 

@@ -2,10 +2,14 @@
 
 A rotation angle ``|w|`` rounded to float64 carries a relative error of about one ulp, and near
 ``pi`` every entry of ``exp(w)`` (and of ``q(w)``) inherits it in full.  Computing ``|w|**2`` as an
-unevaluated sum ``hi + lo`` (Dekker's ``two_prod`` with Veltkamp's split, Knuth's ``two_sum``) and
-``|w| = r + r_lo`` with one Newton correction removes that error for about 40 flops and no libm
-call.  No fused multiply-add is used: the scalar path (plain Python floats) and the compiled batch
-path then round identically, which the tests check bit for bit.
+unevaluated sum ``hi + lo`` (the exact product ``p + e = a b``, ``e = fma(a, b, -p)``, and Knuth's
+``two_sum``) and ``|w| = r + r_lo`` with one Newton correction removes that error for about 20
+flops and no libm call.  The fused multiply-add is :func:`rotations._trig.fma` (:class:`fma` here,
+printed ``_trig.fma``): correctly rounded on every CPU (an instruction where the CPU has FMA, libm's
+exact ``fma`` elsewhere), and the interpreted scalar path calls the same compiled function, so both
+paths round identically, which the tests check bit for bit.  It replaced Dekker's product with
+Veltkamp's split (17 operations a product, the same ``e`` wherever ``a b`` does not underflow),
+which made the double-double kernels compute-bound.
 
 Every operation is its own :class:`~rotations.derivations.kernel.Let`, one binary operation on
 symbols: SymPy would otherwise simplify ``c - (c - a)`` to ``a`` and undo the transformation.
@@ -18,8 +22,17 @@ import sympy as sp
 
 from .kernel import Branch, Let
 
-#: Veltkamp's constant for float64: 2**27 + 1 splits a double into two 26-bit halves.
-SPLIT = sp.Integer(2**27 + 1)
+class fma(sp.Function):
+    """``a b + c`` rounded once, never evaluated on symbols (printed ``_trig.fma(a, b, c)``).  In exact
+    arithmetic it is ``a b + c``: substituting numbers gives that."""
+
+    nargs = 3
+
+    @classmethod
+    def eval(cls, a, b, c):  # type: ignore[no-untyped-def]
+        if all(x.is_Number for x in (a, b, c)):
+            return a * b + c
+        return None
 
 
 def _syms(prefix: str, names: str):
@@ -34,14 +47,9 @@ def two_sum(a: sp.Symbol, b: sp.Symbol, prefix: str):
 
 
 def two_square(a: sp.Symbol, prefix: str):
-    """Steps binding ``p = fl(a*a)`` and ``e`` with ``p + e == a*a`` exactly (Dekker, Veltkamp)."""
-    c, d, ah, al, p, m1, e1, m2, e2, m3, e = _syms(prefix, "c d ah al p m1 e1 m2 e2 m3 e")
-    steps = [
-        Let(c, SPLIT * a), Let(d, c - a), Let(ah, c - d), Let(al, a - ah),
-        Let(p, a * a), Let(m1, ah * ah), Let(e1, m1 - p), Let(m2, 2 * ah * al), Let(e2, e1 + m2),
-        Let(m3, al * al), Let(e, e2 + m3),
-    ]  # fmt: skip
-    return steps, (p, e)
+    """Steps binding ``p = fl(a*a)`` and ``e = fma(a, a, -p)``, so that ``p + e == a*a`` exactly."""
+    p, e = _syms(prefix, "p e")
+    return [Let(p, a * a), Let(e, fma(a, a, -p))], (p, e)
 
 
 def sum_of_squares(xs, prefix: str):
@@ -91,12 +99,6 @@ def unit_steps(xs, out, sign, prefix: str):
     return steps, (N, Nl)
 
 
-def split(a: sp.Symbol, prefix: str, tag: str = "a"):
-    """Steps binding ``(hi, lo)``, ``hi + lo == a`` exactly, each half 26 bits (Veltkamp)."""
-    c, d, h, lo = _syms(prefix, f"c{tag} d{tag} {tag}h {tag}l")
-    return [Let(c, SPLIT * a), Let(d, c - a), Let(h, c - d), Let(lo, a - h)], (h, lo)
-
-
 #: ``3 * 2**25``: adding and subtracting it rounds any ``|a| <= 2**25`` to a multiple of ``2**-26``.
 GRID = sp.Integer(3 * 2**25)
 
@@ -106,32 +108,18 @@ def grid_split(a: sp.Symbol, prefix: str):
     multiple of ``2**-26`` and ``|l| <= 2**-27`` (for ``|a| <= 2**25``: ``a + GRID`` then lies in
     ``[2**26, 2**27)``, where the spacing is ``2**-26``, and the subtraction is exact by Sterbenz).
 
-    Unlike :func:`split`, the grid is the same for every operand: for ``|a|, |b| <= 1`` the product
+    Unlike Veltkamp's split, the grid is the same for every operand: for ``|a|, |b| <= 1`` the product
     ``h_a h_b`` is an integer multiple of ``2**-52`` below ``2**52`` of them, hence exact, and so is
-    every sum of such products below 2 in magnitude.  Three operations, where :func:`split` takes four.
+    every sum of such products below 2 in magnitude.  Three operations, where Veltkamp's split takes four.
     """
     t, h, lo = _syms(prefix, "t h l")
     return [Let(t, a + GRID), Let(h, t - GRID), Let(lo, a - h)], (h, lo)
 
 
-def two_prod_split(a: sp.Symbol, a_split, b: sp.Symbol, b_split, prefix: str):
-    """:func:`two_prod` from the operands' :func:`split` halves (computed once where an operand is
-    shared by several products)."""
-    (ah, al), (bh, bl) = a_split, b_split
-    p, m1, e1, m2, e2, m3, e3, m4, e = _syms(prefix, "p m1 e1 m2 e2 m3 e3 m4 e")
-    steps = [
-        Let(p, a * b), Let(m1, ah * bh), Let(e1, m1 - p), Let(m2, ah * bl), Let(e2, e1 + m2),
-        Let(m3, al * bh), Let(e3, e2 + m3), Let(m4, al * bl), Let(e, e3 + m4),
-    ]  # fmt: skip
-    return steps, (p, e)
-
-
 def two_prod(a: sp.Symbol, b: sp.Symbol, prefix: str):
-    """Steps binding ``p = fl(a*b)`` and ``e`` with ``p + e == a*b`` exactly (Dekker, Veltkamp)."""
-    sa, ha = split(a, prefix, "a")
-    sb, hb = split(b, prefix, "b")
-    sp_, pe = two_prod_split(a, ha, b, hb, prefix)
-    return [*sa, *sb, *sp_], pe
+    """Steps binding ``p = fl(a*b)`` and ``e = fma(a, b, -p)``, so that ``p + e == a*b`` exactly."""
+    p, e = _syms(prefix, "p e")
+    return [Let(p, a * b), Let(e, fma(a, b, -p))], (p, e)
 
 
 def _exact(x: float) -> sp.Rational:
@@ -202,19 +190,15 @@ def angle_times_unit_steps(v, n, nl, ang, ang_lo, sg, out, prefix: str):
     return steps
 
 
-def dot_steps(terms, out: sp.Symbol, prefix: str, halves=None, low=()):
+def dot_steps(terms, out: sp.Symbol, prefix: str, low=()):
     """Steps binding ``out = fl(sum of sign * a * b over terms)`` from the exact products and sums
     (``two_prod``, ``two_sum``; Ogita, Rump and Oishi's Dot2): one final rounding, as if computed
     in twice the precision.  ``terms``: ``(sign, a, b)`` with ``sign`` +1 or -1 and ``a``, ``b`` symbols.
-    ``halves``: ``{symbol: its split(...) halves}`` for operands shared by several products (split
-    once by the caller); ``low``: small expressions (the low parts of double-double operands times
+    ``low``: small expressions (the low parts of double-double operands times
     the other factor) added to the error terms before the final rounding."""
     steps, acc, errs = [], None, []
     for i, (sign, a, b) in enumerate(terms):
-        if halves is not None:
-            pt, (p, pe) = two_prod_split(a, halves[a], b, halves[b], f"{prefix}{i}")
-        else:
-            pt, (p, pe) = two_prod(a, b, f"{prefix}{i}")
+        pt, (p, pe) = two_prod(a, b, f"{prefix}{i}")
         steps += pt
         if sign < 0:
             q, qe = _syms(f"{prefix}{i}", "n ne")

@@ -42,7 +42,7 @@ import itertools
 import sympy as sp
 
 from ..spec import MAX_MAGNITUDE, Finite, IsRotation, NonZero, Rescaled
-from .eft import exact_sum, split, two_prod_split
+from .eft import exact_sum, two_prod
 from .euler import ANGLES, alpha, beta, from_matrix_kernel, gamma, rot_x, rot_y, rot_z, to_matrix_kernel
 from .kernel import Branch, CopySign1, Input, Kernel, Let, kernel_factory
 from .quaternion import Q, hamilton
@@ -346,27 +346,21 @@ def to_quat(seq: str) -> Kernel:
     :func:`~.eft.two_sum`) and rounded once: the error is the sines' and cosines' and one rounding."""
     s = sp.Symbol("s")
     q = extrinsic_quat(seq)
-    steps, trig, splits = [], {}, {}
+    steps, trig = [], {}
     for name, t in zip("abg", ANGLES):
         h, sn, cs = sp.symbols(f"h_{name} s_{name} c_{name}", real=True)
         steps += [Let(h, t / 2), Let(sn, sp.sin(h)), Let(cs, sp.cos(h))]
         trig[sp.sin(t / 2)], trig[sp.cos(t / 2)] = sn, cs
-
-    def halves(x):
-        if x not in splits:
-            st, splits[x] = split(x, f"sp_{x.name}", "x")
-            steps.extend(st)
-        return splits[x]
 
     pairs, raw = {}, []
     for n, comp in enumerate(q):
         terms = []
         for m, (sign, fb, fg, fa) in enumerate(_triple_terms(comp, trig)):
             if (fb, fg) not in pairs:
-                st, pairs[(fb, fg)] = two_prod_split(fb, halves(fb), fg, halves(fg), f"p_{fb.name}{fg.name}")
+                st, pairs[(fb, fg)] = two_prod(fb, fg, f"p_{fb.name}{fg.name}")
                 steps.extend(st)
             p, pe = pairs[(fb, fg)]
-            st, (t, te) = two_prod_split(p, halves(p), fa, halves(fa), f"t{n}{m}")
+            st, (t, te) = two_prod(p, fa, f"t{n}{m}")
             tail = sp.Symbol(f"t{n}{m}_tail")
             steps += [*st, Let(tail, te + pe * fa)]
             terms.append((sign, t, tail))

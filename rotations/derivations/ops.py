@@ -232,7 +232,7 @@ def _rotated(q, inverse: bool) -> tuple[tuple, tuple]:
       ``u = (a + b) + (c - g s)``: the correction joins the last product before the last addition,
       instead of a rounding of its own (of ``s - g s``) or a correction of each entry.
 
-    No fused multiply-add: both paths round alike.  The search (issue 10, three seeds of ``10**6``
+    Plain products and sums, no error-free transformation.  The search (issue 10, three seeds of ``10**6``
     inputs) measured the expanded ``q (0, v) q*`` (eight products per component, ``|q| = 1``
     assumed) at up to 4.1 eps against ``R(q/|q|) v``; the rounded entries of ``J`` times a rounded
     ``1/|q|^2`` at 2.4 to 2.8 (scipy 2.3 to 2.8; 2.48 against 2.28 on seed 3; with ``|q|^2`` in

@@ -9,7 +9,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ..spec import MAX_MAGNITUDE, Finite, IsRotation
-from .eft import angle_times_unit_steps, clamp_to_pi_steps, dot_steps, split, sqrt_dd, sum_of_squares, two_sum
+from .eft import angle_times_unit_steps, clamp_to_pi_steps, dot_steps, sqrt_dd, sum_of_squares, two_sum
 from .kernel import Branch, CopySign1, Input, Kernel, Let, Pivot, kernel_factory
 from .series import even_taylor, sums_to
 
@@ -449,14 +449,9 @@ def distance_kernel() -> Kernel:
         neg = sp.Symbol(f"dn{i}")
         st, (hi, lo) = two_sum(qi, neg, f"dd{i}")
         steps += [Let(neg, -ri), *st, Let(d[i], hi), Let(dl[i], lo)]
-    halves = {}
-    for i, x in enumerate((*R1, *d)):
-        st, h = split(x, f"sp{i}", "a")
-        steps += st
-        halves[x] = h
     low = dict(zip(d, dl))
     for k, terms in enumerate(_skew_terms(R1, d)):
-        steps += dot_steps(terms, a[k], f"ap{k}", halves=halves, low=[sign * r * low[dd_] for sign, r, dd_ in terms])
+        steps += dot_steps(terms, a[k], f"ap{k}", low=[sign * r * low[dd_] for sign, r, dd_ in terms])
     # |D|^2 = sum (dh + dl)^2 = sum dh^2 + 2 sum dh dl (+ dl^2, below 2**-100 of it)
     csq, (c_hi, c_lo0) = sum_of_squares(tuple(d), "ch")
     c_lo = sp.Symbol("ch_lo2")

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/axis_angle.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 497da3ae0b28ca6e8cdc1760844f7b909149aad4f2f2591187e733206e6f5c49
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 098bc37c740e9306ef4be7256ec584fcb11cace515da147aad6b702ebacf4056
 """Generated kernels: axis_angle_to_matrix, matrix_to_axis_angle."""
 import math
 
