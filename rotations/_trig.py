@@ -219,8 +219,8 @@ def fma(a, b, c):
     instruction and the loops vectorise; elsewhere it is libm's ``fma``, which is also correctly
     rounded (glibc emulates it exactly), so only the speed differs.  Dekker's product with
     Veltkamp's split (17 operations) gives the same ``e`` wherever ``a b`` does not underflow; it
-    made the double-double kernels compute-bound (``quat_multiply`` 16 ms at 10^6 on this
-    2-core machine, 5 ms with FMA: the read/write floor).  Called from interpreted Python it goes
+    made the double-double kernels compute-bound (``quat_multiply``'s kernel at 10^6 on one AMD
+    EPYC core with AVX2: 16.3 ms, 10.9 with FMA).  Called from interpreted Python it goes
     through numba's dispatcher (about 0.2 us), so the interpreted and compiled kernels round alike.
 
     Parameters

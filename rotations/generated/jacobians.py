@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/jacobians.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 098bc37c740e9306ef4be7256ec584fcb11cace515da147aad6b702ebacf4056
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: cf995b95ecdde1aaa1f1202bf0eb89e7cd39a98866ab999f9c1bc3d52de410d1
 """Generated kernels: left_jacobian, right_jacobian, left_jacobian_inv, right_jacobian_inv, euler_rates_matrix."""
 import math
 
