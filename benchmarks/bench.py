@@ -346,14 +346,10 @@ def unscreened_kernel(kernel_name: str):
     (not cached on disk): the kernel alone, which no public path runs."""
     import numba
 
-    for module, factories in codegen.modules().items():
-        for factory in factories:
-            kernel = factory()
-            if kernel.name == kernel_name:
-                namespace = dict(vars(getattr(gen, module)), jit=lambda f: numba.njit(**rot._jit.OPTIONS)(f))
-                exec(compile(emit.render_batch(kernel, screen=False), f"<{kernel_name}, unscreened>", "exec"), namespace)
-                return namespace[kernel_name]
-    raise KeyError(kernel_name)
+    module, kernel = codegen.find(kernel_name)
+    namespace = dict(vars(getattr(gen, module)), jit=lambda f: numba.njit(**rot._jit.OPTIONS)(f))
+    exec(compile(emit.render_batch(kernel, screen=False), f"<{kernel_name}, unscreened>", "exec"), namespace)
+    return namespace[kernel_name]
 
 
 def _kernel_only(name: str, args):

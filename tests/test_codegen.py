@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from test_fused import _spoiled  # valid rows of an argument's shape (bad=0)
 
 import rotations.codegen as codegen
 
@@ -220,7 +221,7 @@ def test_unscreened_batch_is_the_same_kernel_without_its_screen(name, rng):
     from rotations import generated
     from rotations.codegen.emit import render_batch
 
-    module, kernel = next((m, f()) for m, fs in codegen.modules().items() for f in fs if f().name == name)
+    module, kernel = codegen.find(name)
     screened, plain = render_batch(kernel), render_batch(kernel, screen=False)
     assert "bad +=" in screened and "return bad" in screened
     assert "bad" not in plain and "atol" not in plain and "rotation_residual" not in plain
@@ -229,7 +230,7 @@ def test_unscreened_batch_is_the_same_kernel_without_its_screen(name, rng):
     exec(plain, namespace)
     sig = mod.SIGNATURES[name]
     n = 700
-    ins = [_valid_rows(a, rng, n) for a in sig.inputs]
+    ins = [_spoiled(a, rng, n, bad=0) for a in sig.inputs]
     outs = [np.empty((n, math.prod(s)) if s else (n,)) for _, s in sig.outputs]
     twins = [np.empty_like(o) for o in outs]
     assert getattr(mod, name)(*ins, *outs) == 0
@@ -237,11 +238,3 @@ def test_unscreened_batch_is_the_same_kernel_without_its_screen(name, rng):
     for a, b in zip(outs, twins):
         np.testing.assert_array_equal(a, b)
 
-
-def _valid_rows(arg, rng, n):
-    """``n`` valid rows for ``arg``: rotation matrices, or small normal entries."""
-    import rotations as rot
-
-    if arg.shape == (3, 3):
-        return rot.exp_map(rng.normal(size=(n, 3))).reshape(n, 9)
-    return rng.normal(size=(n, math.prod(arg.shape))) / 2 if arg.shape else rng.normal(size=n)

@@ -43,6 +43,17 @@ def modules() -> dict[str, tuple[Callable[[], Kernel], ...]]:
     }
 
 
+def find(name: str) -> tuple[str, Kernel]:
+    """``(generated module, kernel)`` for the kernel called ``name`` (``KeyError`` if none): the one
+    lookup the benchmark and the tests use (every factory builds its kernel once per process)."""
+    for module, factories in modules().items():
+        for factory in factories:
+            kernel = factory()
+            if kernel.name == name:
+                return module, kernel
+    raise KeyError(name)
+
+
 def _hashed_sources() -> list[tuple[str, Path]]:
     """The derivation and generator sources, ``spec.py`` and ``_trig.py``: the generated single paths
     call spec's compiled screen and every kernel with a sine inlines _trig's, and numba's on-disk

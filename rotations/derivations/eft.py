@@ -22,6 +22,7 @@ import sympy as sp
 
 from .kernel import Branch, Let
 
+
 class fma(sp.Function):
     """``a b + c`` rounded once, never evaluated on symbols (printed ``_trig.fma(a, b, c)``).  In exact
     arithmetic it is ``a b + c``: substituting numbers gives that."""

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/so3.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: cf995b95ecdde1aaa1f1202bf0eb89e7cd39a98866ab999f9c1bc3d52de410d1
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 75d7691d70a829e8394cb8c4726f78f836897236847e628c7018636c248a711f
 """Generated kernels: hat, exp_map, log_map, rotation_residual, angle_between."""
 import math
 
