@@ -47,6 +47,13 @@ from ..derivations.kernel import Branch, Kernel, Let, Pivot
 #: Rows per block of a phased batch kernel: its scratch arrays (one per value that crosses a
 #: phase) stay in L1/L2 between the phases.
 BLOCK = 512
+#: Extra elements at the end of each row of a ``(k, BLOCK)`` scratch array (printed
+#: ``np.empty((k, BLOCK + COLUMN_PAD))``).  Unpadded, the columns lie exactly 4 KiB apart, so
+#: element ``j`` of every column falls in the same set of an 8-way L1 cache: a kernel with more
+#: than eight input or output columns (a pair of matrices has 18) evicted its own block on every
+#: row.  Measured on one AMD EPYC (Zen 3) core, 4096 rows in cache: angle_between 104-156 -> 82 ns
+#: a row, quat_multiply 12.4 -> 10.
+COLUMN_PAD = 8
 #: Kernels of at least this many printed lines walk blocks of columns even without a libm call:
 #: the compiler vectorises their one loop over unit-stride columns, not over interleaved rows.
 #: Measured at 10^6 rows, one thread: quat_multiply (388 lines) 34 -> 20 ms, matrix_to_quat (367)
@@ -355,7 +362,7 @@ def _batch_function(kernel: Kernel, ins: list[str], screen: bool = True) -> list
         v += [f"{INDENT * 2}{s} = {src}" for s, src in loads.items() if s in used]
         return v + [f"{INDENT * 2}{t} = {src}" for t, src, _ in lines] + end
     scatter = [(name, math.prod(shape)) for name, shape, _ in kernel.outputs if shape]
-    v += [f"{INDENT}{name}_b = np.empty(({k}, BLOCK))" for name, k in gather + scatter]
+    v += [f"{INDENT}{name}_b = np.empty(({k}, BLOCK + {COLUMN_PAD}))" for name, k in gather + scatter]
     v += [f"{INDENT}{d}_b = np.empty(BLOCK{', ' + _DTYPE[kinds[d]] if kinds[d] in _DTYPE else ''})" for d in crossing]
     alloc_end = len(v)
     redo_rows = False  # whether a loop redoes rows with libm (it lists them in redo_b)

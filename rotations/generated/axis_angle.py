@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/axis_angle.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 75d7691d70a829e8394cb8c4726f78f836897236847e628c7018636c248a711f
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 19d632c7503141a0d3503b41445d0344f21dde177a1c1e018d8cf4fc18854547
 """Generated kernels: axis_angle_to_matrix, matrix_to_axis_angle."""
 import math
 
@@ -25,8 +25,8 @@ def axis_angle_to_matrix(axis, angle, R, atol=ATOL):
     """
     rows = axis.shape[0]
     bad = 0
-    axis_b = np.empty((3, BLOCK))
-    R_b = np.empty((9, BLOCK))
+    axis_b = np.empty((3, BLOCK + 8))
+    R_b = np.empty((9, BLOCK + 8))
     sh_b = np.empty(BLOCK)
     ch_b = np.empty(BLOCK)
     redo_b = np.empty(BLOCK, np.int64)
@@ -181,8 +181,8 @@ def matrix_to_axis_angle(R, axis, angle, atol=ATOL):
     """
     rows = R.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
-    axis_b = np.empty((3, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
+    axis_b = np.empty((3, BLOCK + 8))
     c_b = np.empty(BLOCK)
     s_b = np.empty(BLOCK)
     theta__b = np.empty(BLOCK)

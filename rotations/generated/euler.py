@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 75d7691d70a829e8394cb8c4726f78f836897236847e628c7018636c248a711f
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 19d632c7503141a0d3503b41445d0344f21dde177a1c1e018d8cf4fc18854547
 """Generated kernels: rot_x, rot_y, rot_z, euler_to_matrix, matrix_to_euler."""
 import math
 
@@ -25,7 +25,7 @@ def rot_x(angle, R, atol=ATOL):
     """
     rows = angle.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
     _1_b = np.empty(BLOCK)
     _2_b = np.empty(BLOCK)
     redo_b = np.empty(BLOCK, np.int64)
@@ -120,7 +120,7 @@ def rot_y(angle, R, atol=ATOL):
     """
     rows = angle.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
     _1_b = np.empty(BLOCK)
     _2_b = np.empty(BLOCK)
     redo_b = np.empty(BLOCK, np.int64)
@@ -215,7 +215,7 @@ def rot_z(angle, R, atol=ATOL):
     """
     rows = angle.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
     _1_b = np.empty(BLOCK)
     _2_b = np.empty(BLOCK)
     redo_b = np.empty(BLOCK, np.int64)
@@ -310,8 +310,8 @@ def euler_to_matrix(angles, R, atol=ATOL):
     """
     rows = angles.shape[0]
     bad = 0
-    angles_b = np.empty((3, BLOCK))
-    R_b = np.empty((9, BLOCK))
+    angles_b = np.empty((3, BLOCK + 8))
+    R_b = np.empty((9, BLOCK + 8))
     _1_b = np.empty(BLOCK)
     _2_b = np.empty(BLOCK)
     _3_b = np.empty(BLOCK)
@@ -441,8 +441,8 @@ def matrix_to_euler(R, angles, atol=ATOL):
     """
     rows = R.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     h_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)

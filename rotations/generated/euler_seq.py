@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler_seq.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 75d7691d70a829e8394cb8c4726f78f836897236847e628c7018636c248a711f
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 19d632c7503141a0d3503b41445d0344f21dde177a1c1e018d8cf4fc18854547
 """Generated kernels: euler_to_matrix_xyx, matrix_to_euler_xyx, euler_to_quat_xyx, quat_to_euler_xyx, euler_to_quat_xyz, quat_to_euler_xyz, euler_to_matrix_xzx, matrix_to_euler_xzx, euler_to_quat_xzx, quat_to_euler_xzx, euler_to_matrix_xzy, matrix_to_euler_xzy, euler_to_quat_xzy, quat_to_euler_xzy, euler_to_matrix_yxy, matrix_to_euler_yxy, euler_to_quat_yxy, quat_to_euler_yxy, euler_to_matrix_yxz, matrix_to_euler_yxz, euler_to_quat_yxz, quat_to_euler_yxz, euler_to_matrix_yzx, matrix_to_euler_yzx, euler_to_quat_yzx, quat_to_euler_yzx, euler_to_matrix_yzy, matrix_to_euler_yzy, euler_to_quat_yzy, quat_to_euler_yzy, euler_to_matrix_zxy, matrix_to_euler_zxy, euler_to_quat_zxy, quat_to_euler_zxy, euler_to_matrix_zxz, matrix_to_euler_zxz, euler_to_quat_zxz, quat_to_euler_zxz, euler_to_matrix_zyx, matrix_to_euler_zyx, euler_to_quat_zyx, quat_to_euler_zyx, euler_to_matrix_zyz, matrix_to_euler_zyz, euler_to_quat_zyz, quat_to_euler_zyz, matrix_to_euler_XYX, quat_to_euler_XYX, matrix_to_euler_ZYX, quat_to_euler_ZYX, matrix_to_euler_XZX, quat_to_euler_XZX, matrix_to_euler_YZX, quat_to_euler_YZX, matrix_to_euler_YXY, quat_to_euler_YXY, matrix_to_euler_ZXY, quat_to_euler_ZXY, matrix_to_euler_XZY, quat_to_euler_XZY, matrix_to_euler_YZY, quat_to_euler_YZY, matrix_to_euler_YXZ, quat_to_euler_YXZ, matrix_to_euler_ZXZ, quat_to_euler_ZXZ, matrix_to_euler_XYZ, quat_to_euler_XYZ, matrix_to_euler_ZYZ, quat_to_euler_ZYZ."""
 import math
 
@@ -25,8 +25,8 @@ def euler_to_matrix_xyx(angles, R, atol=ATOL):
     """
     rows = angles.shape[0]
     bad = 0
-    angles_b = np.empty((3, BLOCK))
-    R_b = np.empty((9, BLOCK))
+    angles_b = np.empty((3, BLOCK + 8))
+    R_b = np.empty((9, BLOCK + 8))
     _1_b = np.empty(BLOCK)
     _2_b = np.empty(BLOCK)
     _3_b = np.empty(BLOCK)
@@ -156,8 +156,8 @@ def matrix_to_euler_xyx(R, angles, atol=ATOL):
     """
     rows = R.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     h_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
@@ -292,8 +292,8 @@ def euler_to_quat_xyx(angles, q, atol=ATOL):
     """
     rows = angles.shape[0]
     bad = 0
-    angles_b = np.empty((3, BLOCK))
-    q_b = np.empty((4, BLOCK))
+    angles_b = np.empty((3, BLOCK + 8))
+    q_b = np.empty((4, BLOCK + 8))
     h_a_b = np.empty(BLOCK)
     s_a_b = np.empty(BLOCK)
     c_a_b = np.empty(BLOCK)
@@ -565,8 +565,8 @@ def quat_to_euler_xyx(q, angles, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     s_ab_b = np.empty(BLOCK)
     s_cd_b = np.empty(BLOCK)
     r_b_b = np.empty(BLOCK)
@@ -923,8 +923,8 @@ def euler_to_quat_xyz(angles, q, atol=ATOL):
     """
     rows = angles.shape[0]
     bad = 0
-    angles_b = np.empty((3, BLOCK))
-    q_b = np.empty((4, BLOCK))
+    angles_b = np.empty((3, BLOCK + 8))
+    q_b = np.empty((4, BLOCK + 8))
     h_a_b = np.empty(BLOCK)
     s_a_b = np.empty(BLOCK)
     c_a_b = np.empty(BLOCK)
@@ -1196,8 +1196,8 @@ def quat_to_euler_xyz(q, angles, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     s_ab_b = np.empty(BLOCK)
     s_cd_b = np.empty(BLOCK)
     r_b_b = np.empty(BLOCK)
@@ -1554,8 +1554,8 @@ def euler_to_matrix_xzx(angles, R, atol=ATOL):
     """
     rows = angles.shape[0]
     bad = 0
-    angles_b = np.empty((3, BLOCK))
-    R_b = np.empty((9, BLOCK))
+    angles_b = np.empty((3, BLOCK + 8))
+    R_b = np.empty((9, BLOCK + 8))
     _1_b = np.empty(BLOCK)
     _2_b = np.empty(BLOCK)
     _3_b = np.empty(BLOCK)
@@ -1685,8 +1685,8 @@ def matrix_to_euler_xzx(R, angles, atol=ATOL):
     """
     rows = R.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     h_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
@@ -1821,8 +1821,8 @@ def euler_to_quat_xzx(angles, q, atol=ATOL):
     """
     rows = angles.shape[0]
     bad = 0
-    angles_b = np.empty((3, BLOCK))
-    q_b = np.empty((4, BLOCK))
+    angles_b = np.empty((3, BLOCK + 8))
+    q_b = np.empty((4, BLOCK + 8))
     h_a_b = np.empty(BLOCK)
     s_a_b = np.empty(BLOCK)
     c_a_b = np.empty(BLOCK)
@@ -2094,8 +2094,8 @@ def quat_to_euler_xzx(q, angles, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     s_ab_b = np.empty(BLOCK)
     s_cd_b = np.empty(BLOCK)
     r_b_b = np.empty(BLOCK)
@@ -2452,8 +2452,8 @@ def euler_to_matrix_xzy(angles, R, atol=ATOL):
     """
     rows = angles.shape[0]
     bad = 0
-    angles_b = np.empty((3, BLOCK))
-    R_b = np.empty((9, BLOCK))
+    angles_b = np.empty((3, BLOCK + 8))
+    R_b = np.empty((9, BLOCK + 8))
     _1_b = np.empty(BLOCK)
     _2_b = np.empty(BLOCK)
     _3_b = np.empty(BLOCK)
@@ -2583,8 +2583,8 @@ def matrix_to_euler_xzy(R, angles, atol=ATOL):
     """
     rows = R.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     h_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
@@ -2719,8 +2719,8 @@ def euler_to_quat_xzy(angles, q, atol=ATOL):
     """
     rows = angles.shape[0]
     bad = 0
-    angles_b = np.empty((3, BLOCK))
-    q_b = np.empty((4, BLOCK))
+    angles_b = np.empty((3, BLOCK + 8))
+    q_b = np.empty((4, BLOCK + 8))
     h_a_b = np.empty(BLOCK)
     s_a_b = np.empty(BLOCK)
     c_a_b = np.empty(BLOCK)
@@ -2992,8 +2992,8 @@ def quat_to_euler_xzy(q, angles, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     s_ab_b = np.empty(BLOCK)
     s_cd_b = np.empty(BLOCK)
     r_b_b = np.empty(BLOCK)
@@ -3350,8 +3350,8 @@ def euler_to_matrix_yxy(angles, R, atol=ATOL):
     """
     rows = angles.shape[0]
     bad = 0
-    angles_b = np.empty((3, BLOCK))
-    R_b = np.empty((9, BLOCK))
+    angles_b = np.empty((3, BLOCK + 8))
+    R_b = np.empty((9, BLOCK + 8))
     _1_b = np.empty(BLOCK)
     _2_b = np.empty(BLOCK)
     _3_b = np.empty(BLOCK)
@@ -3481,8 +3481,8 @@ def matrix_to_euler_yxy(R, angles, atol=ATOL):
     """
     rows = R.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     h_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
@@ -3617,8 +3617,8 @@ def euler_to_quat_yxy(angles, q, atol=ATOL):
     """
     rows = angles.shape[0]
     bad = 0
-    angles_b = np.empty((3, BLOCK))
-    q_b = np.empty((4, BLOCK))
+    angles_b = np.empty((3, BLOCK + 8))
+    q_b = np.empty((4, BLOCK + 8))
     h_a_b = np.empty(BLOCK)
     s_a_b = np.empty(BLOCK)
     c_a_b = np.empty(BLOCK)
@@ -3890,8 +3890,8 @@ def quat_to_euler_yxy(q, angles, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     s_ab_b = np.empty(BLOCK)
     s_cd_b = np.empty(BLOCK)
     r_b_b = np.empty(BLOCK)
@@ -4248,8 +4248,8 @@ def euler_to_matrix_yxz(angles, R, atol=ATOL):
     """
     rows = angles.shape[0]
     bad = 0
-    angles_b = np.empty((3, BLOCK))
-    R_b = np.empty((9, BLOCK))
+    angles_b = np.empty((3, BLOCK + 8))
+    R_b = np.empty((9, BLOCK + 8))
     _1_b = np.empty(BLOCK)
     _2_b = np.empty(BLOCK)
     _3_b = np.empty(BLOCK)
@@ -4379,8 +4379,8 @@ def matrix_to_euler_yxz(R, angles, atol=ATOL):
     """
     rows = R.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     h_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
@@ -4515,8 +4515,8 @@ def euler_to_quat_yxz(angles, q, atol=ATOL):
     """
     rows = angles.shape[0]
     bad = 0
-    angles_b = np.empty((3, BLOCK))
-    q_b = np.empty((4, BLOCK))
+    angles_b = np.empty((3, BLOCK + 8))
+    q_b = np.empty((4, BLOCK + 8))
     h_a_b = np.empty(BLOCK)
     s_a_b = np.empty(BLOCK)
     c_a_b = np.empty(BLOCK)
@@ -4788,8 +4788,8 @@ def quat_to_euler_yxz(q, angles, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     s_ab_b = np.empty(BLOCK)
     s_cd_b = np.empty(BLOCK)
     r_b_b = np.empty(BLOCK)
@@ -5146,8 +5146,8 @@ def euler_to_matrix_yzx(angles, R, atol=ATOL):
     """
     rows = angles.shape[0]
     bad = 0
-    angles_b = np.empty((3, BLOCK))
-    R_b = np.empty((9, BLOCK))
+    angles_b = np.empty((3, BLOCK + 8))
+    R_b = np.empty((9, BLOCK + 8))
     _1_b = np.empty(BLOCK)
     _2_b = np.empty(BLOCK)
     _3_b = np.empty(BLOCK)
@@ -5277,8 +5277,8 @@ def matrix_to_euler_yzx(R, angles, atol=ATOL):
     """
     rows = R.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     h_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
@@ -5413,8 +5413,8 @@ def euler_to_quat_yzx(angles, q, atol=ATOL):
     """
     rows = angles.shape[0]
     bad = 0
-    angles_b = np.empty((3, BLOCK))
-    q_b = np.empty((4, BLOCK))
+    angles_b = np.empty((3, BLOCK + 8))
+    q_b = np.empty((4, BLOCK + 8))
     h_a_b = np.empty(BLOCK)
     s_a_b = np.empty(BLOCK)
     c_a_b = np.empty(BLOCK)
@@ -5686,8 +5686,8 @@ def quat_to_euler_yzx(q, angles, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     s_ab_b = np.empty(BLOCK)
     s_cd_b = np.empty(BLOCK)
     r_b_b = np.empty(BLOCK)
@@ -6044,8 +6044,8 @@ def euler_to_matrix_yzy(angles, R, atol=ATOL):
     """
     rows = angles.shape[0]
     bad = 0
-    angles_b = np.empty((3, BLOCK))
-    R_b = np.empty((9, BLOCK))
+    angles_b = np.empty((3, BLOCK + 8))
+    R_b = np.empty((9, BLOCK + 8))
     _1_b = np.empty(BLOCK)
     _2_b = np.empty(BLOCK)
     _4_b = np.empty(BLOCK)
@@ -6175,8 +6175,8 @@ def matrix_to_euler_yzy(R, angles, atol=ATOL):
     """
     rows = R.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     h_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
@@ -6311,8 +6311,8 @@ def euler_to_quat_yzy(angles, q, atol=ATOL):
     """
     rows = angles.shape[0]
     bad = 0
-    angles_b = np.empty((3, BLOCK))
-    q_b = np.empty((4, BLOCK))
+    angles_b = np.empty((3, BLOCK + 8))
+    q_b = np.empty((4, BLOCK + 8))
     h_a_b = np.empty(BLOCK)
     s_a_b = np.empty(BLOCK)
     c_a_b = np.empty(BLOCK)
@@ -6584,8 +6584,8 @@ def quat_to_euler_yzy(q, angles, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     s_ab_b = np.empty(BLOCK)
     s_cd_b = np.empty(BLOCK)
     r_b_b = np.empty(BLOCK)
@@ -6942,8 +6942,8 @@ def euler_to_matrix_zxy(angles, R, atol=ATOL):
     """
     rows = angles.shape[0]
     bad = 0
-    angles_b = np.empty((3, BLOCK))
-    R_b = np.empty((9, BLOCK))
+    angles_b = np.empty((3, BLOCK + 8))
+    R_b = np.empty((9, BLOCK + 8))
     _1_b = np.empty(BLOCK)
     _2_b = np.empty(BLOCK)
     _4_b = np.empty(BLOCK)
@@ -7073,8 +7073,8 @@ def matrix_to_euler_zxy(R, angles, atol=ATOL):
     """
     rows = R.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     h_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
@@ -7209,8 +7209,8 @@ def euler_to_quat_zxy(angles, q, atol=ATOL):
     """
     rows = angles.shape[0]
     bad = 0
-    angles_b = np.empty((3, BLOCK))
-    q_b = np.empty((4, BLOCK))
+    angles_b = np.empty((3, BLOCK + 8))
+    q_b = np.empty((4, BLOCK + 8))
     h_a_b = np.empty(BLOCK)
     s_a_b = np.empty(BLOCK)
     c_a_b = np.empty(BLOCK)
@@ -7482,8 +7482,8 @@ def quat_to_euler_zxy(q, angles, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     s_ab_b = np.empty(BLOCK)
     s_cd_b = np.empty(BLOCK)
     r_b_b = np.empty(BLOCK)
@@ -7840,8 +7840,8 @@ def euler_to_matrix_zxz(angles, R, atol=ATOL):
     """
     rows = angles.shape[0]
     bad = 0
-    angles_b = np.empty((3, BLOCK))
-    R_b = np.empty((9, BLOCK))
+    angles_b = np.empty((3, BLOCK + 8))
+    R_b = np.empty((9, BLOCK + 8))
     _1_b = np.empty(BLOCK)
     _2_b = np.empty(BLOCK)
     _3_b = np.empty(BLOCK)
@@ -7971,8 +7971,8 @@ def matrix_to_euler_zxz(R, angles, atol=ATOL):
     """
     rows = R.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     h_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
@@ -8107,8 +8107,8 @@ def euler_to_quat_zxz(angles, q, atol=ATOL):
     """
     rows = angles.shape[0]
     bad = 0
-    angles_b = np.empty((3, BLOCK))
-    q_b = np.empty((4, BLOCK))
+    angles_b = np.empty((3, BLOCK + 8))
+    q_b = np.empty((4, BLOCK + 8))
     h_a_b = np.empty(BLOCK)
     s_a_b = np.empty(BLOCK)
     c_a_b = np.empty(BLOCK)
@@ -8380,8 +8380,8 @@ def quat_to_euler_zxz(q, angles, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     s_ab_b = np.empty(BLOCK)
     s_cd_b = np.empty(BLOCK)
     r_b_b = np.empty(BLOCK)
@@ -8738,8 +8738,8 @@ def euler_to_matrix_zyx(angles, R, atol=ATOL):
     """
     rows = angles.shape[0]
     bad = 0
-    angles_b = np.empty((3, BLOCK))
-    R_b = np.empty((9, BLOCK))
+    angles_b = np.empty((3, BLOCK + 8))
+    R_b = np.empty((9, BLOCK + 8))
     _1_b = np.empty(BLOCK)
     _2_b = np.empty(BLOCK)
     _3_b = np.empty(BLOCK)
@@ -8869,8 +8869,8 @@ def matrix_to_euler_zyx(R, angles, atol=ATOL):
     """
     rows = R.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     h_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
@@ -9005,8 +9005,8 @@ def euler_to_quat_zyx(angles, q, atol=ATOL):
     """
     rows = angles.shape[0]
     bad = 0
-    angles_b = np.empty((3, BLOCK))
-    q_b = np.empty((4, BLOCK))
+    angles_b = np.empty((3, BLOCK + 8))
+    q_b = np.empty((4, BLOCK + 8))
     h_a_b = np.empty(BLOCK)
     s_a_b = np.empty(BLOCK)
     c_a_b = np.empty(BLOCK)
@@ -9278,8 +9278,8 @@ def quat_to_euler_zyx(q, angles, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     s_ab_b = np.empty(BLOCK)
     s_cd_b = np.empty(BLOCK)
     r_b_b = np.empty(BLOCK)
@@ -9636,8 +9636,8 @@ def euler_to_matrix_zyz(angles, R, atol=ATOL):
     """
     rows = angles.shape[0]
     bad = 0
-    angles_b = np.empty((3, BLOCK))
-    R_b = np.empty((9, BLOCK))
+    angles_b = np.empty((3, BLOCK + 8))
+    R_b = np.empty((9, BLOCK + 8))
     _1_b = np.empty(BLOCK)
     _2_b = np.empty(BLOCK)
     _4_b = np.empty(BLOCK)
@@ -9767,8 +9767,8 @@ def matrix_to_euler_zyz(R, angles, atol=ATOL):
     """
     rows = R.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     h_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
@@ -9903,8 +9903,8 @@ def euler_to_quat_zyz(angles, q, atol=ATOL):
     """
     rows = angles.shape[0]
     bad = 0
-    angles_b = np.empty((3, BLOCK))
-    q_b = np.empty((4, BLOCK))
+    angles_b = np.empty((3, BLOCK + 8))
+    q_b = np.empty((4, BLOCK + 8))
     h_a_b = np.empty(BLOCK)
     s_a_b = np.empty(BLOCK)
     c_a_b = np.empty(BLOCK)
@@ -10176,8 +10176,8 @@ def quat_to_euler_zyz(q, angles, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     s_ab_b = np.empty(BLOCK)
     s_cd_b = np.empty(BLOCK)
     r_b_b = np.empty(BLOCK)
@@ -10534,8 +10534,8 @@ def matrix_to_euler_XYX(R, angles, atol=ATOL):
     """
     rows = R.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     h_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
@@ -10695,8 +10695,8 @@ def quat_to_euler_XYX(q, angles, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     s_ab_b = np.empty(BLOCK)
     s_cd_b = np.empty(BLOCK)
     r_b_b = np.empty(BLOCK)
@@ -11053,8 +11053,8 @@ def matrix_to_euler_ZYX(R, angles, atol=ATOL):
     """
     rows = R.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     h_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
@@ -11214,8 +11214,8 @@ def quat_to_euler_ZYX(q, angles, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     s_ab_b = np.empty(BLOCK)
     s_cd_b = np.empty(BLOCK)
     r_b_b = np.empty(BLOCK)
@@ -11572,8 +11572,8 @@ def matrix_to_euler_XZX(R, angles, atol=ATOL):
     """
     rows = R.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     h_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
@@ -11733,8 +11733,8 @@ def quat_to_euler_XZX(q, angles, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     s_ab_b = np.empty(BLOCK)
     s_cd_b = np.empty(BLOCK)
     r_b_b = np.empty(BLOCK)
@@ -12091,8 +12091,8 @@ def matrix_to_euler_YZX(R, angles, atol=ATOL):
     """
     rows = R.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     h_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
@@ -12252,8 +12252,8 @@ def quat_to_euler_YZX(q, angles, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     s_ab_b = np.empty(BLOCK)
     s_cd_b = np.empty(BLOCK)
     r_b_b = np.empty(BLOCK)
@@ -12610,8 +12610,8 @@ def matrix_to_euler_YXY(R, angles, atol=ATOL):
     """
     rows = R.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     h_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
@@ -12771,8 +12771,8 @@ def quat_to_euler_YXY(q, angles, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     s_ab_b = np.empty(BLOCK)
     s_cd_b = np.empty(BLOCK)
     r_b_b = np.empty(BLOCK)
@@ -13129,8 +13129,8 @@ def matrix_to_euler_ZXY(R, angles, atol=ATOL):
     """
     rows = R.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     h_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
@@ -13290,8 +13290,8 @@ def quat_to_euler_ZXY(q, angles, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     s_ab_b = np.empty(BLOCK)
     s_cd_b = np.empty(BLOCK)
     r_b_b = np.empty(BLOCK)
@@ -13648,8 +13648,8 @@ def matrix_to_euler_XZY(R, angles, atol=ATOL):
     """
     rows = R.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     h_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
@@ -13809,8 +13809,8 @@ def quat_to_euler_XZY(q, angles, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     s_ab_b = np.empty(BLOCK)
     s_cd_b = np.empty(BLOCK)
     r_b_b = np.empty(BLOCK)
@@ -14167,8 +14167,8 @@ def matrix_to_euler_YZY(R, angles, atol=ATOL):
     """
     rows = R.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     h_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
@@ -14328,8 +14328,8 @@ def quat_to_euler_YZY(q, angles, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     s_ab_b = np.empty(BLOCK)
     s_cd_b = np.empty(BLOCK)
     r_b_b = np.empty(BLOCK)
@@ -14686,8 +14686,8 @@ def matrix_to_euler_YXZ(R, angles, atol=ATOL):
     """
     rows = R.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     h_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
@@ -14847,8 +14847,8 @@ def quat_to_euler_YXZ(q, angles, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     s_ab_b = np.empty(BLOCK)
     s_cd_b = np.empty(BLOCK)
     r_b_b = np.empty(BLOCK)
@@ -15205,8 +15205,8 @@ def matrix_to_euler_ZXZ(R, angles, atol=ATOL):
     """
     rows = R.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     h_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
@@ -15366,8 +15366,8 @@ def quat_to_euler_ZXZ(q, angles, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     s_ab_b = np.empty(BLOCK)
     s_cd_b = np.empty(BLOCK)
     r_b_b = np.empty(BLOCK)
@@ -15724,8 +15724,8 @@ def matrix_to_euler_XYZ(R, angles, atol=ATOL):
     """
     rows = R.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     h_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
@@ -15885,8 +15885,8 @@ def quat_to_euler_XYZ(q, angles, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     s_ab_b = np.empty(BLOCK)
     s_cd_b = np.empty(BLOCK)
     r_b_b = np.empty(BLOCK)
@@ -16243,8 +16243,8 @@ def matrix_to_euler_ZYZ(R, angles, atol=ATOL):
     """
     rows = R.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     h_b = np.empty(BLOCK)
     c_g_b = np.empty(BLOCK)
     s_g_b = np.empty(BLOCK)
@@ -16404,8 +16404,8 @@ def quat_to_euler_ZYZ(q, angles, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    angles_b = np.empty((3, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    angles_b = np.empty((3, BLOCK + 8))
     s_ab_b = np.empty(BLOCK)
     s_cd_b = np.empty(BLOCK)
     r_b_b = np.empty(BLOCK)

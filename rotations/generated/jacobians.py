@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/jacobians.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 75d7691d70a829e8394cb8c4726f78f836897236847e628c7018636c248a711f
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 19d632c7503141a0d3503b41445d0344f21dde177a1c1e018d8cf4fc18854547
 """Generated kernels: left_jacobian, right_jacobian, left_jacobian_inv, right_jacobian_inv, euler_rates_matrix."""
 import math
 
@@ -24,8 +24,8 @@ def left_jacobian(w, J, atol=ATOL):
     """
     rows = w.shape[0]
     bad = 0
-    w_b = np.empty((3, BLOCK))
-    J_b = np.empty((9, BLOCK))
+    w_b = np.empty((3, BLOCK + 8))
+    J_b = np.empty((9, BLOCK + 8))
     n0_p_b = np.empty(BLOCK)
     n1_p_b = np.empty(BLOCK)
     n2_p_b = np.empty(BLOCK)
@@ -274,8 +274,8 @@ def right_jacobian(w, J, atol=ATOL):
     """
     rows = w.shape[0]
     bad = 0
-    w_b = np.empty((3, BLOCK))
-    J_b = np.empty((9, BLOCK))
+    w_b = np.empty((3, BLOCK + 8))
+    J_b = np.empty((9, BLOCK + 8))
     n0_p_b = np.empty(BLOCK)
     n1_p_b = np.empty(BLOCK)
     n2_p_b = np.empty(BLOCK)
@@ -524,8 +524,8 @@ def left_jacobian_inv(w, J, atol=ATOL):
     """
     rows = w.shape[0]
     bad = 0
-    w_b = np.empty((3, BLOCK))
-    J_b = np.empty((9, BLOCK))
+    w_b = np.empty((3, BLOCK + 8))
+    J_b = np.empty((9, BLOCK + 8))
     n0_p_b = np.empty(BLOCK)
     n1_p_b = np.empty(BLOCK)
     n2_p_b = np.empty(BLOCK)
@@ -778,8 +778,8 @@ def right_jacobian_inv(w, J, atol=ATOL):
     """
     rows = w.shape[0]
     bad = 0
-    w_b = np.empty((3, BLOCK))
-    J_b = np.empty((9, BLOCK))
+    w_b = np.empty((3, BLOCK + 8))
+    J_b = np.empty((9, BLOCK + 8))
     n0_p_b = np.empty(BLOCK)
     n1_p_b = np.empty(BLOCK)
     n2_p_b = np.empty(BLOCK)
@@ -1032,8 +1032,8 @@ def euler_rates_matrix(angles, E, atol=ATOL):
     """
     rows = angles.shape[0]
     bad = 0
-    angles_b = np.empty((3, BLOCK))
-    E_b = np.empty((9, BLOCK))
+    angles_b = np.empty((3, BLOCK + 8))
+    E_b = np.empty((9, BLOCK + 8))
     _1_b = np.empty(BLOCK)
     _2_b = np.empty(BLOCK)
     _3_b = np.empty(BLOCK)

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/ops.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 75d7691d70a829e8394cb8c4726f78f836897236847e628c7018636c248a711f
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 19d632c7503141a0d3503b41445d0344f21dde177a1c1e018d8cf4fc18854547
 """Generated kernels: quat_compose, quat_inverse, quat_apply, quat_apply_inverse, quat_slerp, quat_magnitude, quat_normalize, quat_mean_matrix, attitude_profile, davenport_matrix, align_residual, polar_rotation, uniform_quat, shortest_arc."""
 import math
 
@@ -24,9 +24,9 @@ def quat_compose(p, q, r, atol=ATOL):
     """
     rows = p.shape[0]
     bad = 0
-    p_b = np.empty((4, BLOCK))
-    q_b = np.empty((4, BLOCK))
-    r_b = np.empty((4, BLOCK))
+    p_b = np.empty((4, BLOCK + 8))
+    q_b = np.empty((4, BLOCK + 8))
+    r_b = np.empty((4, BLOCK + 8))
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -263,9 +263,9 @@ def quat_apply(q, v, u, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    v_b = np.empty((3, BLOCK))
-    u_b = np.empty((3, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    v_b = np.empty((3, BLOCK + 8))
+    u_b = np.empty((3, BLOCK + 8))
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -459,9 +459,9 @@ def quat_apply_inverse(q, v, u, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    v_b = np.empty((3, BLOCK))
-    u_b = np.empty((3, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    v_b = np.empty((3, BLOCK + 8))
+    u_b = np.empty((3, BLOCK + 8))
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -655,9 +655,9 @@ def quat_slerp(p, q, t, r, atol=ATOL):
     """
     rows = p.shape[0]
     bad = 0
-    p_b = np.empty((4, BLOCK))
-    q_b = np.empty((4, BLOCK))
-    r_b = np.empty((4, BLOCK))
+    p_b = np.empty((4, BLOCK + 8))
+    q_b = np.empty((4, BLOCK + 8))
+    r_b = np.empty((4, BLOCK + 8))
     d0_b = np.empty(BLOCK)
     d1_b = np.empty(BLOCK)
     d2_b = np.empty(BLOCK)
@@ -865,7 +865,7 @@ def quat_magnitude(q, angle, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
     _f1_b = np.empty(BLOCK)
     redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
@@ -943,8 +943,8 @@ def quat_normalize(q, r, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    r_b = np.empty((4, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    r_b = np.empty((4, BLOCK + 8))
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -1541,8 +1541,8 @@ def uniform_quat(u, q, atol=ATOL):
     """
     rows = u.shape[0]
     bad = 0
-    u_b = np.empty((3, BLOCK))
-    q_b = np.empty((4, BLOCK))
+    u_b = np.empty((3, BLOCK + 8))
+    q_b = np.empty((4, BLOCK + 8))
     _f1_b = np.empty(BLOCK)
     _2_b = np.empty(BLOCK)
     _4_b = np.empty(BLOCK)

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/quaternion.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 75d7691d70a829e8394cb8c4726f78f836897236847e628c7018636c248a711f
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 19d632c7503141a0d3503b41445d0344f21dde177a1c1e018d8cf4fc18854547
 """Generated kernels: quat_multiply, quat_to_matrix, matrix_to_quat, rotvec_to_quat, quat_to_rotvec."""
 import math
 
@@ -25,9 +25,9 @@ def quat_multiply(p, q, r, atol=ATOL):
     """
     rows = p.shape[0]
     bad = 0
-    p_b = np.empty((4, BLOCK))
-    q_b = np.empty((4, BLOCK))
-    r_b = np.empty((4, BLOCK))
+    p_b = np.empty((4, BLOCK + 8))
+    q_b = np.empty((4, BLOCK + 8))
+    r_b = np.empty((4, BLOCK + 8))
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -386,8 +386,8 @@ def quat_to_matrix(q, R, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    R_b = np.empty((9, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    R_b = np.empty((9, BLOCK + 8))
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -554,8 +554,8 @@ def matrix_to_quat(R, q, atol=ATOL):
     """
     rows = R.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
-    q_b = np.empty((4, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
+    q_b = np.empty((4, BLOCK + 8))
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
         for j in range(block):
@@ -1138,8 +1138,8 @@ def rotvec_to_quat(w, q, atol=ATOL):
     """
     rows = w.shape[0]
     bad = 0
-    w_b = np.empty((3, BLOCK))
-    q_b = np.empty((4, BLOCK))
+    w_b = np.empty((3, BLOCK + 8))
+    q_b = np.empty((4, BLOCK + 8))
     n0_p_b = np.empty(BLOCK)
     n1_p_b = np.empty(BLOCK)
     n2_p_b = np.empty(BLOCK)
@@ -1361,8 +1361,8 @@ def quat_to_rotvec(q, w, atol=ATOL):
     """
     rows = q.shape[0]
     bad = 0
-    q_b = np.empty((4, BLOCK))
-    w_b = np.empty((3, BLOCK))
+    q_b = np.empty((4, BLOCK + 8))
+    w_b = np.empty((3, BLOCK + 8))
     n0_p_b = np.empty(BLOCK)
     n1_p_b = np.empty(BLOCK)
     n2_p_b = np.empty(BLOCK)

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/so3.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 75d7691d70a829e8394cb8c4726f78f836897236847e628c7018636c248a711f
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 19d632c7503141a0d3503b41445d0344f21dde177a1c1e018d8cf4fc18854547
 """Generated kernels: hat, exp_map, log_map, rotation_residual, angle_between."""
 import math
 
@@ -86,8 +86,8 @@ def exp_map(w, R, atol=ATOL):
     """
     rows = w.shape[0]
     bad = 0
-    w_b = np.empty((3, BLOCK))
-    R_b = np.empty((9, BLOCK))
+    w_b = np.empty((3, BLOCK + 8))
+    R_b = np.empty((9, BLOCK + 8))
     n0_p_b = np.empty(BLOCK)
     n1_p_b = np.empty(BLOCK)
     n2_p_b = np.empty(BLOCK)
@@ -353,8 +353,8 @@ def log_map(R, w, atol=ATOL):
     """
     rows = R.shape[0]
     bad = 0
-    R_b = np.empty((9, BLOCK))
-    w_b = np.empty((3, BLOCK))
+    R_b = np.empty((9, BLOCK + 8))
+    w_b = np.empty((3, BLOCK + 8))
     a0_b = np.empty(BLOCK)
     a1_b = np.empty(BLOCK)
     a2_b = np.empty(BLOCK)
@@ -1093,8 +1093,8 @@ def angle_between(R1, R2, angle, atol=ATOL):
     """
     rows = R1.shape[0]
     bad = 0
-    R1_b = np.empty((9, BLOCK))
-    R2_b = np.empty((9, BLOCK))
+    R1_b = np.empty((9, BLOCK + 8))
+    R2_b = np.empty((9, BLOCK + 8))
     dh0_b = np.empty(BLOCK)
     dl0_b = np.empty(BLOCK)
     dh1_b = np.empty(BLOCK)
