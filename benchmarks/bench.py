@@ -255,14 +255,15 @@ def peak_memory(fn, args) -> int:
 
 def scratch_bytes(name: str) -> int:
     """Bytes of scratch the compiled kernel ``name`` allocates per call (numba's allocator, which
-    tracemalloc does not see): its ``np.empty(BLOCK)`` and ``np.empty((k, BLOCK))`` arrays, counted
-    (the columns padded, ``emit.COLUMN_PAD``) at 8 bytes per element.  A constant, independent of N."""
+    tracemalloc does not see): its ``np.empty(BLOCK, ...)`` and ``np.empty((k, BLOCK + pad), ...)``
+    arrays (the padding is ``emit.COLUMN_PAD``), at 1 byte per element of a bool array and 8 of
+    any other.  A constant, independent of N."""
     name = EULER_ROWS.get(name, (name, ""))[0]
     for module in (gen.so3, gen.euler, gen.euler_seq, gen.axis_angle, gen.quaternion, gen.jacobians):
         if hasattr(module, name):
             src = inspect.getsource(getattr(module, name).py_func)
-            found = re.findall(r"np\.empty\((?:\((\d+), )?BLOCK(?: \+ (\d+))?", src)
-            return 8 * sum((int(k) if k else 1) * (module.BLOCK + int(pad or 0)) for k, pad in found)
+            found = re.findall(r"np\.empty\((?:\((\d+), )?BLOCK(?: \+ (\d+))?\)?(, np\.bool_)?", src)
+            return sum((int(k) if k else 1) * (module.BLOCK + int(pad or 0)) * (1 if boolean else 8) for k, pad, boolean in found)
     raise KeyError(name)
 
 

@@ -238,3 +238,30 @@ def test_unscreened_batch_is_the_same_kernel_without_its_screen(name, rng):
     for a, b in zip(outs, twins):
         np.testing.assert_array_equal(a, b)
 
+
+
+def test_crossing_values_share_one_array_per_type():
+    """A phased kernel hands values from one loop to the next through the rows of one scratch array
+    per type (``emit.CROSSING``), never an array each: with separate arrays the compiler must check
+    every pair for overlap before it vectorises a loop, and past about 16 arrays in a loop it runs
+    the loop one row at a time (angle_between, 52 values: 60 -> 32 ns a row)."""
+    import re
+
+    from rotations.codegen import emit
+
+    phased = 0
+    for factories in codegen.modules().values():
+        for factory in factories:
+            kernel = factory()
+            text = emit.render_batch(kernel)
+            allocated = re.findall(r"^    (\w+) = np\.empty\(", text, re.M)
+            columns = {f"{a.name}_b" for a in kernel.inputs if a.shape} | {f"{name}_b" for name, shape, _ in kernel.outputs if shape}
+            extra = set(allocated) - columns - set(emit.CROSSING.values()) - {"redo_b"}
+            assert not extra, f"{kernel.name}: scratch arrays {sorted(extra)} outside the columns and emit.CROSSING"
+            assert len(allocated) == len(set(allocated)), kernel.name
+            phased += "for lo in range(0, rows, BLOCK):" in text
+            for name in emit.CROSSING.values():  # every row declared is a value some loop writes
+                rows = {int(k) for k in re.findall(rf"^ +{name}\[(\d+), j\] = ", text, re.M)}
+                declared = re.search(rf"^    {name} = np\.empty\(\((\d+),", text, re.M)
+                assert rows == (set(range(int(declared.group(1)))) if declared else set()), (kernel.name, name)
+    assert phased > 50

@@ -44,8 +44,8 @@ from sympy.printing.pycode import PythonCodePrinter
 
 from ..derivations.kernel import Branch, Kernel, Let, Pivot
 
-#: Rows per block of a phased batch kernel: its scratch arrays (one per value that crosses a
-#: phase) stay in L1/L2 between the phases.
+#: Rows per block of a phased batch kernel: its scratch arrays (the block's input and output
+#: columns, and the values that cross from one phase to the next) stay in L1/L2 between the phases.
 BLOCK = 512
 #: Extra elements at the end of each row of a ``(k, BLOCK)`` scratch array (printed
 #: ``np.empty((k, BLOCK + COLUMN_PAD))``).  Unpadded, the columns lie exactly 4 KiB apart, so
@@ -54,6 +54,14 @@ BLOCK = 512
 #: row.  Measured on one AMD EPYC (Zen 3) core, 4096 rows in cache: angle_between 104-156 -> 82 ns
 #: a row, quat_multiply 12.4 -> 10.
 COLUMN_PAD = 8
+#: The values that cross from one phase to the next are the rows of one ``(k, BLOCK + COLUMN_PAD)``
+#: array per type (float, bool, int), not an array each: the compiler cannot tell separate
+#: arrays apart, so it checks at run time that no two overlap before it vectorises a loop, and
+#: past about 16 arrays in one loop it gives up and runs the loop one row at a time.  Rows of one
+#: array lie at known distances.  Measured on one Xeon core (AVX-512), 4096 rows in cache:
+#: angle_between (52 crossing values) 60 -> 32 ns a row, outputs bit-identical; kernels with a
+#: dozen or fewer crossing values unchanged.
+CROSSING = {"float": "cross_b", "bool": "cross_bool_b", "int": "cross_int_b"}
 #: Kernels of at least this many printed lines walk blocks of columns even without a libm call:
 #: the compiler vectorises their one loop over unit-stride columns, not over interleaved rows.
 #: Measured at 10^6 rows, one thread: quat_multiply (388 lines) 34 -> 20 ms, matrix_to_quat (367)
@@ -167,7 +175,7 @@ _LIBM = frozenset({"_trig.sin", "_trig.cos", "_trig.atan", "_trig.atan2", "math.
 _NAME = re.compile(r"[A-Za-z_][A-Za-z_0-9]*")
 #: Names the batch function itself binds; no kernel symbol may use them.
 _RESERVED = frozenset({"i", "j", "col", "lo", "rows", "block", "np", "math", "jit", "BLOCK", "ATOL", "atol", "bad", "res", "screen_one", "screen_value",
-                       "redo_b", "n_redo", "r_redo"})
+                       "redo_b", "n_redo", "r_redo", "cross", "cross_bool", "cross_int", "cross_b", "cross_bool_b", "cross_int_b"})
 _DTYPE = {"bool": "np.bool_", "int": "np.int64"}
 #: The single-input path's sine and cosine (rotations._trig): index in sincos_reduced's pair.
 _TRIG = {"_trig.sin": 0, "_trig.cos": 1}
@@ -363,7 +371,12 @@ def _batch_function(kernel: Kernel, ins: list[str], screen: bool = True) -> list
         return v + [f"{INDENT * 2}{t} = {src}" for t, src, _ in lines] + end
     scatter = [(name, math.prod(shape)) for name, shape, _ in kernel.outputs if shape]
     v += [f"{INDENT}{name}_b = np.empty(({k}, BLOCK + {COLUMN_PAD}))" for name, k in gather + scatter]
-    v += [f"{INDENT}{d}_b = np.empty(BLOCK{', ' + _DTYPE[kinds[d]] if kinds[d] in _DTYPE else ''})" for d in crossing]
+    rows_of: dict[str, list[str]] = {}  # crossing values by type, in order of definition
+    for d in crossing:
+        rows_of.setdefault(kinds[d] if kinds[d] in _DTYPE else "float", []).append(d)
+    slot = {d: f"{CROSSING[kind]}[{k}, j]" for kind, names in rows_of.items() for k, d in enumerate(names)}
+    v += [f"{INDENT}{CROSSING[kind]} = np.empty(({len(names)}, BLOCK + {COLUMN_PAD}){', ' + _DTYPE[kind] if kind in _DTYPE else ''})"
+          for kind, names in rows_of.items()]
     alloc_end = len(v)
     redo_rows = False  # whether a loop redoes rows with libm (it lists them in redo_b)
     v += [f"{INDENT}for lo in range(0, rows, BLOCK):", f"{INDENT * 2}block = min(BLOCK, rows - lo)"]
@@ -387,7 +400,7 @@ def _batch_function(kernel: Kernel, ins: list[str], screen: bool = True) -> list
         if any(loads[s].endswith("[i]") for s in loads if s in here) or stores:
             out.append(f"{ind}i = lo + j")
         out += [f"{ind}{s} = {src}" for s, src in loads.items() if s in here]
-        return out + [f"{ind}{d} = {d}_b[j]" for d in crossing if home[d] != lp and d in here]
+        return out + [f"{ind}{d} = {slot[d]}" for d in crossing if home[d] != lp and d in here]
 
     for lp in order:
         mine = [line for line, loop in zip(lines, loops) if loop == lp]
@@ -415,16 +428,16 @@ def _batch_function(kernel: Kernel, ins: list[str], screen: bool = True) -> list
                         v.append(f"{ind}{target} = _trig.sincos_reduced({arg})[{_TRIG[call[0]]}]")
                     else:
                         v.append(f"{ind}{pair[0]}, {pair[1]} = _trig.sincos_reduced({arg})")
-                    redo = [f"{t}_b[j] = math.{fn}({arg})" for t, fn in zip(pair, ("sin", "cos")) if t is not None]
+                    redo = [f"{slot[t]} = math.{fn}({arg})" for t, fn in zip(pair, ("sin", "cos")) if t is not None]
                     fixups.append(([arg], f"(abs({arg}) <= _trig.LIMIT)", redo))
             else:  # atan(a) is atan2(a, 1) in arithmetic
                 yx = ", ".join(call[1] if call[0] == "_trig.atan2" else [call[1][0], "1.0"])
                 v.append(f"{ind}{target} = _trig.atan2_reduced({yx})")
-                fixups.append((call[1], f"_trig.atan2_in_range({yx})", [f"{target}_b[j] = math.{call[0][6:]}({', '.join(call[1])})"]))
+                fixups.append((call[1], f"_trig.atan2_in_range({yx})", [f"{slot[target]} = math.{call[0][6:]}({', '.join(call[1])})"]))
             if call is not None and target not in crossing:  # pragma: no cover - see _phase_of
                 raise ValueError(f"kernel {kernel.name}: {call[0]}'s value is used in the loop that computes it")
             if target in crossing:
-                v.append(f"{ind}{target}_b[j] = {target}")
+                v.append(f"{ind}{slot[target]} = {target}")
         if fixups:
             # the rows outside the range listed first, then redone: a loop with the libm calls
             # behind a branch had the compiler call libm on every row (it speculates the call)

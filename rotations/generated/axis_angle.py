@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/axis_angle.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 19d632c7503141a0d3503b41445d0344f21dde177a1c1e018d8cf4fc18854547
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: b2dc9b4ebcacbdba5daf5c42c2fce0f73c462818a880437e0118d61ca9c64d05
 """Generated kernels: axis_angle_to_matrix, matrix_to_axis_angle."""
 import math
 
@@ -27,8 +27,7 @@ def axis_angle_to_matrix(axis, angle, R, atol=ATOL):
     bad = 0
     axis_b = np.empty((3, BLOCK + 8))
     R_b = np.empty((9, BLOCK + 8))
-    sh_b = np.empty(BLOCK)
-    ch_b = np.empty(BLOCK)
+    cross_b = np.empty((2, BLOCK + 8))
     redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
@@ -43,8 +42,8 @@ def axis_angle_to_matrix(axis, angle, R, atol=ATOL):
             i = lo + j
             t = angle[i]
             sh, ch = _trig.sincos_reduced(1 / 2 * t)
-            sh_b[j] = sh
-            ch_b[j] = ch
+            cross_b[0, j] = sh
+            cross_b[1, j] = ch
         n_redo = 0
         for j in range(block):
             i = lo + j
@@ -56,14 +55,14 @@ def axis_angle_to_matrix(axis, angle, R, atol=ATOL):
             i = lo + j
             t = angle[i]
             if not (abs(1 / 2 * t) <= _trig.LIMIT):
-                sh_b[j] = math.sin(1 / 2 * t)
-                ch_b[j] = math.cos(1 / 2 * t)
+                cross_b[0, j] = math.sin(1 / 2 * t)
+                cross_b[1, j] = math.cos(1 / 2 * t)
         for j in range(block):
             u0 = axis_b[0, j]
             u1 = axis_b[1, j]
             u2 = axis_b[2, j]
-            sh = sh_b[j]
-            ch = ch_b[j]
+            sh = cross_b[0, j]
+            ch = cross_b[1, j]
             m = max(max(abs(u0), abs(u1)), abs(u2))
             uh0 = u0/m
             uh1 = u1/m
@@ -183,9 +182,7 @@ def matrix_to_axis_angle(R, axis, angle, atol=ATOL):
     bad = 0
     R_b = np.empty((9, BLOCK + 8))
     axis_b = np.empty((3, BLOCK + 8))
-    c_b = np.empty(BLOCK)
-    s_b = np.empty(BLOCK)
-    theta__b = np.empty(BLOCK)
+    cross_b = np.empty((3, BLOCK + 8))
     redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
@@ -210,7 +207,7 @@ def matrix_to_axis_angle(R, axis, angle, atol=ATOL):
             a1 = (1/2)*r02 - 1/2*r20
             a2 = -1/2*r01 + (1/2)*r10
             c = (1/2)*r00 + (1/2)*r11 + (1/2)*r22 - 1/2
-            c_b[j] = c
+            cross_b[0, j] = c
             m = max(max(abs(a0), abs(a1)), abs(a2))
             _c1 = (m > 0)
             m_t = m if _c1 else 1
@@ -231,7 +228,7 @@ def matrix_to_axis_angle(R, axis, angle, atol=ATOL):
             e1 = e1_then if _c1 else e1_else
             e2 = e2_then if _c1 else e2_else
             s = s_then if _c1 else s_else
-            s_b[j] = s
+            cross_b[1, j] = s
             _k2_0 = -c + r00
             _k2_1 = -c + r11
             _k2_2 = -c + r22
@@ -269,25 +266,25 @@ def matrix_to_axis_angle(R, axis, angle, atol=ATOL):
             axis_b[1, j] = v1
             axis_b[2, j] = v2
         for j in range(block):
-            c = c_b[j]
-            s = s_b[j]
+            c = cross_b[0, j]
+            s = cross_b[1, j]
             theta_ = _trig.atan2_reduced(s, c)
-            theta__b[j] = theta_
+            cross_b[2, j] = theta_
         n_redo = 0
         for j in range(block):
-            c = c_b[j]
-            s = s_b[j]
+            c = cross_b[0, j]
+            s = cross_b[1, j]
             redo_b[n_redo] = j
             n_redo += not (_trig.atan2_in_range(s, c))
         for r_redo in range(n_redo):
             j = redo_b[r_redo]
-            c = c_b[j]
-            s = s_b[j]
+            c = cross_b[0, j]
+            s = cross_b[1, j]
             if not _trig.atan2_in_range(s, c):
-                theta__b[j] = math.atan2(s, c)
+                cross_b[2, j] = math.atan2(s, c)
         for j in range(block):
             i = lo + j
-            theta_ = theta__b[j]
+            theta_ = cross_b[2, j]
             angle[i] = theta_
         for j in range(block):
             i = lo + j

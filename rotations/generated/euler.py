@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 19d632c7503141a0d3503b41445d0344f21dde177a1c1e018d8cf4fc18854547
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: b2dc9b4ebcacbdba5daf5c42c2fce0f73c462818a880437e0118d61ca9c64d05
 """Generated kernels: rot_x, rot_y, rot_z, euler_to_matrix, matrix_to_euler."""
 import math
 
@@ -26,8 +26,7 @@ def rot_x(angle, R, atol=ATOL):
     rows = angle.shape[0]
     bad = 0
     R_b = np.empty((9, BLOCK + 8))
-    _1_b = np.empty(BLOCK)
-    _2_b = np.empty(BLOCK)
+    cross_b = np.empty((2, BLOCK + 8))
     redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
@@ -44,8 +43,8 @@ def rot_x(angle, R, atol=ATOL):
             i = lo + j
             a = angle[i]
             _2, _1 = _trig.sincos_reduced(a)
-            _1_b[j] = _1
-            _2_b[j] = _2
+            cross_b[0, j] = _1
+            cross_b[1, j] = _2
         n_redo = 0
         for j in range(block):
             i = lo + j
@@ -57,11 +56,11 @@ def rot_x(angle, R, atol=ATOL):
             i = lo + j
             a = angle[i]
             if not (abs(a) <= _trig.LIMIT):
-                _2_b[j] = math.sin(a)
-                _1_b[j] = math.cos(a)
+                cross_b[1, j] = math.sin(a)
+                cross_b[0, j] = math.cos(a)
         for j in range(block):
-            _1 = _1_b[j]
-            _2 = _2_b[j]
+            _1 = cross_b[0, j]
+            _2 = cross_b[1, j]
             R_b[4, j] = _1
             R_b[5, j] = -_2
             R_b[7, j] = _2
@@ -121,8 +120,7 @@ def rot_y(angle, R, atol=ATOL):
     rows = angle.shape[0]
     bad = 0
     R_b = np.empty((9, BLOCK + 8))
-    _1_b = np.empty(BLOCK)
-    _2_b = np.empty(BLOCK)
+    cross_b = np.empty((2, BLOCK + 8))
     redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
@@ -139,8 +137,8 @@ def rot_y(angle, R, atol=ATOL):
             i = lo + j
             a = angle[i]
             _2, _1 = _trig.sincos_reduced(a)
-            _1_b[j] = _1
-            _2_b[j] = _2
+            cross_b[0, j] = _1
+            cross_b[1, j] = _2
         n_redo = 0
         for j in range(block):
             i = lo + j
@@ -152,11 +150,11 @@ def rot_y(angle, R, atol=ATOL):
             i = lo + j
             a = angle[i]
             if not (abs(a) <= _trig.LIMIT):
-                _2_b[j] = math.sin(a)
-                _1_b[j] = math.cos(a)
+                cross_b[1, j] = math.sin(a)
+                cross_b[0, j] = math.cos(a)
         for j in range(block):
-            _1 = _1_b[j]
-            _2 = _2_b[j]
+            _1 = cross_b[0, j]
+            _2 = cross_b[1, j]
             R_b[0, j] = _1
             R_b[2, j] = _2
             R_b[6, j] = -_2
@@ -216,8 +214,7 @@ def rot_z(angle, R, atol=ATOL):
     rows = angle.shape[0]
     bad = 0
     R_b = np.empty((9, BLOCK + 8))
-    _1_b = np.empty(BLOCK)
-    _2_b = np.empty(BLOCK)
+    cross_b = np.empty((2, BLOCK + 8))
     redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
@@ -234,8 +231,8 @@ def rot_z(angle, R, atol=ATOL):
             i = lo + j
             a = angle[i]
             _2, _1 = _trig.sincos_reduced(a)
-            _1_b[j] = _1
-            _2_b[j] = _2
+            cross_b[0, j] = _1
+            cross_b[1, j] = _2
         n_redo = 0
         for j in range(block):
             i = lo + j
@@ -247,11 +244,11 @@ def rot_z(angle, R, atol=ATOL):
             i = lo + j
             a = angle[i]
             if not (abs(a) <= _trig.LIMIT):
-                _2_b[j] = math.sin(a)
-                _1_b[j] = math.cos(a)
+                cross_b[1, j] = math.sin(a)
+                cross_b[0, j] = math.cos(a)
         for j in range(block):
-            _1 = _1_b[j]
-            _2 = _2_b[j]
+            _1 = cross_b[0, j]
+            _2 = cross_b[1, j]
             R_b[0, j] = _1
             R_b[1, j] = -_2
             R_b[3, j] = _2
@@ -312,12 +309,7 @@ def euler_to_matrix(angles, R, atol=ATOL):
     bad = 0
     angles_b = np.empty((3, BLOCK + 8))
     R_b = np.empty((9, BLOCK + 8))
-    _1_b = np.empty(BLOCK)
-    _2_b = np.empty(BLOCK)
-    _3_b = np.empty(BLOCK)
-    _4_b = np.empty(BLOCK)
-    _5_b = np.empty(BLOCK)
-    _6_b = np.empty(BLOCK)
+    cross_b = np.empty((6, BLOCK + 8))
     redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
@@ -332,14 +324,14 @@ def euler_to_matrix(angles, R, atol=ATOL):
             beta = angles_b[1, j]
             gamma = angles_b[2, j]
             _5, _1 = _trig.sincos_reduced(beta)
-            _1_b[j] = _1
+            cross_b[0, j] = _1
             _3, _2 = _trig.sincos_reduced(gamma)
-            _2_b[j] = _2
-            _3_b[j] = _3
+            cross_b[1, j] = _2
+            cross_b[2, j] = _3
             _6, _4 = _trig.sincos_reduced(alpha)
-            _4_b[j] = _4
-            _5_b[j] = _5
-            _6_b[j] = _6
+            cross_b[3, j] = _4
+            cross_b[4, j] = _5
+            cross_b[5, j] = _6
         n_redo = 0
         for j in range(block):
             alpha = angles_b[0, j]
@@ -353,21 +345,21 @@ def euler_to_matrix(angles, R, atol=ATOL):
             beta = angles_b[1, j]
             gamma = angles_b[2, j]
             if not (abs(beta) <= _trig.LIMIT):
-                _5_b[j] = math.sin(beta)
-                _1_b[j] = math.cos(beta)
+                cross_b[4, j] = math.sin(beta)
+                cross_b[0, j] = math.cos(beta)
             if not (abs(gamma) <= _trig.LIMIT):
-                _3_b[j] = math.sin(gamma)
-                _2_b[j] = math.cos(gamma)
+                cross_b[2, j] = math.sin(gamma)
+                cross_b[1, j] = math.cos(gamma)
             if not (abs(alpha) <= _trig.LIMIT):
-                _6_b[j] = math.sin(alpha)
-                _4_b[j] = math.cos(alpha)
+                cross_b[5, j] = math.sin(alpha)
+                cross_b[3, j] = math.cos(alpha)
         for j in range(block):
-            _1 = _1_b[j]
-            _2 = _2_b[j]
-            _3 = _3_b[j]
-            _4 = _4_b[j]
-            _5 = _5_b[j]
-            _6 = _6_b[j]
+            _1 = cross_b[0, j]
+            _2 = cross_b[1, j]
+            _3 = cross_b[2, j]
+            _4 = cross_b[3, j]
+            _5 = cross_b[4, j]
+            _6 = cross_b[5, j]
             _7 = _2*_6
             _8 = _3*_6
             _9 = _2*_4
@@ -443,12 +435,7 @@ def matrix_to_euler(R, angles, atol=ATOL):
     bad = 0
     R_b = np.empty((9, BLOCK + 8))
     angles_b = np.empty((3, BLOCK + 8))
-    h_b = np.empty(BLOCK)
-    c_g_b = np.empty(BLOCK)
-    s_g_b = np.empty(BLOCK)
-    _f1_b = np.empty(BLOCK)
-    _f2_b = np.empty(BLOCK)
-    _f3_b = np.empty(BLOCK)
+    cross_b = np.empty((6, BLOCK + 8))
     redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
@@ -463,7 +450,7 @@ def matrix_to_euler(R, angles, atol=ATOL):
             r00 = R_b[0, j]
             r10 = R_b[3, j]
             h = math.sqrt(r00*r00 + r10*r10)
-            h_b[j] = h
+            cross_b[0, j] = h
             _c1 = (h > 0)
             h_t = h if _c1 else 1
             c_g_then = r00/h_t
@@ -471,24 +458,24 @@ def matrix_to_euler(R, angles, atol=ATOL):
             c_g_else = 1
             s_g_else = 0
             c_g = c_g_then if _c1 else c_g_else
-            c_g_b[j] = c_g
+            cross_b[1, j] = c_g
             s_g = s_g_then if _c1 else s_g_else
-            s_g_b[j] = s_g
+            cross_b[2, j] = s_g
         for j in range(block):
             r01 = R_b[1, j]
             r02 = R_b[2, j]
             r11 = R_b[4, j]
             r12 = R_b[5, j]
             r20 = R_b[6, j]
-            h = h_b[j]
-            c_g = c_g_b[j]
-            s_g = s_g_b[j]
+            h = cross_b[0, j]
+            c_g = cross_b[1, j]
+            s_g = cross_b[2, j]
             _f1 = _trig.atan2_reduced(-c_g * r12 + r02 * s_g, c_g * r11 - r01 * s_g)
-            _f1_b[j] = _f1
+            cross_b[3, j] = _f1
             _f2 = _trig.atan2_reduced(-r20, h)
-            _f2_b[j] = _f2
+            cross_b[4, j] = _f2
             _f3 = _trig.atan2_reduced(s_g, c_g)
-            _f3_b[j] = _f3
+            cross_b[5, j] = _f3
         n_redo = 0
         for j in range(block):
             r01 = R_b[1, j]
@@ -496,9 +483,9 @@ def matrix_to_euler(R, angles, atol=ATOL):
             r11 = R_b[4, j]
             r12 = R_b[5, j]
             r20 = R_b[6, j]
-            h = h_b[j]
-            c_g = c_g_b[j]
-            s_g = s_g_b[j]
+            h = cross_b[0, j]
+            c_g = cross_b[1, j]
+            s_g = cross_b[2, j]
             redo_b[n_redo] = j
             n_redo += not (_trig.atan2_in_range(-c_g * r12 + r02 * s_g, c_g * r11 - r01 * s_g) & _trig.atan2_in_range(-r20, h) & _trig.atan2_in_range(s_g, c_g))
         for r_redo in range(n_redo):
@@ -508,19 +495,19 @@ def matrix_to_euler(R, angles, atol=ATOL):
             r11 = R_b[4, j]
             r12 = R_b[5, j]
             r20 = R_b[6, j]
-            h = h_b[j]
-            c_g = c_g_b[j]
-            s_g = s_g_b[j]
+            h = cross_b[0, j]
+            c_g = cross_b[1, j]
+            s_g = cross_b[2, j]
             if not _trig.atan2_in_range(-c_g * r12 + r02 * s_g, c_g * r11 - r01 * s_g):
-                _f1_b[j] = math.atan2(-c_g * r12 + r02 * s_g, c_g * r11 - r01 * s_g)
+                cross_b[3, j] = math.atan2(-c_g * r12 + r02 * s_g, c_g * r11 - r01 * s_g)
             if not _trig.atan2_in_range(-r20, h):
-                _f2_b[j] = math.atan2(-r20, h)
+                cross_b[4, j] = math.atan2(-r20, h)
             if not _trig.atan2_in_range(s_g, c_g):
-                _f3_b[j] = math.atan2(s_g, c_g)
+                cross_b[5, j] = math.atan2(s_g, c_g)
         for j in range(block):
-            _f1 = _f1_b[j]
-            _f2 = _f2_b[j]
-            _f3 = _f3_b[j]
+            _f1 = cross_b[3, j]
+            _f2 = cross_b[4, j]
+            _f3 = cross_b[5, j]
             angles_b[0, j] = _f1
             angles_b[1, j] = _f2
             angles_b[2, j] = _f3

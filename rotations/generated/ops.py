@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/ops.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 19d632c7503141a0d3503b41445d0344f21dde177a1c1e018d8cf4fc18854547
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: b2dc9b4ebcacbdba5daf5c42c2fce0f73c462818a880437e0118d61ca9c64d05
 """Generated kernels: quat_compose, quat_inverse, quat_apply, quat_apply_inverse, quat_slerp, quat_magnitude, quat_normalize, quat_mean_matrix, attitude_profile, davenport_matrix, align_residual, polar_rotation, uniform_quat, shortest_arc."""
 import math
 
@@ -658,18 +658,8 @@ def quat_slerp(p, q, t, r, atol=ATOL):
     p_b = np.empty((4, BLOCK + 8))
     q_b = np.empty((4, BLOCK + 8))
     r_b = np.empty((4, BLOCK + 8))
-    d0_b = np.empty(BLOCK)
-    d1_b = np.empty(BLOCK)
-    d2_b = np.empty(BLOCK)
-    d3_b = np.empty(BLOCK)
-    s_b = np.empty(BLOCK)
-    phi_b = np.empty(BLOCK)
-    a_b = np.empty(BLOCK)
-    a2_b = np.empty(BLOCK)
-    _c2_b = np.empty(BLOCK, np.bool_)
-    a_e_b = np.empty(BLOCK)
-    _f2_b = np.empty(BLOCK)
-    e0_b = np.empty(BLOCK)
+    cross_b = np.empty((11, BLOCK + 8))
+    cross_bool_b = np.empty((1, BLOCK + 8), np.bool_)
     redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
@@ -692,65 +682,65 @@ def quat_slerp(p, q, t, r, atol=ATOL):
             qy = q_b[2, j]
             qz = q_b[3, j]
             d0 = pw*qw + px*qx + py*qy + pz*qz
-            d0_b[j] = d0
+            cross_b[0, j] = d0
             d1 = pw*qx - px*qw - py*qz + pz*qy
-            d1_b[j] = d1
+            cross_b[1, j] = d1
             d2 = pw*qy + px*qz - py*qw - pz*qx
-            d2_b[j] = d2
+            cross_b[2, j] = d2
             d3 = pw*qz - px*qy + py*qx - pz*qw
-            d3_b[j] = d3
+            cross_b[3, j] = d3
             s = math.sqrt(d1*d1 + d2*d2 + d3*d3)
-            s_b[j] = s
+            cross_b[4, j] = s
         for j in range(block):
-            d0 = d0_b[j]
-            s = s_b[j]
+            d0 = cross_b[0, j]
+            s = cross_b[4, j]
             phi = _trig.atan2_reduced(s, abs(d0))
-            phi_b[j] = phi
+            cross_b[5, j] = phi
         n_redo = 0
         for j in range(block):
-            d0 = d0_b[j]
-            s = s_b[j]
+            d0 = cross_b[0, j]
+            s = cross_b[4, j]
             redo_b[n_redo] = j
             n_redo += not (_trig.atan2_in_range(s, abs(d0)))
         for r_redo in range(n_redo):
             j = redo_b[r_redo]
-            d0 = d0_b[j]
-            s = s_b[j]
+            d0 = cross_b[0, j]
+            s = cross_b[4, j]
             if not _trig.atan2_in_range(s, abs(d0)):
-                phi_b[j] = math.atan2(s, abs(d0))
+                cross_b[5, j] = math.atan2(s, abs(d0))
         for j in range(block):
             i = lo + j
             tau = t[i]
-            phi = phi_b[j]
+            phi = cross_b[5, j]
             a = phi*tau
-            a_b[j] = a
+            cross_b[6, j] = a
             a2 = a*a
-            a2_b[j] = a2
+            cross_b[7, j] = a2
             _c2 = (a2 < 1/100000000)
-            _c2_b[j] = _c2
+            cross_bool_b[0, j] = _c2
             a_e = 1 if _c2 else a
-            a_e_b[j] = a_e
+            cross_b[8, j] = a_e
         for j in range(block):
-            a = a_b[j]
-            a_e = a_e_b[j]
+            a = cross_b[6, j]
+            a_e = cross_b[8, j]
             _f2 = _trig.sincos_reduced(a_e)[0]
-            _f2_b[j] = _f2
+            cross_b[9, j] = _f2
             e0 = _trig.sincos_reduced(a)[1]
-            e0_b[j] = e0
+            cross_b[10, j] = e0
         n_redo = 0
         for j in range(block):
-            a = a_b[j]
-            a_e = a_e_b[j]
+            a = cross_b[6, j]
+            a_e = cross_b[8, j]
             redo_b[n_redo] = j
             n_redo += not ((abs(a_e) <= _trig.LIMIT) & (abs(a) <= _trig.LIMIT))
         for r_redo in range(n_redo):
             j = redo_b[r_redo]
-            a = a_b[j]
-            a_e = a_e_b[j]
+            a = cross_b[6, j]
+            a_e = cross_b[8, j]
             if not (abs(a_e) <= _trig.LIMIT):
-                _f2_b[j] = math.sin(a_e)
+                cross_b[9, j] = math.sin(a_e)
             if not (abs(a) <= _trig.LIMIT):
-                e0_b[j] = math.cos(a)
+                cross_b[10, j] = math.cos(a)
         for j in range(block):
             i = lo + j
             pw = p_b[0, j]
@@ -758,17 +748,17 @@ def quat_slerp(p, q, t, r, atol=ATOL):
             py = p_b[2, j]
             pz = p_b[3, j]
             tau = t[i]
-            d0 = d0_b[j]
-            d1 = d1_b[j]
-            d2 = d2_b[j]
-            d3 = d3_b[j]
-            s = s_b[j]
-            phi = phi_b[j]
-            a2 = a2_b[j]
-            _c2 = _c2_b[j]
-            a_e = a_e_b[j]
-            _f2 = _f2_b[j]
-            e0 = e0_b[j]
+            d0 = cross_b[0, j]
+            d1 = cross_b[1, j]
+            d2 = cross_b[2, j]
+            d3 = cross_b[3, j]
+            s = cross_b[4, j]
+            phi = cross_b[5, j]
+            a2 = cross_b[7, j]
+            _c2 = cross_bool_b[0, j]
+            a_e = cross_b[8, j]
+            _f2 = cross_b[9, j]
+            e0 = cross_b[10, j]
             sg = math.copysign(1.0, d0)
             p2 = phi*phi
             _c1 = (p2 < 1/100000000)
@@ -866,7 +856,7 @@ def quat_magnitude(q, angle, atol=ATOL):
     rows = q.shape[0]
     bad = 0
     q_b = np.empty((4, BLOCK + 8))
-    _f1_b = np.empty(BLOCK)
+    cross_b = np.empty((1, BLOCK + 8))
     redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
@@ -882,7 +872,7 @@ def quat_magnitude(q, angle, atol=ATOL):
             qy = q_b[2, j]
             qz = q_b[3, j]
             _f1 = _trig.atan2_reduced(math.sqrt(qx * qx + qy * qy + qz * qz), abs(qw))
-            _f1_b[j] = _f1
+            cross_b[0, j] = _f1
         n_redo = 0
         for j in range(block):
             qw = q_b[0, j]
@@ -898,10 +888,10 @@ def quat_magnitude(q, angle, atol=ATOL):
             qy = q_b[2, j]
             qz = q_b[3, j]
             if not _trig.atan2_in_range(math.sqrt(qx * qx + qy * qy + qz * qz), abs(qw)):
-                _f1_b[j] = math.atan2(math.sqrt(qx * qx + qy * qy + qz * qz), abs(qw))
+                cross_b[0, j] = math.atan2(math.sqrt(qx * qx + qy * qy + qz * qz), abs(qw))
         for j in range(block):
             i = lo + j
-            _f1 = _f1_b[j]
+            _f1 = cross_b[0, j]
             angle[i] = 2 * _f1
     return bad
 
@@ -1543,13 +1533,7 @@ def uniform_quat(u, q, atol=ATOL):
     bad = 0
     u_b = np.empty((3, BLOCK + 8))
     q_b = np.empty((4, BLOCK + 8))
-    _f1_b = np.empty(BLOCK)
-    _2_b = np.empty(BLOCK)
-    _4_b = np.empty(BLOCK)
-    _f2_b = np.empty(BLOCK)
-    _f3_b = np.empty(BLOCK)
-    _f4_b = np.empty(BLOCK)
-    _f5_b = np.empty(BLOCK)
+    cross_b = np.empty((7, BLOCK + 8))
     redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
@@ -1564,48 +1548,48 @@ def uniform_quat(u, q, atol=ATOL):
             u3 = u_b[2, j]
             _1 = 2*math.pi
             _2 = _1*u2
-            _2_b[j] = _2
+            cross_b[1, j] = _2
             _4 = _1*u3
-            _4_b[j] = _4
+            cross_b[2, j] = _4
         for j in range(block):
             u2 = u_b[1, j]
-            _2 = _2_b[j]
-            _4 = _4_b[j]
+            _2 = cross_b[1, j]
+            _4 = cross_b[2, j]
             _f1 = _trig.sincos_reduced(2 * math.pi * u2)[0]
-            _f1_b[j] = _f1
+            cross_b[0, j] = _f1
             _f2, _f3 = _trig.sincos_reduced(_2)
-            _f2_b[j] = _f2
-            _f3_b[j] = _f3
+            cross_b[3, j] = _f2
+            cross_b[4, j] = _f3
             _f4, _f5 = _trig.sincos_reduced(_4)
-            _f4_b[j] = _f4
-            _f5_b[j] = _f5
+            cross_b[5, j] = _f4
+            cross_b[6, j] = _f5
         n_redo = 0
         for j in range(block):
             u2 = u_b[1, j]
-            _2 = _2_b[j]
-            _4 = _4_b[j]
+            _2 = cross_b[1, j]
+            _4 = cross_b[2, j]
             redo_b[n_redo] = j
             n_redo += not ((abs(2 * math.pi * u2) <= _trig.LIMIT) & (abs(_2) <= _trig.LIMIT) & (abs(_4) <= _trig.LIMIT))
         for r_redo in range(n_redo):
             j = redo_b[r_redo]
             u2 = u_b[1, j]
-            _2 = _2_b[j]
-            _4 = _4_b[j]
+            _2 = cross_b[1, j]
+            _4 = cross_b[2, j]
             if not (abs(2 * math.pi * u2) <= _trig.LIMIT):
-                _f1_b[j] = math.sin(2 * math.pi * u2)
+                cross_b[0, j] = math.sin(2 * math.pi * u2)
             if not (abs(_2) <= _trig.LIMIT):
-                _f2_b[j] = math.sin(_2)
-                _f3_b[j] = math.cos(_2)
+                cross_b[3, j] = math.sin(_2)
+                cross_b[4, j] = math.cos(_2)
             if not (abs(_4) <= _trig.LIMIT):
-                _f4_b[j] = math.sin(_4)
-                _f5_b[j] = math.cos(_4)
+                cross_b[5, j] = math.sin(_4)
+                cross_b[6, j] = math.cos(_4)
         for j in range(block):
             u1 = u_b[0, j]
-            _f1 = _f1_b[j]
-            _f2 = _f2_b[j]
-            _f3 = _f3_b[j]
-            _f4 = _f4_b[j]
-            _f5 = _f5_b[j]
+            _f1 = cross_b[0, j]
+            _f2 = cross_b[3, j]
+            _f3 = cross_b[4, j]
+            _f4 = cross_b[5, j]
+            _f5 = cross_b[6, j]
             r1 = math.sqrt(1 - u1)
             r2 = math.sqrt(u1)
             sg = math.copysign(1.0, _f1)
