@@ -297,8 +297,8 @@ PEERS = peer_libs.available()
 THREADS = rot.get_num_threads()
 #: Issue 16's targets (reported on their own line, not in OVERALL): at N >= 10^6 ours on one
 #: thread <= 0.8x the fastest peer that has the conversion; on THREADS threads, exp_map <= 1.5x
-#: and every other row <= 4x the read/write floor.
-PEER_TARGET, EXP_FLOOR_TARGET, FLOOR_TARGET = 0.8, 1.5, 4.0
+#: and every other row <= 4x the read/write floor, and >= 1.7x faster than on one thread.
+PEER_TARGET, EXP_FLOOR_TARGET, FLOOR_TARGET, SPEEDUP_TARGET = 0.8, 1.5, 4.0, 1.7
 
 
 def _median_time(fn, args, n: int, quick: bool) -> float:
@@ -614,7 +614,12 @@ def summary(results: dict) -> str:
     )
     if threaded:
         speed = [r["ours_s"] / r["ours_threads_s"] for r in threaded]
-        lines.append(f"issue 16, {THREADS}-thread speedup at N >= 10^6: min {min(speed):.2f}x, median {statistics.median(speed):.2f}x, max {max(speed):.2f}x")
+        slow = [(r["name"], x) for r, x in zip(threaded, speed) if x < SPEEDUP_TARGET]
+        lines.append(
+            f"issue 16, {THREADS}-thread speedup >= {SPEEDUP_TARGET}x at N >= 10^6: {len(speed) - len(slow)}/{len(speed)} PASS"
+            + "".join(f"; FAIL {name} ({x:.2f}x)" for name, x in slow)
+            + f" (min {min(speed):.2f}x, median {statistics.median(speed):.2f}x, max {max(speed):.2f}x)"
+        )
     checked = [r for r in rows if "validation" in r]
     if checked:
         v_fail = [r for r in checked if r["validation"]["share"] > VALIDATION_TARGET]
