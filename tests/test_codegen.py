@@ -265,3 +265,19 @@ def test_crossing_values_share_one_array_per_type():
                 declared = re.search(rf"^    {name} = np\.empty\(\((\d+),", text, re.M)
                 assert rows == (set(range(int(declared.group(1)))) if declared else set()), (kernel.name, name)
     assert phased > 50
+
+
+@pytest.mark.parametrize("name", ["i", "bad", "redo_b", *sorted(codegen.emit.CROSSING.values())])
+def test_a_kernel_symbol_may_not_shadow_what_the_batch_function_binds(name):
+    """A kernel whose step is named like one of the batch function's own variables (its loop
+    indices, its count, its scratch arrays: emit.CROSSING's among them) is refused when printed,
+    not printed into a function that silently overwrites its own state."""
+    import sympy as sp
+
+    from rotations.codegen.emit import render_batch
+    from rotations.derivations.kernel import Kernel, Let
+
+    x, t = sp.Symbol("x"), sp.Symbol(name)
+    kernel = Kernel(name="shadowing", summary="test kernel", inputs=(("x", (), (x,)),), steps=(Let(t, 2 * x),), outputs=(("y", (), (t + 1,)),))
+    with pytest.raises(ValueError, match="shadow"):
+        render_batch(kernel)

@@ -175,7 +175,7 @@ _LIBM = frozenset({"_trig.sin", "_trig.cos", "_trig.atan", "_trig.atan2", "math.
 _NAME = re.compile(r"[A-Za-z_][A-Za-z_0-9]*")
 #: Names the batch function itself binds; no kernel symbol may use them.
 _RESERVED = frozenset({"i", "j", "col", "lo", "rows", "block", "np", "math", "jit", "BLOCK", "ATOL", "atol", "bad", "res", "screen_one", "screen_value",
-                       "redo_b", "n_redo", "r_redo", "cross", "cross_bool", "cross_int", "cross_b", "cross_bool_b", "cross_int_b"})
+                       "redo_b", "n_redo", "r_redo", *CROSSING.values()})
 _DTYPE = {"bool": "np.bool_", "int": "np.int64"}
 #: The single-input path's sine and cosine (rotations._trig): index in sincos_reduced's pair.
 _TRIG = {"_trig.sin": 0, "_trig.cos": 1}
