@@ -19,7 +19,8 @@ Ours runs on one thread in those columns.  Issue 16 adds, under each function ro
 peer that installs here and has the conversion (``benchmarks/peers.py``: pytransform3d,
 numpy-quaternion, quaternionic, transforms3d at N = 1 only, roma on torch; the ``bench`` extra),
 over two floors (a compiled loop that reads every input and writes a new output, and a copy into
-a pre-allocated array), and, where the batch is split, ours on every thread; at N >= 10^6 a
+a pre-allocated array), and, where the batch is split, ours on every thread (timed interleaved
+with ours on one thread, the speedup's numerator); at N >= 10^6 a
 ``validation:`` line, for every function and Euler sequence, gives the share validation adds to
 the kernel alone (ours on one thread over the generated kernel printed without its screen, on the
 same rows, process CPU time; target <= 15 %).  Its targets are
@@ -329,12 +330,29 @@ def time_others(name: str, ours, args, n: int, quick: bool) -> dict:
     for label, f in peer_libs.floors(args, max(n, 1), k).items():
         out["floors"][label] = _median_time(f, (), n, quick)
     if THREADS > 1 and n >= 2 * rot._api.THREAD_MIN_ROWS:
-        before = rot.set_num_threads(THREADS)
+        # one thread against THREADS, interleaved in one loop like ours against scipy: the speedup
+        # is a ratio of two times taken under the same conditions (page faults, caches, clock)
+        out["ours_one_s"], out["ours_threads_s"] = time_pair(_on_threads(1, ours), _on_threads(THREADS, ours), args, n, quick)
+    return out
+
+
+def _on_threads(threads: int, fn):
+    """``fn`` called with the thread count set to ``threads`` (restored after the call)."""
+
+    def call(*args):
+        before = rot.set_num_threads(threads)
         try:
-            out["ours_threads_s"] = _median_time(ours, args, n, quick)
+            return fn(*args)
         finally:
             rot.set_num_threads(before)
-    return out
+
+    return call
+
+
+def speedup(r: dict) -> float:
+    """A row's THREADS-thread speedup: one thread's time over THREADS threads', timed interleaved
+    (results saved before that was so divide the row's one-thread time instead)."""
+    return r.get("ours_one_s", r["ours_s"]) / r["ours_threads_s"]
 
 
 #: Issue 16: validation at N >= 10^6 costs at most this share of the kernel-only time.
@@ -392,7 +410,7 @@ def format_others(r: dict) -> str:
     floors = ", ".join(f"{f} {r['ours_s'] / t:.2f}x" for f, t in r["floors"].items())
     text = "    ours/peer: " + (", ".join(parts) if parts else "none") + " | ours/floor: " + floors
     if "ours_threads_s" in r:
-        text += f" | {THREADS} threads: {r['ours_s'] / r['ours_threads_s']:.2f}x faster, {r['ours_threads_s'] / r['floors']['read/write']:.2f}x read/write"
+        text += f" | {THREADS} threads: {speedup(r):.2f}x faster, {r['ours_threads_s'] / r['floors']['read/write']:.2f}x read/write"
     if "validation" in r:
         v = r["validation"]
         text += (
@@ -613,7 +631,7 @@ def summary(results: dict) -> str:
         + "".join(f"; FAIL {r['name']} ({r['ours_threads_s'] / r['floors']['read/write']:.2f}x)" for r in floor_fail)
     )
     if threaded:
-        speed = [r["ours_s"] / r["ours_threads_s"] for r in threaded]
+        speed = [speedup(r) for r in threaded]
         slow = [(r["name"], x) for r, x in zip(threaded, speed) if x < SPEEDUP_TARGET]
         lines.append(
             f"issue 16, {THREADS}-thread speedup >= {SPEEDUP_TARGET}x at N >= 10^6: {len(speed) - len(slow)}/{len(speed)} PASS"
