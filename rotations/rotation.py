@@ -801,14 +801,14 @@ class Rotation:
             w = _weights(weights, "weights", batch)
         elif q.ndim == 1:
             return self
-        else:
-            if not q.shape[0]:
-                raise ValueError("mean of an empty Rotation")
-            w = np.empty(math.prod(batch))  # contiguous: broadcast_to costs more than the fill
-            w.fill(1.0)
+        elif not q.shape[0]:
+            raise ValueError("mean of an empty Rotation")
         if q.ndim == 1:
             return self
-        M = _symmetric4(_sum_rows(_ops.quat_mean_matrix, [_rows(q, 4), w], 10))
+        if weights is None:  # the terms at w = 1, bit for bit, without an array of ones to read
+            M = _symmetric4(_sum_rows(_ops.quat_mean_matrix_unweighted, [_rows(q, 4)], 10))
+        else:
+            M = _symmetric4(_sum_rows(_ops.quat_mean_matrix, [_rows(q, 4), w], 10))
         return _new(_top_eigenvector(M))
 
     # ------------------------------------------------------------------ batch behaviour

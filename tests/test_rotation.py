@@ -250,6 +250,18 @@ def test_mean_matches_scipy(rng):
     np.testing.assert_allclose(big.mean().as_matrix(), SR.from_quat(big.as_quat(), scalar_first=True).mean().as_matrix(), atol=1e-12)
 
 
+@pytest.mark.parametrize("n", [2, 5000, 40_000])
+def test_unweighted_mean_is_the_weighted_mean_at_unit_weights(rng, n):
+    """``mean()`` sums the terms of q q^T without weights (quat_mean_matrix_unweighted): the same
+    rotation, bit for bit, as ``mean(weights=ones)``, over one block and several (multiplying by
+    1 is exact, and the terms are summed in the same order)."""
+    q = rng.normal(size=(n, 4)) * 10.0 ** rng.uniform(-100, 100, (n, 1))
+    r = Rotation.from_quat(q)
+    np.testing.assert_array_equal(r.mean().as_quat(), r.mean(weights=np.ones(n)).as_quat())
+    grid = Rotation.from_quat(q.reshape(2, n // 2, 4))  # a 2-D batch: its rows in C order
+    np.testing.assert_array_equal(grid.mean().as_quat(), r.mean().as_quat())
+
+
 def test_eigen_solver_is_numpys_eigh(rng):
     """The averaging and Davenport matrices go to LAPACK without np.linalg.eigh's wrapper: the
     same eigenvalues and eigenvectors, bit for bit."""

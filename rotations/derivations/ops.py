@@ -407,6 +407,22 @@ def mean_matrix_kernel() -> Kernel:
 
 
 @kernel_factory
+def mean_matrix_unweighted_kernel() -> Kernel:
+    """:func:`mean_matrix_kernel` at ``w = 1``, for the unweighted mean: no array of ones to fill and
+    read (a fifth of what the sum reads).  Multiplying by 1 is exact, so each term equals the
+    weighted kernel's at ``w = 1`` bit for bit."""
+    q = sp.Matrix(Q)
+    M = q * q.T
+    return Kernel(
+        name="quat_mean_matrix_unweighted",
+        summary="Upper triangle (row by row) of q q^T, the unweighted averaging matrix's term of one rotation.",
+        inputs=(("q", (4,), Q),),
+        steps=(),
+        outputs=(("m", (10,), tuple(M[i, j] for i, j in UPPER4)),),
+    )
+
+
+@kernel_factory
 def profile_kernel() -> Kernel:
     return Kernel(
         name="attitude_profile",
@@ -495,6 +511,7 @@ KERNELS = (
     magnitude_kernel,
     normalize_kernel,
     mean_matrix_kernel,
+    mean_matrix_unweighted_kernel,
     profile_kernel,
     davenport_kernel,
     residual_kernel,

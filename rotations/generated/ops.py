@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/ops.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: a02501342d88f6e5cb014102a83c2c3fcf95547bb343027e5d5f16bf9bdc0638
-"""Generated kernels: quat_compose, quat_inverse, quat_apply, quat_apply_inverse, quat_slerp, quat_magnitude, quat_normalize, quat_mean_matrix, attitude_profile, davenport_matrix, align_residual, polar_rotation, uniform_quat, shortest_arc."""
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 8de09c30c7ae0de1109fd3a1ce2372467e42905079e68ff3e80ad3bcbfa04867
+"""Generated kernels: quat_compose, quat_inverse, quat_apply, quat_apply_inverse, quat_slerp, quat_magnitude, quat_normalize, quat_mean_matrix, quat_mean_matrix_unweighted, attitude_profile, davenport_matrix, align_residual, polar_rotation, uniform_quat, shortest_arc."""
 import math
 
 import numpy as np
@@ -1222,6 +1222,71 @@ def quat_mean_matrix_single(q, weight, atol, m):
 
 
 @jit
+def quat_mean_matrix_unweighted(q, m, atol=ATOL):
+    """Upper triangle (row by row) of q q^T, the unweighted averaging matrix's term of one rotation.
+
+    Batch path. Inputs q (n, 4) (rows flattened C-order); outputs m (n, 10), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
+    Derived in ``rotations.derivations.ops.mean_matrix_unweighted_kernel``.
+    """
+    rows = q.shape[0]
+    bad = 0
+    for i in range(rows):
+        bad += not ((abs(q[i, 0]) < math.inf) & (abs(q[i, 1]) < math.inf) & (abs(q[i, 2]) < math.inf) & (abs(q[i, 3]) < math.inf))
+        qw = q[i, 0]
+        qx = q[i, 1]
+        qy = q[i, 2]
+        qz = q[i, 3]
+        m[i, 0] = qw*qw
+        m[i, 1] = qw*qx
+        m[i, 2] = qw*qy
+        m[i, 3] = qw*qz
+        m[i, 4] = qx*qx
+        m[i, 5] = qx*qy
+        m[i, 6] = qx*qz
+        m[i, 7] = qy*qy
+        m[i, 8] = qy*qz
+        m[i, 9] = qz*qz
+    return bad
+
+
+def quat_mean_matrix_unweighted_scalar(qw, qx, qy, qz):
+    """Upper triangle (row by row) of q q^T, the unweighted averaging matrix's term of one rotation. Single-input path (floats in, one tuple of floats per output)."""
+    return (qw*qw, qw*qx, qw*qy, qw*qz, qx*qx, qx*qy, qx*qz, qy*qy, qy*qz, qz*qz),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_mean_matrix_unweighted_scalar_jit = jit(quat_mean_matrix_unweighted_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_mean_matrix_unweighted_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)),)
+
+
+@jit
+def quat_mean_matrix_unweighted_single(q, atol, m):
+    """Upper triangle (row by row) of q q^T, the unweighted averaging matrix's term of one rotation.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs m (10,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_mean_matrix_unweighted_plan[0], atol)):
+        return False
+    res = quat_mean_matrix_unweighted_scalar_jit(q[0], q[1], q[2], q[3])
+    m[0] = res[0][0]
+    m[1] = res[0][1]
+    m[2] = res[0][2]
+    m[3] = res[0][3]
+    m[4] = res[0][4]
+    m[5] = res[0][5]
+    m[6] = res[0][6]
+    m[7] = res[0][7]
+    m[8] = res[0][8]
+    m[9] = res[0][9]
+    return True
+
+
+
+@jit
 def attitude_profile(a, b, weight, B, atol=ATOL):
     """w a b^T, one observation's term of Wahba's attitude profile matrix B (row-major).
 
@@ -1707,6 +1772,7 @@ SIGNATURES = {
     'quat_magnitude': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Finite(),)),), outputs=(('angle', ()),)),
     'quat_normalize': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Finite(),)),), outputs=(('r', (4,)),)),
     'quat_mean_matrix': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Finite(),)), Arg(name='weight', shape=(), rules=(Finite(),))), outputs=(('m', (10,)),)),
+    'quat_mean_matrix_unweighted': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Finite(),)),), outputs=(('m', (10,)),)),
     'attitude_profile': Signature(inputs=(Arg(name='a', shape=(3,), rules=(Finite(),)), Arg(name='b', shape=(3,), rules=(Finite(),)), Arg(name='weight', shape=(), rules=(Finite(),))), outputs=(('B', (3, 3)),)),
     'davenport_matrix': Signature(inputs=(Arg(name='B', shape=(3, 3), rules=(Finite(),)),), outputs=(('K', (10,)),)),
     'align_residual': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Finite(),)), Arg(name='a', shape=(3,), rules=(Finite(),)), Arg(name='b', shape=(3,), rules=(Finite(),)), Arg(name='weight', shape=(), rules=(Finite(),))), outputs=(('e', ()),)),

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/so3.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: a02501342d88f6e5cb014102a83c2c3fcf95547bb343027e5d5f16bf9bdc0638
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: 8de09c30c7ae0de1109fd3a1ce2372467e42905079e68ff3e80ad3bcbfa04867
 """Generated kernels: hat, exp_map, log_map, rotation_residual, angle_between."""
 import math
 
