@@ -796,16 +796,12 @@ class Rotation:
         True
         """
         q = self._q
-        batch = q.shape[:-1]
-        if weights is not None:
-            w = _weights(weights, "weights", batch)
-        elif q.ndim == 1:
+        w = None if weights is None else _weights(weights, "weights", q.shape[:-1])
+        if q.ndim == 1:  # given weights were checked all the same
             return self
-        elif not q.shape[0]:
+        if not q.shape[0]:
             raise ValueError("mean of an empty Rotation")
-        if q.ndim == 1:
-            return self
-        if weights is None:  # the terms at w = 1, bit for bit, without an array of ones to read
+        if w is None:  # the terms at w = 1, bit for bit, without an array of ones to read
             M = _symmetric4(_sum_rows(_ops.quat_mean_matrix_unweighted, [_rows(q, 4)], 10))
         else:
             M = _symmetric4(_sum_rows(_ops.quat_mean_matrix, [_rows(q, 4), w], 10))

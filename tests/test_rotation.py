@@ -532,6 +532,9 @@ BAD = [
     (lambda: Rotation.identity(2).mean(weights=[0.0, 0.0]), ValueError, "weights must not all be zero"),
     (lambda: Rotation.identity(2).mean(weights=[1.0, np.inf]), ValueError, "weights contains NaN or inf"),
     (lambda: Rotation.identity(0).mean(), ValueError, "empty"),
+    # a single rotation is its own mean, but weights given to it are still checked
+    (lambda: Rotation.identity().mean(weights=-1.0), ValueError, "weights must be non-negative"),
+    (lambda: Rotation.identity().mean(weights=[1.0]), ValueError, "weights must have shape"),
     (lambda: Rotation.align_vectors(np.ones((3, 3)), np.ones((2, 3))), ValueError, "a and b must have the same shape"),
     (lambda: Rotation.align_vectors(np.ones((2, 2)), np.ones((2, 2))), ValueError, "a must have shape"),
     (lambda: Rotation.align_vectors(np.ones((2, 2, 3)), np.ones((2, 2, 3))), ValueError, "a must have shape"),

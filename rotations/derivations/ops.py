@@ -409,16 +409,17 @@ def mean_matrix_kernel() -> Kernel:
 @kernel_factory
 def mean_matrix_unweighted_kernel() -> Kernel:
     """:func:`mean_matrix_kernel` at ``w = 1``, for the unweighted mean: no array of ones to fill and
-    read (a fifth of what the sum reads).  Multiplying by 1 is exact, so each term equals the
-    weighted kernel's at ``w = 1`` bit for bit."""
-    q = sp.Matrix(Q)
-    M = q * q.T
+    read (a fifth of what the sum reads).  Derived from the weighted kernel by substitution, so the
+    two cannot drift apart; multiplying by 1 is exact, so each term equals the weighted kernel's at
+    ``w = 1`` bit for bit."""
+    weighted = mean_matrix_kernel()
+    (q_input, _weight_input), ((m, shape, terms),) = weighted.inputs, weighted.outputs
     return Kernel(
         name="quat_mean_matrix_unweighted",
         summary="Upper triangle (row by row) of q q^T, the unweighted averaging matrix's term of one rotation.",
-        inputs=(("q", (4,), Q),),
-        steps=(),
-        outputs=(("m", (10,), tuple(M[i, j] for i, j in UPPER4)),),
+        inputs=(q_input,),
+        steps=weighted.steps,
+        outputs=((m, shape, tuple(term.subs(weight, 1) for term in terms)),),
     )
 
 
