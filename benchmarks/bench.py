@@ -17,8 +17,9 @@ section against scipy's ``Rotation`` with the same floors (no memory column).
 
 Ours runs on one thread in those columns.  Issue 16 adds, under each function row, ours over every
 peer that installs here and has the conversion (``benchmarks/peers.py``: pytransform3d,
-numpy-quaternion, quaternionic, transforms3d at N = 1 only, roma on torch; the ``bench`` extra),
-over two floors (a compiled loop that reads every input and writes a new output, and a copy into
+numpy-quaternion, quaternionic, transforms3d at N = 1 only, roma on torch; the ``bench`` extra;
+ours timed interleaved with each peer, as with scipy, a third of the calls), over two floors (a
+compiled loop that reads every input and writes a new output, and a copy into
 a pre-allocated array), and, where the batch is split, ours on every thread (timed interleaved
 with ours on one thread, the speedup's numerator); at N >= 10^6 a
 ``validation:`` line, for every function and Euler sequence, gives the share validation adds to
@@ -221,10 +222,17 @@ def plan(n: int, quick: bool) -> tuple[int, int]:
     return (5, 1) if quick else (7, 1)
 
 
-def time_pair(ours, theirs, args, n: int, quick: bool, theirs_args=None) -> tuple[float, float]:
-    """Median seconds per call of ours and scipy's, timed interleaved in the same loop (scipy's on
-    ``theirs_args`` when given: the object rows pass each library its own objects)."""
+def light_plan(n: int, quick: bool) -> tuple[int, int]:
+    """:func:`plan` cut to a third of the calls: for the peers and floors, some of which are slow."""
     repeats, loops = plan(n, quick)
+    return min(repeats, 5), max(1, loops // 3)
+
+
+def time_pair(ours, theirs, args, n: int, quick: bool, theirs_args=None, light: bool = False) -> tuple[float, float]:
+    """Median seconds per call of ours and scipy's (or a peer's), timed interleaved in the same loop
+    (theirs on ``theirs_args`` when given: the object rows pass each library its own objects);
+    ``light``: :func:`light_plan`'s calls."""
+    repeats, loops = (light_plan if light else plan)(n, quick)
     targs = args if theirs_args is None else theirs_args
     ours(*args), theirs(*targs)  # warm-up (imports, caches)
     t_ours, t_sp = [], []
@@ -303,9 +311,8 @@ PEER_TARGET, EXP_FLOOR_TARGET, FLOOR_TARGET, SPEEDUP_TARGET = 0.8, 1.5, 4.0, 1.7
 
 
 def _median_time(fn, args, n: int, quick: bool) -> float:
-    """Median seconds per call of ``fn`` alone (peers, floors): a third of the calls of a timed pair."""
-    repeats, loops = plan(n, quick)
-    repeats, loops = min(repeats, 5), max(1, loops // 3)
+    """Median seconds per call of ``fn`` alone (the floors): :func:`light_plan`'s calls."""
+    repeats, loops = light_plan(n, quick)
     fn(*args)
     times = []
     for _ in range(repeats):
@@ -315,14 +322,17 @@ def _median_time(fn, args, n: int, quick: bool) -> float:
 
 
 def time_others(name: str, ours, args, n: int, quick: bool) -> dict:
-    """The row's peers (seconds per call and agreement with ours), floors, and ours on THREADS threads."""
-    out: dict = {"peers": {}, "peer_diff": {}, "floors": {}}
+    """The row's peers (seconds per call, ours timed with each, agreement with ours), floors, and
+    ours on THREADS threads."""
+    out: dict = {"peers": {}, "ours_vs": {}, "peer_diff": {}, "floors": {}}
     for peer, (_version, table, batch) in PEERS.items():
         if name not in table or (n > 1 and not batch):
             continue
         prep, fn, post = table[name]
         pargs = prep(*args)
-        out["peers"][peer] = _median_time(fn, pargs, n, quick)
+        # ours and the peer interleaved in one loop, as ours against scipy: the ratio divides two
+        # times taken under the same conditions (page faults of a fresh output, caches, clock)
+        out["ours_vs"][peer], out["peers"][peer] = time_pair(ours, fn, args, n, quick, theirs_args=pargs, light=True)
         out["peer_diff"][peer] = check_agreement(name, ours, lambda *_a, fn=fn, post=post, pargs=pargs: post(fn(*pargs)), args)
     first = ours(*args)
     first = first[0] if isinstance(first, tuple) else first
@@ -347,6 +357,17 @@ def _on_threads(threads: int, fn):
             rot.set_num_threads(before)
 
     return call
+
+
+def peer_ratio(r: dict, peer: str) -> float:
+    """Ours over ``peer`` in a row: the two timed interleaved (results saved before that was so
+    divide the row's time from the scipy pair instead)."""
+    return r.get("ours_vs", {}).get(peer, r["ours_s"]) / r["peers"][peer]
+
+
+def fastest_peer(r: dict) -> str:
+    """The row's peer that ours is slowest against (the one the targets are held to)."""
+    return max(r["peers"], key=lambda p: peer_ratio(r, p))
 
 
 def speedup(r: dict) -> float:
@@ -406,7 +427,7 @@ def validation_share(name: str, ours, args, n: int, quick: bool) -> dict:
 
 def format_others(r: dict) -> str:
     """The second line of a row: ours over each peer and each floor (lower is better)."""
-    parts = [f"{p} {r['ours_s'] / t:.2f}x" + ("" if r["peer_diff"][p] <= 1e-9 else f" (differs {r['peer_diff'][p]:.1e})") for p, t in r["peers"].items()]
+    parts = [f"{p} {peer_ratio(r, p):.2f}x" + ("" if r["peer_diff"][p] <= 1e-9 else f" (differs {r['peer_diff'][p]:.1e})") for p in r["peers"]]
     floors = ", ".join(f"{f} {r['ours_s'] / t:.2f}x" for f, t in r["floors"].items())
     text = "    ours/peer: " + (", ".join(parts) if parts else "none") + " | ours/floor: " + floors
     if "ours_threads_s" in r:
@@ -612,16 +633,17 @@ def summary(results: dict) -> str:
     if not any("peers" in r for r in rows):  # results saved before issue 16 (benchmarks/results.json)
         return "\n".join(lines)
     big = [r for r in rows if r["n"] >= 1_000_000 and "peers" in r]  # the function rows
-    peer_fail = [r for r in big if r["peers"] and r["ours_s"] > PEER_TARGET * min(r["peers"].values())]
+    peer_fail = [r for r in big if r["peers"] and peer_ratio(r, fastest_peer(r)) > PEER_TARGET]
     lines.append(
         f"issue 16, ours (1 thread) <= {PEER_TARGET}x the fastest peer at N >= 10^6: {sum(1 for r in big if r['peers']) - len(peer_fail)}/"
-        f"{sum(1 for r in big if r['peers'])} PASS" + "".join(f"; FAIL {r['name']} ({r['ours_s'] / min(r['peers'].values()):.2f}x)" for r in peer_fail)
+        f"{sum(1 for r in big if r['peers'])} PASS"
+        + "".join(f"; FAIL {r['name']} ({peer_ratio(r, fastest_peer(r)):.2f}x {fastest_peer(r)})" for r in peer_fail)
     )
     single = [r for r in rows if r["n"] == 1 and r.get("peers")]
-    single_fail = [r for r in single if r["ours_s"] > min(r["peers"].values())]
+    single_fail = [r for r in single if peer_ratio(r, fastest_peer(r)) > 1]
     lines.append(
         f"issue 16, N = 1: ours <= the fastest peer's single call: {len(single) - len(single_fail)}/{len(single)} PASS"
-        + "".join(f"; FAIL {r['name']} ({r['ours_s'] / min(r['peers'].values()):.2f}x {min(r['peers'], key=r['peers'].get)})" for r in single_fail)
+        + "".join(f"; FAIL {r['name']} ({peer_ratio(r, fastest_peer(r)):.2f}x {fastest_peer(r)})" for r in single_fail)
     )
     threaded = [r for r in big if "ours_threads_s" in r]
     floor_fail = [r for r in threaded if r["ours_threads_s"] > (EXP_FLOOR_TARGET if r["name"] == "exp_map" else FLOOR_TARGET) * r["floors"]["read/write"]]
