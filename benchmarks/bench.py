@@ -337,12 +337,17 @@ def time_others(name: str, ours, args, n: int, quick: bool) -> dict:
     first = ours(*args)
     first = first[0] if isinstance(first, tuple) else first
     k = int(np.prod(np.shape(first)[1:] if n > 1 else np.shape(first)))
-    for label, f in peer_libs.floors(args, max(n, 1), k).items():
+    floors = peer_libs.floors(args, max(n, 1), k)
+    for label, f in floors.items():
         out["floors"][label] = _median_time(f, (), n, quick)
     if THREADS > 1 and n >= 2 * rot._api.THREAD_MIN_ROWS:
         # one thread against THREADS, interleaved in one loop like ours against scipy: the speedup
         # is a ratio of two times taken under the same conditions (page faults, caches, clock)
         out["ours_one_s"], out["ours_threads_s"] = time_pair(_on_threads(1, ours), _on_threads(THREADS, ours), args, n, quick)
+        # the read/write floor split the same way: how far THREADS threads can speed up a pass that
+        # only reads the inputs and writes a new output (its first touch of fresh pages included)
+        rw = floors["read/write"]
+        out["floor_one_s"], out["floor_threads_s"] = time_pair(_on_threads(1, rw), _on_threads(THREADS, rw), (), n, quick, light=True)
     return out
 
 
@@ -374,6 +379,16 @@ def speedup(r: dict) -> float:
     """A row's THREADS-thread speedup: one thread's time over THREADS threads', timed interleaved
     (results saved before that was so divide the row's one-thread time instead)."""
     return r.get("ours_one_s", r["ours_s"]) / r["ours_threads_s"]
+
+
+def floor_speedup(r: dict) -> float | None:
+    """The read/write floor's THREADS-thread speedup in a row (None in results saved before it was timed)."""
+    return r["floor_one_s"] / r["floor_threads_s"] if "floor_threads_s" in r else None
+
+
+def _speedup_text(r: dict) -> str:
+    floor = floor_speedup(r)
+    return f"{speedup(r):.2f}x" + ("" if floor is None else f", the read/write floor {floor:.2f}x")
 
 
 #: Issue 16: validation at N >= 10^6 costs at most this share of the kernel-only time.
@@ -431,7 +446,7 @@ def format_others(r: dict) -> str:
     floors = ", ".join(f"{f} {r['ours_s'] / t:.2f}x" for f, t in r["floors"].items())
     text = "    ours/peer: " + (", ".join(parts) if parts else "none") + " | ours/floor: " + floors
     if "ours_threads_s" in r:
-        text += f" | {THREADS} threads: {speedup(r):.2f}x faster, {r['ours_threads_s'] / r['floors']['read/write']:.2f}x read/write"
+        text += f" | {THREADS} threads: {_speedup_text(r)} faster; {r['ours_threads_s'] / r['floors']['read/write']:.2f}x read/write"
     if "validation" in r:
         v = r["validation"]
         text += (
@@ -654,10 +669,10 @@ def summary(results: dict) -> str:
     )
     if threaded:
         speed = [speedup(r) for r in threaded]
-        slow = [(r["name"], x) for r, x in zip(threaded, speed) if x < SPEEDUP_TARGET]
+        slow = [r for r, x in zip(threaded, speed) if x < SPEEDUP_TARGET]
         lines.append(
             f"issue 16, {THREADS}-thread speedup >= {SPEEDUP_TARGET}x at N >= 10^6: {len(speed) - len(slow)}/{len(speed)} PASS"
-            + "".join(f"; FAIL {name} ({x:.2f}x)" for name, x in slow)
+            + "".join(f"; FAIL {r['name']} ({_speedup_text(r)})" for r in slow)
             + f" (min {min(speed):.2f}x, median {statistics.median(speed):.2f}x, max {max(speed):.2f}x)"
         )
     checked = [r for r in rows if "validation" in r]

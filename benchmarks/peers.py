@@ -19,7 +19,9 @@ from collections.abc import Callable
 
 import numpy as np
 
+from rotations._api import part_bounds
 from rotations._jit import jit
+from rotations._threads import run_parts
 
 Triple = tuple[Callable, Callable, Callable]
 
@@ -159,8 +161,9 @@ def _read_write(x, out):  # type: ignore[no-untyped-def]
 
 def floors(args: tuple, n: int, k: int) -> dict[str, Callable[[], object]]:
     """The two floors for ``n`` rows of inputs ``args`` and ``k`` output floats per row (the first
-    output): ``read/write`` (a compiled loop over the inputs' elements writing a new output array)
-    and ``copy`` (the first input copied into a pre-allocated array)."""
+    output): ``read/write`` (a compiled loop over the inputs' elements writing a new output array,
+    split over the package's threads as its kernels are: ``rotations.get_num_threads()``) and
+    ``copy`` (the first input copied into a pre-allocated array)."""
     arrays = [np.asarray(a, dtype=np.float64) for a in args]
     x = np.ascontiguousarray(np.concatenate([a.reshape(n, -1) for a in arrays], axis=1))
     _read_write(x[:1], np.empty((1, k)))
@@ -168,7 +171,7 @@ def floors(args: tuple, n: int, k: int) -> dict[str, Callable[[], object]]:
 
     def rw():
         out = np.empty((n, k))
-        _read_write(x, out)
+        run_parts(lambda lo, hi: _read_write(x[lo:hi], out[lo:hi]) is None, part_bounds(n))
         return out
 
     return {"read/write": rw, "copy": lambda: np.copyto(buf, arrays[0])}
