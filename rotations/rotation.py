@@ -43,8 +43,6 @@ _BIG = 1e150
 _VEC_BIG = 1e300
 #: Default tolerance of the rotation check of ``from_matrix`` (as in :func:`rotations.log_map`).
 _ATOL = 1e-6
-#: Rows per block when a sum over observations is accumulated (the blocks stay in cache).
-_CHUNK = 1 << 14
 _AXES = {"x": 0, "y": 1, "z": 2}
 
 
@@ -166,23 +164,14 @@ def _broadcast(arrays, names, trailing):
     return [_rows(a, math.prod(t)) for a, t in zip(arrays, trailing)], batch
 
 
-def _sum_rows(kernel, ins, k: int) -> np.ndarray:
-    """``sum_i kernel(row i)`` of a per-row kernel with one output of ``k`` entries (``k = 1``: a scalar
-    output), block by block.  The kernel writes each block transposed, into ``k`` contiguous rows of a
-    scratch buffer, so that each entry's sum is one contiguous (pairwise, vectorised) NumPy sum."""
+def _sum_rows(sums, ins, k: int) -> np.ndarray:
+    """``sum_i kernel(row i)`` of a summed kernel with one output of ``k`` entries, from its summed
+    path ``sums`` (``<name>_sums``, rotations.codegen.emit.render_sums): the terms are added in
+    registers over blocks of ``SUM_BLOCK`` rows, and the blocks' partial sums pairwise (NumPy)."""
     n = ins[0].shape[0]
-    if n <= _CHUNK:  # one block, summed where it was written
-        buf = np.empty((k, n))
-        kernel(*ins, buf.T if k > 1 else buf[0])
-        return buf.sum(axis=1)
-    total = np.zeros(k)
-    buf = np.empty((k, min(n, _CHUNK)))
-    for lo in range(0, n, _CHUNK):
-        hi = min(n, lo + _CHUNK)
-        part = buf[:, : hi - lo]
-        kernel(*(a[lo:hi] for a in ins), part.T if k > 1 else part[0])
-        total += part.sum(axis=1)
-    return total
+    partial = np.empty((k, -(-n // _ops.SUM_BLOCK)))
+    sums(*ins, partial)
+    return partial.sum(axis=1)
 
 
 #: Position in the row-by-row upper triangle (ops.UPPER4) of each entry of a symmetric 4x4 matrix.
@@ -583,14 +572,14 @@ class Rotation:
         if n == 1:
             q = _shortest_arc(A2[0], B2[0])
         else:
-            Bm = _sum_rows(_ops.attitude_profile, [A2, B2, w], 9)
+            Bm = _sum_rows(_ops.attitude_profile_sums, [A2, B2, w], 9)
             K = _symmetric4(np.array(_ops.davenport_matrix_scalar(*Bm.tolist())[0]))
             vals, vecs = _eigh(K)
             if vals[3] - vals[2] <= 1e-10 * max(abs(vals[3]), abs(vals[0]), np.finfo(float).tiny):
                 warnings.warn("align_vectors: the optimal rotation is not unique (e.g. all vectors parallel)", UserWarning, stacklevel=2)
             q = np.array(_ops.quat_normalize_scalar(*vecs[:, -1].tolist())[0])
         qs = np.broadcast_to(q, (n, 4))
-        rssd = math.sqrt(max(float(_sum_rows(_ops.align_residual, [qs, A2, B2, w], 1)[0]), 0.0))
+        rssd = math.sqrt(max(float(_sum_rows(_ops.align_residual_sums, [qs, A2, B2, w], 1)[0]), 0.0))
         return _new(q), rssd
 
     # ------------------------------------------------------------------ conversions
@@ -802,9 +791,9 @@ class Rotation:
         if not q.shape[0]:
             raise ValueError("mean of an empty Rotation")
         if w is None:  # the terms at w = 1, bit for bit, without an array of ones to read
-            M = _symmetric4(_sum_rows(_ops.quat_mean_matrix_unweighted, [_rows(q, 4)], 10))
+            M = _symmetric4(_sum_rows(_ops.quat_mean_matrix_unweighted_sums, [_rows(q, 4)], 10))
         else:
-            M = _symmetric4(_sum_rows(_ops.quat_mean_matrix, [_rows(q, 4), w], 10))
+            M = _symmetric4(_sum_rows(_ops.quat_mean_matrix_sums, [_rows(q, 4), w], 10))
         return _new(_top_eigenvector(M))
 
     # ------------------------------------------------------------------ batch behaviour

@@ -267,7 +267,7 @@ def test_crossing_values_share_one_array_per_type():
     assert phased > 50
 
 
-@pytest.mark.parametrize("name", ["i", "bad", "redo_b", *sorted(codegen.emit.CROSSING.values())])
+@pytest.mark.parametrize("name", ["i", "blk", "bad", "redo_b", *sorted(codegen.emit.CROSSING.values())])
 def test_a_kernel_symbol_may_not_shadow_what_the_batch_function_binds(name):
     """A kernel whose step is named like one of the batch function's own variables (its loop
     indices, its count, its scratch arrays: emit.CROSSING's among them) is refused when printed,
@@ -281,3 +281,59 @@ def test_a_kernel_symbol_may_not_shadow_what_the_batch_function_binds(name):
     kernel = Kernel(name="shadowing", summary="test kernel", inputs=(("x", (), (x,)),), steps=(Let(t, 2 * x),), outputs=(("y", (), (t + 1,)),))
     with pytest.raises(ValueError, match="shadow"):
         render_batch(kernel)
+
+
+def _summed():
+    return [(module, factory()) for module, factories in codegen.modules().items() for factory in factories if factory().summed]
+
+
+@pytest.mark.parametrize("module, kernel", _summed(), ids=lambda x: getattr(x, "name", x))
+def test_summed_path_adds_the_batch_paths_terms_in_row_order_block_by_block(module, kernel, rng):
+    """``<name>_sums`` (emit.render_sums) is the sum of the batch path's terms: column ``blk`` of its
+    output equals, bit for bit, the terms of rows ``blk * SUM_BLOCK`` up to the next block's first
+    added one after another in row order; a last block of fewer rows and an empty input included."""
+    from rotations import generated
+    from rotations.codegen.emit import SUM_BLOCK
+
+    mod = getattr(generated, module)
+    sig = mod.SIGNATURES[kernel.name]
+    (_, shape), = sig.outputs
+    k = math.prod(shape)
+    for n in (0, 1, SUM_BLOCK, 3 * SUM_BLOCK + 17):
+        ins = [_spoiled(a, rng, max(n, 1), bad=0)[:n] for a in sig.inputs]
+        terms = np.empty((n, k))
+        assert getattr(mod, kernel.name)(*ins, terms if shape else terms[:, 0]) == 0
+        partial = np.full((k, -(-n // SUM_BLOCK)), np.nan)
+        getattr(mod, f"{kernel.name}_sums")(*ins, partial)
+        expect = np.zeros_like(partial)
+        for blk in range(partial.shape[1]):
+            for c in range(k):
+                total = 0.0
+                for t in terms[blk * SUM_BLOCK : (blk + 1) * SUM_BLOCK, c].tolist():
+                    total += t
+                expect[c, blk] = total
+        np.testing.assert_array_equal(partial, expect)
+
+
+def test_summed_kernels_are_the_sums_the_rotation_object_takes():
+    """The Rotation object's sums over rows (mean, align_vectors' profile matrix and residual) run
+    summed paths; no other kernel is marked summed."""
+    assert sorted(k.name for _, k in _summed()) == ["align_residual", "attitude_profile", "quat_mean_matrix", "quat_mean_matrix_unweighted"]
+
+
+def test_only_a_summed_kernel_has_a_summed_path_and_its_sums_are_not_shadowed():
+    import sympy as sp
+
+    from rotations.codegen.emit import render_kernel, render_sums
+    from rotations.derivations.kernel import Kernel, Let
+
+    x, t = sp.Symbol("x"), sp.Symbol("y_0")
+    plain = Kernel(name="plain", summary="test kernel", inputs=(("xs", (), (x,)),), steps=(), outputs=(("y", (), (x + 1,)),))
+    with pytest.raises(ValueError, match="summed"):
+        render_sums(plain)
+    assert "def plain_sums(" not in render_kernel(plain)
+    summed = Kernel(name="summed", summary="test kernel", inputs=(("xs", (), (x,)),), steps=(), outputs=(("y", (), (x + 1,)),), summed=True)
+    assert "def summed_sums(xs, y):" in render_kernel(summed)
+    shadowing = Kernel(name="shadow", summary="test kernel", inputs=(("xs", (), (x,)),), steps=(Let(t, 2 * x),), outputs=(("y", (), (t + 1,)),), summed=True)
+    with pytest.raises(ValueError, match="shadow"):
+        render_sums(shadowing)

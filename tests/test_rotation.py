@@ -262,6 +262,28 @@ def test_unweighted_mean_is_the_weighted_mean_at_unit_weights(rng, n):
     np.testing.assert_array_equal(grid.mean().as_quat(), r.mean().as_quat())
 
 
+@pytest.mark.parametrize("n", [1, 3000, 250_001])
+def test_sums_over_rows_are_within_their_error_bound(rng, n):
+    """The Rotation object's sums over rows (the mean's q q^T, align_vectors' profile matrix; the
+    kernels' summed paths: blocks of SUM_BLOCK rows added in registers, then the blocks pairwise)
+    are within (SUM_BLOCK + 16 + log2 n) roundings of sum |t| of the exact sum (math.fsum of the
+    batch path's terms): the bound of a sequential sum within a block plus NumPy's pairwise sum."""
+    from rotations import rotation as rotation_module
+    from rotations.generated import ops
+
+    q = rng.normal(size=(n, 4))
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    a, b, w = rng.normal(size=(n, 3)), rng.normal(size=(n, 3)), rng.random(n)
+    cases = [(ops.quat_mean_matrix_unweighted, [q], 10), (ops.quat_mean_matrix, [q, w], 10), (ops.attitude_profile, [a, b, w], 9)]
+    for kernel, ins, k in cases:
+        terms = np.empty((n, k))
+        assert kernel(*ins, terms) == 0
+        got = rotation_module._sum_rows(getattr(ops, kernel.__name__ + "_sums"), ins, k)
+        exact = np.array([math.fsum(terms[:, c].tolist()) for c in range(k)])
+        bound = (ops.SUM_BLOCK + 16 + math.log2(n)) * 2.0**-53 * np.abs(terms).sum(axis=0)
+        assert np.all(np.abs(got - exact) <= bound), (kernel.__name__, np.max(np.abs(got - exact) / bound))
+
+
 def test_eigen_solver_is_numpys_eigh(rng):
     """The averaging and Davenport matrices go to LAPACK without np.linalg.eigh's wrapper: the
     same eigenvalues and eigenvectors, bit for bit."""

@@ -16,7 +16,7 @@ from pathlib import Path
 import sympy as sp
 
 from ..derivations.kernel import Kernel
-from .emit import BLOCK, render_kernel
+from .emit import BLOCK, SUM_BLOCK, render_kernel
 
 PACKAGE = Path(__file__).resolve().parent.parent
 GENERATED = PACKAGE / "generated"
@@ -112,6 +112,7 @@ def render_module(name: str, factories) -> str:
         *(["from .so3 import rotation_residual_scalar_jit"] if name != "so3" and "rotation_residual_scalar_jit(" in body else []),
         "",
         f"BLOCK = {BLOCK}",
+        *([f"SUM_BLOCK = {SUM_BLOCK}"] if any(k.summed for k in kernels) else []),
     ]
     return "\n".join(header) + "\n\n\n" + body + "\n\n" + "\n".join(_signatures(kernels)) + "\n"
 

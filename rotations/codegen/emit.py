@@ -68,6 +68,12 @@ CROSSING = {"float": "cross_b", "bool": "cross_bool_b", "int": "cross_int_b"}
 #: 43 -> 29, quat_to_matrix (91) 29 -> 23, the composition (98) 20 -> 12, apply (66) 22 -> 11;
 #: hat (9 lines) 13 -> 21, where the copies cost more than the arithmetic they let vectorise.
 COLUMN_LINES = 32
+#: Rows a summed kernel's ``<name>_sums`` adds in registers per partial sum (:func:`render_sums`):
+#: each partial takes at most SUM_BLOCK - 1 roundings, and the caller adds the partials with
+#: NumPy's pairwise sum, so the whole sum's error bound grows like SUM_BLOCK + log2(n / SUM_BLOCK)
+#: roundings (NumPy's pairwise sum of the terms themselves: about 16 + log2(n)).  Measured on one
+#: Xeon core at 10^6 rows, the unweighted mean's sum: 11.4 ms (terms written, then summed) -> 4.5.
+SUM_BLOCK = 64
 INDENT = "    "
 
 
@@ -174,8 +180,8 @@ def _groups(steps):
 _LIBM = frozenset({"_trig.sin", "_trig.cos", "_trig.atan", "_trig.atan2", "math.tan", "math.asin", "math.acos", "math.hypot", "math.exp", "math.log"})
 _NAME = re.compile(r"[A-Za-z_][A-Za-z_0-9]*")
 #: Names the batch function itself binds; no kernel symbol may use them.
-_RESERVED = frozenset({"i", "j", "col", "lo", "rows", "block", "np", "math", "jit", "BLOCK", "ATOL", "atol", "bad", "res", "screen_one", "screen_value",
-                       "redo_b", "n_redo", "r_redo", *CROSSING.values()})
+_RESERVED = frozenset({"i", "j", "blk", "col", "lo", "rows", "block", "np", "math", "jit", "BLOCK", "SUM_BLOCK", "ATOL", "atol", "bad", "res", "screen_one",
+                       "screen_value", "redo_b", "n_redo", "r_redo", *CROSSING.values()})
 _DTYPE = {"bool": "np.bool_", "int": "np.int64"}
 #: The single-input path's sine and cosine (rotations._trig): index in sincos_reduced's pair.
 _TRIG = {"_trig.sin": 0, "_trig.cos": 1}
@@ -545,13 +551,18 @@ def _check_names(kernel: Kernel) -> None:
         raise ValueError(f"kernel {kernel.name}: symbol names {sorted(clash)} shadow its array arguments or loop variables")
 
 
+def _input_shapes(kernel: Kernel) -> str:
+    """The inputs' batch shapes for a docstring: ``q (n, 4), weight (n,)``."""
+    return ", ".join(f"{a.name} {(('n',) + tuple(a.shape))}".replace("'", "") for a in kernel.inputs)
+
+
 def render_batch(kernel: Kernel, screen: bool = True) -> str:
     """The batch function's source.  ``screen=False`` leaves the rules' screen out: the kernel alone,
     which the benchmark compiles to measure what the screen costs (no public path runs it)."""
     _check_names(kernel)
     ins = [a.name for a in kernel.inputs]
     outs = [name for name, _, _ in kernel.outputs]
-    shapes = ", ".join(f"{a.name} {(('n',) + tuple(a.shape))}".replace("'", "") for a in kernel.inputs)
+    shapes = _input_shapes(kernel)
     oshapes = ", ".join(f"{n} (n, {math.prod(s)})" if s else f"{n} (n,)" for n, s, _ in kernel.outputs)
     rules = "; ".join(f"{a.name}: " + ", ".join(type(r).__name__ for r in a.arg().screened) for a in kernel.inputs)
     v: list[str] = [
@@ -575,9 +586,51 @@ def render_batch(kernel: Kernel, screen: bool = True) -> str:
     return "\n".join(v + _batch_function(kernel, ins, screen))
 
 
+def render_sums(kernel: Kernel) -> str:
+    """``<name>_sums``, the summed path of a kernel marked ``summed`` (one output of ``k`` entries):
+    column ``blk`` of its ``(k, ceil(n / SUM_BLOCK))`` output is the sum of rows ``blk * SUM_BLOCK`` up to
+    the next block's first, added one after another in row order in registers.  Each term is the
+    batch path's line for line, and the terms are never written out: the sum reads the inputs once
+    and writes ``k`` numbers a block.  No screen: the callers sum rows they have checked."""
+    if not kernel.summed or len(kernel.outputs) != 1:
+        raise ValueError(f"kernel {kernel.name}: only a kernel marked summed, with one output, has a summed path")
+    _check_names(kernel)
+    ins = [a.name for a in kernel.inputs]
+    (out, _shape, elems), = kernel.outputs
+    sums = [f"{out}_{c}" for c in range(len(elems))]
+    lines = _flat_lines(kernel, sums)
+    if any(kind == "call" for _, _, kind in lines):
+        raise ValueError(f"kernel {kernel.name}: a summed kernel may not call libm (its loop is one phase)")
+    clash = set(sums) & ({t for t, _, _ in lines} - set(sums) | {str(s) for a in kernel.inputs for s in a.symbols})
+    if clash:
+        raise ValueError(f"kernel {kernel.name}: symbol names {sorted(clash)} shadow its partial sums")
+    loads = {str(s): f"{a.name}[i, {c}]" if a.shape else f"{a.name}[i]" for a in kernel.inputs for c, s in enumerate(a.symbols)}
+    used = {d for _, src, _ in lines for d in _NAME.findall(src)}
+    shapes = _input_shapes(kernel)
+    v = [
+        "@jit",
+        f"def {kernel.name}_sums({', '.join(ins)}, {out}):",
+        f'{INDENT}"""{kernel.summary}',
+        "",
+        f"{INDENT}Summed path. Inputs {shapes}; output {out} ({len(elems)}, ceil(n / SUM_BLOCK)), written in place:",
+        f"{INDENT}column blk is the sum of rows blk * SUM_BLOCK up to the next block's first, in row order. Not screened.",
+        f"{INDENT}Derived in ``{kernel.derivation}``.",
+        f'{INDENT}"""',
+        f"{INDENT}rows = {ins[0]}.shape[0]",
+        f"{INDENT}for blk in range({out}.shape[1]):",
+        *[f"{INDENT * 2}{t} = 0.0" for t in sums],
+        f"{INDENT * 2}for i in range(blk * SUM_BLOCK, min(rows, blk * SUM_BLOCK + SUM_BLOCK)):",
+        *[f"{INDENT * 3}{sym} = {src}" for sym, src in loads.items() if sym in used],
+        *[f"{INDENT * 3}{t} {'+=' if kind == 'store' else '='} {src}" for t, src, kind in lines],
+        *[f"{INDENT * 2}{out}[{c}, blk] = {t}" for c, t in enumerate(sums)],
+    ]
+    return "\n".join(v)
+
+
 def render_kernel(kernel: Kernel) -> str:
-    """The three functions of one kernel as source text: the batch path (screening its rows), the
-    single-input path (interpreted) and the compiled single-input path."""
+    """The functions of one kernel as source text: the batch path (screening its rows), for a
+    summed kernel the summed path, the single-input path (interpreted) and the compiled
+    single-input path."""
     ins = [a.name for a in kernel.inputs]
     outs = [name for name, _, _ in kernel.outputs]
     batch = render_batch(kernel)
@@ -598,4 +651,5 @@ def render_kernel(kernel: Kernel) -> str:
         groups.append("(" + ", ".join(items) + ("," if len(items) == 1 else "") + ")")
     s_lines.append(f"{INDENT}return " + ", ".join(groups) + ("," if len(groups) == 1 else ""))
     single = _single_function(kernel, ins, outs)
-    return batch + "\n\n\n" + "\n".join(s_lines) + "\n\n\n" + "\n".join(single) + "\n"
+    sums = [render_sums(kernel)] if kernel.summed else []
+    return "\n\n\n".join([batch, *sums, "\n".join(s_lines), "\n".join(single)]) + "\n"

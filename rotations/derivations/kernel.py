@@ -91,6 +91,9 @@ class Kernel:
     Elements are listed in row-major (C) order of ``shape``.  An input given as a plain
     ``(name, shape, symbols)`` tuple becomes an :class:`Input` with the default rule (finite).
     ``derivation`` (the factory's dotted name) is filled in by :func:`kernel_factory`.
+    ``summed``: the callers want the outputs summed over the rows (a weighted sum of outer
+    products, say); the generator also prints ``<name>_sums``, which adds them in registers
+    (:func:`rotations.codegen.emit.render_sums`).
     """
 
     name: str
@@ -99,6 +102,7 @@ class Kernel:
     steps: tuple[Let | Branch | Pivot, ...]
     outputs: tuple[tuple[str, tuple[int, ...], tuple[sp.Expr, ...]], ...]
     derivation: str = field(default="")
+    summed: bool = field(default=False)
 
     def __post_init__(self) -> None:
         typed = tuple(i if isinstance(i, Input) else Input(*i) for i in self.inputs)

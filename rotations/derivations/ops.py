@@ -403,6 +403,7 @@ def mean_matrix_kernel() -> Kernel:
         inputs=(("q", (4,), Q), ("weight", (), (weight,))),
         steps=(),
         outputs=(("m", (10,), tuple(M[i, j] for i, j in UPPER4)),),
+        summed=True,
     )
 
 
@@ -420,6 +421,7 @@ def mean_matrix_unweighted_kernel() -> Kernel:
         inputs=(q_input,),
         steps=weighted.steps,
         outputs=((m, shape, tuple(term.subs(weight, 1) for term in terms)),),
+        summed=weighted.summed,
     )
 
 
@@ -431,6 +433,7 @@ def profile_kernel() -> Kernel:
         inputs=(("a", (3,), A_VEC), ("b", (3,), B_VEC), ("weight", (), (weight,))),
         steps=(),
         outputs=(("B", (3, 3), tuple(weight * x * y for x in A_VEC for y in B_VEC)),),
+        summed=True,
     )
 
 
@@ -455,6 +458,7 @@ def residual_kernel() -> Kernel:
         inputs=(("q", (4,), Q), ("a", (3,), A_VEC), ("b", (3,), B_VEC), ("weight", (), (weight,))),
         steps=(),
         outputs=(("e", (), (weight * sum((x - y) ** 2 for x, y in zip(A_VEC, r)),)),),
+        summed=True,
     )
 
 

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/jacobians.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: d99a6f42d7c4adc507728371a49141f56287e2eb86fb4a6556cb703d54858ae8
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: a2b89d3a6a673aac0b1838f317e80a6aafc702233946c1888d611b8f8f249ff0
 """Generated kernels: left_jacobian, right_jacobian, left_jacobian_inv, right_jacobian_inv, euler_rates_matrix."""
 import math
 

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/ops.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: d99a6f42d7c4adc507728371a49141f56287e2eb86fb4a6556cb703d54858ae8
+# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: a2b89d3a6a673aac0b1838f317e80a6aafc702233946c1888d611b8f8f249ff0
 """Generated kernels: quat_compose, quat_inverse, quat_apply, quat_apply_inverse, quat_slerp, quat_magnitude, quat_normalize, quat_mean_matrix, quat_mean_matrix_unweighted, attitude_profile, davenport_matrix, align_residual, polar_rotation, uniform_quat, shortest_arc."""
 import math
 
@@ -11,6 +11,7 @@ from .._jit import jit
 from ..spec import ATOL, Arg, Finite, Signature, screen_one, screen_value
 
 BLOCK = 512
+SUM_BLOCK = 64
 
 
 @jit
@@ -1184,6 +1185,56 @@ def quat_mean_matrix(q, weight, m, atol=ATOL):
     return bad
 
 
+@jit
+def quat_mean_matrix_sums(q, weight, m):
+    """Upper triangle (row by row) of w q q^T, the averaging matrix's term of one rotation.
+
+    Summed path. Inputs q (n, 4), weight (n,); output m (10, ceil(n / SUM_BLOCK)), written in place:
+    column blk is the sum of rows blk * SUM_BLOCK up to the next block's first, in row order. Not screened.
+    Derived in ``rotations.derivations.ops.mean_matrix_kernel``.
+    """
+    rows = q.shape[0]
+    for blk in range(m.shape[1]):
+        m_0 = 0.0
+        m_1 = 0.0
+        m_2 = 0.0
+        m_3 = 0.0
+        m_4 = 0.0
+        m_5 = 0.0
+        m_6 = 0.0
+        m_7 = 0.0
+        m_8 = 0.0
+        m_9 = 0.0
+        for i in range(blk * SUM_BLOCK, min(rows, blk * SUM_BLOCK + SUM_BLOCK)):
+            qw = q[i, 0]
+            qx = q[i, 1]
+            qy = q[i, 2]
+            qz = q[i, 3]
+            wt = weight[i]
+            _1 = qw*wt
+            _2 = qx*wt
+            m_0 += qw*qw*wt
+            m_1 += _1*qx
+            m_2 += _1*qy
+            m_3 += _1*qz
+            m_4 += qx*qx*wt
+            m_5 += _2*qy
+            m_6 += _2*qz
+            m_7 += qy*qy*wt
+            m_8 += qy*qz*wt
+            m_9 += qz*qz*wt
+        m[0, blk] = m_0
+        m[1, blk] = m_1
+        m[2, blk] = m_2
+        m[3, blk] = m_3
+        m[4, blk] = m_4
+        m[5, blk] = m_5
+        m[6, blk] = m_6
+        m[7, blk] = m_7
+        m[8, blk] = m_8
+        m[9, blk] = m_9
+
+
 def quat_mean_matrix_scalar(qw, qx, qy, qz, wt):
     """Upper triangle (row by row) of w q q^T, the averaging matrix's term of one rotation. Single-input path (floats in, one tuple of floats per output)."""
     _1 = qw*wt
@@ -1249,6 +1300,53 @@ def quat_mean_matrix_unweighted(q, m, atol=ATOL):
         m[i, 8] = qy*qz
         m[i, 9] = qz*qz
     return bad
+
+
+@jit
+def quat_mean_matrix_unweighted_sums(q, m):
+    """Upper triangle (row by row) of q q^T, the unweighted averaging matrix's term of one rotation.
+
+    Summed path. Inputs q (n, 4); output m (10, ceil(n / SUM_BLOCK)), written in place:
+    column blk is the sum of rows blk * SUM_BLOCK up to the next block's first, in row order. Not screened.
+    Derived in ``rotations.derivations.ops.mean_matrix_unweighted_kernel``.
+    """
+    rows = q.shape[0]
+    for blk in range(m.shape[1]):
+        m_0 = 0.0
+        m_1 = 0.0
+        m_2 = 0.0
+        m_3 = 0.0
+        m_4 = 0.0
+        m_5 = 0.0
+        m_6 = 0.0
+        m_7 = 0.0
+        m_8 = 0.0
+        m_9 = 0.0
+        for i in range(blk * SUM_BLOCK, min(rows, blk * SUM_BLOCK + SUM_BLOCK)):
+            qw = q[i, 0]
+            qx = q[i, 1]
+            qy = q[i, 2]
+            qz = q[i, 3]
+            m_0 += qw*qw
+            m_1 += qw*qx
+            m_2 += qw*qy
+            m_3 += qw*qz
+            m_4 += qx*qx
+            m_5 += qx*qy
+            m_6 += qx*qz
+            m_7 += qy*qy
+            m_8 += qy*qz
+            m_9 += qz*qz
+        m[0, blk] = m_0
+        m[1, blk] = m_1
+        m[2, blk] = m_2
+        m[3, blk] = m_3
+        m[4, blk] = m_4
+        m[5, blk] = m_5
+        m[6, blk] = m_6
+        m[7, blk] = m_7
+        m[8, blk] = m_8
+        m[9, blk] = m_9
 
 
 def quat_mean_matrix_unweighted_scalar(qw, qx, qy, qz):
@@ -1319,6 +1417,56 @@ def attitude_profile(a, b, weight, B, atol=ATOL):
         B[i, 7] = _3*b1
         B[i, 8] = _3*b2
     return bad
+
+
+@jit
+def attitude_profile_sums(a, b, weight, B):
+    """w a b^T, one observation's term of Wahba's attitude profile matrix B (row-major).
+
+    Summed path. Inputs a (n, 3), b (n, 3), weight (n,); output B (9, ceil(n / SUM_BLOCK)), written in place:
+    column blk is the sum of rows blk * SUM_BLOCK up to the next block's first, in row order. Not screened.
+    Derived in ``rotations.derivations.ops.profile_kernel``.
+    """
+    rows = a.shape[0]
+    for blk in range(B.shape[1]):
+        B_0 = 0.0
+        B_1 = 0.0
+        B_2 = 0.0
+        B_3 = 0.0
+        B_4 = 0.0
+        B_5 = 0.0
+        B_6 = 0.0
+        B_7 = 0.0
+        B_8 = 0.0
+        for i in range(blk * SUM_BLOCK, min(rows, blk * SUM_BLOCK + SUM_BLOCK)):
+            a0 = a[i, 0]
+            a1 = a[i, 1]
+            a2 = a[i, 2]
+            b0 = b[i, 0]
+            b1 = b[i, 1]
+            b2 = b[i, 2]
+            wt = weight[i]
+            _1 = a0*wt
+            _2 = a1*wt
+            _3 = a2*wt
+            B_0 += _1*b0
+            B_1 += _1*b1
+            B_2 += _1*b2
+            B_3 += _2*b0
+            B_4 += _2*b1
+            B_5 += _2*b2
+            B_6 += _3*b0
+            B_7 += _3*b1
+            B_8 += _3*b2
+        B[0, blk] = B_0
+        B[1, blk] = B_1
+        B[2, blk] = B_2
+        B[3, blk] = B_3
+        B[4, blk] = B_4
+        B[5, blk] = B_5
+        B[6, blk] = B_6
+        B[7, blk] = B_7
+        B[8, blk] = B_8
 
 
 def attitude_profile_scalar(a0, a1, a2, b0, b1, b2, wt):
@@ -1464,6 +1612,41 @@ def align_residual(q, a, b, weight, e, atol=ATOL):
         _8 = qz*qz
         e[i] = wt*((-_1*b0 - _2*b0 - _4*b1 - _5*qw - _6*b2*qx + _7*b0 + _8*b0 + a0 + 2*b1*qw*qz)*(-_1*b0 - _2*b0 - _4*b1 - _5*qw - _6*b2*qx + _7*b0 + _8*b0 + a0 + 2*b1*qw*qz) + (-_1*b1 + _2*b1 - _4*b0 - _5*qz - _6*b0*qw - _7*b1 + _8*b1 + a1 + 2*b2*qw*qx)*(-_1*b1 + _2*b1 - _4*b0 - _5*qz - _6*b0*qw - _7*b1 + _8*b1 + a1 + 2*b2*qw*qx) + (-_1*b2 + _2*b2 - _3*b1*qz - _6*b0*qx + _7*b2 - _8*b2 + a2 + 2*b0*qw*qy - 2*b1*qw*qx)*(-_1*b2 + _2*b2 - _3*b1*qz - _6*b0*qx + _7*b2 - _8*b2 + a2 + 2*b0*qw*qy - 2*b1*qw*qx))
     return bad
+
+
+@jit
+def align_residual_sums(q, a, b, weight, e):
+    """w |a - q (0, b) q*|^2 for a unit q: one observation's squared alignment error.
+
+    Summed path. Inputs q (n, 4), a (n, 3), b (n, 3), weight (n,); output e (1, ceil(n / SUM_BLOCK)), written in place:
+    column blk is the sum of rows blk * SUM_BLOCK up to the next block's first, in row order. Not screened.
+    Derived in ``rotations.derivations.ops.residual_kernel``.
+    """
+    rows = q.shape[0]
+    for blk in range(e.shape[1]):
+        e_0 = 0.0
+        for i in range(blk * SUM_BLOCK, min(rows, blk * SUM_BLOCK + SUM_BLOCK)):
+            qw = q[i, 0]
+            qx = q[i, 1]
+            qy = q[i, 2]
+            qz = q[i, 3]
+            a0 = a[i, 0]
+            a1 = a[i, 1]
+            a2 = a[i, 2]
+            b0 = b[i, 0]
+            b1 = b[i, 1]
+            b2 = b[i, 2]
+            wt = weight[i]
+            _1 = qw*qw
+            _2 = qx*qx
+            _3 = 2*qy
+            _4 = _3*qx
+            _5 = _3*b2
+            _6 = 2*qz
+            _7 = qy*qy
+            _8 = qz*qz
+            e_0 += wt*((-_1*b0 - _2*b0 - _4*b1 - _5*qw - _6*b2*qx + _7*b0 + _8*b0 + a0 + 2*b1*qw*qz)*(-_1*b0 - _2*b0 - _4*b1 - _5*qw - _6*b2*qx + _7*b0 + _8*b0 + a0 + 2*b1*qw*qz) + (-_1*b1 + _2*b1 - _4*b0 - _5*qz - _6*b0*qw - _7*b1 + _8*b1 + a1 + 2*b2*qw*qx)*(-_1*b1 + _2*b1 - _4*b0 - _5*qz - _6*b0*qw - _7*b1 + _8*b1 + a1 + 2*b2*qw*qx) + (-_1*b2 + _2*b2 - _3*b1*qz - _6*b0*qx + _7*b2 - _8*b2 + a2 + 2*b0*qw*qy - 2*b1*qw*qx)*(-_1*b2 + _2*b2 - _3*b1*qz - _6*b0*qx + _7*b2 - _8*b2 + a2 + 2*b0*qw*qy - 2*b1*qw*qx))
+        e[0, blk] = e_0
 
 
 def align_residual_scalar(qw, qx, qy, qz, a0, a1, a2, b0, b1, b2, wt):
