@@ -57,6 +57,89 @@ def part_bounds(n: int) -> list[int]:
     return [min(n, (chunks * k // parts) * CHUNK_ROWS) for k in range(parts)] + [n]
 
 
+def _read_only(a: NDArray[np.float64]) -> NDArray[np.float64]:
+    """A read-only view of ``a`` (no copy): how every kernel input is passed."""
+    v = a.view()
+    v.flags.writeable = False
+    return v
+
+
+def _writable_c(a: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``a``, or a copy of it where it is not a writable aligned C-contiguous array: the one layout
+    the rules' compiled screens (rotations.spec) see, on the raising path (a copy costs little there)."""
+    f = a.flags
+    return a if f.c_contiguous and f.writeable and f.aligned else np.array(a, order="C")
+
+
+def _canonical(a: NDArray[np.float64]) -> bool:
+    """Whether ``a`` can be passed as a kernel input as it is: C-contiguous and aligned (read-only or not)."""
+    return bool(a.flags.c_contiguous and a.flags.aligned)
+
+
+def run_rows(kernel: Any, ins: list[NDArray[np.float64]], outs: list[NDArray[np.float64]], atol: float = ATOL, threads: bool = True) -> int:
+    """``kernel(*ins, *outs, atol)`` on rows (a batch kernel), one part per thread; the number of
+    rows that failed its screen.
+
+    Every input reaches the compiled kernel as one type, a read-only C-contiguous float64 array, and
+    ``atol`` as a float: numba compiles a function once per argument type, and an input's layout
+    (C or Fortran order, strided, broadcast, read-only) is part of its type, so that each layout a
+    caller passed used to compile the kernel again (10-29 s on a loaded 2-core machine, and in every
+    process of a read-only install).  A C-contiguous input is passed as a read-only view; any other
+    is copied, ``CHUNK_ROWS`` rows at a time, into a buffer of the part (a broadcast input is not
+    materialised whole).  Chunks start at multiples of ``CHUNK_ROWS``, a multiple of the kernels'
+    BLOCK: the rows are computed exactly as in one call."""
+    n = ins[0].shape[0] if ins else outs[0].shape[0]
+    direct = all(_canonical(a) for a in ins)
+    views = [_read_only(a) if _canonical(a) else a for a in ins]
+
+    def part(lo: int, hi: int) -> int:
+        if direct:
+            return int(kernel(*[a[lo:hi] for a in views], *[o[lo:hi] for o in outs], atol))
+        bufs = [None if _canonical(a) else np.empty((min(CHUNK_ROWS, hi - lo),) + a.shape[1:]) for a in ins]
+        bad = 0
+        for s in range(lo, hi, CHUNK_ROWS):
+            e = min(hi, s + CHUNK_ROWS)
+            args = []
+            for a, b in zip(views, bufs):
+                if b is None:
+                    args.append(a[s:e])
+                else:
+                    b[: e - s] = a[s:e]
+                    args.append(_read_only(b[: e - s]))
+            bad += int(kernel(*args, *[o[s:e] for o in outs], atol))
+        return bad
+
+    bounds = part_bounds(n) if threads else [0, n]
+    if len(bounds) == 2:
+        return part(0, n)
+    counts: list[int] = []
+
+    def work(lo: int, hi: int) -> bool:
+        counts.append(part(lo, hi))
+        return True
+
+    run_parts(work, bounds)
+    return sum(counts)
+
+
+def sum_rows(sums: Any, ins: list[NDArray[np.float64]], k: int, block: int) -> NDArray[np.float64]:
+    """The ``(k, ceil(n / block))`` partial sums of a summed kernel's path (``<name>_sums``), its
+    inputs passed as :func:`run_rows` passes them (one compiled type): a non-contiguous one in chunks
+    of ``CHUNK_ROWS`` rows, a multiple of ``block``, so that the partials are those of one call."""
+    n = ins[0].shape[0]
+    partial = np.empty((k, -(-n // block)))
+    if all(_canonical(a) for a in ins):
+        sums(*[_read_only(a) for a in ins], partial)
+        return partial
+    for s in range(0, n, CHUNK_ROWS):
+        e = min(n, s + CHUNK_ROWS)
+        args = [_read_only(a[s:e]) if _canonical(a) else _read_only(np.ascontiguousarray(a[s:e])) for a in ins]
+        p = np.empty((k, -(-(e - s) // block)))
+        sums(*args, p)
+        partial[:, s // block : s // block + p.shape[1]] = p
+    return partial
+
+
 def _shape_text(trailing: tuple[int, ...]) -> str:
     return "(..., " + ", ".join(map(str, trailing)) + ")" if trailing else "(...)"
 
@@ -104,10 +187,19 @@ def check_atol(atol: object) -> float:
         atol = atol[()]
     if isinstance(atol, (bool, np.bool_)) or not isinstance(atol, numbers.Real):
         raise TypeError(f"atol must be a real number, got {type(atol).__name__}")
-    value = float(atol)
+    try:
+        value = float(atol)
+    except OverflowError:  # an int beyond float's range (10**400): not finite as a float
+        value = math.inf
     if not 0.0 <= value < math.inf:
-        raise ValueError(f"atol must be a finite non-negative number, got {atol!r}")
+        raise ValueError(f"atol must be a finite non-negative number, got {short_repr(atol)}")
     return value
+
+
+def short_repr(x: object, limit: int = 40) -> str:
+    """``repr(x)`` cut to about ``limit`` characters (a 400-digit int in a message is no help)."""
+    text = repr(x)
+    return text if len(text) <= limit else f"{text[: limit // 2]}...{text[-8:]} ({len(text)} characters)"
 
 
 def _plain(x: object, t: tuple[int, ...]) -> list[float] | None:
@@ -153,15 +245,40 @@ def _rows(a: NDArray[np.float64], n: int, arg: Arg) -> NDArray[np.float64]:
     return a if a.shape == shape else a.reshape(shape)
 
 
+#: The most dimensions a NumPy array may have (NPY_MAXDIMS: 64 from NumPy 2, 32 before).
+MAX_DIMS = 64 if int(np.__version__.split(".")[0]) >= 2 else 32
+
+
+def broadcast_shapes(batches: list[tuple[int, ...]], names: list[str]) -> tuple[int, ...]:
+    """NumPy's broadcasting rule on batch shapes, in Python: ``np.broadcast_shapes`` raises a
+    RuntimeError beyond 32 dimensions (NumPy 2 arrays have up to 64), and its message does not name
+    the arguments; this one raises ``ValueError`` naming each argument's batch shape."""
+    ndim = max(len(b) for b in batches)
+    out = []
+    for k in range(ndim):
+        sizes = {b[len(b) - ndim + k] for b in batches if len(b) - ndim + k >= 0} - {1}
+        if len(sizes) > 1:
+            raise ValueError("cannot broadcast " + " with ".join(f"{n} batch shape {b}" for n, b in zip(names, batches)))
+        out.append(sizes.pop() if sizes else 1)
+    return tuple(out)
+
+
+def check_dims(batch: tuple[int, ...], out_shapes: tuple[tuple[int, ...], ...], names: list[str]) -> None:
+    """Refuse a batch whose outputs would have more dimensions than a NumPy array may, naming the inputs."""
+    most = max((len(s) for s in out_shapes), default=0)
+    if len(batch) + most > MAX_DIMS:
+        raise ValueError(
+            f"{' and '.join(names)} {'has' if len(names) == 1 else 'have'} {len(batch)} batch dimensions: the output "
+            f"would have {len(batch) + most}, more than the {MAX_DIMS} a NumPy array may have"
+        )
+
+
 def broadcast(arrays: list[NDArray[np.float64]], args: tuple[Arg, ...]) -> tuple[list[NDArray[np.float64]], tuple[int, ...]]:
     """Broadcast the leading (batch) dimensions of several arrays; returns the arrays and the batch shape."""
     batches = [a.shape[: a.ndim - len(g.shape)] for a, g in zip(arrays, args)]
-    if all(b == batches[0] for b in batches):  # the common case, without broadcast_shapes' cost
+    if all(b == batches[0] for b in batches):  # the common case, without broadcasting's cost
         return arrays, batches[0]
-    try:
-        batch = np.broadcast_shapes(*batches)
-    except ValueError:
-        raise ValueError("cannot broadcast " + " with ".join(f"{g.name} batch shape {b}" for g, b in zip(args, batches))) from None
+    batch = broadcast_shapes(batches, [g.name for g in args])
     out = [a if a.shape[: a.ndim - len(g.shape)] == batch else np.broadcast_to(a, batch + g.shape) for a, g in zip(arrays, args)]
     return out, batch
 
@@ -249,6 +366,7 @@ class Runner:
             arrays, batch = broadcast(arrays, self.args)
         if batch == ():
             return self._single([a.ravel().tolist() for a in arrays], atol)
+        check_dims(batch, self.out_shapes, [g.name for g in self.args])
         n = math.prod(batch)
         flat = [_rows(a, n, arg) for a, arg in zip(arrays, self.args)]
         outs = [np.empty(batch + s) for s in self.out_shapes]
@@ -258,9 +376,10 @@ class Runner:
         if not self._fused(kernel, flat, oflat, n, atol):
             # the raising path: the rules (and transforms) over the whole batch raise naming the first bad row
             for k, arg in enumerate(self.args):
+                flat[k] = _writable_c(flat[k])
                 for rule in arg.rules:
                     flat[k] = rule.batch(flat[k], arg.name, atol, batch)
-            kernel(*flat, *oflat)
+            run_rows(kernel, flat, oflat, atol)
         return outs[0] if len(outs) == 1 else tuple(outs)
 
     def _fused(self, kernel: Any, flat: list[NDArray[np.float64]], oflat: list[NDArray[np.float64]], n: int, atol: float) -> bool:
@@ -271,10 +390,7 @@ class Runner:
         block is in L1 (the rules' printed predicates, :meth:`rotations.spec.Rule.printed`) and
         returns how many failed.  The kernels are straight-line arithmetic (no data-dependent index
         or loop), so a bad row costs nothing but its garbage output, discarded with the call."""
-        def work(lo: int, hi: int) -> bool:
-            return bool(kernel(*[f[lo:hi] for f in flat], *[o[lo:hi] for o in oflat], atol) == 0)
-
-        return run_parts(work, part_bounds(n))
+        return run_rows(kernel, flat, oflat, atol) == 0
 
 
 def validated(x: object, arg: Arg, atol: float = ATOL) -> NDArray[np.float64]:
@@ -286,7 +402,7 @@ def validated(x: object, arg: Arg, atol: float = ATOL) -> NDArray[np.float64]:
         for rule in arg.rules:
             vals = rule.single(vals, arg.name, atol)
         return np.array(vals).reshape(arg.shape)
-    f = _rows(a, math.prod(batch), arg)
+    f = _writable_c(_rows(a, math.prod(batch), arg))
     for rule in arg.rules:
         f = rule.batch(f, arg.name, atol, batch)
     return f.reshape(batch + arg.shape)

@@ -43,12 +43,20 @@ if TYPE_CHECKING:
 
     Rows = NDArray[np.float64]
 
-__all__ = ["ATOL", "MAX_MAGNITUDE", "Arg", "Check", "Finite", "IsRotation", "NonZero", "NormBelow", "Rescaled", "Rule", "Signature"]
+__all__ = ["ATOL", "MAX_MAGNITUDE", "ROTVEC_MAGNITUDE", "Arg", "Check", "Finite", "IsRotation", "NonZero", "NormBelow", "Rescaled", "Rule", "Signature"]
 
 #: Default tolerance of the rotation check: ``|R R^T - I|_F <= atol`` and ``det R > 0``.
 ATOL = 1e-6
 #: Rotation vectors, angles and quaternion factors beyond this magnitude are rejected: their squares would overflow.
 MAX_MAGNITUDE = 1e150
+#: Rotation vectors (exp_map, rotvec_to_quat, Rotation.from_rotvec) beyond this magnitude in an entry are
+#: rejected.  Their angle ``|w|`` is a double-double, within about 2**-106 relative of the exact one, and
+#: its half is reduced modulo 2 pi exactly (:func:`rotations.derivations.so3.half_angle_quaternion_steps`):
+#: within 4 eps of the exact exp up to here (2.6 eps measured at entries of 3e16, 8.6 at 1e17).  An exact
+#: result beyond needs ``|w|`` to ``log2|w| + 60`` bits (560 at 1e150), where one ulp of an entry
+#: already turns the rotation by ``2**-53 |w|`` radians (above a radian from 1e16 on).
+ROTVEC_MAGNITUDE = 1e16
+ROTVEC_REASON = "rotation vectors are exact only below it: reduce the angle modulo 2 pi first"
 #: Quaternions whose largest component lies outside ``[Q_TINY, Q_HUGE]`` are rescaled (:class:`Rescaled`).
 #: Q_TINY is 1e-100, not 1e-150: the squares of components 1e-16 times smaller than the largest must
 #: stay normal (at 1e-150 they underflowed, and quat_to_euler took its gimbal-lock branch 23 eps off).
@@ -131,9 +139,13 @@ class Finite(Check):
     """Every entry finite with ``|x| < bound`` (every input carries one; the default bound is infinite)."""
 
     bound: float = math.inf
+    #: why the bound, appended to the message (empty: the squares would overflow)
+    reason: str = ""
     code: ClassVar[int] = FINITE
 
     def __repr__(self) -> str:  # printed into generated code: valid Python, no ``inf``
+        if self.reason:
+            return f"Finite({self.bound!r}, {self.reason!r})"
         return "Finite()" if self.bound == math.inf else f"Finite({self.bound!r})"
 
     @property
@@ -154,7 +166,7 @@ class Finite(Check):
     def message(self, vals: list[float], name: str, atol: float) -> str:
         if not all(math.isfinite(v) for v in vals):
             return f"{name} contains NaN or inf"
-        return f"{name} has an entry of magnitude above {self.bound:g}"
+        return f"{name} has an entry of magnitude above {self.bound:g}" + (f" ({self.reason})" if self.reason else "")
 
 
 @dataclass(frozen=True)
@@ -325,7 +337,7 @@ _rotation_residual: Any = None
 def _bind() -> None:
     global _rotation_residual
     if _rotation_residual is None:
-        _rotation_residual = jit(_so3().rotation_residual_scalar)  # type: ignore[no-untyped-call]
+        _rotation_residual = jit(_so3().rotation_residual_scalar)
 
 
 @jit

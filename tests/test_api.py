@@ -395,10 +395,14 @@ def test_lists_of_masked_arrays_are_refused():
 
 
 def test_python_ints_beyond_int64():
-    np.testing.assert_array_equal(rot.exp_map([10**20, 0, 0]), rot.exp_map([1e20, 0.0, 0.0]))
-    assert rot.exp_map([[10**20, 0, 0], [0, 0, 0]]).shape == (2, 3, 3)
+    # left_jacobian takes rotation vectors up to 1e150 (exp_map only below 1e16: its own domain, tested
+    # in tests/test_reliability3.py); the conversion of ints beyond int64 is the runner's, shared by both
+    np.testing.assert_array_equal(rot.left_jacobian([10**20, 0, 0]), rot.left_jacobian([1e20, 0.0, 0.0]))
+    assert rot.left_jacobian([[10**20, 0, 0], [0, 0, 0]]).shape == (2, 3, 3)
     with pytest.raises(ValueError, match=r"^w has an entry of magnitude above 1e\+150$"):
-        rot.exp_map([10**200, 0, 0])
+        rot.left_jacobian([10**200, 0, 0])
+    with pytest.raises(ValueError, match=r"^w has an entry of magnitude above 1e\+16 "):
+        rot.exp_map([10**20, 0, 0])
     with pytest.raises(ValueError, match=r"^w has an entry too large for a float$"):
         rot.exp_map([10**400, 0, 0])
     with pytest.raises(TypeError, match=r"^w must hold real numbers, got dtype object"):

@@ -316,3 +316,13 @@ def test_euler_rates_matrix_refuses_bad_angles():
         rot.euler_rates_matrix([0.0, 1.0])
     with pytest.raises(TypeError, match="angles"):
         rot.euler_rates_matrix(None)
+
+
+def test_the_exact_zero_test_proves_identities_and_refuses_non_identities():
+    """is_zero's fast path (series.trig_is_zero: reduction modulo S**2 + C**2 - 1 in the half angle) proves the chapter's
+    identities, including ones with cot(theta/2), and says no to an expression that is not zero."""
+    sp, th = jd.sp, jd.theta
+    assert jd.trig_is_zero(sp.sin(th) - 2 * sp.sin(th / 2) * sp.cos(th / 2), (th,))
+    assert jd.trig_is_zero(sp.cot(th / 2) * (1 - sp.cos(th)) - sp.sin(th), (th,))
+    assert not jd.trig_is_zero(sp.cot(th / 2) * (1 - sp.cos(th)) - sp.cos(th), (th,))
+    assert not jd.trig_is_zero(sp.sin(th) ** 2 - th, (th,))

@@ -37,20 +37,19 @@ ratio (never ``acos``), and the gimbal branch is taken only at exact lock.
 """
 from __future__ import annotations
 
-import itertools
-
 import sympy as sp
 
+from ..conventions import AXES, EXTRINSIC, to_intrinsic
 from ..spec import MAX_MAGNITUDE, Finite, IsRotation, NonZero, Rescaled
+from . import series
 from .eft import exact_sum, two_prod
 from .euler import ANGLES, alpha, beta, from_matrix_kernel, gamma, rot_x, rot_y, rot_z, to_matrix_kernel
 from .kernel import Branch, CopySign1, Input, Kernel, Let, kernel_factory
 from .quaternion import Q, hamilton
 from .so3 import R_SYMBOLS, Rm
 
-AXES = "xyz"
-#: The 12 extrinsic sequences, scipy's order of letters (Tait–Bryan and proper mixed, sorted).
-SEQUENCES = tuple("".join(s) for s in itertools.product(AXES, repeat=3) if s[0] != s[1] and s[1] != s[2])
+#: The 12 extrinsic sequences (the one table, :mod:`rotations.conventions`): scipy's order of letters.
+SEQUENCES = EXTRINSIC
 _ROT = (rot_x, rot_y, rot_z)
 
 
@@ -98,23 +97,9 @@ def intrinsic_matrix(seq: str, a=alpha, b=beta, g=gamma) -> sp.Matrix:
 
 
 def trig_is_zero(expr: sp.Expr, angles=ANGLES) -> bool:
-    """Whether a polynomial in sines and cosines of ``angles`` (and of their halves) vanishes
-    identically: with each angle written ``2 u``, ``sin u`` and ``cos u`` become symbols ``S, C``
-    and the polynomial is reduced modulo ``S**2 + C**2 - 1`` (a Groebner basis: the leading
-    terms are coprime), which leaves zero exactly when the identity holds on the circle."""
-    us = [sp.Symbol(f"u{n}", real=True) for n in range(len(angles))]
-    expr = sp.expand_trig(expr.subs(dict(zip(angles, (2 * u for u in us))), simultaneous=True))
-    gens, basis, subs = [], [], {}
-    for n, u in enumerate(us):
-        S, C = sp.symbols(f"S{n} C{n}", real=True)
-        subs[sp.sin(u)], subs[sp.cos(u)] = S, C
-        gens += [S, C]
-        basis.append(S**2 + C**2 - 1)
-    poly = sp.expand(expr.subs(subs))
-    if poly == 0:
-        return True
-    _, rem = sp.reduced(poly, basis, *gens)
-    return sp.expand(rem) == 0
+    """Whether a polynomial in sines and cosines of the Euler ``angles`` (and of their halves) vanishes
+    identically: :func:`~.series.trig_is_zero` (reduction modulo ``S**2 + C**2 - 1`` in the half angles)."""
+    return series.trig_is_zero(expr, angles)
 
 
 def intrinsic_is_reversed_extrinsic(seq: str) -> bool:
@@ -269,7 +254,7 @@ def lock_sign(seq: str, lock) -> int:
 
 def intrinsic_name(seq: str) -> str:
     """The intrinsic (uppercase) spelling of the extrinsic ``seq``: its letters reversed."""
-    return seq[::-1].upper()
+    return to_intrinsic(seq)
 
 
 def _third_angle_zero(seq: str, al, ga, unlocked, positive, outs: tuple[sp.Symbol, sp.Symbol]) -> list:

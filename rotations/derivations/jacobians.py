@@ -23,7 +23,7 @@ from ..spec import MAX_MAGNITUDE, Finite, NormBelow
 from .euler import ANGLES, beta, euler_matrix, gamma, rot_y, rot_z
 from .kernel import Branch, Input, Kernel, Let, kernel_factory
 from .quaternion import hamilton
-from .series import even_taylor, sums_to
+from .series import even_taylor, sums_to, trig_is_zero
 from .so3 import W, half_angle_B, half_angle_quaternion_steps, hat, k, power_coefficients, power_general_terms, rodrigues_coefficients, t2, theta, vee
 
 #: The coefficients ``(t - sin t)/t**3`` and ``(1 - (t/2) cot(t/2))/t**2`` are differences of two
@@ -63,8 +63,11 @@ def ch_matrix(c, w=W) -> sp.Matrix:
 
 
 def is_zero(e: sp.Expr) -> bool:
-    """Whether SymPy proves ``e(theta) == 0``: ``simplify(expand_trig(e))``, also in the half angle
-    (``theta = 2u``), where ``cot(theta/2)`` and ``cos(theta)`` meet."""
+    """Whether SymPy proves ``e(theta) == 0``: exactly on the circle (:func:`~.series.trig_is_zero`, a
+    fraction of a second), else ``simplify(expand_trig(e))``, also in the half angle (``theta = 2u``),
+    where ``cot(theta/2)`` and ``cos(theta)`` meet (tens of seconds: only where the first says no)."""
+    if trig_is_zero(e, (theta,)):
+        return True
     u = sp.Symbol("u", positive=True)
     return sp.simplify(sp.expand_trig(e)) == 0 or sp.simplify(sp.expand_trig(e.subs(theta, 2 * u))) == 0
 
@@ -311,7 +314,9 @@ def _jacobian_kernel(name: str, sign: int) -> Kernel:
             # (1 - cos t)/t^2 as the squared half-angle sinc: no cancellation.
             Let(a, 2 * K * K),
             # 2 K C = sin(t)/t; the difference cancels for small t: Taylor there.
-            Branch((b,), t2 < SMALL_T2_CANCEL, (jacobian_taylor(b_closed),), ((1 - 2 * K * C) / t2,), guard_else=((t2, sp.Integer(1)),)),
+            # each side guarded: the Taylor polynomial's t2**8 overflows on the untaken side from |w| ~ 1e38
+            Branch((b,), t2 < SMALL_T2_CANCEL, (jacobian_taylor(b_closed),), ((1 - 2 * K * C) / t2,),
+                   guard_then=((t2, sp.Integer(0)),), guard_else=((t2, sp.Integer(1)),)),
         ),
         outputs=(("J", (3, 3), _matrix_outputs(sp.Integer(1), sign * a, b)),),
     )
@@ -332,7 +337,8 @@ def _inverse_kernel(name: str, sign: int) -> Kernel:
         steps=(
             *steps,
             # K > 0 on |w| < 2 pi (the rule); the difference 2K - C cancels for small t: Taylor there.
-            Branch((c,), t2 < SMALL_T2_CANCEL, (jacobian_taylor(c_closed),), ((2 * K - C) / (2 * K * t2),), guard_else=((t2, sp.Integer(1)),)),
+            Branch((c,), t2 < SMALL_T2_CANCEL, (jacobian_taylor(c_closed),), ((2 * K - C) / (2 * K * t2),),
+                   guard_then=((t2, sp.Integer(0)),), guard_else=((t2, sp.Integer(1)),)),
         ),
         outputs=(("J", (3, 3), _matrix_outputs(sp.Integer(1), sign * sp.Rational(1, 2), c)),),
     )

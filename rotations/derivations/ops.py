@@ -19,7 +19,7 @@ from __future__ import annotations
 import sympy as sp
 from sympy.algebras.quaternion import Quaternion
 
-from .eft import grid_split, sum_of_squares, unit_steps
+from .eft import fma, grid_split, sum_of_squares, unit_steps
 from .kernel import Branch, CopySign1, Kernel, Let, kernel_factory
 from .quaternion import P, Q, X, hamilton, rotate
 from .series import even_taylor
@@ -498,12 +498,38 @@ def shortest_arc_kernel() -> Kernel:
     ``t`` between ``b`` and ``a`` about their common normal ``n``, not normalised (zero when ``b = -a``)."""
     a, b = sp.Matrix(A_VEC), sp.Matrix(B_VEC)
     c = b.cross(a)
+    nab, dab, den, cc, h0 = sp.symbols("n_ab d_ab den c_c h0")
+    cs = sp.symbols("c0 c1 c2")
+    # b x a by Kahan's difference of products (w = r s, e = w - r s and f = p q - w each by one fma):
+    # within 1.5 ulp of each component even where the products cancel (b near -a or near a), where
+    # the plain difference leaves an absolute error of eps |a||b|, an error of eps / delta in the axis.
+    cross_steps = []
+    for i, ci in enumerate(cs):
+        j, k = (i + 1) % 3, (i + 2) % 3
+        p_, q_, r_, s_ = B_VEC[j], A_VEC[k], B_VEC[k], A_VEC[j]  # c_i = b_j a_k - b_k a_j
+        wv, ev, fv = sp.symbols(f"c{i}_w c{i}_e c{i}_f")
+        cross_steps += [Let(wv, r_ * s_), Let(ev, fma(-r_, s_, wv)), Let(fv, fma(p_, q_, -wv)), Let(ci, fv + ev)]
+        if sp.expand((p_ * q_ - r_ * s_) - c[i]) != 0:
+            raise AssertionError("cross product component")
+    # |a|^2 |b|^2 - (a.b)^2 = |a x b|^2 (Lagrange's identity): for a.b < 0 the scalar part is
+    # |b x a|^2 / (|a||b| - a.b), where |a||b| + a.b would cancel near b = -a and leave an absolute
+    # error of about eps |a||b| in a part of size |a||b| delta^2 / 2: an error of delta in the rotation.
+    if sp.expand(a.dot(a) * b.dot(b) - a.dot(b) ** 2 - c.dot(c)) != 0:
+        raise AssertionError("Lagrange's identity")
     return Kernel(
         name="shortest_arc",
-        summary="(|a||b| + a.b, b x a): the unnormalised quaternion of the shortest rotation taking b onto a.",
+        summary="(|a||b| + a.b, b x a) (|b x a|^2 / (|a||b| - a.b) for a.b < 0): the unnormalised quaternion of the shortest rotation taking b onto a.",
         inputs=(("a", (3,), A_VEC), ("b", (3,), B_VEC)),
-        steps=(),
-        outputs=(("h", (4,), (sp.sqrt(a.dot(a)) * sp.sqrt(b.dot(b)) + a.dot(b), *c)),),
+        steps=(
+            *cross_steps,
+            Let(nab, sp.sqrt(a.dot(a)) * sp.sqrt(b.dot(b))),
+            Let(dab, a.dot(b)),
+            # |a||b| + |a.b| >= |a||b| > 0 for non-zero a, b: no zero on either side
+            Let(den, nab + sp.Abs(dab)),
+            Let(cc, sum(ci * ci for ci in cs)),
+            Branch((h0,), dab < 0, (cc / den,), (nab + dab,), guard_then=((den, sp.Integer(1)),)),
+        ),
+        outputs=(("h", (4,), (h0, *cs)),),
     )
 
 

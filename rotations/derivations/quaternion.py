@@ -10,7 +10,7 @@ from __future__ import annotations
 import sympy as sp
 from sympy.algebras.quaternion import Quaternion
 
-from ..spec import MAX_MAGNITUDE, Finite, IsRotation, NonZero, Rescaled
+from ..spec import MAX_MAGNITUDE, ROTVEC_MAGNITUDE, ROTVEC_REASON, Finite, IsRotation, NonZero, Rescaled
 from .eft import angle_times_unit_steps, clamp_to_pi_steps, dot_steps, exact_sum, sqrt_dd, sum_of_squares, two_prod
 from .kernel import Branch, CopySign1, Input, Kernel, Let, Pivot, kernel_factory
 from .series import even_taylor
@@ -158,7 +158,7 @@ def from_rotvec_kernel() -> Kernel:
     return Kernel(
         name="rotvec_to_quat",
         summary="q = (cos(t/2), sin(t/2)/t w), t = |w| in double-double, with w >= 0.",
-        inputs=(Input("w", (3,), W, (Finite(MAX_MAGNITUDE),)),),
+        inputs=(Input("w", (3,), W, (Finite(ROTVEC_MAGNITUDE, ROTVEC_REASON),)),),
         steps=(*steps, Let(sg, CopySign1(C))),
         outputs=(("q", (4,), (sg * C, *(sg * xi for xi in x))),),
     )

@@ -59,3 +59,26 @@ def even_taylor(f: sp.Expr, var: sp.Symbol, var2: sp.Symbol, var2_max) -> sp.Exp
     if any(m % 2 for (m,) in sp.Poly(poly, var).monoms()):
         raise ValueError(f"{f} is not even in {var}")
     return sp.expand(poly.subs(var, sp.sqrt(var2)))
+
+
+def trig_is_zero(expr: sp.Expr, angles) -> bool:
+    """Whether ``expr``, rational in ``angles``, their sines, cosines, tangents and cotangents (and of their
+    halves), vanishes identically, proved exactly: with each angle written ``2 u``, ``sin u`` and ``cos u``
+    become symbols ``S, C`` and the numerator over one denominator is reduced modulo ``S**2 + C**2 - 1`` (a
+    Groebner basis: the leading terms are coprime), which leaves zero exactly when the identity holds on the
+    circle (wherever ``expr`` is defined)."""
+    us = [sp.Symbol(f"u{n}", real=True) for n in range(len(angles))]
+    expr = sp.expand_trig(expr.subs(dict(zip(angles, (2 * u for u in us))), simultaneous=True))
+    gens, basis, subs = [], [], {}
+    for n, u in enumerate(us):
+        S, C = sp.symbols(f"S{n} C{n}", real=True)
+        subs[sp.sin(u)], subs[sp.cos(u)], subs[sp.tan(u)], subs[sp.cot(u)] = S, C, S / C, C / S
+        gens += [S, C]
+        basis.append(S**2 + C**2 - 1)
+    poly = sp.expand(expr.subs(subs))
+    if poly == 0:
+        return True
+    if not poly.is_polynomial(*gens):  # cot, tan or a division by an angle: its numerator
+        poly = sp.expand(sp.numer(sp.together(poly)))
+    _, rem = sp.reduced(poly, basis, *gens)
+    return sp.expand(rem) == 0

@@ -8,8 +8,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..spec import MAX_MAGNITUDE, Finite, IsRotation
-from .eft import angle_times_unit_steps, clamp_to_pi_steps, dot_steps, sqrt_dd, sum_of_squares, two_sum
+from ..spec import ROTVEC_MAGNITUDE, ROTVEC_REASON, Finite, IsRotation
+from .eft import angle_times_unit_steps, clamp_to_pi_steps, dot_steps, fma, sqrt_dd, sum_of_squares, two_sum
 from .kernel import Branch, CopySign1, Input, Kernel, Let, Pivot, kernel_factory
 from .series import even_taylor, sums_to
 
@@ -123,11 +123,19 @@ def _in_t2(expr: sp.Expr) -> sp.Expr:
 def half_angle_quaternion_steps(w=W):
     """Steps binding ``C = cos(t/2)`` and ``x = sin(t/2)/t w`` (the unit quaternion ``(C, x)`` of
     ``exp(hat(w))``), with ``t = |w|`` carried as a double-double (:mod:`.eft`): near ``t = pi``
-    the rounding of ``|w|`` would otherwise enter every output in full.  ``sin`` and ``cos`` are
-    taken at ``h = fl(t)/2`` and corrected to first order in ``h_lo`` (``h_lo**2`` is below
-    2**-100).  Below ``SMALL_T2`` both are their Taylor polynomials in ``t**2``.  Returns
-    ``(steps, C, K, x)`` with ``K = sin(t/2)/t``."""
+    the rounding of ``|w|`` would otherwise enter every output in full.  The half angle is
+    ``h + h_lo`` with ``h = fl(t)/2``; its sine and cosine come from the addition theorem,
+    ``sin(h + h_lo) = sin h cos h_lo + cos h sin h_lo``, each factor reduced exactly (rotations._trig:
+    Cody–Waite within ``_trig.LIMIT``, libm's Payne–Hanek beyond).  ``|h_lo| <= 2**-53 h`` is not small
+    in absolute terms once ``t`` is large (``h_lo`` is about 1 at ``t = 1e16``), so a first-order
+    correction ``sin h + h_lo cos h`` is no rotation there; the addition theorem is exact at every
+    magnitude, and the result is ``exp`` of a vector within about 2**-100 relative of ``w`` (far below
+    one ulp of the input, the problem's own conditioning at large ``t``).  Where ``h_lo**2`` is
+    negligible, ``cos h_lo`` is 1 and ``sin h_lo`` is ``h_lo``, the first-order formula.  Below
+    ``SMALL_T2`` both are their Taylor polynomials in ``t**2``.  Returns ``(steps, C, K, x)`` with
+    ``K = sin(t/2)/t``."""
     C, K, T2g, T2lg, h, hl, s0, c0, s1, c1 = sp.symbols("C K t2_g t2_lg h h_lo s0 c0 s1 c1")
+    sl, cl = sp.symbols("s_lo c_lo")
     x = sp.symbols("x0 x1 x2")
     sq, (hi, lo) = sum_of_squares(w, "n")
     rt, (r, rl) = sqrt_dd(T2g, T2lg, "t")
@@ -142,14 +150,17 @@ def half_angle_quaternion_steps(w=W):
         Let(hl, rl / 2),
         Let(s0, sp.sin(h)),
         Let(c0, sp.cos(h)),
-        Let(s1, s0 + c0 * hl),
-        Let(c1, c0 - s0 * hl),
+        Let(sl, sp.sin(hl)),
+        Let(cl, sp.cos(hl)),
+        # one rounding fewer with fma; where cos h_lo is 1 both are the first-order correction
+        Let(s1, fma(s0, cl, c0 * sl)),
+        Let(c1, fma(c0, cl, -(s0 * sl))),
         Branch(
             (K, C),
             t2 < SMALL_T2,
             (even_taylor(half_sinc, theta, t2, SMALL_T2), even_taylor(half_cos, theta, t2, SMALL_T2)),
-            # sin(t/2)/(r + r_lo) = (s1 - s0 r_lo / r) / r to first order
-            ((s1 - s0 * rl / r) / r, c1),
+            # sin(t/2)/(r + r_lo) = (s1 - s1 r_lo / r) / r to first order (|r_lo / r| <= 2**-53)
+            ((s1 - s1 * rl / r) / r, c1),
         ),
         *(Let(xi, K * wi) for xi, wi in zip(x, w)),
     ]
@@ -199,7 +210,7 @@ def exp_kernel() -> Kernel:
     return Kernel(
         name="exp_map",
         summary="R(q) of the half-angle quaternion q = (cos(t/2), sin(t/2)/t w), t = |w| in double-double.",
-        inputs=(Input("w", (3,), W, (Finite(MAX_MAGNITUDE),)),),
+        inputs=(Input("w", (3,), W, (Finite(ROTVEC_MAGNITUDE, ROTVEC_REASON),)),),
         steps=(*steps, *msteps),
         outputs=(("R", (3, 3), R),),
     )

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/axis_angle.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: a2b89d3a6a673aac0b1838f317e80a6aafc702233946c1888d611b8f8f249ff0
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): e9b6539f4ae06386b2be184069ea327c217d6599f7a2a65ac96fa99da0b4813f
 """Generated kernels: axis_angle_to_matrix, matrix_to_axis_angle."""
 import math
 

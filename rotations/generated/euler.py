@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: a2b89d3a6a673aac0b1838f317e80a6aafc702233946c1888d611b8f8f249ff0
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): c6acf56bccff48ec2b137a315080fedd6f0dbb6f905e3e577a74841be73f9e5b
 """Generated kernels: rot_x, rot_y, rot_z, euler_to_matrix, matrix_to_euler."""
 import math
 

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/ops.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: a2b89d3a6a673aac0b1838f317e80a6aafc702233946c1888d611b8f8f249ff0
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 6c3f1807e05c518e1131c1561c1520dcb72d6e0476d67114a95244973e2c106f
 """Generated kernels: quat_compose, quat_inverse, quat_apply, quat_apply_inverse, quat_slerp, quat_magnitude, quat_normalize, quat_mean_matrix, quat_mean_matrix_unweighted, attitude_profile, davenport_matrix, align_residual, polar_rotation, uniform_quat, shortest_arc."""
 import math
 
@@ -1893,7 +1893,7 @@ def uniform_quat_single(u, atol, q):
 
 @jit
 def shortest_arc(a, b, h, atol=ATOL):
-    """(|a||b| + a.b, b x a): the unnormalised quaternion of the shortest rotation taking b onto a.
+    """(|a||b| + a.b, b x a) (|b x a|^2 / (|a||b| - a.b) for a.b < 0): the unnormalised quaternion of the shortest rotation taking b onto a.
 
     Batch path. Inputs a (n, 3), b (n, 3) (rows flattened C-order); outputs h (n, 4), written in place.
     Returns the number of rows whose inputs fail their rules (a: Finite; b: Finite; ``atol`` the rotation
@@ -1910,16 +1910,57 @@ def shortest_arc(a, b, h, atol=ATOL):
         b0 = b[i, 0]
         b1 = b[i, 1]
         b2 = b[i, 2]
-        h[i, 0] = a0*b0 + a1*b1 + a2*b2 + math.sqrt(a0*a0 + a1*a1 + a2*a2)*math.sqrt(b0*b0 + b1*b1 + b2*b2)
-        h[i, 1] = -a1*b2 + a2*b1
-        h[i, 2] = a0*b2 - a2*b0
-        h[i, 3] = -a0*b1 + a1*b0
+        c0_w = a1*b2
+        c0_e = _trig.fma(-b2, a1, c0_w)
+        c0_f = _trig.fma(b1, a2, -c0_w)
+        c0 = c0_e + c0_f
+        c1_w = a2*b0
+        c1_e = _trig.fma(-b0, a2, c1_w)
+        c1_f = _trig.fma(b2, a0, -c1_w)
+        c1 = c1_e + c1_f
+        c2_w = a0*b1
+        c2_e = _trig.fma(-b1, a0, c2_w)
+        c2_f = _trig.fma(b0, a1, -c2_w)
+        c2 = c2_e + c2_f
+        n_ab = math.sqrt(a0*a0 + a1*a1 + a2*a2)*math.sqrt(b0*b0 + b1*b1 + b2*b2)
+        d_ab = a0*b0 + a1*b1 + a2*b2
+        den = n_ab + abs(d_ab)
+        c_c = c0*c0 + c1*c1 + c2*c2
+        _c1 = (d_ab < 0)
+        den_t = den if _c1 else 1
+        h0_then = c_c/den_t
+        h0_else = d_ab + n_ab
+        h0 = h0_then if _c1 else h0_else
+        h[i, 0] = h0
+        h[i, 1] = c0
+        h[i, 2] = c1
+        h[i, 3] = c2
     return bad
 
 
 def shortest_arc_scalar(a0, a1, a2, b0, b1, b2):
-    """(|a||b| + a.b, b x a): the unnormalised quaternion of the shortest rotation taking b onto a. Single-input path (floats in, one tuple of floats per output)."""
-    return (a0*b0 + a1*b1 + a2*b2 + math.sqrt(a0*a0 + a1*a1 + a2*a2)*math.sqrt(b0*b0 + b1*b1 + b2*b2), -a1*b2 + a2*b1, a0*b2 - a2*b0, -a0*b1 + a1*b0),
+    """(|a||b| + a.b, b x a) (|b x a|^2 / (|a||b| - a.b) for a.b < 0): the unnormalised quaternion of the shortest rotation taking b onto a. Single-input path (floats in, one tuple of floats per output)."""
+    c0_w = a1*b2
+    c0_e = _trig.fma(-b2, a1, c0_w)
+    c0_f = _trig.fma(b1, a2, -c0_w)
+    c0 = c0_e + c0_f
+    c1_w = a2*b0
+    c1_e = _trig.fma(-b0, a2, c1_w)
+    c1_f = _trig.fma(b2, a0, -c1_w)
+    c1 = c1_e + c1_f
+    c2_w = a0*b1
+    c2_e = _trig.fma(-b1, a0, c2_w)
+    c2_f = _trig.fma(b0, a1, -c2_w)
+    c2 = c2_e + c2_f
+    n_ab = math.sqrt(a0*a0 + a1*a1 + a2*a2)*math.sqrt(b0*b0 + b1*b1 + b2*b2)
+    d_ab = a0*b0 + a1*b1 + a2*b2
+    den = n_ab + abs(d_ab)
+    c_c = c0*c0 + c1*c1 + c2*c2
+    if (d_ab < 0):
+        h0 = c_c/den
+    else:
+        h0 = d_ab + n_ab
+    return (h0, c0, c1, c2),
 
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
@@ -1930,7 +1971,7 @@ _shortest_arc_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)
 
 @jit
 def shortest_arc_single(a, b, atol, h):
-    """(|a||b| + a.b, b x a): the unnormalised quaternion of the shortest rotation taking b onto a.
+    """(|a||b| + a.b, b x a) (|b x a|^2 / (|a||b| - a.b) for a.b < 0): the unnormalised quaternion of the shortest rotation taking b onto a.
 
     Single-input path, compiled. Inputs a (3,), b (3,), screened by their rules; outputs h (4,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.

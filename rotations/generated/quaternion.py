@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/quaternion.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: a2b89d3a6a673aac0b1838f317e80a6aafc702233946c1888d611b8f8f249ff0
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 4734f9c0b3165aa6ea6e6309616722ed618ad5511db9af7d25ee9e9e574cfbf2
 """Generated kernels: quat_multiply, quat_to_matrix, matrix_to_quat, rotvec_to_quat, quat_to_rotvec."""
 import math
 
@@ -1140,8 +1140,7 @@ def rotvec_to_quat(w, q, atol=ATOL):
     bad = 0
     w_b = np.empty((3, BLOCK + 8))
     q_b = np.empty((4, BLOCK + 8))
-    cross_b = np.empty((11, BLOCK + 8))
-    cross_bool_b = np.empty((1, BLOCK + 8), np.bool_)
+    cross_b = np.empty((9, BLOCK + 8))
     redo_b = np.empty(BLOCK, np.int64)
     for lo in range(0, rows, BLOCK):
         block = min(BLOCK, rows - lo)
@@ -1150,72 +1149,24 @@ def rotvec_to_quat(w, q, atol=ATOL):
             for col in range(3):
                 w_b[col, j] = w[i, col]
         for j in range(block):
-            bad += not ((abs(w_b[0, j]) < 1e+150) & (abs(w_b[1, j]) < 1e+150) & (abs(w_b[2, j]) < 1e+150))
+            bad += not ((abs(w_b[0, j]) < 1e+16) & (abs(w_b[1, j]) < 1e+16) & (abs(w_b[2, j]) < 1e+16))
         for j in range(block):
             w0 = w_b[0, j]
             w1 = w_b[1, j]
             w2 = w_b[2, j]
             n0_p = w0*w0
-            cross_b[0, j] = n0_p
-            n1_p = w1*w1
-            cross_b[1, j] = n1_p
-            n2_p = w2*w2
-            cross_b[2, j] = n2_p
-            ns0_s = n0_p + n1_p
-            cross_b[3, j] = ns0_s
-            ns1_s = n2_p + ns0_s
-            cross_b[4, j] = ns1_s
-            t2 = ns1_s
-            cross_b[5, j] = t2
-            _c1 = (t2 < 1/100000000)
-            cross_bool_b[0, j] = _c1
-            t2_g_then = 1
-            t2_g_else = ns1_s
-            t2_g = t2_g_then if _c1 else t2_g_else
-            cross_b[6, j] = t2_g
-            t_r = math.sqrt(t2_g)
-            cross_b[7, j] = t_r
-            h = (1/2)*t_r
-            cross_b[8, j] = h
-        for j in range(block):
-            h = cross_b[8, j]
-            s0, c0 = _trig.sincos_reduced(h)
-            cross_b[9, j] = s0
-            cross_b[10, j] = c0
-        n_redo = 0
-        for j in range(block):
-            h = cross_b[8, j]
-            redo_b[n_redo] = j
-            n_redo += not ((abs(h) <= _trig.LIMIT))
-        for r_redo in range(n_redo):
-            j = redo_b[r_redo]
-            h = cross_b[8, j]
-            if not (abs(h) <= _trig.LIMIT):
-                cross_b[9, j] = math.sin(h)
-                cross_b[10, j] = math.cos(h)
-        for j in range(block):
-            w0 = w_b[0, j]
-            w1 = w_b[1, j]
-            w2 = w_b[2, j]
-            n0_p = cross_b[0, j]
-            n1_p = cross_b[1, j]
-            n2_p = cross_b[2, j]
-            ns0_s = cross_b[3, j]
-            ns1_s = cross_b[4, j]
-            t2 = cross_b[5, j]
-            _c1 = cross_bool_b[0, j]
-            t2_g = cross_b[6, j]
-            t_r = cross_b[7, j]
-            s0 = cross_b[9, j]
-            c0 = cross_b[10, j]
             n0_e = _trig.fma(w0, w0, -n0_p)
+            n1_p = w1*w1
             n1_e = _trig.fma(w1, w1, -n1_p)
+            n2_p = w2*w2
             n2_e = _trig.fma(w2, w2, -n2_p)
+            ns0_s = n0_p + n1_p
             ns0_bb = -n0_p + ns0_s
             ns0_t1 = -ns0_bb + ns0_s
             ns0_t2 = n0_p - ns0_t1
             ns0_t3 = n1_p - ns0_bb
             ns0_e = ns0_t2 + ns0_t3
+            ns1_s = n2_p + ns0_s
             ns1_bb = -ns0_s + ns1_s
             ns1_t1 = -ns1_bb + ns1_s
             ns1_t2 = ns0_s - ns1_t1
@@ -1225,22 +1176,70 @@ def rotvec_to_quat(w, q, atol=ATOL):
             n_l1 = n2_e + n_l0
             n_l2 = n_l1 + ns0_e
             n_lo = n_l2 + ns1_e
+            t2 = ns1_s
+            cross_b[0, j] = t2
+            _c1 = (t2 < 1/100000000)
+            t2_g_then = 1
             t2_lg_then = 0
+            t2_g_else = ns1_s
             t2_lg_else = n_lo
+            t2_g = t2_g_then if _c1 else t2_g_else
             t2_lg = t2_lg_then if _c1 else t2_lg_else
+            t_r = math.sqrt(t2_g)
+            cross_b[1, j] = t_r
             tq_p = t_r*t_r
             tq_e = _trig.fma(t_r, t_r, -tq_p)
             t_d1 = t2_g - tq_p
             t_d2 = t_d1 - tq_e
             t_d3 = t2_lg + t_d2
             t_rl = (1/2)*t_d3/t_r
+            cross_b[2, j] = t_rl
+            h = (1/2)*t_r
+            cross_b[3, j] = h
             h_lo = (1/2)*t_rl
-            s1 = c0*h_lo + s0
-            c1 = c0 - h_lo*s0
+            cross_b[4, j] = h_lo
+        for j in range(block):
+            h = cross_b[3, j]
+            h_lo = cross_b[4, j]
+            s0, c0 = _trig.sincos_reduced(h)
+            cross_b[5, j] = s0
+            cross_b[6, j] = c0
+            s_lo, c_lo = _trig.sincos_reduced(h_lo)
+            cross_b[7, j] = s_lo
+            cross_b[8, j] = c_lo
+        n_redo = 0
+        for j in range(block):
+            h = cross_b[3, j]
+            h_lo = cross_b[4, j]
+            redo_b[n_redo] = j
+            n_redo += not ((abs(h) <= _trig.LIMIT) & (abs(h_lo) <= _trig.LIMIT))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            h = cross_b[3, j]
+            h_lo = cross_b[4, j]
+            if not (abs(h) <= _trig.LIMIT):
+                cross_b[5, j] = math.sin(h)
+                cross_b[6, j] = math.cos(h)
+            if not (abs(h_lo) <= _trig.LIMIT):
+                cross_b[7, j] = math.sin(h_lo)
+                cross_b[8, j] = math.cos(h_lo)
+        for j in range(block):
+            w0 = w_b[0, j]
+            w1 = w_b[1, j]
+            w2 = w_b[2, j]
+            t2 = cross_b[0, j]
+            t_r = cross_b[1, j]
+            t_rl = cross_b[2, j]
+            s0 = cross_b[5, j]
+            c0 = cross_b[6, j]
+            s_lo = cross_b[7, j]
+            c_lo = cross_b[8, j]
+            s1 = _trig.fma(s0, c_lo, c0*s_lo)
+            c1 = _trig.fma(c0, c_lo, -s0*s_lo)
             _c2 = (t2 < 1/100000000)
             K_then = 1/2 - 1/48*t2
             C_then = 1 - 1/8*t2
-            K_else = (-s0*t_rl/t_r + s1)/t_r
+            K_else = (s1 - s1*t_rl/t_r)/t_r
             C_else = c1
             K = K_then if _c2 else K_else
             C = C_then if _c2 else C_else
@@ -1301,13 +1300,15 @@ def rotvec_to_quat_scalar(w0, w1, w2):
     h_lo = (1/2)*t_rl
     s0 = _trig.sin(h)
     c0 = _trig.cos(h)
-    s1 = c0*h_lo + s0
-    c1 = c0 - h_lo*s0
+    s_lo = _trig.sin(h_lo)
+    c_lo = _trig.cos(h_lo)
+    s1 = _trig.fma(s0, c_lo, c0*s_lo)
+    c1 = _trig.fma(c0, c_lo, -s0*s_lo)
     if (t2 < 1/100000000):
         K = 1/2 - 1/48*t2
         C = 1 - 1/8*t2
     else:
-        K = (-s0*t_rl/t_r + s1)/t_r
+        K = (s1 - s1*t_rl/t_r)/t_r
         C = c1
     x0 = K*w0
     x1 = K*w1
@@ -1319,7 +1320,7 @@ def rotvec_to_quat_scalar(w0, w1, w2):
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 rotvec_to_quat_scalar_jit = jit(rotvec_to_quat_scalar)
 #: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_rotvec_to_quat_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+_rotvec_to_quat_plan = ((np.array([0], np.int64), np.array([1e+16], np.float64)),)
 
 
 @jit
@@ -1802,6 +1803,6 @@ SIGNATURES = {
     'quat_multiply': Signature(inputs=(Arg(name='p', shape=(4,), rules=(Finite(1e+150), NonZero())), Arg(name='q', shape=(4,), rules=(Finite(1e+150), NonZero()))), outputs=(('r', (4,)),)),
     'quat_to_matrix': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Rescaled(), Finite(), NonZero())),), outputs=(('R', (3, 3)),)),
     'matrix_to_quat': Signature(inputs=(Arg(name='R', shape=(3, 3), rules=(Finite(), IsRotation())),), outputs=(('q', (4,)),)),
-    'rotvec_to_quat': Signature(inputs=(Arg(name='w', shape=(3,), rules=(Finite(1e+150),)),), outputs=(('q', (4,)),)),
+    'rotvec_to_quat': Signature(inputs=(Arg(name='w', shape=(3,), rules=(Finite(1e+16, 'rotation vectors are exact only below it: reduce the angle modulo 2 pi first'),)),), outputs=(('q', (4,)),)),
     'quat_to_rotvec': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Rescaled(), Finite(), NonZero())),), outputs=(('w', (3,)),)),
 }
