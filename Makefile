@@ -1,6 +1,9 @@
 # Build, test and maintenance entry points. Everything runs inside .venv, created from pyproject.toml.
-#   make test           build the book, then one pytest run: unit tests + headless-browser test + nbval
-#   make book           HTML into _build/html (every notebook executed, zero warnings)
+#   make check          the inner loop (about two minutes): ruff, mypy, codegen --check, the unit tests that need
+#                       no notebook, browser, wheel build or otter
+#   make test           build the book, then one parallel pytest run: unit tests + headless-browser test +
+#                       assignment grading + nbval (each chapter executed once, its cells in order on one worker)
+#   make book           HTML into _build/html from the committed outputs (zero warnings)
 #   make book-student   the same book without exercise solutions, into _build/student/html
 #   make test-portable  nbval over every chapter under three CPU profiles (baseline x86-64, AVX2, AVX-512)
 #   make refresh-notebooks [NB="book/04_rodrigues.ipynb ..."]  re-execute chapters in place (after make regen)
@@ -24,14 +27,22 @@ JB_FLAGS := -W --keep-going --all
 
 NBVAL_ARGS := --nbval --nbval-current-env --nbval-sanitize-with book/nbval_sanitize.cfg \
 	--ignore=book/assignments -p no:cacheprovider
-PYTEST_ARGS := tests book $(NBVAL_ARGS)
+# pytest-xdist: --dist loadscope keeps every cell of one notebook (and every test of one module) on one
+# worker, in order; conftest.py schedules the slow tier (marked `slow`), otter, the browser and the chapters first.
+JOBS ?= auto
+XDIST := -n $(JOBS) --dist loadscope
+PYTEST_ARGS := tests book $(NBVAL_ARGS) $(XDIST) --durations=25
+# The inner loop: every test of tests/ that needs no built book, notebook, wheel build or otter
+# (conftest.py marks those by what they need).
+CHECK_MARKS := not (browser or otter or wheel or notebook or slow)
 
 # CPU profiles a reader's machine may have, defined once in scripts/cpu_profile.py (the test of
 # kernel bits across profiles reads the same table). Set for the one command only.
-PROFILES ?= $(shell python3 scripts/cpu_profile.py --names)
+# Those this CPU can run: the others are named as skipped (a profile whose instructions the CPU lacks dies of SIGILL).
+PROFILES ?= $(shell python3 scripts/cpu_profile.py --runnable 2>/dev/null)
 NB ?=
 
-.PHONY: venv book book-student test test-portable $(addprefix test-profile-,baseline avx2 avx512) refresh-notebooks \
+.PHONY: venv check lint book book-student test test-portable $(addprefix test-profile-,baseline avx2 avx512) refresh-notebooks \
 	regen check-regen assignments bench clean mathjax
 
 $(STAMP): pyproject.toml
@@ -64,11 +75,29 @@ book-student: $(STAMP) $(MATHJAX)
 
 # The browser test in tests/ reads _build/html, so the book is built first. pytest exits 5 when it
 # collects nothing; make propagates any non-zero status.
-test: $(STAMP) book
-	$(PY) -m pytest $(PYTEST_ARGS)
+# Each chapter is executed once per run: the book build renders the committed outputs
+# (execute_notebooks: off in _config.yml) and nbval re-executes every chapter and compares. Executing in
+# the build instead would leave nbval to execute again, or prove nothing about the committed outputs.
+test: $(STAMP) $(MATHJAX)
+	@start=$$(date +%s); $(MAKE) --no-print-directory book; echo "::: book built in $$(( $$(date +%s) - start )) s"
+	@# Every kernel compiled once, split over the cores, before the workers start: cold, two workers (or a
+	@# worker and a chapter's kernel) that need the same kernel before either has cached it both compile it.
+	@# Warm, this only loads the cache (a few seconds).
+	@start=$$(date +%s); $(PY) -m rotations.precompile --jobs $$(nproc) --quiet; echo "::: kernels compiled in $$(( $$(date +%s) - start )) s"
+	@start=$$(date +%s); $(PY) -m pytest $(PYTEST_ARGS); echo "::: pytest finished in $$(( $$(date +%s) - start )) s"
+
+lint: $(STAMP) check-regen
+	$(VENV)/bin/ruff check .
+	$(VENV)/bin/mypy
+
+# After each change: lint, types, stale generated code, and the unit tests (warm venv: about two minutes).
+check: lint
+	$(PY) -m rotations.precompile --jobs $$(nproc) --quiet
+	$(PY) -m pytest tests -q -p no:cacheprovider -m "$(CHECK_MARKS)" $(XDIST) --durations=10
 
 # One nbval run per profile; every profile runs even if one fails, and the target fails if any did.
 test-portable: $(STAMP)
+	@python3 scripts/cpu_profile.py --runnable >/dev/null  # names the profiles this CPU cannot run
 	@failed=""; for p in $(PROFILES); do \
 		$(MAKE) --no-print-directory test-profile-$$p || failed="$$failed $$p"; \
 	done; \
@@ -76,7 +105,7 @@ test-portable: $(STAMP)
 	echo "test-portable: nbval passed under: $(PROFILES)"
 
 $(addprefix test-profile-,baseline avx2 avx512): test-profile-%: $(STAMP)
-	$(PY) scripts/cpu_profile.py $* -- $(PY) -m pytest book $(NBVAL_ARGS) -q
+	$(PY) scripts/cpu_profile.py $* -- $(PY) -m pytest book $(NBVAL_ARGS) $(XDIST) -q
 
 refresh-notebooks: $(STAMP)
 	$(PY) scripts/refresh_notebooks.py $(NB)
@@ -95,8 +124,18 @@ assignments: $(STAMP)
 grade: $(STAMP)
 	$(PY) scripts/grade.py "$(SUBMISSIONS)" "$(ASSIGNMENT)" $(GRADE_ARGS)
 
+# Writes benchmarks/results.json, which the speed appendix (book/a2_speed.ipynb) reads.
 bench: $(STAMP)
-	$(PY) benchmarks/bench.py $(BENCH_ARGS)
+	$(PY) benchmarks/bench.py --json benchmarks/results.json $(BENCH_ARGS)
+
+# The data files behind the chapters' large samples (book/data/*.json; each records its command, date and
+# commit). The chapters recompute a small sample through the same code and fail when a file is stale:
+# run this after a kernel change, then re-execute the chapters (make refresh-notebooks).
+.PHONY: book-data
+book-data: $(STAMP)
+	$(PY) scripts/book_data.py accuracy
+	$(PY) scripts/book_data.py calculus
+	$(PY) scripts/euler_data.py
 
 # Adversarial accuracy search (issue 10): N inputs per function, both paths, scipy beside ours;
 # every confirmed worst input is merged into the regression file tests/data/worst_cases.json.

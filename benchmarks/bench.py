@@ -32,7 +32,7 @@ N = 1 and N >= 10^6; ``--euler default`` (the default) runs the default sequence
 Tait–Bryan intrinsic ('ZYX') and one proper Euler sequence ('zxz'), ``--euler all`` all 24.
 
 Options: ``--quick`` (N up to 10^5, fewer repeats; memory at the largest N), ``--json PATH``
-(save the results, read by ``book/12_speed.ipynb``), ``--euler default|all``, ``--only NAME...``.
+(save the results, read by ``book/a2_speed.ipynb``), ``--euler default|all``, ``--only NAME...``.
 The exit status is always 0.
 """
 from __future__ import annotations
@@ -58,7 +58,7 @@ from scipy.spatial.transform import Slerp as ScipySlerp
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 import rotations as rot  # noqa: E402
 import rotations.generated as gen  # noqa: E402
-from rotations import codegen  # noqa: E402
+from rotations import codegen, conventions  # noqa: E402
 from rotations.codegen import emit  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -123,15 +123,30 @@ CASES = {
         "matrix_pair",
     ),
 }
+#: Public names with no row above, and why (tests/test_registration.py requires a row or a reason here).
+NOT_BENCHED = {
+    "ATOL": "a constant",
+    "hat": "no scipy operation (a gather of three numbers)",
+    "vee": "no scipy operation (a gather of three numbers)",
+    "rot_x": "scipy's from_euler('x'): timed as the Euler rows' kernels (one angle of them)",
+    "rot_y": "scipy's from_euler('y'): timed as the Euler rows' kernels (one angle of them)",
+    "rot_z": "scipy's from_euler('z'): timed as the Euler rows' kernels (one angle of them)",
+    "rotvec_to_quat": "scipy's from_rotvec().as_quat(): not yet a row (its rotvec-to-quaternion step is exp_map's first half)",
+    "quat_to_rotvec": "scipy's from_quat().as_rotvec(): not yet a row",
+    "euler_rates_matrix": "no scipy operation",
+    "is_rotation": "no scipy operation (scipy's from_matrix orthogonalises instead of checking)",
+    "Rotation": "the object: its operations are the object-API rows (OBJECT_CASES)",
+    "Slerp": "the object-API row 'slerp' (OBJECT_CASES)",
+    "nearest_rotation": "scipy's from_matrix (its polar step): not yet a row",
+}
 
 
 #: Every Euler convention both ways (issue 14): scipy's spelling, lowercase extrinsic, uppercase intrinsic.
-EULER_SEQS = tuple(a + b + c for a in "xyz" for b in "xyz" for c in "xyz" if a != b != c)
-EULER_SEQS += tuple(s.upper() for s in EULER_SEQS)
+EULER_SEQS = conventions.SEQUENCES
 #: bench name -> (generated kernel it runs, the sequence), for the per-sequence rows below.
 EULER_ROWS: dict[str, tuple[str, str]] = {}
 for _seq in EULER_SEQS:
-    _ext = _seq if _seq.islower() else _seq.lower()[::-1]
+    _ext = conventions.to_extrinsic(_seq)
     for _base, _ours, _theirs, _kind in (
         ("euler_to_matrix", lambda a, s=_seq: rot.euler_to_matrix(a, s), lambda a, s=_seq: Rotation.from_euler(s, a).as_matrix(), f"euler:{_seq}"),
         ("matrix_to_euler", lambda R, s=_seq: rot.matrix_to_euler(R, s), lambda R, s=_seq: Rotation.from_matrix(R).as_euler(s), "matrix"),
@@ -141,7 +156,7 @@ for _seq in EULER_SEQS:
         if _seq == "xyz" and _base in CASES:  # the default rows above
             continue
         # intrinsic extraction has kernels of its own (its angle order and gimbal-lock choice)
-        _kernel = f"{_base}_{_seq}" if _seq.isupper() and _base.endswith("_to_euler") else _base if _ext == "xyz" and _base in CASES else f"{_base}_{_ext}"
+        _kernel = conventions.extraction_kernel(_base, _seq) if _base.endswith("_to_euler") else conventions.kernel_name(_base, _ext)
         EULER_ROWS[f"{_base}[{_seq}]"] = (_kernel, _seq)
         CASES[f"{_base}[{_seq}]"] = (_ours, _theirs, _kind)
 #: Issue 14's floor for every Euler row (the default 'xyz' rows too) at N >= 10^6 and N = 1: ours <= 0.5x scipy.

@@ -6,29 +6,91 @@ install, a ``HOME`` that is not writable): numba itself raises ``RuntimeError: c
 ...: no locator available`` at decoration time then.  The cache goes, in order, to
 
 1. what numba finds itself: ``NUMBA_CACHE_DIR`` if set, ``__pycache__`` beside the package's files if
-   writable, else the user cache (``~/.cache/numba`` or ``$XDG_CACHE_HOME/numba``);
+   writable; else that ``__pycache__`` read only, where it holds this function's index (a cache built
+   when the package was installed, ``python -m rotations.precompile``, in an install that is read-only
+   now: loaded, never written, so a signature it lacks compiles in memory); else the user cache
+   (``~/.cache/numba`` or ``$XDG_CACHE_HOME/numba``);
 2. a private per-user directory under the system's temporary directory (created with mode 0700 and
    used only if it is this user's and nobody else can write to it: compiled code is loaded from it);
 3. nowhere: the loops are compiled in every process, with one :class:`RuntimeWarning` saying so.
 """
 from __future__ import annotations
 
+import glob
 import os
 import stat
 import tempfile
 import warnings
+from collections.abc import Callable
+from typing import Any
 
 import numba
-from numba.core import config
+from numba.core import caching, config
 
 # error_model="numpy": a division yields inf/nan instead of testing for zero first (the kernels'
 # guards already keep zero out), which would put a branch in every loop.  nogil: callers may run
 # kernels on threads.
-OPTIONS = {"error_model": "numpy", "nogil": True}
+OPTIONS: dict[str, Any] = {"error_model": "numpy", "nogil": True}
 
-#: Where the cache went: "numba" (numba's own locators), a directory path, or None (not cached).
+#: Where the cache went: "numba" (numba's own locators), a directory path, or None (not cached), for the
+#: functions the install's read-only cache (built by ``python -m rotations.precompile``) does not hold.
 cache_location: str | None = "numba"
+#: How many functions load from that read-only cache (compiled there at install time, never written to).
+prebuilt_loaded = 0
 _warned = False
+
+
+_PACKAGE = os.path.dirname(os.path.abspath(__file__))
+
+
+class _PrebuiltCacheLocator(caching.InTreeCacheLocator):
+    """This package's ``__pycache__`` when it cannot be written but holds the function's index: the cache
+    ``python -m rotations.precompile`` built at install time.  numba's own in-tree locator refuses a
+    directory it cannot write to, so without this a read-only install compiles again in every process
+    (or in every user's cache)."""
+
+    def ensure_cache_path(self) -> None:
+        if not os.path.isdir(self._cache_path):
+            raise OSError(f"no prebuilt cache in {self._cache_path}")
+
+    @classmethod
+    def from_function(cls, py_func: Any, py_file: str) -> _PrebuiltCacheLocator | None:
+        return cls(py_func, py_file) if _has_prebuilt_index(py_func, py_file) else None
+
+
+def _has_prebuilt_index(py_func: Any, py_file: str | None = None) -> bool:
+    """Whether this package's ``__pycache__`` beside ``py_func``'s file holds an index for it."""
+    py_file = os.path.abspath(py_file or py_func.__code__.co_filename)
+    if not py_file.startswith(_PACKAGE + os.sep) or not os.path.exists(py_file):
+        return False
+    name = f"{os.path.splitext(os.path.basename(py_file))[0]}.{py_func.__qualname__}-{py_func.__code__.co_firstlineno}"
+    return bool(glob.glob(os.path.join(glob.escape(os.path.join(os.path.dirname(py_file), "__pycache__")), glob.escape(name) + ".py*.nbi")))
+
+
+def _install_prebuilt_locator() -> bool:
+    """Put :class:`_PrebuiltCacheLocator` right after numba's in-tree locator (it is consulted only
+    where that one refuses); False where this numba's caching internals differ (then it is not used)."""
+    try:
+        classes = caching.CacheImpl._locator_classes
+        if _PrebuiltCacheLocator not in classes:
+            classes.insert(classes.index(caching.InTreeCacheLocator) + 1, _PrebuiltCacheLocator)
+    except (AttributeError, ValueError):
+        return False
+    return True
+
+
+_PREBUILT = _install_prebuilt_locator()
+
+
+def _read_only_if_prebuilt(dispatcher: Any) -> Any:
+    """A dispatcher whose cache is the prebuilt one never writes to it: a signature the cache lacks is
+    compiled in memory (the install is read-only; numba would raise on the write)."""
+    global prebuilt_loaded
+    cache = getattr(dispatcher, "_cache", None)
+    if cache is not None and isinstance(getattr(getattr(cache, "_impl", None), "locator", None), _PrebuiltCacheLocator):
+        cache.save_overload = lambda sig, data: None
+        prebuilt_loaded += 1
+    return dispatcher
 
 
 def _private_dir() -> str | None:
@@ -51,29 +113,39 @@ def _no_locator(exc: RuntimeError) -> bool:
     return "no locator available" in str(exc)
 
 
-def _njit(fn, location, options):
+def _njit(fn: Callable[..., Any], location: str | None, options: dict[str, Any]) -> Any:
     """``numba.njit`` with ``options``, cached in ``location`` ("numba": numba's own choice)."""
     if location is None:
         return numba.njit(cache=False, **options)(fn)
-    saved = config.CACHE_DIR
+    saved = getattr(config, "CACHE_DIR")
     if location != "numba":
-        config.CACHE_DIR = location  # read once, when the cache is set up for this function
+        setattr(config, "CACHE_DIR", location)  # read once, when the cache is set up for this function
     try:
-        return numba.njit(cache=True, **options)(fn)
+        return _read_only_if_prebuilt(numba.njit(cache=True, **options)(fn))
     finally:
-        config.CACHE_DIR = saved
+        setattr(config, "CACHE_DIR", saved)
 
 
-def jit(fn=None, *, inline=False):
+def jit(fn: Callable[..., Any] | None = None, *, inline: bool = False) -> Any:
     """Compile ``fn`` with the package's numba options, cached on disk where any cache can be written.
 
     ``@jit(inline=True)``: numba inlines the function into its compiled callers (``inline="always"``),
-    so that the loops that call it can vectorise.  numba's cache does not see a callee change: after
-    editing an inlined function, delete the cache (``__pycache__/*.nbi``, ``*.nbc``)."""
+    so that the loops that call it can vectorise; its code lives in its callers' cache entries, so it
+    has none of its own (nor needs a writable directory).  numba's cache does not see a callee change:
+    after editing an inlined function, delete the cache (``__pycache__/*.nbi``, ``*.nbc``)."""
     if fn is None:
         return lambda f: jit(f, inline=inline)
-    options = {**OPTIONS, "inline": "always"} if inline else OPTIONS
+    if inline:
+        return numba.njit(cache=False, **{**OPTIONS, "inline": "always"})(fn)
+    options = OPTIONS
     global cache_location, _warned
+    if cache_location != "numba" and _PREBUILT and _has_prebuilt_index(fn):
+        # a fallback was taken for functions the install did not prebuild; this one it did: load it
+        try:
+            return _njit(fn, "numba", options)
+        except RuntimeError as exc:
+            if not _no_locator(exc):
+                raise
     # each fallback is tried once per process: the first function that cannot cache moves every
     # later one to the next location
     while True:

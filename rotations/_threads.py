@@ -15,7 +15,7 @@ import os
 import threading
 import warnings
 from collections.abc import Callable
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import Future, ThreadPoolExecutor
 
 __all__ = ["get_num_threads", "set_num_threads"]
 
@@ -109,14 +109,21 @@ def set_num_threads(n: int) -> int:
     return before
 
 
-def _executor(workers: int) -> ThreadPoolExecutor:
+def _submit(work: Callable[[int, int], bool], parts: list[tuple[int, int]]) -> list[Future[bool]]:
+    """Submit ``parts`` to a pool of at least ``len(parts)`` workers, growing it if needed.
+
+    The pool is looked up, replaced and submitted to under one lock: a pool replaced by a larger
+    one is shut down (its queued work still runs), and a caller that had fetched it outside the lock
+    could then submit to a shut-down pool (``RuntimeError: cannot schedule new futures after
+    shutdown``) when concurrent calls grow the pool.  Submitting only queues the parts (a few
+    microseconds); the work itself runs outside the lock."""
     global _pool, _pool_size
     with _lock:
-        if _pool is None or _pool_size < workers:
+        if _pool is None or _pool_size < len(parts):
             if _pool is not None:
                 _pool.shutdown(wait=False)
-            _pool, _pool_size = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="rotations"), workers
-        return _pool
+            _pool, _pool_size = ThreadPoolExecutor(max_workers=len(parts), thread_name_prefix="rotations"), len(parts)
+        return [_pool.submit(work, lo, hi) for lo, hi in parts]
 
 
 def run_parts(work: Callable[[int, int], bool], bounds: list[int]) -> bool:
@@ -125,7 +132,6 @@ def run_parts(work: Callable[[int, int], bool], bounds: list[int]) -> bool:
     parts = list(zip(bounds[:-1], bounds[1:]))
     if len(parts) == 1:
         return work(*parts[0])
-    pool = _executor(len(parts) - 1)
-    futures = [pool.submit(work, lo, hi) for lo, hi in parts[1:]]
+    futures = _submit(work, parts[1:])
     ok = work(*parts[0])
     return all([f.result() for f in futures]) and ok

@@ -82,8 +82,9 @@ from dataclasses import dataclass, field
 import mpmath
 import numpy as np
 
-import rotations as rot
-from rotations import portable
+from . import conventions, portable
+from . import functions as rot
+from .rotation import Rotation, Slerp
 
 mpmath.mp.dps = 50
 mp = mpmath.mp
@@ -1287,12 +1288,8 @@ def families() -> list[Family]:
 #: The 24 sequences of :func:`rotations.euler_to_matrix` and friends; the search's parameter
 #: ``seq`` is an index into this tuple (a float, so that the refinement can perturb it harmlessly:
 #: it is rounded back).  Index 0 is the default ``'xyz'``.
-EULER_SEQS = ("xyz",) + tuple(
-    s for e in ("lower", "upper") for s in (
-        getattr(a + b + c, e)() for a in "xyz" for b in "xyz" for c in "xyz" if a != b and b != c
-    ) if s != "xyz"
-)
-_AXIS = {"x": 0, "y": 1, "z": 2}
+EULER_SEQS = conventions.DEFAULT_FIRST
+_AXIS = conventions.AXIS_INDEX
 
 
 def _seq_index(params):
@@ -1306,8 +1303,7 @@ def _parity(i, j, k):
     return 1 if (i, j, k) in ((0, 1, 2), (1, 2, 0), (2, 0, 1)) else -1
 
 
-def _is_proper(seq):
-    return seq[0].lower() == seq[2].lower()
+_is_proper = conventions.is_proper
 
 
 def _extrinsic(seq):
@@ -1626,7 +1622,7 @@ def _rot_new(q):
 @_no_fp_events
 def sample_unit_quats(rng, n, q=None):
     """What a Rotation stores: ``from_quat`` of sampled quaternions (unit, w >= 0, w -> 0 included)."""
-    return np.asarray(rot.Rotation.from_quat(sample_quats(rng, n) if q is None else q).as_quat())
+    return np.asarray(Rotation.from_quat(sample_quats(rng, n) if q is None else q).as_quat())
 
 
 def _stored(params, keys=("q",)):
@@ -1718,7 +1714,7 @@ def _slerp_sample(rng, n):
     shorter arc switches, beyond), either key first; t uniform, toward 0 and 1, exactly 0, 1/2, 1."""
     p = sample_unit_quats(rng, n)
     d = _ld_rotvec_quat(sample_rotvecs(rng, n))
-    q = np.asarray(rot.Rotation.from_quat(_ld_qmul(_ld(p), d).astype(np.float64)).as_quat())
+    q = np.asarray(Rotation.from_quat(_ld_qmul(_ld(p), d).astype(np.float64)).as_quat())
     kind = _pick(rng, n, [50, 15, 15, 5, 5, 5, 5])
     t = rng.random(n)
     t = np.where(kind == 1, _p10(rng.uniform(-320, -1, n)), t)
@@ -1735,10 +1731,10 @@ def _slerp_fn(p, q, t):
     """Slerp between the keys p (time 0) and q (time 1) at ``t``: the public object for one input;
     for a batch, the generated kernel exactly as ``Slerp.__call__`` runs it on the rows' key pairs
     (one Slerp object holds one chain of keys, so a batch of independent pairs has no public call)."""
-    from rotations import rotation as _r
+    from . import rotation as _r
 
     if np.ndim(t) == 0:
-        return rot.Slerp([0.0, 1.0], _rot_new(np.stack([p, q])))(float(t)).as_quat()
+        return Slerp([0.0, 1.0], _rot_new(np.stack([p, q])))(float(t)).as_quat()
     return _r._call(_r._ops.quat_slerp, [np.asarray(p), np.asarray(q), np.asarray(t, dtype=np.float64)], (len(t),), (4,))
 
 
@@ -1869,7 +1865,7 @@ def rotation_families() -> list[Family]:
             domain="stored unit q; reference 2 atan2(|q_v|, |q_w|) of the float64 q",
         ),
         Family(
-            "Rotation.from_quat", lambda q: rot.Rotation.from_quat(q).as_quat(),
+            "Rotation.from_quat", lambda q: Rotation.from_quat(q).as_quat(),
             lambda rng, n: {"q": sample_quats(rng, n)}, lambda p: ((p["q"],), p),
             {"quat": (_from_quat_ld, _from_quat_mp)},
             scipy=lambda args: (sq(args[0]).as_quat(canonical=True, scalar_first=True),),

@@ -15,9 +15,8 @@ import math
 import mpmath as mp
 import numpy as np
 
-import rotations as rot
-
 from . import accuracy as acc
+from . import functions as rot
 
 #: Angles added to :data:`rotations.accuracy.THETAS` for the calculus kernels: both sides of their
 #: Taylor threshold ``theta**2 = 1``, beyond pi, and toward the inverses' pole at 2 pi.

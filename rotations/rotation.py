@@ -28,11 +28,13 @@ import warnings
 
 import numpy as np
 
-from . import _api, euler_to_quat, matrix_to_quat, quat_to_euler
+from . import _api, _trig, conventions
 from ._jit import jit
+from .functions import euler_to_quat, matrix_to_quat, quat_to_euler
 from .generated import ops as _ops
 from .generated import quaternion as _quat
 from .generated import so3 as _so3
+from .spec import ROTVEC_MAGNITUDE, ROTVEC_REASON
 
 __all__ = ["Rotation", "Slerp", "nearest_rotation"]
 
@@ -43,7 +45,6 @@ _BIG = 1e150
 _VEC_BIG = 1e300
 #: Default tolerance of the rotation check of ``from_matrix`` (as in :func:`rotations.log_map`).
 _ATOL = 1e-6
-_AXES = {"x": 0, "y": 1, "z": 2}
 
 
 # --------------------------------------------------------------------------- argument checks
@@ -79,7 +80,40 @@ def _copy_within(src, dst, bound):  # type: ignore[no-untyped-def]
     return outside == 0
 
 
-def _real(x, name: str, trailing: tuple[int, ...], bound: float = math.inf, *, copy: bool = False) -> np.ndarray:
+@jit
+def _reduced_angles(t, n, out):  # type: ignore[no-untyped-def]
+    """``out[i]``: the angle ``n t[i]`` (its exact value ``p + e``, ``p = fl(n t)``, ``e`` by fma)
+    reduced to ``(-2 pi, 2 pi]`` as ``2 atan2(sin(h), cos(h))`` of the half angle ``h = p/2 + e/2``,
+    whose sine and cosine come from the addition theorem with each part reduced exactly
+    (:mod:`rotations._trig`, libm's Payne-Hanek beyond its range): the rotation by ``n t[i]``."""
+    for i in range(t.shape[0]):
+        p = n * t[i]
+        e = _trig.fma(n, t[i], -p)
+        h, hl = 0.5 * p, 0.5 * e
+        s0, c0, s1, c1 = _trig.sin(h), _trig.cos(h), _trig.sin(hl), _trig.cos(hl)
+        out[i] = 2.0 * _trig.atan2(s0 * c1 + c0 * s1, c0 * c1 - s0 * s1)
+
+
+def _rotvecs_of(axis: np.ndarray, angle: np.ndarray, n: float) -> np.ndarray:
+    """Rotation vectors ``unit axis * n angle`` (shapes ``(..., 3)`` and ``(...)``), every angle
+    beyond ``2 pi`` reduced exactly (:func:`_reduced_angles`): accepted by ``from_rotvec``, whose
+    bound (``ROTVEC_MAGNITUDE``) the product alone could exceed, and exact where the plain product
+    would carry its rounding ``eps |n angle|`` into the rotation."""
+    t = np.ascontiguousarray(angle, dtype=_F64).reshape(-1)
+    with np.errstate(all="ignore"):  # compared below; |n t| beyond the floats is refused
+        nt = t * n
+    if not np.isfinite(nt).all():
+        raise ValueError(f"n is too large: n = {n:g} times a rotation angle is beyond the largest float")
+    big = np.abs(nt) > 2 * math.pi
+    if big.any():
+        red = np.empty(int(big.sum()))
+        _reduced_angles(np.ascontiguousarray(t[big]), float(n), red)
+        nt[big] = red
+    with np.errstate(all="ignore"):  # a component of a tiny rotation vector may underflow
+        return axis * nt.reshape(np.shape(angle))[..., None]
+
+
+def _real(x, name: str, trailing: tuple[int, ...], bound: float = math.inf, *, copy: bool = False, why: str = "") -> np.ndarray:
     """``x`` as a float64 array of shape ``(...) + trailing`` with every ``|entry| < bound``, or raise.
 
     ``copy``: always a new C-contiguous array, owned by the caller, copied and checked in one
@@ -96,7 +130,7 @@ def _real(x, name: str, trailing: tuple[int, ...], bound: float = math.inf, *, c
         return arr
     if not np.isfinite(arr).all():
         raise ValueError(f"{name} contains NaN or inf")
-    raise ValueError(f"{name} has an entry of magnitude above {bound:g}")
+    raise ValueError(f"{name} has an entry of magnitude above {bound:g}" + (f" ({why})" if why else ""))
 
 
 def _flag(x, name: str) -> bool:
@@ -108,9 +142,14 @@ def _flag(x, name: str) -> bool:
 def _tolerance(x, name: str) -> float:
     if isinstance(x, (bool, np.bool_)) or not isinstance(x, (numbers.Real, np.ndarray)):
         raise TypeError(f"{name} must be a real number, got {type(x).__name__}")
-    v = np.asarray(x, dtype=_F64)
+    try:
+        v = np.asarray(x, dtype=_F64)
+    except OverflowError:  # an int beyond float's range (10**400)
+        v = np.asarray(math.inf)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be a real number, got {type(x).__name__}") from None
     if v.shape != () or not math.isfinite(float(v)) or float(v) < 0:
-        raise ValueError(f"{name} must be a finite non-negative number, got {x!r}")
+        raise ValueError(f"{name} must be a finite non-negative number, got {_api.short_repr(x)}")
     return float(v)
 
 
@@ -121,9 +160,21 @@ def _weights(weights, name: str, batch: tuple[int, ...]) -> np.ndarray:
         raise ValueError(f"{name} must have shape {batch} (one per rotation/observation), got {w.shape}")
     if w.size and w.min() < 0:
         raise ValueError(f"{name} must be non-negative, got {float(w.min()):g}")
-    if not w.sum() > 0:
+    if not w.size or not w.max() > 0:
         raise ValueError(f"{name} must not all be zero")
     return np.ascontiguousarray(w).reshape(-1)
+
+
+def _pow2_scaled(x: np.ndarray) -> tuple[np.ndarray, int]:
+    """``(x 2**-e, e)`` with the largest ``|entry|`` of the result in ``[0.5, 1)`` (``e = 0`` for all
+    zeros): exact for every entry that stays normal; the smallest may lose bits to underflow,
+    negligible next to the largest whatever the caller's errstate."""
+    top = float(np.abs(x).max()) if x.size else 0.0
+    if top == 0.0:
+        return x, 0
+    e = math.frexp(top)[1]
+    with np.errstate(all="ignore"):
+        return np.ldexp(x, -e), e
 
 
 # --------------------------------------------------------------------------- kernel runners
@@ -144,9 +195,14 @@ def _rows(a: np.ndarray, k: int) -> np.ndarray:
 
 def _call(kernel, ins, batch: tuple[int, ...], out: tuple[int, ...]) -> np.ndarray:
     """Run a batch kernel on inputs already of batch shape ``batch``; one output of shape ``batch + out``."""
+    if len(batch) + len(out) > _api.MAX_DIMS:
+        raise ValueError(f"the rotations' {len(batch)} batch dimensions leave no room for the output's {len(out)}: "
+                         f"a NumPy array has at most {_api.MAX_DIMS}")
     n = math.prod(batch)
     res = np.empty(batch + out)
-    kernel(*ins, res.reshape((n, math.prod(out)) if out else (n,)))
+    # one compiled type per kernel whatever the inputs' layout (rotations._api.run_rows); on this
+    # thread, as the object's operations always ran
+    _api.run_rows(kernel, list(ins), [res.reshape((n, math.prod(out)) if out else (n,))], threads=False)
     return res
 
 
@@ -154,10 +210,7 @@ def _broadcast(arrays, names, trailing):
     """Broadcast the batch dimensions of ``arrays``; returns the ``(n, k)`` rows and the batch shape."""
     batches = [a.shape[: a.ndim - len(t)] for a, t in zip(arrays, trailing)]
     if any(b != batches[0] for b in batches):
-        try:
-            batch = np.broadcast_shapes(*batches)
-        except ValueError:
-            raise ValueError("cannot broadcast " + " with ".join(f"{n} batch shape {b}" for n, b in zip(names, batches))) from None
+        batch = _api.broadcast_shapes(batches, names)
         arrays = [np.broadcast_to(a, batch + t) for a, t in zip(arrays, trailing)]
     else:
         batch = batches[0]
@@ -168,10 +221,7 @@ def _sum_rows(sums, ins, k: int) -> np.ndarray:
     """``sum_i kernel(row i)`` of a summed kernel with one output of ``k`` entries, from its summed
     path ``sums`` (``<name>_sums``, rotations.codegen.emit.render_sums): the terms are added in
     registers over blocks of ``SUM_BLOCK`` rows, and the blocks' partial sums pairwise (NumPy)."""
-    n = ins[0].shape[0]
-    partial = np.empty((k, -(-n // _ops.SUM_BLOCK)))
-    sums(*ins, partial)
-    return partial.sum(axis=1)
+    return _api.sum_rows(sums, ins, k, _ops.SUM_BLOCK).sum(axis=1)
 
 
 #: Position in the row-by-row upper triangle (ops.UPPER4) of each entry of a symmetric 4x4 matrix.
@@ -341,7 +391,8 @@ class Rotation:
         Parameters
         ----------
         w : array_like, shape (..., 3)
-            Rotation vectors, radians (degrees if ``degrees``), ``|w_i| < 1e150``.
+            Rotation vectors, radians (degrees if ``degrees``), ``|w_i| < 1e16`` (as
+            :func:`rotations.exp_map`; :meth:`from_axis_angle` takes any angle below 1e150).
         degrees : bool, default False
 
         Examples
@@ -351,11 +402,13 @@ class Rotation:
         """
         if degrees is False:
             vals = _plain(w, 3)
-            if vals is not None and _within(vals, _BIG):
+            if vals is not None and _within(vals, ROTVEC_MAGNITUDE):
                 return _from_rotvecs(np.array(vals))
         if not _flag(degrees, "degrees"):
-            return _from_rotvecs(_real(w, "w", (3,), _BIG, copy=True))
-        return _from_rotvecs(_real(np.deg2rad(_real(w, "w", (3,))), "w (in radians)", (3,), _BIG, copy=True))
+            return _from_rotvecs(_real(w, "w", (3,), ROTVEC_MAGNITUDE, copy=True, why=ROTVEC_REASON))
+        with np.errstate(all="ignore"):  # a tiny angle in radians may underflow
+            rad = np.deg2rad(_real(w, "w", (3,)))
+        return _from_rotvecs(_real(rad, "w (in radians)", (3,), ROTVEC_MAGNITUDE, copy=True, why=ROTVEC_REASON))
 
     @classmethod
     def from_matrix(cls, R, *, orthonormalize=False, atol=_ATOL) -> Rotation:
@@ -412,7 +465,7 @@ class Rotation:
         >>> bool(np.allclose(r.as_matrix(), Rotation.from_euler("ZYX", [0.3, 0.2, 0.1]).as_matrix()))
         True
         """
-        axes, intrinsic = _sequence(seq)
+        axes, intrinsic = conventions.parse_axes(seq)
         deg = _flag(degrees, "degrees")
         if len(axes) == 1:  # angles (...) or (..., 1)
             a = _real(angles, "angles", (), _BIG)
@@ -420,7 +473,8 @@ class Rotation:
         else:
             a = _real(angles, "angles", (len(axes),), _BIG)
         if deg:
-            a = np.deg2rad(a)
+            with np.errstate(all="ignore"):  # a tiny angle in radians may underflow
+                a = np.deg2rad(a)
         if len(axes) == 3:  # each of the 24 conventions: one generated kernel straight to q (issue 14)
             return _new(np.asarray(euler_to_quat(a, seq)))
         batch = a.shape[:-1]
@@ -438,23 +492,27 @@ class Rotation:
 
     @classmethod
     def from_axis_angle(cls, axis, angle) -> Rotation:
-        """Rotations by ``angle`` about ``axis`` (non-zero, need not be unit); batch shapes broadcast.
+        """Rotations by ``angle`` about ``axis`` (non-zero, any finite length, need not be unit);
+        batch shapes broadcast.  ``|angle| < 1e150``, reduced modulo 2 pi exactly.
 
         Examples
         --------
         >>> np.round(Rotation.from_axis_angle([0, 0, 2.0], np.pi / 2).as_rotvec(), 12)
         array([0.        , 0.        , 1.57079633])
         """
-        ax = _real(axis, "axis", (3,))
+        ax = _real(axis, "axis", (3,), math.inf)
         t = _real(angle, "angle", (), _BIG)
-        n = np.sqrt(np.einsum("...i,...i->...", ax, ax))
-        if not np.all(n > 0):
-            raise ValueError("axis must be non-zero, got an all-zero axis")
-        try:
-            batch = np.broadcast_shapes(ax.shape[:-1], t.shape)
-        except ValueError:
-            raise ValueError(f"cannot broadcast axis batch shape {ax.shape[:-1]} with angle batch shape {t.shape}") from None
-        return cls.from_rotvec(np.broadcast_to(ax / n[..., None] * t[..., None], batch + (3,)))
+        batch = _api.broadcast_shapes([ax.shape[:-1], t.shape], ["axis", "angle"])
+        m = np.abs(ax).max(axis=-1, keepdims=True)
+        if ax.size and not m.min() > 0:
+            i = tuple(int(j) for j in np.argwhere(m[..., 0] == 0)[0]) if ax.ndim > 1 else ()
+            raise ValueError("axis must be non-zero, got an all-zero axis" + (f" at index {i}" if i else ""))
+        # |axis| from the axis scaled by a power of two to a largest entry in [0.5, 1): exact, and
+        # its squares neither overflow (|axis| >= 1e155) nor underflow (|axis| <= 1e-160)
+        with np.errstate(all="ignore"):  # entries far below the largest underflow, harmlessly
+            u = np.ldexp(ax, -np.frexp(m)[1])
+            u = u / np.sqrt(np.einsum("...i,...i->...", u, u))[..., None]
+        return cls.from_rotvec(np.broadcast_to(_rotvecs_of(u, t, 1.0), batch + (3,)))
 
     @classmethod
     def identity(cls, num=None) -> Rotation:
@@ -493,8 +551,10 @@ class Rotation:
         (3,)
         """
         batch = () if num is None else (_count(num, "num"),)
-        if rng is not None and not isinstance(rng, (numbers.Integral, np.random.Generator, np.random.SeedSequence)):
+        if isinstance(rng, (bool, np.bool_)) or (rng is not None and not isinstance(rng, (numbers.Integral, np.random.Generator, np.random.SeedSequence))):
             raise TypeError(f"rng must be None, an int seed or a numpy.random.Generator, got {type(rng).__name__}")
+        if isinstance(rng, numbers.Integral) and rng < 0:
+            raise ValueError(f"rng must be a non-negative int seed, got {_api.short_repr(rng)}")
         u = np.random.default_rng(rng).random(batch + (3,))
         return _new(_call(_ops.uniform_quat, [_rows(u, 3)], batch, (4,)))
 
@@ -509,8 +569,10 @@ class Rotation:
         """
         if isinstance(rotations, Rotation):
             rotations = [rotations]
-        rotations = list(rotations) if not isinstance(rotations, (str, bytes)) else rotations
-        if not isinstance(rotations, list) or not all(isinstance(r, Rotation) for r in rotations):
+        if isinstance(rotations, (str, bytes)) or not hasattr(rotations, "__iter__"):
+            raise TypeError(f"rotations must be a sequence of Rotation objects, got {type(rotations).__name__}")
+        rotations = list(rotations)
+        if not all(isinstance(r, Rotation) for r in rotations):
             raise TypeError("rotations must be a sequence of Rotation objects")
         if not rotations:
             raise ValueError("rotations must not be empty")
@@ -568,18 +630,36 @@ class Rotation:
         n = A2.shape[0]
         if n == 0:
             raise ValueError("a and b must hold at least one vector")
-        w = np.broadcast_to(1.0, (n,)) if weights is None else _weights(weights, "weights", (n,))
-        if n == 1:
-            q = _shortest_arc(A2[0], B2[0])
+        if weights is None:
+            w, ew = np.broadcast_to(1.0, (n,)), 0
         else:
-            Bm = _sum_rows(_ops.attitude_profile_sums, [A2, B2, w], 9)
+            w, ew = _pow2_scaled(_weights(weights, "weights", (n,)))
+        # The rotation does not change when a, b and the weights are each scaled by a positive
+        # factor: scaled by powers of two (exact) to largest entries in [0.5, 1), the products and
+        # sums below neither overflow (|v| up to 1e300, weights up to the largest float) nor
+        # underflow (|v| down to the smallest subnormal)
+        As, _ = _pow2_scaled(A2)
+        Bs, _ = _pow2_scaled(B2)
+        if n == 1:
+            q = _shortest_arc(As[0], Bs[0])
+        else:
+            Bm = _sum_rows(_ops.attitude_profile_sums, [As, Bs, w], 9)
             K = _symmetric4(np.array(_ops.davenport_matrix_scalar(*Bm.tolist())[0]))
             vals, vecs = _eigh(K)
             if vals[3] - vals[2] <= 1e-10 * max(abs(vals[3]), abs(vals[0]), np.finfo(float).tiny):
                 warnings.warn("align_vectors: the optimal rotation is not unique (e.g. all vectors parallel)", UserWarning, stacklevel=2)
             q = np.array(_ops.quat_normalize_scalar(*vecs[:, -1].tolist())[0])
+        # the residual is not invariant: a and b scaled by one common power of two 2**-e (a vector
+        # much shorter than the longest may underflow, negligible in the sum), scaled back after
+        AB, e = _pow2_scaled(np.concatenate([A2, B2]))
         qs = np.broadcast_to(q, (n, 4))
-        rssd = math.sqrt(max(float(_sum_rows(_ops.align_residual_sums, [qs, A2, B2, w], 1)[0]), 0.0))
+        ss = max(float(_sum_rows(_ops.align_residual_sums, [qs, AB[:n], AB[n:], w], 1)[0]), 0.0)
+        # rssd = sqrt(ss 2**ew) 2**e: the odd power of two of ew inside the square root
+        rssd = math.sqrt(ss * (2.0 if ew % 2 else 1.0))
+        try:
+            rssd = math.ldexp(rssd, e + ew // 2)
+        except OverflowError:  # beyond the largest float
+            rssd = math.inf
         return _new(q), rssd
 
     # ------------------------------------------------------------------ conversions
@@ -645,7 +725,7 @@ class Rotation:
         >>> np.round(Rotation.from_euler("zyx", [0.3, 0.2, 0.1]).as_euler("zyx"), 12)
         array([0.3, 0.2, 0.1])
         """
-        axes, _ = _sequence(seq)
+        axes, _ = conventions.parse_axes(seq)
         if len(axes) != 3:
             raise ValueError(f"seq must have three axes for as_euler, got {seq!r}")
         return np.asarray(quat_to_euler(self._q, seq, degrees=_flag(degrees, "degrees")))
@@ -662,7 +742,8 @@ class Rotation:
         w = self.as_rotvec()
         t = self.magnitude()
         tt = np.asarray(t)[..., None]
-        axis = np.where(tt > 0, w / np.where(tt > 0, tt, 1.0), np.array([1.0, 0.0, 0.0]))
+        with np.errstate(all="ignore"):  # a tiny angle's quotient may underflow: not the caller's event
+            axis = np.where(tt > 0, w / np.where(tt > 0, tt, 1.0), np.array([1.0, 0.0, 0.0]))
         return axis, t
 
     # ------------------------------------------------------------------ the group
@@ -680,10 +761,18 @@ class Rotation:
     __matmul__ = __mul__
 
     def __pow__(self, n) -> Rotation:
-        """The ``n``-th power (any real ``n``): the rotation vector scaled by ``n``."""
+        """The ``n``-th power (any finite ``n`` with ``n`` times the angle a finite float): the rotation
+        by ``n`` times the angle about the same axis, the product reduced modulo 2 pi exactly."""
         if isinstance(n, (bool, np.bool_)) or not isinstance(n, numbers.Real):
             raise TypeError(f"n must be a real number, got {type(n).__name__}")
-        return Rotation.from_rotvec(self.as_rotvec() * float(n))
+        try:
+            p = float(n)
+        except OverflowError:  # an int beyond float's range
+            p = math.inf
+        if not math.isfinite(p):
+            raise ValueError(f"n must be finite, got {_api.short_repr(n)}")
+        axis, angle = self.as_axis_angle()
+        return Rotation.from_rotvec(_rotvecs_of(axis, angle, p))
 
     def inv(self) -> Rotation:
         """The inverse rotations (conjugate quaternions; ``w >= 0`` is kept).
@@ -785,7 +874,10 @@ class Rotation:
         True
         """
         q = self._q
-        w = None if weights is None else _weights(weights, "weights", q.shape[:-1])
+        # weights scaled by a power of two to a largest weight in [0.5, 1): the weighted sums neither
+        # overflow (weights near the largest float) nor lose their bits to underflow (subnormal
+        # weights), and the mean does not depend on a common factor of the weights
+        w = None if weights is None else _pow2_scaled(_weights(weights, "weights", q.shape[:-1]))[0]
         if q.ndim == 1:  # given weights were checked all the same
             return self
         if not q.shape[0]:
@@ -846,26 +938,18 @@ def _count(num, name: str) -> int:
     return int(num)
 
 
-def _sequence(seq) -> tuple[tuple[int, ...], bool]:
-    """Axis indices and intrinsic-ness of an Euler sequence in scipy's spelling."""
-    if not isinstance(seq, str):
-        raise TypeError(f"seq must be a string such as 'xyz', got {type(seq).__name__}")
-    if not 1 <= len(seq) <= 3 or not (set(seq) <= set("xyz") or set(seq) <= set("XYZ")):
-        raise ValueError(f"seq must be 1 to 3 axes, all from 'xyz' (extrinsic) or all from 'XYZ' (intrinsic), got {seq!r}")
-    if any(a == b for a, b in zip(seq, seq[1:])):
-        raise ValueError(f"seq must not repeat an axis in a row, got {seq!r}")
-    return tuple(_AXES[c.lower()] for c in seq), seq.isupper()
-
-
 def _shortest_arc(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """The unit canonical quaternion of the shortest rotation taking ``b`` onto ``a`` (both non-zero)."""
     if not (a.any() and b.any()):
         raise ValueError("a and b must be non-zero vectors to align a single pair")
     h = np.array(_ops.shortest_arc_scalar(*a.tolist(), *b.tolist())[0])
-    scale = math.sqrt(math.fsum(a * a)) * math.sqrt(math.fsum(b * b))
-    if math.sqrt(math.fsum(h * h)) <= 1e-12 * scale:  # b = -a: any half turn about a normal of b
+    # The kernel's b x a is within 1.5 ulp of each component (Kahan's difference of products), so
+    # it is zero only where b is exactly antiparallel to a (h = 0; b parallel to a has h_w > 0):
+    # then any half turn about a normal of b.  Anything else, however close, has its own axis.
+    if not h.any():
         n = np.cross(b, np.eye(3)[int(np.argmin(np.abs(b)))])
         h = np.concatenate(([0.0], n))
+    h, _ = _pow2_scaled(h)  # |h|^2 neither under- nor overflows (h can be as small as |a||b| 1e-300)
     return np.array(_ops.quat_normalize_scalar(*h.tolist())[0])
 
 
@@ -879,8 +963,8 @@ def nearest_rotation(M) -> np.ndarray:
     Parameters
     ----------
     M : array_like, shape (..., 3, 3)
-        Finite matrices of rank at least 2 (singular values ``s1 >= s2 >= s3`` with
-        ``s2 > 8 eps s1``).
+        Finite matrices of any magnitude (each is scaled by a power of two before the SVD), of
+        rank at least 2 (singular values ``s1 >= s2 >= s3`` with ``s2 > 8 eps s1``).
 
     Returns
     -------
@@ -899,13 +983,21 @@ def nearest_rotation(M) -> np.ndarray:
            [0., 1., 0.],
            [0., 0., 1.]])
     """
-    A = _real(M, "M", (3, 3), 1e150)
-    U, s, Vt = np.linalg.svd(A)
+    A = _real(M, "M", (3, 3), math.inf)
+    # The polar factor of c M is that of M for every c > 0: each matrix scaled by a power of two to
+    # a largest entry in [0.5, 1) (exact) before the SVD, whose products would overflow from about
+    # 1e150 and underflow from about 1e-150 (a FloatingPointError under the caller's errstate)
+    with np.errstate(all="ignore"):
+        top = np.abs(A).max(axis=(-2, -1))
+        e = np.frexp(top)[1]
+        U, s, Vt = np.linalg.svd(np.ldexp(A, -e[..., None, None]))
     low = ~(s[..., 1] > 8 * np.finfo(float).eps * s[..., 0])
     if np.any(low):
         i = tuple(int(j) for j in np.argwhere(low)[0]) if low.ndim else ()
+        with np.errstate(all="ignore"):
+            sv = np.ldexp(s[i], e[i])
         raise ValueError(
-            f"M has rank below 2 (singular values {np.array2string(s[i], precision=3)}"
+            f"M has rank below 2 (singular values {np.array2string(sv, precision=3)}"
             + (f" at index {i}" if i else "")
             + "): it has no unique nearest rotation"
         )
@@ -948,7 +1040,7 @@ class Slerp:
             raise ValueError(f"times must have shape ({rotations.shape[0]},), one per key rotation, got {t.shape}")
         if t.shape[0] < 2:
             raise ValueError("times must hold at least 2 key times")
-        if not np.all(np.diff(t) > 0):
+        if not np.all(t[1:] > t[:-1]):  # not np.diff: the difference of keys +-1e308 overflows
             raise ValueError("times must be strictly increasing")
         self.times = np.array(t)
         self.times.flags.writeable = False
@@ -961,7 +1053,14 @@ class Slerp:
         if t.size and (t.min() < k[0] or t.max() > k[-1]):
             raise ValueError(f"times must lie within [{k[0]:g}, {k[-1]:g}], the key times' range")
         idx = np.clip(np.searchsorted(k, t, side="right") - 1, 0, k.shape[0] - 2)
-        frac = (t - k[idx]) / (k[idx + 1] - k[idx])
+        k0, k1 = k[idx], k[idx + 1]
+        with np.errstate(all="ignore"):  # a fraction may underflow: not the caller's event
+            if max(-k[0], k[-1]) < 2.0**1023:  # then no difference below overflows (|k| < 2^1023)
+                frac = (t - k0) / (k1 - k0)
+            else:
+                # halved first, exactly (a key this large is a normal number): t - k0 <= k1 - k0 < 2^1024.
+                # A time halved into the subnormals loses a bit, negligible next to the span's 2^1023
+                frac = (t * 0.5 - k0 * 0.5) / (k1 * 0.5 - k0 * 0.5)
         q = self.rotations._q
         batch = t.shape
         if not batch:

@@ -3,7 +3,6 @@ import functools
 import numpy as np
 import pytest
 
-import rotations.codegen as codegen
 from rotations import generated  # noqa: F401  (the modules wrapped below)
 
 #: Batches up to this many rows are also run through the kernel's Python source (see below).
@@ -48,12 +47,14 @@ def _checked(name, kernel, n_inputs, n_outputs):
 
 @pytest.fixture(autouse=True, scope="session")
 def _kernels_checked_as_printed():
+    # The generated SIGNATURES are printed from the kernels' specs, and `codegen --check` (test_codegen)
+    # proves them current: reading them costs nothing, where building every kernel's SymPy spec again
+    # cost each pytest worker most of a minute.
     mp = pytest.MonkeyPatch()
-    for module, factories in codegen.modules().items():
-        mod = getattr(generated, module)
-        for factory in factories:
-            kernel = factory()
-            mp.setattr(mod, kernel.name, _checked(f"{module}.{kernel.name}", getattr(mod, kernel.name), len(kernel.inputs), len(kernel.outputs)))
+    for mod in generated.MODULES:
+        module = mod.__name__.rsplit(".", 1)[1]
+        for name, sig in mod.SIGNATURES.items():
+            mp.setattr(mod, name, _checked(f"{module}.{name}", getattr(mod, name), len(sig.inputs), len(sig.outputs)))
     yield
     mp.undo()
 

@@ -21,11 +21,15 @@ def _run(*args, cwd=ROOT, env=None):
     return subprocess.run([sys.executable, "-m", "rotations.codegen", *args], cwd=cwd, env=env, capture_output=True, text=True)
 
 
+# runs the whole generator (SymPy, half a minute): make test, not make check, which runs --check once
+@pytest.mark.slow
 def test_check_passes_on_committed_files():
     result = _run("--check")
     assert result.returncode == 0, result.stdout + result.stderr
 
 
+# runs the whole generator (SymPy, half a minute): make test, not make check, which runs --check once
+@pytest.mark.slow
 def test_check_fails_after_hand_edit(tmp_path):
     out = tmp_path / "generated"
     shutil.copytree(codegen.GENERATED, out)
@@ -40,6 +44,8 @@ def test_check_fails_after_hand_edit(tmp_path):
     assert "stale" in result.stderr
 
 
+# runs the whole generator (SymPy, half a minute): make test, not make check, which runs --check once
+@pytest.mark.slow
 def test_check_fails_when_a_file_is_missing(tmp_path):
     out = tmp_path / "generated"
     shutil.copytree(codegen.GENERATED, out)
@@ -47,6 +53,8 @@ def test_check_fails_when_a_file_is_missing(tmp_path):
     assert _run("--check", "--out", str(out)).returncode == 1
 
 
+# runs the whole generator (SymPy, half a minute): make test, not make check, which runs --check once
+@pytest.mark.slow
 def test_update_writes_what_check_accepts(tmp_path):
     out = tmp_path / "gen"
     assert _run("--update", "--out", str(out)).returncode == 0
@@ -54,6 +62,8 @@ def test_update_writes_what_check_accepts(tmp_path):
         assert (out / name).read_text() == (codegen.GENERATED / name).read_text()
 
 
+# runs the whole generator twice
+@pytest.mark.slow
 @pytest.mark.parametrize("seeds", [("0", "12345")])
 def test_output_is_identical_across_hash_seeds(tmp_path, seeds):
     texts = []
@@ -75,31 +85,40 @@ def test_header_names_sympy_version_and_source_hash():
         assert "GENERATED" in first and "do not edit" in first, name
         if name != "__init__.py":
             assert f"SymPy {sympy.__version__}" in text
-            assert codegen.source_hash() in text
+            assert codegen.source_hash(name.removesuffix(".py")) in text
 
 
-def test_source_hash_tracks_derivations(tmp_path, monkeypatch):
-    before = codegen.source_hash()
+def test_source_hash_tracks_each_modules_own_sources(tmp_path, monkeypatch):
+    """Each generated file's header hashes what it is printed from: its derivation and what that imports,
+    the generator, spec.py and _trig.py; a change elsewhere leaves its header as it is."""
+    modules = list(codegen.modules())
+    before = {m: codegen.source_hash(m) for m in modules}
     fake = tmp_path / "rotations"
-    shutil.copytree(codegen.PACKAGE / "derivations", fake / "derivations")
-    shutil.copytree(codegen.PACKAGE / "codegen", fake / "codegen")
-    shutil.copy(codegen.PACKAGE / "spec.py", fake / "spec.py")
-    shutil.copy(codegen.PACKAGE / "_trig.py", fake / "_trig.py")
+    for folder in ("derivations", "codegen"):
+        shutil.copytree(codegen.PACKAGE / folder, fake / folder)
+    for name in ("spec.py", "_trig.py", "_jit.py", "conventions.py"):
+        shutil.copy(codegen.PACKAGE / name, fake / name)
     monkeypatch.setattr(codegen, "PACKAGE", fake)
-    assert codegen.source_hash() == before
-    with open(fake / "derivations" / "so3.py", "a") as fh:
-        fh.write("\n# a change\n")
-    changed = codegen.source_hash()
-    assert changed != before
-    # the compiled single paths embed spec.py's screen: a change there is a new hash too
-    with open(fake / "spec.py", "a") as fh:
-        fh.write("\n# a change\n")
-    assert codegen.source_hash() != changed
-    changed = codegen.source_hash()
-    # every kernel with a sine inlines rotations._trig's: likewise
-    with open(fake / "_trig.py", "a") as fh:
-        fh.write("\n# a change\n")
-    assert codegen.source_hash() != changed
+    assert {m: codegen.source_hash(m) for m in modules} == before
+
+    def touch(name):
+        with open(fake / name, "a") as fh:
+            fh.write("\n# a change\n")
+        now = {m: codegen.source_hash(m) for m in modules}
+        changed = {m for m in modules if now[m] != before[m]}
+        before.update(now)
+        return changed
+
+    # every derivation builds on so3's symbols: all change; the Jacobians import no other module's
+    # derivation, and the Euler table is read by euler_seq alone
+    assert touch("derivations/so3.py") == set(modules)
+    assert touch("derivations/jacobians.py") == {"jacobians"}
+    assert touch("conventions.py") == {"euler_seq"}
+    assert touch("derivations/quaternion.py") == {"quaternion", "euler_seq", "ops", "jacobians"}
+    # the compiled single paths embed spec.py's screen and every sine inlines _trig's: all change
+    assert touch("spec.py") == set(modules)
+    assert touch("_trig.py") == set(modules)
+    assert touch("codegen/emit.py") == set(modules)
 
 
 def test_sympy_is_pinned_exactly():
@@ -136,8 +155,8 @@ def test_generated_kernels_are_checked_as_printed():
     too: an overflow in it (here x*x of 1e200, which the default rule, finite, lets through) fails
     the test that caused it, although the compiled loop itself reports nothing."""
     import sympy as sp
-    from conftest import _checked
 
+    from conftest import _checked
     from rotations.codegen.emit import render_kernel
     from rotations.derivations.kernel import Kernel
 

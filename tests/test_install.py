@@ -33,6 +33,7 @@ PROBE = textwrap.dedent(
     print(json.dumps({
         "file": rotations.__file__,
         "cache": _jit.cache_location,
+        "prebuilt": _jit.prebuilt_loaded,
         "warnings": [f"{w.category.__name__}: {w.message}" for w in caught],
         "hits": sum(stats.cache_hits.values()),
         "misses": sum(stats.cache_misses.values()),
@@ -97,6 +98,32 @@ def test_read_only_install_with_no_writable_cache_anywhere_imports_with_one_warn
     assert out["file"] == str(site / "rotations" / "__init__.py")
     assert out["R"] == QUARTER_TURN_Z
     assert out["cache"] is None
+    assert len(out["warnings"]) == 1 and out["warnings"][0].startswith("RuntimeWarning: rotations: no writable directory")
+
+
+def test_read_only_install_loads_the_cache_built_at_install_time(tmp_path):
+    """``python -m rotations.precompile`` run while the install is writable; then, with the install,
+    the home, the temporary directories and the working directory all read-only, the kernel it built is
+    loaded from the install's __pycache__ (a hit, no compilation) and nothing is written there."""
+    site = _copy_package(tmp_path / "site")
+    home, tmp, work = (tmp_path / d for d in ("home", "tmp", "work"))
+    for d in (home, tmp, work):
+        d.mkdir()
+    env = _clean_env(HOME=str(home), TMPDIR=str(tmp), PYTHONPATH=str(site))
+    # exp_map alone keeps this test short; the full run (every kernel, the object's loops) is the same calls
+    built = subprocess.run([sys.executable, "-m", "rotations.precompile", "--only", "exp_map"], cwd=work, env=env,
+                           capture_output=True, text=True, timeout=600)
+    assert built.returncode == 0, built.stderr
+    cache = site / "rotations" / "generated" / "__pycache__"
+    before = sorted(p.name for p in cache.iterdir())
+    assert any(name.startswith("so3.exp_map-") and name.endswith(".nbi") for name in before)
+    out = _run_read_only([site, home, tmp, work, *{Path(p) for p in ("/tmp", "/var/tmp") if Path(p).is_dir()}], work, env)
+    assert out["file"] == str(site / "rotations" / "__init__.py")
+    assert out["R"] == QUARTER_TURN_Z
+    assert out["hits"] >= 1 and out["misses"] == 0  # loaded, not compiled
+    assert out["prebuilt"] >= 3  # exp_map's batch, scalar and single functions at least
+    assert sorted(p.name for p in cache.iterdir()) == before
+    # the functions it did not build have no cache anywhere here: said once, as without a prebuilt cache
     assert len(out["warnings"]) == 1 and out["warnings"][0].startswith("RuntimeWarning: rotations: no writable directory")
 
 

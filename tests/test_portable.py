@@ -15,9 +15,11 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
+# each profile is a child process that compiles the kernels for its own CPU target: make test, not make check
+pytestmark = pytest.mark.slow
 
 sys.path.insert(0, str(ROOT / "scripts"))
-from cpu_profile import PROFILES  # noqa: E402  (the Makefile's test-portable runs the same table)
+from cpu_profile import PROFILES, missing  # noqa: E402  (the Makefile's test-portable runs the same table)
 
 PROBE = textwrap.dedent(
     """
@@ -49,8 +51,12 @@ PROBE = textwrap.dedent(
 @pytest.mark.skipif(sys.platform != "linux" or os.uname().machine != "x86_64", reason="the profiles are x86-64 ones")
 def test_kernels_and_portable_arithmetic_give_the_same_bits_under_every_cpu_profile():
     env = {k: v for k, v in os.environ.items() if k not in {"OPENBLAS_CORETYPE", "NPY_DISABLE_CPU_FEATURES", "NUMBA_CPU_NAME"}}
+    # "host": NumPy, numba and OpenBLAS as they detect this CPU, so that at least two targets are compared
+    # where the CPU runs only one profile; a profile this CPU cannot execute is left out (cpu_profile.missing)
+    runnable = {"host": {}, **{name: extra for name, extra in PROFILES.items() if not missing(name)}}
+    assert "baseline" in runnable, "every x86-64 CPU runs the baseline profile"
     digests = {}
-    for name, extra in PROFILES.items():
+    for name, extra in runnable.items():
         proc = subprocess.run([sys.executable, "-c", PROBE], cwd=ROOT, env={**env, **extra}, capture_output=True, text=True, timeout=900)
         assert proc.returncode == 0, f"{name}: {proc.stderr[-3000:]}"
         digests[name] = proc.stdout.strip().splitlines()[-1]

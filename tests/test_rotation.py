@@ -444,7 +444,7 @@ def test_from_rotvec_owns_its_vectors(degrees):
     w[:] = 0.0
     np.testing.assert_array_equal(r.as_matrix(), R)
     assert not np.array_equal(R, np.broadcast_to(np.eye(3), R.shape))
-    for bad, message in ((np.nan, "contains NaN or inf"), (1e151 * (57.3 if degrees else 1), "magnitude above 1e+150")):
+    for bad, message in ((np.nan, "contains NaN or inf"), (1e17 * (57.3 if degrees else 1), "magnitude above 1e+16")):
         w[2, 1] = bad
         with pytest.raises(ValueError, match=re.escape(message)):
             Rotation.from_rotvec(w, degrees=degrees)
@@ -586,7 +586,9 @@ def test_bad_input(call, exc, message):
 
 def test_object_inputs_are_converted_as_the_functions_convert_them():
     # exact integers beyond int64 (dtype object in NumPy), nested lists of arrays: the functions' rules
-    assert np.array_equal(Rotation.from_rotvec([10**20, 0, 0]).as_rotvec(), rot.quat_to_rotvec(rot.rotvec_to_quat([1e20, 0.0, 0.0])))
+    assert np.array_equal(Rotation.from_axis_angle([10**20, 0, 0], 1.0).as_rotvec(), Rotation.from_axis_angle([1e20, 0.0, 0.0], 1.0).as_rotvec())
+    with pytest.raises(ValueError, match=r"magnitude above 1e\+16"):  # rotation vectors: exp_map's domain
+        Rotation.from_rotvec([10**20, 0, 0])
     with pytest.raises(ValueError, match="too large for a float"):
         Rotation.from_rotvec([10**400, 0, 0])
     for flat_or_nested in ([1.0, 0, 0, 0, 1, 0, 0, 0, 1], [np.eye(3)[i : i + 1] for i in range(3)]):

@@ -7,6 +7,7 @@ elsewhere.  Output is a pure function of the derivation sources and the SymPy ve
 from __future__ import annotations
 
 import argparse
+import ast
 import difflib
 import hashlib
 import sys
@@ -16,6 +17,7 @@ from pathlib import Path
 import sympy as sp
 
 from ..derivations.kernel import Kernel
+from ..spec import IsRotation
 from .emit import BLOCK, SUM_BLOCK, render_kernel
 
 PACKAGE = Path(__file__).resolve().parent.parent
@@ -54,19 +56,57 @@ def find(name: str) -> tuple[str, Kernel]:
     raise KeyError(name)
 
 
-def _hashed_sources() -> list[tuple[str, Path]]:
-    """The derivation and generator sources, ``spec.py`` and ``_trig.py``: the generated single paths
-    call spec's compiled screen and every kernel with a sine inlines _trig's, and numba's on-disk
-    cache of a function is invalidated only by its own file (a new hash in the header then
-    recompiles what embeds a changed screen or sine)."""
-    found = [(f"{folder}/{p.name}", p) for folder in ("derivations", "codegen") for p in sorted((PACKAGE / folder).glob("*.py"))]
-    return found + [(name, PACKAGE / name) for name in ("spec.py", "_trig.py")]
+def _imported_sources(path: Path) -> set[Path]:
+    """The package's own modules that ``path`` imports, transitively (``from .x``, ``from ..x``,
+    ``from . import x``, also inside functions; what a package's ``__init__`` re-exports is not followed,
+    nor anything under ``generated/``)."""
+    seen: set[Path] = set()
+    todo = [path]
+    while todo:
+        here = todo.pop()
+        if here in seen or not here.exists():
+            continue
+        seen.add(here)
+        for node in ast.walk(ast.parse(here.read_text(encoding="utf-8"))):
+            if not isinstance(node, ast.ImportFrom) or node.level == 0:
+                continue
+            base = here.parent
+            for _ in range(node.level - 1):
+                base = base.parent
+            parts = node.module.split(".") if node.module else []
+            targets = [base.joinpath(*parts)] if parts else [base / alias.name for alias in node.names]
+            if parts:  # from .x import a: a may be a module of package x too
+                targets += [base.joinpath(*parts, alias.name) for alias in node.names]
+            for t in targets:
+                # the generated files are the output, not a source (spec.py imports so3's residual)
+                todo += [c for c in (t.with_suffix(".py"), t / "__init__.py") if c.exists() and c.is_relative_to(PACKAGE) and not c.is_relative_to(GENERATED)]
+    return seen
 
 
-def source_hash() -> str:
-    """sha256 over :func:`_hashed_sources` (sorted by path, newline-normalised)."""
+def _hashed_sources(module: str, body: str | None = None) -> list[tuple[str, Path]]:
+    """What generated ``module`` is printed from: the generator, the derivation module and the package's
+    modules it imports (spec.py among them: the generated single paths call its compiled screen),
+    ``_trig.py`` where a kernel of the module takes a sine (they inline it), and so3's sources where the
+    module calls so3's compiled rotation residual.  numba's on-disk cache of a function is invalidated
+    only by its own file: the new hash in the header then recompiles what embeds a changed screen or sine."""
+    derivations = {PACKAGE / "derivations" / f"{module}.py"}
+    if body is None:  # the printed screen of an IsRotation input calls so3's residual
+        uses_residual = any(isinstance(r, IsRotation) for f in modules()[module] for i in _build(f).inputs for r in i.rules)
+    else:
+        uses_residual = "rotation_residual_scalar_jit(" in body
+    if module != "so3" and uses_residual:
+        derivations.add(PACKAGE / "derivations" / "so3.py")
+    files = set(sorted((PACKAGE / "codegen").glob("*.py"))) | {PACKAGE / "spec.py", PACKAGE / "_trig.py"}
+    for d in derivations:
+        files |= _imported_sources(d)
+    return sorted(((p.relative_to(PACKAGE).as_posix(), p) for p in files), key=lambda item: item[0])
+
+
+def source_hash(module: str, body: str | None = None) -> str:
+    """sha256 over :func:`_hashed_sources` of generated ``module`` (sorted by path, newline-normalised);
+    ``body``: its printed kernels, where the caller has them."""
     h = hashlib.sha256()
-    for name, path in _hashed_sources():
+    for name, path in _hashed_sources(module, body):
         h.update(f"{name}\n".encode())
         h.update(path.read_text(encoding="utf-8").replace("\r\n", "\n").encode())
     return h.hexdigest()
@@ -91,7 +131,7 @@ def _build(factory: Callable[[], Kernel]) -> Kernel:
     return kernel
 
 
-def render_module(name: str, factories) -> str:
+def render_module(name: str, factories: tuple[Callable[[], Kernel], ...]) -> str:
     kernels = [_build(f) for f in factories]
     rules = sorted({type(r).__name__ for k in kernels for i in k.inputs for r in i.rules})
     screens = sorted({"screen_one" if i.shape else "screen_value" for k in kernels for i in k.inputs})
@@ -99,7 +139,7 @@ def render_module(name: str, factories) -> str:
     header = [
         "# GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).",
         f"# Derived in rotations/derivations/{name}.py; printed by rotations/codegen/emit.py.",
-        f"# SymPy {sp.__version__}; sha256 of derivations/*.py + codegen/*.py + spec.py + _trig.py: {source_hash()}",
+        f"# SymPy {sp.__version__}; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): {source_hash(name, body)}",
         f'"""Generated kernels: {", ".join(k.name for k in kernels)}."""',
         "import math",
         "",
@@ -155,7 +195,7 @@ def write(directory: Path = GENERATED) -> list[Path]:
     return written
 
 
-def main(argv=None) -> int:
+def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m rotations.codegen", description=__doc__.splitlines()[0])
     mode = parser.add_mutually_exclusive_group()
     mode.add_argument("--check", action="store_true", help="exit 1 (printing a diff) if generated files are stale")

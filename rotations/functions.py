@@ -1,0 +1,842 @@
+"""The public functions: one per generated kernel, each a docstring over a runner built from the kernel's records.
+
+Every function here is one line (or a few: Euler sequences, degrees) over a runner of :mod:`rotations._api`
+built from its generated kernel's argument records (:mod:`rotations.spec`), which the derivation declares.
+:mod:`rotations` re-exports them; the conventions are stated there.
+"""
+from __future__ import annotations
+
+from typing import cast
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from . import conventions
+from ._api import RUNNERS as _K
+from ._api import as_real as _as_real
+from ._api import check_atol as _check_atol
+from ._api import run_rows as _run_rows
+from ._api import validated as _validated
+from .generated import so3 as _so3
+from .spec import ATOL, Arg, Finite
+
+#: A float64 array: what every function returns (a single input's scalar output is ``np.float64``).
+FloatArray = NDArray[np.float64]
+#: vee is not one kernel (a check, then a NumPy gather); its argument record is written here.
+_S_ARG = Arg("S", (3, 3), (Finite(),))
+
+
+def hat(w: ArrayLike) -> FloatArray:
+    """Skew-symmetric matrix ``[w]x`` with ``hat(w) @ v == cross(w, v)``.
+
+    Parameters
+    ----------
+    w : array_like, shape (..., 3)
+        Vectors; finite.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+
+    Raises
+    ------
+    ValueError
+        If ``w`` has the wrong shape or a NaN/inf entry.
+    TypeError
+        If ``w`` is not real numeric (or is a masked array).
+
+    Examples
+    --------
+    >>> hat([1.0, 2.0, 3.0])
+    array([[ 0., -3.,  2.],
+           [ 3.,  0., -1.],
+           [-2.,  1.,  0.]])
+    """
+    return cast(FloatArray, _K["hat"](w))
+
+
+def vee(S: ArrayLike, *, atol: float = ATOL) -> FloatArray:
+    """Inverse of :func:`hat`: ``(S[2,1], S[0,2], S[1,0])``.
+
+    Parameters
+    ----------
+    S : array_like, shape (..., 3, 3)
+        Skew-symmetric matrices within ``atol``: ``max |S + S^T| <= atol``.
+    atol : float, optional
+        Tolerance of the skew-symmetry check (default :data:`ATOL`).
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+
+    Raises
+    ------
+    ValueError
+        If ``S`` has the wrong shape, a NaN/inf entry or is not skew-symmetric; if ``atol`` is
+        negative or not finite.
+    TypeError
+        If ``S`` or ``atol`` is not real numeric.
+
+    Examples
+    --------
+    >>> vee(hat([1.0, 2.0, 3.0]))
+    array([1., 2., 3.])
+    """
+    tol = _check_atol(atol)
+    M = _validated(S, _S_ARG)
+    asym = np.abs(M + np.swapaxes(M, -1, -2)).max(axis=(-1, -2))
+    if np.any(asym > tol):
+        raise ValueError(f"S is not skew-symmetric: max |S + S^T| = {float(np.max(asym)):.3g} exceeds atol = {tol:g}")
+    return np.stack([M[..., 2, 1], M[..., 0, 2], M[..., 1, 0]], axis=-1)
+
+
+
+def exp_map(w: ArrayLike) -> FloatArray:
+    """Rotation matrix ``exp(hat(w))`` by Rodrigues' formula (Taylor branch for ``|w| < 1e-4``).
+
+    Parameters
+    ----------
+    w : array_like, shape (..., 3)
+        Rotation vectors (axis times angle, radians), ``|w_i| < 1e16``: within 4 eps of the exact
+        ``exp`` there (the angle is reduced modulo 2 pi exactly); beyond, one ulp of an entry turns
+        the rotation by a radian or more, and the vector is refused (reduce its angle first).
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+
+    Raises
+    ------
+    ValueError
+        If ``w`` has the wrong shape, a NaN/inf entry or an entry of magnitude ``>= 1e16``.
+    TypeError
+        If ``w`` is not real numeric (or is a masked array).
+
+    Examples
+    --------
+    >>> exp_map([0.0, 0.0, 0.0])
+    array([[1., 0., 0.],
+           [0., 1., 0.],
+           [0., 0., 1.]])
+    """
+    return cast(FloatArray, _K["exp_map"](w))
+
+
+def log_map(R: ArrayLike, *, atol: float = ATOL) -> FloatArray:
+    """Rotation vector ``w`` with ``exp_map(w) == R`` and ``|w|`` in ``[0, pi]``.
+
+    At ``|w| = pi`` both ``w`` and ``-w`` are logarithms; either may be returned.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Rotation matrices: ``|R R^T - I|_F <= atol`` and ``det R > 0``.
+    atol : float, optional
+        Tolerance of the rotation check (default :data:`ATOL`).
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+
+    Raises
+    ------
+    ValueError
+        If ``R`` has the wrong shape, a NaN/inf entry or is not a rotation (the message gives the
+        index of the first bad matrix of a batch); if ``atol`` is negative or not finite.
+    TypeError
+        If ``R`` or ``atol`` is not real numeric.
+
+    Examples
+    --------
+    >>> log_map(rot_z(0.5))
+    array([0. , 0. , 0.5])
+    """
+    return cast(FloatArray, _K["log_map"](R, atol=atol))
+
+
+def angle_between(R1: ArrayLike, R2: ArrayLike, *, atol: float = ATOL) -> FloatArray | np.float64:
+    """Geodesic distance on SO(3): the angle in ``[0, pi]`` of the relative rotation ``R1^T R2``.
+
+    Computed as ``2 atan2(|D|_F^2, 2 |vee(R1^T D - D^T R1)|)`` with ``D = R2 - R1`` (derived in
+    ``rotations.derivations.so3``): accurate to a few eps at every angle, where
+    ``arccos((tr(R1^T R2) - 1)/2)`` loses half the digits near 0 and near pi, and insensitive to
+    first order to the inputs' departure from orthogonality (it measures the angle between the
+    nearest rotations).  Symmetric in its arguments up to rounding.
+
+    Parameters
+    ----------
+    R1, R2 : array_like, shape (..., 3, 3)
+        Rotation matrices: ``|R R^T - I|_F <= atol`` and ``det R > 0``; batch shapes broadcast.
+    atol : float, optional
+        Tolerance of the rotation check (default :data:`ATOL`).
+
+    Returns
+    -------
+    ndarray, shape (...), or ``np.float64`` for a single pair
+
+    Raises
+    ------
+    ValueError
+        If an argument has the wrong shape, a NaN/inf entry or is not a rotation (the message names
+        it and gives the index of the first bad matrix of a batch), if the batch shapes do not
+        broadcast; if ``atol`` is negative or not finite.
+    TypeError
+        If an argument or ``atol`` is not real numeric.
+
+    Examples
+    --------
+    >>> round(float(angle_between(rot_z(0.25), rot_z(1.0))), 12)
+    0.75
+    >>> angle_between(np.eye(3), [rot_x(0.5), rot_y(np.pi)]).round(12)
+    array([0.5       , 3.14159265])
+    """
+    return cast("FloatArray | np.float64", _K["angle_between"](R1, R2, atol=atol))
+
+
+#: The elementary rotations differ only in the axis: one docstring for the three.
+_ELEMENTARY_DOC = """Elementary rotation about {axis}.
+
+    Parameters
+    ----------
+    angle : array_like, shape (...)
+        Angles in radians, ``|angle| < 1e150``; a list is a batch (``rot_{name}([0.5])`` has shape ``(1, 3, 3)``).
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+
+    Raises
+    ------
+    ValueError
+        If ``angle`` holds NaN/inf or an entry of magnitude ``>= 1e150``.
+    TypeError
+        If ``angle`` is not real numeric.
+
+    Examples
+    --------
+    {example}
+    """
+
+
+def rot_x(angle: ArrayLike) -> FloatArray:
+    return cast(FloatArray, _K["rot_x"](angle))
+
+
+def rot_y(angle: ArrayLike) -> FloatArray:
+    return cast(FloatArray, _K["rot_y"](angle))
+
+
+def rot_z(angle: ArrayLike) -> FloatArray:
+    return cast(FloatArray, _K["rot_z"](angle))
+
+
+rot_x.__doc__ = _ELEMENTARY_DOC.format(axis="X", name="x", example=">>> rot_x(0.0).shape\n    (3, 3)")
+rot_y.__doc__ = _ELEMENTARY_DOC.format(axis="Y", name="y", example=">>> rot_y([0.0, 1.0]).shape\n    (2, 3, 3)")
+rot_z.__doc__ = _ELEMENTARY_DOC.format(
+    axis="Z", name="z", example=">>> np.round(rot_z(np.pi / 2) @ [1.0, 0.0, 0.0], 12)\n    array([0., 1., 0.])"
+)
+
+
+_SEQ_DOC = """seq : str, optional
+        Axis sequence in scipy's spelling: lowercase letters are rotations about the fixed axes
+        (extrinsic), uppercase about the moving axes (intrinsic); ``'xyz'`` (the default) is
+        ``Rz(gamma) @ Ry(beta) @ Rx(alpha)``, ``'ZYX'`` aerospace yaw-pitch-roll, ``'zxz'`` proper
+        Euler angles.  Intrinsic ``'IJK'`` with ``(a, b, c)`` is extrinsic ``'kji'`` with ``(c, b, a)``.
+    degrees : bool, optional
+        Angles in degrees instead of radians."""
+
+
+def _degrees(degrees: object) -> bool:
+    """``degrees`` checked: only True or False (a string, a number or an array would otherwise be
+    read by its truth value, ``'False'`` as True), as the ``Rotation`` methods require."""
+    if degrees is False or degrees is True:
+        return degrees
+    if isinstance(degrees, np.bool_):
+        return bool(degrees)
+    raise TypeError(f"degrees must be True or False, got {degrees!r}")
+
+
+def _euler_in(angles: ArrayLike, seq: str, degrees: bool) -> tuple[object, str]:
+    """``angles`` in radians and in the order of the extrinsic sequence, and that sequence."""
+    ext = conventions.parse(seq)
+    if degrees or ext != seq:
+        a = _as_real(angles, "angles", (3,))
+        with np.errstate(all="ignore"):  # a tiny angle in radians may underflow: not the caller's event
+            angles = np.deg2rad(a) if degrees else a
+        if ext != seq:
+            # a view for a batch (the kernels read any strides); one triple is copied, so that it
+            # takes the compiled single path, which wants a contiguous array
+            angles = angles[..., ::-1] if angles.ndim > 1 else angles[::-1].copy()
+    return angles, ext
+
+
+def _euler_out(angles: FloatArray, degrees: bool) -> FloatArray:
+    return np.rad2deg(angles) if degrees else angles
+
+
+def euler_to_matrix(angles: ArrayLike, seq: str = "xyz", degrees: bool = False) -> FloatArray:
+    """The rotation matrix of Euler angles about the axes of ``seq``.
+
+    For an extrinsic ``seq = 'ijk'``, ``R = R_k(gamma) @ R_j(beta) @ R_i(alpha)``; the default
+    ``'xyz'`` is ``Rz(gamma) @ Ry(beta) @ Rx(alpha)`` (scipy's extrinsic ``'xyz'``).
+
+    Parameters
+    ----------
+    angles : array_like, shape (..., 3)
+        ``(alpha, beta, gamma)``, the angles about the axes of ``seq`` in its order, each ``< 1e150``
+        in magnitude (in radians).
+    {seq}
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+
+    Raises
+    ------
+    ValueError
+        If ``angles`` has the wrong shape, a NaN/inf entry or an entry of magnitude ``>= 1e150``;
+        if ``seq`` is not a valid sequence.
+    TypeError
+        If ``angles`` is not real numeric or ``seq`` is not a str.
+
+    Examples
+    --------
+    >>> np.allclose(euler_to_matrix([0.1, 0.2, 0.3]), rot_z(0.3) @ rot_y(0.2) @ rot_x(0.1))
+    True
+    >>> np.allclose(euler_to_matrix([30.0, 20.0, 10.0], "ZYX", degrees=True), euler_to_matrix(np.radians([10.0, 20.0, 30.0])))
+    True
+    """
+    if type(seq) is str and seq == "xyz" and degrees is False:  # the default, without the sequence's bookkeeping
+        return cast(FloatArray, _K["euler_to_matrix"](angles))
+    a, ext = _euler_in(angles, seq, _degrees(degrees))
+    return cast(FloatArray, _K[conventions.kernel_name("euler_to_matrix", ext)](a))
+
+
+def matrix_to_euler(R: ArrayLike, seq: str = "xyz", degrees: bool = False, *, atol: float = ATOL) -> FloatArray:
+    """Euler angles about the axes of ``seq`` with ``euler_to_matrix(angles, seq) == R``.
+
+    Tait–Bryan sequences (three different axes): ``beta`` in ``[-pi/2, pi/2]``; proper Euler
+    sequences (first axis = last axis): ``beta`` in ``[0, pi]``; the other two angles in
+    ``[-pi, pi]``.  At gimbal lock (``|beta| = pi/2``, resp. ``beta`` in ``{{0, pi}}``) only
+    ``alpha +- gamma`` is determined and the *third* angle is set to 0, for every ``seq`` (scipy's
+    choice: at exact lock our angles are scipy's; away from it, where scipy's are well-defined,
+    they agree too).  Exact lock means the entries that measure ``cos(beta)`` (Tait–Bryan) or
+    ``sin(beta)`` (proper) are exactly 0; scipy also zeroes the third angle within ``1e-7`` of lock
+    (and warns), where its angles recompose ``R`` only to about ``1e-7``: ours recompose ``R`` to
+    rounding there and everywhere.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Rotation matrices within ``atol``.
+    {seq}
+    atol : float, optional
+        Tolerance of the rotation check (default :data:`ATOL`).
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+
+    Raises
+    ------
+    ValueError
+        If ``R`` has the wrong shape, a NaN/inf entry or is not a rotation; if ``atol`` is
+        negative or not finite; if ``seq`` is not a valid sequence.
+    TypeError
+        If ``R`` or ``atol`` is not real numeric or ``seq`` is not a str.
+
+    Examples
+    --------
+    >>> np.round(matrix_to_euler(euler_to_matrix([0.1, 0.2, 0.3])), 12)
+    array([0.1, 0.2, 0.3])
+    >>> np.round(matrix_to_euler(euler_to_matrix([10.0, 20.0, 30.0], "zxz", degrees=True), "zxz", degrees=True), 9)
+    array([10., 20., 30.])
+
+    At exact lock (pitch 90 degrees, roll 0.7) only yaw - roll is determined: roll is set to 0, yaw carries it:
+
+    >>> R = np.round(euler_to_matrix([0.0, np.pi / 2, 0.0], "ZYX")) @ rot_x(0.7)
+    >>> np.round(matrix_to_euler(R, "ZYX"), 12) + 0.0
+    array([-0.7       ,  1.57079633,  0.        ])
+    """
+    if type(seq) is str and seq == "xyz" and degrees is False:
+        return cast(FloatArray, _K["matrix_to_euler"](R, atol=atol))
+    deg = _degrees(degrees)
+    return _euler_out(_K[conventions.extraction_kernel("matrix_to_euler", seq)](R, atol=atol), deg)
+
+
+def euler_to_quat(angles: ArrayLike, seq: str = "xyz", degrees: bool = False) -> FloatArray:
+    """The unit quaternion ``(w, x, y, z)``, ``w >= 0``, of Euler angles about the axes of ``seq``.
+
+    For an extrinsic ``seq = 'ijk'``, ``q = q_k(gamma) q_j(beta) q_i(alpha)`` with ``q_i(t) =
+    (cos t/2, sin t/2 e_i)`` (the product of half-angle axis quaternions, no matrix in between).
+
+    Parameters
+    ----------
+    angles : array_like, shape (..., 3)
+        ``(alpha, beta, gamma)`` about the axes of ``seq``, each ``< 1e150`` in magnitude.
+    {seq}
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+
+    Raises
+    ------
+    ValueError
+        If ``angles`` has the wrong shape, a NaN/inf entry or an entry of magnitude ``>= 1e150``;
+        if ``seq`` is not a valid sequence.
+    TypeError
+        If ``angles`` is not real numeric or ``seq`` is not a str.
+
+    Examples
+    --------
+    >>> np.allclose(quat_to_matrix(euler_to_quat([0.1, 0.2, 0.3], "zyz")), euler_to_matrix([0.1, 0.2, 0.3], "zyz"))
+    True
+    """
+    a, ext = _euler_in(angles, seq, _degrees(degrees))
+    return cast(FloatArray, _K[f"euler_to_quat_{ext}"](a))
+
+
+def quat_to_euler(q: ArrayLike, seq: str = "xyz", degrees: bool = False) -> FloatArray:
+    """Euler angles about the axes of ``seq`` of the rotation of a (not necessarily unit) quaternion.
+
+    Ranges and the gimbal-lock choice as in :func:`matrix_to_euler`.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Quaternions ``(w, x, y, z)``, finite, non-zero (normalised by the kernel).
+    {seq}
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+
+    Raises
+    ------
+    ValueError
+        If ``q`` has the wrong shape, a NaN/inf entry or is zero; if ``seq`` is not a valid sequence.
+    TypeError
+        If ``q`` is not real numeric or ``seq`` is not a str.
+
+    Examples
+    --------
+    >>> np.round(quat_to_euler(euler_to_quat([0.1, 0.2, 0.3], "XZX"), "XZX"), 12)
+    array([0.1, 0.2, 0.3])
+    """
+    deg = _degrees(degrees)
+    return _euler_out(_K[conventions.extraction_kernel("quat_to_euler", seq)](q), deg)
+
+
+for _f in (euler_to_matrix, matrix_to_euler, euler_to_quat, quat_to_euler):
+    _f.__doc__ = (_f.__doc__ or "").replace("{seq}", _SEQ_DOC).replace("{{", "{").replace("}}", "}")
+
+
+def axis_angle_to_matrix(axis: ArrayLike, angle: ArrayLike) -> FloatArray:
+    """``R = cos(t) I + sin(t) [v]x + (1 - cos t) v v^T`` with ``v = axis / |axis|``.
+
+    Parameters
+    ----------
+    axis : array_like, shape (..., 3)
+        Rotation axes; non-zero, need not be unit.
+    angle : array_like, shape (...)
+        Angles in radians, ``|angle| < 1e150``; the batch shapes of ``axis`` and ``angle`` broadcast.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+
+    Raises
+    ------
+    ValueError
+        If an argument has the wrong shape or a NaN/inf entry, ``axis`` is all zeros, ``angle`` is
+        too large, or the batch shapes do not broadcast.
+    TypeError
+        If an argument is not real numeric.
+
+    Examples
+    --------
+    >>> np.allclose(axis_angle_to_matrix([0, 0, 2.0], 0.5), rot_z(0.5))
+    True
+    """
+    return cast(FloatArray, _K["axis_angle_to_matrix"](axis, angle))
+
+
+def matrix_to_axis_angle(R: ArrayLike, *, atol: float = ATOL) -> tuple[FloatArray, FloatArray | np.float64]:
+    """Unit axis and angle in ``[0, pi]`` of a rotation matrix.
+
+    At the identity the axis is undefined and ``(1, 0, 0)`` is returned; at ``angle = pi`` either
+    sign of the axis is right.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Rotation matrices within ``atol``.
+    atol : float, optional
+        Tolerance of the rotation check (default :data:`ATOL`).
+
+    Returns
+    -------
+    axis : ndarray, shape (..., 3)
+    angle : ndarray, shape (...), or ``np.float64`` for a single matrix
+
+    Raises
+    ------
+    ValueError
+        If ``R`` has the wrong shape, a NaN/inf entry or is not a rotation; if ``atol`` is
+        negative or not finite.
+    TypeError
+        If ``R`` or ``atol`` is not real numeric.
+
+    Examples
+    --------
+    >>> axis, angle = matrix_to_axis_angle(rot_y(0.25))
+    >>> axis, round(float(angle), 12)
+    (array([0., 1., 0.]), 0.25)
+    """
+    return cast("tuple[FloatArray, FloatArray | np.float64]", _K["matrix_to_axis_angle"](R, atol=atol))
+
+
+def quat_to_matrix(q: ArrayLike) -> FloatArray:
+    """Rotation matrix of a quaternion ``(w, x, y, z)``; ``q`` need not be unit (``R x = q x q* / |q|^2``).
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Quaternions, scalar first; non-zero.  Tiny or huge ones are rescaled first.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+
+    Raises
+    ------
+    ValueError
+        If ``q`` has the wrong shape, a NaN/inf entry or is all zeros.
+    TypeError
+        If ``q`` is not real numeric.
+
+    Examples
+    --------
+    >>> np.allclose(quat_to_matrix([np.cos(0.25), 0, 0, np.sin(0.25)]), rot_z(0.5))
+    True
+    """
+    return cast(FloatArray, _K["quat_to_matrix"](q))
+
+
+def matrix_to_quat(R: ArrayLike, *, atol: float = ATOL) -> FloatArray:
+    """Unit quaternion ``(w, x, y, z)`` with ``w >= 0`` by largest-pivot extraction.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Rotation matrices within ``atol``.
+    atol : float, optional
+        Tolerance of the rotation check (default :data:`ATOL`).
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+
+    Raises
+    ------
+    ValueError
+        If ``R`` has the wrong shape, a NaN/inf entry or is not a rotation; if ``atol`` is
+        negative or not finite.
+    TypeError
+        If ``R`` or ``atol`` is not real numeric.
+
+    Examples
+    --------
+    >>> np.round(matrix_to_quat(rot_x(np.pi)), 12)
+    array([0., 1., 0., 0.])
+    """
+    return cast(FloatArray, _K["matrix_to_quat"](R, atol=atol))
+
+
+def quat_multiply(p: ArrayLike, q: ArrayLike) -> FloatArray:
+    """Hamilton product ``p q`` (scalar first); ``quat_to_matrix(p q) == quat_to_matrix(p) @ quat_to_matrix(q)``.
+
+    The product is returned as computed (not renormalised, sign not flipped): it is an algebraic
+    operation.
+
+    Parameters
+    ----------
+    p, q : array_like, shape (..., 4)
+        Quaternions, non-zero, entries ``< 1e150`` in magnitude; batch shapes broadcast.
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+
+    Raises
+    ------
+    ValueError
+        If an argument has the wrong shape, a NaN/inf or too large entry, is all zeros, or the
+        batch shapes do not broadcast.
+    TypeError
+        If an argument is not real numeric.
+
+    Examples
+    --------
+    >>> quat_multiply([0, 1.0, 0, 0], [0, 0, 1.0, 0])
+    array([0., 0., 0., 1.])
+    """
+    return cast(FloatArray, _K["quat_multiply"](p, q))
+
+
+def rotvec_to_quat(w: ArrayLike) -> FloatArray:
+    """Unit quaternion ``(cos(t/2), sin(t/2) w/t)``, ``t = |w|``, sign chosen so that ``w >= 0``.
+
+    Parameters
+    ----------
+    w : array_like, shape (..., 3)
+        Rotation vectors, ``|w_i| < 1e16`` (as :func:`exp_map`).
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+
+    Raises
+    ------
+    ValueError
+        If ``w`` has the wrong shape, a NaN/inf entry or an entry of magnitude ``>= 1e16``.
+    TypeError
+        If ``w`` is not real numeric.
+
+    Examples
+    --------
+    >>> rotvec_to_quat([0.0, 0.0, 0.0])
+    array([1., 0., 0., 0.])
+    """
+    return cast(FloatArray, _K["rotvec_to_quat"](w))
+
+
+def quat_to_rotvec(q: ArrayLike) -> FloatArray:
+    """Rotation vector (``|w| <= pi``) of a quaternion ``(w, x, y, z)``; ``q`` need not be unit.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Quaternions, scalar first; non-zero.
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+
+    Raises
+    ------
+    ValueError
+        If ``q`` has the wrong shape, a NaN/inf entry or is all zeros.
+    TypeError
+        If ``q`` is not real numeric.
+
+    Examples
+    --------
+    >>> np.round(quat_to_rotvec([np.cos(0.25), 0, 0, np.sin(0.25)]), 12)
+    array([0. , 0. , 0.5])
+    """
+    return cast(FloatArray, _K["quat_to_rotvec"](q))
+
+
+def left_jacobian(w: ArrayLike) -> FloatArray:
+    """Left Jacobian of SO(3), ``J_l(w) = sum_n hat(w)**n / (n+1)! = I + a S + b S^2``.
+
+    ``S = hat(w)``, ``t = |w|``, ``a = (1 - cos t)/t^2``, ``b = (t - sin t)/t^3`` (Taylor polynomials
+    below ``t^2 = 1``, derived in ``rotations.derivations.jacobians``).  It is the derivative of
+    ``exp_map`` seen from the left: ``exp_map(w + d) = exp_map(J_l(w) @ d) @ exp_map(w) + O(|d|^2)``.
+    Also ``J_l(w) = exp_map(w) @ J_r(w)`` and ``J_l(w).T = J_r(w) = J_l(-w)``.
+
+    Parameters
+    ----------
+    w : array_like, shape (..., 3)
+        Rotation vectors (radians), ``|w_i| < 1e150``; any angle (``J_l`` is entire).
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+
+    Raises
+    ------
+    ValueError
+        If ``w`` has the wrong shape, a NaN/inf entry or an entry of magnitude ``>= 1e150``.
+    TypeError
+        If ``w`` is not real numeric (or is a masked array).
+
+    Examples
+    --------
+    >>> np.round(left_jacobian([0.0, 0.0, np.pi / 2]) * np.pi / 2, 12)
+    array([[ 1.        , -1.        ,  0.        ],
+           [ 1.        ,  1.        ,  0.        ],
+           [ 0.        ,  0.        ,  1.57079633]])
+    """
+    return cast(FloatArray, _K["left_jacobian"](w))
+
+
+def right_jacobian(w: ArrayLike) -> FloatArray:
+    """Right Jacobian of SO(3), ``J_r(w) = J_l(-w) = I - a S + b S^2`` (see :func:`left_jacobian`).
+
+    The derivative of ``exp_map`` seen from the right:
+    ``exp_map(w + d) = exp_map(w) @ exp_map(J_r(w) @ d) + O(|d|^2)``.
+
+    Parameters
+    ----------
+    w : array_like, shape (..., 3)
+        Rotation vectors (radians), ``|w_i| < 1e150``; any angle.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+
+    Raises
+    ------
+    ValueError
+        If ``w`` has the wrong shape, a NaN/inf entry or an entry of magnitude ``>= 1e150``.
+    TypeError
+        If ``w`` is not real numeric (or is a masked array).
+
+    Examples
+    --------
+    >>> w = np.array([0.3, -0.2, 0.9])
+    >>> bool(np.all(right_jacobian(w) == left_jacobian(w).T))
+    True
+    """
+    return cast(FloatArray, _K["right_jacobian"](w))
+
+
+def left_jacobian_inv(w: ArrayLike) -> FloatArray:
+    """Inverse of the left Jacobian, ``J_l(w)^-1 = I - S/2 + c S^2``, for ``|w| < 2 pi``.
+
+    ``S = hat(w)``, ``t = |w|``, ``c = (1 - (t/2) cot(t/2))/t^2`` (Taylor polynomial below
+    ``t^2 = 1``).  It is the derivative of ``log_map`` seen from the left:
+    ``log_map(exp_map(d) @ exp_map(w)) = w + J_l(w)^-1 @ d + O(|d|^2)`` for ``|w| < pi``.
+    ``c`` has a pole at ``t = 2 pi``, where ``J_l`` is singular: the domain is the open ball.
+
+    Parameters
+    ----------
+    w : array_like, shape (..., 3)
+        Rotation vectors (radians) with ``|w| < 2 pi`` (tested as ``w.w < (2 pi)**2`` in float64).
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+
+    Raises
+    ------
+    ValueError
+        If ``w`` has the wrong shape, a NaN/inf entry or a norm ``>= 2 pi``.
+    TypeError
+        If ``w`` is not real numeric (or is a masked array).
+
+    Examples
+    --------
+    >>> w = np.array([0.3, -0.2, 0.9])
+    >>> np.allclose(left_jacobian_inv(w) @ left_jacobian(w), np.eye(3), rtol=0, atol=1e-15)
+    True
+    """
+    return cast(FloatArray, _K["left_jacobian_inv"](w))
+
+
+def right_jacobian_inv(w: ArrayLike) -> FloatArray:
+    """Inverse of the right Jacobian, ``J_r(w)^-1 = I + S/2 + c S^2``, for ``|w| < 2 pi`` (see :func:`left_jacobian_inv`).
+
+    The derivative of ``log_map`` seen from the right:
+    ``log_map(exp_map(w) @ exp_map(d)) = w + J_r(w)^-1 @ d + O(|d|^2)`` for ``|w| < pi``.
+
+    Parameters
+    ----------
+    w : array_like, shape (..., 3)
+        Rotation vectors (radians) with ``|w| < 2 pi``.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+
+    Raises
+    ------
+    ValueError
+        If ``w`` has the wrong shape, a NaN/inf entry or a norm ``>= 2 pi``.
+    TypeError
+        If ``w`` is not real numeric (or is a masked array).
+
+    Examples
+    --------
+    >>> right_jacobian_inv([0.0, 0.0, 0.0])
+    array([[1., 0., 0.],
+           [0., 1., 0.],
+           [0., 0., 1.]])
+    """
+    return cast(FloatArray, _K["right_jacobian_inv"](w))
+
+
+def euler_rates_matrix(angles: ArrayLike) -> FloatArray:
+    """Matrix ``E`` with ``omega = E @ (alpha', beta', gamma')`` for ``R = Rz(gamma) Ry(beta) Rx(alpha)``.
+
+    ``omega`` is the spatial angular velocity, ``hat(omega) = R' R^T``; the body angular velocity is
+    ``R.T @ omega``.  ``E = (Rz(gamma) Ry(beta) e_x, Rz(gamma) e_y, e_z)`` and ``det E = cos(beta)``:
+    at gimbal lock, ``beta = +-pi/2``, ``E`` is singular and the rates cannot be recovered from
+    ``omega``.
+
+    Parameters
+    ----------
+    angles : array_like, shape (..., 3)
+        ``(alpha, beta, gamma)`` in radians, ``|angle| < 1e150``.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+
+    Raises
+    ------
+    ValueError
+        If ``angles`` has the wrong shape, a NaN/inf entry or an entry of magnitude ``>= 1e150``.
+    TypeError
+        If ``angles`` is not real numeric (or is a masked array).
+
+    Examples
+    --------
+    >>> np.round(euler_rates_matrix([0.2, np.pi / 2, 0.0]), 12) + 0.0  # gimbal lock: columns 0 and 2 parallel
+    array([[ 0.,  0.,  0.],
+           [ 0.,  1.,  0.],
+           [-1.,  0.,  1.]])
+    """
+    return cast(FloatArray, _K["euler_rates_matrix"](angles))
+
+
+def is_rotation(R: ArrayLike, atol: float = ATOL) -> bool | NDArray[np.bool_]:
+    """Whether ``R`` is a rotation: ``|R R^T - I|_F <= atol`` and ``det R > 0``.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Matrices; NaN or inf entries give ``False``.
+    atol : float, optional
+        Tolerance (default :data:`ATOL`).
+
+    Returns
+    -------
+    bool for a single matrix, a bool array of the batch shape otherwise.
+
+    Raises
+    ------
+    ValueError
+        If ``R`` has the wrong shape; if ``atol`` is negative or not finite.
+    TypeError
+        If ``R`` or ``atol`` is not real numeric.
+
+    Examples
+    --------
+    >>> is_rotation(np.eye(3)), is_rotation(np.diag([1.0, 1.0, -1.0]))
+    (True, False)
+    """
+    tol = _check_atol(atol)
+    M = _as_real(R, "R", (3, 3))
+    batch = M.shape[:-2]
+    f = M.reshape(-1, 9)  # a view where one exists; run_rows reads any layout in chunks
+    err, det = np.empty(f.shape[0]), np.empty(f.shape[0])
+    # The kernel reads the input as it is (no masked copy of it): a NaN or inf entry makes the
+    # residual, a sum of squares that includes each row's |r|^2 - 1, NaN or inf, so the row fails
+    # err <= tol.  Compiled code raises no floating-point exceptions, whatever the caller's errstate.
+    _run_rows(_so3.rotation_residual, [f], [err, det])  # one compiled type, whatever R's layout
+    ok = (err <= tol) & (det > 0)
+    return bool(ok[0]) if batch == () else ok.reshape(batch)
