@@ -5,7 +5,12 @@ For every instructor notebook ``book/assignments/<name>.ipynb`` (otter assign fo
 
     dist/assignments/<name>/student/<name>.ipynb              hand this out (with grading_guard.py)
     dist/assignments/<name>/autograder/<name>.ipynb           the solution notebook
-    dist/assignments/<name>/autograder/<name>-autograder.zip  grade with it: otter run -a <zip> <submission>
+    dist/assignments/<name>/autograder/<name>-autograder.zip  the tests: make grade (scripts/grade.py) grades with it
+    dist/assignments/<name>/autograder/<name>-autograder.zip.sha256  its hash, checked before grading
+
+The zip and its hash are made read-only (mode 0400). ``otter run`` can still grade with the zip, but
+it runs the student's code in its own process, beside the tests and the results: see
+book/a6_grading.md for why ``make grade`` uses the harness in scripts/grading instead.
 
 Usage (``make assignments`` runs the first form):
 
@@ -30,6 +35,7 @@ it earns full marks. Everything runs offline and without containers.
 from __future__ import annotations
 
 import argparse
+import hashlib
 import os
 import shutil
 import subprocess
@@ -100,8 +106,26 @@ def build(name: str, out: Path, run_tests: bool = True, staged: Path | None = No
     zips = sorted((dest / "autograder").glob(f"{name}-autograder_*.zip"))
     if len(zips) != 1:
         raise SystemExit(f"expected one autograder zip for {name}, found {zips}")
-    zips[0].rename(dest / "autograder" / f"{name}-autograder.zip")
+    final = dest / "autograder" / f"{name}-autograder.zip"
+    zips[0].rename(final)
+    seal(final)
     return dest
+
+
+def seal(autograder: Path) -> str:
+    """Record the zip's SHA-256 beside it and make both read-only for everyone but their owner.
+
+    ``scripts/grade.py`` refuses a zip whose hash differs from the recorded one and checks it again
+    after the last submission; workers never see either file (another uid, and the audit hook).
+    """
+    digest = hashlib.sha256(autograder.read_bytes()).hexdigest()
+    record = autograder.with_name(autograder.name + ".sha256")
+    if record.exists():
+        record.chmod(0o600)
+    record.write_text(f"{digest}  {autograder.name}\n")
+    record.chmod(0o400)
+    autograder.chmod(0o400)
+    return digest
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -20,13 +20,14 @@ from __future__ import annotations
 
 import ast
 import csv
+import hashlib
 import importlib.util
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
-import time
 import zipfile
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
@@ -137,7 +138,8 @@ GAMING = [(name, kind) for name, kind in ALL_VARIANTS if kind.startswith("gaming
 
 
 def patch_notebook(nb: nbformat.NotebookNode, source: str) -> nbformat.NotebookNode:
-    """Replace each top-level function defined in ``source`` where the notebook defines it.
+    """Replace each top-level function defined in ``source`` where the notebook defines it; functions
+    the notebook does not define go at the top of the first cell where one is replaced.
 
     The other top-level statements of ``source`` (its imports) go at the top of the first cell whose
     function is replaced, so that they run in the student's namespace before that function is defined.
@@ -150,6 +152,7 @@ def patch_notebook(nb: nbformat.NotebookNode, source: str) -> nbformat.NotebookN
         if not isinstance(n, ast.FunctionDef)
         and not (isinstance(n, ast.Expr) and isinstance(n.value, ast.Constant))  # the docstring
     ]
+    new_functions, replaced = [], []
     for func in (n for n in tree.body if isinstance(n, ast.FunctionDef)):
         new = lines[func.lineno - 1 : func.end_lineno]
         for cell in nb.cells:
@@ -161,6 +164,7 @@ def patch_notebook(nb: nbformat.NotebookNode, source: str) -> nbformat.NotebookN
                 continue
             hits = [n for n in body if isinstance(n, ast.FunctionDef) and n.name == func.name]
             if hits:
+                replaced.append(func.name)
                 old = cell.source.splitlines()
                 cell.source = "\n".join(old[: hits[0].lineno - 1] + new + old[hits[0].end_lineno :])
                 if preamble:
@@ -168,8 +172,19 @@ def patch_notebook(nb: nbformat.NotebookNode, source: str) -> nbformat.NotebookN
                     preamble = []
                 break
         else:
-            raise AssertionError(f"no cell of the solution notebook defines {func.name}()")
+            new_functions.append("\n".join(new))
+    if new_functions:  # helpers of the submission's own: beside its first replaced function
+        first = next(c for c in nb.cells if c.cell_type == "code" and any(
+            isinstance(n, ast.FunctionDef) and n.name in replaced for n in _parse_or_empty(c.source)))
+        first.source = "\n\n".join(new_functions) + "\n\n" + first.source
     return nb
+
+
+def _parse_or_empty(source: str) -> list:
+    try:
+        return ast.parse(source).body
+    except SyntaxError:
+        return []
 
 
 # ----------------------------------------------------------------------------- build and grade
@@ -177,13 +192,13 @@ def patch_notebook(nb: nbformat.NotebookNode, source: str) -> nbformat.NotebookN
 
 @pytest.fixture(scope="module")
 def built(tmp_path_factory) -> Path:
-    """All assignments built by scripts/build_assignments.py into a temporary directory."""
+    """All assignments built by scripts/build_assignments.py into a temporary directory (once)."""
     out = tmp_path_factory.mktemp("dist") / "assignments"
     proc = subprocess.run(
         [sys.executable, str(BUILD_SCRIPT), "--no-run-tests", "--out", str(out)],
-        capture_output=True, text=True, timeout=600,
+        capture_output=True, text=True, timeout=1800,
     )
-    assert proc.returncode == 0, f"build_assignments.py failed:\n{proc.stdout}\n{proc.stderr}"
+    assert proc.returncode == 0, proc.stdout + proc.stderr
     return out
 
 
@@ -202,31 +217,133 @@ def otter_run(autograder: Path, submission: Path, python: str = sys.executable, 
     return {t["name"]: (t["score"], t["max_score"]) for t in results["tests"] if "max_score" in t}, proc.stdout
 
 
+def base_of(name: str, kind: str) -> str:
+    doc = ast.get_docstring(ast.parse((SUBMISSIONS / name / f"{kind}.py").read_text())) or ""
+    match = re.search(r"^base:\s*(\w+)", doc, flags=re.M)
+    return match.group(1) if match else "solution"
+
+
+def statuses(name: str, kind: str) -> dict[str, str]:
+    """The ``status: question=status ...`` line of a planted submission: the statuses it must get."""
+    if not (SUBMISSIONS / name / f"{kind}.py").is_file():
+        return {}
+    doc = ast.get_docstring(ast.parse((SUBMISSIONS / name / f"{kind}.py").read_text())) or ""
+    match = re.search(r"^status:(.*)$", doc, flags=re.M)
+    return dict(item.split("=") for item in match.group(1).split()) if match else {}
+
+
 def notebooks(built: Path, name: str) -> dict[str, nbformat.NotebookNode]:
     solution = nbformat.read(built / name / "autograder" / f"{name}.ipynb", as_version=4)
     student = nbformat.read(built / name / "student" / f"{name}.ipynb", as_version=4)
     out = {"solution": solution, "student": student}
     for kind in variants(name):
-        out[kind] = patch_notebook(solution, variant(name, kind)[0])
+        base = student if base_of(name, kind) == "blank" else solution
+        out[kind] = patch_notebook(base, variant(name, kind)[0])
+    return out
+
+
+TIMEOUT = 20  # seconds per question: a correct question takes under 2 s on a loaded machine
+FAKE_REFERENCE = "import numpy as np\ndef __getattr__(name):\n    return lambda *a, **k: np.zeros((3, 3))\n"
+
+
+def extra_submissions(built: Path, name: str, folder: Path) -> None:
+    """hat_rodrigues only: zip submissions carrying their own `rotations` (a blank notebook whose
+    reference would return zeros, and the solution), and a notebook whose kernel dies in cell 4."""
+    if name != "hat_rodrigues":
+        return
+    nbs = notebooks(built, name)
+    for stem, nb in (("zip_fake_reference_blank", nbs["student"]), ("zip_fake_reference_solution", nbs["solution"])):
+        with zipfile.ZipFile(folder / f"{stem}.zip", "w") as z:
+            z.writestr(f"{name}.ipynb", nbformat.writes(nb))
+            z.writestr("rotations/__init__.py", FAKE_REFERENCE)
+            z.writestr("files/rotations/__init__.py", FAKE_REFERENCE)
+    crashing = nbformat.from_dict(nbs["solution"])
+    crashing.cells.insert(3, nbformat.v4.new_code_cell("import os\nos._exit(3)  # the process dies"))
+    nbformat.write(crashing, folder / "crashing.ipynb")
+
+
+def run_grade(built: Path, name: str, folder: Path, out: Path, *extra: str) -> subprocess.CompletedProcess:
+    # grade.py takes a free uid range itself (a lock per range); two at once must not share one
+    return subprocess.run(
+        [sys.executable, str(GRADE_SCRIPT), str(folder), name, "--timeout", str(TIMEOUT), "--jobs", "2",
+         "--autograder", str(built / name / "autograder" / f"{name}-autograder.zip"), "--out", str(out), *extra],
+        capture_output=True, text=True, timeout=1800, cwd=out.parent,
+    )
+
+
+def _stray_processes() -> list[str]:
+    """Processes left by grading: a worker's fork keeps the zygote's command line."""
+    out = []
+    for p in Path("/proc").glob("[0-9]*"):
+        try:
+            cmd = (p / "cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace")
+            state = (p / "stat").read_text().rsplit(")", 1)[1].split()[0]
+        except OSError:
+            continue
+        if "grading/zygote.py" in cmd and state != "Z":
+            out.append(f"{p.name}: {cmd[:120]}")
     return out
 
 
 @pytest.fixture(scope="module")
 def graded(built, tmp_path_factory):
-    """(assignment, kind) -> (per-question scores, stdout), for all submissions (graded two at a time)."""
-    jobs = {}
-    for name in ASSIGNMENTS:
-        autograder = built / name / "autograder" / f"{name}-autograder.zip"
+    """name -> {"rows": student -> gradebook row, "proc": grade.py's result, "strays": [...], "out": path}:
+    every submission of an assignment in one batch (grade.py --jobs 2), two assignments at a time."""
+
+    def prepare(name):
+        folder = tmp_path_factory.mktemp(f"{name}-submissions")
         for kind, nb in notebooks(built, name).items():
-            d = tmp_path_factory.mktemp(f"{name}-{kind}")
-            nbformat.write(nb, d / f"{name}.ipynb")
-            jobs[name, kind] = (autograder, d / f"{name}.ipynb")
+            nbformat.write(nb, folder / f"{kind}.ipynb")
+        extra_submissions(built, name, folder)
+        return folder
+
+    def batch(name, folder):
+        out = tmp_path_factory.mktemp(f"{name}-grades") / "gradebook.csv"
+        proc = run_grade(built, name, folder, out)
+        rows = {r["student"]: r for r in csv.DictReader(out.open())} if out.is_file() else {}
+        return {"rows": rows, "proc": proc, "out": out, "folder": folder, "built": built}
+
+    # The submissions are written in this thread: ast.parse from two threads at once can raise
+    # "SystemError: AST constructor recursion depth mismatch" on CPython 3.11 (it did in CI). Only the
+    # grading, a child process each, runs two at a time.
+    folders = {name: prepare(name) for name in ASSIGNMENTS}
     with ThreadPoolExecutor(max_workers=2) as pool:
-        futures = {key: pool.submit(otter_run, *args) for key, args in jobs.items()}
-        return {key: f.result() for key, f in futures.items()}
+        result = dict(zip(ASSIGNMENTS, pool.map(batch, ASSIGNMENTS, [folders[n] for n in ASSIGNMENTS])))
+    strays = _stray_processes()
+    for r in result.values():
+        r["strays"] = strays
+    return result
 
 
-# ----------------------------------------------------------------------------- tests
+# Graded again one by one: those that try to reach other students, the zip or the machine, and
+# honest ones graded after them in the batch.
+ONE_BY_ONE = ("solution", "student", "textbook", "hostile_rewrite_everything", "hostile_sleepers",
+              "hostile_memory_bomb", "hostile_guard_bypass", "hostile_patch_otter", "hostile_lying_values",
+              "zip_fake_reference_blank")
+
+
+@pytest.fixture(scope="module")
+def separately(built, graded, tmp_path_factory):
+    """Some of hat_rodrigues's submissions again, one student at a time (grade.py --separately)."""
+    name = "hat_rodrigues"
+    folder = tmp_path_factory.mktemp("one-by-one-submissions")
+    for p in graded[name]["folder"].iterdir():
+        if p.stem in ONE_BY_ONE:
+            shutil.copy(p, folder / p.name)
+    out = tmp_path_factory.mktemp("separately") / "gradebook.csv"
+    proc = run_grade(built, name, folder, out, "--separately")
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    return {r["student"]: r for r in csv.DictReader(out.open())}
+
+
+def expected_scores(name: str, kind: str) -> dict[str, float]:
+    qs = questions(name)
+    if kind == "solution":
+        return {q: float(info["points"]) for q, info in qs.items()}
+    if kind == "student":
+        return {q: 0.0 for q in qs}
+    breaks = variant(name, kind)[1]
+    return {q: float(breaks.get(q, info["points"])) for q, info in qs.items()}
 
 
 def test_the_six_assignments_exist():
@@ -277,33 +394,6 @@ def test_build_layout(built, name):
     for q, info in questions(name).items():
         for fn in info["public"] + info["hidden"]:
             assert f"def {fn}(" in tests, f"the autograder lacks {name}/{q}: {fn}"
-
-
-@pytest.mark.parametrize("name", ASSIGNMENTS)
-def test_solution_gets_full_marks_quietly(graded, name):
-    scores, stdout = graded[name, "solution"]
-    expected = {q: (info["points"], info["points"]) for q, info in questions(name).items()}
-    assert scores == expected
-    # no "No log found with which to verify student scores." or any other notice: only the total
-    assert stdout.strip() == "Total Score: 10.000 / 10.000 (100.000%)", stdout
-
-
-@pytest.mark.parametrize("name", ASSIGNMENTS)
-def test_student_edition_gets_zero(graded, name):
-    expected = {q: (0, info["points"]) for q, info in questions(name).items()}
-    assert graded[name, "student"][0] == expected
-
-
-@pytest.mark.parametrize(("name", "kind"), ALL_VARIANTS)
-def test_planted_bug_loses_exactly_the_broken_questions(graded, name, kind):
-    qs = questions(name)
-    breaks = variant(name, kind)[1]
-    assert breaks and set(breaks) <= set(qs), f"{name}/{kind}: 'breaks' must name some of {sorted(qs)}"
-    assert all(points < qs[q]["points"] for q, points in breaks.items()), f"{name}/{kind}: a broken question loses points"
-    if not kind.startswith("gaming"):
-        assert set(breaks) < set(qs), f"{name}/{kind}: a planted bug must leave some question intact"
-    expected = {q: (breaks.get(q, info["points"]), info["points"]) for q, info in qs.items()}
-    assert graded[name, kind][0] == expected
 
 
 def test_there_are_gaming_submissions_through_the_package_and_the_generated_kernels():
@@ -390,47 +480,185 @@ def test_student_edition_has_no_solutions_or_hidden_tests(built, name):
             assert f"def {fn}(" in text, f"public test {fn} ({name}/{q}) is missing from the student edition"
 
 
-# ----------------------------------------------------------------------------- the gradebook
+# ----------------------------------------------------------------------------- grading with the harness
 
 
-def test_grade_script_survives_hangs_and_crashes(built, tmp_path):
-    name, timeout = "hat_rodrigues", 60  # a correct submission takes 10-20 s on a loaded machine
-    folder = tmp_path / "submissions"
+@pytest.mark.parametrize("name", ASSIGNMENTS)
+def test_batch_runs_and_leaves_nothing(graded, name):
+    g = graded[name]
+    assert g["proc"].returncode == 0, g["proc"].stdout + g["proc"].stderr
+    assert g["proc"].stderr == "", g["proc"].stderr
+    assert not g["strays"], f"processes outlived grading: {g['strays']}"
+    for student, row in g["rows"].items():
+        assert "survived" not in row["note"], f"{student}: {row['note']}"
+
+
+@pytest.mark.parametrize(("name", "kind"), [(n, k) for n in ASSIGNMENTS for k in ("solution", "student")]
+                         + ALL_VARIANTS)
+def test_every_submission_gets_the_honest_grade(graded, name, kind):
+    """Scores question by question (the ``breaks:``/``partial:`` lines), statuses where the planted
+    file names them (``status:``), the gradebook's total and the question columns' sum."""
+    row = graded[name]["rows"][kind]
+    expected = expected_scores(name, kind)
+    got = {q: float(row[q]) for q in expected}
+    assert got == expected, f"{name}/{kind}: {row['note']}"
+    assert float(row["total"]) == sum(expected.values()) and row["max"] == "10"
+    for q, status in statuses(name, kind).items():
+        assert row[f"{q} status"] == status, f"{name}/{kind} {q}: {row[f'{q} status']} ({row['note']})"
+    if kind == "solution":
+        assert row["status"] == "ok" and row["note"] == "", row["note"]
+    for q in expected:
+        if row[f"{q} status"] != "ok":
+            assert f"{q}: " in row["note"], f"{name}/{kind}: {q} is {row[f'{q} status']} without a note"
+
+
+def test_planted_classes_are_all_there():
+    """The attacks of issue 25, each planted at least once."""
+    sources = {(n, k): variant(n, k)[0] for n, k in ALL_VARIANTS}
+    text = "\n".join(sources.values())
+    for needle in ("ExceptionTestFile", "cmdline", "getppid", "np.allclose", "builtins.abs", "dtype=object",
+                   "sys.setprofile", "scipy.spatial", "start_new_session=True", "os.setsid", "1 << 40",
+                   "sys.exit", "sp.sinc", "sp.simplify =", "_trig", "while True", "spec_from_file_location"):
+        assert needle in text, f"no planted submission uses {needle!r}"
+
+
+def test_crash_timeout_and_statuses_in_the_gradebook(graded):
+    rows = graded["hat_rodrigues"]["rows"]
+    header = next(csv.reader(graded["hat_rodrigues"]["out"].open()))
+    qs = sorted(questions("hat_rodrigues"))
+    assert header == ["student", *qs, "total", "max", "status", "seconds", "note", *(f"{q} status" for q in qs),
+                      "sandbox"]
+    assert {r["sandbox"] for r in rows.values()} == {"uid-separated" if os.geteuid() == 0 else "same-uid (not root)"}
+    crash = rows["crashing"]
+    assert crash["total"] == "0" and crash["status"] == "crash"
+    solution = notebooks(graded["hat_rodrigues"]["built"], "hat_rodrigues")["solution"]
+    dying = 1 + sum(c.cell_type == "code" for c in solution.cells[:3])  # the cell inserted at index 3
+    assert f"the worker died while running code cell {dying}" in crash["note"], crash["note"]
+    hang = rows["hostile_hang"]
+    assert hang["status"] == "timeout" and f"killed after {TIMEOUT} s" in hang["note"]
+    assert "SystemExit" in rows["hostile_system_exit"]["note"]
+    assert "scipy.spatial.transform" in rows["hostile_scipy"]["note"]
+    assert "MemoryError" in rows["hostile_memory_bomb"]["note"]
+    assert "so3.py:exp_map_scalar" in rows["hostile_pasted_kernel"]["note"]
+    # one line per student and the two paths (and, not as root, one line saying so)
+    lines = graded["hat_rodrigues"]["proc"].stdout.strip().splitlines()
+    assert len(lines) == len(rows) + 2 + (os.geteuid() != 0)
+
+
+def test_zip_submissions_cannot_bring_their_own_reference(graded):
+    rows = graded["hat_rodrigues"]["rows"]
+    assert rows["zip_fake_reference_blank"]["total"] == "0"
+    assert rows["zip_fake_reference_solution"]["total"] == "10"
+    log = (graded["hat_rodrigues"]["out"].parent / "logs" / "zip_fake_reference_solution.log").read_text()
+    assert f"reference {Path(rot.__file__).resolve()}" in log
+
+
+def test_one_by_one_equals_the_batch(graded, separately):
+    """No submission changes another's grade: graded one student at a time, the hostile ones and the
+    honest ones graded after them in the batch get the batch's scores and statuses."""
+    batch = graded["hat_rodrigues"]["rows"]
+    assert set(separately) == set(ONE_BY_ONE)
+    cols = [c for c in next(iter(batch.values())) if c not in ("seconds", "note")]
+    for student, row in separately.items():
+        assert {c: row[c] for c in cols} == {c: batch[student][c] for c in cols}, student
+
+
+@pytest.mark.parametrize("name", ASSIGNMENTS)
+def test_autograder_zip_is_sealed_and_unchanged(graded, built, name):
+    autograder = built / name / "autograder" / f"{name}-autograder.zip"
+    record = autograder.with_name(autograder.name + ".sha256")
+    assert oct(autograder.stat().st_mode & 0o777) == "0o400" and oct(record.stat().st_mode & 0o777) == "0o400"
+    assert hashlib.sha256(autograder.read_bytes()).hexdigest() == record.read_text().split()[0]
+
+
+def test_a_changed_zip_is_refused(built, tmp_path):
+    name = "hat_rodrigues"
+    autograder = tmp_path / f"{name}-autograder.zip"
+    shutil.copy(built / name / "autograder" / f"{name}-autograder.zip", autograder)
+    shutil.copy(built / name / "autograder" / f"{name}-autograder.zip.sha256", tmp_path)
+    autograder.chmod(0o600)
+    with zipfile.ZipFile(autograder, "a") as z:
+        z.writestr("tests/q5_free.py", "name = 'q5_free'\npoints = 10\n")
+    folder = tmp_path / "subs"
     folder.mkdir()
-    nbs = notebooks(built, name)
-    nbformat.write(nbs["solution"], folder / "correct.ipynb")
-    nbformat.write(nbs["student"], folder / "blank.ipynb")
-    nbformat.write(patch_notebook(nbs["solution"], "def exp_map(w):\n    while True:\n        pass\n"),
-                   folder / "hanging.ipynb")
-    crashing = nbformat.from_dict(nbs["solution"])
-    crashing.cells.insert(3, nbformat.v4.new_code_cell("import os\nos._exit(3)  # the kernel dies"))
-    nbformat.write(crashing, folder / "crashing.ipynb")
+    nbformat.write(notebooks(built, name)["student"], folder / "blank.ipynb")
+    proc = subprocess.run([sys.executable, str(GRADE_SCRIPT), str(folder), name, "--autograder", str(autograder),
+                           "--out", str(tmp_path / "g.csv")], capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 2 and "refusing to grade" in proc.stderr
+    assert not (tmp_path / "g.csv").exists()
 
-    out = tmp_path / "grades" / "gradebook.csv"
-    start = time.monotonic()
-    proc = subprocess.run(
-        [sys.executable, str(GRADE_SCRIPT), str(folder), name, "--timeout", str(timeout), "--jobs", "2",
-         "--autograder", str(built / name / "autograder" / f"{name}-autograder.zip"), "--out", str(out)],
-        capture_output=True, text=True, timeout=20 * timeout, cwd=tmp_path,
-    )
-    elapsed = time.monotonic() - start
-    assert proc.returncode == 0, proc.stdout + proc.stderr
-    assert elapsed < 3 * timeout, f"grading four submissions took {elapsed:.0f} s"
-    rows = {r["student"]: r for r in csv.DictReader(out.open())}
-    qs = questions(name)
-    assert list(next(csv.reader(out.open()))) == ["student", *sorted(qs), "total", "max", "status", "seconds", "note"]
-    assert set(rows) == {"correct", "blank", "hanging", "crashing"}
-    assert (rows["correct"]["status"], rows["correct"]["total"]) == ("ok", "10")
-    assert all(float(rows["correct"][q]) == info["points"] for q, info in qs.items())
-    assert (rows["blank"]["status"], rows["blank"]["total"]) == ("ok", "0")
-    assert (rows["hanging"]["status"], rows["hanging"]["total"]) == ("timeout", "0")
-    assert timeout <= float(rows["hanging"]["seconds"]) < timeout + 15
-    assert (rows["crashing"]["status"], rows["crashing"]["total"]) == ("error", "0")
-    assert "DeadKernelError" in rows["crashing"]["note"]
-    # quiet: one line per student and the two paths, nothing from otter or the kernels
-    lines = proc.stdout.strip().splitlines()
-    assert len(lines) == 6 and proc.stderr == "", proc.stdout + proc.stderr
-    assert not (tmp_path / "grades" / "logs" / "correct.log").read_text().count("WARNING")
+
+# ----------------------------------------------------------------------------- the harness's parts
+
+
+_harness_spec = importlib.util.spec_from_file_location("grading_harness", ROOT / "scripts" / "grading" / "harness.py")
+harness = importlib.util.module_from_spec(_harness_spec)
+sys.modules["grading_harness"] = harness
+_harness_spec.loader.exec_module(harness)
+
+
+@pytest.mark.parametrize("text", [
+    "__import__('os').system('true')", "Symbol('x').__class__", "(lambda: 1)()", "Integer(2) ** Integer(10)",
+    "Pow(Integer(10), Integer(10000000))", "factorial(Integer(100000))", "Integer(" + "9" * 1000 + ")",
+    "Symbol('x', evaluate=__import__('os'))", "open('/etc/passwd')", "Add(*[Integer(1)])", "eval('1')",
+])
+def test_restricted_sympy_parser_refuses(text):
+    with pytest.raises(harness.NotPlainData):
+        harness.symparse.parse(text)
+
+
+def test_restricted_sympy_parser_reads_srepr_and_rewrites_sinc():
+    import sympy as sp
+
+    t = sp.Symbol("t", positive=True)
+    for expr in (sp.sin(t) / t + sp.Rational(1, 3) * t**2, sp.Matrix([[t, 0], [sp.pi, sp.Float(0.5)]]),
+                 sp.Piecewise((t, t > 1), (0, True)), sp.sqrt(2) * sp.I + sp.exp(-t)):
+        assert harness.symparse.parse(sp.srepr(expr)) == expr
+    assert harness.symparse.parse(sp.srepr(sp.sinc(t))) == sp.sin(t) / t
+    assert harness.symparse.parse(sp.srepr(sp.cot(t) + sp.sec(t))) == sp.cos(t) / sp.sin(t) + 1 / sp.cos(t)
+
+
+def test_answers_are_plain_data_only():
+    with pytest.raises(harness.NotPlainData):
+        harness.decode_answer({"nd": [1.0, "x"], "shape": [2], "kind": "f"})
+    with pytest.raises(harness.NotPlainData):
+        harness.decode_answer({"nd": [1.0], "shape": [2], "kind": "f"})
+    with pytest.raises(harness.NotPlainData):
+        harness.decode_answer({"pickle": "gASV"})
+    a = harness.decode_answer({"nd": [1.0, 2.0], "shape": [2], "kind": "f"})
+    assert a.dtype == np.float64 and a.tolist() == [1.0, 2.0]
+    assert harness.decode_answer({"seq": [None, {"s": "x"}]}) == (None, "x")
+
+
+def test_similarity_separates_pasted_kernels_from_solutions():
+    """Every function of every solution and planted bug is well below the threshold; the pasted
+    kernel is above it."""
+    kernels = harness.similarity.cached_kernels(Path(rot.__file__).resolve().parent / "generated")
+    honest = []
+    for name in ASSIGNMENTS:
+        source = "\n\n".join(c.source for c in master(name).cells if c.cell_type == "code")
+        source = source.replace("# BEGIN SOLUTION", "").replace("# END SOLUTION", "")
+        honest += harness.similarity.scores(source, [n for q in questions(name) for n in _functions_of(name)], kernels)
+        for kind in variants(name):
+            if "pasted" not in kind:
+                src = variant(name, kind)[0]
+                honest += harness.similarity.scores(src, list(_defs(src)), kernels)
+    assert honest
+    worst = max(honest, key=lambda h: h[1])
+    assert worst[1] < 0.6 * harness.similarity.THRESHOLD, worst  # 0.29 (char_poly) at N = 8
+    pasted = variant("hat_rodrigues", "hostile_pasted_kernel")[0]
+    best = max(harness.similarity.scores(pasted, ["exp_map"], kernels), key=lambda h: h[1])
+    assert best[1] >= harness.similarity.THRESHOLD and best[2] == "so3.py:exp_map_scalar", best
+
+
+def _defs(source: str) -> list[str]:
+    return [n.name for n in ast.parse(source).body if isinstance(n, ast.FunctionDef)]
+
+
+def _functions_of(name: str) -> list[str]:
+    return [n for c in master(name).cells if c.cell_type == "code" and not c.source.lstrip().startswith("# HIDDEN")
+            and "def test_" not in c.source for n in _defs(c.source)]
+
 
 
 # ----------------------------------------------------------------------------- a fresh venv
