@@ -27,7 +27,9 @@ exclude_patterns:
   - ".coord/**"
 
 execute:
-  execute_notebooks: force   # every build re-runs every notebook
+  # The build renders the committed outputs; nbval (make test) is what re-executes every chapter and
+  # proves those outputs are what the code prints now. Executing here too ran every chapter twice.
+  execute_notebooks: "off"
   timeout: 600
   allow_errors: false
   stderr_output: show
@@ -88,10 +90,14 @@ sphinx:
       - book/_static
     # Layout and behaviour fixes of the book (book/_static): wide math and outputs scroll inside
     # their own box; a link in a folded box's title does not throw; search snippets without raw TeX.
+    # rot3d.js/.css: the interactive 3D figures (<div class="rot3d" data-figure="euler|slerp|frames">),
+    # plain SVG drawn by the book's own script, so they work offline with no kernel.
     html_css_files:
       - book.css
+      - rot3d.css
     html_js_files:
       - book.js
+      - rot3d.js
     # Solutions are shown in the main edition; `make book-student` flips this to true.
     hide_solutions: false
     # The book theme links a few things externally by default; keep the build self-contained.

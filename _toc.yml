@@ -1,32 +1,39 @@
 # Table of contents (Jupyter Book 1, sphinx-external-toc format).
 # Only files listed here are built (only_build_toc_files: true in _config.yml).
+# File names follow the reading order: NN_ is chapter NN, aN_ is appendix N.
 format: jb-book
 root: book/intro
 parts:
-  - numbered: true
+  - numbered: false
     caption: Reading this book
     chapters:
-      - file: book/01_how_to_use
+      - file: book/00_how_to_use
   - numbered: true
-    caption: From the slides
+    caption: Foundations
     chapters:
+      - file: book/01_frames
       - file: book/02_matrix_exponential
       - file: book/03_rotation_matrices
       - file: book/04_rodrigues
       - file: book/05_so3_exp_log
+  - numbered: true
+    caption: Parameterisations
+    chapters:
       - file: book/06_euler_angles
       - file: book/07_axis_angle
       - file: book/08_quaternions
-      - file: book/15_calculus_so3
   - numbered: true
-    caption: Verification and reference
+    caption: Working with rotations
     chapters:
-      - file: book/09_verified_numerics
-      - file: book/10_errata
-      - file: book/11_api_reference
-      - file: book/12_speed
-      - file: book/14_rotation_object
-  - numbered: true
-    caption: Teaching
+      - file: book/09_rotation_object
+      - file: book/10_calculus_so3
+      - file: book/11_rotation_averaging
+  - numbered: false
+    caption: Appendices
     chapters:
-      - file: book/13_instructors
+      - file: book/a1_verified_numerics
+      - file: book/a2_speed
+      - file: book/a3_api_reference
+      - file: book/a4_errata
+      - file: book/a5_instructors
+      - file: book/a6_grading

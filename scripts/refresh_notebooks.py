@@ -1,7 +1,9 @@
 """Re-execute the book's chapters in place against the committed kernels.
 
 Run after ``make regen`` or any change to a derivation, a kernel or a chapter's code
-(``make refresh-notebooks``, or ``make refresh-notebooks NB="book/04_rodrigues.ipynb"`` for some).
+(``make refresh-notebooks``, or ``make refresh-notebooks NB="book/04_rodrigues.ipynb"`` for some;
+directly: ``python scripts/refresh_notebooks.py book/04_rodrigues.ipynb book/06_euler_angles.ipynb``).
+Each notebook's execution time is printed (the book asks at most 30 s a chapter), then a total.
 
 Each notebook is executed as a copy, in ``book/`` (the directory the book build and nbval run it
 from); its outputs are then merged back into the notebook as it is on disk *now*, cell by cell
@@ -27,8 +29,13 @@ BOOK = ROOT / "book"
 
 
 def chapters() -> list[Path]:
-    """Every executed chapter of the book, in file order (assignments are built by otter, not here)."""
-    return sorted(BOOK.glob("[0-9][0-9]_*.ipynb"))
+    """Every notebook of the book, chapters (NN_) then appendices (aN_), in file order (assignments
+    are built by otter, not here)."""
+    return sorted(BOOK.glob("[0-9][0-9]_*.ipynb")) + sorted(BOOK.glob("a[0-9]_*.ipynb"))
+
+
+def _name(path: Path) -> str:
+    return str(path.relative_to(ROOT)) if path.is_relative_to(ROOT) else str(path)
 
 
 def _strip_timing(cell) -> None:
@@ -76,18 +83,29 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--timeout", type=int, default=900, help="seconds per cell")
     args = parser.parse_args(argv)
     paths = [p.resolve() for p in args.notebooks] or chapters()
+    missing = [p for p in paths if not p.is_file()]
+    if missing:
+        parser.error("no such notebook: " + ", ".join(map(str, missing)))
     status = 0
+    total = 0.0
     for path in paths:
         start = time.perf_counter()
         try:
             executed = execute(path, args.timeout)
         except Exception as exc:  # report every failing chapter, not only the first
-            print(f"FAILED {path.relative_to(ROOT)}: {type(exc).__name__}: {str(exc)[-2000:]}", file=sys.stderr)
+            seconds = time.perf_counter() - start
+            total += seconds
+            print(f"FAILED {_name(path)} after {seconds:.1f} s: {type(exc).__name__}: {str(exc)[-2000:]}",
+                  file=sys.stderr, flush=True)
             status = 1
             continue
+        seconds = time.perf_counter() - start  # kernel start, every cell, kernel shutdown
+        total += seconds
         updated, skipped = merge(path, executed)
         note = f", {skipped} cells edited meanwhile (not updated)" if skipped else ""
-        print(f"{path.relative_to(ROOT)}: {updated} cells changed{note} ({time.perf_counter() - start:.0f} s)")
+        print(f"{_name(path)}: executed in {seconds:.1f} s, {updated} cells changed{note}", flush=True)
+    if len(paths) > 1:
+        print(f"{len(paths)} notebooks in {total:.1f} s" + (" (some FAILED)" if status else ""), flush=True)
     return status
 
 

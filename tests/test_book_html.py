@@ -41,6 +41,7 @@ The browser is Debian's ``/usr/bin/chromium`` driven by Playwright's Python pack
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import http.server
 import os
@@ -48,6 +49,7 @@ import re
 import shutil
 import struct
 import subprocess
+import sys
 import tempfile
 import threading
 from pathlib import Path
@@ -58,9 +60,13 @@ import pytest
 import yaml
 
 ROOT = Path(__file__).resolve().parent.parent
-HTML = ROOT / "_build" / "html"
-STUDENT_HTML = ROOT / "_build" / "student" / "html"
-SCREENSHOTS = ROOT / "_build" / "screenshots"
+# BOOK_HTML points the tests at another build (e.g. `jupyter-book build . --path-output /tmp/x`:
+# BOOK_HTML=/tmp/x/_build/html); BOOK_STUDENT_HTML likewise for the student edition, which is then
+# used as it is (not rebuilt by `make book-student`, which writes into _build/).
+HTML = Path(os.environ["BOOK_HTML"]).resolve() if os.environ.get("BOOK_HTML") else ROOT / "_build" / "html"
+STUDENT_HTML = (Path(os.environ["BOOK_STUDENT_HTML"]).resolve() if os.environ.get("BOOK_STUDENT_HTML")
+                else ROOT / "_build" / "student" / "html")
+SCREENSHOTS = HTML.parent / "screenshots"
 CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
 CHROMIUM_ARGS = [
     "--headless",
@@ -75,13 +81,14 @@ CHROMIUM_ARGS = [
 # Top-level pages and folders of a Sphinx build that are not book pages.
 NOT_BOOK_PAGES = {"genindex.html", "search.html", "py-modindex.html", "index.html"}
 NOT_BOOK_DIRS = {"_static", "_sources", "_images", "_downloads", "_sphinx_design_static"}
-MISSING = "<_build/html is missing: run `make book` (make test does) before this test>"
+MISSING = f"<{HTML} is missing: run `make book` (make test does) before this test>"
 MISSING_STUDENT = "_build/student/html is missing (`make book-student` builds it)"
 WIDTHS = (1280, 420)
 MIN_DPI = 150
 
 
-def book_pages() -> list[str]:
+def built_pages() -> list[str]:
+    """Every book page the build holds (not genindex, search, _static, ...)."""
     if not HTML.is_dir():
         return []
     pages = []
@@ -92,8 +99,6 @@ def book_pages() -> list[str]:
         pages.append(rel.as_posix())
     return pages
 
-
-PAGES = book_pages()
 
 
 # --------------------------------------------------------------------------------------------------
@@ -117,6 +122,44 @@ def toc_documents() -> list[str]:
 
     walk({k: v for k, v in toc.items() if k != "root"})
     return docs
+
+
+def numbered_documents() -> list[str]:
+    """The documents of the numbered parts of _toc.yml (the chapters), in order."""
+    toc = yaml.safe_load((ROOT / "_toc.yml").read_text(encoding="utf8"))
+    return [c["file"] for part in toc.get("parts", []) if part.get("numbered")
+            for c in part.get("chapters", [])]
+
+
+# The pages the tests go over come from _toc.yml, not from the build: a chapter that is listed but
+# was not built (or not yet written) fails test_every_toc_page_is_built and its own page tests,
+# instead of being left out of every check.
+PAGES = [doc + ".html" for doc in toc_documents()]
+
+
+def is_redirect(path: Path) -> bool:
+    """A page left at an old file name that sends the reader on (scripts/book_html_fixes.py writes one
+    per renamed chapter, so old links and bookmarks still work)."""
+    head = path.read_text(encoding="utf8", errors="replace")[:2000]
+    return 'http-equiv="refresh"' in head
+
+
+def _built(rel: str) -> bool:
+    return (HTML / rel).is_file()
+
+
+def _built_pages() -> list[str]:
+    return [rel for rel in PAGES if _built(rel)]
+
+
+def test_every_toc_page_is_built():
+    """Every document of _toc.yml is a page of the build, and the build holds no book page that
+    _toc.yml does not list (a stale page from an earlier file name)."""
+    _require(HTML, MISSING)
+    missing = [rel for rel in PAGES if not _built(rel)]
+    extra = sorted(rel for rel in set(built_pages()) - set(PAGES) if not is_redirect(HTML / rel))
+    assert not missing, f"listed in _toc.yml but not in {HTML}: {missing}"
+    assert not extra, f"pages in {HTML} that _toc.yml does not list: {extra}"
 
 
 def source_path(doc: str) -> Path:
@@ -313,7 +356,7 @@ def _student_edition_current() -> bool:
 def student_html() -> Path:
     """The student edition, built by `make book-student` when missing or older than a source. It reuses
     the notebooks' committed outputs (no execution), so the build takes seconds, not minutes."""
-    if not _student_edition_current():
+    if not os.environ.get("BOOK_STUDENT_HTML") and not _student_edition_current():
         done = subprocess.run(["make", "--no-print-directory", "book-student"], cwd=ROOT,
                               capture_output=True, text=True, timeout=900)
         if done.returncode != 0:
@@ -373,7 +416,7 @@ def test_figures_are_high_density():
     _require(HTML, MISSING)
     problems = []
     n = 0
-    for rel in PAGES:
+    for rel in _built_pages():
         for path in _page_images(rel):
             n += 1
             if path.suffix.lower() == ".svg":
@@ -388,9 +431,122 @@ def test_figures_are_high_density():
     assert not problems, "\n".join(problems)
 
 
+# An alt text that is only a file name or a content hash (what MyST-NB writes when a cell's metadata
+# gives none) describes nothing to a reader who cannot see the figure.
+_HASH_ALT = re.compile(r"^(?:\.\./)*(?:_images/)?[0-9a-f]{16,}(?:\.\w+)?$")
+
+
+def figure_problems(rel: str) -> tuple[int, list[str]]:
+    """(figures on the page, problems): every figure image has an alt text that describes it and sits
+    in a ``<figure>`` whose caption is numbered ("Fig. 3.2") and says something."""
+    problems = []
+    n = 0
+    for img in _article(_soup(HTML / rel)).select("img"):
+        src = img.get("src") or ""
+        if not src or src.startswith("data:") or img.find_parent(class_="animation"):
+            continue  # the frames of a matplotlib animation (embedded, captioned by its cell)
+        n += 1
+        name = src.rsplit("/", 1)[-1][:24]
+        alt = (img.get("alt") or "").strip()
+        if not alt or alt == src or _HASH_ALT.match(alt) or len(alt.split()) < 4:
+            problems.append(f"{rel}: figure {name}: alt text {alt[:40]!r} does not describe it")
+        figure = img.find_parent("figure")
+        caption = figure.select_one("figcaption") if figure else None
+        number = caption.select_one(".caption-number") if caption else None
+        if number is None:
+            problems.append(f"{rel}: figure {name}: no numbered caption")
+            continue
+        words = normalize(caption.get_text().replace(number.get_text(), "")).strip(" #")
+        if len(words.split()) < 3:
+            problems.append(f"{rel}: figure {name}: caption {words!r} says nothing")
+    return n, problems
+
+
+def test_figures_have_alt_text_and_numbered_captions():
+    """Every figure image: alt text that describes it (not its hash) and a numbered caption."""
+    _require(HTML, MISSING)
+    problems, counts = [], []
+    for rel in _built_pages():
+        n, found = figure_problems(rel)
+        problems += found
+        if found:
+            counts.append(f"{rel}: {len(found)} problems in {n} figures")
+    assert not problems, "\n".join(counts + problems)
+
+
+def test_figure_check_catches_a_hash_alt(tmp_path, monkeypatch):
+    """The figure check rejects a hash alt text and a figure with no caption, and accepts a described,
+    numbered one."""
+    good = ('<figure><img src="../_images/a.png" alt="The error of the series against theta, flat near 1e-16">'
+            '<figcaption><p><span class="caption-number">Fig. 2.1 </span><span>The series is exact to rounding.</span></p>'
+            '</figcaption></figure>')
+    bad = '<img alt="../_images/eace764c339a012e2e9e39b3725fe723.png" src="../_images/eace764c339a012e2e9e39b3725fe723.png">'
+    (tmp_path / "p.html").write_text(f'<article class="bd-article">{good}{bad}</article>', encoding="utf8")
+    monkeypatch.setattr(sys.modules[__name__], "HTML", tmp_path)
+    n, found = figure_problems("p.html")
+    assert n == 2 and len(found) == 2, found
+    assert "alt text" in found[0] and "no numbered caption" in found[1]
+
+
+_HEADINGS = {"h1", "h2", "h3", "h4", "h5", "h6"}
+
+
+def label_target_problem(el) -> str | None:
+    """Why a link to ``el`` (found by its id) does not land where the label's author meant, or None.
+    MyST puts a label written before a heading on an empty span just before the ``<h2>``; written
+    after the heading, it goes on the paragraph below it, and the link scrolls the heading away."""
+    if el.name in _HEADINGS or el.name == "section":
+        return None
+    if el.name == "span" and not el.get_text(strip=True):
+        nxt = el.find_next_sibling()
+        if nxt is not None and nxt.name in _HEADINGS:
+            return None
+        if nxt is not None and nxt.name == "span" and not nxt.get_text(strip=True):
+            return label_target_problem(nxt)  # two labels before one heading
+        return f"an empty label before a <{nxt.name if nxt else 'nothing'}>, not before a heading"
+    if el.name == "p":
+        prev = el.find_previous_sibling()
+        if prev is not None and prev.name in _HEADINGS:
+            return f"the label is on the paragraph after the heading {prev.get_text(strip=True).rstrip('#')!r}: put it before the heading"
+    return None
+
+
+def test_reference_labels_land_on_headings():
+    """A ``{ref}`` link to a section lands on the heading: its label stands before the heading, not on
+    the paragraph after it."""
+    _require(HTML, MISSING)
+    problems = []
+    for rel in _built_pages():
+        page_path = HTML / rel
+        for a in _article(_soup(page_path)).select("a.reference.internal[href]"):
+            parsed = urlparse(a["href"])
+            if not parsed.fragment:
+                continue
+            target = (page_path.parent / unquote(parsed.path)).resolve() if parsed.path else page_path
+            if not target.exists():
+                continue  # test_cross_references_resolve reports it
+            el = _soup(target).find(id=parsed.fragment)
+            why = el is not None and label_target_problem(el)
+            if why:
+                problems.append(f"{rel}: link to {a['href']!r}: {why}")
+    assert not problems, "\n".join(sorted(set(problems)))
+
+
+def test_label_check_catches_a_label_after_its_heading():
+    from bs4 import BeautifulSoup
+
+    html = ('<section><span id="a"></span><h2>A</h2><p id="b">text</p></section>'
+            '<section><h2>C</h2><p id="c">after</p><span id="d"></span><p>x</p></section>')
+    soup = BeautifulSoup(html, "html.parser")
+    assert label_target_problem(soup.find(id="a")) is None
+    assert label_target_problem(soup.find(id="b")) is not None  # a paragraph right after a heading
+    assert label_target_problem(soup.find(id="c")) is not None
+    assert label_target_problem(soup.find(id="d")) is not None
+
+
 def _api_page() -> Path:
-    matches = sorted(HTML.glob("book/*api_reference.html"))
-    assert matches, "no API reference page (book/*api_reference.html) in the build"
+    matches = [HTML / rel for rel in PAGES if rel.endswith("api_reference.html") and _built(rel)]
+    assert matches, "no API reference page (book/*api_reference.html) among the built pages of _toc.yml"
     return matches[0]
 
 
@@ -436,7 +592,7 @@ def _chapter_numbers() -> dict[str, str]:
     """page (``book/04_rodrigues.html``) -> its number in the sidebar (``4``)."""
     soup = _soup(HTML / "book" / "intro.html") if (HTML / "book" / "intro.html").exists() else None
     if soup is None:
-        soup = _soup(HTML / PAGES[0])
+        soup = _soup(HTML / _built_pages()[0])
     numbers = {}
     for a in soup.select("nav.bd-docs-nav a.reference.internal"):
         m = re.match(r"\s*(\d+)\.\s", a.get_text())
@@ -450,9 +606,16 @@ def test_chapters_and_exercises_are_numbered():
     """Chapters carry numbers in the sidebar, and exercise M of chapter N is "Exercise N.M"."""
     _require(HTML, MISSING)
     numbers = _chapter_numbers()
-    chapters = [d + ".html" for d in toc_documents()[1:]]
+    chapters = [d + ".html" for d in numbered_documents()]
+    assert chapters, "_toc.yml has no numbered part"
     assert [c for c in chapters if c not in numbers] == [], f"chapters without a number: {numbers}"
     problems = []
+    # File names follow the reading order: book/04_rodrigues is chapter 4 (the download button and
+    # every link carry the file name, so a file named after another number misleads the reader).
+    for page in chapters:
+        m = re.match(r"book/(\d+)_", page)
+        if m and int(m.group(1)) != int(numbers[page]):
+            problems.append(f"{page} is chapter {numbers[page]} in the sidebar")
     for page in chapters:
         for title in _article(_soup(HTML / page)).select("div.exercise p.admonition-title"):
             number = title.select_one(".caption-number")
@@ -465,7 +628,7 @@ def test_chapters_and_exercises_are_numbered():
 def _exercise_numbers() -> dict[str, tuple[str, str]]:
     """ "N.M" -> (page, id) for every exercise of the book."""
     found = {}
-    for page in PAGES:
+    for page in _built_pages():
         for div in _article(_soup(HTML / page)).select("div.exercise"):
             number = div.select_one("p.admonition-title .caption-number")
             if number:
@@ -480,7 +643,7 @@ def test_cross_references_resolve():
     exercises = _exercise_numbers()
     numbers = _chapter_numbers()
     problems = []
-    for rel in PAGES:
+    for rel in _built_pages():
         page_path = HTML / rel
         article = _article(_soup(page_path))
         for a in article.select("a.reference.internal[href]"):
@@ -643,11 +806,9 @@ class _QuietHandler(http.server.SimpleHTTPRequestHandler):
         pass
 
 
-@pytest.fixture(scope="module")
-def server():
-    if not HTML.is_dir():
-        pytest.fail(MISSING)
-    handler = functools.partial(_QuietHandler, directory=str(HTML))
+@contextlib.contextmanager
+def _serve(directory: Path):
+    handler = functools.partial(_QuietHandler, directory=str(directory))
     httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
     thread = threading.Thread(target=httpd.serve_forever, daemon=True)
     thread.start()
@@ -657,6 +818,14 @@ def server():
         httpd.shutdown()
         httpd.server_close()
         thread.join(timeout=10)
+
+
+@pytest.fixture(scope="module")
+def server():
+    if not HTML.is_dir():
+        pytest.fail(MISSING)
+    with _serve(HTML) as url:
+        yield url
 
 
 @pytest.fixture(scope="module")
@@ -833,7 +1002,7 @@ _OVERFLOW = """() => {
     const article = document.querySelector('article.bd-article') || document.querySelector('[role="main"]');
     const col = article.getBoundingClientRect();
     const sel = 'mjx-container[display="true"], div.math, .admonition, .cell_output, .output, '
-        + 'div.highlight, pre, table, img, .animation';
+        + 'div.highlight, pre, table, img, .animation, div.rot3d';
     const describe = el => {
         const text = (el.innerText || el.getAttribute('src') || '').replace(/\\s+/g, ' ').slice(0, 60);
         return `${el.tagName.toLowerCase()}.${[...el.classList].join('.')} "${text}"`;
@@ -895,11 +1064,340 @@ def _check_page(page, source: str) -> list[str]:
     return problems
 
 
-@pytest.mark.parametrize("rel", PAGES or [MISSING])
-def test_page_renders(rel, server, browser_context):
-    """At 1280 px: typeset math, no raw TeX, images loaded, folds folded, links clickable, nothing overflows."""
+# --------------------------------------------------------------------------------------------------
+# Display math at 1280 px, folded solutions, interactive figures
+
+
+# Display math (and printed output) that needs a sideways scroll at 1280 px: a key formula must fit
+# the column there (it may scroll at 420 px). The TeX comes from MathJax's own list of typeset items, the place from the
+# closest heading, so that a chapter's author can find the equation.
+_SCROLLS_AT_1280 = """([math, outputs]) => {
+    const article = document.querySelector('article.bd-article') || document.querySelector('[role="main"]');
+    const tex = new Map();
+    if (window.MathJax && MathJax.startup && MathJax.startup.document) {
+        for (const item of MathJax.startup.document.math) {
+            if (item.typesetRoot) tex.set(item.typesetRoot, item.math);
+        }
+    }
+    const heading = el => {
+        for (let s = el.closest('section'); s; s = s.parentElement && s.parentElement.closest('section')) {
+            const h = s.querySelector(':scope > h1, :scope > h2, :scope > h3, :scope > h4');
+            if (h) return h.textContent.replace('#', '').trim();
+        }
+        return '?';
+    };
+    const out = [];
+    for (const el of math ? article.querySelectorAll('mjx-container[display="true"]') : []) {
+        if (el.getBoundingClientRect().width === 0) continue;
+        if (el.scrollWidth > el.clientWidth + 1) {
+            const where = el.closest('.cell_output') ? 'an output' : 'the text';
+            out.push(`display math in ${where} needs a sideways scroll at 1280 px (${el.scrollWidth} px in `
+                + `${el.clientWidth} px) under "${heading(el)}": ${(tex.get(el) || el.textContent).replace(/\\s+/g, ' ').trim().slice(0, 90)}`);
+        }
+    }
+    // Printed text outputs too (those shown, not folded ones): a table or a result that needs a
+    // sideways scroll at 1280 px is cut off for a reader who does not notice the scroll bar (render
+    // it as HTML, or print less per line).
+    for (const el of outputs ? article.querySelectorAll('.cell_output pre') : []) {
+        if (el.getBoundingClientRect().width === 0) continue;
+        if (el.scrollWidth > el.clientWidth + 1) {
+            const line = el.textContent.split('\\n').reduce((a, b) => (b.length > a.length ? b : a), '');
+            out.push(`a text output needs a sideways scroll at 1280 px (${el.scrollWidth} px in ${el.clientWidth} px) `
+                + `under "${heading(el)}": its longest line is ${line.length} characters: ${line.trim().slice(0, 70)}`);
+        }
+    }
+    return out;
+}"""
+
+_SOLUTION_OPEN = """(id) => {
+    const sol = document.getElementById(id);
+    return [...sol.children].some(el => !el.classList.contains('admonition-title')
+        && getComputedStyle(el).visibility !== 'hidden' && el.getBoundingClientRect().height > 0);
+}"""
+
+
+def _check_solution_titles(page) -> list[str]:
+    """A click on a solution's title unfolds it, wherever it lands: on the link to the exercise that
+    makes up most of the title, or on the words before it; a second click folds it again. The click
+    is a real one (Playwright moves the mouse there), so a handler that throws or a link that jumps
+    away shows up as a problem."""
+    problems = []
+    ids = page.evaluate("[...document.querySelectorAll('article .solution.dropdown')].map(s => s.id)")
+    for sid in ids:
+        title = page.locator(f'[id="{sid}"] > .admonition-title')
+        link = title.locator("a[href]")
+        where = link.first if link.count() else title
+        url = page.url
+        where.click()
+        page.wait_for_timeout(30)
+        if not page.evaluate(_SOLUTION_OPEN, sid):
+            problems.append(f"{sid}: clicking its title ({title.inner_text().strip()[:50]!r}) does not unfold it")
+        if page.url != url:
+            problems.append(f"{sid}: clicking its title went to {page.url} instead of unfolding it")
+        title.click(position={"x": 3, "y": 3})
+        page.wait_for_timeout(30)
+        if page.evaluate(_SOLUTION_OPEN, sid):
+            problems.append(f"{sid}: a second click on its title does not fold it again")
+    return problems
+
+
+ROT3D_KINDS = {"euler", "slerp", "frames"}
+# Where the chapters embed each figure (the book's conventions): named in a failure message.
+ROT3D_WHERE = {"frames": "book/01_frames", "euler": "book/06_euler_angles",
+               "slerp": "book/07_axis_angle or book/08_quaternions"}
+
+# The geometry of a figure's drawing: every coordinate attribute of every shape, in order (text and
+# descriptions excluded, so a changed readout alone does not count as a changed drawing).
+_ROT3D_GEOMETRY = """(root) => [...root.querySelectorAll('svg g *')].map(e =>
+    ['x1', 'y1', 'x2', 'y2', 'd', 'points', 'cx', 'cy', 'x', 'y'].map(a => e.getAttribute(a) || '').join(',')
+).join(';')"""
+
+_ROT3D_A11Y = """(root) => {
+    const problems = [];
+    const svgs = [...root.querySelectorAll('svg')];
+    if (!svgs.length) problems.push('no drawing (svg)');
+    for (const svg of svgs) {
+        if (svg.getAttribute('role') !== 'img') problems.push('an svg without role="img"');
+        const ids = (svg.getAttribute('aria-labelledby') || '').split(/\\s+/).filter(Boolean);
+        const text = ids.map(id => (document.getElementById(id) || {}).textContent || '').join(' ').trim();
+        if (text.split(/\\s+/).length < 8) problems.push(`an svg whose accessible description is too short: "${text}"`);
+    }
+    for (const input of root.querySelectorAll('input, select')) {
+        if (!(input.getAttribute('aria-label') || '').trim()) problems.push(`control #${input.id} has no aria-label`);
+        if (!root.querySelector(`label[for="${input.id}"]`)) problems.push(`control #${input.id} has no visible label`);
+    }
+    for (const input of root.querySelectorAll('input[type=range]')) {
+        if (!root.querySelector(`output[for="${input.id}"]`)) problems.push(`slider #${input.id} has no numeric readout`);
+    }
+    if (root.scrollWidth > root.clientWidth + 1) problems.push(`the figure is wider than its box (${root.scrollWidth} px in ${root.clientWidth} px)`);
+    return problems;
+}"""
+
+
+def _rot3d_matrix(widget) -> list[list[float]]:
+    cells = [float(c.replace("\u2212", "-")) for c in widget.locator(".rot3d-matrix span").all_inner_texts()]
+    assert len(cells) == 9, f"the matrix readout has {len(cells)} entries"
+    return [cells[0:3], cells[3:6], cells[6:9]]
+
+
+def _rot3d_vector(widget, name: str) -> list[float]:
+    text = widget.locator(f'[data-readout="{name}"]').inner_text(timeout=5_000)
+    inside = text.split("(")[-1].split(")")[0]
+    return [float(x) for x in inside.split(",")]
+
+
+def _exercise_rot3d(page, where: str) -> tuple[list[str], set[str]]:
+    """Move every slider of every interactive figure on the page (by filling a new value, then by the
+    arrow key) and check that the drawing and the readout change each time; check each figure's
+    accessibility; for each kind, check that what it shows is right (gimbal lock at beta = 90 degrees,
+    p_s = R_sb p_b). Returns the problems and the kinds found."""
+    problems: list[str] = []
+    kinds: set[str] = set()
+    widgets = page.locator("div.rot3d")
+    for i in range(widgets.count()):
+        w = widgets.nth(i)
+        kind = w.get_attribute("data-figure") or "?"
+        kinds.add(kind)
+        name = f"{where}: figure {i + 1} ({kind})"
+        if "rot3d-ready" not in (w.get_attribute("class") or ""):
+            problems.append(f"{name}: rot3d.js did not turn it into a figure")
+            continue
+        w.scroll_into_view_if_needed()
+        problems += [f"{name}: {p}" for p in w.evaluate(_ROT3D_A11Y)]
+        sliders = w.locator("input[type=range]")
+        if sliders.count() == 0:
+            problems.append(f"{name}: no slider")
+        for j in range(sliders.count()):
+            s = sliders.nth(j)
+            lo, hi, step, value = (float(s.get_attribute(a) or 0) for a in ("min", "max", "step", "value"))
+            value = float(s.input_value())
+            target = lo + round((hi - lo) * 0.77 / step) * step
+            if abs(target - value) < step / 2:
+                target = lo + round((hi - lo) * 0.21 / step) * step
+            out = w.locator(f'output[for="{s.get_attribute("id")}"]')
+            label = s.get_attribute("aria-label")
+            before, shown = w.evaluate(_ROT3D_GEOMETRY), out.inner_text()
+            s.fill(f"{target:g}")
+            after, shown_after = w.evaluate(_ROT3D_GEOMETRY), out.inner_text()
+            if after == before:
+                problems.append(f"{name}: moving the slider {label!r} to {target:g} does not change the drawing")
+            if shown_after == shown:
+                problems.append(f"{name}: moving the slider {label!r} does not change its readout ({shown!r})")
+            s.focus()
+            s.press("ArrowLeft")
+            if w.evaluate(_ROT3D_GEOMETRY) == after:
+                problems.append(f"{name}: the arrow key on the slider {label!r} does not change the drawing")
+        for sel in w.locator("select").all():
+            before = w.evaluate(_ROT3D_GEOMETRY)
+            options = sel.locator("option").all()
+            sel.select_option(options[-1].get_attribute("value"))
+            if w.evaluate(_ROT3D_GEOMETRY) == before:
+                problems.append(f"{name}: choosing {options[-1].inner_text()!r} does not change the drawing")
+        problems += [f"{name}: {p}" for p in _check_rot3d_meaning(w, kind)]
+    return problems, kinds
+
+
+def _set(widget, name: str, value: float) -> None:
+    widget.locator(f'input[data-name="{name}"]').fill(f"{value:g}", timeout=5_000)
+
+
+def _check_rot3d_meaning(w, kind: str) -> list[str]:
+    problems = []
+    if kind == "euler":
+        _set(w, "beta", 45)
+        if "rot3d-locked" in (w.get_attribute("class") or ""):
+            problems.append("marked as gimbal lock at beta = 45 degrees")
+        _set(w, "beta", 90)
+        _set(w, "alpha", 30)
+        _set(w, "gamma", 40)
+        note = w.locator(".rot3d-note").inner_text()
+        if "rot3d-locked" not in (w.get_attribute("class") or "") or "lock" not in note.lower():
+            problems.append(f"no gimbal-lock note at beta = 90 degrees (note: {note!r})")
+        R = _rot3d_matrix(w)
+        # At beta = +90 degrees the body x axis R e_x is -z_s: the alpha axis lies on the gamma axis...
+        if max(abs(R[0][0]), abs(R[1][0]), abs(R[2][0] + 1)) > 1e-3:
+            problems.append(f"at beta = 90 degrees the first column of R is {[r[0] for r in R]}, not (0, 0, -1)")
+        # ... and R depends on alpha - gamma only: turning both by 25 degrees leaves it unchanged,
+        # while the gimbal rings move.
+        geometry = w.evaluate(_ROT3D_GEOMETRY)
+        _set(w, "alpha", 55)
+        _set(w, "gamma", 65)
+        R2 = _rot3d_matrix(w)
+        if max(abs(a - b) for ra, rb in zip(R, R2) for a, b in zip(ra, rb)) > 2e-3:
+            problems.append(f"at gimbal lock R changed when alpha and gamma both grew by 25 degrees: {R} -> {R2}")
+        if w.evaluate(_ROT3D_GEOMETRY) == geometry:
+            problems.append("at gimbal lock the gimbal rings did not move with alpha and gamma")
+        _set(w, "beta", 30)
+        if "rot3d-locked" in (w.get_attribute("class") or ""):
+            problems.append("still marked as gimbal lock at beta = 30 degrees")
+    elif kind == "frames":
+        _set(w, "theta", 70)
+        R, pb, ps = _rot3d_matrix(w), _rot3d_vector(w, "p_b"), _rot3d_vector(w, "p_s")
+        want = [sum(R[i][k] * pb[k] for k in range(3)) for i in range(3)]
+        if max(abs(a - b) for a, b in zip(want, ps)) > 0.011:
+            problems.append(f"p_s = {ps} is not R_sb p_b = {want}")
+        _set(w, "theta", -40)
+        if _rot3d_vector(w, "p_b") != pb:
+            problems.append("p_b changed with the rotation of frame b (it is fixed in b)")
+    elif kind == "slerp":
+        _set(w, "theta", 120)
+        qs = {}
+        for t in (0, 0.5, 1):
+            _set(w, "t", t)
+            qs[t] = _rot3d_vector(w, "q")
+        for t, q in qs.items():
+            if abs(sum(x * x for x in q) - 1) > 0.005:
+                problems.append(f"q({t}) = {q} is not a unit quaternion")
+        # slerp at t = 1/2 lies halfway along the great arc: the angle from q(0) to q(1/2) is half
+        # the angle from q(0) to q(1) (here theta/4 and theta/2 = 30 and 60 degrees).
+        import math
+        dot = lambda a, b: abs(sum(x * y for x, y in zip(a, b)))  # noqa: E731
+        half = math.degrees(math.acos(min(1.0, dot(qs[0], qs[0.5]))))
+        full = math.degrees(math.acos(min(1.0, dot(qs[0], qs[1]))))
+        if abs(full - 60) > 0.5 or abs(half - 30) > 0.5:
+            problems.append(f"the arc from q(0) to q(1/2) is {half:.1f} degrees and to q(1) {full:.1f} (want 30 and 60)")
+    return problems
+
+
+def test_rot3d_kinds_in_book():
+    """The book embeds each interactive figure (euler, slerp, frames), and no other name: a misspelt
+    ``data-figure`` would leave an empty box. The browser tests then move their sliders."""
+    _require(HTML, MISSING)
+    found: dict[str, list[str]] = {}
+    for rel in _built_pages():
+        for div in _article(_soup(HTML / rel)).select("div.rot3d"):
+            found.setdefault(div.get("data-figure") or "", []).append(rel)
+    unknown = {k: v for k, v in found.items() if k not in ROT3D_KINDS}
+    missing = sorted(ROT3D_KINDS - set(found))
+    assert not unknown, f"unknown data-figure names: {unknown}"
+    assert not missing, ("interactive figures missing from the book: "
+                         + ", ".join(f"{k} (expected in {ROT3D_WHERE[k]})" for k in missing)
+                         + f"; found: {found}")
+
+
+_ROT3D_PAGE = """<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><meta name="viewport" content="width=device-width, initial-scale=1">
+<title>rot3d test page</title><link rel="stylesheet" href="rot3d.css"><script src="rot3d.js"></script></head>
+<body><article class="bd-article" role="main" style="max-width: 46rem; margin: 0 auto; padding: 0 0.5rem">
+<div class="rot3d" data-figure="euler"></div><p>Euler angles.</p>
+<div class="rot3d" data-figure="slerp"></div><p>Slerp.</p>
+<div class="rot3d" data-figure="frames"></div><p>Frames.</p>
+</article></body></html>
+"""
+
+
+@pytest.mark.parametrize("width", WIDTHS)
+def test_rot3d_widgets_standalone(width, browser_context, tmp_path):
+    """book/_static/rot3d.js on a page of its own (so it is tested before any chapter embeds it): at
+    1280 and 420 px, each of the three figures draws, every slider changes the drawing and its readout,
+    what it shows is right, it fits its box, and nothing is logged to the console."""
+    for name in ("rot3d.js", "rot3d.css"):
+        shutil.copy(ROOT / "book" / "_static" / name, tmp_path / name)
+    (tmp_path / "index.html").write_text(_ROT3D_PAGE, encoding="utf8")
+    with _serve(tmp_path) as url:
+        page, problems = _open(browser_context, f"{url}/index.html", width=width)
+        try:
+            found, kinds = _exercise_rot3d(page, f"test page at {width} px")
+            problems += found
+            assert kinds == ROT3D_KINDS, kinds
+            problems += [f"at {width} px: {p}" for p in page.evaluate(_OVERFLOW)]
+            # The figure's slerp against the axis-angle path it claims to follow, R0 exp(t theta [v]x).
+            err = page.evaluate("""() => {
+                const r = window.rot3d; let worst = 0;
+                const q0 = [0.8, 0.2, -0.4, 0.4], n = Math.hypot(...q0), a = q0.map(x => x / n);
+                const v = [2, -1, 2].map(x => x / 3);
+                for (const th of [0.3, 1.7, 3.0]) {
+                    const q1 = [Math.cos(th / 2), ...v.map(x => x * Math.sin(th / 2))];
+                    const b = [a[0]*q1[0] - a[1]*q1[1] - a[2]*q1[2] - a[3]*q1[3], a[0]*q1[1] + a[1]*q1[0] + a[2]*q1[3] - a[3]*q1[2],
+                               a[0]*q1[2] - a[1]*q1[3] + a[2]*q1[0] + a[3]*q1[1], a[0]*q1[3] + a[1]*q1[2] - a[2]*q1[1] + a[3]*q1[0]];
+                    for (const t of [0, 0.25, 0.6, 1]) {
+                        const R = r.quatToMat(r.slerp(a, b, t)), S = r.mul(r.quatToMat(a), r.axisAngle(v, t * th));
+                        for (let i = 0; i < 3; i++) for (let j = 0; j < 3; j++) worst = Math.max(worst, Math.abs(R[i][j] - S[i][j]));
+                    }
+                }
+                return worst;
+            }""")
+            if err > 1e-12:
+                problems.append(f"slerp differs from R0 exp(t theta [v]x) by {err:.2e}")
+            SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+            page.screenshot(path=str(SCREENSHOTS / f"rot3d@{width}.png"), full_page=True)
+            assert not problems, "\n  ".join(problems)
+        finally:
+            page.close()
+
+
+def test_rot3d_checks_catch_a_dead_figure(browser_context, tmp_path):
+    """The figure checks can fail: a figure whose sliders draw nothing new, and one with no labels,
+    are reported (a check that passes on a broken figure proves nothing)."""
+    (tmp_path / "index.html").write_text(
+        """<!doctype html><html><head><meta charset="utf-8"></head><body><article class="bd-article">
+        <div class="rot3d rot3d-ready" data-figure="dead"><svg><g><line x1="0" y1="0" x2="1" y2="1"/></g></svg>
+        <input type="range" id="a" min="0" max="10" step="1" value="5" aria-label="a"><output for="a">5</output></div>
+        </article></body></html>""", encoding="utf8")
+    with _serve(tmp_path) as url:
+        page, _ = _open(browser_context, f"{url}/index.html")
+        try:
+            found, kinds = _exercise_rot3d(page, "dead")
+        finally:
+            page.close()
+    text = "\n".join(found)
+    assert kinds == {"dead"}
+    assert "does not change the drawing" in text and "does not change its readout" in text, text
+    assert 'role="img"' in text and "no visible label" in text, text
+
+
+def _require_page(rel: str) -> None:
     if rel == MISSING:
         pytest.fail(MISSING)
+    if not _built(rel):
+        pytest.fail(f"{rel} is listed in _toc.yml but is not in {HTML}")
+
+
+@pytest.mark.parametrize("rel", PAGES or [MISSING])
+def test_page_renders(rel, server, browser_context):
+    """At 1280 px: typeset math, no raw TeX, images loaded, folds folded, a solution's title unfolds it,
+    links clickable, interactive figures respond, display math fits without a scroll, nothing overflows."""
+    _require_page(rel)
     source = (HTML / rel).read_text(encoding="utf8")
     page, problems = _open(browser_context, f"{server}/{rel}")
     try:
@@ -907,12 +1405,17 @@ def test_page_renders(rel, server, browser_context):
         unfolded = page.evaluate(_FOLDED)
         if unfolded:
             problems.append(f"solutions shown unfolded on load: {unfolded}")
+        problems += _check_solution_titles(page)
+        if 'class="rot3d' in source:
+            problems += _exercise_rot3d(page, rel)[0]
+        problems += page.evaluate(_SCROLLS_AT_1280, [False, True])  # before the folds are opened
         n_links = page.evaluate(_CLICK_LINKS)
         if "exercise admonition" in source:
             assert n_links > 0, f"{rel}: no exercise/solution links found to click"
         page.wait_for_timeout(100)
         page.evaluate(_OPEN_FOLDS)
         problems += [f"at 1280 px: {p}" for p in page.evaluate(_OVERFLOW)]
+        problems += page.evaluate(_SCROLLS_AT_1280, [True, False])  # solutions' math included
         SCREENSHOTS.mkdir(parents=True, exist_ok=True)
         page.screenshot(path=str(SCREENSHOTS / _screenshot_name(rel)), full_page=True)
         assert not problems, f"{rel}:\n  " + "\n  ".join(problems)
@@ -923,8 +1426,7 @@ def test_page_renders(rel, server, browser_context):
 @pytest.mark.parametrize("rel", PAGES or [MISSING])
 def test_page_fits_narrow(rel, server, browser_context):
     """At 420 px (a phone), with every fold open, every block fits or scrolls inside its own box."""
-    if rel == MISSING:
-        pytest.fail(MISSING)
+    _require_page(rel)
     page, problems = _open(browser_context, f"{server}/{rel}", width=420)
     try:
         page.evaluate(_OPEN_FOLDS)

@@ -1,18 +1,43 @@
 /* Book behaviour fixes (loaded on every page through html_js_files in _config.yml). */
 
-/* 1. Links in the title of a folded box. sphinx-togglebutton makes the whole title of a dropdown
-   admonition a toggle; its handler looks for the button from the clicked element and, when the click
-   lands on a link in the title ("Solution to Exercise 4.2"), finds none and throws
-   "button is not defined". A click on a link in a title follows the link and leaves the fold alone:
-   it is stopped in the capture phase, before it reaches the title's handler (the browser still
-   follows the link, since nothing prevents the default action). */
+/* 1. The title of a folded box (a solution, a dropdown) unfolds it, wherever it is clicked.
+   sphinx-togglebutton makes the whole title a toggle, but its handler only knows four click targets
+   (the title itself, the button and two parts of its icon). A solution's title is almost all link
+   ("Solution to <a>Exercise 4.2 (The half turn)</a>"): a click on the link jumped to the exercise
+   and left the solution folded, and a click on anything else in a title (math, a span inside the
+   link) reached the handler with no button and threw "button is not defined". So every click in
+   such a title is handled here, in the capture phase, before it reaches togglebutton's handler: it
+   toggles the box. A link in the title is only followed with a modifier key or the middle button
+   (open in a new tab); the exercise it names stands right above its solution. */
+function bookToggleOf(title) {
+  return title.querySelector(":scope > button.toggle-button, button.toggle-button");
+}
+
+function bookToggle(button) {
+  if (typeof toggleHidden === "function") {
+    toggleHidden(button); // togglebutton.js's own toggle (a global function)
+    return;
+  }
+  const box = document.getElementById(button.dataset.target);
+  if (!box) return;
+  const hidden = box.classList.toggle("toggle-hidden");
+  button.classList.toggle("toggle-button-hidden", hidden);
+  button.setAttribute("aria-expanded", String(!hidden));
+}
+
 document.addEventListener(
   "click",
   (event) => {
-    const link = event.target.closest && event.target.closest("a[href]");
-    if (link && link.closest(".admonition.toggle > .admonition-title, .admonition.dropdown > .admonition-title")) {
-      event.stopPropagation();
-    }
+    const title = event.target.closest &&
+      event.target.closest(".admonition.toggle > .admonition-title, .admonition.dropdown > .admonition-title");
+    if (!title) return;
+    const button = bookToggleOf(title);
+    if (!button) return;
+    event.stopPropagation();
+    const link = event.target.closest("a[href]");
+    if (link && (event.ctrlKey || event.metaKey || event.shiftKey || event.altKey || event.button !== 0)) return;
+    if (link) event.preventDefault();
+    bookToggle(button);
   },
   true
 );
@@ -39,16 +64,24 @@ const bookTexSymbols = {
   lesssim: "≲", gtrsim: "≳", perp: "⊥", langle: "⟨", rangle: "⟩", ell: "ℓ",
 };
 
+const bookTexSilent = new Set(["mathbf", "mathrm", "mathit", "mathfrak", "mathbb", "mathcal", "boldsymbol",
+  "operatorname", "displaystyle", "textstyle", "quad", "qquad", "text", "textrm", "hat", "bar", "tilde", "vec",
+  "left", "right", "big", "Big", "bigg", "Bigg", "nonumber", "notag", "label"]);
+
 function bookTexToText(tex) {
   let t = tex.replace(/^\s*\\[(\[]|\\[)\]]\s*$/g, "");
   t = t.replace(/\\[()\[\]]/g, "");
   t = t.replace(/\\begin\{[a-z*]+\}|\\end\{[a-z*]+\}/g, " ");
+  // A row break first: read as a command, "\\C" would leave a backslash before "C".
+  t = t.replace(/\\\\/g, "; ");
   for (let i = 0; i < 4; i++) {
     t = t.replace(/\\[dt]?frac\s*\{([^{}]*)\}\s*\{([^{}]*)\}/g, "($1)/($2)");
   }
   t = t.replace(/\\(?:mathbf|mathrm|mathit|mathfrak|mathbb|mathcal|operatorname|boldsymbol|text|textrm|hat|bar|tilde|vec)\s*\{([^{}]*)\}/g, "$1");
   t = t.replace(/\\(?:left|right|big|Big|bigg|Bigg)\b\s*/g, "");
-  t = t.replace(/\\([a-zA-Z]+)/g, (m, name) => (name in bookTexSymbols ? bookTexSymbols[name] : name));
+  // Font and spacing commands without braces (\mathbf v, \quad) print nothing; a symbol prints as itself.
+  t = t.replace(/\\([a-zA-Z]+)/g, (m, name) =>
+    name in bookTexSymbols ? bookTexSymbols[name] : bookTexSilent.has(name) ? "" : name);
   t = t.replace(/\\[,;:!> ]/g, " ").replace(/\\\\/g, "; ").replace(/\\([{}|&%#_$])/g, "$1");
   t = t.replace(/\^\{?ᵀ\}?/g, "ᵀ").replace(/[{}$&]/g, "");
   return t.replace(/\s+/g, " ").trim();
@@ -62,7 +95,12 @@ document.addEventListener("DOMContentLoaded", () => {
     doc.querySelectorAll("div.math, span.math").forEach((el) => {
       el.replaceWith(doc.createTextNode(" " + bookTexToText(el.textContent) + " "));
     });
-    // Code and output blocks are left in; their LaTeX outputs are math too.
+    // Code cells' source is left out of the snippet: it is not prose, and TeX in a Python string
+    // (show(r"R(\mathbf v)", ...)) would show as raw TeX. A word found only in code still finds the
+    // page (the index holds it); the snippet then comes from the page's text. Outputs stay.
+    doc.querySelectorAll("div.cell_input, div.highlight").forEach((el) => {
+      if (!el.closest(".cell_output")) el.remove(); // printed outputs are div.highlight too
+    });
     return htmlToText(doc.documentElement.outerHTML, anchor);
   };
 });
