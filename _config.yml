@@ -14,6 +14,10 @@ exclude_patterns:
   - .venv
   - dist
   - node_modules
+  - .pytest_cache
+  - .mypy_cache
+  - .ruff_cache
+  - .hypothesis
   - "**/.ipynb_checkpoints"
   - book/assignments
   - "book/assignments/**"

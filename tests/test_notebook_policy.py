@@ -261,6 +261,12 @@ def figures_captioned(cells) -> list[str]:
     for i, cell in enumerate(cells):
         if cell["cell_type"] != "code" or not output_visible(cell):
             continue
+        for o in cell.get("outputs", []):  # an HTML figure (an animation) carries its own <img> tags
+            html = o.get("data", {}).get("text/html", "")
+            for tag in re.findall(r"<img\b[^>]*>", "".join(html) if isinstance(html, list) else html):
+                alt = re.search(r'\balt="([^"]*)"', tag)
+                if alt is None or len(alt.group(1).split()) < 5:
+                    problems.append(f"code cell {i}: an HTML image without alt text that describes it: {tag[:60]!r}")
         images = [o for o in cell.get("outputs", []) if any(k.startswith("image/") for k in o.get("data", {}))]
         if not images:
             continue
@@ -447,6 +453,8 @@ def test_a_good_chapter_passes_every_rule():
         (figures_captioned, [_code("plot()", [PNG])]),
         (figures_captioned, [_code("plot()", [PNG], mystnb={"figure": {"caption": "c", "name": "n"},
                                                              "image": {"alt": "a3f9c2"}})]),
+        (figures_captioned, [_code("HTML(movie)", [{"output_type": "display_data", "metadata": {},
+                                                     "data": {"text/html": ['<img id="_anim_img1">']}}])]),
         (make_targets_only_in_operations, [_md("Run `make test` first.")]),
         (objectives_and_key_formulas, GOOD_CHAPTER[2:]),
         (objectives_and_key_formulas, [GOOD_CHAPTER[1], *GOOD_CHAPTER[:1], *GOOD_CHAPTER[2:]]),
