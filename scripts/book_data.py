@@ -11,7 +11,7 @@ file records the command, the UTC date and the commit it was made at; the append
 under each figure and re-derives a sample of the file through the same code (the stress-set rows of
 one function, the mpmath error at every recorded worst input), so a file that no longer matches the
 kernels fails the notebook's test. ``calculus`` does the same for the stress-set table of the
-Jacobians and the Euler-rate matrix (``rotations.accuracy_calculus``), read by the calculus chapter.
+Jacobians and the Euler-rate matrix (``rotations.accuracy.calculus``), read by the calculus chapter.
 Rerun both after changing a kernel.
 """
 
@@ -151,13 +151,13 @@ def accuracy_file(n: int, seed: int, out: Path) -> Path:
 
 
 def calculus_file(out: Path) -> Path:
-    from rotations import accuracy_calculus
+    from rotations.accuracy import calculus
 
     t0 = time.perf_counter()
-    data = {"about": "stress-set table of rotations.accuracy_calculus, read by book/10_calculus_so3.ipynb",
+    data = {"about": "stress-set table of rotations.accuracy.calculus, read by book/10_calculus_so3.ipynb",
             **provenance("python scripts/book_data.py calculus")}
     data["rows"] = [{"function": f, "quantity": q, "path": p, "max_eps": float(e), "worst_input": w}
-                    for f, q, p, e, w in accuracy_calculus.table()]
+                    for f, q, p, e, w in calculus.table()]
     data["seconds"] = round(time.perf_counter() - t0)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(data, indent=1, allow_nan=False) + "\n")

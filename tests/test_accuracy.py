@@ -19,7 +19,7 @@ EPS = np.finfo(float).eps
 
 #: Public functions not in this module's fixed stress set (``accuracy.measure``): the Euler-sequence
 #: conversions (tests/test_euler_conventions.py) and the SO(3) calculus (tests/test_jacobians.py,
-#: ``rotations.accuracy_calculus.measure``) have their own; the object API is tested against scipy in
+#: ``rotations.accuracy.calculus.measure``) have their own; the object API is tested against scipy in
 #: tests/test_rotation.py.  The adversarial search below covers every one of them
 #: (test_search_covers_every_public_function).
 MEASURED_ELSEWHERE = (

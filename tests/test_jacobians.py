@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 
 import rotations as rot
 from rotations import accuracy as acc
-from rotations import accuracy_calculus as calc
+from rotations.accuracy import calculus as calc
 from rotations.derivations import jacobians as jd
 
 EPS = np.finfo(float).eps

@@ -15,8 +15,9 @@ import math
 import mpmath as mp
 import numpy as np
 
-from . import accuracy as acc
-from . import functions as rot
+from .. import functions as rot
+from . import family, sampling, stress
+from . import references as refs
 
 #: Angles added to :data:`rotations.accuracy.THETAS` for the calculus kernels: both sides of their
 #: Taylor threshold ``theta**2 = 1``, beyond pi, and toward the inverses' pole at 2 pi.
@@ -48,7 +49,7 @@ def mp_jacobian(w, side: str = "left", inverse: bool = False):
     """``J_l``, ``J_r`` (``side``) or their inverses at 50 digits: ``I +- a S + b S**2``, ``I -+ S/2 + c S**2``."""
     a, b, c = _coefficients(w)
     sg = 1 if side == "left" else -1
-    S = acc.mp_hat(w)
+    S = refs.mp_hat(w)
     if inverse:
         return mp.eye(3) - sg * S / 2 + c * (S * S)
     return mp.eye(3) + sg * a * S + b * (S * S)
@@ -63,36 +64,36 @@ def mp_euler_rates(ang):
 
 def rotvec_cases():
     """The accuracy stress set's rotation vectors plus :data:`EXTRA_THETAS` on the same axes."""
-    cases = acc.rotvec_cases()
+    cases = stress.rotvec_cases()
     for tl, t in EXTRA_THETAS:
-        for al, a in acc.axes():
-            cases.append(acc.Case(f"theta={tl}, axis={al}", (t * a,), theta=t, data={"t_label": tl}))
+        for al, a in stress.axes():
+            cases.append(stress.Case(f"theta={tl}, axis={al}", (t * a,), theta=t, data={"t_label": tl}))
     return cases
 
 
 def scaled_err_eps(out, ref) -> float:
     """:func:`~rotations.accuracy.err_eps` divided by ``max(1, max |ref entry|)``."""
-    return acc.err_eps(out, ref) / float(max(mp.mpf(1), max(abs(x) for x in acc._flat(ref))))
+    return refs.err_eps(out, ref) / float(max(mp.mpf(1), max(abs(x) for x in refs._flat(ref))))
 
 
-def measure() -> list[acc.Measurement]:
+def measure() -> list[stress.Measurement]:
     """Errors of the calculus kernels' public functions on their stress set, both paths."""
     out = []
     rv = rotvec_cases()
     for c in rv:
-        c.data["w"] = acc._mpv(c.args[0])
+        c.data["w"] = refs._mpv(c.args[0])
     inside = [c for c in rv if c.theta < 2 * math.pi]
     for side in ("left", "right"):
         name = f"{side}_jacobian"
-        out += acc._measure(name, getattr(rot, name), rv, {"matrix": lambda c, o, s=side: acc.err_eps(o[0], mp_jacobian(c.data["w"], s))})
-        out += acc._measure(
+        out += stress._measure(name, getattr(rot, name), rv, {"matrix": lambda c, o, s=side: refs.err_eps(o[0], mp_jacobian(c.data["w"], s))})
+        out += stress._measure(
             name + "_inv",
             getattr(rot, name + "_inv"),
             inside,
             {"matrix (/ max(1, |J^-1|))": lambda c, o, s=side: scaled_err_eps(o[0], mp_jacobian(c.data["w"], s, inverse=True))},
         )
-    ec = acc.euler_cases()
-    out += acc._measure("euler_rates_matrix", rot.euler_rates_matrix, ec, {"matrix": lambda c, o: acc.err_eps(o[0], mp_euler_rates(acc._mpv(c.args[0])))})
+    ec = stress.euler_cases()
+    out += stress._measure("euler_rates_matrix", rot.euler_rates_matrix, ec, {"matrix": lambda c, o: refs.err_eps(o[0], mp_euler_rates(refs._mpv(c.args[0])))})
     return out
 
 
@@ -103,7 +104,7 @@ def self_check() -> float:
     worst = mp.mpf(0)
     for t in (1e-12, 1e-3, 0.7, 1.0, 3.0, math.pi, 5.0, 6.2):
         w = [mp.mpf(t) * x for x in (mp.mpf(2) / 7, mp.mpf(3) / 7, mp.mpf(6) / 7)]
-        S = acc.mp_hat(w)
+        S = refs.mp_hat(w)
         term, series = mp.eye(3), mp.eye(3)
         for n in range(1, 200):
             term = term * S / (n + 1)
@@ -116,29 +117,29 @@ def self_check() -> float:
 
 def table(measurements=None):
     """Rows in :func:`rotations.accuracy.table`'s format."""
-    return acc.table(measure() if measurements is None else measurements)
+    return stress.table(measure() if measurements is None else measurements)
 
 
 
 # ---------------------------------------------------------------------------------------------
 # the adversarial search's families (rotations.accuracy.families() appends these)
 # ---------------------------------------------------------------------------------------------
-TWO_PI_LD = 2 * acc.PI_LD
+TWO_PI_LD = 2 * refs.PI_LD
 
 
-@acc._no_fp_events
+@sampling._no_fp_events
 def sample_jacobian_rotvecs(rng, n, *, inverse: bool):
     """Rotation vectors for the Jacobians: the exp_map angles (0 down to 1e-320, pi from both sides),
     both sides of the Taylor threshold t**2 = 1, [pi, 2 pi) and 2 pi - 10**U(-15.5, -1) toward the
     inverses' pole (the domain limit |w| < 2 pi); the forward ones also beyond 2 pi, up to 100."""
-    t = acc.sample_angles(rng, n)
-    kind = acc._pick(rng, n, [40, 10, 15, 25, 0 if inverse else 10])
+    t = sampling.sample_angles(rng, n)
+    kind = sampling._pick(rng, n, [40, 10, 15, 25, 0 if inverse else 10])
     s = np.where(rng.random(n) < 0.5, -1.0, 1.0)
-    t = np.where(kind == 1, 1 + s * acc._p10(rng.uniform(-16, -2, n)), t)
+    t = np.where(kind == 1, 1 + s * sampling._p10(rng.uniform(-16, -2, n)), t)
     t = np.where(kind == 2, rng.uniform(math.pi, 2 * math.pi, n), t)
-    t = np.where(kind == 3, 2 * math.pi - acc._p10(rng.uniform(-15.5, -1, n)), t)
-    t = np.where(kind == 4, np.where(rng.random(n) < 0.5, 2 * math.pi + acc._p10(rng.uniform(-15, 0, n)), rng.uniform(2 * math.pi, 100, n)), t)
-    w = t[:, None] * acc.sample_axes(rng, n)
+    t = np.where(kind == 3, 2 * math.pi - sampling._p10(rng.uniform(-15.5, -1, n)), t)
+    t = np.where(kind == 4, np.where(rng.random(n) < 0.5, 2 * math.pi + sampling._p10(rng.uniform(-15, 0, n)), rng.uniform(2 * math.pi, 100, n)), t)
+    w = t[:, None] * sampling.sample_axes(rng, n)
     return _inside_pole({"w": w})["w"] if inverse else w
 
 
@@ -146,8 +147,8 @@ def _inside_pole(params):
     """The inverses' domain |w| < 2 pi (the API tests w.w < (2 pi)**2 in float64): rows within 8 ulps
     of the pole, or beyond, are pulled to 16 ulps inside it (also after the refinement's perturbation)."""
     w = np.array(params["w"])
-    out = acc._ld_norm(acc._ld(w)) >= TWO_PI_LD * (1 - 8 * acc.LD(acc.EPS))
-    w[out] *= (1 - 16 * acc.EPS) * (2 * math.pi) / acc._ld_norm(acc._ld(w[out])).astype(np.float64)[:, None]
+    out = refs._ld_norm(refs._ld(w)) >= TWO_PI_LD * (1 - 8 * refs.LD(refs.EPS))
+    w[out] *= (1 - 16 * refs.EPS) * (2 * math.pi) / refs._ld_norm(refs._ld(w[out])).astype(np.float64)[:, None]
     return dict(params, w=w)
 
 
@@ -156,8 +157,8 @@ def _series_coefficients():
     b = sum_n (-1)^n t^2n / (2n+3)!, c = (1 - x cot x)/t^2 (x = t/2) = sum_n>=1 (-1)^(n+1) B_2n t^(2n-2) / (2n)!
     (from x cot x = sum_n (-1)^n 2^2n B_2n x^2n / (2n)!); terms to t^28, the next below 1e-25 at t = 1."""
     with mp.workdps(40):
-        b = [acc.LD(mp.nstr(mp.mpf((-1) ** n) / mp.factorial(2 * n + 3), 30)) for n in range(15)]
-        c = [acc.LD(mp.nstr((-1) ** (n + 1) * mp.bernoulli(2 * n) / mp.factorial(2 * n), 30)) for n in range(1, 16)]
+        b = [refs.LD(mp.nstr(mp.mpf((-1) ** n) / mp.factorial(2 * n + 3), 30)) for n in range(15)]
+        c = [refs.LD(mp.nstr((-1) ** (n + 1) * mp.bernoulli(2 * n) / mp.factorial(2 * n), 30)) for n in range(1, 16)]
     return b, c
 
 
@@ -174,11 +175,11 @@ def _ld_poly(coeffs, x):
 def _ld_coefficients(w):
     """(a, b, c) in 80 bits: 2 sin^2(t/2)/t^2; (t - sin t)/t^3 and (1 - (t/2) cot(t/2))/t^2 by their
     series below t = 1, closed forms above."""
-    w = acc._ld(w)
-    t = acc._ld_norm(w)
+    w = refs._ld(w)
+    t = refs._ld_norm(w)
     t2 = t * t
-    safe = np.where(t > 0, t, acc.LD(1))
-    a = np.where(t > 0, 2 * (np.sin(safe / 2) / safe) ** 2, acc.LD(0.5))
+    safe = np.where(t > 0, t, refs.LD(1))
+    a = np.where(t > 0, 2 * (np.sin(safe / 2) / safe) ** 2, refs.LD(0.5))
     small = t < 1
     b = np.where(small, _ld_poly(_B_COEF, t2), (safe - np.sin(safe)) / safe**3)
     c = np.where(small, _ld_poly(_C_COEF, t2), (1 - safe / 2 / np.tan(safe / 2)) / safe**2)
@@ -187,10 +188,10 @@ def _ld_coefficients(w):
 
 def _ld_jacobian(w, side, inverse):
     w, a, b, c = _ld_coefficients(w)
-    S = acc._ld_hat(w)
+    S = refs._ld_hat(w)
     S2 = S @ S
     sg = 1 if side == "left" else -1
-    eye = np.eye(3, dtype=acc.LD)
+    eye = np.eye(3, dtype=refs.LD)
     if inverse:
         return eye - sg * S / 2 + c[:, None, None] * S2
     return eye + sg * a[:, None, None] * S + b[:, None, None] * S2
@@ -200,18 +201,18 @@ def _jac_ld(side, inverse):
     def f(ctx, outs):
         ref = _ld_jacobian(ctx["w"], side, inverse)
         n = ref.shape[0]
-        scale = np.maximum(acc.LD(1), np.abs(ref.reshape(n, -1)).max(axis=1))
-        return (np.abs(acc._ld(outs[0]).reshape(n, -1) - ref.reshape(n, -1)).max(axis=1) / scale / acc.LD(acc.EPS)).astype(np.float64)
+        scale = np.maximum(refs.LD(1), np.abs(ref.reshape(n, -1)).max(axis=1))
+        return (np.abs(refs._ld(outs[0]).reshape(n, -1) - ref.reshape(n, -1)).max(axis=1) / scale / refs.LD(refs.EPS)).astype(np.float64)
 
     return f
 
 
 def _jac_mp(side, inverse):
-    return lambda args, p, outs: scaled_err_eps(outs[0], mp_jacobian(acc._mpv(p["w"]), side, inverse))
+    return lambda args, p, outs: scaled_err_eps(outs[0], mp_jacobian(refs._mpv(p["w"]), side, inverse))
 
 
 def _ld_euler_rates(ang):
-    ang = acc._ld(ang)
+    ang = refs._ld(ang)
     b, g = ang[:, 1], ang[:, 2]
     cb, sb, cg, sg = np.cos(b), np.sin(b), np.cos(g), np.sin(g)
     z, o = np.zeros_like(b), np.ones_like(b)
@@ -225,26 +226,26 @@ def families() -> list:
     for side in ("left", "right"):
         for inverse in (False, True):
             name = f"{side}_jacobian" + ("_inv" if inverse else "")
-            out.append(acc.Family(
+            out.append(family.Family(
                 name, getattr(rot, name),
                 lambda rng, n, inv=inverse: {"w": sample_jacobian_rotvecs(rng, n, inverse=inv)},
-                acc._rotvec_family_build,
+                family._rotvec_family_build,
                 {("matrix (/ max(1, |J^-1|))" if inverse else "matrix"): (_jac_ld(side, inverse), _jac_mp(side, inverse))},
                 domain=("|w| < 2 pi: theta -> 0 (down to 1e-320), t**2 = 1 both sides, pi, [pi, 2 pi), 2 pi - 10**U(-15.5, -1); "
                         "error / max(1, max |entry|)") if inverse else
                        "theta as for exp_map, t**2 = 1 both sides, [pi, 2 pi), toward 2 pi, beyond up to 100",
                 project=_inside_pole if inverse else None,
             ))
-    out.append(acc.Family(
-        "euler_rates_matrix", rot.euler_rates_matrix, lambda rng, n: {"angles": acc.sample_euler(rng, n)},
+    out.append(family.Family(
+        "euler_rates_matrix", rot.euler_rates_matrix, lambda rng, n: {"angles": sampling.sample_euler(rng, n)},
         lambda p: ((p["angles"],), p),
-        {"matrix": (lambda ctx, o: acc._abs_err(o[0], _ld_euler_rates(ctx["angles"])),
-                    lambda a, p, o: acc.err_eps(o[0], mp_euler_rates(acc._mpv(p["angles"]))))},
+        {"matrix": (lambda ctx, o: refs._abs_err(o[0], _ld_euler_rates(ctx["angles"])),
+                    lambda a, p, o: refs.err_eps(o[0], mp_euler_rates(refs._mpv(p["angles"]))))},
         domain="angles as for euler_to_matrix (beta toward +-pi/2)",
     ))
     return out
 
 
 if __name__ == "__main__":  # pragma: no cover
-    print(acc.format_table(table()))
+    print(stress.format_table(table()))
     print("self-check (reference vs series / J J^-1 - I):", f"{self_check():.1e}")
