@@ -124,7 +124,9 @@ assignments: $(STAMP)
 grade: $(STAMP)
 	$(PY) scripts/grade.py "$(SUBMISSIONS)" "$(ASSIGNMENT)" $(GRADE_ARGS)
 
-# Writes benchmarks/results.json, which the speed appendix (book/a2_speed.ipynb) reads.
+# Writes benchmarks/results.json, which the speed appendix (book/a2_speed.ipynb) reads. The default rows
+# (every function; Euler sequences xyz, ZYX, zxz) take about five minutes on 2 cores; the full sweep
+# (all 24 sequences, scipy's peak memory): make bench BENCH_ARGS=--full.
 bench: $(STAMP)
 	$(PY) benchmarks/bench.py --json benchmarks/results.json $(BENCH_ARGS)
 

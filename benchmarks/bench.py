@@ -32,7 +32,8 @@ N = 1 and N >= 10^6; ``--euler default`` (the default) runs the default sequence
 Tait–Bryan intrinsic ('ZYX') and one proper Euler sequence ('zxz'), ``--euler all`` all 24.
 
 Options: ``--quick`` (N up to 10^5, fewer repeats; memory at the largest N), ``--json PATH``
-(save the results, read by ``book/a2_speed.ipynb``), ``--euler default|all``, ``--only NAME...``.
+(save the results, read by ``book/a2_speed.ipynb``), ``--euler default|all``, ``--full`` (the full
+sweep: all 24 Euler sequences, and scipy's peak memory), ``--only NAME...``.
 The exit status is always 0.
 """
 from __future__ import annotations
@@ -219,6 +220,15 @@ def _nbytes(obj) -> int:
     return np.asarray(obj).nbytes
 
 
+def settle() -> None:
+    """Collect garbage, then freeze what is left (``gc.freeze``): the timing loops' ``gc.collect()``
+    before every repeat then walks only the objects made since, not SymPy's, numba's and scipy's
+    heap (0.13-0.18 s a collection here, 3,000 collections in a run: most of ``make bench``'s time
+    was spent collecting)."""
+    gc.collect()
+    gc.freeze()
+
+
 def _time_calls(fn, args, loops: int) -> float:
     t0 = time.perf_counter()
     for _ in range(loops):
@@ -227,7 +237,7 @@ def _time_calls(fn, args, loops: int) -> float:
 
 
 def plan(n: int, quick: bool) -> tuple[int, int]:
-    """(repeats, calls per repeat) for batch size ``n``: about the same work per repeat."""
+    """(repeats, most calls per repeat) for batch size ``n``: about the same work per repeat."""
     if n == 1:
         return (9, 1000) if quick else (15, 3000)
     if n <= 10_000:
@@ -243,22 +253,45 @@ def light_plan(n: int, quick: bool) -> tuple[int, int]:
     return min(repeats, 5), max(1, loops // 3)
 
 
-def time_pair(ours, theirs, args, n: int, quick: bool, theirs_args=None, light: bool = False) -> tuple[float, float]:
+#: Seconds of calls that one side of a timing pair makes per repeat, at most: a repeat of a fast
+#: call makes :func:`plan`'s calls, a slow one's fewer (scipy's single ``matrix_to_quat`` takes
+#: 100 us, ours 2 us: 3000 of scipy's were 0.3 s a repeat, and most of ``make bench``'s time).
+#: The median of the repeats, interleaved, is taken as before; each side's time per call is its
+#: own loop's total over its own count, so the two counts need not be equal.
+REPEAT_S = 0.02
+
+
+def _loops(fn, args, most: int) -> int:
+    """Calls of ``fn`` per repeat: :data:`REPEAT_S` worth, estimated from one call and then from
+    ten (a first call may still warm a cache), and between 1 and ``most``."""
+    if most == 1:
+        return 1
+    per = _time_calls(fn, args, 1)
+    if per * 10 < REPEAT_S:
+        per = _time_calls(fn, args, 10)
+    return max(1, min(most, int(REPEAT_S / max(per, 1e-9))))
+
+
+def time_pair(ours, theirs, args, n: int, quick: bool, theirs_args=None, light: bool = False, warm: bool = True) -> tuple[float, float]:
     """Median seconds per call of ours and scipy's (or a peer's), timed interleaved in the same loop
     (theirs on ``theirs_args`` when given: the object rows pass each library its own objects);
-    ``light``: :func:`light_plan`'s calls."""
-    repeats, loops = (light_plan if light else plan)(n, quick)
+    ``light``: :func:`light_plan`'s calls.  Each side makes at most the plan's calls per repeat,
+    fewer where :data:`REPEAT_S` is reached first (:func:`_loops`).  ``warm=False``: the caller has
+    just called both (the agreement check), so the warm-up call is left out."""
+    repeats, most = (light_plan if light else plan)(n, quick)
     targs = args if theirs_args is None else theirs_args
-    ours(*args), theirs(*targs)  # warm-up (imports, caches)
+    if warm:
+        ours(*args), theirs(*targs)  # warm-up (imports, caches)
+    loops_ours, loops_theirs = _loops(ours, args, most), _loops(theirs, targs, most)
     t_ours, t_sp = [], []
     for r in range(repeats):
         gc.collect()
         if r % 2 == 0:
-            t_ours.append(_time_calls(ours, args, loops))
-            t_sp.append(_time_calls(theirs, targs, loops))
+            t_ours.append(_time_calls(ours, args, loops_ours))
+            t_sp.append(_time_calls(theirs, targs, loops_theirs))
         else:
-            t_sp.append(_time_calls(theirs, targs, loops))
-            t_ours.append(_time_calls(ours, args, loops))
+            t_sp.append(_time_calls(theirs, targs, loops_theirs))
+            t_ours.append(_time_calls(ours, args, loops_ours))
     return statistics.median(t_ours), statistics.median(t_sp)
 
 
@@ -327,8 +360,9 @@ PEER_TARGET, EXP_FLOOR_TARGET, FLOOR_TARGET, SPEEDUP_TARGET = 0.8, 1.5, 4.0, 1.7
 
 def _median_time(fn, args, n: int, quick: bool) -> float:
     """Median seconds per call of ``fn`` alone (the floors): :func:`light_plan`'s calls."""
-    repeats, loops = light_plan(n, quick)
+    repeats, most = light_plan(n, quick)
     fn(*args)
+    loops = _loops(fn, args, most)
     times = []
     for _ in range(repeats):
         gc.collect()
@@ -345,10 +379,10 @@ def time_others(name: str, ours, args, n: int, quick: bool) -> dict:
             continue
         prep, fn, post = table[name]
         pargs = prep(*args)
+        out["peer_diff"][peer] = check_agreement(name, ours, lambda *_a, fn=fn, post=post, pargs=pargs: post(fn(*pargs)), args)
         # ours and the peer interleaved in one loop, as ours against scipy: the ratio divides two
         # times taken under the same conditions (page faults of a fresh output, caches, clock)
-        out["ours_vs"][peer], out["peers"][peer] = time_pair(ours, fn, args, n, quick, theirs_args=pargs, light=True)
-        out["peer_diff"][peer] = check_agreement(name, ours, lambda *_a, fn=fn, post=post, pargs=pargs: post(fn(*pargs)), args)
+        out["ours_vs"][peer], out["peers"][peer] = time_pair(ours, fn, args, n, quick, theirs_args=pargs, light=True, warm=False)
     first = ours(*args)
     first = first[0] if isinstance(first, tuple) else first
     k = int(np.prod(np.shape(first)[1:] if n > 1 else np.shape(first)))
@@ -410,16 +444,44 @@ def _speedup_text(r: dict) -> str:
 VALIDATION_TARGET = 0.15
 
 
+#: Where the unscreened kernels are written as modules, so that numba caches their compiled code
+#: beside them (ignored by git): compiling one takes seconds, and every run needs one per function.
+UNSCREENED_DIR = Path(__file__).resolve().parent / ".unscreened"
+_HEADER_HASH = re.compile(r"^# SymPy .*sha256 of its sources[^:]*: ([0-9a-f]{64})$", re.M)
+
+
 @functools.cache
 def unscreened_kernel(kernel_name: str):
-    """The generated batch kernel ``kernel_name`` printed without its rules' screen and compiled
-    (not cached on disk): the kernel alone, which no public path runs."""
-    import numba
+    """The generated batch kernel ``kernel_name`` printed without its rules' screen and compiled:
+    the kernel alone, which no public path runs.  Written to :data:`UNSCREENED_DIR` under the name
+    of the kernel and its generated module's source hash (the header's), so that a changed
+    derivation or generator prints and compiles it anew."""
+    import importlib.util
 
-    module, kernel = codegen.find(kernel_name)
-    namespace = dict(vars(getattr(gen, module)), jit=lambda f: numba.njit(**rot._jit.OPTIONS)(f))
-    exec(compile(emit.render_batch(kernel, screen=False), f"<{kernel_name}, unscreened>", "exec"), namespace)
-    return namespace[kernel_name]
+    module = next(m for m in gen.MODULES if kernel_name in m.SIGNATURES)
+    digest = _HEADER_HASH.search(Path(module.__file__).read_text(encoding="utf-8")).group(1)
+    path = UNSCREENED_DIR / f"{kernel_name}_{digest[:20]}.py"
+    if not path.exists():
+        _, kernel = codegen.find(kernel_name)
+        source = (
+            f"# {kernel_name} printed without its screen, for benchmarks/bench.py (written by it; not committed)\n"
+            "import numba\n\n"
+            f"import {module.__name__} as _generated\n"
+            "from rotations._jit import OPTIONS\n\n"
+            "globals().update({k: v for k, v in vars(_generated).items() if not k.startswith('__')})\n\n\n"
+            "def jit(f):\n"
+            "    return numba.njit(cache=True, **OPTIONS)(f)\n\n\n" + emit.render_batch(kernel, screen=False)
+        )
+        UNSCREENED_DIR.mkdir(exist_ok=True)
+        tmp = path.with_suffix(".tmp")
+        tmp.write_text(source, encoding="utf-8")
+        tmp.replace(path)  # whole or not at all: a concurrent run never reads half a file
+    name = f"_unscreened_{kernel_name}"
+    spec = importlib.util.spec_from_file_location(name, path)
+    loaded = importlib.util.module_from_spec(spec)
+    sys.modules[name] = loaded  # numba's cache finds the kernel's globals by the module's name
+    spec.loader.exec_module(loaded)
+    return getattr(loaded, kernel_name)
 
 
 def _kernel_only(name: str, args):
@@ -567,9 +629,10 @@ def run_objects(sizes=FULL_SIZES, quick: bool = False, names=None, log=print) ->
         for name, (ours, theirs, kind) in OBJECT_CASES.items():
             if names and name not in names:
                 continue
+            settle()
             args_o, args_t = _object_inputs(kind, n)
             diff = float(np.max(np.abs(_as_array(ours(*args_o)) - _as_array(theirs(*args_t)))))
-            t_ours, t_sp = time_pair(ours, theirs, args_o, n, quick, theirs_args=args_t)
+            t_ours, t_sp = time_pair(ours, theirs, args_o, n, quick, theirs_args=args_t, warm=False)
             row = timing_row(name, n, t_ours, t_sp, diff)
             row["api"] = "object"
             rows.append(row)
@@ -578,10 +641,13 @@ def run_objects(sizes=FULL_SIZES, quick: bool = False, names=None, log=print) ->
     return rows
 
 
-def run(sizes=FULL_SIZES, quick: bool = False, names=None, memory: bool = True, log=print, others: bool = True) -> dict:
+def run(sizes=FULL_SIZES, quick: bool = False, names=None, memory: bool = True, log=print, others: bool = True,
+        scipy_memory: bool = False) -> dict:
     """Time every case at every size; returns a JSON-able dict of results.
 
-    ``others=False`` skips the peers, floors and thread columns (the speed chapter's quick run).
+    ``others=False`` skips the peers, floors and thread columns (the speed chapter's quick run);
+    ``scipy_memory`` also measures scipy's peak memory at the largest N (``--full``: scipy's calls
+    under ``tracemalloc`` were a sixth of a default run).
     """
     rows = []
     mem_n = max(sizes)
@@ -589,9 +655,10 @@ def run(sizes=FULL_SIZES, quick: bool = False, names=None, memory: bool = True, 
         for name, (ours, theirs, kind) in CASES.items():
             if names and name not in names:
                 continue
+            settle()
             args = make_inputs(kind, n)
             diff = check_agreement(name, ours, theirs, args)
-            t_ours, t_sp = time_pair(ours, theirs, args, n, quick)
+            t_ours, t_sp = time_pair(ours, theirs, args, n, quick, warm=False)
             floor, strict = floor_for(n)
             if name in EULER_TARGET_ROWS and (n == 1 or n >= 1_000_000):
                 floor, strict = EULER_FLOOR, False
@@ -603,7 +670,8 @@ def run(sizes=FULL_SIZES, quick: bool = False, names=None, memory: bool = True, 
                 row["io_bytes"] = io
                 row["scratch_bytes"] = scratch_bytes(name)
                 row["peak_bytes"] = peak_memory(ours, args) + row["scratch_bytes"]
-                row["scipy_peak_bytes"] = peak_memory(theirs, args)
+                if scipy_memory:
+                    row["scipy_peak_bytes"] = peak_memory(theirs, args)
                 row["mem_ratio"] = row["peak_bytes"] / io
                 row["mem_ok"] = bool(row["mem_ratio"] <= MEMORY_FLOOR)
             if others:
@@ -708,6 +776,7 @@ def main(argv=None) -> int:
     p.add_argument("--only", nargs="*", help="run only these conversions")
     p.add_argument("--sizes", type=int, nargs="*", help="override the batch sizes")
     p.add_argument("--euler", choices=("default", "all"), default="default", help="Euler rows: 'xyz', 'ZYX' and 'zxz' (default), or all 24")
+    p.add_argument("--full", action="store_true", help="the full sweep: all 24 Euler sequences (--euler all) and scipy's peak memory")
     args = p.parse_args(argv)
     sizes = tuple(args.sizes) if args.sizes else QUICK_SIZES if args.quick else FULL_SIZES
     print(f"rotations vs scipy {scipy.__version__} Rotation (numpy {np.__version__}, Python {platform.python_version()})")
@@ -717,7 +786,9 @@ def main(argv=None) -> int:
     print("-" * len(HEADER))
     before = rot.set_num_threads(1)
     try:
-        results = run(sizes, quick=args.quick, names=args.only or [n for n in CASES if n not in euler_skipped(args.euler)])
+        euler = "all" if args.full else args.euler
+        results = run(sizes, quick=args.quick, names=args.only or [n for n in CASES if n not in euler_skipped(euler)],
+                      scipy_memory=args.full)
         print("-" * len(HEADER))
         print("object API (rotations.Rotation vs scipy's Rotation; the same floors)")
         print("-" * len(HEADER))
