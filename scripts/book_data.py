@@ -36,9 +36,10 @@ HIST_EDGES = np.geomspace(1e-3, 1e1, 41)
 HIST_LO, HIST_HI = 1e-3, 10.0
 
 
-def provenance(command: str) -> dict:
+def made_by(command: str) -> dict:
     """The command, the UTC time, and the commit of the package code it ran (``+dirty`` when
-    rotations/ had uncommitted changes)."""
+    rotations/ had uncommitted changes): what every data file of the book records
+    (scripts/euler_data.py too)."""
 
     def git(*args):
         try:
@@ -49,13 +50,17 @@ def provenance(command: str) -> dict:
     commit = git("rev-parse", "--short=7", "HEAD") or "unknown"
     if git("status", "--porcelain", "--", "rotations"):
         commit += "+dirty"
+    return {"command": command, "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+            "commit": commit}
+
+
+def provenance(command: str) -> dict:
+    """:func:`made_by` and the versions of what computed the figures."""
     import mpmath
     import scipy
 
     return {
-        "command": command,
-        "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
-        "commit": commit,
+        **made_by(command),
         "python": sys.version.split()[0],
         "numpy": np.__version__,
         "scipy": scipy.__version__,

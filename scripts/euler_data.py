@@ -25,9 +25,7 @@ an Euler kernel; ``--check`` is the test that the file is current.
 from __future__ import annotations
 
 import argparse
-import datetime
 import json
-import subprocess
 import sys
 import warnings
 from pathlib import Path
@@ -38,6 +36,9 @@ from scipy.spatial.transform import Rotation
 
 import rotations as rot
 from rotations.derivations import euler_seq
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from book_data import made_by  # noqa: E402  (the provenance every data file of the book records)
 
 ROOT = Path(__file__).resolve().parent.parent
 OUT = ROOT / "book" / "data" / "euler_conventions.json"
@@ -164,22 +165,6 @@ def derivations() -> dict:
     return rows
 
 
-def provenance(command: str) -> dict:
-    """The command, the UTC date, the commit (``+dirty`` when rotations/ had uncommitted changes)."""
-
-    def git(*args):
-        try:
-            return subprocess.run(["git", *args], cwd=ROOT, capture_output=True, text=True, check=True).stdout.strip()
-        except (OSError, subprocess.CalledProcessError):
-            return ""
-
-    commit = git("rev-parse", "--short=7", "HEAD") or "unknown"
-    if git("status", "--porcelain", "--", "rotations"):
-        commit += "+dirty"
-    return {"command": command, "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
-            "commit": commit}
-
-
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--pairs", type=int, default=16, help="random (alpha, gamma) pairs per middle angle")
@@ -212,7 +197,7 @@ def main(argv: list[str] | None = None) -> int:
         return 0 if ok else 1
     command = "python scripts/euler_data.py" + ("" if args.pairs == 16 else f" --pairs {args.pairs}") + \
               ("" if args.seed == 6 else f" --seed {args.seed}")
-    data = {**provenance(command), "pairs": args.pairs, "seed": args.seed, "near": NEAR,
+    data = {**made_by(command), "pairs": args.pairs, "seed": args.seed, "near": NEAR,
             "cases_per_convention": 4 * args.pairs, "results": results, "extraction": rows}
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(data, indent=1) + "\n", encoding="utf-8")
