@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/axis_angle.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): e9b6539f4ae06386b2be184069ea327c217d6599f7a2a65ac96fa99da0b4813f
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 760f3aa10e4b4ef89f646cb5774f681be84f96bfa36f326b5f96c322480f4430
 """Generated kernels: axis_angle_to_matrix, matrix_to_axis_angle."""
 import math
 

@@ -1,6 +1,6 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/so3.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): ffa7a330d823c62ad5fcf5c0686cb6dfebd694633a5eea8aec4aa88c323288a5
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 129e0b1d4417bff58329da98ae72a03e12be7bf1efac795c30b91600100a89a0
 """Generated kernels: hat, exp_map, log_map, rotation_residual, angle_between."""
 import math
 
