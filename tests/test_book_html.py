@@ -67,6 +67,9 @@ HTML = Path(os.environ["BOOK_HTML"]).resolve() if os.environ.get("BOOK_HTML") el
 STUDENT_HTML = (Path(os.environ["BOOK_STUDENT_HTML"]).resolve() if os.environ.get("BOOK_STUDENT_HTML")
                 else ROOT / "_build" / "student" / "html")
 SCREENSHOTS = HTML.parent / "screenshots"
+#: BOOK_SCREENSHOTS=1 keeps a full-page screenshot of every page the tests open (in SCREENSHOTS, for a
+#: person to look at): nothing asserts on them, and the fifty of a run cost about a minute of a worker.
+KEEP_SCREENSHOTS = bool(os.environ.get("BOOK_SCREENSHOTS"))
 CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
 CHROMIUM_ARGS = [
     "--headless",
@@ -937,6 +940,12 @@ def _open(context, url: str, width: int = 1280):
     return page, problems
 
 
+def _keep_screenshot(page, name: str) -> None:
+    if KEEP_SCREENSHOTS:
+        SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+        page.screenshot(path=str(SCREENSHOTS / name), full_page=True)
+
+
 def _screenshot_name(rel: str, width: int = 1280) -> str:
     suffix = "" if width == 1280 else f"@{width}"
     return rel.removesuffix(".html").replace("/", "__") + suffix + ".png"
@@ -1359,8 +1368,7 @@ def test_rot3d_widgets_standalone(width, browser_context, tmp_path):
             }""")
             if err > 1e-12:
                 problems.append(f"slerp differs from R0 exp(t theta [v]x) by {err:.2e}")
-            SCREENSHOTS.mkdir(parents=True, exist_ok=True)
-            page.screenshot(path=str(SCREENSHOTS / f"rot3d@{width}.png"), full_page=True)
+            _keep_screenshot(page, f"rot3d@{width}.png")
             assert not problems, "\n  ".join(problems)
         finally:
             page.close()
@@ -1416,8 +1424,7 @@ def test_page_renders(rel, server, browser_context):
         page.evaluate(_OPEN_FOLDS)
         problems += [f"at 1280 px: {p}" for p in page.evaluate(_OVERFLOW)]
         problems += page.evaluate(_SCROLLS_AT_1280, [True, False])  # solutions' math included
-        SCREENSHOTS.mkdir(parents=True, exist_ok=True)
-        page.screenshot(path=str(SCREENSHOTS / _screenshot_name(rel)), full_page=True)
+        _keep_screenshot(page, _screenshot_name(rel))
         assert not problems, f"{rel}:\n  " + "\n  ".join(problems)
     finally:
         page.close()
@@ -1431,8 +1438,7 @@ def test_page_fits_narrow(rel, server, browser_context):
     try:
         page.evaluate(_OPEN_FOLDS)
         problems += [f"at 420 px: {p}" for p in page.evaluate(_OVERFLOW)]
-        SCREENSHOTS.mkdir(parents=True, exist_ok=True)
-        page.screenshot(path=str(SCREENSHOTS / _screenshot_name(rel, 420)), full_page=True)
+        _keep_screenshot(page, _screenshot_name(rel, 420))
         assert not problems, f"{rel}:\n  " + "\n  ".join(problems)
     finally:
         page.close()

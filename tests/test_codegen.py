@@ -28,9 +28,28 @@ def test_check_passes_on_committed_files():
     assert result.returncode == 0, result.stdout + result.stderr
 
 
-# runs the whole generator (SymPy, half a minute): make test, not make check, which runs --check once
-@pytest.mark.slow
-def test_check_fails_after_hand_edit(tmp_path):
+@pytest.fixture(scope="module")
+def generated() -> dict[str, str]:
+    """What the derivations print, rendered once for this module's tests (in this process: a few
+    seconds once the kernels are built, where each command in a new process derives them again)."""
+    return codegen.generate()
+
+
+@pytest.fixture
+def cli(generated, monkeypatch, capsys):
+    """``python -m rotations.codegen ARGS`` in this process over :func:`generated`: its exit status,
+    stdout and stderr.  The command itself, in a process of its own, is test_check_passes_on_committed_files."""
+    monkeypatch.setattr(codegen, "generate", lambda: dict(generated))
+
+    def run(*args: str) -> tuple[int, str, str]:
+        status = codegen.main(list(args))
+        out, err = capsys.readouterr()
+        return status, out, err
+
+    return run
+
+
+def test_check_fails_after_hand_edit(tmp_path, cli):
     out = tmp_path / "generated"
     shutil.copytree(codegen.GENERATED, out)
     target = out / "so3.py"
@@ -38,49 +57,44 @@ def test_check_fails_after_hand_edit(tmp_path):
     edited = text.replace("def exp_map(w, R, atol=ATOL):", "def exp_map(w, R, atol=ATOL):  # tweaked by hand", 1)
     assert edited != text
     target.write_text(edited)
-    result = _run("--check", "--out", str(out))
-    assert result.returncode == 1
-    assert "tweaked by hand" in result.stdout  # the unified diff shows the edit
-    assert "stale" in result.stderr
+    status, stdout, stderr = cli("--check", "--out", str(out))
+    assert status == 1
+    assert "tweaked by hand" in stdout  # the unified diff shows the edit
+    assert "stale" in stderr
 
 
-# runs the whole generator (SymPy, half a minute): make test, not make check, which runs --check once
-@pytest.mark.slow
-def test_check_fails_when_a_file_is_missing(tmp_path):
+def test_check_fails_when_a_file_is_missing(tmp_path, cli):
     out = tmp_path / "generated"
     shutil.copytree(codegen.GENERATED, out)
     (out / "euler.py").unlink()
-    assert _run("--check", "--out", str(out)).returncode == 1
+    assert cli("--check", "--out", str(out))[0] == 1
 
 
-# runs the whole generator (SymPy, half a minute): make test, not make check, which runs --check once
-@pytest.mark.slow
-def test_update_writes_what_check_accepts(tmp_path):
+def test_update_writes_what_check_accepts(tmp_path, cli, generated):
     out = tmp_path / "gen"
-    assert _run("--update", "--out", str(out)).returncode == 0
-    for name in codegen.generate():
+    assert cli("--update", "--out", str(out))[0] == 0
+    assert cli("--check", "--out", str(out))[0] == 0
+    for name in generated:
         assert (out / name).read_text() == (codegen.GENERATED / name).read_text()
 
 
-# runs the whole generator twice
+# runs the whole generator in a new process (SymPy, half a minute)
 @pytest.mark.slow
-@pytest.mark.parametrize("seeds", [("0", "12345")])
-def test_output_is_identical_across_hash_seeds(tmp_path, seeds):
-    texts = []
-    for seed in seeds:
-        out = tmp_path / f"seed{seed}"
-        env = dict(os.environ, PYTHONHASHSEED=seed)
-        result = _run("--out", str(out), env=env)
-        assert result.returncode == 0, result.stderr
-        texts.append({p.name: p.read_bytes() for p in sorted(out.glob("*.py"))})
-    assert texts[0] == texts[1]
-    assert set(texts[0]) == set(codegen.generate())
+def test_output_is_identical_across_hash_seeds(tmp_path, generated):
+    """The generator under another string-hash seed prints the same bytes as in this process (whose
+    seed is random, or whatever PYTHONHASHSEED says: the other seed is chosen to differ from it)."""
+    seed = "12345" if os.environ.get("PYTHONHASHSEED") == "0" else "0"
+    out = tmp_path / f"seed{seed}"
+    result = _run("--out", str(out), env=dict(os.environ, PYTHONHASHSEED=seed))
+    assert result.returncode == 0, result.stderr
+    texts = {p.name: p.read_bytes() for p in sorted(out.glob("*.py"))}
+    assert texts == {name: text.encode("utf-8") for name, text in generated.items()}
 
 
-def test_header_names_sympy_version_and_source_hash():
+def test_header_names_sympy_version_and_source_hash(generated):
     import sympy
 
-    for name, text in codegen.generate().items():
+    for name, text in generated.items():
         first = text.splitlines()[0]
         assert "GENERATED" in first and "do not edit" in first, name
         if name != "__init__.py":
@@ -306,8 +320,17 @@ def _summed():
     return [(module, factory()) for module, factories in codegen.modules().items() for factory in factories if factory().summed]
 
 
-@pytest.mark.parametrize("module, kernel", _summed(), ids=lambda x: getattr(x, "name", x))
-def test_summed_path_adds_the_batch_paths_terms_in_row_order_block_by_block(module, kernel, rng):
+def _printed_sums() -> list[tuple[str, str]]:
+    """(generated module, kernel name) of every kernel printed with a summed path, read from the
+    generated modules: collecting this file in each worker must not derive every kernel (a quarter
+    of a minute)."""
+    from rotations import generated
+
+    return [(m.__name__.rsplit(".", 1)[1], name) for m in generated.MODULES for name in m.SIGNATURES if hasattr(m, f"{name}_sums")]
+
+
+@pytest.mark.parametrize("module, name", _printed_sums(), ids=lambda x: x)
+def test_summed_path_adds_the_batch_paths_terms_in_row_order_block_by_block(module, name, rng):
     """``<name>_sums`` (emit.render_sums) is the sum of the batch path's terms: column ``blk`` of its
     output equals, bit for bit, the terms of rows ``blk * SUM_BLOCK`` up to the next block's first
     added one after another in row order; a last block of fewer rows and an empty input included."""
@@ -315,15 +338,15 @@ def test_summed_path_adds_the_batch_paths_terms_in_row_order_block_by_block(modu
     from rotations.codegen.emit import SUM_BLOCK
 
     mod = getattr(generated, module)
-    sig = mod.SIGNATURES[kernel.name]
+    sig = mod.SIGNATURES[name]
     (_, shape), = sig.outputs
     k = math.prod(shape)
     for n in (0, 1, SUM_BLOCK, 3 * SUM_BLOCK + 17):
         ins = [_spoiled(a, rng, max(n, 1), bad=0)[:n] for a in sig.inputs]
         terms = np.empty((n, k))
-        assert getattr(mod, kernel.name)(*ins, terms if shape else terms[:, 0]) == 0
+        assert getattr(mod, name)(*ins, terms if shape else terms[:, 0]) == 0
         partial = np.full((k, -(-n // SUM_BLOCK)), np.nan)
-        getattr(mod, f"{kernel.name}_sums")(*ins, partial)
+        getattr(mod, f"{name}_sums")(*ins, partial)
         expect = np.zeros_like(partial)
         for blk in range(partial.shape[1]):
             for c in range(k):
@@ -336,8 +359,10 @@ def test_summed_path_adds_the_batch_paths_terms_in_row_order_block_by_block(modu
 
 def test_summed_kernels_are_the_sums_the_rotation_object_takes():
     """The Rotation object's sums over rows (mean, align_vectors' profile matrix and residual) run
-    summed paths; no other kernel is marked summed."""
-    assert sorted(k.name for _, k in _summed()) == ["align_residual", "attitude_profile", "quat_mean_matrix", "quat_mean_matrix_unweighted"]
+    summed paths; no other kernel is marked summed, and those marked are the ones printed with one."""
+    summed = sorted((m, k.name) for m, k in _summed())
+    assert [name for _, name in summed] == ["align_residual", "attitude_profile", "quat_mean_matrix", "quat_mean_matrix_unweighted"]
+    assert summed == sorted(_printed_sums())
 
 
 def test_only_a_summed_kernel_has_a_summed_path_and_its_sums_are_not_shadowed():
