@@ -1,5 +1,5 @@
 # Build, test and maintenance entry points. Everything runs inside .venv, created from pyproject.toml.
-#   make check          the inner loop (about two minutes): ruff, mypy, codegen --check, the unit tests that need
+#   make check          the inner loop (about a minute): ruff, mypy, codegen --check --quick, the unit tests that need
 #                       no notebook, browser, wheel build or otter
 #   make test           build the book, then one parallel pytest run: unit tests + headless-browser test +
 #                       assignment grading + nbval (each chapter executed once, its cells in order on one worker)
@@ -86,12 +86,15 @@ test: $(STAMP) $(MATHJAX)
 	@start=$$(date +%s); $(PY) -m rotations.precompile --jobs $$(nproc) --quiet; echo "::: kernels compiled in $$(( $$(date +%s) - start )) s"
 	@start=$$(date +%s); $(PY) -m pytest $(PYTEST_ARGS); echo "::: pytest finished in $$(( $$(date +%s) - start )) s"
 
-lint: $(STAMP) check-regen
+lint: $(STAMP)
 	$(VENV)/bin/ruff check .
 	$(VENV)/bin/mypy
 
-# After each change: lint, types, stale generated code, and the unit tests (warm venv: about two minutes).
+# After each change: lint, types, stale generated code, and the unit tests (warm venv: about a minute).
+# Stale generated code by the hashes each header records (a second; regenerating takes twenty): make
+# test regenerates and compares (tests/test_codegen.py), which also proves the printing deterministic.
 check: lint
+	$(PY) -m rotations.codegen --check --quick
 	$(PY) -m rotations.precompile --jobs $$(nproc) --quiet
 	$(PY) -m pytest tests -q -p no:cacheprovider -m "$(CHECK_MARKS)" $(XDIST) --durations=10
 

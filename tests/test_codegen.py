@@ -1,6 +1,7 @@
 """Drift and determinism of the generated code: it must be exactly what the derivations print."""
 from __future__ import annotations
 
+import hashlib
 import math
 import os
 import shutil
@@ -49,6 +50,8 @@ def cli(generated, monkeypatch, capsys):
     return run
 
 
+# renders every module once per worker (the fixture): make test; make check runs --check --quick
+@pytest.mark.slow
 def test_check_fails_after_hand_edit(tmp_path, cli):
     out = tmp_path / "generated"
     shutil.copytree(codegen.GENERATED, out)
@@ -63,6 +66,8 @@ def test_check_fails_after_hand_edit(tmp_path, cli):
     assert "stale" in stderr
 
 
+# renders every module once per worker (the fixture): make test; make check runs --check --quick
+@pytest.mark.slow
 def test_check_fails_when_a_file_is_missing(tmp_path, cli):
     out = tmp_path / "generated"
     shutil.copytree(codegen.GENERATED, out)
@@ -70,6 +75,8 @@ def test_check_fails_when_a_file_is_missing(tmp_path, cli):
     assert cli("--check", "--out", str(out))[0] == 1
 
 
+# renders every module once per worker (the fixture): make test; make check runs --check --quick
+@pytest.mark.slow
 def test_update_writes_what_check_accepts(tmp_path, cli, generated):
     out = tmp_path / "gen"
     assert cli("--update", "--out", str(out))[0] == 0
@@ -91,6 +98,37 @@ def test_output_is_identical_across_hash_seeds(tmp_path, generated):
     assert texts == {name: text.encode("utf-8") for name, text in generated.items()}
 
 
+def test_quick_check_passes_on_committed_files_and_fails_on_each_kind_of_staleness(tmp_path, monkeypatch, capsys):
+    """``--check --quick`` (make check) reads the headers' hashes: it accepts the committed files and
+    refuses a hand edit anywhere in a file, a missing file, and a file whose sources changed since
+    it was printed (here a derivation, as a contributor's edit would)."""
+    assert codegen.main(["--check", "--quick"]) == 0
+    out = tmp_path / "generated"
+    shutil.copytree(codegen.GENERATED, out)
+    for name, edit in [("so3.py", lambda t: t.replace("def exp_map(", "def exp_map(  ", 1)),
+                       ("ops.py", lambda t: t + "\n"),
+                       ("euler.py", lambda t: t.replace("# Derived in", "# derived in", 1))]:
+        path = out / name
+        text = path.read_text()
+        path.write_text(edit(text))
+        assert codegen.quick_check(out) == [f"{name}: edited since it was printed (its text does not hash to its header's)"]
+        path.write_text(text)
+    (out / "quaternion.py").unlink()
+    assert codegen.main(["--check", "--quick", "--out", str(out)]) == 1
+    assert "quaternion.py: missing" in capsys.readouterr().err
+    shutil.copy(codegen.GENERATED / "quaternion.py", out / "quaternion.py")
+    fake = tmp_path / "rotations"
+    for folder in ("derivations", "codegen"):
+        shutil.copytree(codegen.PACKAGE / folder, fake / folder)
+    for name in ("spec.py", "_trig.py", "_jit.py", "conventions.py"):
+        shutil.copy(codegen.PACKAGE / name, fake / name)
+    monkeypatch.setattr(codegen, "PACKAGE", fake)
+    assert codegen.quick_check(out) == []
+    with open(fake / "derivations" / "jacobians.py", "a") as fh:
+        fh.write("\n# a change\n")
+    assert codegen.quick_check(out) == ["jacobians.py: its sources or the SymPy version changed since it was printed"]
+
+
 def test_header_names_sympy_version_and_source_hash(generated):
     import sympy
 
@@ -100,6 +138,8 @@ def test_header_names_sympy_version_and_source_hash(generated):
         if name != "__init__.py":
             assert f"SymPy {sympy.__version__}" in text
             assert codegen.source_hash(name.removesuffix(".py")) in text
+            lines = text.split("\n")
+            assert lines[3] == codegen.TEXT_HASH + hashlib.sha256("\n".join(lines[:3] + lines[4:]).encode()).hexdigest()
 
 
 def test_source_hash_tracks_each_modules_own_sources(tmp_path, monkeypatch):

@@ -1,8 +1,11 @@
 """Generate ``rotations/generated/*.py`` from ``rotations/derivations``.
 
 ``python -m rotations.codegen`` (or ``--update``) writes the modules; ``--check`` regenerates in
-memory, prints a unified diff and exits 1 when a committed file is stale; ``--out DIR`` writes
-elsewhere.  Output is a pure function of the derivation sources and the SymPy version.
+memory, prints a unified diff and exits 1 when a committed file is stale; ``--check --quick`` reads
+the hashes each header records instead (its sources', and its own text's) and exits 1 when a source
+changed since the file was printed or the file was edited: a second, where regenerating takes
+twenty (``make check`` runs it; ``make test`` regenerates).  ``--out DIR`` writes elsewhere.
+Output is a pure function of the derivation sources and the SymPy version.
 """
 from __future__ import annotations
 
@@ -131,6 +134,16 @@ def _build(factory: Callable[[], Kernel]) -> Kernel:
     return kernel
 
 
+#: The header line recording the sha256 of the file's text without that line (``--check --quick``).
+TEXT_HASH = "# sha256 of this file without this line: "
+#: The header line recording the SymPy version and the sha256 of the module's sources.
+SOURCES_HASH = "sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): "
+
+
+def _text_hash(lines: list[str]) -> str:
+    return hashlib.sha256("\n".join(lines).encode("utf-8")).hexdigest()
+
+
 def render_module(name: str, factories: tuple[Callable[[], Kernel], ...]) -> str:
     kernels = [_build(f) for f in factories]
     rules = sorted({type(r).__name__ for k in kernels for i in k.inputs for r in i.rules})
@@ -139,7 +152,7 @@ def render_module(name: str, factories: tuple[Callable[[], Kernel], ...]) -> str
     header = [
         "# GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).",
         f"# Derived in rotations/derivations/{name}.py; printed by rotations/codegen/emit.py.",
-        f"# SymPy {sp.__version__}; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): {source_hash(name, body)}",
+        f"# SymPy {sp.__version__}; {SOURCES_HASH}{source_hash(name, body)}",
         f'"""Generated kernels: {", ".join(k.name for k in kernels)}."""',
         "import math",
         "",
@@ -154,21 +167,54 @@ def render_module(name: str, factories: tuple[Callable[[], Kernel], ...]) -> str
         f"BLOCK = {BLOCK}",
         *([f"SUM_BLOCK = {SUM_BLOCK}"] if any(k.summed for k in kernels) else []),
     ]
-    return "\n".join(header) + "\n\n\n" + body + "\n\n" + "\n".join(_signatures(kernels)) + "\n"
+    lines = ("\n".join(header) + "\n\n\n" + body + "\n\n" + "\n".join(_signatures(kernels)) + "\n").split("\n")
+    return "\n".join([*lines[:3], TEXT_HASH + _text_hash(lines), *lines[3:]])
+
+
+def _init_text(names: list[str]) -> str:
+    return (
+        "# GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).\n"
+        '"""Kernels printed from rotations.derivations; see rotations.codegen."""\n'
+        f"from . import {', '.join(sorted(names))}\n\n"
+        "#: Every generated module, in the registry's order (rotations._api builds the public functions from their SIGNATURES).\n"
+        f"MODULES = ({', '.join(names)},)\n"
+    )
 
 
 def generate() -> dict[str, str]:
     """File name -> text of every generated module."""
     registry = modules()
     files = {name + ".py": render_module(name, f) for name, f in registry.items()}
-    files["__init__.py"] = (
-        "# GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).\n"
-        '"""Kernels printed from rotations.derivations; see rotations.codegen."""\n'
-        f"from . import {', '.join(sorted(registry))}\n\n"
-        "#: Every generated module, in the registry's order (rotations._api builds the public functions from their SIGNATURES).\n"
-        f"MODULES = ({', '.join(registry)},)\n"
-    )
+    files["__init__.py"] = _init_text(list(registry))
     return files
+
+
+def quick_check(directory: Path = GENERATED) -> list[str]:
+    """Why each generated file is stale, read from the hashes its header records (empty: up to date).
+
+    A file is current when its text hashes to what its header records (no hand edit) and its
+    sources, the SymPy version included, hash to what they hashed to when it was printed: the
+    printing is a pure function of them (``make test`` proves it, regenerating and comparing)."""
+    names = list(modules())
+    problems = []
+    init = directory / "__init__.py"
+    if not init.exists() or init.read_text(encoding="utf-8") != _init_text(names):
+        problems.append("__init__.py: missing, or not the registry's module list")
+    for name in names:
+        path = directory / f"{name}.py"
+        if not path.exists():
+            problems.append(f"{name}.py: missing")
+            continue
+        lines = path.read_text(encoding="utf-8").split("\n")
+        if len(lines) < 4 or not lines[3].startswith(TEXT_HASH) or not lines[2].startswith("# SymPy "):
+            problems.append(f"{name}.py: no header hashes (printed by an older generator)")
+            continue
+        rest = lines[:3] + lines[4:]
+        if lines[3].removeprefix(TEXT_HASH) != _text_hash(rest):
+            problems.append(f"{name}.py: edited since it was printed (its text does not hash to its header's)")
+        elif lines[2] != f"# SymPy {sp.__version__}; {SOURCES_HASH}{source_hash(name, chr(10).join(rest))}":
+            problems.append(f"{name}.py: its sources or the SymPy version changed since it was printed")
+    return problems
 
 
 def check(directory: Path = GENERATED) -> list[str]:
@@ -200,8 +246,20 @@ def main(argv: list[str] | None = None) -> int:
     mode = parser.add_mutually_exclusive_group()
     mode.add_argument("--check", action="store_true", help="exit 1 (printing a diff) if generated files are stale")
     mode.add_argument("--update", action="store_true", help="write the generated files (the default)")
+    parser.add_argument("--quick", action="store_true", help="with --check: read the headers' hashes instead of regenerating")
     parser.add_argument("--out", type=Path, default=GENERATED, help="directory to write or check (default: rotations/generated)")
     args = parser.parse_args(argv)
+    if args.quick and not args.check:
+        parser.error("--quick goes with --check")
+    if args.check and args.quick:
+        problems = quick_check(args.out)
+        for p in problems:
+            print(p, file=sys.stderr)
+        if problems:
+            print(f"\nrotations.codegen --check --quick: {len(problems)} generated file(s) are stale; run `make regen`.", file=sys.stderr)
+            return 1
+        print("rotations.codegen --check --quick: generated files are up to date (by their headers' hashes).")
+        return 0
     if args.check:
         diffs = check(args.out)
         for d in diffs:

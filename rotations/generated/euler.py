@@ -1,6 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): c2d5cc977e7fe5015fa22e8e03dcc05ab0559b04f03dcf0cc23c7034cbc5361b
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 2b943565f448f722985c3c4c6908baf6dfbe5d8856a9bf3c880e58c1321189a1
+# sha256 of this file without this line: 979d48ebd20f92cb63bc1e0f9d45bfff0b922be48f20f9b99f81a69a61d9ddc0
 """Generated kernels: rot_x, rot_y, rot_z, euler_to_matrix, matrix_to_euler."""
 import math
 

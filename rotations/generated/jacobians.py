@@ -1,6 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/jacobians.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 0750c0cba6addc89c27129a791606ef1a1f45dc9f70e5ea247fb640a9a5e7e5b
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 067680703a9ddec0108d7ee9a399d65b0a554a1bf9d6202e56cee893825a1575
+# sha256 of this file without this line: 0a0c42feff2d8b30f8137d20b9b73f939e07be416ff18b6035d98a8f620fc844
 """Generated kernels: left_jacobian, right_jacobian, left_jacobian_inv, right_jacobian_inv, euler_rates_matrix."""
 import math
 

@@ -1,6 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/quaternion.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): c06403a4ac9d664adc47bb646e731c03756f43df53730c477041e3b8d8f67a6f
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 5cb48f5a46e48f664cd07b0e64a9c2a68fe130701002204d1b7177f168706a67
+# sha256 of this file without this line: 6530f0e2933b344431f89c7d4cb863acc44899bc3431f1b53d4527b6cfaed3ff
 """Generated kernels: quat_multiply, quat_to_matrix, matrix_to_quat, rotvec_to_quat, quat_to_rotvec."""
 import math
 

@@ -1,6 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/so3.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 129e0b1d4417bff58329da98ae72a03e12be7bf1efac795c30b91600100a89a0
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): c46acb5fd91cda4555f48250deee7460ea200d6b2a948a162d6490de3d3bd906
+# sha256 of this file without this line: 42e0381c8bee7e6e971c0546961a04dae1dcb20503f5a11393e7fa74c967fc9d
 """Generated kernels: hat, exp_map, log_map, rotation_residual, angle_between."""
 import math
 
