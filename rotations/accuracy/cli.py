@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 import math
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -14,7 +15,7 @@ from .search import N_CONFIRM, format_found, record, search
 from .stress import LIMIT_EPS, failures, format_table, measure, table
 
 
-def _search_cli(args) -> int:
+def _search_cli(args: argparse.Namespace) -> int:
     import time
 
     t0 = time.perf_counter()
@@ -39,7 +40,7 @@ def _search_cli(args) -> int:
     return 1 if (bad or worse or broken) else 0
 
 
-def main(argv=None) -> int:
+def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m rotations.accuracy", description=__doc__.splitlines()[0])
     parser.add_argument("--limit", type=float, default=LIMIT_EPS, help="fail above this many eps (default %(default)s)")
     parser.add_argument("--search", type=int, metavar="N", help="adversarial search: N sampled inputs per function")

@@ -1,7 +1,9 @@
 """What the search needs for one public function: :class:`Family`."""
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 
 # -- the families: one per public function and quantity ---------------------------------------
@@ -21,7 +23,7 @@ class Family:
     fn: object
     sample: object
     build: object
-    quantities: dict
+    quantities: dict[str, Any]
     scipy: object = None
     exact_inputs: object = None
     #: the domain, in words (docs and chapter 9)
@@ -30,21 +32,21 @@ class Family:
     project: object = None
 
 
-def _rotvec_family_build(params):
+def _rotvec_family_build(params: dict[str, Any]) -> tuple[tuple[Any, ...], dict[str, Any]]:
     w = params["w"]
     return (w,), {"w": w}
 
 
-def _scipy():
+def _scipy() -> Any:
     from scipy.spatial.transform import Rotation  # a reference only; never imported by the package
 
     return Rotation
 
 
-def _quiet(f):
+def _quiet(f: Callable[[Any], Any]) -> Callable[[Any], Any]:
     """scipy warns at gimbal lock; the warning is not an error here."""
 
-    def run(args):
+    def run(args: Any) -> Any:
         import warnings
 
         with warnings.catch_warnings():

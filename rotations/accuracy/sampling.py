@@ -2,6 +2,8 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Sequence
+from typing import Any, ParamSpec, TypeVar, cast
 
 import numpy as np
 
@@ -9,6 +11,9 @@ from ..rotation import Rotation
 from .references import EPS, EULER_SEQS, LD, _by_seq, _is_proper, _ld, _ld_euler_seq_quat1, _ld_qmul, _ld_rotvec_quat, _pow2_scaled
 
 CHUNK = 1 << 16
+P = ParamSpec("P")
+T = TypeVar("T")
+Array = np.ndarray[Any, Any]
 
 
 def screening_precision() -> str:
@@ -18,35 +23,35 @@ def screening_precision() -> str:
     return f"np.longdouble, {fi.nmant + 1}-bit significand (x87 80-bit), eps {float(fi.eps):.2e}"
 
 
-def _no_fp_events(f):
+def _no_fp_events(f: Callable[P, T]) -> Callable[P, T]:
     """Sampling computes 10**-320 and friends on purpose: underflow there is not an error."""
     import functools
 
     @functools.wraps(f)
-    def run(*args, **kwargs):
+    def run(*args: P.args, **kwargs: P.kwargs) -> T:
         with np.errstate(all="ignore"):
             return f(*args, **kwargs)
 
     return run
 
 
-def _p10(x):
+def _p10(x: Any) -> Array:
     """``10**x`` in 80-bit (``powl``, scalar x87 code) rounded to float64: NumPy's float64 ``**`` is
     a CPU-specific SIMD loop, so this keeps the samples, and the search's results, the same on every CPU."""
     return (np.longdouble(10) ** np.asarray(x, dtype=np.longdouble)).astype(np.float64)
 
 
-def _u(rng, n, lo, hi):
+def _u(rng: np.random.Generator, n: int, lo: float, hi: float) -> Array:
     return rng.uniform(lo, hi, n)
 
 
-def _pick(rng, n, weights):
+def _pick(rng: np.random.Generator, n: int, weights: Sequence[float]) -> Array:
     p = np.asarray(weights, dtype=float)
     return rng.choice(len(p), size=n, p=p / p.sum())
 
 
 @_no_fp_events
-def sample_angles(rng, n, *, lo_exp=-320, beyond_pi=True):
+def sample_angles(rng: np.random.Generator, n: int, *, lo_exp: float = -320, beyond_pi: bool = True) -> Array:
     """Rotation angles in [0, pi + 0.5]: uniform, toward 0 (down to 10**lo_exp), around the Taylor
     switch (t**2 = 1e-8), around 2 pi/3 (the log's branch switch), toward pi from below (and
     above), exactly 0 and the float64 pi."""
@@ -82,7 +87,7 @@ def sample_angles(rng, n, *, lo_exp=-320, beyond_pi=True):
 
 
 @_no_fp_events
-def sample_axes(rng, n, *, tiny_exp=-320):
+def sample_axes(rng: np.random.Generator, n: int, *, tiny_exp: float = -320) -> Array:
     """Unit axes (float64-normalised): uniform on the sphere, nearly coordinate-aligned (the other
     components down to 10**tiny_exp, subnormal included), exactly aligned, in a coordinate plane."""
     kind = _pick(rng, n, [40, 25, 8, 10, 10, 7])
@@ -103,20 +108,20 @@ def sample_axes(rng, n, *, tiny_exp=-320):
     m = np.abs(a).max(axis=1)
     b = a / m[:, None]
     nrm = np.sqrt(b[:, 0] * b[:, 0] + b[:, 1] * b[:, 1] + b[:, 2] * b[:, 2]) * m  # fixed order: the same on every CPU
-    return a / nrm[:, None]
+    return cast(Array, a / nrm[:, None])
 
 
 @_no_fp_events
-def sample_rotvecs(rng, n, *, tiny_exp=-320, beyond_pi=True):
+def sample_rotvecs(rng: np.random.Generator, n: int, *, tiny_exp: float = -320, beyond_pi: bool = True) -> Array:
     t = sample_angles(rng, n, lo_exp=tiny_exp, beyond_pi=beyond_pi)
     w = t[:, None] * sample_axes(rng, n, tiny_exp=tiny_exp)
     if tiny_exp > -300:  # matrix inputs: keep every non-zero component normal (see the docs)
         w = np.where(np.abs(w) < 10.0**tiny_exp, 0.0, w)
-    return w
+    return cast(Array, w)
 
 
 @_no_fp_events
-def sample_magnitudes(rng, n, lo=-300, hi=300):
+def sample_magnitudes(rng: np.random.Generator, n: int, lo: float = -300, hi: float = 300) -> Array:
     """Scale factors: 1 (half), a few ulps off 1, 10**U(lo, hi) (huge and tiny)."""
     kind = _pick(rng, n, [45, 15, 40])
     s = np.ones(n)
@@ -126,7 +131,7 @@ def sample_magnitudes(rng, n, lo=-300, hi=300):
 
 
 @_no_fp_events
-def sample_quats(rng, n, *, lo=-300, hi=300):
+def sample_quats(rng: np.random.Generator, n: int, *, lo: float = -300, hi: float = 300) -> Array:
     """Quaternions: q(w) for sampled rotation vectors (w -> 0 is theta -> pi), both signs, random
     normal ones, scalar part exactly 0, all scaled by huge and tiny magnitudes."""
     w = sample_rotvecs(rng, n)
@@ -138,15 +143,15 @@ def sample_quats(rng, n, *, lo=-300, hi=300):
     q *= np.where(rng.random(n) < 0.5, -1.0, 1.0)[:, None]
     q = q * sample_magnitudes(rng, n, lo, hi)[:, None]
     q[~np.any(q != 0, axis=1), 0] = 1.0  # never all-zero (the API rejects it)
-    return q
+    return cast(Array, q)
 
 
 @_no_fp_events
-def sample_euler(rng, n):
+def sample_euler(rng: np.random.Generator, n: int) -> Array:
     """(alpha, beta, gamma): alpha, gamma uniform, near 0 and near +-pi; beta uniform, toward
     +-pi/2 from inside (and just outside), exactly the float64 +-pi/2, near 0."""
 
-    def outer(m):
+    def outer(m: int) -> Array:
         kind = _pick(rng, m, [60, 15, 15, 5, 5])
         s = np.where(rng.random(m) < 0.5, -1.0, 1.0)
         v = rng.uniform(-math.pi, math.pi, m)
@@ -166,7 +171,7 @@ def sample_euler(rng, n):
 
 
 @_no_fp_events
-def sample_scalar_angles(rng, n):
+def sample_scalar_angles(rng: np.random.Generator, n: int) -> Array:
     """Angles for rot_x/y/z and axis_angle_to_matrix: +- the sampled rotation angles, near +-pi/2,
     and large ones (up to 1e6 rad)."""
     kind = _pick(rng, n, [75, 10, 10, 5])
@@ -178,7 +183,7 @@ def sample_scalar_angles(rng, n):
 
 
 @_no_fp_events
-def sample_euler_seq(rng, n, *, xyz_share=0.25):
+def sample_euler_seq(rng: np.random.Generator, n: int, *, xyz_share: float = 0.25) -> dict[str, Array]:
     """(angles, sequence index): the sequence uniform over the 24 (``xyz_share`` of the rows the
     default 'xyz'); angles by :func:`sample_euler` with beta toward that sequence's gimbal lock:
     +-pi/2 for Tait-Bryan, 0 and pi for proper Euler sequences (from both sides, and exactly)."""
@@ -200,7 +205,7 @@ def sample_euler_seq(rng, n, *, xyz_share=0.25):
 
 
 @_no_fp_events
-def _q2e_sample(rng, n):
+def _q2e_sample(rng: np.random.Generator, n: int) -> dict[str, Array]:
     """Quaternions near every sequence's gimbal lock: q of sampled angles (rounded, then taken as
     exact), a tenth random normal ones, either sign, scaled by 10**U(-300, 300) for a third."""
     prm = sample_euler_seq(rng, n)
@@ -216,21 +221,21 @@ def _q2e_sample(rng, n):
 
 
 @_no_fp_events
-def sample_unit_quats(rng, n, q=None):
+def sample_unit_quats(rng: np.random.Generator, n: int, q: Array | None = None) -> Array:
     """What a Rotation stores: ``from_quat`` of sampled quaternions (unit, w >= 0, w -> 0 included)."""
     return np.asarray(Rotation.from_quat(sample_quats(rng, n) if q is None else q).as_quat())
 
 
 @_no_fp_events
-def _vectors(rng, n):
+def _vectors(rng: np.random.Generator, n: int) -> Array:
     """Directions as for the axes, times 10**U(-300, 299) for half of them (the API takes |v_i| < 1e300)."""
     v = sample_axes(rng, n)
     m = np.where(rng.random(n) < 0.5, 1.0, _p10(rng.uniform(-300, 299, n)))
-    return v * m[:, None] * np.where(rng.random(n) < 0.3, rng.uniform(0.1, 10, n), 1.0)[:, None]
+    return cast(Array, v * m[:, None] * np.where(rng.random(n) < 0.3, rng.uniform(0.1, 10, n), 1.0)[:, None])
 
 
 @_no_fp_events
-def _slerp_sample(rng, n):
+def _slerp_sample(rng: np.random.Generator, n: int) -> dict[str, Array]:
     """Key pairs (p, q) a sampled rotation apart (angle in [0, pi + 0.5]: tiny, near pi where the
     shorter arc switches, beyond), either key first; t uniform, toward 0 and 1, exactly 0, 1/2, 1."""
     p = sample_unit_quats(rng, n)
@@ -248,7 +253,7 @@ def _slerp_sample(rng, n):
     return {"p": np.where(swap[:, None], q, p), "q": np.where(swap[:, None], p, q), "t": t}
 
 
-def _quats_of_magnitude(rng, n, lo=-60, hi=60):
+def _quats_of_magnitude(rng: np.random.Generator, n: int, lo: float = -60, hi: float = 60) -> Array:
     """Sampled quaternions with the largest component scaled to 10**U(lo, hi), so that no product
     underflows (the error is relative to |p||q|)."""
-    return _pow2_scaled(sample_quats(rng, n)) * sample_magnitudes(rng, n, lo, hi)[:, None]
+    return cast(Array, _pow2_scaled(sample_quats(rng, n)) * sample_magnitudes(rng, n, lo, hi)[:, None])

@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -63,23 +65,23 @@ class Case:
     """One input: a label, the float64 arguments and whatever exact data the reference needs."""
 
     label: str
-    args: tuple
+    args: tuple[Any, ...]
     theta: float = math.nan  # rotation angle, for plots (nan when not applicable)
-    data: dict = field(default_factory=dict)
+    data: dict[str, Any] = field(default_factory=dict)
 
 
-def axes():
+def axes() -> list[tuple[str, np.ndarray[Any, Any]]]:
     """(label, float64 unit axis): the coordinate axes, (1,1,1)/sqrt(3) and seeded random axes."""
     out = [("x", np.array([1.0, 0, 0])), ("y", np.array([0, 1.0, 0])), ("z", np.array([0, 0, 1.0]))]
     out.append(("(1,1,1)/sqrt3", np.full(3, 1 / math.sqrt(3))))
     rng = np.random.default_rng(SEED)
     for i in range(N_RANDOM_AXES):
         a = rng.normal(size=3)
-        out.append((f"rand{i}", portable.normalize(a)))
+        out.append((f"rand{i}", portable.normalize(a)))  # type: ignore[no-untyped-call]
     return out
 
 
-def rotvec_cases():
+def rotvec_cases() -> list[Case]:
     """w = theta * axis (rounded to float64) for every stress angle and axis."""
     cases = []
     for tl, t in THETAS:
@@ -89,7 +91,7 @@ def rotvec_cases():
     return cases
 
 
-def euler_cases():
+def euler_cases() -> list[Case]:
     """(alpha, beta, gamma) with beta at, near and away from gimbal lock; alpha, gamma random."""
     rng = np.random.default_rng(SEED + 1)
     betas = []
@@ -106,11 +108,11 @@ def euler_cases():
     return cases
 
 
-def random_quats(n=N_RANDOM, seed=SEED + 2, unit=True):
+def random_quats(n: int = N_RANDOM, seed: int = SEED + 2, unit: bool = True) -> np.ndarray[Any, Any]:
     rng = np.random.default_rng(seed)
     q = rng.normal(size=(n, 4))
     if unit:
-        q = portable.normalize(q)
+        q = portable.normalize(q)  # type: ignore[no-untyped-call]
     return q
 
 
@@ -122,8 +124,8 @@ class Measurement:
     function: str
     quantity: str
     path: str
-    errors: np.ndarray
-    cases: list
+    errors: np.ndarray[Any, Any]
+    cases: list[Case]
 
     @property
     def worst(self) -> int:
@@ -134,23 +136,28 @@ class Measurement:
         return float(self.errors.max())
 
     @property
-    def thetas(self) -> np.ndarray:
+    def thetas(self) -> np.ndarray[Any, Any]:
         return np.array([c.theta for c in self.cases])
 
 
-def _outputs(fn, cases, path):
+#: ``f(case, outputs) -> error in eps``, or None where the case is not measured.
+Quantity = Callable[[Case, tuple[Any, ...]], float | None]
+
+
+def _outputs(fn: Callable[..., Any], cases: Sequence[Case], path: str) -> list[tuple[Any, ...]]:
     """Per-case tuples of float64 outputs of ``fn`` on the batch or the single-input path."""
     if path == "single":
         res = [fn(*c.args) for c in cases]
         return [r if isinstance(r, tuple) else (r,) for r in res]
     nargs = len(cases[0].args)
     stacked = [np.stack([np.asarray(c.args[k], dtype=np.float64) for c in cases]) for k in range(nargs)]
-    res = fn(*stacked)
-    res = res if isinstance(res, tuple) else (res,)
-    return [tuple(r[i] for r in res) for i in range(len(cases))]
+    out = fn(*stacked)
+    outs = out if isinstance(out, tuple) else (out,)
+    return [tuple(r[i] for r in outs) for i in range(len(cases))]
 
 
-def _measure(name, fn, cases, quantities, paths=("batch", "single")):
+def _measure(name: str, fn: Callable[..., Any], cases: Sequence[Case], quantities: dict[str, Quantity],
+             paths: Sequence[str] = ("batch", "single")) -> list[Measurement]:
     """``quantities``: {quantity: f(case, outputs) -> error in eps or None (not measured)}."""
     found = []
     for path in paths:
@@ -162,7 +169,7 @@ def _measure(name, fn, cases, quantities, paths=("batch", "single")):
     return found
 
 
-def _is_pi(case):
+def _is_pi(case: Case) -> bool:
     return case.data.get("t_label") == "pi"
 
 
@@ -184,7 +191,7 @@ def measure() -> list[Measurement]:
     # log_map: input round(exp(w)), reference w; at theta = pi also w - 2 pi v.
     inv = [Case(c.label, (_round(c.data["R"]),), c.theta, c.data) for c in rv]
 
-    def log_err(c, o):
+    def log_err(c: Case, o: tuple[Any, ...]) -> float:
         e = err_eps(o[0], c.data["w"])
         if _is_pi(c):
             alt = [x - 2 * mp.pi * v for x, v in zip(c.data["w"], c.data["v"])]
@@ -215,13 +222,13 @@ def measure() -> list[Measurement]:
     )
 
     # matrix_to_axis_angle: input round(exp(w)), reference (w/|w|, |w|); identity -> (1, 0, 0).
-    def axis_err(c, o):
+    def axis_err(c: Case, o: tuple[Any, ...]) -> float:
         e = err_eps(o[0], c.data["v"])
         if _is_pi(c):
             e = min(e, err_eps(o[0], [-x for x in c.data["v"]]))
         return e
 
-    def angle_aa_err(c, o):
+    def angle_aa_err(c: Case, o: tuple[Any, ...]) -> float:
         # |w| may round to just above pi; the angle in [0, pi] of that rotation is then 2 pi - |w|.
         e = err_eps([o[1]], [c.data["t"]])
         return min(e, err_eps([o[1]], [2 * mp.pi - c.data["t"]])) if _is_pi(c) else e
@@ -234,7 +241,7 @@ def measure() -> list[Measurement]:
     )
 
     # rotvec_to_quat (forward) and quat_to_rotvec (inverse: round(q(w)) -> w).
-    def q_err(o, ref, pi):
+    def q_err(o: Any, ref: Any, pi: bool) -> float:
         e = err_eps(o, ref)
         return min(e, err_eps(o, [-x for x in ref])) if pi else e
 
@@ -272,7 +279,10 @@ def measure() -> list[Measurement]:
     el = [Case(f"a={s}{tl}", (np.float64(sg * t),), t) for tl, t in THETAS for s, sg in (("+", 1.0), ("-", -1.0))]
     el += [Case(f"a=random #{i}", (np.float64(a),)) for i, a in enumerate(rng.uniform(-math.pi, math.pi, N_RANDOM))]
     for name, fn, ref in (("rot_x", rot.rot_x, mp_rx), ("rot_y", rot.rot_y, mp_ry), ("rot_z", rot.rot_z, mp_rz)):
-        out += _measure(name, fn, el, {"matrix": lambda c, o, ref=ref: err_eps(o[0], ref(mp.mpf(float(c.args[0]))))})
+        def el_err(c: Case, o: tuple[Any, ...], ref: Callable[[Any], Any] = ref) -> float:
+            return err_eps(o[0], ref(mp.mpf(float(c.args[0]))))
+
+        out += _measure(name, fn, el, {"matrix": el_err})
 
     # euler_to_matrix (forward) and matrix_to_euler (inverse: recomposition, and angles off the lock).
     ec = euler_cases()
@@ -309,7 +319,7 @@ def self_check() -> float:
 # ---------------------------------------------------------------------------------------------
 # table and CLI
 # ---------------------------------------------------------------------------------------------
-def table(measurements=None) -> list[tuple[str, str, str, float, str]]:
+def table(measurements: Sequence[Measurement] | None = None) -> list[tuple[str, str, str, float, str]]:
     """Rows ``(function, quantity, path, max error in eps, worst input label)``."""
     measurements = measure() if measurements is None else measurements
     rows = []
@@ -318,7 +328,7 @@ def table(measurements=None) -> list[tuple[str, str, str, float, str]]:
     return rows
 
 
-def format_table(rows) -> str:
+def format_table(rows: Sequence[tuple[str, str, str, float, str]]) -> str:
     head = ("function", "quantity", "path", "max err [eps]", "worst input")
     body = [(f, q, p, f"{e:.1f}", w) for f, q, p, e, w in rows]
     widths = [max(len(r[i]) for r in [head, *body]) for i in range(5)]
@@ -328,6 +338,6 @@ def format_table(rows) -> str:
     return "\n".join(lines)
 
 
-def failures(measurements, limit=LIMIT_EPS):
+def failures(measurements: Sequence[Measurement], limit: float = LIMIT_EPS) -> list[tuple[Measurement, int, float]]:
     """(measurement, case index, error) for every input whose error exceeds ``limit``."""
     return [(m, i, float(e)) for m in measurements for i, e in enumerate(m.errors) if e > limit]
