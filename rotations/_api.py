@@ -28,7 +28,7 @@ import numpy as np
 
 from . import generated
 from ._threads import get_num_threads, run_parts
-from .spec import ATOL, Arg
+from .spec import ATOL, Arg, screen
 from .spec import _bind as _bind_screens
 
 if TYPE_CHECKING:
@@ -171,6 +171,8 @@ def as_real(x: object, name: str, trailing: tuple[int, ...]) -> NDArray[np.float
             except OverflowError:
                 raise ValueError(f"{name} has an entry too large for a float") from None
         if arr.dtype.kind not in "iuf":
+            if arr.dtype == object and arr.ndim == 0:  # not an array at all (a Rotation, any object)
+                raise TypeError(f"{name} must be a real numeric array, got {type(x).__name__}")
             raise TypeError(f"{name} must hold real numbers, got dtype {arr.dtype}")
         arr = arr.astype(_F64, copy=False)
     nt = len(trailing)
@@ -208,7 +210,9 @@ def _plain(x: object, t: tuple[int, ...]) -> list[float] | None:
     Plain means a float64 array of exactly that shape, or (nested) lists/tuples of Python floats or
     small ints with exactly that nesting; anything else takes the array path, which decides."""
     if type(x) is np.ndarray:
-        return x.ravel().tolist() if x.dtype == _F64 and x.shape == t else None
+        if x.shape != t or not (x.dtype is _F64_DTYPE or x.dtype == _F64):
+            return None
+        return x.tolist() if x.ndim == 1 else x.ravel().tolist()
     if not t:
         if type(x) is float or type(x) is _F64 or (type(x) is int and -_INT_LIMIT < x < _INT_LIMIT):
             return [float(x)]
@@ -294,13 +298,17 @@ def _as_is(x: object, shape: tuple[int, ...]) -> bool:
 
 def _as_floats(x: Any) -> list[float]:
     """A single input as the compiled single path took it (an array, or a float) as the raising path's floats."""
-    return x.ravel().tolist() if type(x) is np.ndarray else [x]
+    if type(x) is np.ndarray:
+        return x.tolist() if x.ndim == 1 else x.ravel().tolist()
+    return [x]
 
 
 class Runner:
     """Validate, convert and run one generated kernel: the body of one public function."""
 
     __slots__ = ("module", "name", "args", "scalar", "single", "out_shapes", "uses_atol", "singles", "shapes")
+    #: Whether a batch is split between threads (:func:`run_rows`).
+    threads = True
 
     def __init__(self, module: ModuleType, name: str) -> None:
         sig = module.SIGNATURES[name]
@@ -379,7 +387,7 @@ class Runner:
                 flat[k] = _writable_c(flat[k])
                 for rule in arg.rules:
                     flat[k] = rule.batch(flat[k], arg.name, atol, batch)
-            run_rows(kernel, flat, oflat, atol)
+            run_rows(kernel, flat, oflat, atol, self.threads)
         return outs[0] if len(outs) == 1 else tuple(outs)
 
     def _fused(self, kernel: Any, flat: list[NDArray[np.float64]], oflat: list[NDArray[np.float64]], n: int, atol: float) -> bool:
@@ -390,22 +398,27 @@ class Runner:
         block is in L1 (the rules' printed predicates, :meth:`rotations.spec.Rule.printed`) and
         returns how many failed.  The kernels are straight-line arithmetic (no data-dependent index
         or loop), so a bad row costs nothing but its garbage output, discarded with the call."""
-        return run_rows(kernel, flat, oflat, atol) == 0
+        return run_rows(kernel, flat, oflat, atol, self.threads) == 0
 
 
-def validated(x: object, arg: Arg, atol: float = ATOL) -> NDArray[np.float64]:
-    """``x`` converted and checked against ``arg``'s rules, for functions that are not one kernel."""
-    a = as_real(x, arg.name, arg.shape)
-    batch = a.shape[: a.ndim - len(arg.shape)]
-    if batch == ():
+def validated(x: object, arg: Arg, atol: float = ATOL, *, copy: bool = False) -> NDArray[np.float64]:
+    """``x`` converted and checked against ``arg``'s rules, for functions that are not one kernel.
+
+    ``copy``: the result never shares the caller's memory (an object that keeps its input)."""
+    vals = _plain(x, arg.shape)  # one plain single input: no array conversion
+    if vals is None:
+        a = as_real(x, arg.name, arg.shape)
+        batch = a.shape[: a.ndim - len(arg.shape)]
+        if batch != ():
+            rows = _rows(a, math.prod(batch), arg)
+            f = _writable_c(rows)
+            for rule in arg.rules:
+                f = rule.batch(f, arg.name, atol, batch)
+            return (np.array(f) if copy and f is rows else f).reshape(batch + arg.shape)
         vals = a.ravel().tolist()
-        for rule in arg.rules:
-            vals = rule.single(vals, arg.name, atol)
-        return np.array(vals).reshape(arg.shape)
-    f = _writable_c(_rows(a, math.prod(batch), arg))
     for rule in arg.rules:
-        f = rule.batch(f, arg.name, atol, batch)
-    return f.reshape(batch + arg.shape)
+        vals = rule.single(vals, arg.name, atol)
+    return np.array(vals) if len(arg.shape) == 1 else np.array(vals).reshape(arg.shape)
 
 
 class _OneArray(Runner):
@@ -479,3 +492,176 @@ class _Runners(dict[str, Runner]):
 
 #: One runner per generated kernel, by kernel name.
 RUNNERS = _Runners()
+
+
+# --- the façades' calls (the Rotation object): the same runners, rules and checks, written once
+
+
+class Declared(Runner):
+    """The runner of kernel ``name`` with its inputs declared by the caller (``args``: names and
+    rules, of the kernel's shapes), on the caller's thread.
+
+    For a façade whose arguments carry names of their own (``self``, ``vectors``) or rules that the
+    kernel's derivation does not declare (yet).  A single input takes the raising path's steps as
+    its fast path: each declared rule's Python predicate on its floats (the object's read-only
+    arrays included, which the compiled single path would have to copy), then the compiled scalar
+    formula.  A batch takes the batch path, the declared rules that differ from the kernel's
+    screened (compiled: :func:`rotations.spec.screen`) before the kernel's fused screen; an input
+    they refuse or transform takes the raising path with them, which names the argument as declared."""
+
+    __slots__ = ("extra", "shape1")
+    threads = False
+
+    def __init__(self, module: ModuleType, name: str, args: tuple[Arg, ...] | None = None) -> None:
+        super().__init__(module, name)
+        if args is None:
+            args = self.args
+        if tuple(a.shape for a in args) != self.shapes:
+            raise ValueError(f"{name} takes inputs of shapes {self.shapes}, declared {tuple(a.shape for a in args)}")
+        #: the inputs whose declared rules the kernel's own screen does not run (none declared: the
+        #: caller's own valid state, the kernel's screen is enough)
+        self.extra = tuple(k for k, (a, own) in enumerate(zip(args, self.args)) if a.rules and a.rules != own.rules)
+        self.args = args
+        self.singles = tuple((a.name, tuple(r.single for r in a.rules)) for a in args)
+        self.uses_atol = any(r.uses_atol for a in args for r in a.rules)
+        #: the shape of the one output (None for several)
+        self.shape1 = self.out_shapes[0] if len(self.out_shapes) == 1 else None
+
+    def __call__(self, *values: object, atol: object = ATOL) -> Any:
+        tol = check_atol(atol) if self.uses_atol else ATOL
+        singles = []
+        for x, shape in zip(values, self.shapes):
+            vals = _plain(x, shape)
+            if vals is None:
+                return self._converted(values, tol)
+            singles.append(vals)
+        return self._single(singles, tol)
+
+    def own(self, *values: NDArray[np.float64]) -> Any:
+        """The kernel on the caller's own arrays (valid by construction): single inputs (each of its
+        input's shape) by :meth:`trusted`, a batch by the batch path (screened by the kernel)."""
+        if len(values) == 1:
+            x = values[0]
+            if x.shape == self.shapes[0]:
+                return self._out(self.scalar(*(x.tolist() if x.ndim == 1 else x.ravel().tolist())))
+            return self(x)
+        for x, shape in zip(values, self.shapes):
+            if x.shape != shape:
+                return self(*values)
+        return self.trusted(*values)
+
+    def trusted(self, *values: object) -> Any:
+        """The kernel on single inputs that satisfy its rules by construction (a façade's own state:
+        the Rotation's unit quaternions, its checked rotation vectors; floats it computed): the
+        compiled scalar formula on their floats, unscreened."""
+        flat: list[float] = []
+        for x in values:
+            if type(x) is np.ndarray:
+                flat += x.tolist() if x.ndim == 1 else x.ravel().tolist()
+            else:
+                flat.append(x)  # type: ignore[arg-type]
+        return self._out(self.scalar(*flat))
+
+    def _single(self, singles: list[list[float]], atol: float) -> Any:
+        flat: list[float] = []
+        for vals, (name, rules) in zip(singles, self.singles):
+            for rule in rules:
+                vals = rule(vals, name, atol)
+            flat += vals
+        return self._out(self.scalar(*flat))
+
+    def _out(self, res: tuple[tuple[float, ...], ...]) -> Any:
+        """The compiled scalar formula's results as the single path's outputs (:func:`_pack`)."""
+        shape = self.shape1
+        if shape is None:
+            return _pack(res, self.out_shapes)
+        if len(shape) == 1:
+            return np.array(res[0])
+        return np.array(res[0]).reshape(shape) if shape else res[0][0]
+
+    def _fused(self, kernel: Any, flat: list[NDArray[np.float64]], oflat: list[NDArray[np.float64]], n: int, atol: float) -> bool:
+        for k in self.extra:
+            if not screen(flat[k], self.args[k], atol):
+                return False
+        return super()._fused(kernel, flat, oflat, n, atol)
+
+
+class Facade(dict[str, Declared]):
+    """A façade's operations, by name: each ``(kernel name, its inputs as declared, or None for the
+    kernel's own)``, its :class:`Declared` runner built on first use (as :data:`RUNNERS`)."""
+
+    def __init__(self, **plans: tuple[str, tuple[Arg, ...] | None]) -> None:
+        super().__init__()
+        self.plans = plans
+
+    def __missing__(self, key: str) -> Declared:
+        name, args = self.plans[key]
+        runner = self[key] = Declared(RUNNERS[name].module, name, args)
+        return runner
+
+
+def summed(name: str, *ins: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``sum_i`` of kernel ``name``'s (one) output over the rows of its inputs (arrays of its
+    inputs' shapes with one batch dimension, not screened): its summed path (``<name>_sums``), the
+    terms added in registers over blocks of the module's ``SUM_BLOCK`` rows, the blocks' partial
+    sums pairwise (NumPy)."""
+    module = RUNNERS[name].module
+    sig = module.SIGNATURES[name]
+    rows = [a.reshape((-1, arg.size) if arg.shape else (-1,)) for a, arg in zip(ins, sig.inputs)]
+    k = math.prod(sig.outputs[0][1])
+    partial = sum_rows(getattr(module, name + "_sums"), rows, k, module.SUM_BLOCK)
+    return np.asarray(partial.sum(axis=1), dtype=_F64)
+
+
+def check_flag(x: object, name: str) -> bool:
+    """``x`` as a bool: only True or False (a string, a number or an array would otherwise be read by
+    its truth value, ``'False'`` as True)."""
+    if x is True or x is False:
+        return x
+    if isinstance(x, np.bool_):
+        return bool(x)
+    raise TypeError(f"{name} must be True or False, got {x!r}")
+
+
+def check_real(x: object, name: str) -> float:
+    """``x`` as a float: a real number (not a bool), finite."""
+    if isinstance(x, (bool, np.bool_)) or not isinstance(x, numbers.Real):
+        raise TypeError(f"{name} must be a real number, got {type(x).__name__}")
+    try:
+        value = float(x)
+    except OverflowError:  # an int beyond float's range
+        value = math.inf
+    if not math.isfinite(value):
+        raise ValueError(f"{name} must be finite, got {short_repr(x)}")
+    return value
+
+
+def check_count(x: object, name: str) -> int:
+    """``x`` as an int: an integer (not a bool), non-negative."""
+    if isinstance(x, (bool, np.bool_)) or not isinstance(x, numbers.Integral):
+        raise TypeError(f"{name} must be None or a non-negative integer, got {type(x).__name__}")
+    if x < 0:
+        raise ValueError(f"{name} must be non-negative, got {x}")
+    return int(x)
+
+
+def check_seed(rng: object, name: str) -> np.random.Generator:
+    """``numpy.random.default_rng(rng)`` of None, a non-negative int seed, a SeedSequence or a Generator."""
+    if isinstance(rng, (bool, np.bool_)) or (rng is not None and not isinstance(rng, (numbers.Integral, np.random.Generator, np.random.SeedSequence))):
+        raise TypeError(f"{name} must be None, an int seed or a numpy.random.Generator, got {type(rng).__name__}")
+    if isinstance(rng, numbers.Integral) and rng < 0:
+        raise ValueError(f"{name} must be a non-negative int seed, got {short_repr(rng)}")
+    return np.random.default_rng(rng)  # type: ignore[arg-type]
+
+
+def check_weights(weights: object, name: str, batch: tuple[int, ...]) -> NDArray[np.float64]:
+    """Weights of shape ``batch`` (one per row), finite and non-negative with a positive sum, as a
+    flat C-contiguous array."""
+    w = validated(weights, Arg(name, ()))
+    if w.shape != batch:
+        raise ValueError(f"{name} must have shape {batch} (one per rotation/observation), got {w.shape}")
+    if w.size and w.min() < 0:
+        raise ValueError(f"{name} must be non-negative, got {float(w.min()):g}")
+    if not w.size or not w.max() > 0:
+        raise ValueError(f"{name} must not all be zero")
+    return np.ascontiguousarray(w).reshape(-1)

@@ -15,6 +15,7 @@ from . import conventions
 from ._api import RUNNERS as _K
 from ._api import as_real as _as_real
 from ._api import check_atol as _check_atol
+from ._api import check_flag as _check_flag
 from ._api import run_rows as _run_rows
 from ._api import validated as _validated
 from .generated import so3 as _so3
@@ -249,11 +250,7 @@ _SEQ_DOC = """seq : str, optional
 def _degrees(degrees: object) -> bool:
     """``degrees`` checked: only True or False (a string, a number or an array would otherwise be
     read by its truth value, ``'False'`` as True), as the ``Rotation`` methods require."""
-    if degrees is False or degrees is True:
-        return degrees
-    if isinstance(degrees, np.bool_):
-        return bool(degrees)
-    raise TypeError(f"degrees must be True or False, got {degrees!r}")
+    return _check_flag(degrees, "degrees")
 
 
 def _euler_in(angles: ArrayLike, seq: str, degrees: bool) -> tuple[object, str]:

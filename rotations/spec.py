@@ -43,12 +43,18 @@ if TYPE_CHECKING:
 
     Rows = NDArray[np.float64]
 
-__all__ = ["ATOL", "MAX_MAGNITUDE", "ROTVEC_MAGNITUDE", "Arg", "Check", "Finite", "IsRotation", "NonZero", "NormBelow", "Rescaled", "Rule", "Signature"]
+__all__ = [
+    "ATOL", "MAX_MAGNITUDE", "ROTVEC_MAGNITUDE", "VECTOR_MAGNITUDE",
+    "Arg", "Check", "Finite", "IsRotation", "NonZero", "NormBelow", "Rescaled", "Rule", "Signature",
+]
 
 #: Default tolerance of the rotation check: ``|R R^T - I|_F <= atol`` and ``det R > 0``.
 ATOL = 1e-6
 #: Rotation vectors, angles and quaternion factors beyond this magnitude are rejected: their squares would overflow.
 MAX_MAGNITUDE = 1e150
+#: Vectors a rotation acts on (``Rotation.apply``, ``Rotation.align_vectors``) beyond this magnitude in an
+#: entry are rejected: sums of a few products of them must not overflow.
+VECTOR_MAGNITUDE = 1e300
 #: Rotation vectors (exp_map, rotvec_to_quat, Rotation.from_rotvec) beyond this magnitude in an entry are
 #: rejected.  Their angle ``|w|`` is a double-double, within about 2**-106 relative of the exact one, and
 #: its half is reduced modulo 2 pi exactly (:func:`rotations.derivations.so3.half_angle_quaternion_steps`):

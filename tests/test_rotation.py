@@ -268,7 +268,7 @@ def test_sums_over_rows_are_within_their_error_bound(rng, n):
     kernels' summed paths: blocks of SUM_BLOCK rows added in registers, then the blocks pairwise)
     are within (SUM_BLOCK + 16 + log2 n) roundings of sum |t| of the exact sum (math.fsum of the
     batch path's terms): the bound of a sequential sum within a block plus NumPy's pairwise sum."""
-    from rotations import rotation as rotation_module
+    from rotations import _api
     from rotations.generated import ops
 
     q = rng.normal(size=(n, 4))
@@ -278,7 +278,7 @@ def test_sums_over_rows_are_within_their_error_bound(rng, n):
     for kernel, ins, k in cases:
         terms = np.empty((n, k))
         assert kernel(*ins, terms) == 0
-        got = rotation_module._sum_rows(getattr(ops, kernel.__name__ + "_sums"), ins, k)
+        got = _api.summed(kernel.__name__, *ins)  # the summed path (<name>_sums) the object runs
         exact = np.array([math.fsum(terms[:, c].tolist()) for c in range(k)])
         bound = (ops.SUM_BLOCK + 16 + math.log2(n)) * 2.0**-53 * np.abs(terms).sum(axis=0)
         assert np.all(np.abs(got - exact) <= bound), (kernel.__name__, np.max(np.abs(got - exact) / bound))
@@ -287,12 +287,12 @@ def test_sums_over_rows_are_within_their_error_bound(rng, n):
 def test_eigen_solver_is_numpys_eigh(rng):
     """The averaging and Davenport matrices go to LAPACK without np.linalg.eigh's wrapper: the
     same eigenvalues and eigenvectors, bit for bit."""
-    from rotations import rotation as rotation_module
+    from rotations import rotation_math
 
     for _ in range(20):
         A = rng.normal(size=(4, 4))
         M = A @ A.T
-        vals, vecs = rotation_module._eigh(M)
+        vals, vecs = rotation_math.eigh(M)
         ref = np.linalg.eigh(M)
         np.testing.assert_array_equal(vals, ref.eigenvalues)
         np.testing.assert_array_equal(vecs, ref.eigenvectors)
