@@ -18,6 +18,7 @@ from ._api import check_atol as _check_atol
 from ._api import check_flag as _check_flag
 from ._api import run_rows as _run_rows
 from ._api import validated as _validated
+from ._doc import documented as _documented
 from .generated import so3 as _so3
 from .spec import ATOL, Arg, Finite
 
@@ -25,26 +26,12 @@ from .spec import ATOL, Arg, Finite
 FloatArray = NDArray[np.float64]
 #: vee is not one kernel (a check, then a NumPy gather); its argument record is written here.
 _S_ARG = Arg("S", (3, 3), (Finite(),))
+_VEE_ATOL = "atol : float, optional\n        Tolerance of the skew-symmetry check (default :data:`ATOL`)."
 
 
+@_documented("hat", {"w": "Vectors"})
 def hat(w: ArrayLike) -> FloatArray:
     """Skew-symmetric matrix ``[w]x`` with ``hat(w) @ v == cross(w, v)``.
-
-    Parameters
-    ----------
-    w : array_like, shape (..., 3)
-        Vectors; finite.
-
-    Returns
-    -------
-    ndarray, shape (..., 3, 3)
-
-    Raises
-    ------
-    ValueError
-        If ``w`` has the wrong shape or a NaN/inf entry.
-    TypeError
-        If ``w`` is not real numeric (or is a masked array).
 
     Examples
     --------
@@ -56,27 +43,10 @@ def hat(w: ArrayLike) -> FloatArray:
     return cast(FloatArray, _K["hat"](w))
 
 
+@_documented((_S_ARG,), {"S": "Skew-symmetric matrices within ``atol`` (``max |S + S^T| <= atol``)"}, errors=("``S`` is not skew-symmetric",),
+             returns="ndarray, shape (..., 3)", options=_VEE_ATOL, option_errors=("``atol`` is negative or not finite", "``atol`` is not real numeric"))
 def vee(S: ArrayLike, *, atol: float = ATOL) -> FloatArray:
     """Inverse of :func:`hat`: ``(S[2,1], S[0,2], S[1,0])``.
-
-    Parameters
-    ----------
-    S : array_like, shape (..., 3, 3)
-        Skew-symmetric matrices within ``atol``: ``max |S + S^T| <= atol``.
-    atol : float, optional
-        Tolerance of the skew-symmetry check (default :data:`ATOL`).
-
-    Returns
-    -------
-    ndarray, shape (..., 3)
-
-    Raises
-    ------
-    ValueError
-        If ``S`` has the wrong shape, a NaN/inf entry or is not skew-symmetric; if ``atol`` is
-        negative or not finite.
-    TypeError
-        If ``S`` or ``atol`` is not real numeric.
 
     Examples
     --------
@@ -92,26 +62,9 @@ def vee(S: ArrayLike, *, atol: float = ATOL) -> FloatArray:
 
 
 
+@_documented("exp_map", {"w": "Rotation vectors (axis times angle, radians)"})
 def exp_map(w: ArrayLike) -> FloatArray:
     """Rotation matrix ``exp(hat(w))`` by Rodrigues' formula (Taylor branch for ``|w| < 1e-4``).
-
-    Parameters
-    ----------
-    w : array_like, shape (..., 3)
-        Rotation vectors (axis times angle, radians), ``|w_i| < 1e16``: within 4 eps of the exact
-        ``exp`` there (the angle is reduced modulo 2 pi exactly); beyond, one ulp of an entry turns
-        the rotation by a radian or more, and the vector is refused (reduce its angle first).
-
-    Returns
-    -------
-    ndarray, shape (..., 3, 3)
-
-    Raises
-    ------
-    ValueError
-        If ``w`` has the wrong shape, a NaN/inf entry or an entry of magnitude ``>= 1e16``.
-    TypeError
-        If ``w`` is not real numeric (or is a masked array).
 
     Examples
     --------
@@ -123,29 +76,11 @@ def exp_map(w: ArrayLike) -> FloatArray:
     return cast(FloatArray, _K["exp_map"](w))
 
 
+@_documented("log_map", {"R": "Rotation matrices"})
 def log_map(R: ArrayLike, *, atol: float = ATOL) -> FloatArray:
     """Rotation vector ``w`` with ``exp_map(w) == R`` and ``|w|`` in ``[0, pi]``.
 
     At ``|w| = pi`` both ``w`` and ``-w`` are logarithms; either may be returned.
-
-    Parameters
-    ----------
-    R : array_like, shape (..., 3, 3)
-        Rotation matrices: ``|R R^T - I|_F <= atol`` and ``det R > 0``.
-    atol : float, optional
-        Tolerance of the rotation check (default :data:`ATOL`).
-
-    Returns
-    -------
-    ndarray, shape (..., 3)
-
-    Raises
-    ------
-    ValueError
-        If ``R`` has the wrong shape, a NaN/inf entry or is not a rotation (the message gives the
-        index of the first bad matrix of a batch); if ``atol`` is negative or not finite.
-    TypeError
-        If ``R`` or ``atol`` is not real numeric.
 
     Examples
     --------
@@ -155,6 +90,7 @@ def log_map(R: ArrayLike, *, atol: float = ATOL) -> FloatArray:
     return cast(FloatArray, _K["log_map"](R, atol=atol))
 
 
+@_documented("angle_between", {"R1, R2": "Rotation matrices"})
 def angle_between(R1: ArrayLike, R2: ArrayLike, *, atol: float = ATOL) -> FloatArray | np.float64:
     """Geodesic distance on SO(3): the angle in ``[0, pi]`` of the relative rotation ``R1^T R2``.
 
@@ -163,26 +99,6 @@ def angle_between(R1: ArrayLike, R2: ArrayLike, *, atol: float = ATOL) -> FloatA
     ``arccos((tr(R1^T R2) - 1)/2)`` loses half the digits near 0 and near pi, and insensitive to
     first order to the inputs' departure from orthogonality (it measures the angle between the
     nearest rotations).  Symmetric in its arguments up to rounding.
-
-    Parameters
-    ----------
-    R1, R2 : array_like, shape (..., 3, 3)
-        Rotation matrices: ``|R R^T - I|_F <= atol`` and ``det R > 0``; batch shapes broadcast.
-    atol : float, optional
-        Tolerance of the rotation check (default :data:`ATOL`).
-
-    Returns
-    -------
-    ndarray, shape (...), or ``np.float64`` for a single pair
-
-    Raises
-    ------
-    ValueError
-        If an argument has the wrong shape, a NaN/inf entry or is not a rotation (the message names
-        it and gives the index of the first bad matrix of a batch), if the batch shapes do not
-        broadcast; if ``atol`` is negative or not finite.
-    TypeError
-        If an argument or ``atol`` is not real numeric.
 
     Examples
     --------
@@ -196,22 +112,6 @@ def angle_between(R1: ArrayLike, R2: ArrayLike, *, atol: float = ATOL) -> FloatA
 
 #: The elementary rotations differ only in the axis: one docstring for the three.
 _ELEMENTARY_DOC = """Elementary rotation about {axis}.
-
-    Parameters
-    ----------
-    angle : array_like, shape (...)
-        Angles in radians, ``|angle| < 1e150``; a list is a batch (``rot_{name}([0.5])`` has shape ``(1, 3, 3)``).
-
-    Returns
-    -------
-    ndarray, shape (..., 3, 3)
-
-    Raises
-    ------
-    ValueError
-        If ``angle`` holds NaN/inf or an entry of magnitude ``>= 1e150``.
-    TypeError
-        If ``angle`` is not real numeric.
 
     Examples
     --------
@@ -231,11 +131,11 @@ def rot_z(angle: ArrayLike) -> FloatArray:
     return cast(FloatArray, _K["rot_z"](angle))
 
 
-rot_x.__doc__ = _ELEMENTARY_DOC.format(axis="X", name="x", example=">>> rot_x(0.0).shape\n    (3, 3)")
-rot_y.__doc__ = _ELEMENTARY_DOC.format(axis="Y", name="y", example=">>> rot_y([0.0, 1.0]).shape\n    (2, 3, 3)")
-rot_z.__doc__ = _ELEMENTARY_DOC.format(
-    axis="Z", name="z", example=">>> np.round(rot_z(np.pi / 2) @ [1.0, 0.0, 0.0], 12)\n    array([0., 1., 0.])"
-)
+for _f, _example in [(rot_x, ">>> rot_x(0.0).shape\n    (3, 3)"), (rot_y, ">>> rot_y([0.0, 1.0]).shape\n    (2, 3, 3)"),
+                     (rot_z, ">>> np.round(rot_z(np.pi / 2) @ [1.0, 0.0, 0.0], 12)\n    array([0., 1., 0.])")]:
+    _axis = _f.__name__[-1]
+    _f.__doc__ = _ELEMENTARY_DOC.format(axis=_axis.upper(), example=_example)
+    _documented(_f.__name__, {"angle": f"Angles in radians; a list is a batch (``rot_{_axis}([0.5])`` has shape ``(1, 3, 3)``)"})(_f)
 
 
 _SEQ_DOC = """seq : str, optional
@@ -245,6 +145,7 @@ _SEQ_DOC = """seq : str, optional
         Euler angles.  Intrinsic ``'IJK'`` with ``(a, b, c)`` is extrinsic ``'kji'`` with ``(c, b, a)``.
     degrees : bool, optional
         Angles in degrees instead of radians."""
+_SEQ_ERRORS = ("``seq`` is not a valid sequence", "``seq`` is not a str")
 
 
 def _degrees(degrees: object) -> bool:
@@ -271,30 +172,13 @@ def _euler_out(angles: FloatArray, degrees: bool) -> FloatArray:
     return np.rad2deg(angles) if degrees else angles
 
 
+@_documented("euler_to_matrix", {"angles": "``(alpha, beta, gamma)``, the angles about the axes of ``seq`` in its order (radians)"},
+             options=_SEQ_DOC, option_errors=_SEQ_ERRORS)
 def euler_to_matrix(angles: ArrayLike, seq: str = "xyz", degrees: bool = False) -> FloatArray:
     """The rotation matrix of Euler angles about the axes of ``seq``.
 
     For an extrinsic ``seq = 'ijk'``, ``R = R_k(gamma) @ R_j(beta) @ R_i(alpha)``; the default
     ``'xyz'`` is ``Rz(gamma) @ Ry(beta) @ Rx(alpha)`` (scipy's extrinsic ``'xyz'``).
-
-    Parameters
-    ----------
-    angles : array_like, shape (..., 3)
-        ``(alpha, beta, gamma)``, the angles about the axes of ``seq`` in its order, each ``< 1e150``
-        in magnitude (in radians).
-    {seq}
-
-    Returns
-    -------
-    ndarray, shape (..., 3, 3)
-
-    Raises
-    ------
-    ValueError
-        If ``angles`` has the wrong shape, a NaN/inf entry or an entry of magnitude ``>= 1e150``;
-        if ``seq`` is not a valid sequence.
-    TypeError
-        If ``angles`` is not real numeric or ``seq`` is not a str.
 
     Examples
     --------
@@ -309,38 +193,19 @@ def euler_to_matrix(angles: ArrayLike, seq: str = "xyz", degrees: bool = False) 
     return cast(FloatArray, _K[conventions.kernel_name("euler_to_matrix", ext)](a))
 
 
+@_documented("matrix_to_euler", {"R": "Rotation matrices"}, options=_SEQ_DOC, option_errors=_SEQ_ERRORS)
 def matrix_to_euler(R: ArrayLike, seq: str = "xyz", degrees: bool = False, *, atol: float = ATOL) -> FloatArray:
     """Euler angles about the axes of ``seq`` with ``euler_to_matrix(angles, seq) == R``.
 
     Tait–Bryan sequences (three different axes): ``beta`` in ``[-pi/2, pi/2]``; proper Euler
     sequences (first axis = last axis): ``beta`` in ``[0, pi]``; the other two angles in
-    ``[-pi, pi]``.  At gimbal lock (``|beta| = pi/2``, resp. ``beta`` in ``{{0, pi}}``) only
+    ``[-pi, pi]``.  At gimbal lock (``|beta| = pi/2``, resp. ``beta`` in ``{0, pi}``) only
     ``alpha +- gamma`` is determined and the *third* angle is set to 0, for every ``seq`` (scipy's
     choice: at exact lock our angles are scipy's; away from it, where scipy's are well-defined,
     they agree too).  Exact lock means the entries that measure ``cos(beta)`` (Tait–Bryan) or
     ``sin(beta)`` (proper) are exactly 0; scipy also zeroes the third angle within ``1e-7`` of lock
     (and warns), where its angles recompose ``R`` only to about ``1e-7``: ours recompose ``R`` to
     rounding there and everywhere.
-
-    Parameters
-    ----------
-    R : array_like, shape (..., 3, 3)
-        Rotation matrices within ``atol``.
-    {seq}
-    atol : float, optional
-        Tolerance of the rotation check (default :data:`ATOL`).
-
-    Returns
-    -------
-    ndarray, shape (..., 3)
-
-    Raises
-    ------
-    ValueError
-        If ``R`` has the wrong shape, a NaN/inf entry or is not a rotation; if ``atol`` is
-        negative or not finite; if ``seq`` is not a valid sequence.
-    TypeError
-        If ``R`` or ``atol`` is not real numeric or ``seq`` is not a str.
 
     Examples
     --------
@@ -361,29 +226,12 @@ def matrix_to_euler(R: ArrayLike, seq: str = "xyz", degrees: bool = False, *, at
     return _euler_out(_K[conventions.extraction_kernel("matrix_to_euler", seq)](R, atol=atol), deg)
 
 
+@_documented("euler_to_quat_xyz", {"angles": "``(alpha, beta, gamma)`` about the axes of ``seq`` (radians)"}, options=_SEQ_DOC, option_errors=_SEQ_ERRORS)
 def euler_to_quat(angles: ArrayLike, seq: str = "xyz", degrees: bool = False) -> FloatArray:
     """The unit quaternion ``(w, x, y, z)``, ``w >= 0``, of Euler angles about the axes of ``seq``.
 
     For an extrinsic ``seq = 'ijk'``, ``q = q_k(gamma) q_j(beta) q_i(alpha)`` with ``q_i(t) =
     (cos t/2, sin t/2 e_i)`` (the product of half-angle axis quaternions, no matrix in between).
-
-    Parameters
-    ----------
-    angles : array_like, shape (..., 3)
-        ``(alpha, beta, gamma)`` about the axes of ``seq``, each ``< 1e150`` in magnitude.
-    {seq}
-
-    Returns
-    -------
-    ndarray, shape (..., 4)
-
-    Raises
-    ------
-    ValueError
-        If ``angles`` has the wrong shape, a NaN/inf entry or an entry of magnitude ``>= 1e150``;
-        if ``seq`` is not a valid sequence.
-    TypeError
-        If ``angles`` is not real numeric or ``seq`` is not a str.
 
     Examples
     --------
@@ -394,27 +242,11 @@ def euler_to_quat(angles: ArrayLike, seq: str = "xyz", degrees: bool = False) ->
     return cast(FloatArray, _K[f"euler_to_quat_{ext}"](a))
 
 
+@_documented("quat_to_euler_xyz", {"q": "Quaternions ``(w, x, y, z)`` (normalised by the kernel)"}, options=_SEQ_DOC, option_errors=_SEQ_ERRORS)
 def quat_to_euler(q: ArrayLike, seq: str = "xyz", degrees: bool = False) -> FloatArray:
     """Euler angles about the axes of ``seq`` of the rotation of a (not necessarily unit) quaternion.
 
     Ranges and the gimbal-lock choice as in :func:`matrix_to_euler`.
-
-    Parameters
-    ----------
-    q : array_like, shape (..., 4)
-        Quaternions ``(w, x, y, z)``, finite, non-zero (normalised by the kernel).
-    {seq}
-
-    Returns
-    -------
-    ndarray, shape (..., 3)
-
-    Raises
-    ------
-    ValueError
-        If ``q`` has the wrong shape, a NaN/inf entry or is zero; if ``seq`` is not a valid sequence.
-    TypeError
-        If ``q`` is not real numeric or ``seq`` is not a str.
 
     Examples
     --------
@@ -425,31 +257,9 @@ def quat_to_euler(q: ArrayLike, seq: str = "xyz", degrees: bool = False) -> Floa
     return _euler_out(_K[conventions.extraction_kernel("quat_to_euler", seq)](q), deg)
 
 
-for _f in (euler_to_matrix, matrix_to_euler, euler_to_quat, quat_to_euler):
-    _f.__doc__ = (_f.__doc__ or "").replace("{seq}", _SEQ_DOC).replace("{{", "{").replace("}}", "}")
-
-
+@_documented("axis_angle_to_matrix", {"axis": "Rotation axes, need not be unit", "angle": "Angles in radians"})
 def axis_angle_to_matrix(axis: ArrayLike, angle: ArrayLike) -> FloatArray:
     """``R = cos(t) I + sin(t) [v]x + (1 - cos t) v v^T`` with ``v = axis / |axis|``.
-
-    Parameters
-    ----------
-    axis : array_like, shape (..., 3)
-        Rotation axes; non-zero, need not be unit.
-    angle : array_like, shape (...)
-        Angles in radians, ``|angle| < 1e150``; the batch shapes of ``axis`` and ``angle`` broadcast.
-
-    Returns
-    -------
-    ndarray, shape (..., 3, 3)
-
-    Raises
-    ------
-    ValueError
-        If an argument has the wrong shape or a NaN/inf entry, ``axis`` is all zeros, ``angle`` is
-        too large, or the batch shapes do not broadcast.
-    TypeError
-        If an argument is not real numeric.
 
     Examples
     --------
@@ -459,31 +269,13 @@ def axis_angle_to_matrix(axis: ArrayLike, angle: ArrayLike) -> FloatArray:
     return cast(FloatArray, _K["axis_angle_to_matrix"](axis, angle))
 
 
+@_documented("matrix_to_axis_angle", {"R": "Rotation matrices"},
+             returns="axis : ndarray, shape (..., 3)\n    angle : ndarray, shape (...), or ``np.float64`` for a single matrix")
 def matrix_to_axis_angle(R: ArrayLike, *, atol: float = ATOL) -> tuple[FloatArray, FloatArray | np.float64]:
     """Unit axis and angle in ``[0, pi]`` of a rotation matrix.
 
     At the identity the axis is undefined and ``(1, 0, 0)`` is returned; at ``angle = pi`` either
     sign of the axis is right.
-
-    Parameters
-    ----------
-    R : array_like, shape (..., 3, 3)
-        Rotation matrices within ``atol``.
-    atol : float, optional
-        Tolerance of the rotation check (default :data:`ATOL`).
-
-    Returns
-    -------
-    axis : ndarray, shape (..., 3)
-    angle : ndarray, shape (...), or ``np.float64`` for a single matrix
-
-    Raises
-    ------
-    ValueError
-        If ``R`` has the wrong shape, a NaN/inf entry or is not a rotation; if ``atol`` is
-        negative or not finite.
-    TypeError
-        If ``R`` or ``atol`` is not real numeric.
 
     Examples
     --------
@@ -494,24 +286,9 @@ def matrix_to_axis_angle(R: ArrayLike, *, atol: float = ATOL) -> tuple[FloatArra
     return cast("tuple[FloatArray, FloatArray | np.float64]", _K["matrix_to_axis_angle"](R, atol=atol))
 
 
+@_documented("quat_to_matrix", {"q": "Quaternions, scalar first"})
 def quat_to_matrix(q: ArrayLike) -> FloatArray:
     """Rotation matrix of a quaternion ``(w, x, y, z)``; ``q`` need not be unit (``R x = q x q* / |q|^2``).
-
-    Parameters
-    ----------
-    q : array_like, shape (..., 4)
-        Quaternions, scalar first; non-zero.  Tiny or huge ones are rescaled first.
-
-    Returns
-    -------
-    ndarray, shape (..., 3, 3)
-
-    Raises
-    ------
-    ValueError
-        If ``q`` has the wrong shape, a NaN/inf entry or is all zeros.
-    TypeError
-        If ``q`` is not real numeric.
 
     Examples
     --------
@@ -521,27 +298,9 @@ def quat_to_matrix(q: ArrayLike) -> FloatArray:
     return cast(FloatArray, _K["quat_to_matrix"](q))
 
 
+@_documented("matrix_to_quat", {"R": "Rotation matrices"})
 def matrix_to_quat(R: ArrayLike, *, atol: float = ATOL) -> FloatArray:
     """Unit quaternion ``(w, x, y, z)`` with ``w >= 0`` by largest-pivot extraction.
-
-    Parameters
-    ----------
-    R : array_like, shape (..., 3, 3)
-        Rotation matrices within ``atol``.
-    atol : float, optional
-        Tolerance of the rotation check (default :data:`ATOL`).
-
-    Returns
-    -------
-    ndarray, shape (..., 4)
-
-    Raises
-    ------
-    ValueError
-        If ``R`` has the wrong shape, a NaN/inf entry or is not a rotation; if ``atol`` is
-        negative or not finite.
-    TypeError
-        If ``R`` or ``atol`` is not real numeric.
 
     Examples
     --------
@@ -551,28 +310,12 @@ def matrix_to_quat(R: ArrayLike, *, atol: float = ATOL) -> FloatArray:
     return cast(FloatArray, _K["matrix_to_quat"](R, atol=atol))
 
 
+@_documented("quat_multiply", {"p, q": "Quaternions, scalar first"})
 def quat_multiply(p: ArrayLike, q: ArrayLike) -> FloatArray:
     """Hamilton product ``p q`` (scalar first); ``quat_to_matrix(p q) == quat_to_matrix(p) @ quat_to_matrix(q)``.
 
     The product is returned as computed (not renormalised, sign not flipped): it is an algebraic
     operation.
-
-    Parameters
-    ----------
-    p, q : array_like, shape (..., 4)
-        Quaternions, non-zero, entries ``< 1e150`` in magnitude; batch shapes broadcast.
-
-    Returns
-    -------
-    ndarray, shape (..., 4)
-
-    Raises
-    ------
-    ValueError
-        If an argument has the wrong shape, a NaN/inf or too large entry, is all zeros, or the
-        batch shapes do not broadcast.
-    TypeError
-        If an argument is not real numeric.
 
     Examples
     --------
@@ -582,24 +325,9 @@ def quat_multiply(p: ArrayLike, q: ArrayLike) -> FloatArray:
     return cast(FloatArray, _K["quat_multiply"](p, q))
 
 
+@_documented("rotvec_to_quat", {"w": "Rotation vectors (as :func:`exp_map`)"})
 def rotvec_to_quat(w: ArrayLike) -> FloatArray:
     """Unit quaternion ``(cos(t/2), sin(t/2) w/t)``, ``t = |w|``, sign chosen so that ``w >= 0``.
-
-    Parameters
-    ----------
-    w : array_like, shape (..., 3)
-        Rotation vectors, ``|w_i| < 1e16`` (as :func:`exp_map`).
-
-    Returns
-    -------
-    ndarray, shape (..., 4)
-
-    Raises
-    ------
-    ValueError
-        If ``w`` has the wrong shape, a NaN/inf entry or an entry of magnitude ``>= 1e16``.
-    TypeError
-        If ``w`` is not real numeric.
 
     Examples
     --------
@@ -609,24 +337,9 @@ def rotvec_to_quat(w: ArrayLike) -> FloatArray:
     return cast(FloatArray, _K["rotvec_to_quat"](w))
 
 
+@_documented("quat_to_rotvec", {"q": "Quaternions, scalar first"})
 def quat_to_rotvec(q: ArrayLike) -> FloatArray:
     """Rotation vector (``|w| <= pi``) of a quaternion ``(w, x, y, z)``; ``q`` need not be unit.
-
-    Parameters
-    ----------
-    q : array_like, shape (..., 4)
-        Quaternions, scalar first; non-zero.
-
-    Returns
-    -------
-    ndarray, shape (..., 3)
-
-    Raises
-    ------
-    ValueError
-        If ``q`` has the wrong shape, a NaN/inf entry or is all zeros.
-    TypeError
-        If ``q`` is not real numeric.
 
     Examples
     --------
@@ -636,6 +349,7 @@ def quat_to_rotvec(q: ArrayLike) -> FloatArray:
     return cast(FloatArray, _K["quat_to_rotvec"](q))
 
 
+@_documented("left_jacobian", {"w": "Rotation vectors (radians), any angle (``J_l`` is entire)"})
 def left_jacobian(w: ArrayLike) -> FloatArray:
     """Left Jacobian of SO(3), ``J_l(w) = sum_n hat(w)**n / (n+1)! = I + a S + b S^2``.
 
@@ -643,22 +357,6 @@ def left_jacobian(w: ArrayLike) -> FloatArray:
     below ``t^2 = 1``, derived in ``rotations.derivations.jacobians``).  It is the derivative of
     ``exp_map`` seen from the left: ``exp_map(w + d) = exp_map(J_l(w) @ d) @ exp_map(w) + O(|d|^2)``.
     Also ``J_l(w) = exp_map(w) @ J_r(w)`` and ``J_l(w).T = J_r(w) = J_l(-w)``.
-
-    Parameters
-    ----------
-    w : array_like, shape (..., 3)
-        Rotation vectors (radians), ``|w_i| < 1e150``; any angle (``J_l`` is entire).
-
-    Returns
-    -------
-    ndarray, shape (..., 3, 3)
-
-    Raises
-    ------
-    ValueError
-        If ``w`` has the wrong shape, a NaN/inf entry or an entry of magnitude ``>= 1e150``.
-    TypeError
-        If ``w`` is not real numeric (or is a masked array).
 
     Examples
     --------
@@ -670,27 +368,12 @@ def left_jacobian(w: ArrayLike) -> FloatArray:
     return cast(FloatArray, _K["left_jacobian"](w))
 
 
+@_documented("right_jacobian", {"w": "Rotation vectors (radians), any angle"})
 def right_jacobian(w: ArrayLike) -> FloatArray:
     """Right Jacobian of SO(3), ``J_r(w) = J_l(-w) = I - a S + b S^2`` (see :func:`left_jacobian`).
 
     The derivative of ``exp_map`` seen from the right:
     ``exp_map(w + d) = exp_map(w) @ exp_map(J_r(w) @ d) + O(|d|^2)``.
-
-    Parameters
-    ----------
-    w : array_like, shape (..., 3)
-        Rotation vectors (radians), ``|w_i| < 1e150``; any angle.
-
-    Returns
-    -------
-    ndarray, shape (..., 3, 3)
-
-    Raises
-    ------
-    ValueError
-        If ``w`` has the wrong shape, a NaN/inf entry or an entry of magnitude ``>= 1e150``.
-    TypeError
-        If ``w`` is not real numeric (or is a masked array).
 
     Examples
     --------
@@ -701,6 +384,7 @@ def right_jacobian(w: ArrayLike) -> FloatArray:
     return cast(FloatArray, _K["right_jacobian"](w))
 
 
+@_documented("left_jacobian_inv", {"w": "Rotation vectors (radians) inside the ball ``|w| < 2 pi``"})
 def left_jacobian_inv(w: ArrayLike) -> FloatArray:
     """Inverse of the left Jacobian, ``J_l(w)^-1 = I - S/2 + c S^2``, for ``|w| < 2 pi``.
 
@@ -708,22 +392,6 @@ def left_jacobian_inv(w: ArrayLike) -> FloatArray:
     ``t^2 = 1``).  It is the derivative of ``log_map`` seen from the left:
     ``log_map(exp_map(d) @ exp_map(w)) = w + J_l(w)^-1 @ d + O(|d|^2)`` for ``|w| < pi``.
     ``c`` has a pole at ``t = 2 pi``, where ``J_l`` is singular: the domain is the open ball.
-
-    Parameters
-    ----------
-    w : array_like, shape (..., 3)
-        Rotation vectors (radians) with ``|w| < 2 pi`` (tested as ``w.w < (2 pi)**2`` in float64).
-
-    Returns
-    -------
-    ndarray, shape (..., 3, 3)
-
-    Raises
-    ------
-    ValueError
-        If ``w`` has the wrong shape, a NaN/inf entry or a norm ``>= 2 pi``.
-    TypeError
-        If ``w`` is not real numeric (or is a masked array).
 
     Examples
     --------
@@ -734,27 +402,12 @@ def left_jacobian_inv(w: ArrayLike) -> FloatArray:
     return cast(FloatArray, _K["left_jacobian_inv"](w))
 
 
+@_documented("right_jacobian_inv", {"w": "Rotation vectors (radians) inside the ball ``|w| < 2 pi``"})
 def right_jacobian_inv(w: ArrayLike) -> FloatArray:
     """Inverse of the right Jacobian, ``J_r(w)^-1 = I + S/2 + c S^2``, for ``|w| < 2 pi`` (see :func:`left_jacobian_inv`).
 
     The derivative of ``log_map`` seen from the right:
     ``log_map(exp_map(w) @ exp_map(d)) = w + J_r(w)^-1 @ d + O(|d|^2)`` for ``|w| < pi``.
-
-    Parameters
-    ----------
-    w : array_like, shape (..., 3)
-        Rotation vectors (radians) with ``|w| < 2 pi``.
-
-    Returns
-    -------
-    ndarray, shape (..., 3, 3)
-
-    Raises
-    ------
-    ValueError
-        If ``w`` has the wrong shape, a NaN/inf entry or a norm ``>= 2 pi``.
-    TypeError
-        If ``w`` is not real numeric (or is a masked array).
 
     Examples
     --------
@@ -766,6 +419,7 @@ def right_jacobian_inv(w: ArrayLike) -> FloatArray:
     return cast(FloatArray, _K["right_jacobian_inv"](w))
 
 
+@_documented("euler_rates_matrix", {"angles": "``(alpha, beta, gamma)`` in radians"})
 def euler_rates_matrix(angles: ArrayLike) -> FloatArray:
     """Matrix ``E`` with ``omega = E @ (alpha', beta', gamma')`` for ``R = Rz(gamma) Ry(beta) Rx(alpha)``.
 
@@ -773,22 +427,6 @@ def euler_rates_matrix(angles: ArrayLike) -> FloatArray:
     ``R.T @ omega``.  ``E = (Rz(gamma) Ry(beta) e_x, Rz(gamma) e_y, e_z)`` and ``det E = cos(beta)``:
     at gimbal lock, ``beta = +-pi/2``, ``E`` is singular and the rates cannot be recovered from
     ``omega``.
-
-    Parameters
-    ----------
-    angles : array_like, shape (..., 3)
-        ``(alpha, beta, gamma)`` in radians, ``|angle| < 1e150``.
-
-    Returns
-    -------
-    ndarray, shape (..., 3, 3)
-
-    Raises
-    ------
-    ValueError
-        If ``angles`` has the wrong shape, a NaN/inf entry or an entry of magnitude ``>= 1e150``.
-    TypeError
-        If ``angles`` is not real numeric (or is a masked array).
 
     Examples
     --------

@@ -342,13 +342,17 @@ def test_slerp_when_the_key_span_overflows(k, f):
 @FEW
 @given(st.floats(-300.0, 300.0), st.integers(0, 2**32 - 1))
 def test_nearest_rotation_is_scale_invariant(k, seed):
+    """At any magnitude the polar factor is that of the same matrix brought near 1 by an exact power
+    of two, bit for bit (the scaling before the SVD is exact).  Not within a few eps of the polar
+    factor of M itself: M * 10**k rounds M's entries, which moves the polar factor by their rounding
+    times the matrix's conditioning (2.3e-15 at k = 27.5, seed 4344)."""
     rng = np.random.default_rng(seed)
     M = rng.normal(size=(4, 3, 3)) + 2 * np.eye(3)
-    want = rot.nearest_rotation(M)
-    got = rot.nearest_rotation(M * 10.0**k)
-    assert np.abs(got - want).max() <= 8 * EPS
-    assert np.abs(rot.nearest_rotation(M[0] * 10.0**k) - want[0]).max() <= 8 * EPS
-    q = Rotation.from_matrix(M * 10.0**k, orthonormalize=True)
+    X = M * 10.0**k
+    want = rot.nearest_rotation(np.ldexp(X, -round(k * math.log2(10))))
+    np.testing.assert_array_equal(rot.nearest_rotation(X), want)
+    np.testing.assert_array_equal(rot.nearest_rotation(X[0]), want[0])
+    q = Rotation.from_matrix(X, orthonormalize=True)
     assert q.approx_equal(Rotation.from_matrix(want), atol=1e-14).all()
 
 
