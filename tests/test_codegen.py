@@ -98,6 +98,17 @@ def test_output_is_identical_across_hash_seeds(tmp_path, generated):
     assert texts == {name: text.encode("utf-8") for name, text in generated.items()}
 
 
+def _sources_copy(tmp_path, monkeypatch):
+    """A copy of the sources the generated headers hash, which codegen then reads (to be edited)."""
+    fake = tmp_path / "rotations"
+    for folder in ("derivations", "codegen"):
+        shutil.copytree(codegen.PACKAGE / folder, fake / folder)
+    for name in ("spec.py", "_trig.py", "_jit.py", "conventions.py"):
+        shutil.copy(codegen.PACKAGE / name, fake / name)
+    monkeypatch.setattr(codegen, "PACKAGE", fake)
+    return fake
+
+
 def test_quick_check_passes_on_committed_files_and_fails_on_each_kind_of_staleness(tmp_path, monkeypatch, capsys):
     """``--check --quick`` (make check) reads the headers' hashes: it accepts the committed files and
     refuses a hand edit anywhere in a file, a missing file, and a file whose sources changed since
@@ -117,12 +128,7 @@ def test_quick_check_passes_on_committed_files_and_fails_on_each_kind_of_stalene
     assert codegen.main(["--check", "--quick", "--out", str(out)]) == 1
     assert "quaternion.py: missing" in capsys.readouterr().err
     shutil.copy(codegen.GENERATED / "quaternion.py", out / "quaternion.py")
-    fake = tmp_path / "rotations"
-    for folder in ("derivations", "codegen"):
-        shutil.copytree(codegen.PACKAGE / folder, fake / folder)
-    for name in ("spec.py", "_trig.py", "_jit.py", "conventions.py"):
-        shutil.copy(codegen.PACKAGE / name, fake / name)
-    monkeypatch.setattr(codegen, "PACKAGE", fake)
+    fake = _sources_copy(tmp_path, monkeypatch)
     assert codegen.quick_check(out) == []
     with open(fake / "derivations" / "jacobians.py", "a") as fh:
         fh.write("\n# a change\n")
@@ -147,12 +153,7 @@ def test_source_hash_tracks_each_modules_own_sources(tmp_path, monkeypatch):
     the generator, spec.py and _trig.py; a change elsewhere leaves its header as it is."""
     modules = list(codegen.modules())
     before = {m: codegen.source_hash(m) for m in modules}
-    fake = tmp_path / "rotations"
-    for folder in ("derivations", "codegen"):
-        shutil.copytree(codegen.PACKAGE / folder, fake / folder)
-    for name in ("spec.py", "_trig.py", "_jit.py", "conventions.py"):
-        shutil.copy(codegen.PACKAGE / name, fake / name)
-    monkeypatch.setattr(codegen, "PACKAGE", fake)
+    fake = _sources_copy(tmp_path, monkeypatch)
     assert {m: codegen.source_hash(m) for m in modules} == before
 
     def touch(name):
