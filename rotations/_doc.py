@@ -5,12 +5,13 @@ hand only what no record holds: its summary, what an argument means, its options
 """
 from __future__ import annotations
 
+import math
 import textwrap
 from collections.abc import Callable, Sequence
 from typing import TypeVar
 
 from . import generated
-from .spec import Arg, Signature
+from .spec import Arg, Finite, IsRotation, NonZero, NormBelow, Rescaled, Rule, Signature
 
 F = TypeVar("F", bound=Callable[..., object])
 
@@ -25,6 +26,41 @@ def signature(kernel: str) -> Signature:
             sig: Signature = module.SIGNATURES[kernel]
             return sig
     raise KeyError(f"no generated kernel is named {kernel!r}")
+
+
+def requirement(rule: Rule) -> str:
+    """What ``rule`` asks of an input, for its Parameters entry.  Written here rather than beside each
+    rule's predicate in spec.py: the generated modules' headers hash spec.py, so that a word changed
+    there would recompile every kernel."""
+    if isinstance(rule, Finite):
+        if rule.bound == math.inf:
+            return "finite"
+        return f"entries of magnitude below ``{rule.bound:g}``" + (f" ({rule.reason})" if rule.reason else "")
+    if isinstance(rule, NonZero):
+        return "non-zero"
+    if isinstance(rule, IsRotation):
+        return "finite, and within ``atol`` of a rotation: ``|R R^T - I|_F <= atol`` and ``det R > 0``"
+    if isinstance(rule, NormBelow):
+        return f"norm below ``{rule.bound!r}`` (tested as ``x.x < {rule.param!r}`` in float64)"
+    if isinstance(rule, Rescaled):
+        return "any scale (tiny or huge ones are rescaled exactly first)"
+    raise TypeError(f"rotations._doc does not document the rule {rule!r}: add what it asks and refuses")
+
+
+def refusals(rule: Rule) -> tuple[tuple[str, str], ...]:
+    """How the inputs ``rule`` refuses are described under Raises: ``("has", "a NaN/inf entry")``,
+    ``("is", "all zeros")``; none for a rule that refuses nothing (a transform)."""
+    if isinstance(rule, Finite):
+        return (("has", "a NaN/inf entry"),) + (() if rule.bound == math.inf else (("has", f"an entry of magnitude ``>= {rule.bound:g}``"),))
+    if isinstance(rule, NonZero):
+        return (("is", "all zeros"),)
+    if isinstance(rule, IsRotation):
+        return (("is", "not a rotation (the message gives the index of the first bad one of a batch)"),)
+    if isinstance(rule, NormBelow):
+        return (("has", f"a norm ``>= {rule.bound!r}``"),)
+    if isinstance(rule, Rescaled):
+        return ()
+    raise TypeError(f"rotations._doc does not document the rule {rule!r}: add what it asks and refuses")
 
 
 def _shape(trailing: tuple[int, ...]) -> str:
@@ -59,8 +95,8 @@ def _groups(args: Sequence[Arg], meaning: dict[str, str]) -> list[tuple[list[Arg
 def _parameter(members: list[Arg], text: str, several: bool) -> list[str]:
     arg = members[0]
     # a rule implied by another that already says it (IsRotation's "finite") is not said twice
-    asks = [r.requirement() for r in arg.rules if r.requirement()
-            and not any(o is not r and o.implies(r) and r.requirement() in o.requirement() for o in arg.rules)]
+    asks = [requirement(r) for r in arg.rules if requirement(r)
+            and not any(o is not r and o.implies(r) and requirement(r) in requirement(o) for o in arg.rules)]
     body = text + (": " + ", ".join(asks) if asks else "") + "."
     if several:
         body += " Batch shapes broadcast with the other arguments'."
@@ -71,7 +107,7 @@ def _refused(members: list[Arg]) -> str:
     arg = members[0]
     has, is_ = ["the wrong shape"], list[str]()
     for rule in arg.rules:
-        for verb, what in rule.refusals():
+        for verb, what in refusals(rule):
             (has if verb == "has" else is_).append(what)
     return f"{_join([f'``{a.name}``' for a in members])} has {_join(has)}" + (f" or is {_join(is_)}" if is_ else "")
 
@@ -131,7 +167,10 @@ def documented(kernel: str | Sequence[Arg], meaning: dict[str, str], **kwargs: o
     argument records of a function that is not one kernel) and put before its Examples."""
 
     def decorate(fn: F) -> F:
-        sig = signature(kernel) if isinstance(kernel, str) else Signature(inputs=tuple(kernel), outputs=())
+        try:
+            sig = signature(kernel) if isinstance(kernel, str) else Signature(inputs=tuple(kernel), outputs=())
+        except KeyError:  # generated files older than a new kernel: `python -m rotations.codegen` must still run
+            return fn
         text = sections(sig, meaning, **kwargs)  # type: ignore[arg-type]
         doc = fn.__doc__ or ""
         at = doc.find("\n    Examples\n")

@@ -111,15 +111,6 @@ class Rule:
     def batch(self, rows: Rows, name: str, atol: float, batch: tuple[int, ...]) -> Rows:
         raise NotImplementedError
 
-    def requirement(self) -> str:
-        """What the rule asks of an input, for the Parameters entry of the public function's docstring."""
-        return ""
-
-    def refusals(self) -> tuple[tuple[str, str], ...]:
-        """How the inputs the rule refuses are described under Raises: ``("has", "a NaN/inf entry")``,
-        ``("is", "all zeros")``; none for a rule that refuses nothing."""
-        return ()
-
 
 class Check(Rule):
     """A rule that accepts or refuses; subclasses define :meth:`ok`, :meth:`first_bad` and :meth:`message`."""
@@ -178,14 +169,6 @@ class Finite(Check):
         bound = "math.inf" if self.bound == math.inf else repr(self.bound)
         return [], " & ".join(f"(abs({e}) < {bound})" for e in elems)  # NaN fails: every comparison is False
 
-    def requirement(self) -> str:
-        if self.bound == math.inf:
-            return "finite"
-        return f"entries of magnitude below ``{self.bound:g}``" + (f" ({self.reason})" if self.reason else "")
-
-    def refusals(self) -> tuple[tuple[str, str], ...]:
-        return (("has", "a NaN/inf entry"),) + (() if self.bound == math.inf else (("has", f"an entry of magnitude ``>= {self.bound:g}``"),))
-
     def message(self, vals: list[float], name: str, atol: float) -> str:
         if not all(math.isfinite(v) for v in vals):
             return f"{name} contains NaN or inf"
@@ -203,12 +186,6 @@ class NonZero(Check):
 
     def printed(self, elems: list[str], tag: str) -> tuple[list[str], str]:
         return [], "(" + " | ".join(f"({e} != 0)" for e in elems) + ")"
-
-    def requirement(self) -> str:
-        return "non-zero"
-
-    def refusals(self) -> tuple[tuple[str, str], ...]:
-        return (("is", "all zeros"),)
 
     def message(self, vals: list[float], name: str, atol: float) -> str:
         return f"{name} must be non-zero, got all zeros"
@@ -240,12 +217,6 @@ class IsRotation(Check):
     def printed(self, elems: list[str], tag: str) -> tuple[list[str], str]:
         # the generated residual, compiled (every generated module that screens a rotation imports it)
         return [f"(_err_{tag},), (_det_{tag},) = rotation_residual_scalar_jit({', '.join(elems)})"], f"(_err_{tag} <= atol) & (_det_{tag} > 0)"
-
-    def requirement(self) -> str:
-        return "finite, and within ``atol`` of a rotation: ``|R R^T - I|_F <= atol`` and ``det R > 0``"
-
-    def refusals(self) -> tuple[tuple[str, str], ...]:
-        return (("is", "not a rotation (the message gives the index of the first bad one of a batch)"),)
 
     def message(self, vals: list[float], name: str, atol: float) -> str:
         (err,), (det,) = _so3().rotation_residual_scalar(*vals)
@@ -279,12 +250,6 @@ class NormBelow(Check):
         # the sum in order, as ok's (0.0 + x*x is x*x exactly)
         return [], f"({' + '.join(f'{e}*{e}' for e in elems)} < {self.param!r})"
 
-    def requirement(self) -> str:
-        return f"norm below ``{self.bound!r}`` (tested as ``x.x < {self.param!r}`` in float64)"
-
-    def refusals(self) -> tuple[tuple[str, str], ...]:
-        return (("has", f"a norm ``>= {self.bound!r}``"),)
-
     def message(self, vals: list[float], name: str, atol: float) -> str:
         return f"{name} must have norm below {self.bound!r}, got {math.sqrt(sum(v * v for v in vals))!r}"
 
@@ -307,9 +272,6 @@ class Rescaled(Rule):
         # every entry <= Q_HUGE (NaN fails) and one >= Q_TINY: the largest magnitude in range
         huge = " & ".join(f"(abs({e}) <= {Q_HUGE!r})" for e in elems)
         return [], f"{huge} & (" + " | ".join(f"(abs({e}) >= {Q_TINY!r})" for e in elems) + ")"
-
-    def requirement(self) -> str:
-        return "any scale (tiny or huge ones are rescaled exactly first)"
 
     def single(self, vals: list[float], name: str, atol: float) -> list[float]:
         m = max(map(abs, vals))
