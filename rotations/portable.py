@@ -20,15 +20,16 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 __all__ = ["norm", "normalize", "matmul", "matvec", "transpose", "det", "orthogonality_error", "power10", "uniform_unit_vectors"]
 
 
-def _f(x) -> np.ndarray:
+def _f(x: ArrayLike) -> NDArray[np.float64]:
     return np.asarray(x, dtype=np.float64)
 
 
-def norm(v):
+def norm(v: ArrayLike) -> float | NDArray[np.float64]:
     """Euclidean norm over the last axis, ``(..., k) -> (...)``, summed left to right, then ``sqrt``.
 
     >>> norm(np.array([[1.0, 2.0, 2.0]]))
@@ -42,18 +43,19 @@ def norm(v):
     return float(out) if out.ndim == 0 else out
 
 
-def normalize(v):
+def normalize(v: ArrayLike) -> NDArray[np.float64]:
     """``v / norm(v)`` over the last axis, ``(..., k) -> (..., k)``."""
     v = _f(v)
-    return v / np.asarray(norm(v))[..., None]
+    out: NDArray[np.float64] = v / np.asarray(norm(v))[..., None]
+    return out
 
 
-def transpose(A):
+def transpose(A: ArrayLike) -> NDArray[np.float64]:
     """Swap the last two axes, ``(..., m, n) -> (..., n, m)`` (a view)."""
     return np.swapaxes(_f(A), -1, -2)
 
 
-def matmul(A, B):
+def matmul(A: ArrayLike, B: ArrayLike) -> NDArray[np.float64]:
     """``A @ B`` for ``(..., m, k) @ (..., k, n)`` or ``(..., m, k) @ (k,)``, each entry summed over k left to right.
 
     >>> matmul(np.eye(3), np.array([1.0, 2.0, 3.0]))
@@ -61,7 +63,7 @@ def matmul(A, B):
     """
     A, B = _f(A), _f(B)
     if B.ndim == 1:
-        acc = A[..., 0] * B[0]
+        acc: NDArray[np.float64] = A[..., 0] * B[0]
         for k in range(1, A.shape[-1]):
             acc = acc + A[..., k] * B[k]
         return acc
@@ -71,7 +73,7 @@ def matmul(A, B):
     return acc
 
 
-def matvec(A, v):
+def matvec(A: ArrayLike, v: ArrayLike) -> NDArray[np.float64]:
     """``A v`` for ``(..., m, k)`` matrices and ``(..., k)`` vectors, summed over k left to right, ``-> (..., m)``."""
     A, v = _f(A), _f(v)
     acc = A[..., :, 0] * v[..., 0, None]
@@ -80,7 +82,7 @@ def matvec(A, v):
     return acc
 
 
-def det(R):
+def det(R: ArrayLike) -> NDArray[np.float64]:
     """Determinant of ``(..., 3, 3)`` matrices by cofactor expansion along the first row, ``-> (...)``."""
     R = _f(R)
     c0 = R[..., 1, 1] * R[..., 2, 2] - R[..., 1, 2] * R[..., 2, 1]
@@ -89,18 +91,18 @@ def det(R):
     return R[..., 0, 0] * c0 + R[..., 0, 1] * c1 + R[..., 0, 2] * c2
 
 
-def orthogonality_error(R) -> float:
+def orthogonality_error(R: ArrayLike) -> float:
     """``max |R^T R - I|`` over every entry of every matrix in ``(..., 3, 3)``."""
     R = _f(R)
     return float(np.abs(matmul(transpose(R), R) - np.eye(3)).max())
 
 
-def power10(x):
+def power10(x: ArrayLike) -> NDArray[np.float64]:
     """``10 ** x`` elementwise through Python's ``math.pow`` (NumPy's array ``**`` is a SIMD loop)."""
     x = _f(x)
     return np.array([math.pow(10.0, float(v)) for v in x.ravel()]).reshape(x.shape)
 
 
-def uniform_unit_vectors(rng: np.random.Generator, n: int, dim: int = 3) -> np.ndarray:
+def uniform_unit_vectors(rng: np.random.Generator, n: int, dim: int = 3) -> NDArray[np.float64]:
     """``n`` unit vectors uniform on the sphere in ``dim`` dimensions: normalised Gaussian samples, ``(n, dim)``."""
     return normalize(rng.normal(size=(n, dim)))

@@ -25,6 +25,7 @@ import os
 import subprocess
 import sys
 import time
+from collections.abc import Callable
 
 import numpy as np
 
@@ -62,7 +63,7 @@ def _object_workload() -> None:
     Slerp([0.0, 1.0], r)(np.array([0.25, 0.75]))
 
 
-def run(names: list[str] | None = None, log=print, objects: bool | None = None) -> list[str]:  # type: ignore[no-untyped-def]
+def run(names: list[str] | None = None, log: Callable[[str], object] | None = print, objects: bool | None = None) -> list[str]:
     """Call each kernel (all, or ``names``) on one input and on a two-row batch, and (by default when
     ``names`` is None) the Rotation object's loops; returns the kernels that refused their sample input."""
     refused = []

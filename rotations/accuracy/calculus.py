@@ -11,13 +11,16 @@ error is divided by ``max(1, max |reference entry|)`` (relative to the largest e
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Sequence
+from typing import Any
 
-import mpmath as mp
+import mpmath as mp  # type: ignore[import-untyped]
 import numpy as np
 
 from .. import functions as rot
 from . import family, sampling, stress
 from . import references as refs
+from .references import F64Array, LDArray, Mat, Num, Vec
 
 #: Angles added to :data:`rotations.accuracy.THETAS` for the calculus kernels: both sides of their
 #: Taylor threshold ``theta**2 = 1``, beyond pi, and toward the inverses' pole at 2 pi.
@@ -35,7 +38,7 @@ EXTRA_THETAS = (
 FUNCTIONS = ("left_jacobian", "right_jacobian", "left_jacobian_inv", "right_jacobian_inv", "euler_rates_matrix")
 
 
-def _coefficients(w):
+def _coefficients(w: Vec) -> tuple[Num, Num, Num]:
     """``(a, b, c)`` at 50 digits: ``(1 - cos t)/t**2``, ``(t - sin t)/t**3``, ``(1 - (t/2)cot(t/2))/t**2``;
     the working precision grows with ``1/t**2``, the cancellation of the last two."""
     t = mp.sqrt(sum(x * x for x in w))
@@ -45,7 +48,7 @@ def _coefficients(w):
         return (1 - mp.cos(t)) / t**2, (t - mp.sin(t)) / t**3, (1 - t / 2 * mp.cot(t / 2)) / t**2
 
 
-def mp_jacobian(w, side: str = "left", inverse: bool = False):
+def mp_jacobian(w: Vec, side: str = "left", inverse: bool = False) -> Mat:
     """``J_l``, ``J_r`` (``side``) or their inverses at 50 digits: ``I +- a S + b S**2``, ``I -+ S/2 + c S**2``."""
     a, b, c = _coefficients(w)
     sg = 1 if side == "left" else -1
@@ -55,14 +58,14 @@ def mp_jacobian(w, side: str = "left", inverse: bool = False):
     return mp.eye(3) + sg * a * S + b * (S * S)
 
 
-def mp_euler_rates(ang):
+def mp_euler_rates(ang: Vec) -> Mat:
     """``E = (Rz(g) Ry(b) e_x, Rz(g) e_y, e_z)``: ``w = E (a', b', g')`` for ``R = Rz(g) Ry(b) Rx(a)``."""
     _, b, g = ang
     cb, sb, cg, sg = mp.cos(b), mp.sin(b), mp.cos(g), mp.sin(g)
     return mp.matrix([[cb * cg, -sg, 0], [cb * sg, cg, 0], [-sb, 0, 1]])
 
 
-def rotvec_cases():
+def rotvec_cases() -> list[stress.Case]:
     """The accuracy stress set's rotation vectors plus :data:`EXTRA_THETAS` on the same axes."""
     cases = stress.rotvec_cases()
     for tl, t in EXTRA_THETAS:
@@ -71,26 +74,33 @@ def rotvec_cases():
     return cases
 
 
-def scaled_err_eps(out, ref) -> float:
+def scaled_err_eps(out: Any, ref: Mat) -> float:
     """:func:`~rotations.accuracy.err_eps` divided by ``max(1, max |ref entry|)``."""
     return refs.err_eps(out, ref) / float(max(mp.mpf(1), max(abs(x) for x in refs._flat(ref))))
 
 
 def measure() -> list[stress.Measurement]:
     """Errors of the calculus kernels' public functions on their stress set, both paths."""
-    out = []
+    out: list[stress.Measurement] = []
     rv = rotvec_cases()
     for c in rv:
         c.data["w"] = refs._mpv(c.args[0])
     inside = [c for c in rv if c.theta < 2 * math.pi]
     for side in ("left", "right"):
         name = f"{side}_jacobian"
-        out += stress._measure(name, getattr(rot, name), rv, {"matrix": lambda c, o, s=side: refs.err_eps(o[0], mp_jacobian(c.data["w"], s))})
+
+        def jac_err(c: stress.Case, o: tuple[Any, ...], s: str = side) -> float:
+            return refs.err_eps(o[0], mp_jacobian(c.data["w"], s))
+
+        def jac_inv_err(c: stress.Case, o: tuple[Any, ...], s: str = side) -> float:
+            return scaled_err_eps(o[0], mp_jacobian(c.data["w"], s, inverse=True))
+
+        out += stress._measure(name, getattr(rot, name), rv, {"matrix": jac_err})
         out += stress._measure(
             name + "_inv",
             getattr(rot, name + "_inv"),
             inside,
-            {"matrix (/ max(1, |J^-1|))": lambda c, o, s=side: scaled_err_eps(o[0], mp_jacobian(c.data["w"], s, inverse=True))},
+            {"matrix (/ max(1, |J^-1|))": jac_inv_err},
         )
     ec = stress.euler_cases()
     out += stress._measure("euler_rates_matrix", rot.euler_rates_matrix, ec, {"matrix": lambda c, o: refs.err_eps(o[0], mp_euler_rates(refs._mpv(c.args[0])))})
@@ -115,7 +125,7 @@ def self_check() -> float:
     return float(worst)
 
 
-def table(measurements=None):
+def table(measurements: Sequence[stress.Measurement] | None = None) -> list[tuple[str, str, str, float, str]]:
     """Rows in :func:`rotations.accuracy.table`'s format."""
     return stress.table(measure() if measurements is None else measurements)
 
@@ -128,7 +138,7 @@ TWO_PI_LD = 2 * refs.PI_LD
 
 
 @sampling._no_fp_events
-def sample_jacobian_rotvecs(rng, n, *, inverse: bool):
+def sample_jacobian_rotvecs(rng: np.random.Generator, n: int, *, inverse: bool) -> sampling.Array:
     """Rotation vectors for the Jacobians: the exp_map angles (0 down to 1e-320, pi from both sides),
     both sides of the Taylor threshold t**2 = 1, [pi, 2 pi) and 2 pi - 10**U(-15.5, -1) toward the
     inverses' pole (the domain limit |w| < 2 pi); the forward ones also beyond 2 pi, up to 100."""
@@ -140,10 +150,11 @@ def sample_jacobian_rotvecs(rng, n, *, inverse: bool):
     t = np.where(kind == 3, 2 * math.pi - sampling._p10(rng.uniform(-15.5, -1, n)), t)
     t = np.where(kind == 4, np.where(rng.random(n) < 0.5, 2 * math.pi + sampling._p10(rng.uniform(-15, 0, n)), rng.uniform(2 * math.pi, 100, n)), t)
     w = t[:, None] * sampling.sample_axes(rng, n)
-    return _inside_pole({"w": w})["w"] if inverse else w
+    out: sampling.Array = _inside_pole({"w": w})["w"] if inverse else w
+    return out
 
 
-def _inside_pole(params):
+def _inside_pole(params: dict[str, Any]) -> dict[str, Any]:
     """The inverses' domain |w| < 2 pi (the API tests w.w < (2 pi)**2 in float64): rows within 8 ulps
     of the pole, or beyond, are pulled to 16 ulps inside it (also after the refinement's perturbation)."""
     w = np.array(params["w"])
@@ -152,7 +163,7 @@ def _inside_pole(params):
     return dict(params, w=w)
 
 
-def _series_coefficients():
+def _series_coefficients() -> tuple[list[np.longdouble], list[np.longdouble]]:
     """80-bit coefficients of the series in t**2, below t = 1 where the closed forms cancel:
     b = sum_n (-1)^n t^2n / (2n+3)!, c = (1 - x cot x)/t^2 (x = t/2) = sum_n>=1 (-1)^(n+1) B_2n t^(2n-2) / (2n)!
     (from x cot x = sum_n (-1)^n 2^2n B_2n x^2n / (2n)!); terms to t^28, the next below 1e-25 at t = 1."""
@@ -165,14 +176,14 @@ def _series_coefficients():
 _B_COEF, _C_COEF = _series_coefficients()
 
 
-def _ld_poly(coeffs, x):
+def _ld_poly(coeffs: Sequence[np.longdouble], x: LDArray) -> LDArray:
     out = np.zeros_like(x)
     for c in reversed(coeffs):
         out = out * x + c
     return out
 
 
-def _ld_coefficients(w):
+def _ld_coefficients(w: Any) -> tuple[LDArray, LDArray, LDArray, LDArray]:
     """(a, b, c) in 80 bits: 2 sin^2(t/2)/t^2; (t - sin t)/t^3 and (1 - (t/2) cot(t/2))/t^2 by their
     series below t = 1, closed forms above."""
     w = refs._ld(w)
@@ -186,9 +197,9 @@ def _ld_coefficients(w):
     return w, a, b, c
 
 
-def _ld_jacobian(w, side, inverse):
+def _ld_jacobian(w: Any, side: str, inverse: bool) -> LDArray:
     w, a, b, c = _ld_coefficients(w)
-    S = refs._ld_hat(w)
+    S: LDArray = refs._ld_hat(w)
     S2 = S @ S
     sg = 1 if side == "left" else -1
     eye = np.eye(3, dtype=refs.LD)
@@ -197,21 +208,22 @@ def _ld_jacobian(w, side, inverse):
     return eye + sg * a[:, None, None] * S + b[:, None, None] * S2
 
 
-def _jac_ld(side, inverse):
-    def f(ctx, outs):
+def _jac_ld(side: str, inverse: bool) -> Callable[[dict[str, Any], tuple[Any, ...]], F64Array]:
+    def f(ctx: dict[str, Any], outs: tuple[Any, ...]) -> F64Array:
         ref = _ld_jacobian(ctx["w"], side, inverse)
         n = ref.shape[0]
         scale = np.maximum(refs.LD(1), np.abs(ref.reshape(n, -1)).max(axis=1))
-        return (np.abs(refs._ld(outs[0]).reshape(n, -1) - ref.reshape(n, -1)).max(axis=1) / scale / refs.LD(refs.EPS)).astype(np.float64)
+        err: F64Array = (np.abs(refs._ld(outs[0]).reshape(n, -1) - ref.reshape(n, -1)).max(axis=1) / scale / refs.LD(refs.EPS)).astype(np.float64)
+        return err
 
     return f
 
 
-def _jac_mp(side, inverse):
+def _jac_mp(side: str, inverse: bool) -> Callable[[Any, dict[str, Any], tuple[Any, ...]], float]:
     return lambda args, p, outs: scaled_err_eps(outs[0], mp_jacobian(refs._mpv(p["w"]), side, inverse))
 
 
-def _ld_euler_rates(ang):
+def _ld_euler_rates(ang: Any) -> LDArray:
     ang = refs._ld(ang)
     b, g = ang[:, 1], ang[:, 2]
     cb, sb, cg, sg = np.cos(b), np.sin(b), np.cos(g), np.sin(g)
@@ -219,16 +231,20 @@ def _ld_euler_rates(ang):
     return np.stack([cb * cg, -sg, z, cb * sg, cg, z, -sb, z, o], axis=-1).reshape(-1, 3, 3)
 
 
-def families() -> list:
+def families() -> list[family.Family]:
     """One search family per calculus function (no scipy counterpart): J_l, J_r (any angle), their
     inverses (|w| < 2 pi, weighted to both ends), the Euler-rates matrix (beta toward +-pi/2)."""
-    out = []
+    out: list[family.Family] = []
     for side in ("left", "right"):
         for inverse in (False, True):
             name = f"{side}_jacobian" + ("_inv" if inverse else "")
+
+            def sample(rng: np.random.Generator, n: int, inv: bool = inverse) -> family.Params:
+                return {"w": sample_jacobian_rotvecs(rng, n, inverse=inv)}
+
             out.append(family.Family(
                 name, getattr(rot, name),
-                lambda rng, n, inv=inverse: {"w": sample_jacobian_rotvecs(rng, n, inverse=inv)},
+                sample,
                 family._rotvec_family_build,
                 {("matrix (/ max(1, |J^-1|))" if inverse else "matrix"): (_jac_ld(side, inverse), _jac_mp(side, inverse))},
                 domain=("|w| < 2 pi: theta -> 0 (down to 1e-320), t**2 = 1 both sides, pi, [pi, 2 pi), 2 pi - 10**U(-15.5, -1); "

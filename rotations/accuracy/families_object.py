@@ -1,13 +1,18 @@
 """Search families of the ``Rotation`` object's operations."""
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import Any
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..rotation import Rotation, Slerp
-from .family import Family, _scipy
+from .family import Args, Ctx, Family, LdErr, MpErr, Outs, Params, _scipy
 from .references import (
     EPS,
     LD,
+    F64Array,
     _abs_err,
     _apply_ref_ld,
     _ld,
@@ -33,7 +38,7 @@ from .sampling import _slerp_sample, _vectors, sample_quats, sample_unit_quats
 
 
 # -- Rotation-object operations that run their own generated kernels (rotations.derivations.ops) -
-def _rot_new(q):
+def _rot_new(q: ArrayLike) -> Rotation:
     """A Rotation holding exactly the float64 quaternions ``q`` (no renormalisation), as the object
     itself stores them after ``from_quat``: the operation's kernel then sees the sampled input."""
     from rotations.rotation import _new
@@ -41,31 +46,32 @@ def _rot_new(q):
     return _new(np.array(q, dtype=np.float64))
 
 
-def _stored(params, keys=("q",)):
+def _stored(params: Params, keys: tuple[str, ...] = ("q",)) -> Params:
     """The refinement's perturbed quaternions made what a Rotation stores again (``from_quat``)."""
-    return dict(params, **{k: sample_unit_quats.__wrapped__(None, 0, q=params[k]) for k in keys})
+    return dict(params, **{k: sample_unit_quats.__wrapped__(None, 0, q=params[k]) for k in keys})  # type: ignore[attr-defined]  # functools.wraps sets it
 
 
-def _compose_ld(ctx, outs):
+def _compose_ld(ctx: Ctx, outs: Outs) -> F64Array:
     return _ld_canon_err(outs[0], _ld_unit(_ld_qmul(_ld(ctx["p"]), _ld(ctx["q"]))))
 
 
-def _compose_mp(args, p, outs):
+def _compose_mp(args: Args, p: Params, outs: Outs) -> float:
     return _mp_err(outs[0], _mp_canon_refs(_mp_unit(mp_qmul(_mpv(p["p"]), _mpv(p["q"])))))
 
 
-def _apply_ld(inverse):
-    def f(ctx, outs):
+def _apply_ld(inverse: bool) -> LdErr:
+    def f(ctx: Ctx, outs: Outs) -> F64Array:
         v = ctx["v"]
         ref = _apply_ref_ld(ctx["q"], v, inverse)
         s = _ld_norm(_ld(v) / np.abs(v).max(axis=1, keepdims=True)) * np.abs(_ld(v)).max(axis=1)
-        return (np.abs(_ld(outs[0]) - ref).max(axis=1) / s / LD(EPS)).astype(np.float64)
+        err: F64Array = (np.abs(_ld(outs[0]) - ref).max(axis=1) / s / LD(EPS)).astype(np.float64)
+        return err
 
     return f
 
 
-def _apply_mp(inverse):
-    def f(args, p, outs):
+def _apply_mp(inverse: bool) -> MpErr:
+    def f(args: Args, p: Params, outs: Outs) -> float:
         M = mp_quat_matrix(_mpv(p["q"]))
         if inverse:
             M = M.T
@@ -77,14 +83,14 @@ def _apply_mp(inverse):
     return f
 
 
-def _apply_fn(inverse):
-    def run(q, v):
+def _apply_fn(inverse: bool) -> Callable[[ArrayLike, ArrayLike], F64Array]:
+    def run(q: ArrayLike, v: ArrayLike) -> F64Array:
         return _rot_new(q).apply(v, inverse=inverse)
 
     return run
 
 
-def _slerp_fn(p, q, t):
+def _slerp_fn(p: Any, q: Any, t: Any) -> F64Array:
     """Slerp between the keys p (time 0) and q (time 1) at ``t``: the public object for one input;
     for a batch, the generated kernel exactly as ``Slerp.__call__`` runs it on the rows' key pairs
     (one Slerp object holds one chain of keys, so a batch of independent pairs has no public call)."""
@@ -95,7 +101,7 @@ def _slerp_fn(p, q, t):
     return _r._call(_r._ops.quat_slerp, [np.asarray(p), np.asarray(q), np.asarray(t, dtype=np.float64)], (len(t),), (4,))
 
 
-def _slerp_ld(ctx, outs):
+def _slerp_ld(ctx: Ctx, outs: Outs) -> F64Array:
     ref, amb = _ld_slerp(ctx["p"], ctx["q"], ctx["t"])
     e = _ld_canon_err(outs[0], ref)
     if amb.any():  # (p* q)_w ~ 0: both arcs are (up to rounding) the shorter one
@@ -104,7 +110,7 @@ def _slerp_ld(ctx, outs):
     return e
 
 
-def _slerp_mp(args, prm, outs):
+def _slerp_mp(args: Args, prm: Params, outs: Outs) -> float:
     p, q, t = _mpv(prm["p"]), _mpv(prm["q"]), mp.mpf(float(prm["t"]))
     r, amb = mp_slerp(p, q, t)
     refs = _mp_canon_refs(r)
@@ -113,24 +119,24 @@ def _slerp_mp(args, prm, outs):
     return _mp_err(outs[0], refs)
 
 
-def _scipy_slerp(args):
+def _scipy_slerp(args: Args) -> Outs:
     """scipy's Slerp formula, on scipy's own operations: p * from_rotvec(t * (p^-1 q).as_rotvec())."""
     R = _scipy()
     p, q, t = (R.from_quat(_pow2_scaled(args[0]), scalar_first=True), R.from_quat(_pow2_scaled(args[1]), scalar_first=True), args[2])
     return ((p * R.from_rotvec((p.inv() * q).as_rotvec() * t[:, None])).as_quat(canonical=True, scalar_first=True),)
 
 
-def _magnitude_ld(ctx, outs):
+def _magnitude_ld(ctx: Ctx, outs: Outs) -> F64Array:
     q = _ld(ctx["q"])
     return _abs_err(outs[0][:, None], (2 * np.arctan2(_ld_norm(q[:, 1:]), np.abs(q[:, 0])))[:, None])
 
 
-def _magnitude_mp(args, p, outs):
+def _magnitude_mp(args: Args, p: Params, outs: Outs) -> float:
     q = _mpv(p["q"])
     return err_eps([outs[0]], [2 * mp.atan2(mp.sqrt(q[1] ** 2 + q[2] ** 2 + q[3] ** 2), abs(q[0]))])
 
 
-def _from_quat_ld(ctx, outs):
+def _from_quat_ld(ctx: Ctx, outs: Outs) -> F64Array:
     q = _ld(ctx["q"])
     q = q / np.abs(q).max(axis=1, keepdims=True)
     ref = q / _ld_norm(q)[:, None]
@@ -142,7 +148,7 @@ def _from_quat_ld(ctx, outs):
     return e
 
 
-def _from_quat_mp(args, p, outs):
+def _from_quat_mp(args: Args, p: Params, outs: Outs) -> float:
     q = _mp_unit(_mp_scaled(_mpv(p["q"])))
     q = _mp_neg(q) if q[0] < 0 else q
     return _mp_err(outs[0], [q, _mp_neg(q)] if q[0] == 0 else [q])
@@ -154,7 +160,7 @@ def rotation_families() -> list[Family]:
     the references are for the rotation ``q/|q|`` of those float64 values."""
     R = _scipy
 
-    def sq(a):
+    def sq(a: Any) -> Any:
         return R().from_quat(_pow2_scaled(a), scalar_first=True)
 
     return [
@@ -204,6 +210,6 @@ def rotation_families() -> list[Family]:
     ]
 
 
-def _scipy_qmul(p, q):
+def _scipy_qmul(p: Any, q: Any) -> Any:
     R = _scipy()
     return (R.from_quat(_pow2_scaled(p), scalar_first=True) * R.from_quat(_pow2_scaled(q), scalar_first=True)).as_quat(scalar_first=True)

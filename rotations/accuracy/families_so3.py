@@ -2,18 +2,26 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
 from .. import functions as rot
 from . import calculus
 from .families_euler import euler_seq_families
 from .families_object import _scipy_qmul, rotation_families
-from .family import Family, _rotvec_family_build, _scipy
+from .family import Args, Ctx, Family, Outs, Params, _rotvec_family_build, _scipy
 from .references import (
     EPS,
     LD,
     TOL_PI,
+    F64Array,
+    LDArray,
+    Mat,
+    Num,
+    Vec,
     _abs_err,
     _angle_err,
     _antipode,
@@ -61,21 +69,21 @@ from .references import (
 from .sampling import _quats_of_magnitude, sample_axes, sample_magnitudes, sample_quats, sample_rotvecs, sample_scalar_angles
 
 
-def _matrix_from_w(params):
+def _matrix_from_w(params: Params) -> tuple[Args, Ctx]:
     w = params["w"]
     return (_ld_exp(w).astype(np.float64),), {"wp": _principal(w)}
 
 
-def _mp_matrix_from_w(p):
+def _mp_matrix_from_w(p: Params) -> Args:
     return (_round(mp_exp(_mpv(p["w"]))),)
 
 
-def _mp_log_refs(p):
+def _mp_log_refs(p: Params) -> list[Vec]:
     wp = _mp_principal(_mpv(p["w"]))
     return [wp, _mp_antipode(wp)] if _mp_near_pi(wp) else [wp]
 
 
-def _log_ld(ctx, outs):
+def _log_ld(ctx: Ctx, outs: Outs) -> F64Array:
     e = _abs_err(outs[0], ctx["wp"])
     alt = _near_pi(ctx["wp"])
     if alt.any():
@@ -83,12 +91,12 @@ def _log_ld(ctx, outs):
     return e
 
 
-def _axis_ref(wp):
+def _axis_ref(wp: LDArray) -> LDArray:
     t = _ld_norm(wp)
     return np.where((t > 0)[:, None], wp / np.where(t > 0, t, LD(1))[:, None], np.array([1, 0, 0], dtype=LD))
 
 
-def _aa_axis_ld(ctx, outs):
+def _aa_axis_ld(ctx: Ctx, outs: Outs) -> F64Array:
     ref = _axis_ref(ctx["wp"])
     e = _abs_err(outs[0], ref)
     alt = _near_pi(ctx["wp"])
@@ -97,27 +105,27 @@ def _aa_axis_ld(ctx, outs):
     return e
 
 
-def _aa_axis_mp(args, p, outs):
+def _aa_axis_mp(args: Args, p: Params, outs: Outs) -> float:
     wp = _mp_principal(_mpv(p["w"]))
     t = mp.sqrt(sum(x * x for x in wp))
     v = [x / t for x in wp] if t != 0 else [mp.mpf(1), mp.mpf(0), mp.mpf(0)]
     return _mp_err(outs[0], [v, _mp_neg(v)] if _mp_near_pi(wp) else [v])
 
 
-def _aa_angle_ld(ctx, outs):
+def _aa_angle_ld(ctx: Ctx, outs: Outs) -> F64Array:
     return _abs_err(outs[1], _ld_norm(ctx["wp"]))
 
 
-def _aa_angle_mp(args, p, outs):
+def _aa_angle_mp(args: Args, p: Params, outs: Outs) -> float:
     wp = _mp_principal(_mpv(p["w"]))
     return err_eps([outs[1]], [mp.sqrt(sum(x * x for x in wp))])
 
 
-def _quat_from_w(params):
+def _quat_from_w(params: Params) -> tuple[Args, Ctx]:
     return _matrix_from_w(params)
 
 
-def _mq_ld(ctx, outs):
+def _mq_ld(ctx: Ctx, outs: Outs) -> F64Array:
     ref = _ld_rotvec_quat(ctx["wp"])
     e = _abs_err(outs[0], ref)
     alt = _near_pi(ctx["wp"])
@@ -126,13 +134,13 @@ def _mq_ld(ctx, outs):
     return e
 
 
-def _mq_mp(args, p, outs):
+def _mq_mp(args: Args, p: Params, outs: Outs) -> float:
     wp = _mp_principal(_mpv(p["w"]))
     q = mp_rotvec_quat(wp)
     return _mp_err(outs[0], [q, _mp_neg(q)] if _mp_near_pi(wp) else [q])
 
 
-def _pair_from_w(params):
+def _pair_from_w(params: Params) -> tuple[Args, Ctx]:
     """``R1 = round(exp(w1))`` and ``R2 = round(exp(w1) exp(d))`` (rounded from 80 bits): rotations
     up to rounding.  The reference is the angle between the rotations nearest to these float64
     matrices (their polar factors), not ``|d|``: the matrices' rounding moves that by up to ~3 eps,
@@ -142,25 +150,25 @@ def _pair_from_w(params):
     return (R1, R2), {"R1": R1, "R2": R2}
 
 
-def _mp_pair_from_w(p):
+def _mp_pair_from_w(p: Params) -> Args:
     E1 = mp_exp(_mpv(p["w1"]))
     return _round(E1), _round(E1 * mp_exp(_mpv(p["d"])))
 
 
-def _distance_ld(ctx, outs):
+def _distance_ld(ctx: Ctx, outs: Outs) -> F64Array:
     return _abs_err(np.asarray(outs[0])[:, None], _ld_distance(ctx["R1"], ctx["R2"])[:, None])
 
 
-def _distance_mp(args, p, outs):
+def _distance_mp(args: Args, p: Params, outs: Outs) -> float:
     return err_eps([outs[0]], [mp_distance(*(mp.matrix(np.asarray(a).tolist()) for a in args))])
 
 
-def _scipy_distance(args):
+def _scipy_distance(args: Args) -> Outs:
     R = _scipy()
     return ((R.from_matrix(args[0]).inv() * R.from_matrix(args[1])).magnitude(),)
 
 
-def _rq_ld(ctx, outs):
+def _rq_ld(ctx: Ctx, outs: Outs) -> F64Array:
     ref = _ld_rotvec_quat(ctx["w"])
     e = _abs_err(outs[0], ref)
     alt = np.abs(ref[:, 0]) <= LD(TOL_PI)  # cos(t/2) ~ (pi - t)/2: the antipodal ambiguity
@@ -169,14 +177,14 @@ def _rq_ld(ctx, outs):
     return e
 
 
-def _rq_mp(args, p, outs):
+def _rq_mp(args: Args, p: Params, outs: Outs) -> float:
     q = mp_rotvec_quat(_mpv(p["w"]))
     if q[0] < 0:
         q = _mp_neg(q)
     return _mp_err(outs[0], [q, _mp_neg(q)] if abs(q[0]) <= TOL_PI else [q])
 
 
-def _qr_ld(ctx, outs):
+def _qr_ld(ctx: Ctx, outs: Outs) -> F64Array:
     q = ctx["q"]
     ref = _ld_quat_rotvec(q)
     e = _abs_err(outs[0], ref)
@@ -186,73 +194,76 @@ def _qr_ld(ctx, outs):
     return e
 
 
-def _qr_mp(args, p, outs):
+def _qr_mp(args: Args, p: Params, outs: Outs) -> float:
     q = _mpv(p["q"])
     ref = _mp_unit_quat_rotvec(q)
     return _mp_err(outs[0], [ref, _mp_neg(ref)] if q[0] == 0 else [ref])
 
 
-def _qm_scale(p, q):
-    return _ld_norm(_ld(p)) * _ld_norm(_ld(q))
+def _qm_scale(p: Any, q: Any) -> LDArray:
+    scale: LDArray = _ld_norm(_ld(p)) * _ld_norm(_ld(q))
+    return scale
 
 
-def _qmul_ld(ctx, outs):
+def _qmul_ld(ctx: Ctx, outs: Outs) -> F64Array:
     p, q = ctx["p"], ctx["q"]
     return _abs_err(outs[0] / 1.0, _ld_qmul(_ld(p), _ld(q))) / _qm_scale(p, q).astype(np.float64)
 
 
-def _qmul_mp(args, prm, outs):
+def _qmul_mp(args: Args, prm: Params, outs: Outs) -> float:
     p, q = _mpv(prm["p"]), _mpv(prm["q"])
     s = mp.sqrt(sum(x * x for x in p)) * mp.sqrt(sum(x * x for x in q))
     r = mp_qmul(p, q)
     return float(max(abs(a - b) for a, b in zip(_mpv(outs[0]), r)) / s / EPS)
 
 
-def _qmul_scipy_ld(ctx, outs):
+def _qmul_scipy_ld(ctx: Ctx, outs: Outs) -> F64Array:
     """scipy returns the normalised product with either sign: compare with p q / (|p||q|)."""
     p, q = ctx["p"], ctx["q"]
     ref = _ld_qmul(_ld(p), _ld(q)) / _qm_scale(p, q)[:, None]
     return np.minimum(_abs_err(outs[0], ref), _abs_err(outs[0], -ref))
 
 
-def _qmul_scipy_mp(args, prm, outs):
+def _qmul_scipy_mp(args: Args, prm: Params, outs: Outs) -> float:
     p, q = _mpv(prm["p"]), _mpv(prm["q"])
     s = mp.sqrt(sum(x * x for x in p)) * mp.sqrt(sum(x * x for x in q))
     r = [x / s for x in mp_qmul(p, q)]
     return _mp_err(outs[0], [r, _mp_neg(r)])
 
 
-def _euler_from_ang(params):
+def _euler_from_ang(params: Params) -> tuple[Args, Ctx]:
     a = params["angles"]
     R = _ld_euler(a)
     return (R.astype(np.float64),), {"R": R, "angles": a}
 
 
-def _recomp_ld(ctx, outs):
+def _recomp_ld(ctx: Ctx, outs: Outs) -> F64Array:
     """The exact matrix of the returned angles against the exact rotation the input was rounded from."""
-    return (np.abs(_ld_euler(outs[0]).reshape(-1, 9) - ctx["R"].reshape(-1, 9)).max(axis=1) / LD(EPS)).astype(np.float64)
+    err: F64Array = (np.abs(_ld_euler(outs[0]).reshape(-1, 9) - ctx["R"].reshape(-1, 9)).max(axis=1) / LD(EPS)).astype(np.float64)
+    return err
 
 
-def _recomp_mp(args, p, outs):
+def _recomp_mp(args: Args, p: Params, outs: Outs) -> float:
     R = mp_euler(_mpv(p["angles"]))
     return float(max(abs(a - b) for a, b in zip(_flat(mp_euler(_mpv(outs[0]))), _flat(R))) / EPS)
 
 
-def _inside(b):
-    return np.abs(b) < math.pi / 2
+def _inside(b: Any) -> NDArray[np.bool_]:
+    inside: NDArray[np.bool_] = np.abs(b) < math.pi / 2
+    return inside
 
 
-def _euler_angles_ld(ctx, outs):
+def _euler_angles_ld(ctx: Ctx, outs: Outs) -> F64Array:
     a = ctx["angles"]
     e = _angle_err(outs[0], _ld(a))
     return np.where(_inside(a[:, 1]), e, np.nan)  # |beta| > pi/2 maps to other angles; = pi/2: lock
 
 
-def _euler_angles_mp(args, p, outs):
+def _euler_angles_mp(args: Args, p: Params, outs: Outs) -> float:
     return angle_err_eps(outs[0], _mpv(p["angles"])) if abs(p["angles"][1]) < math.pi / 2 else math.nan
 
 
-def _elementary_family(name, fn, ld_rot, mp_rot, scipy_axis):
+def _elementary_family(name: str, fn: Callable[..., Any], ld_rot: Callable[[LDArray], LDArray], mp_rot: Callable[[Num], Mat], scipy_axis: str) -> Family:
     return Family(
         name,
         fn,

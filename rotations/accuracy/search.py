@@ -3,14 +3,20 @@ few ulps, confirm the top candidates in mpmath; the regression file of worst inp
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Collection, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from .families_so3 import _qmul_scipy_ld, _qmul_scipy_mp, families
-from .family import Family
+from .family import Args, Family, LdErr, MpErr, Outs, Params, ScipyFn
 from .references import EULER_SEQS, LD, PI_LD, _ld, _ld_norm, mp
 from .sampling import CHUNK, screening_precision
+
+if TYPE_CHECKING:
+    from os import PathLike
 
 #: Functions the search finds above :data:`LIMIT_EPS`, with the reason and the fix that is pending
 #: outside this module (the CLI still fails on them; the tests expect the failure strictly, so they
@@ -27,10 +33,10 @@ N_CONFIRM = 8  # candidates confirmed in mpmath per function and path
 
 
 #: scipy's error on a family uses ours unless the outputs differ in kind (here: quat_multiply).
-_SCIPY_QUANTITY = {"quat_multiply": {"quat": (_qmul_scipy_ld, _qmul_scipy_mp)}}
+_SCIPY_QUANTITY: dict[str, dict[str, tuple[LdErr, MpErr]]] = {"quat_multiply": {"quat": (_qmul_scipy_ld, _qmul_scipy_mp)}}
 
 
-def _ours(fn, args, path):
+def _ours(fn: Callable[..., Any], args: Args, path: str) -> Outs:
     """Outputs of ``fn`` as a tuple of arrays, on the batch path or one call per row."""
     if path == "batch":
         r = fn(*args)
@@ -40,18 +46,18 @@ def _ours(fn, args, path):
     return tuple(np.array([r[k] for r in rows]) for k in range(len(rows[0])))
 
 
-def _take(params, idx):
+def _take(params: Params, idx: Any) -> Params:
     return {k: v[idx] for k, v in params.items()}
 
 
-def _concat(chunks):
+def _concat(chunks: Sequence[Params]) -> Params:
     return {k: np.concatenate([c[k] for c in chunks]) for k in chunks[0]}
 
 
-def _perturb(rng, params, m):
+def _perturb(rng: np.random.Generator, params: Params, m: int) -> Params:
     """``m`` copies of one parameter row, each component moved by up to 8 ulps (or kept); an Euler
     sequence index (``seq``) is kept."""
-    out = {}
+    out: Params = {}
     for k, v in params.items():
         v = np.repeat(v[None], m, axis=0)
         if k == "seq":
@@ -71,19 +77,20 @@ class Found:
     path: str
     tried: int
     worst: float  # confirmed in mpmath
-    input: list
+    #: the worst input's parameter row ({name: value as lists}); an empty list when none was confirmed
+    input: dict[str, Any] | list[Any]
     scipy_worst: float = math.nan
-    scipy_input: list = field(default_factory=list)
+    scipy_input: dict[str, Any] | list[Any] = field(default_factory=list)
     #: all screened errors of the random sample (for histograms), ours and scipy's
-    errors: np.ndarray | None = None
-    scipy_errors: np.ndarray | None = None
+    errors: NDArray[np.float64] | None = None
+    scipy_errors: NDArray[np.float64] | None = None
 
 
-def _row(params, i):
+def _row(params: Params, i: int) -> Params:
     return {k: v[i] for k, v in params.items()}
 
 
-def _worst_first(err, k):
+def _worst_first(err: ArrayLike, k: int) -> NDArray[np.intp]:
     """Indices of the ``k`` largest errors, ties in input order.
 
     A stable sort, because NumPy's default quicksort dispatches to CPU-specific SIMD sorts
@@ -96,10 +103,14 @@ def _worst_first(err, k):
 class _Top:
     """The ``k`` worst parameter rows seen so far."""
 
-    def __init__(self, k):
+    k: int
+    err: NDArray[np.float64]
+    params: Params | None  # None until the first add
+
+    def __init__(self, k: int) -> None:
         self.k, self.err, self.params = k, np.empty(0), None
 
-    def add(self, err, params):
+    def add(self, err: NDArray[np.float64], params: Params) -> None:
         err = np.where(np.isnan(err), -1.0, err)
         keep = _worst_first(err, self.k)
         cand = _take(params, keep)
@@ -112,10 +123,10 @@ class _Top:
             self.err, self.params = self.err[order], _take(self.params, order)
 
 
-def _screen(fam, qfun, params, path, scipy=False):
+def _screen(fam: Family, qfun: LdErr, params: Params, path: str, scipy: bool = False) -> tuple[Any, Outs]:
     args, ctx = fam.build(params)
     if scipy:
-        outs = fam.scipy(args)
+        outs = cast(ScipyFn, fam.scipy)(args)
     else:
         with np.errstate(all="ignore"):
             outs = _ours(fam.fn, args, path)
@@ -123,7 +134,7 @@ def _screen(fam, qfun, params, path, scipy=False):
         return qfun(ctx, outs), outs
 
 
-def _check_ranges(fam, args, outs):
+def _check_ranges(fam: Family, args: Args, outs: Outs) -> int:
     """Range guarantees, exact in float64: the count of violating rows (|w| > pi, angle outside
     [0, pi], q_w < 0).  A norm is checked in 80 bits with a margin and, near pi, in mpmath."""
     name = fam.function
@@ -143,8 +154,9 @@ def _check_ranges(fam, args, outs):
     return 0
 
 
-def search_family(fam: Family, n: int, seed: int, *, paths=("batch", "single"), with_scipy=True, keep_errors=False, log=None,
-                  single_n=None):
+def search_family(fam: Family, n: int, seed: int, *, paths: Sequence[str] = ("batch", "single"), with_scipy: bool = True,
+                  keep_errors: bool = False, log: Callable[[Found], object] | None = None,
+                  single_n: int | None = None) -> tuple[list[Found], int]:
     """Search one function: ``n`` sampled inputs (both paths), refinement, mpmath confirmation.
     ``single_n``: sample only the first ``single_n`` inputs on the single-input path too (one Python
     call per input is most of the search's time; the batch path takes all ``n``).
@@ -157,8 +169,8 @@ def search_family(fam: Family, n: int, seed: int, *, paths=("batch", "single"), 
     tops = {(q, p): _Top(N_REFINE) for q in quantities for p in paths}
     stops = {q: _Top(N_REFINE) for q in sq} if (with_scipy and fam.scipy) else {}
     tried = {(q, p): 0 for q in quantities for p in paths}
-    errs = {k: [] for k in tops}
-    serrs = {q: [] for q in stops}
+    errs: dict[tuple[str, str], list[Any]] = {k: [] for k in tops}
+    serrs: dict[str, list[Any]] = {q: [] for q in stops}
     violations = 0
     done = 0
     while done < n:
@@ -190,7 +202,7 @@ def search_family(fam: Family, n: int, seed: int, *, paths=("batch", "single"), 
             batch_outs = outs if p == "batch" else batch_outs
         for q, stop in stops.items():
             with np.errstate(all="ignore"):
-                souts = fam.scipy(args)
+                souts = cast(ScipyFn, fam.scipy)(args)
                 e = sq[q][0](ctx, souts)
             stops[q].add(e, params)
             serrs[q].append(e)
@@ -201,12 +213,12 @@ def search_family(fam: Family, n: int, seed: int, *, paths=("batch", "single"), 
     for q, top in stops.items():
         _refine(fam, sq[q][0], top, "scipy", rng)
     # every path's candidates are confirmed on every path (the paths should agree bit for bit)
-    pooled = {}
+    pooled: dict[str, _Top] = {}
     for (q, p), top in tops.items():
         pooled.setdefault(q, _Top(N_CONFIRM * len(paths)))
         order = _worst_first(top.err, N_CONFIRM)
-        pooled[q].add(top.err[order], _take(top.params, order))
-    found = []
+        pooled[q].add(top.err[order], _take(cast(Params, top.params), order))
+    found: list[Found] = []
     for (q, p), top in tops.items():
         worst, inp = _confirm(fam, q, quantities[q][1], pooled[q], p, k=N_CONFIRM * len(paths))
         f = Found(fam.function, q, p, tried[(q, p)], worst, inp)
@@ -222,11 +234,12 @@ def search_family(fam: Family, n: int, seed: int, *, paths=("batch", "single"), 
     return found, violations
 
 
-def _refine(fam, fld, top, path, rng) -> int:
+def _refine(fam: Family, fld: LdErr, top: _Top, path: str, rng: np.random.Generator) -> int:
     """Perturb each candidate by a few ulps, keep what is worse; returns the number of inputs tried."""
     tried = 0
+    rows = cast(Params, top.params)  # set wherever top.err has rows
     for i in range(len(top.err)):
-        best_e, best = top.err[i], _row(top.params, i)
+        best_e, best = top.err[i], _row(rows, i)
         for _ in range(REFINE_ROUNDS):
             cand = _perturb(rng, best, REFINE_TRIES)
             if fam.project:
@@ -238,8 +251,8 @@ def _refine(fam, fld, top, path, rng) -> int:
             if e[j] > best_e:
                 best_e, best = e[j], _row(cand, j)
         top.err[i] = best_e
-        for k in top.params:
-            top.params[k][i] = best[k]
+        for k in rows:
+            rows[k][i] = best[k]
     return tried
 
 
@@ -249,12 +262,13 @@ def zlib_crc(s: str) -> int:
     return zlib.crc32(s.encode())
 
 
-def _confirm(fam, q, fmp, top, path, k=N_CONFIRM):
+def _confirm(fam: Family, q: str, fmp: MpErr, top: _Top, path: str, k: int = N_CONFIRM) -> tuple[float, dict[str, Any] | list[Any]]:
     """mpmath error of the top screened candidates (inputs rebuilt exactly); the worst, and its input."""
     order = _worst_first(top.err, k)
-    worst, worst_in = -1.0, []
+    worst = -1.0
+    worst_in: dict[str, Any] | list[Any] = []
     for i in order:
-        prm = _row(top.params, i)
+        prm = _row(cast(Params, top.params), i)
         args1 = exact_args(fam, prm)
         e = evaluate(fam, q, prm, args1, path, fmp)
         if e > worst:
@@ -262,14 +276,14 @@ def _confirm(fam, q, fmp, top, path, k=N_CONFIRM):
     return worst, worst_in
 
 
-def exact_args(fam, prm):
+def exact_args(fam: Family, prm: Params) -> tuple[NDArray[np.float64], ...]:
     """The float64 arguments of one parameter row (inverse functions: rounded from 50 digits)."""
     if fam.exact_inputs:
         return tuple(np.asarray(a, dtype=np.float64) for a in fam.exact_inputs(prm))
     return tuple(np.asarray(a[0], dtype=np.float64) for a in fam.build({k: np.asarray(v)[None] for k, v in prm.items()})[0])
 
 
-def evaluate(fam, q, prm, args1, path, fmp=None):
+def evaluate(fam: Family, q: str, prm: Params, args1: Args, path: str, fmp: MpErr | None = None) -> float:
     """The 50-digit error of one input on ``path`` ("batch", "single" or "scipy")."""
     fmp = fmp or fam.quantities[q][1]
     with np.errstate(all="ignore"):
@@ -278,17 +292,20 @@ def evaluate(fam, q, prm, args1, path, fmp=None):
             outs = r if isinstance(r, tuple) else (r,)
         else:
             stacked = tuple(np.asarray(a)[None] for a in args1)
-            r = fam.scipy(stacked) if path == "scipy" else fam.fn(*stacked)
+            r = cast(ScipyFn, fam.scipy)(stacked) if path == "scipy" else fam.fn(*stacked)
             r = r if isinstance(r, tuple) else (r,)
             outs = tuple(np.asarray(x)[0] for x in r)
     e = fmp(args1, prm, outs)
     return -1.0 if e is None or (isinstance(e, float) and math.isnan(e)) else float(e)
 
 
-def search(n: int, seed: int, *, names=None, paths=("batch", "single"), with_scipy=True, keep_errors=False, log=None, single_n=None):
+def search(n: int, seed: int, *, names: Collection[str] | None = None, paths: Sequence[str] = ("batch", "single"), with_scipy: bool = True,
+           keep_errors: bool = False, log: Callable[[Found], object] | None = None,
+           single_n: int | None = None) -> tuple[list[Found], dict[str, int]]:
     """Run :func:`search_family` for every family (or those in ``names``)."""
     screening_precision()
-    results, violations = [], {}
+    results: list[Found] = []
+    violations: dict[str, int] = {}
     for fam in families():
         if names and fam.function not in names:
             continue
@@ -298,12 +315,12 @@ def search(n: int, seed: int, *, names=None, paths=("batch", "single"), with_sci
     return results, violations
 
 
-def format_found(found) -> str:
+def format_found(found: Iterable[Found]) -> str:
     head = ("function", "quantity", "path", "tried", "worst [eps]", "scipy worst", "worst input")
-    body = []
+    body: list[tuple[str, str, str, str, str, str, str]] = []
     for f in found:
         sp_ = "-" if math.isnan(f.scipy_worst) else f"{f.scipy_worst:.2f}"
-        inp = describe_input(f.input)
+        inp = describe_input(cast(Params, f.input))
         body.append((f.function, f.quantity, f.path, str(f.tried), f"{f.worst:.2f}", sp_, inp))
     widths = [max(len(r[i]) for r in [head, *body]) for i in range(6)]
     lines = ["  ".join(h.ljust(w) if i not in (3, 4, 5) else h.rjust(w) for i, (h, w) in enumerate(zip(head, widths))) + "  " + head[6]]
@@ -316,7 +333,7 @@ def format_found(found) -> str:
 WORST_CASES = str(__import__("pathlib").Path(__file__).resolve().parents[2] / "tests" / "data" / "worst_cases.json")
 
 
-def record(found, path=WORST_CASES) -> int:
+def record(found: Iterable[Found], path: str | PathLike[str] = WORST_CASES) -> int:
     """Merge the confirmed worst inputs (ours and scipy's) into ``path``; returns its size."""
     import json
     from pathlib import Path
@@ -337,13 +354,13 @@ def record(found, path=WORST_CASES) -> int:
     return len(cases)
 
 
-def recheck(path=WORST_CASES):
+def recheck(path: str | PathLike[str] = WORST_CASES) -> list[tuple[dict[str, Any], float, float]]:
     """(case, error on the batch path, error on the single path) for every regression input, in mpmath."""
     import json
     from pathlib import Path
 
     fams = {f.function: f for f in families()}
-    out = []
+    out: list[tuple[dict[str, Any], float, float]] = []
     for c in json.loads(Path(path).read_text())["cases"]:
         fam = fams[c["function"]]
         prm = {k: np.asarray(v, dtype=np.float64) for k, v in c["params"].items()}
@@ -352,10 +369,10 @@ def recheck(path=WORST_CASES):
     return out
 
 
-def describe_input(params) -> str:
+def describe_input(params: Mapping[str, Any]) -> str:
     """``k=value; ...`` of one parameter row, an Euler sequence index shown as its sequence."""
     return "; ".join(f"{k}={EULER_SEQS[int(round(float(v)))]!r}" if k == "seq" else f"{k}={_short(v)}" for k, v in params.items())
 
 
-def _short(v):
+def _short(v: Any) -> str:
     return "[" + ", ".join(repr(float(x)) for x in np.ravel(v)) + "]" if np.ndim(v) else repr(float(v))

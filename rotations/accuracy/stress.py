@@ -77,7 +77,7 @@ def axes() -> list[tuple[str, np.ndarray[Any, Any]]]:
     rng = np.random.default_rng(SEED)
     for i in range(N_RANDOM_AXES):
         a = rng.normal(size=3)
-        out.append((f"rand{i}", portable.normalize(a)))  # type: ignore[no-untyped-call]
+        out.append((f"rand{i}", portable.normalize(a)))
     return out
 
 
@@ -112,7 +112,7 @@ def random_quats(n: int = N_RANDOM, seed: int = SEED + 2, unit: bool = True) -> 
     rng = np.random.default_rng(seed)
     q = rng.normal(size=(n, 4))
     if unit:
-        q = portable.normalize(q)  # type: ignore[no-untyped-call]
+        q = portable.normalize(q)
     return q
 
 
