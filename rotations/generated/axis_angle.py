@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/axis_angle.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): baa58a49a1ea0298544d947dd894540c23bc18d083a5ffdf284dd7fd643167e8
-# sha256 of this file without this line: 35f1c05a5b51eb1c110cda159fbb58c14ba5c511a985a635cd1b49565a9dd6c9
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): de1b19f86b29885b4b683be626be26cc50ccc8586dc22e29d49f49fa83341da7
+# sha256 of this file without this line: 849ce162b9b20a58d9b782d4b2807ee922d69fb2eba0e4a156158680b3008a05
 """Generated kernels: axis_angle_to_matrix, matrix_to_axis_angle."""
 import math
 

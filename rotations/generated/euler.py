@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 2b943565f448f722985c3c4c6908baf6dfbe5d8856a9bf3c880e58c1321189a1
-# sha256 of this file without this line: 979d48ebd20f92cb63bc1e0f9d45bfff0b922be48f20f9b99f81a69a61d9ddc0
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 11a042d5a98ecb5c40783c13df6431a4243f7eee6dd486ada6fc432d15f214fa
+# sha256 of this file without this line: 08a36aeb7cc374056020c4d818cff994f53aea787f2ff949cfa91b477fd2288a
 """Generated kernels: rot_x, rot_y, rot_z, euler_to_matrix, matrix_to_euler."""
 import math
 

@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/jacobians.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 067680703a9ddec0108d7ee9a399d65b0a554a1bf9d6202e56cee893825a1575
-# sha256 of this file without this line: 0a0c42feff2d8b30f8137d20b9b73f939e07be416ff18b6035d98a8f620fc844
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 276c95461c63f24c1d88d51db8285b4cf18824ba26cf9f209b002f1f7d8c28e5
+# sha256 of this file without this line: fce18f5baa7bd0a341cba823cf2a501a782aa45609250b10b937f501331e640e
 """Generated kernels: left_jacobian, right_jacobian, left_jacobian_inv, right_jacobian_inv, euler_rates_matrix."""
 import math
 

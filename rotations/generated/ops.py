@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/ops.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 84ae13997f13099bfb7732c9c9718159c0c91ce0a0091205e337260d2608b436
-# sha256 of this file without this line: 08923530032cfb4d2675067350b1956d304cb5e79436b6d1e0ab82600106559d
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 41478f460e852c32cf5278c9916a85983f2e573b2664a948e5dc40ce19201b32
+# sha256 of this file without this line: 8993acb2985486703c9d2f01d5f105c9a8fc4823e8bb187adc9bd18c980cdcfa
 """Generated kernels: quat_compose, quat_inverse, quat_apply, quat_apply_inverse, quat_slerp, quat_magnitude, quat_normalize, quat_mean_matrix, quat_mean_matrix_unweighted, attitude_profile, davenport_matrix, align_residual, polar_rotation, uniform_quat, shortest_arc."""
 import math
 

@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/quaternion.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 5cb48f5a46e48f664cd07b0e64a9c2a68fe130701002204d1b7177f168706a67
-# sha256 of this file without this line: 6530f0e2933b344431f89c7d4cb863acc44899bc3431f1b53d4527b6cfaed3ff
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 57aa8dfb17a65a3edbcdde4846228e067c7348ba1674f3159aee4c55eaa16a5c
+# sha256 of this file without this line: c38bf0f8e8f270863a7e2f76733947bb4b6cf855b17d34bad844097560aed493
 """Generated kernels: quat_multiply, quat_to_matrix, matrix_to_quat, rotvec_to_quat, quat_to_rotvec."""
 import math
 

@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/so3.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): c46acb5fd91cda4555f48250deee7460ea200d6b2a948a162d6490de3d3bd906
-# sha256 of this file without this line: 42e0381c8bee7e6e971c0546961a04dae1dcb20503f5a11393e7fa74c967fc9d
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 125da5d3a4ca4cc1c2e6f0da6049bfd6782c1409c02ac4fa7d9d43f4f7d3c52e
+# sha256 of this file without this line: 6f1ae5b706f5874f971a62cb2c179fb1864fd379d1beedc3a52a8709a37f4067
 """Generated kernels: hat, exp_map, log_map, rotation_residual, angle_between."""
 import math
 
