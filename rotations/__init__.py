@@ -51,7 +51,8 @@ from .functions import (
     rotvec_to_quat,
     vee,
 )
-from .rotation import Rotation, Slerp, nearest_rotation
+from .rotation import Rotation, nearest_rotation
+from .slerp import Slerp
 from .spec import ATOL
 
 __all__ = [
@@ -87,7 +88,7 @@ __all__ = [
 ]
 
 # The functions are documented, pickled and shown as rotations.<name>, where users find them (as NumPy
-# does for its submodules' functions); the classes keep rotations.rotation.
+# does for its submodules' functions); the classes keep their modules (rotations.rotation, rotations.slerp).
 for _name in __all__:
     _obj = globals()[_name]
     if getattr(_obj, "__module__", None) == "rotations.functions":

@@ -19,6 +19,7 @@ in a batch).  No numerics live here.
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 import numbers
 from types import ModuleType
@@ -27,8 +28,9 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from . import generated
+from ._jit import jit
 from ._threads import get_num_threads, run_parts
-from .spec import ATOL, Arg, screen
+from .spec import ATOL, FINITE, SCREEN_ROWS, Arg, _screen, screen
 from .spec import _bind as _bind_screens
 
 if TYPE_CHECKING:
@@ -401,16 +403,47 @@ class Runner:
         return run_rows(kernel, flat, oflat, atol, self.threads) == 0
 
 
+@jit
+def _copy_screened(src, dst, k, codes, params, atol):  # type: ignore[no-untyped-def]
+    """``dst[:] = src`` (flat, ``n * k`` floats) and whether every row passes the rules ``codes``,
+    ``params`` (:attr:`rotations.spec.Arg.plan`) untransformed: one pass over memory, each block of
+    ``SCREEN_ROWS`` rows screened (:func:`rotations.spec._screen`) while in L1; False at the first
+    block that fails (the copy stops there)."""
+    if codes.size == 1 and codes[0] == FINITE:  # one bound (rotation vectors, angles): one vectorised loop
+        p = params[0]
+        bad = 0
+        for i in range(src.size):
+            v = src[i]
+            dst[i] = v
+            bad += not ((-p < v) & (v < p))  # NaN fails, as the rule's compiled predicate
+        return bad == 0
+    n = src.size // k
+    for b in range(0, n, SCREEN_ROWS):
+        e = min(b + SCREEN_ROWS, n)
+        dst[b * k : e * k] = src[b * k : e * k]
+        if not _screen(dst, k, b, e, codes, params, atol):
+            return False
+    return True
+
+
 def validated(x: object, arg: Arg, atol: float = ATOL, *, copy: bool = False) -> NDArray[np.float64]:
     """``x`` converted and checked against ``arg``'s rules, for functions that are not one kernel.
 
-    ``copy``: the result never shares the caller's memory (an object that keeps its input)."""
+    ``copy``: the result never shares the caller's memory (an object that keeps its input); a
+    C-contiguous batch is copied and screened in one compiled pass (:func:`_copy_screened`)."""
     vals = _plain(x, arg.shape)  # one plain single input: no array conversion
     if vals is None:
         a = as_real(x, arg.name, arg.shape)
         batch = a.shape[: a.ndim - len(arg.shape)]
         if batch != ():
             rows = _rows(a, math.prod(batch), arg)
+            if copy and _canonical(rows):
+                out = np.empty(rows.shape)
+                _bind_screens()
+                codes, params = arg.plan
+                # read-only, as every kernel input: one compiled type whatever the caller's flags
+                if _copy_screened(_read_only(rows.reshape(-1)), out.reshape(-1), arg.size, codes, params, atol):
+                    return out.reshape(batch + arg.shape)
             f = _writable_c(rows)
             for rule in arg.rules:
                 f = rule.batch(f, arg.name, atol, batch)
@@ -498,34 +531,39 @@ RUNNERS = _Runners()
 
 
 class Declared(Runner):
-    """The runner of kernel ``name`` with its inputs declared by the caller (``args``: names and
-    rules, of the kernel's shapes), on the caller's thread.
+    """The runner of kernel ``name`` with its inputs declared by the caller, on the caller's thread:
+    ``args`` holds per input an :class:`~rotations.spec.Arg` of the kernel's shape (no rules: the
+    caller's own valid state) or a name (the kernel's input renamed, its declared rules kept).
 
-    For a façade whose arguments carry names of their own (``self``, ``vectors``) or rules that the
-    kernel's derivation does not declare (yet).  A single input takes the raising path's steps as
-    its fast path: each declared rule's Python predicate on its floats (the object's read-only
+    For a façade whose arguments carry names of their own (``self``, ``vectors``) or rules other
+    than the kernel's (``rotation_math``'s elementary angles).  A single input takes the raising
+    path's steps as its fast path: each declared rule's Python predicate on its floats (the object's read-only
     arrays included, which the compiled single path would have to copy), then the compiled scalar
     formula.  A batch takes the batch path, the declared rules that differ from the kernel's
     screened (compiled: :func:`rotations.spec.screen`) before the kernel's fused screen; an input
     they refuse or transform takes the raising path with them, which names the argument as declared."""
 
-    __slots__ = ("extra", "shape1")
+    __slots__ = ("extra", "shape1", "kind", "ndim0")
     threads = False
 
-    def __init__(self, module: ModuleType, name: str, args: tuple[Arg, ...] | None = None) -> None:
+    def __init__(self, module: ModuleType, name: str, args: tuple[Arg | str, ...] | None = None) -> None:
         super().__init__(module, name)
-        if args is None:
-            args = self.args
-        if tuple(a.shape for a in args) != self.shapes:
-            raise ValueError(f"{name} takes inputs of shapes {self.shapes}, declared {tuple(a.shape for a in args)}")
+        # a name alone: the kernel's input renamed, with the rules its derivation declares
+        decl = self.args if args is None else tuple(dataclasses.replace(o, name=a) if isinstance(a, str) else a for a, o in zip(args, self.args, strict=True))
+        if tuple(a.shape for a in decl) != self.shapes:
+            raise ValueError(f"{name} takes inputs of shapes {self.shapes}, declared {tuple(a.shape for a in decl)}")
         #: the inputs whose declared rules the kernel's own screen does not run (none declared: the
         #: caller's own valid state, the kernel's screen is enough)
-        self.extra = tuple(k for k, (a, own) in enumerate(zip(args, self.args)) if a.rules and a.rules != own.rules)
-        self.args = args
-        self.singles = tuple((a.name, tuple(r.single for r in a.rules)) for a in args)
-        self.uses_atol = any(r.uses_atol for a in args for r in a.rules)
+        self.extra = tuple(k for k, (a, own) in enumerate(zip(decl, self.args)) if a.rules and a.rules != own.rules)
+        self.args = decl
+        self.singles = tuple((a.name, tuple(r.single for r in a.rules)) for a in decl)
+        self.uses_atol = any(r.uses_atol for a in decl for r in a.rules)
         #: the shape of the one output (None for several)
         self.shape1 = self.out_shapes[0] if len(self.out_shapes) == 1 else None
+        #: how :meth:`_out` packs the results: 0 one float, 1 one vector, 2 one array of more dimensions, 3 several
+        self.kind = 3 if self.shape1 is None else min(len(self.shape1), 2)
+        #: the first input's number of dimensions: an own array of it is a single input
+        self.ndim0 = len(self.shapes[0]) if self.shapes else -1
 
     def __call__(self, *values: object, atol: object = ATOL) -> Any:
         tol = check_atol(atol) if self.uses_atol else ATOL
@@ -537,14 +575,20 @@ class Declared(Runner):
             singles.append(vals)
         return self._single(singles, tol)
 
-    def own(self, *values: NDArray[np.float64]) -> Any:
-        """The kernel on the caller's own arrays (valid by construction): single inputs (each of its
-        input's shape) by :meth:`trusted`, a batch by the batch path (screened by the kernel)."""
-        if len(values) == 1:
-            x = values[0]
-            if x.shape == self.shapes[0]:
-                return self._out(self.scalar(*(x.tolist() if x.ndim == 1 else x.ravel().tolist())))
+    def own(self, x: NDArray[np.float64], *more: NDArray[np.float64]) -> Any:
+        """The kernel on the caller's own arrays (valid by construction, of the inputs' trailing
+        shapes): single inputs by :meth:`trusted`, a batch by the batch path (screened by the kernel)."""
+        if not more:
+            if x.ndim == self.ndim0:  # single
+                res = self.scalar(*(x.tolist() if x.ndim == 1 else x.ravel().tolist()))
+                kind = self.kind  # _out inline: a fifth of the call
+                if kind == 1:
+                    return np.array(res[0])
+                if kind == 0:
+                    return res[0][0]
+                return np.array(res[0]).reshape(self.shape1) if kind == 2 else _pack(res, self.out_shapes)
             return self(x)
+        values = (x, *more)
         for x, shape in zip(values, self.shapes):
             if x.shape != shape:
                 return self(*values)
@@ -572,12 +616,12 @@ class Declared(Runner):
 
     def _out(self, res: tuple[tuple[float, ...], ...]) -> Any:
         """The compiled scalar formula's results as the single path's outputs (:func:`_pack`)."""
-        shape = self.shape1
-        if shape is None:
-            return _pack(res, self.out_shapes)
-        if len(shape) == 1:
+        kind = self.kind
+        if kind == 1:
             return np.array(res[0])
-        return np.array(res[0]).reshape(shape) if shape else res[0][0]
+        if kind == 0:
+            return res[0][0]
+        return np.array(res[0]).reshape(self.shape1) if kind == 2 else _pack(res, self.out_shapes)
 
     def _fused(self, kernel: Any, flat: list[NDArray[np.float64]], oflat: list[NDArray[np.float64]], n: int, atol: float) -> bool:
         for k in self.extra:
@@ -590,7 +634,7 @@ class Facade(dict[str, Declared]):
     """A façade's operations, by name: each ``(kernel name, its inputs as declared, or None for the
     kernel's own)``, its :class:`Declared` runner built on first use (as :data:`RUNNERS`)."""
 
-    def __init__(self, **plans: tuple[str, tuple[Arg, ...] | None]) -> None:
+    def __init__(self, **plans: tuple[str, tuple[Arg | str, ...] | None]) -> None:
         super().__init__()
         self.plans = plans
 

@@ -53,7 +53,8 @@ def sample_inputs(name: str) -> list[np.ndarray]:
 
 def _object_workload() -> None:
     """The Rotation object's own compiled loops (its sums over rows, slerp, apply)."""
-    from .rotation import Rotation, Slerp
+    from .rotation import Rotation
+    from .slerp import Slerp
 
     r = Rotation.from_quat(np.array([[0.9, 0.1, 0.2, 0.3], [0.5, 0.5, 0.5, 0.5]]))
     r.mean(), r.mean(weights=np.array([1.0, 2.0])), r.magnitude(), r.inv() * r, r**1000.5

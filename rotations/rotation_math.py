@@ -150,6 +150,40 @@ def top_eigenvector(M: FloatArray) -> FloatArray:
     return unit_quat(eigh(M)[1][:, -1])
 
 
+def aligned(a: ArrayLike, b: ArrayLike, weights: ArrayLike | None) -> tuple[FloatArray, float, bool]:
+    """``Rotation.align_vectors``' solve: :func:`wahba` on the vectors ``a``, ``b`` (``(N, 3)`` or
+    ``(3,)``, checked by attitude_profile's declared rules) and the weights ``(N,)``, checked."""
+    a_arg, b_arg = _api.RUNNERS["attitude_profile"].args[:2]
+    A, B = _api.validated(a, a_arg), _api.validated(b, b_arg)
+    for arr, name in ((A, "a"), (B, "b")):
+        if arr.ndim > 2:
+            raise ValueError(f"{name} must have shape (N, 3) or (3,), got {arr.shape}")
+    if A.shape != B.shape:
+        raise ValueError(f"a and b must have the same shape, got {A.shape} and {B.shape}")
+    A2, B2 = np.ascontiguousarray(A).reshape(-1, 3), np.ascontiguousarray(B).reshape(-1, 3)
+    n = A2.shape[0]
+    if n == 0:
+        raise ValueError("a and b must hold at least one vector")
+    return wahba(A2, B2, None if weights is None else _api.check_weights(weights, "weights", (n,)))
+
+
+def chordal_mean(q: FloatArray, weights: ArrayLike | None) -> FloatArray:
+    """``Rotation.mean``'s solve: the unit canonical quaternion maximising ``sum_i w_i (q . q_i)^2``
+    over the unit quaternions ``q`` ``(..., 4)`` (the weights, of their batch shape, checked);
+    ``q`` itself for a single one."""
+    # weights scaled by a power of two to a largest weight in [0.5, 1): the weighted sums neither
+    # overflow (weights near the largest float) nor lose their bits to underflow (subnormal
+    # weights), and the mean does not depend on a common factor of the weights
+    w = None if weights is None else pow2_scaled(_api.check_weights(weights, "weights", q.shape[:-1]))[0]
+    if q.ndim == 1:  # given weights were checked all the same
+        return q
+    if not q.shape[0]:
+        raise ValueError("mean of an empty Rotation")
+    if w is None:  # the terms at w = 1, bit for bit, without an array of ones to read
+        return top_eigenvector(symmetric4(_api.summed("quat_mean_matrix_unweighted", q)))
+    return top_eigenvector(symmetric4(_api.summed("quat_mean_matrix", q, w)))
+
+
 def wahba(A: FloatArray, B: FloatArray, weights: FloatArray | None) -> tuple[FloatArray, float, bool]:
     """Wahba's problem on the ``(n, 3)`` vectors ``A``, ``B`` (checked; weights checked, or None for
     ones): the unit canonical quaternion of the rotation best taking ``B`` onto ``A``, the root sum

@@ -603,9 +603,12 @@ def test_docstring_examples():
     import doctest
 
     import rotations.rotation
+    import rotations.slerp
 
     result = doctest.testmod(rotations.rotation, optionflags=doctest.NORMALIZE_WHITESPACE)
     assert result.attempted > 30 and result.failed == 0
+    result = doctest.testmod(rotations.slerp, optionflags=doctest.NORMALIZE_WHITESPACE)
+    assert result.attempted >= 2 and result.failed == 0
 
 
 def test_derivations_of_the_object_kernels():

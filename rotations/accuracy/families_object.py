@@ -3,7 +3,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..rotation import Rotation, Slerp
+from ..rotation import Rotation
+from ..slerp import Slerp
 from .family import Family, _scipy
 from .references import (
     EPS,

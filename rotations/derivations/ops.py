@@ -19,8 +19,9 @@ from __future__ import annotations
 import sympy as sp
 from sympy.algebras.quaternion import Quaternion
 
+from ..spec import VECTOR_MAGNITUDE, Finite, NonZero, Rescaled
 from .eft import fma, grid_split, sum_of_squares, unit_steps
-from .kernel import Branch, CopySign1, Kernel, Let, kernel_factory
+from .kernel import Branch, CopySign1, Input, Kernel, Let, kernel_factory
 from .quaternion import P, Q, X, hamilton, rotate
 from .series import even_taylor
 from .so3 import SMALL_T2, t2, theta
@@ -31,6 +32,9 @@ B_SYMBOLS = sp.symbols("B00 B01 B02 B10 B11 B12 B20 B21 B22", real=True)
 U_SYMBOLS = sp.symbols("u00 u01 u02 u10 u11 u12 u20 u21 u22", real=True)
 V_SYMBOLS = sp.symbols("v00 v01 v02 v10 v11 v12 v20 v21 v22", real=True)
 weight, tau = sp.symbols("wt tau", real=True)
+#: The vectors a rotation acts on (quat_apply, quat_apply_inverse; Wahba's a and b): finite, entries
+#: below VECTOR_MAGNITUDE, so that sums of a few products of them do not overflow.
+_VECTOR = Input("v", (3,), X, (Finite(VECTOR_MAGNITUDE),))
 #: Upper triangle of a symmetric 4x4 matrix, row by row: the 10 entries a kernel outputs.
 UPPER4 = tuple((i, j) for i in range(4) for j in range(i, 4))
 
@@ -296,7 +300,7 @@ def apply_kernel() -> Kernel:
     return Kernel(
         name="quat_apply",
         summary="v' = R(q) v = q (0, v) q* / |q|^2 (the vector rotated by q; |q|^2 - 1 exact, the scale joining the last product).",
-        inputs=(("q", (4,), Q), ("v", (3,), X)),
+        inputs=(("q", (4,), Q), _VECTOR),
         steps=steps,
         outputs=(("u", (3,), u),),
     )
@@ -308,7 +312,7 @@ def apply_inverse_kernel() -> Kernel:
     return Kernel(
         name="quat_apply_inverse",
         summary="v' = R(q)^T v = q* (0, v) q / |q|^2 (the vector rotated by the inverse of q; as quat_apply).",
-        inputs=(("q", (4,), Q), ("v", (3,), X)),
+        inputs=(("q", (4,), Q), _VECTOR),
         steps=steps,
         outputs=(("u", (3,), u),),
     )
@@ -379,7 +383,7 @@ def normalize_kernel() -> Kernel:
     return Kernel(
         name="quat_normalize",
         summary="q/|q| with the sign chosen so that w >= 0 (the canonical unit quaternion), |q| in double-double; q kept if |q|^2 is within 1 eps of 1.",
-        inputs=(("q", (4,), Q),),
+        inputs=(Input("q", (4,), Q, (Rescaled(), Finite(), NonZero())),),  # as every quaternion input (quat_to_matrix)
         steps=(
             Let(sg, CopySign1(Q[0])),
             *steps,
@@ -430,7 +434,7 @@ def profile_kernel() -> Kernel:
     return Kernel(
         name="attitude_profile",
         summary="w a b^T, one observation's term of Wahba's attitude profile matrix B (row-major).",
-        inputs=(("a", (3,), A_VEC), ("b", (3,), B_VEC), ("weight", (), (weight,))),
+        inputs=(Input("a", (3,), A_VEC, _VECTOR.rules), Input("b", (3,), B_VEC, _VECTOR.rules), ("weight", (), (weight,))),
         steps=(),
         outputs=(("B", (3, 3), tuple(weight * x * y for x in A_VEC for y in B_VEC)),),
         summed=True,

@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/ops.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 41478f460e852c32cf5278c9916a85983f2e573b2664a948e5dc40ce19201b32
-# sha256 of this file without this line: 8993acb2985486703c9d2f01d5f105c9a8fc4823e8bb187adc9bd18c980cdcfa
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 82db4ec718a86b11cdd20783c80fdb0834985b42446cebbf07d351e00a60b4cc
+# sha256 of this file without this line: bc2008dcd58346b0860c931caaaccaa170795de73fd4c288411a3a9b89af01e8
 """Generated kernels: quat_compose, quat_inverse, quat_apply, quat_apply_inverse, quat_slerp, quat_magnitude, quat_normalize, quat_mean_matrix, quat_mean_matrix_unweighted, attitude_profile, davenport_matrix, align_residual, polar_rotation, uniform_quat, shortest_arc."""
 import math
 
@@ -9,7 +9,7 @@ import numpy as np
 
 from .. import _trig
 from .._jit import jit
-from ..spec import ATOL, Arg, Finite, Signature, screen_one, screen_value
+from ..spec import ATOL, Arg, Finite, NonZero, Rescaled, Signature, screen_one, screen_value
 
 BLOCK = 512
 SUM_BLOCK = 64
@@ -277,7 +277,7 @@ def quat_apply(q, v, u, atol=ATOL):
             for col in range(3):
                 v_b[col, j] = v[i, col]
         for j in range(block):
-            bad += not ((abs(q_b[0, j]) < math.inf) & (abs(q_b[1, j]) < math.inf) & (abs(q_b[2, j]) < math.inf) & (abs(q_b[3, j]) < math.inf) & (abs(v_b[0, j]) < math.inf) & (abs(v_b[1, j]) < math.inf) & (abs(v_b[2, j]) < math.inf))
+            bad += not ((abs(q_b[0, j]) < math.inf) & (abs(q_b[1, j]) < math.inf) & (abs(q_b[2, j]) < math.inf) & (abs(q_b[3, j]) < math.inf) & (abs(v_b[0, j]) < 1e+300) & (abs(v_b[1, j]) < 1e+300) & (abs(v_b[2, j]) < 1e+300))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -430,7 +430,7 @@ def quat_apply_scalar(qw, qx, qy, qz, x0, x1, x2):
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_apply_scalar_jit = jit(quat_apply_scalar)
 #: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_apply_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([math.inf], np.float64)),)
+_quat_apply_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([1e+300], np.float64)),)
 
 
 @jit
@@ -473,7 +473,7 @@ def quat_apply_inverse(q, v, u, atol=ATOL):
             for col in range(3):
                 v_b[col, j] = v[i, col]
         for j in range(block):
-            bad += not ((abs(q_b[0, j]) < math.inf) & (abs(q_b[1, j]) < math.inf) & (abs(q_b[2, j]) < math.inf) & (abs(q_b[3, j]) < math.inf) & (abs(v_b[0, j]) < math.inf) & (abs(v_b[1, j]) < math.inf) & (abs(v_b[2, j]) < math.inf))
+            bad += not ((abs(q_b[0, j]) < math.inf) & (abs(q_b[1, j]) < math.inf) & (abs(q_b[2, j]) < math.inf) & (abs(q_b[3, j]) < math.inf) & (abs(v_b[0, j]) < 1e+300) & (abs(v_b[1, j]) < 1e+300) & (abs(v_b[2, j]) < 1e+300))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -626,7 +626,7 @@ def quat_apply_inverse_scalar(qw, qx, qy, qz, x0, x1, x2):
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_apply_inverse_scalar_jit = jit(quat_apply_inverse_scalar)
 #: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_apply_inverse_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([math.inf], np.float64)),)
+_quat_apply_inverse_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([1e+300], np.float64)),)
 
 
 @jit
@@ -929,7 +929,7 @@ def quat_normalize(q, r, atol=ATOL):
     """q/|q| with the sign chosen so that w >= 0 (the canonical unit quaternion), |q| in double-double; q kept if |q|^2 is within 1 eps of 1.
 
     Batch path. Inputs q (n, 4) (rows flattened C-order); outputs r (n, 4), written in place.
-    Returns the number of rows whose inputs fail their rules (q: Finite; ``atol`` the rotation
+    Returns the number of rows whose inputs fail their rules (q: Rescaled; ``atol`` the rotation
     tolerance), screened in the same pass; those rows' outputs are meaningless.
     Derived in ``rotations.derivations.ops.normalize_kernel``.
     """
@@ -944,7 +944,7 @@ def quat_normalize(q, r, atol=ATOL):
             for col in range(4):
                 q_b[col, j] = q[i, col]
         for j in range(block):
-            bad += not ((abs(q_b[0, j]) < math.inf) & (abs(q_b[1, j]) < math.inf) & (abs(q_b[2, j]) < math.inf) & (abs(q_b[3, j]) < math.inf))
+            bad += not ((abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
         for j in range(block):
             qw = q_b[0, j]
             qx = q_b[1, j]
@@ -1132,7 +1132,7 @@ def quat_normalize_scalar(qw, qx, qy, qz):
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_normalize_scalar_jit = jit(quat_normalize_scalar)
 #: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_normalize_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)),)
+_quat_normalize_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -1397,7 +1397,7 @@ def attitude_profile(a, b, weight, B, atol=ATOL):
     rows = a.shape[0]
     bad = 0
     for i in range(rows):
-        bad += not ((abs(a[i, 0]) < math.inf) & (abs(a[i, 1]) < math.inf) & (abs(a[i, 2]) < math.inf) & (abs(b[i, 0]) < math.inf) & (abs(b[i, 1]) < math.inf) & (abs(b[i, 2]) < math.inf) & (abs(weight[i]) < math.inf))
+        bad += not ((abs(a[i, 0]) < 1e+300) & (abs(a[i, 1]) < 1e+300) & (abs(a[i, 2]) < 1e+300) & (abs(b[i, 0]) < 1e+300) & (abs(b[i, 1]) < 1e+300) & (abs(b[i, 2]) < 1e+300) & (abs(weight[i]) < math.inf))
         a0 = a[i, 0]
         a1 = a[i, 1]
         a2 = a[i, 2]
@@ -1481,7 +1481,7 @@ def attitude_profile_scalar(a0, a1, a2, b0, b1, b2, wt):
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 attitude_profile_scalar_jit = jit(attitude_profile_scalar)
 #: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_attitude_profile_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([math.inf], np.float64)),)
+_attitude_profile_plan = ((np.array([0], np.int64), np.array([1e+300], np.float64)), (np.array([0], np.int64), np.array([1e+300], np.float64)), (np.array([0], np.int64), np.array([math.inf], np.float64)),)
 
 
 @jit
@@ -1991,14 +1991,14 @@ def shortest_arc_single(a, b, atol, h):
 SIGNATURES = {
     'quat_compose': Signature(inputs=(Arg(name='p', shape=(4,), rules=(Finite(),)), Arg(name='q', shape=(4,), rules=(Finite(),))), outputs=(('r', (4,)),)),
     'quat_inverse': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Finite(),)),), outputs=(('r', (4,)),)),
-    'quat_apply': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Finite(),)), Arg(name='v', shape=(3,), rules=(Finite(),))), outputs=(('u', (3,)),)),
-    'quat_apply_inverse': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Finite(),)), Arg(name='v', shape=(3,), rules=(Finite(),))), outputs=(('u', (3,)),)),
+    'quat_apply': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Finite(),)), Arg(name='v', shape=(3,), rules=(Finite(1e+300),))), outputs=(('u', (3,)),)),
+    'quat_apply_inverse': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Finite(),)), Arg(name='v', shape=(3,), rules=(Finite(1e+300),))), outputs=(('u', (3,)),)),
     'quat_slerp': Signature(inputs=(Arg(name='p', shape=(4,), rules=(Finite(),)), Arg(name='q', shape=(4,), rules=(Finite(),)), Arg(name='t', shape=(), rules=(Finite(),))), outputs=(('r', (4,)),)),
     'quat_magnitude': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Finite(),)),), outputs=(('angle', ()),)),
-    'quat_normalize': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Finite(),)),), outputs=(('r', (4,)),)),
+    'quat_normalize': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Rescaled(), Finite(), NonZero())),), outputs=(('r', (4,)),)),
     'quat_mean_matrix': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Finite(),)), Arg(name='weight', shape=(), rules=(Finite(),))), outputs=(('m', (10,)),)),
     'quat_mean_matrix_unweighted': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Finite(),)),), outputs=(('m', (10,)),)),
-    'attitude_profile': Signature(inputs=(Arg(name='a', shape=(3,), rules=(Finite(),)), Arg(name='b', shape=(3,), rules=(Finite(),)), Arg(name='weight', shape=(), rules=(Finite(),))), outputs=(('B', (3, 3)),)),
+    'attitude_profile': Signature(inputs=(Arg(name='a', shape=(3,), rules=(Finite(1e+300),)), Arg(name='b', shape=(3,), rules=(Finite(1e+300),)), Arg(name='weight', shape=(), rules=(Finite(),))), outputs=(('B', (3, 3)),)),
     'davenport_matrix': Signature(inputs=(Arg(name='B', shape=(3, 3), rules=(Finite(),)),), outputs=(('K', (10,)),)),
     'align_residual': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Finite(),)), Arg(name='a', shape=(3,), rules=(Finite(),)), Arg(name='b', shape=(3,), rules=(Finite(),)), Arg(name='weight', shape=(), rules=(Finite(),))), outputs=(('e', ()),)),
     'polar_rotation': Signature(inputs=(Arg(name='U', shape=(3, 3), rules=(Finite(),)), Arg(name='Vt', shape=(3, 3), rules=(Finite(),))), outputs=(('R', (3, 3)),)),
