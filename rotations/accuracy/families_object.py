@@ -7,7 +7,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..rotation import Rotation, Slerp
+from ..rotation import Rotation
+from ..slerp import Slerp
 from .family import Args, Ctx, Family, LdErr, MpErr, Outs, Params, _scipy
 from .references import (
     EPS,
@@ -94,11 +95,12 @@ def _slerp_fn(p: Any, q: Any, t: Any) -> F64Array:
     """Slerp between the keys p (time 0) and q (time 1) at ``t``: the public object for one input;
     for a batch, the generated kernel exactly as ``Slerp.__call__`` runs it on the rows' key pairs
     (one Slerp object holds one chain of keys, so a batch of independent pairs has no public call)."""
-    from .. import rotation as _r
+    from .. import slerp as _s
 
     if np.ndim(t) == 0:
         return Slerp([0.0, 1.0], _rot_new(np.stack([p, q])))(float(t)).as_quat()
-    return _r._call(_r._ops.quat_slerp, [np.asarray(p), np.asarray(q), np.asarray(t, dtype=np.float64)], (len(t),), (4,))
+    out: F64Array = _s._K["slerp"].own(np.asarray(p), np.asarray(q), np.asarray(t, dtype=np.float64))
+    return out
 
 
 def _slerp_ld(ctx: Ctx, outs: Outs) -> F64Array:
