@@ -5,14 +5,14 @@ import numpy as np
 import pytest
 from hypothesis import settings
 
+from rotations import generated  # noqa: F401  (the modules wrapped below)
+
 # Property tests draw new examples on every run, so a contributor's runs keep exploring; CI (CI=true)
 # draws the same examples every time, so that a green run is reproducible and a red one is a change,
 # not a new draw. A failure prints the example to rerun.
 settings.register_profile("ci", derandomize=True, print_blob=True)
 if os.environ.get("CI") == "true":
     settings.load_profile("ci")
-
-from rotations import generated  # noqa: F401  (the modules wrapped below)
 
 #: Batches up to this many rows are also run through the kernel's Python source (see below).
 INTERPRETED_ROWS = 256
