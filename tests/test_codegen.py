@@ -135,15 +135,18 @@ def test_quick_check_passes_on_committed_files_and_fails_on_each_kind_of_stalene
     assert codegen.quick_check(out) == ["jacobians.py: its sources or the SymPy version changed since it was printed"]
 
 
-def test_header_names_sympy_version_and_source_hash(generated):
+def test_header_names_sympy_version_and_source_hash():
+    """The committed files' headers (what the generator prints is compared with them in
+    test_check_passes_on_committed_files)."""
     import sympy
 
-    for name, text in generated.items():
+    for name in [f"{m}.py" for m in codegen.modules()] + ["__init__.py"]:
+        text = (codegen.GENERATED / name).read_text(encoding="utf-8")
         first = text.splitlines()[0]
         assert "GENERATED" in first and "do not edit" in first, name
         if name != "__init__.py":
             assert f"SymPy {sympy.__version__}" in text
-            assert codegen.source_hash(name.removesuffix(".py")) in text
+            assert codegen.source_hash(name.removesuffix(".py"), text) in text
             lines = text.split("\n")
             assert lines[3] == codegen.TEXT_HASH + hashlib.sha256("\n".join(lines[:3] + lines[4:]).encode()).hexdigest()
 
