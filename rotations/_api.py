@@ -366,7 +366,11 @@ class Runner:
             for rule in rules:
                 vals = rule(vals, name, atol)
             flat += vals
-        return _pack(self.scalar(*flat), self.out_shapes)
+        return self._out(self.scalar(*flat))
+
+    def _out(self, res: tuple[tuple[float, ...], ...]) -> Any:
+        """The compiled scalar formula's results as the single path's outputs."""
+        return _pack(res, self.out_shapes)
 
     def _arrays(self, values: tuple[object, ...], atol: float) -> Any:
         arrays = [as_real(x, g.name, g.shape) for x, g in zip(values, self.args)]
@@ -600,18 +604,7 @@ class Declared(Runner):
         compiled scalar formula on their floats, unscreened."""
         flat: list[float] = []
         for x in values:
-            if type(x) is np.ndarray:
-                flat += x.tolist() if x.ndim == 1 else x.ravel().tolist()
-            else:
-                flat.append(x)  # type: ignore[arg-type]
-        return self._out(self.scalar(*flat))
-
-    def _single(self, singles: list[list[float]], atol: float) -> Any:
-        flat: list[float] = []
-        for vals, (name, rules) in zip(singles, self.singles):
-            for rule in rules:
-                vals = rule(vals, name, atol)
-            flat += vals
+            flat += _as_floats(x)
         return self._out(self.scalar(*flat))
 
     def _out(self, res: tuple[tuple[float, ...], ...]) -> Any:
