@@ -83,12 +83,18 @@ def _mp_log_refs(p: Params) -> list[Vec]:
     return [wp, _mp_antipode(wp)] if _mp_near_pi(wp) else [wp]
 
 
-def _log_ld(ctx: Ctx, outs: Outs) -> F64Array:
-    e = _abs_err(outs[0], ctx["wp"])
-    alt = _near_pi(ctx["wp"])
+def _err_or_twin(wp: LDArray, out: F64Array, ref: LDArray, twin: Callable[[Any], LDArray]) -> F64Array:
+    """Error of ``out`` against ``ref``, and where ``|wp|`` is at pi (two answers are right) the smaller
+    of that and its error against ``twin(rows)``, the other answer on those rows."""
+    e = _abs_err(out, ref)
+    alt = _near_pi(wp)
     if alt.any():
-        e[alt] = np.minimum(e[alt], _abs_err(outs[0][alt], _antipode(ctx["wp"][alt])))
+        e[alt] = np.minimum(e[alt], _abs_err(out[alt], twin(alt)))
     return e
+
+
+def _log_ld(ctx: Ctx, outs: Outs) -> F64Array:
+    return _err_or_twin(ctx["wp"], outs[0], ctx["wp"], lambda alt: _antipode(ctx["wp"][alt]))
 
 
 def _axis_ref(wp: LDArray) -> LDArray:
@@ -98,11 +104,7 @@ def _axis_ref(wp: LDArray) -> LDArray:
 
 def _aa_axis_ld(ctx: Ctx, outs: Outs) -> F64Array:
     ref = _axis_ref(ctx["wp"])
-    e = _abs_err(outs[0], ref)
-    alt = _near_pi(ctx["wp"])
-    if alt.any():
-        e[alt] = np.minimum(e[alt], _abs_err(outs[0][alt], -ref[alt]))
-    return e
+    return _err_or_twin(ctx["wp"], outs[0], ref, lambda alt: -ref[alt])
 
 
 def _aa_axis_mp(args: Args, p: Params, outs: Outs) -> float:
@@ -127,11 +129,7 @@ def _quat_from_w(params: Params) -> tuple[Args, Ctx]:
 
 def _mq_ld(ctx: Ctx, outs: Outs) -> F64Array:
     ref = _ld_rotvec_quat(ctx["wp"])
-    e = _abs_err(outs[0], ref)
-    alt = _near_pi(ctx["wp"])
-    if alt.any():
-        e[alt] = np.minimum(e[alt], _abs_err(outs[0][alt], -ref[alt]))
-    return e
+    return _err_or_twin(ctx["wp"], outs[0], ref, lambda alt: -ref[alt])
 
 
 def _mq_mp(args: Args, p: Params, outs: Outs) -> float:
