@@ -20,40 +20,18 @@ array([0., 1., 0.])
 """
 from __future__ import annotations
 
+import importlib
+from typing import TYPE_CHECKING, Any
+
 import numpy as np  # noqa: F401  (the functions' docstring examples run in this namespace: doctest.testmod(rotations))
 
-from ._threads import get_num_threads as get_num_threads  # not in __all__ (conversions and checks)
-from ._threads import set_num_threads as set_num_threads
-from .functions import (
-    angle_between,
-    axis_angle_to_matrix,
-    euler_rates_matrix,
-    euler_to_matrix,
-    euler_to_quat,
-    exp_map,
-    hat,
-    is_rotation,
-    left_jacobian,
-    left_jacobian_inv,
-    log_map,
-    matrix_to_axis_angle,
-    matrix_to_euler,
-    matrix_to_quat,
-    quat_multiply,
-    quat_to_euler,
-    quat_to_matrix,
-    quat_to_rotvec,
-    right_jacobian,
-    right_jacobian_inv,
-    rot_x,
-    rot_y,
-    rot_z,
-    rotvec_to_quat,
-    vee,
-)
-from .rotation import Rotation, nearest_rotation
-from .slerp import Slerp
-from .spec import ATOL
+if TYPE_CHECKING:  # what the names below are, for type checkers; at run time each is imported on first use
+    from ._threads import get_num_threads as get_num_threads
+    from ._threads import set_num_threads as set_num_threads
+    from .functions import *  # noqa: F403  (every public function: the names of __all__ not imported below)
+    from .rotation import Rotation, nearest_rotation
+    from .slerp import Slerp
+    from .spec import ATOL
 
 __all__ = [
     "ATOL",
@@ -87,10 +65,26 @@ __all__ = [
     "nearest_rotation",
 ]
 
-# The functions are documented, pickled and shown as rotations.<name>, where users find them (as NumPy
-# does for its submodules' functions); the classes keep their modules (rotations.rotation, rotations.slerp).
-for _name in __all__:
-    _obj = globals()[_name]
-    if getattr(_obj, "__module__", None) == "rotations.functions":
-        _obj.__module__ = __name__
-del _name, _obj
+#: Where each public name that is not a function of :mod:`rotations.functions` lives.  ``import rotations``
+#: imports none of them: the generated kernels and numba load on the first use of a name, and
+#: ``python -m rotations.codegen`` runs even where the generated modules do not import.
+_HOME = {"Rotation": "rotation", "nearest_rotation": "rotation", "Slerp": "slerp", "ATOL": "spec",
+         "get_num_threads": "_threads", "set_num_threads": "_threads"}  # the thread count: public, not in __all__
+
+
+def __getattr__(name: str) -> Any:
+    home = _HOME.get(name, "functions" if name in __all__ else None)
+    if home is None:  # a submodule (rotations.generated, rotations.accuracy, ...), as an attribute
+        try:
+            return importlib.import_module(f"{__name__}.{name}")
+        except ModuleNotFoundError as e:
+            if e.name != f"{__name__}.{name}":
+                raise
+            raise AttributeError(f"module {__name__!r} has no attribute {name!r}") from None
+    value = getattr(importlib.import_module(f"{__name__}.{home}"), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__) | set(_HOME))

@@ -29,9 +29,9 @@ import numpy as np
 
 from . import generated
 from ._jit import jit
+from ._screens import SCREEN_ROWS, _screen, apply_batch, apply_single, screen
 from ._threads import get_num_threads, run_parts
-from .spec import ATOL, FINITE, SCREEN_ROWS, Arg, _screen, screen
-from .spec import _bind as _bind_screens
+from .spec import ATOL, FINITE, Arg
 
 if TYPE_CHECKING:
     from numpy.typing import NDArray
@@ -324,9 +324,8 @@ class Runner:
         self.scalar = getattr(module, name + "_scalar_jit")
         self.out_shapes: tuple[tuple[int, ...], ...] = tuple(shape for _, shape in sig.outputs)
         self.uses_atol: bool = sig.uses_atol
-        # the raising path's rules as bound methods
-        self.singles = tuple((a.name, tuple(r.single for r in a.rules)) for a in self.args)
-        _bind_screens()  # the compiled single path reaches the screen's rotation residual
+        # the raising path's rules, per input
+        self.singles = tuple((a.name, a.rules) for a in self.args)
 
     def __call__(self, *values: object, atol: object = ATOL) -> Any:
         tol = check_atol(atol) if self.uses_atol else ATOL
@@ -364,7 +363,7 @@ class Runner:
         flat: list[float] = []
         for vals, (name, rules) in zip(singles, self.singles):
             for rule in rules:
-                vals = rule(vals, name, atol)
+                vals = apply_single(rule, vals, name, atol)
             flat += vals
         return self._out(self.scalar(*flat))
 
@@ -392,7 +391,7 @@ class Runner:
             for k, arg in enumerate(self.args):
                 flat[k] = _writable_c(flat[k])
                 for rule in arg.rules:
-                    flat[k] = rule.batch(flat[k], arg.name, atol, batch)
+                    flat[k] = apply_batch(rule, flat[k], arg.name, atol, batch)
             run_rows(kernel, flat, oflat, atol, self.threads)
         return outs[0] if len(outs) == 1 else tuple(outs)
 
@@ -411,7 +410,7 @@ class Runner:
 def _copy_screened(src, dst, k, codes, params, atol):  # type: ignore[no-untyped-def]
     """``dst[:] = src`` (flat, ``n * k`` floats) and whether every row passes the rules ``codes``,
     ``params`` (:attr:`rotations.spec.Arg.plan`) untransformed: one pass over memory, each block of
-    ``SCREEN_ROWS`` rows screened (:func:`rotations.spec._screen`) while in L1; False at the first
+    ``SCREEN_ROWS`` rows screened (:func:`rotations._screens._screen`) while in L1; False at the first
     block that fails (the copy stops there)."""
     if codes.size == 1 and codes[0] == FINITE:  # one bound (rotation vectors, angles): one vectorised loop
         p = params[0]
@@ -443,18 +442,17 @@ def validated(x: object, arg: Arg, atol: float = ATOL, *, copy: bool = False) ->
             rows = _rows(a, math.prod(batch), arg)
             if copy and _canonical(rows):
                 out = np.empty(rows.shape)
-                _bind_screens()
                 codes, params = arg.plan
                 # read-only, as every kernel input: one compiled type whatever the caller's flags
                 if _copy_screened(_read_only(rows.reshape(-1)), out.reshape(-1), arg.size, codes, params, atol):
                     return out.reshape(batch + arg.shape)
             f = _writable_c(rows)
             for rule in arg.rules:
-                f = rule.batch(f, arg.name, atol, batch)
+                f = apply_batch(rule, f, arg.name, atol, batch)
             return (np.array(f) if copy and f is rows else f).reshape(batch + arg.shape)
         vals = a.ravel().tolist()
     for rule in arg.rules:
-        vals = rule.single(vals, arg.name, atol)
+        vals = apply_single(rule, vals, arg.name, atol)
     return np.array(vals) if len(arg.shape) == 1 else np.array(vals).reshape(arg.shape)
 
 
@@ -544,7 +542,7 @@ class Declared(Runner):
     path's steps as its fast path: each declared rule's Python predicate on its floats (the object's read-only
     arrays included, which the compiled single path would have to copy), then the compiled scalar
     formula.  A batch takes the batch path, the declared rules that differ from the kernel's
-    screened (compiled: :func:`rotations.spec.screen`) before the kernel's fused screen; an input
+    screened (compiled: :func:`rotations._screens.screen`) before the kernel's fused screen; an input
     they refuse or transform takes the raising path with them, which names the argument as declared."""
 
     __slots__ = ("extra", "shape1", "kind", "ndim0")
@@ -560,7 +558,7 @@ class Declared(Runner):
         #: caller's own valid state, the kernel's screen is enough)
         self.extra = tuple(k for k, (a, own) in enumerate(zip(decl, self.args)) if a.rules and a.rules != own.rules)
         self.args = decl
-        self.singles = tuple((a.name, tuple(r.single for r in a.rules)) for a in decl)
+        self.singles = tuple((a.name, a.rules) for a in decl)
         self.uses_atol = any(r.uses_atol for a in decl for r in a.rules)
         #: the shape of the one output (None for several)
         self.shape1 = self.out_shapes[0] if len(self.out_shapes) == 1 else None

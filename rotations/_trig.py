@@ -86,7 +86,7 @@ _C6 = -1.13596475577881948265e-11
 
 
 @jit(inline=True)
-def _reduce(x):
+def _reduce(x):  # type: ignore[no-untyped-def]
     """``(q, y0, y1)``: ``x = n pi/2 + y0 + y1`` with ``q = n - 4 round(n/4)`` in {-2, ..., 2}."""
     x = x if abs(x) <= LIMIT else 0.0  # not reduced here; keeps the products below finite
     fn = (x * _INVPIO2 + _ROUND) - _ROUND
@@ -109,7 +109,7 @@ def _reduce(x):
 
 
 @jit(inline=True)
-def _kernels(y0, y1):
+def _kernels(y0, y1):  # type: ignore[no-untyped-def]
     """sin and cos of ``y0 + y1`` for ``|y0| <= pi/4``, ``|y1| <= ulp(y0)`` (fdlibm's k_sin, k_cos).
 
     The cosine's ``1 - z/2`` uses ``z = y0^2`` and the sine's ``S1 y0^3`` uses ``y0^3`` to twice
@@ -144,7 +144,7 @@ def _kernels(y0, y1):
 
 
 @jit(inline=True)
-def sincos_reduced(x):
+def sincos_reduced(x):  # type: ignore[no-untyped-def]
     """``(sin x, cos x)`` for ``|x| <= LIMIT`` in arithmetic only (0 beyond: see the module docstring)."""
     q, y0, y1 = _reduce(x)
     s, c = _kernels(y0, y1)
@@ -155,7 +155,7 @@ def sincos_reduced(x):
 
 
 @jit
-def sin(x):
+def sin(x):  # type: ignore[no-untyped-def]
     """``sin(x)`` for every float: :func:`sincos_reduced` within :data:`LIMIT`, else :func:`math.sin`.
 
     Examples
@@ -167,7 +167,7 @@ def sin(x):
 
 
 @jit
-def cos(x):
+def cos(x):  # type: ignore[no-untyped-def]
     """``cos(x)`` for every float: :func:`sincos_reduced` within :data:`LIMIT`, else :func:`math.cos`.
 
     Examples
@@ -211,7 +211,7 @@ def _llvm_fma(typingctx, a, b, c):  # type: ignore[no-untyped-def]
 
 
 @jit(inline=True)
-def fma(a, b, c):
+def fma(a, b, c):  # type: ignore[no-untyped-def]
     """``a b + c`` rounded once (IEEE 754 fusedMultiplyAdd): the same bits on every CPU.
 
     The generated kernels' error-free products are ``p = a*b`` and ``e = fma(a, b, -p)``, for which
@@ -238,18 +238,18 @@ def fma(a, b, c):
     >>> fma(0.1, 0.1, -p)  # the rounding error of 0.1 * 0.1
     -8.326672684688674e-19
     """
-    return _llvm_fma(float(a), float(b), float(c))
+    return _llvm_fma(float(a), float(b), float(c))  # type: ignore[call-arg]  # numba passes the typing context
 
 
 @jit(inline=True)
-def _two_prod(a, b):
+def _two_prod(a, b):  # type: ignore[no-untyped-def]
     """``(p, e)`` with ``p + e = a b`` exactly (where ``a b`` does not underflow)."""
     p = a * b
     return p, fma(a, b, -p)
 
 
 @jit(inline=True)
-def _two_sum(a, b):
+def _two_sum(a, b):  # type: ignore[no-untyped-def]
     """``(s, e)`` with ``s + e = a + b`` exactly (Knuth's TwoSum)."""
     s = a + b
     bb = s - a
@@ -257,14 +257,14 @@ def _two_sum(a, b):
 
 
 @jit(inline=True)
-def atan2_in_range(y, x):
+def atan2_in_range(y, x):  # type: ignore[no-untyped-def]
     """Whether :func:`atan2_reduced` computes ``atan2(y, x)``: ``max(|x|, |y|)`` in ``[ATAN2_MIN, ATAN2_MAX]``."""
     m = max(abs(x), abs(y))
     return (m >= ATAN2_MIN) & (m <= ATAN2_MAX)
 
 
 @jit(inline=True)
-def atan2_reduced(y, x):
+def atan2_reduced(y, x):  # type: ignore[no-untyped-def]
     """``atan2(y, x)`` in arithmetic only, where :func:`atan2_in_range` (else meaningless, finite or not)."""
     ax, ay = abs(x), abs(y)
     swap = ay > ax
@@ -300,7 +300,7 @@ def atan2_reduced(y, x):
 
 
 @jit
-def atan2(y, x):
+def atan2(y, x):  # type: ignore[no-untyped-def]
     """``atan2(y, x)`` for every pair of floats: :func:`atan2_reduced` where :func:`atan2_in_range`,
     else :func:`math.atan2`.
 
@@ -313,7 +313,7 @@ def atan2(y, x):
 
 
 @jit
-def atan(x):
+def atan(x):  # type: ignore[no-untyped-def]
     """``atan(x)`` for every float: ``atan2(x, 1)`` by :func:`atan2_reduced` where in range, else :func:`math.atan`.
 
     Examples

@@ -475,3 +475,10 @@ def is_rotation(R: ArrayLike, atol: float = ATOL) -> bool | NDArray[np.bool_]:
     _run_rows(_so3.rotation_residual, [f], [err, det])  # one compiled type, whatever R's layout
     ok = (err <= tol) & (det > 0)
     return bool(ok[0]) if batch == () else ok.reshape(batch)
+
+
+# Shown, pickled and documented as rotations.<name>, where users find them (as NumPy does for its
+# submodules' functions); rotations re-exports every public function of this module.
+for _fn in [v for k, v in list(globals().items()) if not k.startswith("_") and callable(v) and getattr(v, "__module__", None) == __name__]:
+    _fn.__module__ = "rotations"
+del _fn

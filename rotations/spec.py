@@ -5,23 +5,17 @@ code generator prints them, as the :class:`Arg` and :class:`Signature` records o
 the generated module's ``SIGNATURES``; :mod:`rotations._api` builds each public function from
 them.  So the argument's name, trailing shape and rules are written once, in the derivation.
 
-A rule is one class here, and each rule's semantics is written once in it:
+A rule is one class here: what it asks (its :attr:`Rule.code` and :attr:`Rule.param`), which other
+rules it implies, its predicate as source (:meth:`Rule.printed`) and its error text
+(:meth:`Check.message`).  This module declares; it computes nothing and imports nothing of the
+package, so that the generator, the derivations and the generated modules all read it, and none of
+them imports back (no cycle).
 
-* :meth:`Check.ok` — the predicate on one input's floats (the single-input path's raising step,
-  plain Python: it runs where the compiled screen of that one input, :func:`screen_one`, refused);
-* :meth:`Check.first_bad` — the same predicate over the ``(n, k)`` rows of a batch, compiled:
-  ``-1`` when every row passes, else the first failing row (the batch path, which raises with it);
-* :meth:`Check.message` — the one error text, built from the failing input's (or row's) floats.
-
-The batch predicate is written once per rule as a compiled count of the failing rows in ``[lo, hi)``
-(``_count_*`` below, each named by its rule's :attr:`Check.code`).  :func:`screen` runs every rule of
-an argument over a block of ``SCREEN_ROWS`` rows while it is in L1 before moving on;
-:meth:`Check.first_bad` runs one rule's count to find the first failing row; :func:`screen_one` is
-the screen of one input, called by the generated compiled single paths.
-
-The batch kernels screen their own rows: :meth:`Rule.printed` is each rule's predicate as source,
-which the code generator prints into the kernel's pass over a block of rows (one pass over memory,
-no temporaries); the kernel returns how many rows failed.
+Two forms of each predicate exist, and ``tests/test_fused.py`` proves them equal row by row: the
+printed one, which the generator prints into every kernel (the batch kernels screen each block of
+rows while it is in L1; the single paths screen their one input, straight-line), and the runtime's
+compiled count of failing rows (:func:`rotations._screens._count_rows`), which finds the row an
+error names and screens the inputs of functions that are not one kernel.
 
 :class:`Rescaled` is not a check but a transform (quaternions whose squared norm would under- or
 overflow are divided by their largest component); it runs before the checks that follow it.
@@ -31,12 +25,9 @@ from __future__ import annotations
 import functools
 import math
 from dataclasses import dataclass
-from types import ModuleType
-from typing import TYPE_CHECKING, Any, ClassVar
+from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
-
-from ._jit import jit
 
 if TYPE_CHECKING:
     from numpy.typing import NDArray
@@ -74,16 +65,17 @@ def index_text(i: int, batch: tuple[int, ...]) -> str:
     return f" (at index {tuple(int(j) for j in np.unravel_index(i, batch))})"
 
 
-#: The rules' codes in the compiled screen (:func:`_count`): one per rule, listed once.
+#: The rules' codes in the compiled screen (:func:`rotations._screens._count_rows`): one per rule, listed once.
 FINITE, NON_ZERO, IS_ROTATION, NORM_BELOW, IN_RANGE = range(5)
 
 
 class Rule:
-    """An input rule: :meth:`single` and :meth:`batch` return the (possibly transformed) value or raise."""
+    """An input rule, declared: the runtime (:mod:`rotations._screens`) applies it, a check refusing and a
+    transform (:class:`Rescaled`) rewriting, and the generated kernels screen with :meth:`printed`."""
 
     #: Whether the rule reads the caller's ``atol`` (the public function then takes ``atol=``).
     uses_atol: ClassVar[bool] = False
-    #: The rule's compiled row predicate in :func:`_count` (a transform: the condition under which it
+    #: The rule's compiled row predicate in :func:`rotations._screens._count_rows` (a transform: the condition under which it
     #: leaves the rows unchanged, so that a block passing every code needs no transform).
     code: ClassVar[int]
 
@@ -101,43 +93,19 @@ class Rule:
         """The compiled predicate as source for the generated batch kernels, which screen each block
         of rows while computing it: ``(statements, boolean expression)`` over one row's elements
         ``elems`` (``tag`` keeps the statements' names apart).  Branch-free (``&``, ``|``), so that
-        the loop over rows vectorises; it passes exactly the rows :func:`_count` passes
+        the loop over rows vectorises; it passes exactly the rows :func:`rotations._screens._count_rows` passes
         (``tests/test_fused.py``)."""
-        raise NotImplementedError
-
-    def single(self, vals: list[float], name: str, atol: float) -> list[float]:
-        raise NotImplementedError
-
-    def batch(self, rows: Rows, name: str, atol: float, batch: tuple[int, ...]) -> Rows:
         raise NotImplementedError
 
 
 class Check(Rule):
-    """A rule that accepts or refuses; subclasses define :meth:`ok`, :meth:`first_bad` and :meth:`message`."""
-
-    def ok(self, vals: list[float], atol: float) -> bool:
-        raise NotImplementedError
+    """A rule that accepts or refuses; subclasses define :meth:`message` (the runtime,
+    :mod:`rotations._screens`, evaluates the predicate: compiled, from :func:`rotations._screens._count_rows`)."""
 
     def message(self, vals: list[float], name: str, atol: float) -> str:
+        """The error text for a refused input: ``vals`` its floats (for :class:`IsRotation`, the
+        residual and determinant the runtime measured)."""
         raise NotImplementedError
-
-    def first_bad(self, rows: Rows, atol: float) -> int:
-        """The first row of ``rows`` (``(n, k)`` or ``(n,)``) that fails, or -1."""
-        _bind()
-        flat = rows.reshape(-1)
-        return int(_first_failing(flat, rows.size // max(rows.shape[0], 1), self.code, self.param, atol))
-
-    def single(self, vals: list[float], name: str, atol: float) -> list[float]:
-        if not self.ok(vals, atol):
-            raise ValueError(self.message(vals, name, atol))
-        return vals
-
-    def batch(self, rows: Rows, name: str, atol: float, batch: tuple[int, ...]) -> Rows:
-        i = self.first_bad(rows, atol)
-        if i >= 0:
-            row = rows[i].ravel().tolist()
-            raise ValueError(self.message(row, name, atol) + index_text(i, batch))
-        return rows
 
 
 @dataclass(frozen=True, repr=False)
@@ -158,13 +126,6 @@ class Finite(Check):
     def param(self) -> float:
         return self.bound
 
-    def ok(self, vals: list[float], atol: float) -> bool:
-        b = self.bound
-        for v in vals:
-            if not -b < v < b:  # NaN fails too; inf fails at b = inf
-                return False
-        return True
-
     def printed(self, elems: list[str], tag: str) -> tuple[list[str], str]:
         bound = "math.inf" if self.bound == math.inf else repr(self.bound)
         return [], " & ".join(f"(abs({e}) < {bound})" for e in elems)  # NaN fails: every comparison is False
@@ -181,21 +142,11 @@ class NonZero(Check):
 
     code: ClassVar[int] = NON_ZERO
 
-    def ok(self, vals: list[float], atol: float) -> bool:
-        return any(vals)
-
     def printed(self, elems: list[str], tag: str) -> tuple[list[str], str]:
         return [], "(" + " | ".join(f"({e} != 0)" for e in elems) + ")"
 
     def message(self, vals: list[float], name: str, atol: float) -> str:
         return f"{name} must be non-zero, got all zeros"
-
-
-@functools.cache
-def _so3() -> ModuleType:  # the generated module imports this one: import it late
-    from .generated import so3
-
-    return so3
 
 
 @dataclass(frozen=True)
@@ -208,18 +159,12 @@ class IsRotation(Check):
     def implies(self, other: Rule) -> bool:  # a NaN or inf entry makes the residual NaN or inf, which fails
         return isinstance(other, Finite) and other.bound == math.inf
 
-    def ok(self, vals: list[float], atol: float) -> bool:
-        # the compiled residual: the same printed formula, a third of the interpreter's time
-        _bind()
-        (err,), (det,) = _rotation_residual(*vals)
-        return bool(err <= atol and det > 0)
-
     def printed(self, elems: list[str], tag: str) -> tuple[list[str], str]:
         # the generated residual, compiled (every generated module that screens a rotation imports it)
         return [f"(_err_{tag},), (_det_{tag},) = rotation_residual_scalar_jit({', '.join(elems)})"], f"(_err_{tag} <= atol) & (_det_{tag} > 0)"
 
     def message(self, vals: list[float], name: str, atol: float) -> str:
-        (err,), (det,) = _so3().rotation_residual_scalar(*vals)
+        err, det = vals  # the residual and determinant, measured by the runtime (the generated residual)
         if not det > 0:
             return f"{name} is not a rotation: det = {det:.3g} (a reflection or singular matrix)"
         return f"{name} is not a rotation: |R R^T - I|_F = {err:.3g} exceeds atol = {atol:g}"
@@ -240,14 +185,8 @@ class NormBelow(Check):
     def param(self) -> float:
         return self.bound * self.bound
 
-    def ok(self, vals: list[float], atol: float) -> bool:
-        s = 0.0
-        for v in vals:
-            s += v * v
-        return s < self.bound * self.bound
-
     def printed(self, elems: list[str], tag: str) -> tuple[list[str], str]:
-        # the sum in order, as ok's (0.0 + x*x is x*x exactly)
+        # the sum in order, as the compiled count's (0.0 + x*x is x*x exactly)
         return [], f"({' + '.join(f'{e}*{e}' for e in elems)} < {self.param!r})"
 
     def message(self, vals: list[float], name: str, atol: float) -> str:
@@ -273,17 +212,16 @@ class Rescaled(Rule):
         huge = " & ".join(f"(abs({e}) <= {Q_HUGE!r})" for e in elems)
         return [], f"{huge} & (" + " | ".join(f"(abs({e}) >= {Q_TINY!r})" for e in elems) + ")"
 
-    def single(self, vals: list[float], name: str, atol: float) -> list[float]:
+    def rescale(self, vals: list[float]) -> list[float]:
+        """One input's floats, rescaled where their largest magnitude is out of range."""
         m = max(map(abs, vals))
         if Q_TINY <= m <= Q_HUGE or not 0 < m < math.inf:
             return vals
         e = math.frexp(m)[1]
         return [math.ldexp(v, -e) for v in vals]
 
-    def batch(self, rows: Rows, name: str, atol: float, batch: tuple[int, ...]) -> Rows:
-        _bind()
-        if _first_failing(rows.reshape(-1), rows.shape[1], IN_RANGE, 0.0, 0.0, ) < 0 or not np.isfinite(rows).all():
-            return rows
+    def rescale_rows(self, rows: Rows) -> Rows:
+        """The ``(n, k)`` finite ``rows``, each rescaled where its largest magnitude is out of range."""
         m = np.abs(rows).max(axis=1, keepdims=True)
         e = np.frexp(m)[1]
         return np.ldexp(rows, np.where((m > Q_HUGE) | ((m < Q_TINY) & (m > 0)), -e, 0))
@@ -323,123 +261,3 @@ class Signature:
     @property
     def uses_atol(self) -> bool:
         return any(r.uses_atol for a in self.inputs for r in a.rules)
-
-
-# --- the compiled predicates: each rule's count of failing rows, branch-free so that it vectorises
-# (bad input is rare: no early exit inside a block), over the rows [lo, hi) of a flat (n * k,) array.
-
-#: Rows the screen checks against every rule before moving on: 256 rows of 3x3 matrices are 18 KB,
-#: which stay in L1 while each rule reads them.
-SCREEN_ROWS = 256
-
-
-#: The generated rotation residual ``(|R R^T - I|_F, det R)`` on nine floats, compiled: the formula is
-#: derived once, in ``derivations/so3.py``.  A global, read when the screens are compiled, bound by
-#: :func:`_bind` before the first of them runs (the generated module imports this one: it is imported
-#: late, and a compiled function does not take another as an argument without a costly dispatch).
-_rotation_residual: Any = None
-
-
-def _bind() -> None:
-    global _rotation_residual
-    if _rotation_residual is None:
-        _rotation_residual = jit(_so3().rotation_residual_scalar)
-
-
-@jit
-def _count(f, k, lo, hi, code, p, atol):  # type: ignore[no-untyped-def]
-    """Rows in ``[lo, hi)`` of the ``(n, k)`` rows ``f`` (flattened) that fail the rule ``code`` with parameter ``p``."""
-    # the row widths of the kernels' inputs as constants: the compiler unrolls the loop over a row
-    # and vectorises the loop over rows (2-4x faster than with k unknown)
-    if k == 3:
-        return _count_rows(f, 3, lo, hi, code, p, atol)
-    if k == 4:
-        return _count_rows(f, 4, lo, hi, code, p, atol)
-    if k == 9:
-        return _count_rows(f, 9, lo, hi, code, p, atol)
-    return _count_rows(f, k, lo, hi, code, p, atol)
-
-
-@jit
-def _count_rows(f, k, lo, hi, code, p, atol):  # type: ignore[no-untyped-def]
-    # indices counted from 0 in a slice: the compiler then drops the negative-index test, which
-    # would keep the loops from vectorising
-    x = f[lo * k : hi * k]
-    m = hi - lo
-    bad = 0
-    if code == FINITE:  # every entry in (-p, p): NaN fails too, inf fails at p = inf
-        for t in range(x.size):
-            bad += not ((-p < x[t]) & (x[t] < p))
-    elif code == NON_ZERO:
-        for i in range(m):
-            nz = False
-            for c in range(k):
-                nz |= x[i * k + c] != 0
-            bad += not nz
-    elif code == IS_ROTATION:  # NaN or inf entries make err NaN or inf: they fail too
-        for i in range(m):
-            b = i * 9
-            (err,), (det,) = _rotation_residual(x[b], x[b + 1], x[b + 2], x[b + 3], x[b + 4], x[b + 5], x[b + 6], x[b + 7], x[b + 8])
-            bad += not ((err <= atol) & (det > 0))
-    elif code == NORM_BELOW:  # p is the squared bound; the sum in order, as NormBelow.ok
-        for i in range(m):
-            s = 0.0
-            for c in range(k):
-                s += x[i * k + c] * x[i * k + c]
-            bad += not s < p
-    elif code == IN_RANGE:  # the largest magnitude in [Q_TINY, Q_HUGE] (so every entry is finite)
-        for i in range(m):
-            big, fin = 0.0, True
-            for c in range(k):
-                a = abs(x[i * k + c])
-                fin &= a <= Q_HUGE  # NaN fails here
-                big = max(big, a)
-            bad += not (fin & (big >= Q_TINY))
-    return bad
-
-
-@jit
-def _screen(f, k, lo, hi, codes, params, atol):  # type: ignore[no-untyped-def]
-    """Whether every row in ``[lo, hi)`` passes every rule ``codes`` (in blocks of ``SCREEN_ROWS``)."""
-    for b in range(lo, hi, SCREEN_ROWS):
-        e = min(b + SCREEN_ROWS, hi)
-        for r in range(codes.size):
-            if _count(f, k, b, e, codes[r], params[r], atol):
-                return False
-    return True
-
-
-@jit
-def _first_failing(f, k, code, p, atol):  # type: ignore[no-untyped-def]
-    """The first of the ``f.size // k`` rows that fails the rule ``code``, or -1."""
-    n = f.size // k if k else 0
-    for b in range(0, n, SCREEN_ROWS):
-        e = min(b + SCREEN_ROWS, n)
-        if _count(f, k, b, e, code, p, atol):
-            for i in range(b, e):
-                if _count(f, k, i, i + 1, code, p, atol):
-                    return i
-    return -1
-
-
-@jit
-def screen_one(x, k, plan, atol):  # type: ignore[no-untyped-def]
-    """Whether one input ``x`` (a C-contiguous array of ``k`` entries, any shape) passes every rule of
-    ``plan`` (:attr:`Arg.plan`): the batch screen on one row, for the generated ``*_single`` paths."""
-    return _screen(x.reshape(k), k, 0, 1, plan[0], plan[1], atol)
-
-
-@jit
-def screen_value(v, plan, atol):  # type: ignore[no-untyped-def]
-    """:func:`screen_one` of one float (an input of shape ``()``)."""
-    x = np.empty(1)
-    x[0] = v
-    return _screen(x, 1, 0, 1, plan[0], plan[1], atol)
-
-
-def screen(rows: Rows, arg: Arg, atol: float, lo: int = 0, hi: int = -1) -> bool:
-    """Whether rows ``[lo, hi)`` of ``rows`` (``(n, k)`` or ``(n,)``, C-contiguous) pass every rule of
-    ``arg`` untransformed; False sends the caller to :meth:`Rule.batch`, which raises naming the row."""
-    _bind()
-    codes, params = arg.plan
-    return bool(_screen(rows.reshape(-1), arg.size, lo, rows.shape[0] if hi < 0 else hi, codes, params, atol))

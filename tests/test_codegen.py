@@ -200,10 +200,10 @@ def _compiled(text):
     from rotations import _trig, spec
     from rotations._jit import OPTIONS
     from rotations.codegen.emit import BLOCK
+    from rotations.generated.so3 import rotation_residual_scalar_jit
 
-    spec._bind()
     namespace = {"math": math, "np": np, "jit": numba.njit(**OPTIONS), "BLOCK": BLOCK, "_trig": _trig, "ATOL": spec.ATOL,
-                 "screen_one": spec.screen_one, "screen_value": spec.screen_value}
+                 "rotation_residual_scalar_jit": rotation_residual_scalar_jit}
     exec(text, namespace)
     return namespace
 

@@ -10,7 +10,7 @@ import pytest
 
 import rotations as rot
 import rotations._api as api
-from rotations import spec
+from rotations import _screens, spec
 
 SPECIALS = (0.0, -0.0, np.nan, np.inf, -np.inf, 1e-200, 1e200, 1e151, -1e150, -1e149, 7.0, 1.0, 1e-100, 1e-101)
 
@@ -43,7 +43,7 @@ def _rules_pass(arg, rows):
     v = rows
     try:
         for rule in arg.rules:
-            v = rule.batch(v, arg.name, spec.ATOL, (rows.shape[0],))
+            v = _screens.apply_batch(rule, v, arg.name, spec.ATOL, (rows.shape[0],))
     except ValueError:
         return False
     return v is rows or np.array_equal(v, rows)
@@ -56,8 +56,8 @@ def test_screen_passes_only_what_every_rule_passes(arg, rng):
         with np.errstate(all="ignore"):  # the spoiled rows overflow the squares in the checks
             for i in range(rows.shape[0]):  # row by row: each verdict compared
                 one = rows[i : i + 1]
-                assert spec.screen(one, arg, spec.ATOL) == _rules_pass(arg, one), (arg, one)
-            assert not spec.screen(rows, arg, spec.ATOL)  # a third of them are bad
+                assert _screens.screen(one, arg, spec.ATOL) == _rules_pass(arg, one), (arg, one)
+            assert not _screens.screen(rows, arg, spec.ATOL)  # a third of them are bad
 
 
 def _kernels():
@@ -67,7 +67,7 @@ def _kernels():
 @pytest.mark.parametrize("module, name", _kernels(), ids=lambda v: v if isinstance(v, str) else v.__name__.rsplit(".", 1)[-1])
 def test_kernel_counts_exactly_the_rows_the_screen_refuses(module, name, rng):
     """Every generated batch kernel screens its rows in its own pass (the rules' printed
-    predicates): the count it returns is the number of rows :func:`spec.screen` refuses, row by
+    predicates): the count it returns is the number of rows :func:`_screens.screen` refuses, row by
     row, with one input spoiled at a time and the others valid."""
     sig = module.SIGNATURES[name]
     n = 600
@@ -78,7 +78,7 @@ def test_kernel_counts_exactly_the_rows_the_screen_refuses(module, name, rng):
             ins.append(rows)
         outs = [np.empty((n, int(np.prod(s))) if s else (n,)) for _, s in sig.outputs]
         with np.errstate(all="ignore"):  # spoiled rows make garbage, as they may
-            expected = sum(not all(spec.screen(x[i : i + 1], a, spec.ATOL) for x, a in zip(ins, sig.inputs)) for i in range(n))
+            expected = sum(not all(_screens.screen(x[i : i + 1], a, spec.ATOL) for x, a in zip(ins, sig.inputs)) for i in range(n))
             count = getattr(module, name)(*ins, *outs, spec.ATOL)
         assert 0 < expected < n and count == expected, (name, sig.inputs[spoil], count, expected)
 
@@ -165,16 +165,10 @@ def _single_inputs(sig, vals):
 def test_one_compiled_single_call_is_the_scalar_path_and_the_batch_row(name, rng):
     """The public single call is one compiled call, the printed ``*_single`` (the inputs' screen,
     then the scalar path's lines): on valid inputs it computes, bit for bit what the interpreted
-    ``*_scalar`` function and the batch path's row give, and the runner returns the same.  Its plan
-    is the arguments' ``Arg.plan``; it is compiled once, whatever layout or list the caller passes."""
+    ``*_scalar`` function and the batch path's row give, and the runner returns the same.  It is
+    compiled once, whatever layout or list the caller passes."""
     runner = api.RUNNERS[name]
     sig = runner.module.SIGNATURES[name]
-    printed = getattr(runner.module, f"_{name}_plan")
-    assert len(printed) == len(sig.inputs)
-    for (codes, params), arg in zip(printed, sig.inputs):
-        np.testing.assert_array_equal(codes, arg.plan[0])
-        np.testing.assert_array_equal(params, arg.plan[1])
-        assert codes.dtype == np.int64 and params.dtype == np.float64
     interpreted = getattr(runner.module, name + "_scalar")
     for _ in range(20):
         vals = _valid_floats(sig, rng)
@@ -207,3 +201,25 @@ def test_one_compiled_single_call_is_the_scalar_path_and_the_batch_row(name, rng
             for g, o in zip(again, outs):
                 np.testing.assert_array_equal(g, o)
     assert len(runner.single.signatures) == 1, runner.single.signatures
+
+
+@pytest.mark.parametrize("module, name", _kernels(), ids=lambda v: v if isinstance(v, str) else v.__name__.rsplit(".", 1)[-1])
+def test_single_path_refuses_exactly_the_inputs_the_screen_refuses(module, name, rng):
+    """The printed ``*_single`` screens its one input with the rules' printed predicates
+    (straight-line, not the runtime's count): it computes exactly where every input passes the
+    runtime's screen, and leaves its outputs untouched where one does not."""
+    sig = module.SIGNATURES[name]
+    single = getattr(module, name + "_single")
+    n = 120
+    for spoil in range(len(sig.inputs)):
+        ins = [_spoiled(arg, rng, n) if k == spoil else _spoiled(arg, rng, n, bad=0) for k, arg in enumerate(sig.inputs)]
+        for i in range(n):
+            rows = [x[i : i + 1] for x in ins]
+            passes = all(_screens.screen(r, a, spec.ATOL) for r, a in zip(rows, sig.inputs))
+            one = [r.reshape(a.shape) if a.shape else float(r[0]) for r, a in zip(rows, sig.inputs)]
+            outs = [np.full(shape, 7.0) for _, shape in sig.outputs]
+            with np.errstate(all="ignore"):
+                computed = single(*one, spec.ATOL, *outs)
+            assert computed == passes, (name, sig.inputs[spoil], [r.tolist() for r in rows])
+            if not computed:
+                assert all((o == 7.0).all() for o in outs)

@@ -81,14 +81,14 @@ def _imported_sources(path: Path) -> set[Path]:
             if parts:  # from .x import a: a may be a module of package x too
                 targets += [base.joinpath(*parts, alias.name) for alias in node.names]
             for t in targets:
-                # the generated files are the output, not a source (spec.py imports so3's residual)
+                # the generated files are the output, not a source
                 todo += [c for c in (t.with_suffix(".py"), t / "__init__.py") if c.exists() and c.is_relative_to(PACKAGE) and not c.is_relative_to(GENERATED)]
     return seen
 
 
 def _hashed_sources(module: str, body: str | None = None) -> list[tuple[str, Path]]:
     """What generated ``module`` is printed from: the generator, the derivation module and the package's
-    modules it imports (spec.py among them: the generated single paths call its compiled screen),
+    modules it imports (spec.py among them: its rules' printed predicates screen every kernel's inputs),
     ``_trig.py`` where a kernel of the module takes a sine (they inline it), and so3's sources where the
     module calls so3's compiled rotation residual.  numba's on-disk cache of a function is invalidated
     only by its own file: the new hash in the header then recompiles what embeds a changed screen or sine."""
@@ -147,7 +147,6 @@ def _text_hash(lines: list[str]) -> str:
 def render_module(name: str, factories: tuple[Callable[[], Kernel], ...]) -> str:
     kernels = [_build(f) for f in factories]
     rules = sorted({type(r).__name__ for k in kernels for i in k.inputs for r in i.rules})
-    screens = sorted({"screen_one" if i.shape else "screen_value" for k in kernels for i in k.inputs})
     body = "\n\n\n".join(render_kernel(k) for k in kernels)
     header = [
         "# GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).",
@@ -160,7 +159,7 @@ def render_module(name: str, factories: tuple[Callable[[], Kernel], ...]) -> str
         "",
         *(["from .. import _trig"] if "_trig." in body else []),
         "from .._jit import jit",
-        f"from ..spec import ATOL, Arg, {', '.join(rules)}, Signature, {', '.join(screens)}",
+        f"from ..spec import ATOL, Arg, {', '.join(rules)}, Signature",
         # the rotation screen's residual: so3's own kernel, compiled (spec.IsRotation.printed)
         *(["from .so3 import rotation_residual_scalar_jit"] if name != "so3" and "rotation_residual_scalar_jit(" in body else []),
         "",

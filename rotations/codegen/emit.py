@@ -3,9 +3,9 @@
 * ``name_scalar(*floats)`` — the single-input path: the expressions printed for :mod:`math`, with
   plain ``if`` for branches, returning one tuple of floats per output.
 * ``name_single(inputs..., atol, outputs...)`` — for one input per argument (an array of the
-  argument's shape, a float for shape ``()``): the inputs' rules' compiled screen
-  (:func:`rotations.spec.screen_one`, the batch screen on one row, with the plan printed beside
-  it), then ``name_scalar`` compiled (``name_scalar_jit``), its floats stored into outputs of
+  argument's shape, a float for shape ``()``): the inputs' rules' printed predicates
+  (:meth:`rotations.spec.Rule.printed`, as the batch path screens a row), then ``name_scalar``
+  compiled (``name_scalar_jit``), its floats stored into outputs of
   their own shapes.  The public functions' single call is this one compiled call; it returns
   False (outputs untouched) where a rule refuses or would transform an input, and the caller then
   takes the raising path.
@@ -339,8 +339,8 @@ def _scalar_lines(steps: Iterable[Line | Case], ind: str) -> list[str]:
 _LIBM = frozenset({"_trig.sin", "_trig.cos", "_trig.atan", "_trig.atan2", "math.tan", "math.asin", "math.acos", "math.hypot", "math.exp", "math.log"})
 _NAME = re.compile(r"[A-Za-z_][A-Za-z_0-9]*")
 #: Names the batch function itself binds; no kernel symbol may use them.
-_RESERVED = frozenset({"i", "j", "blk", "col", "lo", "rows", "block", "np", "math", "jit", "BLOCK", "SUM_BLOCK", "ATOL", "atol", "bad", "res", "screen_one",
-                       "screen_value", "redo_b", "n_redo", "r_redo", *CROSSING.values()})
+_RESERVED = frozenset({"i", "j", "blk", "col", "lo", "rows", "block", "np", "math", "jit", "BLOCK", "SUM_BLOCK", "ATOL", "atol", "bad", "res",
+                       "redo_b", "n_redo", "r_redo", *CROSSING.values()})
 _DTYPE = {"bool": "np.bool_", "int": "np.int64"}
 #: The single-input path's sine and cosine (rotations._trig): index in sincos_reduced's pair.
 _TRIG = {"_trig.sin": 0, "_trig.cos": 1}
@@ -616,29 +616,22 @@ def _element(name: str, shape: tuple[int, ...], k: int) -> str:
     return f"{name}[{', '.join(map(str, reversed(index))) or '()'}]"
 
 
-def _plan_text(plan: tuple[Iterable[Any], Iterable[Any]]) -> str:
-    """A screen plan (:attr:`rotations.spec.Arg.plan`: rule codes, parameters) as Python source."""
-    codes, params = plan
-    nums = ", ".join("math.inf" if p == math.inf else repr(float(p)) for p in params)
-    return f"(np.array([{', '.join(str(int(c)) for c in codes)}], np.int64), np.array([{nums}], np.float64))"
-
-
 def _single_function(kernel: Kernel, ins: list[str], outs: list[str]) -> list[str]:
-    """The scalar path compiled (``name_scalar_jit``) and ``name_single``: the inputs' screen, then
-    that compiled scalar path on the input elements, stored into the outputs; True if it computed."""
-    plan = f"_{kernel.name}_plan"
+    """The scalar path compiled (``name_scalar_jit``) and ``name_single``: the inputs' rules (their
+    printed predicates, straight-line), then that compiled scalar path on the input elements, stored
+    into the outputs; True if it computed."""
     shapes = ", ".join(f"{a.name} {tuple(a.shape)}" if a.shape else f"{a.name} (float)" for a in kernel.inputs)
     oshapes = ", ".join(f"{n} {tuple(s)}" for n, s, _ in kernel.outputs)
-    screens = [
-        f"screen_one({a.name}, {math.prod(a.shape)}, {plan}[{j}], atol)" if a.shape else f"screen_value({a.name}, {plan}[{j}], atol)"
-        for j, a in enumerate(kernel.inputs)
-    ]
-    elements = [_element(a.name, a.shape, k) if a.shape else a.name for a in kernel.inputs for k in range(max(1, math.prod(a.shape)))]
+    elements = {a.name: [_element(a.name, a.shape, k) for k in range(math.prod(a.shape))] if a.shape else [a.name] for a in kernel.inputs}
+    stmts, tests = [], []
+    for a in kernel.inputs:
+        for n, rule in enumerate(a.arg().screened):
+            more, test = rule.printed(elements[a.name], f"{a.name}{n}")
+            stmts += [f"{INDENT}{line}" for line in more]
+            tests.append(test)
     v = [
         "#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.",
         f"{kernel.name}_scalar_jit = jit({kernel.name}_scalar)",
-        "#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.",
-        f"{plan} = ({', '.join(_plan_text(a.arg().plan) for a in kernel.inputs)},)",
         "",
         "",
         "@jit",
@@ -648,9 +641,10 @@ def _single_function(kernel: Kernel, ins: list[str], outs: list[str]) -> list[st
         f"{INDENT}Single-input path, compiled. Inputs {shapes}, screened by their rules; outputs {oshapes}, written in",
         f"{INDENT}place. False (outputs untouched) where a rule refuses or would transform an input.",
         f'{INDENT}"""',
-        f"{INDENT}if not ({' and '.join(screens)}):",
+        *stmts,
+        f"{INDENT}if not ({' & '.join(tests)}):",
         f"{INDENT * 2}return False",
-        f"{INDENT}res = {kernel.name}_scalar_jit({', '.join(elements)})",
+        f"{INDENT}res = {kernel.name}_scalar_jit({', '.join(e for a in kernel.inputs for e in elements[a.name])})",
     ]
     for j, (name, shape, elems) in enumerate(kernel.outputs):
         v += [f"{INDENT}{_element(name, shape, k)} = res[{j}][{k}]" for k in range(len(elems))]

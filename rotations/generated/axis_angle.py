@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/axis_angle.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): de1b19f86b29885b4b683be626be26cc50ccc8586dc22e29d49f49fa83341da7
-# sha256 of this file without this line: 849ce162b9b20a58d9b782d4b2807ee922d69fb2eba0e4a156158680b3008a05
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): fcc0a0d7346c99becca7b21fba9e40dfae37d78a4faa0e2a5c96459548b0147a
+# sha256 of this file without this line: 3a7d45f3b5d645fcf2edd0e5d9bd2a6678aed4709b784657f38cad8d859907e1
 """Generated kernels: axis_angle_to_matrix, matrix_to_axis_angle."""
 import math
 
@@ -9,7 +9,7 @@ import numpy as np
 
 from .. import _trig
 from .._jit import jit
-from ..spec import ATOL, Arg, Finite, IsRotation, NonZero, Signature, screen_one, screen_value
+from ..spec import ATOL, Arg, Finite, IsRotation, NonZero, Signature
 from .so3 import rotation_residual_scalar_jit
 
 BLOCK = 512
@@ -143,8 +143,6 @@ def axis_angle_to_matrix_scalar(u0, u1, u2, t):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 axis_angle_to_matrix_scalar_jit = jit(axis_angle_to_matrix_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_axis_angle_to_matrix_plan = ((np.array([0, 1], np.int64), np.array([math.inf, 0.0], np.float64)), (np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -154,7 +152,7 @@ def axis_angle_to_matrix_single(axis, angle, atol, R):
     Single-input path, compiled. Inputs axis (3,), angle (float), screened by their rules; outputs R (3, 3), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(axis, 3, _axis_angle_to_matrix_plan[0], atol) and screen_value(angle, _axis_angle_to_matrix_plan[1], atol)):
+    if not ((abs(axis[0]) < math.inf) & (abs(axis[1]) < math.inf) & (abs(axis[2]) < math.inf) & ((axis[0] != 0) | (axis[1] != 0) | (axis[2] != 0)) & (abs(angle) < 1e+150)):
         return False
     res = axis_angle_to_matrix_scalar_jit(axis[0], axis[1], axis[2], angle)
     R[0, 0] = res[0][0]
@@ -350,8 +348,6 @@ def matrix_to_axis_angle_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 matrix_to_axis_angle_scalar_jit = jit(matrix_to_axis_angle_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_matrix_to_axis_angle_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -361,7 +357,8 @@ def matrix_to_axis_angle_single(R, atol, axis, angle):
     Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs axis (3,), angle (), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R, 9, _matrix_to_axis_angle_plan[0], atol)):
+    (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    if not ((_err_R0 <= atol) & (_det_R0 > 0)):
         return False
     res = matrix_to_axis_angle_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
     axis[0] = res[0][0]

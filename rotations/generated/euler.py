@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 11a042d5a98ecb5c40783c13df6431a4243f7eee6dd486ada6fc432d15f214fa
-# sha256 of this file without this line: 08a36aeb7cc374056020c4d818cff994f53aea787f2ff949cfa91b477fd2288a
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): e868e239f2c2f9df2c15622f551940d7fe65aec9795925f80de6ccb210d5ca78
+# sha256 of this file without this line: b38794f07441130fdf214bd8871bd8d02105e04263407ff1469188afcddd0b31
 """Generated kernels: rot_x, rot_y, rot_z, euler_to_matrix, matrix_to_euler."""
 import math
 
@@ -9,7 +9,7 @@ import numpy as np
 
 from .. import _trig
 from .._jit import jit
-from ..spec import ATOL, Arg, Finite, IsRotation, Signature, screen_one, screen_value
+from ..spec import ATOL, Arg, Finite, IsRotation, Signature
 from .so3 import rotation_residual_scalar_jit
 
 BLOCK = 512
@@ -82,8 +82,6 @@ def rot_x_scalar(a):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 rot_x_scalar_jit = jit(rot_x_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_rot_x_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -93,7 +91,7 @@ def rot_x_single(angle, atol, R):
     Single-input path, compiled. Inputs angle (float), screened by their rules; outputs R (3, 3), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_value(angle, _rot_x_plan[0], atol)):
+    if not ((abs(angle) < 1e+150)):
         return False
     res = rot_x_scalar_jit(angle)
     R[0, 0] = res[0][0]
@@ -176,8 +174,6 @@ def rot_y_scalar(a):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 rot_y_scalar_jit = jit(rot_y_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_rot_y_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -187,7 +183,7 @@ def rot_y_single(angle, atol, R):
     Single-input path, compiled. Inputs angle (float), screened by their rules; outputs R (3, 3), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_value(angle, _rot_y_plan[0], atol)):
+    if not ((abs(angle) < 1e+150)):
         return False
     res = rot_y_scalar_jit(angle)
     R[0, 0] = res[0][0]
@@ -270,8 +266,6 @@ def rot_z_scalar(a):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 rot_z_scalar_jit = jit(rot_z_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_rot_z_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -281,7 +275,7 @@ def rot_z_single(angle, atol, R):
     Single-input path, compiled. Inputs angle (float), screened by their rules; outputs R (3, 3), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_value(angle, _rot_z_plan[0], atol)):
+    if not ((abs(angle) < 1e+150)):
         return False
     res = rot_z_scalar_jit(angle)
     R[0, 0] = res[0][0]
@@ -396,8 +390,6 @@ def euler_to_matrix_scalar(alpha, beta, gamma):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 euler_to_matrix_scalar_jit = jit(euler_to_matrix_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_euler_to_matrix_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -407,7 +399,7 @@ def euler_to_matrix_single(angles, atol, R):
     Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs R (3, 3), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(angles, 3, _euler_to_matrix_plan[0], atol)):
+    if not ((abs(angles[0]) < 1e+150) & (abs(angles[1]) < 1e+150) & (abs(angles[2]) < 1e+150)):
         return False
     res = euler_to_matrix_scalar_jit(angles[0], angles[1], angles[2])
     R[0, 0] = res[0][0]
@@ -533,8 +525,6 @@ def matrix_to_euler_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 matrix_to_euler_scalar_jit = jit(matrix_to_euler_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_matrix_to_euler_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -544,7 +534,8 @@ def matrix_to_euler_single(R, atol, angles):
     Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R, 9, _matrix_to_euler_plan[0], atol)):
+    (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    if not ((_err_R0 <= atol) & (_det_R0 > 0)):
         return False
     res = matrix_to_euler_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
     angles[0] = res[0][0]

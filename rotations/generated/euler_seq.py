@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler_seq.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): bd11b1349a79cd5746da9fd0a921c75873e3d5e3cf8af87ecc8ed8962ca002ec
-# sha256 of this file without this line: 6dc80ef4d8ef29efc7833b46b74f1525ac6e7e9a056660f754b7ae0efa35bd0d
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 2fde279da75468665b46f33cef1df1737dcd86b43f2cdf3b5ac4266d98d5851c
+# sha256 of this file without this line: 4f7fe9f4021a8b746e530a990cda7a3744e48b1c1ddbfaa21b6793418f1e92c3
 """Generated kernels: euler_to_matrix_xyx, matrix_to_euler_xyx, euler_to_quat_xyx, quat_to_euler_xyx, euler_to_quat_xyz, quat_to_euler_xyz, euler_to_matrix_xzx, matrix_to_euler_xzx, euler_to_quat_xzx, quat_to_euler_xzx, euler_to_matrix_xzy, matrix_to_euler_xzy, euler_to_quat_xzy, quat_to_euler_xzy, euler_to_matrix_yxy, matrix_to_euler_yxy, euler_to_quat_yxy, quat_to_euler_yxy, euler_to_matrix_yxz, matrix_to_euler_yxz, euler_to_quat_yxz, quat_to_euler_yxz, euler_to_matrix_yzx, matrix_to_euler_yzx, euler_to_quat_yzx, quat_to_euler_yzx, euler_to_matrix_yzy, matrix_to_euler_yzy, euler_to_quat_yzy, quat_to_euler_yzy, euler_to_matrix_zxy, matrix_to_euler_zxy, euler_to_quat_zxy, quat_to_euler_zxy, euler_to_matrix_zxz, matrix_to_euler_zxz, euler_to_quat_zxz, quat_to_euler_zxz, euler_to_matrix_zyx, matrix_to_euler_zyx, euler_to_quat_zyx, quat_to_euler_zyx, euler_to_matrix_zyz, matrix_to_euler_zyz, euler_to_quat_zyz, quat_to_euler_zyz, matrix_to_euler_XYX, quat_to_euler_XYX, matrix_to_euler_ZYX, quat_to_euler_ZYX, matrix_to_euler_XZX, quat_to_euler_XZX, matrix_to_euler_YZX, quat_to_euler_YZX, matrix_to_euler_YXY, quat_to_euler_YXY, matrix_to_euler_ZXY, quat_to_euler_ZXY, matrix_to_euler_XZY, quat_to_euler_XZY, matrix_to_euler_YZY, quat_to_euler_YZY, matrix_to_euler_YXZ, quat_to_euler_YXZ, matrix_to_euler_ZXZ, quat_to_euler_ZXZ, matrix_to_euler_XYZ, quat_to_euler_XYZ, matrix_to_euler_ZYZ, quat_to_euler_ZYZ."""
 import math
 
@@ -9,7 +9,7 @@ import numpy as np
 
 from .. import _trig
 from .._jit import jit
-from ..spec import ATOL, Arg, Finite, IsRotation, NonZero, Rescaled, Signature, screen_one
+from ..spec import ATOL, Arg, Finite, IsRotation, NonZero, Rescaled, Signature
 from .so3 import rotation_residual_scalar_jit
 
 BLOCK = 512
@@ -114,8 +114,6 @@ def euler_to_matrix_xyx_scalar(alpha, beta, gamma):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 euler_to_matrix_xyx_scalar_jit = jit(euler_to_matrix_xyx_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_euler_to_matrix_xyx_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -125,7 +123,7 @@ def euler_to_matrix_xyx_single(angles, atol, R):
     Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs R (3, 3), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(angles, 3, _euler_to_matrix_xyx_plan[0], atol)):
+    if not ((abs(angles[0]) < 1e+150) & (abs(angles[1]) < 1e+150) & (abs(angles[2]) < 1e+150)):
         return False
     res = euler_to_matrix_xyx_scalar_jit(angles[0], angles[1], angles[2])
     R[0, 0] = res[0][0]
@@ -251,8 +249,6 @@ def matrix_to_euler_xyx_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 matrix_to_euler_xyx_scalar_jit = jit(matrix_to_euler_xyx_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_matrix_to_euler_xyx_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -262,7 +258,8 @@ def matrix_to_euler_xyx_single(R, atol, angles):
     Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R, 9, _matrix_to_euler_xyx_plan[0], atol)):
+    (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    if not ((_err_R0 <= atol) & (_det_R0 > 0)):
         return False
     res = matrix_to_euler_xyx_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
     angles[0] = res[0][0]
@@ -515,8 +512,6 @@ def euler_to_quat_xyx_scalar(alpha, beta, gamma):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 euler_to_quat_xyx_scalar_jit = jit(euler_to_quat_xyx_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_euler_to_quat_xyx_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -526,7 +521,7 @@ def euler_to_quat_xyx_single(angles, atol, q):
     Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs q (4,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(angles, 3, _euler_to_quat_xyx_plan[0], atol)):
+    if not ((abs(angles[0]) < 1e+150) & (abs(angles[1]) < 1e+150) & (abs(angles[2]) < 1e+150)):
         return False
     res = euler_to_quat_xyx_scalar_jit(angles[0], angles[1], angles[2])
     q[0] = res[0][0]
@@ -863,8 +858,6 @@ def quat_to_euler_xyx_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_to_euler_xyx_scalar_jit = jit(quat_to_euler_xyx_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_to_euler_xyx_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -874,7 +867,7 @@ def quat_to_euler_xyx_single(q, atol, angles):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_to_euler_xyx_plan[0], atol)):
+    if not ((abs(q[0]) <= 1e+150) & (abs(q[1]) <= 1e+150) & (abs(q[2]) <= 1e+150) & (abs(q[3]) <= 1e+150) & ((abs(q[0]) >= 1e-100) | (abs(q[1]) >= 1e-100) | (abs(q[2]) >= 1e-100) | (abs(q[3]) >= 1e-100))):
         return False
     res = quat_to_euler_xyx_scalar_jit(q[0], q[1], q[2], q[3])
     angles[0] = res[0][0]
@@ -1127,8 +1120,6 @@ def euler_to_quat_xyz_scalar(alpha, beta, gamma):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 euler_to_quat_xyz_scalar_jit = jit(euler_to_quat_xyz_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_euler_to_quat_xyz_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -1138,7 +1129,7 @@ def euler_to_quat_xyz_single(angles, atol, q):
     Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs q (4,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(angles, 3, _euler_to_quat_xyz_plan[0], atol)):
+    if not ((abs(angles[0]) < 1e+150) & (abs(angles[1]) < 1e+150) & (abs(angles[2]) < 1e+150)):
         return False
     res = euler_to_quat_xyz_scalar_jit(angles[0], angles[1], angles[2])
     q[0] = res[0][0]
@@ -1475,8 +1466,6 @@ def quat_to_euler_xyz_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_to_euler_xyz_scalar_jit = jit(quat_to_euler_xyz_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_to_euler_xyz_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -1486,7 +1475,7 @@ def quat_to_euler_xyz_single(q, atol, angles):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_to_euler_xyz_plan[0], atol)):
+    if not ((abs(q[0]) <= 1e+150) & (abs(q[1]) <= 1e+150) & (abs(q[2]) <= 1e+150) & (abs(q[3]) <= 1e+150) & ((abs(q[0]) >= 1e-100) | (abs(q[1]) >= 1e-100) | (abs(q[2]) >= 1e-100) | (abs(q[3]) >= 1e-100))):
         return False
     res = quat_to_euler_xyz_scalar_jit(q[0], q[1], q[2], q[3])
     angles[0] = res[0][0]
@@ -1595,8 +1584,6 @@ def euler_to_matrix_xzx_scalar(alpha, beta, gamma):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 euler_to_matrix_xzx_scalar_jit = jit(euler_to_matrix_xzx_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_euler_to_matrix_xzx_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -1606,7 +1593,7 @@ def euler_to_matrix_xzx_single(angles, atol, R):
     Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs R (3, 3), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(angles, 3, _euler_to_matrix_xzx_plan[0], atol)):
+    if not ((abs(angles[0]) < 1e+150) & (abs(angles[1]) < 1e+150) & (abs(angles[2]) < 1e+150)):
         return False
     res = euler_to_matrix_xzx_scalar_jit(angles[0], angles[1], angles[2])
     R[0, 0] = res[0][0]
@@ -1732,8 +1719,6 @@ def matrix_to_euler_xzx_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 matrix_to_euler_xzx_scalar_jit = jit(matrix_to_euler_xzx_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_matrix_to_euler_xzx_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -1743,7 +1728,8 @@ def matrix_to_euler_xzx_single(R, atol, angles):
     Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R, 9, _matrix_to_euler_xzx_plan[0], atol)):
+    (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    if not ((_err_R0 <= atol) & (_det_R0 > 0)):
         return False
     res = matrix_to_euler_xzx_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
     angles[0] = res[0][0]
@@ -1996,8 +1982,6 @@ def euler_to_quat_xzx_scalar(alpha, beta, gamma):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 euler_to_quat_xzx_scalar_jit = jit(euler_to_quat_xzx_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_euler_to_quat_xzx_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -2007,7 +1991,7 @@ def euler_to_quat_xzx_single(angles, atol, q):
     Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs q (4,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(angles, 3, _euler_to_quat_xzx_plan[0], atol)):
+    if not ((abs(angles[0]) < 1e+150) & (abs(angles[1]) < 1e+150) & (abs(angles[2]) < 1e+150)):
         return False
     res = euler_to_quat_xzx_scalar_jit(angles[0], angles[1], angles[2])
     q[0] = res[0][0]
@@ -2344,8 +2328,6 @@ def quat_to_euler_xzx_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_to_euler_xzx_scalar_jit = jit(quat_to_euler_xzx_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_to_euler_xzx_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -2355,7 +2337,7 @@ def quat_to_euler_xzx_single(q, atol, angles):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_to_euler_xzx_plan[0], atol)):
+    if not ((abs(q[0]) <= 1e+150) & (abs(q[1]) <= 1e+150) & (abs(q[2]) <= 1e+150) & (abs(q[3]) <= 1e+150) & ((abs(q[0]) >= 1e-100) | (abs(q[1]) >= 1e-100) | (abs(q[2]) >= 1e-100) | (abs(q[3]) >= 1e-100))):
         return False
     res = quat_to_euler_xzx_scalar_jit(q[0], q[1], q[2], q[3])
     angles[0] = res[0][0]
@@ -2464,8 +2446,6 @@ def euler_to_matrix_xzy_scalar(alpha, beta, gamma):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 euler_to_matrix_xzy_scalar_jit = jit(euler_to_matrix_xzy_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_euler_to_matrix_xzy_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -2475,7 +2455,7 @@ def euler_to_matrix_xzy_single(angles, atol, R):
     Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs R (3, 3), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(angles, 3, _euler_to_matrix_xzy_plan[0], atol)):
+    if not ((abs(angles[0]) < 1e+150) & (abs(angles[1]) < 1e+150) & (abs(angles[2]) < 1e+150)):
         return False
     res = euler_to_matrix_xzy_scalar_jit(angles[0], angles[1], angles[2])
     R[0, 0] = res[0][0]
@@ -2601,8 +2581,6 @@ def matrix_to_euler_xzy_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 matrix_to_euler_xzy_scalar_jit = jit(matrix_to_euler_xzy_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_matrix_to_euler_xzy_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -2612,7 +2590,8 @@ def matrix_to_euler_xzy_single(R, atol, angles):
     Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R, 9, _matrix_to_euler_xzy_plan[0], atol)):
+    (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    if not ((_err_R0 <= atol) & (_det_R0 > 0)):
         return False
     res = matrix_to_euler_xzy_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
     angles[0] = res[0][0]
@@ -2865,8 +2844,6 @@ def euler_to_quat_xzy_scalar(alpha, beta, gamma):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 euler_to_quat_xzy_scalar_jit = jit(euler_to_quat_xzy_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_euler_to_quat_xzy_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -2876,7 +2853,7 @@ def euler_to_quat_xzy_single(angles, atol, q):
     Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs q (4,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(angles, 3, _euler_to_quat_xzy_plan[0], atol)):
+    if not ((abs(angles[0]) < 1e+150) & (abs(angles[1]) < 1e+150) & (abs(angles[2]) < 1e+150)):
         return False
     res = euler_to_quat_xzy_scalar_jit(angles[0], angles[1], angles[2])
     q[0] = res[0][0]
@@ -3213,8 +3190,6 @@ def quat_to_euler_xzy_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_to_euler_xzy_scalar_jit = jit(quat_to_euler_xzy_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_to_euler_xzy_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -3224,7 +3199,7 @@ def quat_to_euler_xzy_single(q, atol, angles):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_to_euler_xzy_plan[0], atol)):
+    if not ((abs(q[0]) <= 1e+150) & (abs(q[1]) <= 1e+150) & (abs(q[2]) <= 1e+150) & (abs(q[3]) <= 1e+150) & ((abs(q[0]) >= 1e-100) | (abs(q[1]) >= 1e-100) | (abs(q[2]) >= 1e-100) | (abs(q[3]) >= 1e-100))):
         return False
     res = quat_to_euler_xzy_scalar_jit(q[0], q[1], q[2], q[3])
     angles[0] = res[0][0]
@@ -3333,8 +3308,6 @@ def euler_to_matrix_yxy_scalar(alpha, beta, gamma):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 euler_to_matrix_yxy_scalar_jit = jit(euler_to_matrix_yxy_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_euler_to_matrix_yxy_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -3344,7 +3317,7 @@ def euler_to_matrix_yxy_single(angles, atol, R):
     Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs R (3, 3), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(angles, 3, _euler_to_matrix_yxy_plan[0], atol)):
+    if not ((abs(angles[0]) < 1e+150) & (abs(angles[1]) < 1e+150) & (abs(angles[2]) < 1e+150)):
         return False
     res = euler_to_matrix_yxy_scalar_jit(angles[0], angles[1], angles[2])
     R[0, 0] = res[0][0]
@@ -3470,8 +3443,6 @@ def matrix_to_euler_yxy_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 matrix_to_euler_yxy_scalar_jit = jit(matrix_to_euler_yxy_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_matrix_to_euler_yxy_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -3481,7 +3452,8 @@ def matrix_to_euler_yxy_single(R, atol, angles):
     Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R, 9, _matrix_to_euler_yxy_plan[0], atol)):
+    (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    if not ((_err_R0 <= atol) & (_det_R0 > 0)):
         return False
     res = matrix_to_euler_yxy_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
     angles[0] = res[0][0]
@@ -3734,8 +3706,6 @@ def euler_to_quat_yxy_scalar(alpha, beta, gamma):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 euler_to_quat_yxy_scalar_jit = jit(euler_to_quat_yxy_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_euler_to_quat_yxy_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -3745,7 +3715,7 @@ def euler_to_quat_yxy_single(angles, atol, q):
     Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs q (4,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(angles, 3, _euler_to_quat_yxy_plan[0], atol)):
+    if not ((abs(angles[0]) < 1e+150) & (abs(angles[1]) < 1e+150) & (abs(angles[2]) < 1e+150)):
         return False
     res = euler_to_quat_yxy_scalar_jit(angles[0], angles[1], angles[2])
     q[0] = res[0][0]
@@ -4082,8 +4052,6 @@ def quat_to_euler_yxy_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_to_euler_yxy_scalar_jit = jit(quat_to_euler_yxy_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_to_euler_yxy_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -4093,7 +4061,7 @@ def quat_to_euler_yxy_single(q, atol, angles):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_to_euler_yxy_plan[0], atol)):
+    if not ((abs(q[0]) <= 1e+150) & (abs(q[1]) <= 1e+150) & (abs(q[2]) <= 1e+150) & (abs(q[3]) <= 1e+150) & ((abs(q[0]) >= 1e-100) | (abs(q[1]) >= 1e-100) | (abs(q[2]) >= 1e-100) | (abs(q[3]) >= 1e-100))):
         return False
     res = quat_to_euler_yxy_scalar_jit(q[0], q[1], q[2], q[3])
     angles[0] = res[0][0]
@@ -4202,8 +4170,6 @@ def euler_to_matrix_yxz_scalar(alpha, beta, gamma):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 euler_to_matrix_yxz_scalar_jit = jit(euler_to_matrix_yxz_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_euler_to_matrix_yxz_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -4213,7 +4179,7 @@ def euler_to_matrix_yxz_single(angles, atol, R):
     Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs R (3, 3), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(angles, 3, _euler_to_matrix_yxz_plan[0], atol)):
+    if not ((abs(angles[0]) < 1e+150) & (abs(angles[1]) < 1e+150) & (abs(angles[2]) < 1e+150)):
         return False
     res = euler_to_matrix_yxz_scalar_jit(angles[0], angles[1], angles[2])
     R[0, 0] = res[0][0]
@@ -4339,8 +4305,6 @@ def matrix_to_euler_yxz_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 matrix_to_euler_yxz_scalar_jit = jit(matrix_to_euler_yxz_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_matrix_to_euler_yxz_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -4350,7 +4314,8 @@ def matrix_to_euler_yxz_single(R, atol, angles):
     Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R, 9, _matrix_to_euler_yxz_plan[0], atol)):
+    (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    if not ((_err_R0 <= atol) & (_det_R0 > 0)):
         return False
     res = matrix_to_euler_yxz_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
     angles[0] = res[0][0]
@@ -4603,8 +4568,6 @@ def euler_to_quat_yxz_scalar(alpha, beta, gamma):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 euler_to_quat_yxz_scalar_jit = jit(euler_to_quat_yxz_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_euler_to_quat_yxz_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -4614,7 +4577,7 @@ def euler_to_quat_yxz_single(angles, atol, q):
     Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs q (4,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(angles, 3, _euler_to_quat_yxz_plan[0], atol)):
+    if not ((abs(angles[0]) < 1e+150) & (abs(angles[1]) < 1e+150) & (abs(angles[2]) < 1e+150)):
         return False
     res = euler_to_quat_yxz_scalar_jit(angles[0], angles[1], angles[2])
     q[0] = res[0][0]
@@ -4951,8 +4914,6 @@ def quat_to_euler_yxz_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_to_euler_yxz_scalar_jit = jit(quat_to_euler_yxz_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_to_euler_yxz_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -4962,7 +4923,7 @@ def quat_to_euler_yxz_single(q, atol, angles):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_to_euler_yxz_plan[0], atol)):
+    if not ((abs(q[0]) <= 1e+150) & (abs(q[1]) <= 1e+150) & (abs(q[2]) <= 1e+150) & (abs(q[3]) <= 1e+150) & ((abs(q[0]) >= 1e-100) | (abs(q[1]) >= 1e-100) | (abs(q[2]) >= 1e-100) | (abs(q[3]) >= 1e-100))):
         return False
     res = quat_to_euler_yxz_scalar_jit(q[0], q[1], q[2], q[3])
     angles[0] = res[0][0]
@@ -5071,8 +5032,6 @@ def euler_to_matrix_yzx_scalar(alpha, beta, gamma):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 euler_to_matrix_yzx_scalar_jit = jit(euler_to_matrix_yzx_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_euler_to_matrix_yzx_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -5082,7 +5041,7 @@ def euler_to_matrix_yzx_single(angles, atol, R):
     Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs R (3, 3), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(angles, 3, _euler_to_matrix_yzx_plan[0], atol)):
+    if not ((abs(angles[0]) < 1e+150) & (abs(angles[1]) < 1e+150) & (abs(angles[2]) < 1e+150)):
         return False
     res = euler_to_matrix_yzx_scalar_jit(angles[0], angles[1], angles[2])
     R[0, 0] = res[0][0]
@@ -5208,8 +5167,6 @@ def matrix_to_euler_yzx_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 matrix_to_euler_yzx_scalar_jit = jit(matrix_to_euler_yzx_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_matrix_to_euler_yzx_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -5219,7 +5176,8 @@ def matrix_to_euler_yzx_single(R, atol, angles):
     Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R, 9, _matrix_to_euler_yzx_plan[0], atol)):
+    (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    if not ((_err_R0 <= atol) & (_det_R0 > 0)):
         return False
     res = matrix_to_euler_yzx_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
     angles[0] = res[0][0]
@@ -5472,8 +5430,6 @@ def euler_to_quat_yzx_scalar(alpha, beta, gamma):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 euler_to_quat_yzx_scalar_jit = jit(euler_to_quat_yzx_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_euler_to_quat_yzx_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -5483,7 +5439,7 @@ def euler_to_quat_yzx_single(angles, atol, q):
     Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs q (4,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(angles, 3, _euler_to_quat_yzx_plan[0], atol)):
+    if not ((abs(angles[0]) < 1e+150) & (abs(angles[1]) < 1e+150) & (abs(angles[2]) < 1e+150)):
         return False
     res = euler_to_quat_yzx_scalar_jit(angles[0], angles[1], angles[2])
     q[0] = res[0][0]
@@ -5820,8 +5776,6 @@ def quat_to_euler_yzx_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_to_euler_yzx_scalar_jit = jit(quat_to_euler_yzx_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_to_euler_yzx_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -5831,7 +5785,7 @@ def quat_to_euler_yzx_single(q, atol, angles):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_to_euler_yzx_plan[0], atol)):
+    if not ((abs(q[0]) <= 1e+150) & (abs(q[1]) <= 1e+150) & (abs(q[2]) <= 1e+150) & (abs(q[3]) <= 1e+150) & ((abs(q[0]) >= 1e-100) | (abs(q[1]) >= 1e-100) | (abs(q[2]) >= 1e-100) | (abs(q[3]) >= 1e-100))):
         return False
     res = quat_to_euler_yzx_scalar_jit(q[0], q[1], q[2], q[3])
     angles[0] = res[0][0]
@@ -5940,8 +5894,6 @@ def euler_to_matrix_yzy_scalar(alpha, beta, gamma):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 euler_to_matrix_yzy_scalar_jit = jit(euler_to_matrix_yzy_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_euler_to_matrix_yzy_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -5951,7 +5903,7 @@ def euler_to_matrix_yzy_single(angles, atol, R):
     Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs R (3, 3), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(angles, 3, _euler_to_matrix_yzy_plan[0], atol)):
+    if not ((abs(angles[0]) < 1e+150) & (abs(angles[1]) < 1e+150) & (abs(angles[2]) < 1e+150)):
         return False
     res = euler_to_matrix_yzy_scalar_jit(angles[0], angles[1], angles[2])
     R[0, 0] = res[0][0]
@@ -6077,8 +6029,6 @@ def matrix_to_euler_yzy_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 matrix_to_euler_yzy_scalar_jit = jit(matrix_to_euler_yzy_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_matrix_to_euler_yzy_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -6088,7 +6038,8 @@ def matrix_to_euler_yzy_single(R, atol, angles):
     Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R, 9, _matrix_to_euler_yzy_plan[0], atol)):
+    (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    if not ((_err_R0 <= atol) & (_det_R0 > 0)):
         return False
     res = matrix_to_euler_yzy_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
     angles[0] = res[0][0]
@@ -6341,8 +6292,6 @@ def euler_to_quat_yzy_scalar(alpha, beta, gamma):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 euler_to_quat_yzy_scalar_jit = jit(euler_to_quat_yzy_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_euler_to_quat_yzy_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -6352,7 +6301,7 @@ def euler_to_quat_yzy_single(angles, atol, q):
     Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs q (4,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(angles, 3, _euler_to_quat_yzy_plan[0], atol)):
+    if not ((abs(angles[0]) < 1e+150) & (abs(angles[1]) < 1e+150) & (abs(angles[2]) < 1e+150)):
         return False
     res = euler_to_quat_yzy_scalar_jit(angles[0], angles[1], angles[2])
     q[0] = res[0][0]
@@ -6689,8 +6638,6 @@ def quat_to_euler_yzy_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_to_euler_yzy_scalar_jit = jit(quat_to_euler_yzy_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_to_euler_yzy_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -6700,7 +6647,7 @@ def quat_to_euler_yzy_single(q, atol, angles):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_to_euler_yzy_plan[0], atol)):
+    if not ((abs(q[0]) <= 1e+150) & (abs(q[1]) <= 1e+150) & (abs(q[2]) <= 1e+150) & (abs(q[3]) <= 1e+150) & ((abs(q[0]) >= 1e-100) | (abs(q[1]) >= 1e-100) | (abs(q[2]) >= 1e-100) | (abs(q[3]) >= 1e-100))):
         return False
     res = quat_to_euler_yzy_scalar_jit(q[0], q[1], q[2], q[3])
     angles[0] = res[0][0]
@@ -6809,8 +6756,6 @@ def euler_to_matrix_zxy_scalar(alpha, beta, gamma):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 euler_to_matrix_zxy_scalar_jit = jit(euler_to_matrix_zxy_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_euler_to_matrix_zxy_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -6820,7 +6765,7 @@ def euler_to_matrix_zxy_single(angles, atol, R):
     Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs R (3, 3), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(angles, 3, _euler_to_matrix_zxy_plan[0], atol)):
+    if not ((abs(angles[0]) < 1e+150) & (abs(angles[1]) < 1e+150) & (abs(angles[2]) < 1e+150)):
         return False
     res = euler_to_matrix_zxy_scalar_jit(angles[0], angles[1], angles[2])
     R[0, 0] = res[0][0]
@@ -6946,8 +6891,6 @@ def matrix_to_euler_zxy_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 matrix_to_euler_zxy_scalar_jit = jit(matrix_to_euler_zxy_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_matrix_to_euler_zxy_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -6957,7 +6900,8 @@ def matrix_to_euler_zxy_single(R, atol, angles):
     Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R, 9, _matrix_to_euler_zxy_plan[0], atol)):
+    (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    if not ((_err_R0 <= atol) & (_det_R0 > 0)):
         return False
     res = matrix_to_euler_zxy_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
     angles[0] = res[0][0]
@@ -7210,8 +7154,6 @@ def euler_to_quat_zxy_scalar(alpha, beta, gamma):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 euler_to_quat_zxy_scalar_jit = jit(euler_to_quat_zxy_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_euler_to_quat_zxy_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -7221,7 +7163,7 @@ def euler_to_quat_zxy_single(angles, atol, q):
     Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs q (4,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(angles, 3, _euler_to_quat_zxy_plan[0], atol)):
+    if not ((abs(angles[0]) < 1e+150) & (abs(angles[1]) < 1e+150) & (abs(angles[2]) < 1e+150)):
         return False
     res = euler_to_quat_zxy_scalar_jit(angles[0], angles[1], angles[2])
     q[0] = res[0][0]
@@ -7558,8 +7500,6 @@ def quat_to_euler_zxy_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_to_euler_zxy_scalar_jit = jit(quat_to_euler_zxy_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_to_euler_zxy_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -7569,7 +7509,7 @@ def quat_to_euler_zxy_single(q, atol, angles):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_to_euler_zxy_plan[0], atol)):
+    if not ((abs(q[0]) <= 1e+150) & (abs(q[1]) <= 1e+150) & (abs(q[2]) <= 1e+150) & (abs(q[3]) <= 1e+150) & ((abs(q[0]) >= 1e-100) | (abs(q[1]) >= 1e-100) | (abs(q[2]) >= 1e-100) | (abs(q[3]) >= 1e-100))):
         return False
     res = quat_to_euler_zxy_scalar_jit(q[0], q[1], q[2], q[3])
     angles[0] = res[0][0]
@@ -7678,8 +7618,6 @@ def euler_to_matrix_zxz_scalar(alpha, beta, gamma):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 euler_to_matrix_zxz_scalar_jit = jit(euler_to_matrix_zxz_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_euler_to_matrix_zxz_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -7689,7 +7627,7 @@ def euler_to_matrix_zxz_single(angles, atol, R):
     Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs R (3, 3), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(angles, 3, _euler_to_matrix_zxz_plan[0], atol)):
+    if not ((abs(angles[0]) < 1e+150) & (abs(angles[1]) < 1e+150) & (abs(angles[2]) < 1e+150)):
         return False
     res = euler_to_matrix_zxz_scalar_jit(angles[0], angles[1], angles[2])
     R[0, 0] = res[0][0]
@@ -7815,8 +7753,6 @@ def matrix_to_euler_zxz_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 matrix_to_euler_zxz_scalar_jit = jit(matrix_to_euler_zxz_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_matrix_to_euler_zxz_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -7826,7 +7762,8 @@ def matrix_to_euler_zxz_single(R, atol, angles):
     Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R, 9, _matrix_to_euler_zxz_plan[0], atol)):
+    (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    if not ((_err_R0 <= atol) & (_det_R0 > 0)):
         return False
     res = matrix_to_euler_zxz_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
     angles[0] = res[0][0]
@@ -8079,8 +8016,6 @@ def euler_to_quat_zxz_scalar(alpha, beta, gamma):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 euler_to_quat_zxz_scalar_jit = jit(euler_to_quat_zxz_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_euler_to_quat_zxz_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -8090,7 +8025,7 @@ def euler_to_quat_zxz_single(angles, atol, q):
     Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs q (4,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(angles, 3, _euler_to_quat_zxz_plan[0], atol)):
+    if not ((abs(angles[0]) < 1e+150) & (abs(angles[1]) < 1e+150) & (abs(angles[2]) < 1e+150)):
         return False
     res = euler_to_quat_zxz_scalar_jit(angles[0], angles[1], angles[2])
     q[0] = res[0][0]
@@ -8427,8 +8362,6 @@ def quat_to_euler_zxz_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_to_euler_zxz_scalar_jit = jit(quat_to_euler_zxz_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_to_euler_zxz_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -8438,7 +8371,7 @@ def quat_to_euler_zxz_single(q, atol, angles):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_to_euler_zxz_plan[0], atol)):
+    if not ((abs(q[0]) <= 1e+150) & (abs(q[1]) <= 1e+150) & (abs(q[2]) <= 1e+150) & (abs(q[3]) <= 1e+150) & ((abs(q[0]) >= 1e-100) | (abs(q[1]) >= 1e-100) | (abs(q[2]) >= 1e-100) | (abs(q[3]) >= 1e-100))):
         return False
     res = quat_to_euler_zxz_scalar_jit(q[0], q[1], q[2], q[3])
     angles[0] = res[0][0]
@@ -8547,8 +8480,6 @@ def euler_to_matrix_zyx_scalar(alpha, beta, gamma):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 euler_to_matrix_zyx_scalar_jit = jit(euler_to_matrix_zyx_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_euler_to_matrix_zyx_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -8558,7 +8489,7 @@ def euler_to_matrix_zyx_single(angles, atol, R):
     Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs R (3, 3), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(angles, 3, _euler_to_matrix_zyx_plan[0], atol)):
+    if not ((abs(angles[0]) < 1e+150) & (abs(angles[1]) < 1e+150) & (abs(angles[2]) < 1e+150)):
         return False
     res = euler_to_matrix_zyx_scalar_jit(angles[0], angles[1], angles[2])
     R[0, 0] = res[0][0]
@@ -8684,8 +8615,6 @@ def matrix_to_euler_zyx_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 matrix_to_euler_zyx_scalar_jit = jit(matrix_to_euler_zyx_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_matrix_to_euler_zyx_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -8695,7 +8624,8 @@ def matrix_to_euler_zyx_single(R, atol, angles):
     Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R, 9, _matrix_to_euler_zyx_plan[0], atol)):
+    (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    if not ((_err_R0 <= atol) & (_det_R0 > 0)):
         return False
     res = matrix_to_euler_zyx_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
     angles[0] = res[0][0]
@@ -8948,8 +8878,6 @@ def euler_to_quat_zyx_scalar(alpha, beta, gamma):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 euler_to_quat_zyx_scalar_jit = jit(euler_to_quat_zyx_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_euler_to_quat_zyx_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -8959,7 +8887,7 @@ def euler_to_quat_zyx_single(angles, atol, q):
     Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs q (4,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(angles, 3, _euler_to_quat_zyx_plan[0], atol)):
+    if not ((abs(angles[0]) < 1e+150) & (abs(angles[1]) < 1e+150) & (abs(angles[2]) < 1e+150)):
         return False
     res = euler_to_quat_zyx_scalar_jit(angles[0], angles[1], angles[2])
     q[0] = res[0][0]
@@ -9296,8 +9224,6 @@ def quat_to_euler_zyx_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_to_euler_zyx_scalar_jit = jit(quat_to_euler_zyx_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_to_euler_zyx_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -9307,7 +9233,7 @@ def quat_to_euler_zyx_single(q, atol, angles):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_to_euler_zyx_plan[0], atol)):
+    if not ((abs(q[0]) <= 1e+150) & (abs(q[1]) <= 1e+150) & (abs(q[2]) <= 1e+150) & (abs(q[3]) <= 1e+150) & ((abs(q[0]) >= 1e-100) | (abs(q[1]) >= 1e-100) | (abs(q[2]) >= 1e-100) | (abs(q[3]) >= 1e-100))):
         return False
     res = quat_to_euler_zyx_scalar_jit(q[0], q[1], q[2], q[3])
     angles[0] = res[0][0]
@@ -9416,8 +9342,6 @@ def euler_to_matrix_zyz_scalar(alpha, beta, gamma):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 euler_to_matrix_zyz_scalar_jit = jit(euler_to_matrix_zyz_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_euler_to_matrix_zyz_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -9427,7 +9351,7 @@ def euler_to_matrix_zyz_single(angles, atol, R):
     Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs R (3, 3), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(angles, 3, _euler_to_matrix_zyz_plan[0], atol)):
+    if not ((abs(angles[0]) < 1e+150) & (abs(angles[1]) < 1e+150) & (abs(angles[2]) < 1e+150)):
         return False
     res = euler_to_matrix_zyz_scalar_jit(angles[0], angles[1], angles[2])
     R[0, 0] = res[0][0]
@@ -9553,8 +9477,6 @@ def matrix_to_euler_zyz_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 matrix_to_euler_zyz_scalar_jit = jit(matrix_to_euler_zyz_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_matrix_to_euler_zyz_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -9564,7 +9486,8 @@ def matrix_to_euler_zyz_single(R, atol, angles):
     Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R, 9, _matrix_to_euler_zyz_plan[0], atol)):
+    (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    if not ((_err_R0 <= atol) & (_det_R0 > 0)):
         return False
     res = matrix_to_euler_zyz_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
     angles[0] = res[0][0]
@@ -9817,8 +9740,6 @@ def euler_to_quat_zyz_scalar(alpha, beta, gamma):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 euler_to_quat_zyz_scalar_jit = jit(euler_to_quat_zyz_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_euler_to_quat_zyz_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -9828,7 +9749,7 @@ def euler_to_quat_zyz_single(angles, atol, q):
     Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs q (4,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(angles, 3, _euler_to_quat_zyz_plan[0], atol)):
+    if not ((abs(angles[0]) < 1e+150) & (abs(angles[1]) < 1e+150) & (abs(angles[2]) < 1e+150)):
         return False
     res = euler_to_quat_zyz_scalar_jit(angles[0], angles[1], angles[2])
     q[0] = res[0][0]
@@ -10165,8 +10086,6 @@ def quat_to_euler_zyz_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_to_euler_zyz_scalar_jit = jit(quat_to_euler_zyz_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_to_euler_zyz_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -10176,7 +10095,7 @@ def quat_to_euler_zyz_single(q, atol, angles):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_to_euler_zyz_plan[0], atol)):
+    if not ((abs(q[0]) <= 1e+150) & (abs(q[1]) <= 1e+150) & (abs(q[2]) <= 1e+150) & (abs(q[3]) <= 1e+150) & ((abs(q[0]) >= 1e-100) | (abs(q[1]) >= 1e-100) | (abs(q[2]) >= 1e-100) | (abs(q[3]) >= 1e-100))):
         return False
     res = quat_to_euler_zyz_scalar_jit(q[0], q[1], q[2], q[3])
     angles[0] = res[0][0]
@@ -10321,8 +10240,6 @@ def matrix_to_euler_XYX_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 matrix_to_euler_XYX_scalar_jit = jit(matrix_to_euler_XYX_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_matrix_to_euler_XYX_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -10332,7 +10249,8 @@ def matrix_to_euler_XYX_single(R, atol, angles):
     Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R, 9, _matrix_to_euler_XYX_plan[0], atol)):
+    (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    if not ((_err_R0 <= atol) & (_det_R0 > 0)):
         return False
     res = matrix_to_euler_XYX_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
     angles[0] = res[0][0]
@@ -10668,8 +10586,6 @@ def quat_to_euler_XYX_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_to_euler_XYX_scalar_jit = jit(quat_to_euler_XYX_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_to_euler_XYX_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -10679,7 +10595,7 @@ def quat_to_euler_XYX_single(q, atol, angles):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_to_euler_XYX_plan[0], atol)):
+    if not ((abs(q[0]) <= 1e+150) & (abs(q[1]) <= 1e+150) & (abs(q[2]) <= 1e+150) & (abs(q[3]) <= 1e+150) & ((abs(q[0]) >= 1e-100) | (abs(q[1]) >= 1e-100) | (abs(q[2]) >= 1e-100) | (abs(q[3]) >= 1e-100))):
         return False
     res = quat_to_euler_XYX_scalar_jit(q[0], q[1], q[2], q[3])
     angles[0] = res[0][0]
@@ -10824,8 +10740,6 @@ def matrix_to_euler_ZYX_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 matrix_to_euler_ZYX_scalar_jit = jit(matrix_to_euler_ZYX_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_matrix_to_euler_ZYX_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -10835,7 +10749,8 @@ def matrix_to_euler_ZYX_single(R, atol, angles):
     Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R, 9, _matrix_to_euler_ZYX_plan[0], atol)):
+    (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    if not ((_err_R0 <= atol) & (_det_R0 > 0)):
         return False
     res = matrix_to_euler_ZYX_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
     angles[0] = res[0][0]
@@ -11171,8 +11086,6 @@ def quat_to_euler_ZYX_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_to_euler_ZYX_scalar_jit = jit(quat_to_euler_ZYX_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_to_euler_ZYX_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -11182,7 +11095,7 @@ def quat_to_euler_ZYX_single(q, atol, angles):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_to_euler_ZYX_plan[0], atol)):
+    if not ((abs(q[0]) <= 1e+150) & (abs(q[1]) <= 1e+150) & (abs(q[2]) <= 1e+150) & (abs(q[3]) <= 1e+150) & ((abs(q[0]) >= 1e-100) | (abs(q[1]) >= 1e-100) | (abs(q[2]) >= 1e-100) | (abs(q[3]) >= 1e-100))):
         return False
     res = quat_to_euler_ZYX_scalar_jit(q[0], q[1], q[2], q[3])
     angles[0] = res[0][0]
@@ -11327,8 +11240,6 @@ def matrix_to_euler_XZX_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 matrix_to_euler_XZX_scalar_jit = jit(matrix_to_euler_XZX_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_matrix_to_euler_XZX_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -11338,7 +11249,8 @@ def matrix_to_euler_XZX_single(R, atol, angles):
     Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R, 9, _matrix_to_euler_XZX_plan[0], atol)):
+    (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    if not ((_err_R0 <= atol) & (_det_R0 > 0)):
         return False
     res = matrix_to_euler_XZX_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
     angles[0] = res[0][0]
@@ -11674,8 +11586,6 @@ def quat_to_euler_XZX_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_to_euler_XZX_scalar_jit = jit(quat_to_euler_XZX_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_to_euler_XZX_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -11685,7 +11595,7 @@ def quat_to_euler_XZX_single(q, atol, angles):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_to_euler_XZX_plan[0], atol)):
+    if not ((abs(q[0]) <= 1e+150) & (abs(q[1]) <= 1e+150) & (abs(q[2]) <= 1e+150) & (abs(q[3]) <= 1e+150) & ((abs(q[0]) >= 1e-100) | (abs(q[1]) >= 1e-100) | (abs(q[2]) >= 1e-100) | (abs(q[3]) >= 1e-100))):
         return False
     res = quat_to_euler_XZX_scalar_jit(q[0], q[1], q[2], q[3])
     angles[0] = res[0][0]
@@ -11830,8 +11740,6 @@ def matrix_to_euler_YZX_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 matrix_to_euler_YZX_scalar_jit = jit(matrix_to_euler_YZX_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_matrix_to_euler_YZX_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -11841,7 +11749,8 @@ def matrix_to_euler_YZX_single(R, atol, angles):
     Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R, 9, _matrix_to_euler_YZX_plan[0], atol)):
+    (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    if not ((_err_R0 <= atol) & (_det_R0 > 0)):
         return False
     res = matrix_to_euler_YZX_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
     angles[0] = res[0][0]
@@ -12177,8 +12086,6 @@ def quat_to_euler_YZX_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_to_euler_YZX_scalar_jit = jit(quat_to_euler_YZX_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_to_euler_YZX_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -12188,7 +12095,7 @@ def quat_to_euler_YZX_single(q, atol, angles):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_to_euler_YZX_plan[0], atol)):
+    if not ((abs(q[0]) <= 1e+150) & (abs(q[1]) <= 1e+150) & (abs(q[2]) <= 1e+150) & (abs(q[3]) <= 1e+150) & ((abs(q[0]) >= 1e-100) | (abs(q[1]) >= 1e-100) | (abs(q[2]) >= 1e-100) | (abs(q[3]) >= 1e-100))):
         return False
     res = quat_to_euler_YZX_scalar_jit(q[0], q[1], q[2], q[3])
     angles[0] = res[0][0]
@@ -12333,8 +12240,6 @@ def matrix_to_euler_YXY_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 matrix_to_euler_YXY_scalar_jit = jit(matrix_to_euler_YXY_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_matrix_to_euler_YXY_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -12344,7 +12249,8 @@ def matrix_to_euler_YXY_single(R, atol, angles):
     Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R, 9, _matrix_to_euler_YXY_plan[0], atol)):
+    (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    if not ((_err_R0 <= atol) & (_det_R0 > 0)):
         return False
     res = matrix_to_euler_YXY_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
     angles[0] = res[0][0]
@@ -12680,8 +12586,6 @@ def quat_to_euler_YXY_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_to_euler_YXY_scalar_jit = jit(quat_to_euler_YXY_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_to_euler_YXY_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -12691,7 +12595,7 @@ def quat_to_euler_YXY_single(q, atol, angles):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_to_euler_YXY_plan[0], atol)):
+    if not ((abs(q[0]) <= 1e+150) & (abs(q[1]) <= 1e+150) & (abs(q[2]) <= 1e+150) & (abs(q[3]) <= 1e+150) & ((abs(q[0]) >= 1e-100) | (abs(q[1]) >= 1e-100) | (abs(q[2]) >= 1e-100) | (abs(q[3]) >= 1e-100))):
         return False
     res = quat_to_euler_YXY_scalar_jit(q[0], q[1], q[2], q[3])
     angles[0] = res[0][0]
@@ -12836,8 +12740,6 @@ def matrix_to_euler_ZXY_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 matrix_to_euler_ZXY_scalar_jit = jit(matrix_to_euler_ZXY_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_matrix_to_euler_ZXY_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -12847,7 +12749,8 @@ def matrix_to_euler_ZXY_single(R, atol, angles):
     Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R, 9, _matrix_to_euler_ZXY_plan[0], atol)):
+    (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    if not ((_err_R0 <= atol) & (_det_R0 > 0)):
         return False
     res = matrix_to_euler_ZXY_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
     angles[0] = res[0][0]
@@ -13183,8 +13086,6 @@ def quat_to_euler_ZXY_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_to_euler_ZXY_scalar_jit = jit(quat_to_euler_ZXY_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_to_euler_ZXY_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -13194,7 +13095,7 @@ def quat_to_euler_ZXY_single(q, atol, angles):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_to_euler_ZXY_plan[0], atol)):
+    if not ((abs(q[0]) <= 1e+150) & (abs(q[1]) <= 1e+150) & (abs(q[2]) <= 1e+150) & (abs(q[3]) <= 1e+150) & ((abs(q[0]) >= 1e-100) | (abs(q[1]) >= 1e-100) | (abs(q[2]) >= 1e-100) | (abs(q[3]) >= 1e-100))):
         return False
     res = quat_to_euler_ZXY_scalar_jit(q[0], q[1], q[2], q[3])
     angles[0] = res[0][0]
@@ -13339,8 +13240,6 @@ def matrix_to_euler_XZY_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 matrix_to_euler_XZY_scalar_jit = jit(matrix_to_euler_XZY_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_matrix_to_euler_XZY_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -13350,7 +13249,8 @@ def matrix_to_euler_XZY_single(R, atol, angles):
     Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R, 9, _matrix_to_euler_XZY_plan[0], atol)):
+    (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    if not ((_err_R0 <= atol) & (_det_R0 > 0)):
         return False
     res = matrix_to_euler_XZY_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
     angles[0] = res[0][0]
@@ -13686,8 +13586,6 @@ def quat_to_euler_XZY_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_to_euler_XZY_scalar_jit = jit(quat_to_euler_XZY_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_to_euler_XZY_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -13697,7 +13595,7 @@ def quat_to_euler_XZY_single(q, atol, angles):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_to_euler_XZY_plan[0], atol)):
+    if not ((abs(q[0]) <= 1e+150) & (abs(q[1]) <= 1e+150) & (abs(q[2]) <= 1e+150) & (abs(q[3]) <= 1e+150) & ((abs(q[0]) >= 1e-100) | (abs(q[1]) >= 1e-100) | (abs(q[2]) >= 1e-100) | (abs(q[3]) >= 1e-100))):
         return False
     res = quat_to_euler_XZY_scalar_jit(q[0], q[1], q[2], q[3])
     angles[0] = res[0][0]
@@ -13842,8 +13740,6 @@ def matrix_to_euler_YZY_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 matrix_to_euler_YZY_scalar_jit = jit(matrix_to_euler_YZY_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_matrix_to_euler_YZY_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -13853,7 +13749,8 @@ def matrix_to_euler_YZY_single(R, atol, angles):
     Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R, 9, _matrix_to_euler_YZY_plan[0], atol)):
+    (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    if not ((_err_R0 <= atol) & (_det_R0 > 0)):
         return False
     res = matrix_to_euler_YZY_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
     angles[0] = res[0][0]
@@ -14189,8 +14086,6 @@ def quat_to_euler_YZY_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_to_euler_YZY_scalar_jit = jit(quat_to_euler_YZY_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_to_euler_YZY_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -14200,7 +14095,7 @@ def quat_to_euler_YZY_single(q, atol, angles):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_to_euler_YZY_plan[0], atol)):
+    if not ((abs(q[0]) <= 1e+150) & (abs(q[1]) <= 1e+150) & (abs(q[2]) <= 1e+150) & (abs(q[3]) <= 1e+150) & ((abs(q[0]) >= 1e-100) | (abs(q[1]) >= 1e-100) | (abs(q[2]) >= 1e-100) | (abs(q[3]) >= 1e-100))):
         return False
     res = quat_to_euler_YZY_scalar_jit(q[0], q[1], q[2], q[3])
     angles[0] = res[0][0]
@@ -14345,8 +14240,6 @@ def matrix_to_euler_YXZ_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 matrix_to_euler_YXZ_scalar_jit = jit(matrix_to_euler_YXZ_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_matrix_to_euler_YXZ_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -14356,7 +14249,8 @@ def matrix_to_euler_YXZ_single(R, atol, angles):
     Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R, 9, _matrix_to_euler_YXZ_plan[0], atol)):
+    (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    if not ((_err_R0 <= atol) & (_det_R0 > 0)):
         return False
     res = matrix_to_euler_YXZ_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
     angles[0] = res[0][0]
@@ -14692,8 +14586,6 @@ def quat_to_euler_YXZ_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_to_euler_YXZ_scalar_jit = jit(quat_to_euler_YXZ_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_to_euler_YXZ_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -14703,7 +14595,7 @@ def quat_to_euler_YXZ_single(q, atol, angles):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_to_euler_YXZ_plan[0], atol)):
+    if not ((abs(q[0]) <= 1e+150) & (abs(q[1]) <= 1e+150) & (abs(q[2]) <= 1e+150) & (abs(q[3]) <= 1e+150) & ((abs(q[0]) >= 1e-100) | (abs(q[1]) >= 1e-100) | (abs(q[2]) >= 1e-100) | (abs(q[3]) >= 1e-100))):
         return False
     res = quat_to_euler_YXZ_scalar_jit(q[0], q[1], q[2], q[3])
     angles[0] = res[0][0]
@@ -14848,8 +14740,6 @@ def matrix_to_euler_ZXZ_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 matrix_to_euler_ZXZ_scalar_jit = jit(matrix_to_euler_ZXZ_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_matrix_to_euler_ZXZ_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -14859,7 +14749,8 @@ def matrix_to_euler_ZXZ_single(R, atol, angles):
     Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R, 9, _matrix_to_euler_ZXZ_plan[0], atol)):
+    (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    if not ((_err_R0 <= atol) & (_det_R0 > 0)):
         return False
     res = matrix_to_euler_ZXZ_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
     angles[0] = res[0][0]
@@ -15195,8 +15086,6 @@ def quat_to_euler_ZXZ_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_to_euler_ZXZ_scalar_jit = jit(quat_to_euler_ZXZ_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_to_euler_ZXZ_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -15206,7 +15095,7 @@ def quat_to_euler_ZXZ_single(q, atol, angles):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_to_euler_ZXZ_plan[0], atol)):
+    if not ((abs(q[0]) <= 1e+150) & (abs(q[1]) <= 1e+150) & (abs(q[2]) <= 1e+150) & (abs(q[3]) <= 1e+150) & ((abs(q[0]) >= 1e-100) | (abs(q[1]) >= 1e-100) | (abs(q[2]) >= 1e-100) | (abs(q[3]) >= 1e-100))):
         return False
     res = quat_to_euler_ZXZ_scalar_jit(q[0], q[1], q[2], q[3])
     angles[0] = res[0][0]
@@ -15351,8 +15240,6 @@ def matrix_to_euler_XYZ_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 matrix_to_euler_XYZ_scalar_jit = jit(matrix_to_euler_XYZ_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_matrix_to_euler_XYZ_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -15362,7 +15249,8 @@ def matrix_to_euler_XYZ_single(R, atol, angles):
     Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R, 9, _matrix_to_euler_XYZ_plan[0], atol)):
+    (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    if not ((_err_R0 <= atol) & (_det_R0 > 0)):
         return False
     res = matrix_to_euler_XYZ_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
     angles[0] = res[0][0]
@@ -15698,8 +15586,6 @@ def quat_to_euler_XYZ_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_to_euler_XYZ_scalar_jit = jit(quat_to_euler_XYZ_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_to_euler_XYZ_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -15709,7 +15595,7 @@ def quat_to_euler_XYZ_single(q, atol, angles):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_to_euler_XYZ_plan[0], atol)):
+    if not ((abs(q[0]) <= 1e+150) & (abs(q[1]) <= 1e+150) & (abs(q[2]) <= 1e+150) & (abs(q[3]) <= 1e+150) & ((abs(q[0]) >= 1e-100) | (abs(q[1]) >= 1e-100) | (abs(q[2]) >= 1e-100) | (abs(q[3]) >= 1e-100))):
         return False
     res = quat_to_euler_XYZ_scalar_jit(q[0], q[1], q[2], q[3])
     angles[0] = res[0][0]
@@ -15854,8 +15740,6 @@ def matrix_to_euler_ZYZ_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 matrix_to_euler_ZYZ_scalar_jit = jit(matrix_to_euler_ZYZ_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_matrix_to_euler_ZYZ_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -15865,7 +15749,8 @@ def matrix_to_euler_ZYZ_single(R, atol, angles):
     Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R, 9, _matrix_to_euler_ZYZ_plan[0], atol)):
+    (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    if not ((_err_R0 <= atol) & (_det_R0 > 0)):
         return False
     res = matrix_to_euler_ZYZ_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
     angles[0] = res[0][0]
@@ -16201,8 +16086,6 @@ def quat_to_euler_ZYZ_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_to_euler_ZYZ_scalar_jit = jit(quat_to_euler_ZYZ_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_to_euler_ZYZ_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -16212,7 +16095,7 @@ def quat_to_euler_ZYZ_single(q, atol, angles):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angles (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_to_euler_ZYZ_plan[0], atol)):
+    if not ((abs(q[0]) <= 1e+150) & (abs(q[1]) <= 1e+150) & (abs(q[2]) <= 1e+150) & (abs(q[3]) <= 1e+150) & ((abs(q[0]) >= 1e-100) | (abs(q[1]) >= 1e-100) | (abs(q[2]) >= 1e-100) | (abs(q[3]) >= 1e-100))):
         return False
     res = quat_to_euler_ZYZ_scalar_jit(q[0], q[1], q[2], q[3])
     angles[0] = res[0][0]

@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/jacobians.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 276c95461c63f24c1d88d51db8285b4cf18824ba26cf9f209b002f1f7d8c28e5
-# sha256 of this file without this line: fce18f5baa7bd0a341cba823cf2a501a782aa45609250b10b937f501331e640e
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): edace119abc2244f47ea795b91f1f4c0b63d2648647ae4a6ffef0429df602a42
+# sha256 of this file without this line: fe9812c781786098e54b9082223c5ad9486ae633db80e2f9bfac8757cf02f4b8
 """Generated kernels: left_jacobian, right_jacobian, left_jacobian_inv, right_jacobian_inv, euler_rates_matrix."""
 import math
 
@@ -9,7 +9,7 @@ import numpy as np
 
 from .. import _trig
 from .._jit import jit
-from ..spec import ATOL, Arg, Finite, NormBelow, Signature, screen_one
+from ..spec import ATOL, Arg, Finite, NormBelow, Signature
 
 BLOCK = 512
 
@@ -229,8 +229,6 @@ def left_jacobian_scalar(w0, w1, w2):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 left_jacobian_scalar_jit = jit(left_jacobian_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_left_jacobian_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -240,7 +238,7 @@ def left_jacobian_single(w, atol, J):
     Single-input path, compiled. Inputs w (3,), screened by their rules; outputs J (3, 3), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(w, 3, _left_jacobian_plan[0], atol)):
+    if not ((abs(w[0]) < 1e+150) & (abs(w[1]) < 1e+150) & (abs(w[2]) < 1e+150)):
         return False
     res = left_jacobian_scalar_jit(w[0], w[1], w[2])
     J[0, 0] = res[0][0]
@@ -471,8 +469,6 @@ def right_jacobian_scalar(w0, w1, w2):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 right_jacobian_scalar_jit = jit(right_jacobian_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_right_jacobian_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -482,7 +478,7 @@ def right_jacobian_single(w, atol, J):
     Single-input path, compiled. Inputs w (3,), screened by their rules; outputs J (3, 3), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(w, 3, _right_jacobian_plan[0], atol)):
+    if not ((abs(w[0]) < 1e+150) & (abs(w[1]) < 1e+150) & (abs(w[2]) < 1e+150)):
         return False
     res = right_jacobian_scalar_jit(w[0], w[1], w[2])
     J[0, 0] = res[0][0]
@@ -717,8 +713,6 @@ def left_jacobian_inv_scalar(w0, w1, w2):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 left_jacobian_inv_scalar_jit = jit(left_jacobian_inv_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_left_jacobian_inv_plan = ((np.array([0, 3], np.int64), np.array([1e+150, 39.47841760435743], np.float64)),)
 
 
 @jit
@@ -728,7 +722,7 @@ def left_jacobian_inv_single(w, atol, J):
     Single-input path, compiled. Inputs w (3,), screened by their rules; outputs J (3, 3), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(w, 3, _left_jacobian_inv_plan[0], atol)):
+    if not ((abs(w[0]) < 1e+150) & (abs(w[1]) < 1e+150) & (abs(w[2]) < 1e+150) & (w[0]*w[0] + w[1]*w[1] + w[2]*w[2] < 39.47841760435743)):
         return False
     res = left_jacobian_inv_scalar_jit(w[0], w[1], w[2])
     J[0, 0] = res[0][0]
@@ -963,8 +957,6 @@ def right_jacobian_inv_scalar(w0, w1, w2):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 right_jacobian_inv_scalar_jit = jit(right_jacobian_inv_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_right_jacobian_inv_plan = ((np.array([0, 3], np.int64), np.array([1e+150, 39.47841760435743], np.float64)),)
 
 
 @jit
@@ -974,7 +966,7 @@ def right_jacobian_inv_single(w, atol, J):
     Single-input path, compiled. Inputs w (3,), screened by their rules; outputs J (3, 3), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(w, 3, _right_jacobian_inv_plan[0], atol)):
+    if not ((abs(w[0]) < 1e+150) & (abs(w[1]) < 1e+150) & (abs(w[2]) < 1e+150) & (w[0]*w[0] + w[1]*w[1] + w[2]*w[2] < 39.47841760435743)):
         return False
     res = right_jacobian_inv_scalar_jit(w[0], w[1], w[2])
     J[0, 0] = res[0][0]
@@ -1070,8 +1062,6 @@ def euler_rates_matrix_scalar(alpha, beta, gamma):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 euler_rates_matrix_scalar_jit = jit(euler_rates_matrix_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_euler_rates_matrix_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
 
 
 @jit
@@ -1081,7 +1071,7 @@ def euler_rates_matrix_single(angles, atol, E):
     Single-input path, compiled. Inputs angles (3,), screened by their rules; outputs E (3, 3), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(angles, 3, _euler_rates_matrix_plan[0], atol)):
+    if not ((abs(angles[0]) < 1e+150) & (abs(angles[1]) < 1e+150) & (abs(angles[2]) < 1e+150)):
         return False
     res = euler_rates_matrix_scalar_jit(angles[0], angles[1], angles[2])
     E[0, 0] = res[0][0]

@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/ops.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 82db4ec718a86b11cdd20783c80fdb0834985b42446cebbf07d351e00a60b4cc
-# sha256 of this file without this line: bc2008dcd58346b0860c931caaaccaa170795de73fd4c288411a3a9b89af01e8
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 783c962e67ab710edf5a67928b2ec1f01757c28b8e1672579df63992dbac5032
+# sha256 of this file without this line: 206782d07aa3b4dc1bdaea1a95cf9f68252b57575654fb639f35fc73fc7881d4
 """Generated kernels: quat_compose, quat_inverse, quat_apply, quat_apply_inverse, quat_slerp, quat_magnitude, quat_normalize, quat_mean_matrix, quat_mean_matrix_unweighted, attitude_profile, davenport_matrix, align_residual, polar_rotation, uniform_quat, shortest_arc."""
 import math
 
@@ -9,7 +9,7 @@ import numpy as np
 
 from .. import _trig
 from .._jit import jit
-from ..spec import ATOL, Arg, Finite, NonZero, Rescaled, Signature, screen_one, screen_value
+from ..spec import ATOL, Arg, Finite, NonZero, Rescaled, Signature
 
 BLOCK = 512
 SUM_BLOCK = 64
@@ -179,8 +179,6 @@ def quat_compose_scalar(pw, px, py, pz, qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_compose_scalar_jit = jit(quat_compose_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_compose_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([math.inf], np.float64)),)
 
 
 @jit
@@ -190,7 +188,7 @@ def quat_compose_single(p, q, atol, r):
     Single-input path, compiled. Inputs p (4,), q (4,), screened by their rules; outputs r (4,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(p, 4, _quat_compose_plan[0], atol) and screen_one(q, 4, _quat_compose_plan[1], atol)):
+    if not ((abs(p[0]) < math.inf) & (abs(p[1]) < math.inf) & (abs(p[2]) < math.inf) & (abs(p[3]) < math.inf) & (abs(q[0]) < math.inf) & (abs(q[1]) < math.inf) & (abs(q[2]) < math.inf) & (abs(q[3]) < math.inf)):
         return False
     res = quat_compose_scalar_jit(p[0], p[1], p[2], p[3], q[0], q[1], q[2], q[3])
     r[0] = res[0][0]
@@ -232,8 +230,6 @@ def quat_inverse_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_inverse_scalar_jit = jit(quat_inverse_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_inverse_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)),)
 
 
 @jit
@@ -243,7 +239,7 @@ def quat_inverse_single(q, atol, r):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs r (4,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_inverse_plan[0], atol)):
+    if not ((abs(q[0]) < math.inf) & (abs(q[1]) < math.inf) & (abs(q[2]) < math.inf) & (abs(q[3]) < math.inf)):
         return False
     res = quat_inverse_scalar_jit(q[0], q[1], q[2], q[3])
     r[0] = res[0][0]
@@ -429,8 +425,6 @@ def quat_apply_scalar(qw, qx, qy, qz, x0, x1, x2):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_apply_scalar_jit = jit(quat_apply_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_apply_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([1e+300], np.float64)),)
 
 
 @jit
@@ -440,7 +434,7 @@ def quat_apply_single(q, v, atol, u):
     Single-input path, compiled. Inputs q (4,), v (3,), screened by their rules; outputs u (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_apply_plan[0], atol) and screen_one(v, 3, _quat_apply_plan[1], atol)):
+    if not ((abs(q[0]) < math.inf) & (abs(q[1]) < math.inf) & (abs(q[2]) < math.inf) & (abs(q[3]) < math.inf) & (abs(v[0]) < 1e+300) & (abs(v[1]) < 1e+300) & (abs(v[2]) < 1e+300)):
         return False
     res = quat_apply_scalar_jit(q[0], q[1], q[2], q[3], v[0], v[1], v[2])
     u[0] = res[0][0]
@@ -625,8 +619,6 @@ def quat_apply_inverse_scalar(qw, qx, qy, qz, x0, x1, x2):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_apply_inverse_scalar_jit = jit(quat_apply_inverse_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_apply_inverse_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([1e+300], np.float64)),)
 
 
 @jit
@@ -636,7 +628,7 @@ def quat_apply_inverse_single(q, v, atol, u):
     Single-input path, compiled. Inputs q (4,), v (3,), screened by their rules; outputs u (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_apply_inverse_plan[0], atol) and screen_one(v, 3, _quat_apply_inverse_plan[1], atol)):
+    if not ((abs(q[0]) < math.inf) & (abs(q[1]) < math.inf) & (abs(q[2]) < math.inf) & (abs(q[3]) < math.inf) & (abs(v[0]) < 1e+300) & (abs(v[1]) < 1e+300) & (abs(v[2]) < 1e+300)):
         return False
     res = quat_apply_inverse_scalar_jit(q[0], q[1], q[2], q[3], v[0], v[1], v[2])
     u[0] = res[0][0]
@@ -824,8 +816,6 @@ def quat_slerp_scalar(pw, px, py, pz, qw, qx, qy, qz, tau):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_slerp_scalar_jit = jit(quat_slerp_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_slerp_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([math.inf], np.float64)),)
 
 
 @jit
@@ -835,7 +825,7 @@ def quat_slerp_single(p, q, t, atol, r):
     Single-input path, compiled. Inputs p (4,), q (4,), t (float), screened by their rules; outputs r (4,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(p, 4, _quat_slerp_plan[0], atol) and screen_one(q, 4, _quat_slerp_plan[1], atol) and screen_value(t, _quat_slerp_plan[2], atol)):
+    if not ((abs(p[0]) < math.inf) & (abs(p[1]) < math.inf) & (abs(p[2]) < math.inf) & (abs(p[3]) < math.inf) & (abs(q[0]) < math.inf) & (abs(q[1]) < math.inf) & (abs(q[2]) < math.inf) & (abs(q[3]) < math.inf) & (abs(t) < math.inf)):
         return False
     res = quat_slerp_scalar_jit(p[0], p[1], p[2], p[3], q[0], q[1], q[2], q[3], t)
     r[0] = res[0][0]
@@ -905,8 +895,6 @@ def quat_magnitude_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_magnitude_scalar_jit = jit(quat_magnitude_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_magnitude_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)),)
 
 
 @jit
@@ -916,7 +904,7 @@ def quat_magnitude_single(q, atol, angle):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs angle (), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_magnitude_plan[0], atol)):
+    if not ((abs(q[0]) < math.inf) & (abs(q[1]) < math.inf) & (abs(q[2]) < math.inf) & (abs(q[3]) < math.inf)):
         return False
     res = quat_magnitude_scalar_jit(q[0], q[1], q[2], q[3])
     angle[()] = res[0][0]
@@ -1131,8 +1119,6 @@ def quat_normalize_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_normalize_scalar_jit = jit(quat_normalize_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_normalize_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -1142,7 +1128,7 @@ def quat_normalize_single(q, atol, r):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs r (4,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_normalize_plan[0], atol)):
+    if not ((abs(q[0]) <= 1e+150) & (abs(q[1]) <= 1e+150) & (abs(q[2]) <= 1e+150) & (abs(q[3]) <= 1e+150) & ((abs(q[0]) >= 1e-100) | (abs(q[1]) >= 1e-100) | (abs(q[2]) >= 1e-100) | (abs(q[3]) >= 1e-100))):
         return False
     res = quat_normalize_scalar_jit(q[0], q[1], q[2], q[3])
     r[0] = res[0][0]
@@ -1245,8 +1231,6 @@ def quat_mean_matrix_scalar(qw, qx, qy, qz, wt):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_mean_matrix_scalar_jit = jit(quat_mean_matrix_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_mean_matrix_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([math.inf], np.float64)),)
 
 
 @jit
@@ -1256,7 +1240,7 @@ def quat_mean_matrix_single(q, weight, atol, m):
     Single-input path, compiled. Inputs q (4,), weight (float), screened by their rules; outputs m (10,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_mean_matrix_plan[0], atol) and screen_value(weight, _quat_mean_matrix_plan[1], atol)):
+    if not ((abs(q[0]) < math.inf) & (abs(q[1]) < math.inf) & (abs(q[2]) < math.inf) & (abs(q[3]) < math.inf) & (abs(weight) < math.inf)):
         return False
     res = quat_mean_matrix_scalar_jit(q[0], q[1], q[2], q[3], weight)
     m[0] = res[0][0]
@@ -1357,8 +1341,6 @@ def quat_mean_matrix_unweighted_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_mean_matrix_unweighted_scalar_jit = jit(quat_mean_matrix_unweighted_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_mean_matrix_unweighted_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)),)
 
 
 @jit
@@ -1368,7 +1350,7 @@ def quat_mean_matrix_unweighted_single(q, atol, m):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs m (10,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_mean_matrix_unweighted_plan[0], atol)):
+    if not ((abs(q[0]) < math.inf) & (abs(q[1]) < math.inf) & (abs(q[2]) < math.inf) & (abs(q[3]) < math.inf)):
         return False
     res = quat_mean_matrix_unweighted_scalar_jit(q[0], q[1], q[2], q[3])
     m[0] = res[0][0]
@@ -1480,8 +1462,6 @@ def attitude_profile_scalar(a0, a1, a2, b0, b1, b2, wt):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 attitude_profile_scalar_jit = jit(attitude_profile_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_attitude_profile_plan = ((np.array([0], np.int64), np.array([1e+300], np.float64)), (np.array([0], np.int64), np.array([1e+300], np.float64)), (np.array([0], np.int64), np.array([math.inf], np.float64)),)
 
 
 @jit
@@ -1491,7 +1471,7 @@ def attitude_profile_single(a, b, weight, atol, B):
     Single-input path, compiled. Inputs a (3,), b (3,), weight (float), screened by their rules; outputs B (3, 3), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(a, 3, _attitude_profile_plan[0], atol) and screen_one(b, 3, _attitude_profile_plan[1], atol) and screen_value(weight, _attitude_profile_plan[2], atol)):
+    if not ((abs(a[0]) < 1e+300) & (abs(a[1]) < 1e+300) & (abs(a[2]) < 1e+300) & (abs(b[0]) < 1e+300) & (abs(b[1]) < 1e+300) & (abs(b[2]) < 1e+300) & (abs(weight) < math.inf)):
         return False
     res = attitude_profile_scalar_jit(a[0], a[1], a[2], b[0], b[1], b[2], weight)
     B[0, 0] = res[0][0]
@@ -1551,8 +1531,6 @@ def davenport_matrix_scalar(B00, B01, B02, B10, B11, B12, B20, B21, B22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 davenport_matrix_scalar_jit = jit(davenport_matrix_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_davenport_matrix_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)),)
 
 
 @jit
@@ -1562,7 +1540,7 @@ def davenport_matrix_single(B, atol, K):
     Single-input path, compiled. Inputs B (3, 3), screened by their rules; outputs K (10,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(B, 9, _davenport_matrix_plan[0], atol)):
+    if not ((abs(B[0, 0]) < math.inf) & (abs(B[0, 1]) < math.inf) & (abs(B[0, 2]) < math.inf) & (abs(B[1, 0]) < math.inf) & (abs(B[1, 1]) < math.inf) & (abs(B[1, 2]) < math.inf) & (abs(B[2, 0]) < math.inf) & (abs(B[2, 1]) < math.inf) & (abs(B[2, 2]) < math.inf)):
         return False
     res = davenport_matrix_scalar_jit(B[0, 0], B[0, 1], B[0, 2], B[1, 0], B[1, 1], B[1, 2], B[2, 0], B[2, 1], B[2, 2])
     K[0] = res[0][0]
@@ -1665,8 +1643,6 @@ def align_residual_scalar(qw, qx, qy, qz, a0, a1, a2, b0, b1, b2, wt):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 align_residual_scalar_jit = jit(align_residual_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_align_residual_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([math.inf], np.float64)),)
 
 
 @jit
@@ -1676,7 +1652,7 @@ def align_residual_single(q, a, b, weight, atol, e):
     Single-input path, compiled. Inputs q (4,), a (3,), b (3,), weight (float), screened by their rules; outputs e (), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _align_residual_plan[0], atol) and screen_one(a, 3, _align_residual_plan[1], atol) and screen_one(b, 3, _align_residual_plan[2], atol) and screen_value(weight, _align_residual_plan[3], atol)):
+    if not ((abs(q[0]) < math.inf) & (abs(q[1]) < math.inf) & (abs(q[2]) < math.inf) & (abs(q[3]) < math.inf) & (abs(a[0]) < math.inf) & (abs(a[1]) < math.inf) & (abs(a[2]) < math.inf) & (abs(b[0]) < math.inf) & (abs(b[1]) < math.inf) & (abs(b[2]) < math.inf) & (abs(weight) < math.inf)):
         return False
     res = align_residual_scalar_jit(q[0], q[1], q[2], q[3], a[0], a[1], a[2], b[0], b[1], b[2], weight)
     e[()] = res[0][0]
@@ -1742,8 +1718,6 @@ def polar_rotation_scalar(u00, u01, u02, u10, u11, u12, u20, u21, u22, v00, v01,
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 polar_rotation_scalar_jit = jit(polar_rotation_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_polar_rotation_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([math.inf], np.float64)),)
 
 
 @jit
@@ -1753,7 +1727,7 @@ def polar_rotation_single(U, Vt, atol, R):
     Single-input path, compiled. Inputs U (3, 3), Vt (3, 3), screened by their rules; outputs R (3, 3), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(U, 9, _polar_rotation_plan[0], atol) and screen_one(Vt, 9, _polar_rotation_plan[1], atol)):
+    if not ((abs(U[0, 0]) < math.inf) & (abs(U[0, 1]) < math.inf) & (abs(U[0, 2]) < math.inf) & (abs(U[1, 0]) < math.inf) & (abs(U[1, 1]) < math.inf) & (abs(U[1, 2]) < math.inf) & (abs(U[2, 0]) < math.inf) & (abs(U[2, 1]) < math.inf) & (abs(U[2, 2]) < math.inf) & (abs(Vt[0, 0]) < math.inf) & (abs(Vt[0, 1]) < math.inf) & (abs(Vt[0, 2]) < math.inf) & (abs(Vt[1, 0]) < math.inf) & (abs(Vt[1, 1]) < math.inf) & (abs(Vt[1, 2]) < math.inf) & (abs(Vt[2, 0]) < math.inf) & (abs(Vt[2, 1]) < math.inf) & (abs(Vt[2, 2]) < math.inf)):
         return False
     res = polar_rotation_scalar_jit(U[0, 0], U[0, 1], U[0, 2], U[1, 0], U[1, 1], U[1, 2], U[2, 0], U[2, 1], U[2, 2], Vt[0, 0], Vt[0, 1], Vt[0, 2], Vt[1, 0], Vt[1, 1], Vt[1, 2], Vt[2, 0], Vt[2, 1], Vt[2, 2])
     R[0, 0] = res[0][0]
@@ -1870,8 +1844,6 @@ def uniform_quat_scalar(u1, u2, u3):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 uniform_quat_scalar_jit = jit(uniform_quat_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_uniform_quat_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)),)
 
 
 @jit
@@ -1881,7 +1853,7 @@ def uniform_quat_single(u, atol, q):
     Single-input path, compiled. Inputs u (3,), screened by their rules; outputs q (4,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(u, 3, _uniform_quat_plan[0], atol)):
+    if not ((abs(u[0]) < math.inf) & (abs(u[1]) < math.inf) & (abs(u[2]) < math.inf)):
         return False
     res = uniform_quat_scalar_jit(u[0], u[1], u[2])
     q[0] = res[0][0]
@@ -1966,8 +1938,6 @@ def shortest_arc_scalar(a0, a1, a2, b0, b1, b2):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 shortest_arc_scalar_jit = jit(shortest_arc_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_shortest_arc_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)), (np.array([0], np.int64), np.array([math.inf], np.float64)),)
 
 
 @jit
@@ -1977,7 +1947,7 @@ def shortest_arc_single(a, b, atol, h):
     Single-input path, compiled. Inputs a (3,), b (3,), screened by their rules; outputs h (4,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(a, 3, _shortest_arc_plan[0], atol) and screen_one(b, 3, _shortest_arc_plan[1], atol)):
+    if not ((abs(a[0]) < math.inf) & (abs(a[1]) < math.inf) & (abs(a[2]) < math.inf) & (abs(b[0]) < math.inf) & (abs(b[1]) < math.inf) & (abs(b[2]) < math.inf)):
         return False
     res = shortest_arc_scalar_jit(a[0], a[1], a[2], b[0], b[1], b[2])
     h[0] = res[0][0]

@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/quaternion.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 57aa8dfb17a65a3edbcdde4846228e067c7348ba1674f3159aee4c55eaa16a5c
-# sha256 of this file without this line: c38bf0f8e8f270863a7e2f76733947bb4b6cf855b17d34bad844097560aed493
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 93e7cd6af6501f8e0feb9726fdb18457d97f6e829f3ee3feb1ec0ecc8fde66b8
+# sha256 of this file without this line: e3d5722b99b26f16b4153e65e513f59ed407e72a32cd5b1df30622fca9c8c4cf
 """Generated kernels: quat_multiply, quat_to_matrix, matrix_to_quat, rotvec_to_quat, quat_to_rotvec."""
 import math
 
@@ -9,7 +9,7 @@ import numpy as np
 
 from .. import _trig
 from .._jit import jit
-from ..spec import ATOL, Arg, Finite, IsRotation, NonZero, Rescaled, Signature, screen_one
+from ..spec import ATOL, Arg, Finite, IsRotation, NonZero, Rescaled, Signature
 from .so3 import rotation_residual_scalar_jit
 
 BLOCK = 512
@@ -354,8 +354,6 @@ def quat_multiply_scalar(pw, px, py, pz, qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_multiply_scalar_jit = jit(quat_multiply_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_multiply_plan = ((np.array([0, 1], np.int64), np.array([1e+150, 0.0], np.float64)), (np.array([0, 1], np.int64), np.array([1e+150, 0.0], np.float64)),)
 
 
 @jit
@@ -365,7 +363,7 @@ def quat_multiply_single(p, q, atol, r):
     Single-input path, compiled. Inputs p (4,), q (4,), screened by their rules; outputs r (4,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(p, 4, _quat_multiply_plan[0], atol) and screen_one(q, 4, _quat_multiply_plan[1], atol)):
+    if not ((abs(p[0]) < 1e+150) & (abs(p[1]) < 1e+150) & (abs(p[2]) < 1e+150) & (abs(p[3]) < 1e+150) & ((p[0] != 0) | (p[1] != 0) | (p[2] != 0) | (p[3] != 0)) & (abs(q[0]) < 1e+150) & (abs(q[1]) < 1e+150) & (abs(q[2]) < 1e+150) & (abs(q[3]) < 1e+150) & ((q[0] != 0) | (q[1] != 0) | (q[2] != 0) | (q[3] != 0))):
         return False
     res = quat_multiply_scalar_jit(p[0], p[1], p[2], p[3], q[0], q[1], q[2], q[3])
     r[0] = res[0][0]
@@ -517,8 +515,6 @@ def quat_to_matrix_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_to_matrix_scalar_jit = jit(quat_to_matrix_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_to_matrix_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -528,7 +524,7 @@ def quat_to_matrix_single(q, atol, R):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs R (3, 3), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_to_matrix_plan[0], atol)):
+    if not ((abs(q[0]) <= 1e+150) & (abs(q[1]) <= 1e+150) & (abs(q[2]) <= 1e+150) & (abs(q[3]) <= 1e+150) & ((abs(q[0]) >= 1e-100) | (abs(q[1]) >= 1e-100) | (abs(q[2]) >= 1e-100) | (abs(q[3]) >= 1e-100))):
         return False
     res = quat_to_matrix_scalar_jit(q[0], q[1], q[2], q[3])
     R[0, 0] = res[0][0]
@@ -1106,8 +1102,6 @@ def matrix_to_quat_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 matrix_to_quat_scalar_jit = jit(matrix_to_quat_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_matrix_to_quat_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -1117,7 +1111,8 @@ def matrix_to_quat_single(R, atol, q):
     Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs q (4,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R, 9, _matrix_to_quat_plan[0], atol)):
+    (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    if not ((_err_R0 <= atol) & (_det_R0 > 0)):
         return False
     res = matrix_to_quat_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
     q[0] = res[0][0]
@@ -1320,8 +1315,6 @@ def rotvec_to_quat_scalar(w0, w1, w2):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 rotvec_to_quat_scalar_jit = jit(rotvec_to_quat_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_rotvec_to_quat_plan = ((np.array([0], np.int64), np.array([1e+16], np.float64)),)
 
 
 @jit
@@ -1331,7 +1324,7 @@ def rotvec_to_quat_single(w, atol, q):
     Single-input path, compiled. Inputs w (3,), screened by their rules; outputs q (4,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(w, 3, _rotvec_to_quat_plan[0], atol)):
+    if not ((abs(w[0]) < 1e+16) & (abs(w[1]) < 1e+16) & (abs(w[2]) < 1e+16)):
         return False
     res = rotvec_to_quat_scalar_jit(w[0], w[1], w[2])
     q[0] = res[0][0]
@@ -1779,8 +1772,6 @@ def quat_to_rotvec_scalar(qw, qx, qy, qz):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 quat_to_rotvec_scalar_jit = jit(quat_to_rotvec_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_quat_to_rotvec_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -1790,7 +1781,7 @@ def quat_to_rotvec_single(q, atol, w):
     Single-input path, compiled. Inputs q (4,), screened by their rules; outputs w (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(q, 4, _quat_to_rotvec_plan[0], atol)):
+    if not ((abs(q[0]) <= 1e+150) & (abs(q[1]) <= 1e+150) & (abs(q[2]) <= 1e+150) & (abs(q[3]) <= 1e+150) & ((abs(q[0]) >= 1e-100) | (abs(q[1]) >= 1e-100) | (abs(q[2]) >= 1e-100) | (abs(q[3]) >= 1e-100))):
         return False
     res = quat_to_rotvec_scalar_jit(q[0], q[1], q[2], q[3])
     w[0] = res[0][0]

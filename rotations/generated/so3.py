@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/so3.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 125da5d3a4ca4cc1c2e6f0da6049bfd6782c1409c02ac4fa7d9d43f4f7d3c52e
-# sha256 of this file without this line: 6f1ae5b706f5874f971a62cb2c179fb1864fd379d1beedc3a52a8709a37f4067
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): f2701d0af6509843919bb9716408a499240264d773eac75951f64c238cc96e50
+# sha256 of this file without this line: dbe32ce548dd3f38d6bfdf8deee382088f2603b572478a56961c5ef6d30f0ce2
 """Generated kernels: hat, exp_map, log_map, rotation_residual, angle_between."""
 import math
 
@@ -9,7 +9,7 @@ import numpy as np
 
 from .. import _trig
 from .._jit import jit
-from ..spec import ATOL, Arg, Finite, IsRotation, Signature, screen_one
+from ..spec import ATOL, Arg, Finite, IsRotation, Signature
 
 BLOCK = 512
 
@@ -49,8 +49,6 @@ def hat_scalar(w0, w1, w2):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 hat_scalar_jit = jit(hat_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_hat_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)),)
 
 
 @jit
@@ -60,7 +58,7 @@ def hat_single(w, atol, S):
     Single-input path, compiled. Inputs w (3,), screened by their rules; outputs S (3, 3), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(w, 3, _hat_plan[0], atol)):
+    if not ((abs(w[0]) < math.inf) & (abs(w[1]) < math.inf) & (abs(w[2]) < math.inf)):
         return False
     res = hat_scalar_jit(w[0], w[1], w[2])
     S[0, 0] = res[0][0]
@@ -307,8 +305,6 @@ def exp_map_scalar(w0, w1, w2):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 exp_map_scalar_jit = jit(exp_map_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_exp_map_plan = ((np.array([0], np.int64), np.array([1e+16], np.float64)),)
 
 
 @jit
@@ -318,7 +314,7 @@ def exp_map_single(w, atol, R):
     Single-input path, compiled. Inputs w (3,), screened by their rules; outputs R (3, 3), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(w, 3, _exp_map_plan[0], atol)):
+    if not ((abs(w[0]) < 1e+16) & (abs(w[1]) < 1e+16) & (abs(w[2]) < 1e+16)):
         return False
     res = exp_map_scalar_jit(w[0], w[1], w[2])
     R[0, 0] = res[0][0]
@@ -983,8 +979,6 @@ def log_map_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 log_map_scalar_jit = jit(log_map_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_log_map_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -994,7 +988,8 @@ def log_map_single(R, atol, w):
     Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs w (3,), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R, 9, _log_map_plan[0], atol)):
+    (_err_R0,), (_det_R0,) = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
+    if not ((_err_R0 <= atol) & (_det_R0 > 0)):
         return False
     res = log_map_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
     w[0] = res[0][0]
@@ -1038,8 +1033,6 @@ def rotation_residual_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22):
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 rotation_residual_scalar_jit = jit(rotation_residual_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_rotation_residual_plan = ((np.array([0], np.int64), np.array([math.inf], np.float64)),)
 
 
 @jit
@@ -1049,7 +1042,7 @@ def rotation_residual_single(R, atol, err, det):
     Single-input path, compiled. Inputs R (3, 3), screened by their rules; outputs err (), det (), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R, 9, _rotation_residual_plan[0], atol)):
+    if not ((abs(R[0, 0]) < math.inf) & (abs(R[0, 1]) < math.inf) & (abs(R[0, 2]) < math.inf) & (abs(R[1, 0]) < math.inf) & (abs(R[1, 1]) < math.inf) & (abs(R[1, 2]) < math.inf) & (abs(R[2, 0]) < math.inf) & (abs(R[2, 1]) < math.inf) & (abs(R[2, 2]) < math.inf)):
         return False
     res = rotation_residual_scalar_jit(R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2], R[2, 0], R[2, 1], R[2, 2])
     err[()] = res[0][0]
@@ -2072,8 +2065,6 @@ def angle_between_scalar(r00, r01, r02, r10, r11, r12, r20, r21, r22, q00, q01, 
 
 #: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
 angle_between_scalar_jit = jit(angle_between_scalar)
-#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
-_angle_between_plan = ((np.array([2], np.int64), np.array([0.0], np.float64)), (np.array([2], np.int64), np.array([0.0], np.float64)),)
 
 
 @jit
@@ -2083,7 +2074,9 @@ def angle_between_single(R1, R2, atol, angle):
     Single-input path, compiled. Inputs R1 (3, 3), R2 (3, 3), screened by their rules; outputs angle (), written in
     place. False (outputs untouched) where a rule refuses or would transform an input.
     """
-    if not (screen_one(R1, 9, _angle_between_plan[0], atol) and screen_one(R2, 9, _angle_between_plan[1], atol)):
+    (_err_R10,), (_det_R10,) = rotation_residual_scalar_jit(R1[0, 0], R1[0, 1], R1[0, 2], R1[1, 0], R1[1, 1], R1[1, 2], R1[2, 0], R1[2, 1], R1[2, 2])
+    (_err_R20,), (_det_R20,) = rotation_residual_scalar_jit(R2[0, 0], R2[0, 1], R2[0, 2], R2[1, 0], R2[1, 1], R2[1, 2], R2[2, 0], R2[2, 1], R2[2, 2])
+    if not ((_err_R10 <= atol) & (_det_R10 > 0) & (_err_R20 <= atol) & (_det_R20 > 0)):
         return False
     res = angle_between_scalar_jit(R1[0, 0], R1[0, 1], R1[0, 2], R1[1, 0], R1[1, 1], R1[1, 2], R1[2, 0], R1[2, 1], R1[2, 2], R2[0, 0], R2[0, 1], R2[0, 2], R2[1, 0], R2[1, 1], R2[1, 2], R2[2, 0], R2[2, 1], R2[2, 2])
     angle[()] = res[0][0]
