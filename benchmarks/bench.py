@@ -123,6 +123,11 @@ CASES = {
         lambda R1, R2: (Rotation.from_matrix(R1).inv() * Rotation.from_matrix(R2)).magnitude(),
         "matrix_pair",
     ),
+    "quat_angle_between": (
+        lambda p, q: rot.quat_angle_between(p, q),
+        lambda p, q: (Rotation.from_quat(p, scalar_first=True).inv() * Rotation.from_quat(q, scalar_first=True)).magnitude(),
+        "quat_pair",
+    ),
 }
 #: Public names with no row above, and why (tests/test_registration.py requires a row or a reason here).
 NOT_BENCHED = {
@@ -316,7 +321,7 @@ def scratch_bytes(name: str) -> int:
     arrays (the padding is ``emit.COLUMN_PAD``), at 1 byte per element of a bool array and 8 of
     any other.  A constant, independent of N."""
     name = EULER_ROWS.get(name, (name, ""))[0]
-    for module in (gen.so3, gen.euler, gen.euler_seq, gen.axis_angle, gen.quaternion, gen.jacobians):
+    for module in gen.MODULES:
         if hasattr(module, name):
             src = inspect.getsource(getattr(module, name).py_func)
             found = re.findall(r"np\.empty\((?:\((\d+), )?BLOCK(?: \+ (\d+))?\)?(, np\.bool_)?", src)

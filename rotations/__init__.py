@@ -52,6 +52,7 @@ __all__ = [
     "quat_to_matrix",
     "matrix_to_quat",
     "quat_multiply",
+    "quat_angle_between",
     "rotvec_to_quat",
     "quat_to_rotvec",
     "left_jacobian",

@@ -325,6 +325,26 @@ def quat_multiply(p: ArrayLike, q: ArrayLike) -> FloatArray:
     return cast(FloatArray, _K["quat_multiply"](p, q))
 
 
+@_documented("quat_angle_between", {"p, q": "Quaternions, scalar first (any non-zero: each is a rotation up to its norm)"})
+def quat_angle_between(p: ArrayLike, q: ArrayLike) -> FloatArray | np.float64:
+    """Angle in ``[0, pi]`` of the rotation from ``p`` to ``q``: :func:`angle_between` for quaternions.
+
+    Computed as ``2 atan2(|vec d|, |d_w|)`` with ``d = p* q`` (derived in
+    ``rotations.derivations.ops``), each component of ``d`` a compensated dot product rounded once:
+    accurate to a few eps at every angle (``2 arccos(|p . q|)`` loses half the digits near 0).
+    ``q`` and ``-q`` are the same rotation, so the angle is the shorter one.
+
+    Examples
+    --------
+    >>> p = rotvec_to_quat([0.0, 0.0, 0.25])
+    >>> round(float(quat_angle_between(p, rotvec_to_quat([0.0, 0.0, 1.0]))), 12)
+    0.75
+    >>> quat_angle_between([1.0, 0, 0, 0], [[0, 1.0, 0, 0], [-1.0, 0, 0, 0]])
+    array([3.14159265, 0.        ])
+    """
+    return cast("FloatArray | np.float64", _K["quat_angle_between"](p, q))
+
+
 @_documented("rotvec_to_quat", {"w": "Rotation vectors (as :func:`exp_map`)"})
 def rotvec_to_quat(w: ArrayLike) -> FloatArray:
     """Unit quaternion ``(cos(t/2), sin(t/2) w/t)``, ``t = |w|``, sign chosen so that ``w >= 0``.

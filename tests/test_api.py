@@ -127,6 +127,7 @@ CASES = [
     ("rotvec_to_quat", lambda r: (r.normal(size=3),)),
     ("quat_to_rotvec", lambda r: (r.normal(size=4),)),
     ("angle_between", lambda r: (rot.exp_map(r.normal(size=3)), rot.exp_map(r.normal(size=3)))),
+    ("quat_angle_between", lambda r: (r.normal(size=4), r.normal(size=4))),
 ]
 
 
@@ -193,14 +194,14 @@ MATRIX_FUNCS = ["log_map", "matrix_to_euler", "matrix_to_axis_angle", "matrix_to
 QUAT_FUNCS = ["quat_to_matrix", "quat_to_rotvec"]
 ANGLE_FUNCS = ["rot_x", "rot_y", "rot_z"]
 #: Functions of two arguments: ``_call`` passes a valid second one.
-PAIR_FUNCS = ["axis_angle_to_matrix", "quat_multiply", "angle_between"]
+PAIR_FUNCS = ["axis_angle_to_matrix", "quat_multiply", "angle_between", "quat_angle_between"]
 
 
 def _call(name, x):
     fn = getattr(rot, name)
     if name == "axis_angle_to_matrix":
         return fn(x, 0.5)
-    if name == "quat_multiply":
+    if name in ("quat_multiply", "quat_angle_between"):
         return fn(x, [1.0, 0, 0, 0])
     if name == "angle_between":
         return fn(x, np.eye(3))
@@ -215,7 +216,7 @@ BAD_SHAPES = {
 
 
 def _family(name):
-    if name in QUAT_FUNCS + ["quat_multiply"]:
+    if name in QUAT_FUNCS + ["quat_multiply", "quat_angle_between"]:
         return 4
     return (3, 3) if name in MATRIX_FUNCS + ["angle_between"] else 3
 
@@ -234,7 +235,7 @@ def test_wrong_trailing_shape(name, k):
 def test_non_finite(name, bad, batched):
     if name in MATRIX_FUNCS + ["angle_between"]:
         x = np.eye(3)
-    elif name in QUAT_FUNCS + ["quat_multiply"]:
+    elif name in QUAT_FUNCS + ["quat_multiply", "quat_angle_between"]:
         x = np.array([1.0, 0, 0, 0])
     elif name in ANGLE_FUNCS:
         x = np.array(0.5)
@@ -291,7 +292,7 @@ def test_rotation_tolerance_is_a_keyword(name):
             getattr(rot, name)(np.eye(3), atol=bad_atol)
 
 
-@pytest.mark.parametrize("name", ["quat_to_matrix", "quat_to_rotvec", "quat_multiply"])
+@pytest.mark.parametrize("name", ["quat_to_matrix", "quat_to_rotvec", "quat_multiply", "quat_angle_between"])
 @pytest.mark.parametrize("batched", [False, True])
 def test_zero_quaternion(name, batched):
     q = np.zeros(4)
@@ -524,6 +525,54 @@ def test_angle_between_exact_values_and_symmetry(rng):
     assert rot.angle_between(eye, near) == 0.0
     R1, R2 = rot.exp_map(rng.normal(size=(20, 3))), rot.exp_map(rng.normal(size=(20, 3)))
     np.testing.assert_allclose(rot.angle_between(R1, R2), rot.angle_between(R2, R1), rtol=0, atol=4 * EPS)
+
+
+def test_quat_angle_between_matches_the_50_digit_reference(rng):
+    """Against the accuracy module's mpmath reference (the exact angle of the float64 pairs), at
+    every angle from 0 to pi and at scales where the squares of the products would over- or
+    underflow; ``2 arccos(|p . q|)`` loses half the digits at the small angles."""
+    import mpmath
+
+    from rotations.accuracy import EPS as eps
+    from rotations.accuracy.references import mp_quat_angle
+
+    p = rot.rotvec_to_quat(rng.normal(size=(14, 3)))
+    axes = rng.normal(size=(14, 3))
+    axes /= np.linalg.norm(axes, axis=1, keepdims=True)
+    angles = np.array([0.0, 1e-300, 1e-160, 1e-12, 1e-8, 1e-4, 0.1, 1.0, 2.0, 3.0, np.pi - 1e-6, np.pi - 1e-10, np.pi, 2.5])
+    q = rot.quat_multiply(p, rot.rotvec_to_quat(angles[:, None] * axes))
+    scales = np.array([1.0] * 10 + [1e150, 1e-150, 2.0**-1070, 1e300])  # rescaled exactly (a power of two) where out of range
+    with np.errstate(under="ignore"):  # 2**-1070: subnormal inputs, exact as they are
+        p_s, q_s = p * scales[:, None], q * scales[::-1, None]
+    for a, b in ((p, q), (p_s, q_s), (q, -p)):
+        got = rot.quat_angle_between(a, b)
+        for i in range(len(angles)):
+            ref = mp_quat_angle([mpmath.mpf(float(v)) for v in a[i]], [mpmath.mpf(float(v)) for v in b[i]])
+            assert abs(float(mpmath.mpf(float(got[i])) - ref)) <= 4 * eps, (angles[i], got[i], ref)
+    naive = 2 * np.arccos(np.clip(np.abs(np.sum(p * q, axis=1)), 0, 1))
+    assert abs(naive[4] - 1e-8) > 1e3 * eps  # the naive formula does lose the digits here
+
+
+def test_quat_angle_between_matches_scipy_and_angle_between(rng):
+    from scipy.spatial.transform import Rotation
+
+    p, q = rng.normal(size=(50, 4)), rng.normal(size=(50, 4))
+    want = (Rotation.from_quat(p, scalar_first=True).inv() * Rotation.from_quat(q, scalar_first=True)).magnitude()
+    np.testing.assert_allclose(rot.quat_angle_between(p, q), want, rtol=0, atol=1e-14)
+    np.testing.assert_allclose(rot.quat_angle_between(p, q), rot.angle_between(rot.quat_to_matrix(p), rot.quat_to_matrix(q)), rtol=0, atol=1e-14)
+
+
+def test_quat_angle_between_exact_values_sign_and_broadcasting(rng):
+    one = np.array([1.0, 0, 0, 0])
+    assert rot.quat_angle_between(one, one) == 0.0
+    assert rot.quat_angle_between(one, -one) == 0.0  # q and -q are one rotation
+    assert rot.quat_angle_between(one, [0, 1.0, 0, 0]) == np.pi  # 2 fl(pi/2) = fl(pi)
+    assert rot.quat_angle_between(3.0 * one, [0, 0, 0, 1e-200]) == np.pi
+    assert type(rot.quat_angle_between(one, one)) is np.float64
+    p, q = rng.normal(size=(20, 4)), rng.normal(size=(20, 4))
+    np.testing.assert_allclose(rot.quat_angle_between(p, q), rot.quat_angle_between(q, p), rtol=0, atol=4 * EPS)
+    np.testing.assert_array_equal(rot.quat_angle_between(p, -q), rot.quat_angle_between(p, q))
+    assert rot.quat_angle_between(rng.normal(size=(4, 1, 4)), rng.normal(size=(3, 4))).shape == (4, 3)
 
 
 def test_angle_between_paths_are_bit_identical(rng):

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from rotations.derivations import axis_angle, euler, quaternion, series, so3
+from rotations.derivations import axis_angle, euler, ops, quaternion, series, so3
 
 
 def test_hat_vee_inverse_and_cross_product():
@@ -73,6 +73,16 @@ def test_euler_product_and_gimbal_lock():
 def test_axis_angle_forms_equal_rodrigues():
     assert axis_angle.equals_rodrigues()
     assert axis_angle.antisymmetric_identity() == sp.zeros(3)
+
+
+def test_relative_rotation_of_two_quaternions():
+    """quat_angle_between reads the angle off d = p* q: p* (p r) = |p|^2 r, and |d| = |p| |q|."""
+    assert ops.relative_rotation_holds()
+    # the identity can fail: without the conjugate, p (p r) is not |p|^2 r
+    r = sp.symbols("r0 r1 r2 r3", real=True)
+    n2 = sum(c**2 for c in quaternion.P)
+    wrong = quaternion.hamilton(quaternion.P, quaternion.hamilton(quaternion.P, r))
+    assert any(sp.expand(b - n2 * ri) != 0 for b, ri in zip(wrong, r))
 
 
 def test_quaternion_identities():

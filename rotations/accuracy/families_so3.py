@@ -34,6 +34,7 @@ from .references import (
     _ld_hat,
     _ld_norm,
     _ld_qmul,
+    _ld_quat_angle,
     _ld_quat_matrix,
     _ld_quat_rotvec,
     _ld_rotvec_quat,
@@ -60,6 +61,7 @@ from .references import (
     mp_exp,
     mp_hat,
     mp_qmul,
+    mp_quat_angle,
     mp_quat_matrix,
     mp_rotvec_quat,
     mp_rx,
@@ -164,6 +166,28 @@ def _distance_mp(args: Args, p: Params, outs: Outs) -> float:
 def _scipy_distance(args: Args) -> Outs:
     R = _scipy()
     return ((R.from_matrix(args[0]).inv() * R.from_matrix(args[1])).magnitude(),)
+
+
+def _qpair_from_w(params: Params) -> tuple[Args, Ctx]:
+    """``p`` sampled at any scale, ``q = round(p r(d) s)`` with ``r(d)`` the quaternion of ``d`` and ``s``
+    a scale of its own: pairs at every angle, down to 0 and up to pi; the reference is the exact angle
+    of these float64 pairs."""
+    p = params["p"]
+    q = np.asarray(_ld_qmul(_ld(p), _ld_rotvec_quat(params["d"])) * _ld(params["s"])[:, None]).astype(np.float64)
+    return (p, q), {"p": p, "q": q}
+
+
+def _qangle_ld(ctx: Ctx, outs: Outs) -> F64Array:
+    return _abs_err(np.asarray(outs[0])[:, None], np.asarray(_ld_quat_angle(_ld(ctx["p"]), _ld(ctx["q"])))[:, None])
+
+
+def _qangle_mp(args: Args, p: Params, outs: Outs) -> float:
+    return err_eps([outs[0]], [mp_quat_angle(_mpv(args[0]), _mpv(args[1]))])
+
+
+def _scipy_quat_distance(args: Args) -> Outs:
+    R = _scipy()
+    return ((R.from_quat(_pow2_scaled(args[0]), scalar_first=True).inv() * R.from_quat(_pow2_scaled(args[1]), scalar_first=True)).magnitude(),)
 
 
 def _rq_ld(ctx: Ctx, outs: Outs) -> F64Array:
@@ -304,6 +328,14 @@ def families() -> list[Family]:
             _pair_from_w, {"angle": (_distance_ld, _distance_mp)},
             scipy=_scipy_distance, exact_inputs=_mp_pair_from_w,
             domain="R1 = round(exp(w1)), R2 = round(exp(w1) exp(d)), w1 and d as for log_map; reference: the angle between the float64 matrices' polar factors",
+        ),
+        Family(
+            "quat_angle_between", rot.quat_angle_between,
+            lambda rng, n: {"p": _quats_of_magnitude(rng, n), "d": sample_rotvecs(rng, n, tiny_exp=-150),
+                            "s": sample_magnitudes(rng, n, -60, 60)},
+            _qpair_from_w, {"angle": (_qangle_ld, _qangle_mp)},
+            scipy=_scipy_quat_distance,
+            domain="p sampled, scaled by 10**U(-60, 60); q = round(p r(d)) scaled by 10**U(-60, 60), d as for log_map (angles 0 to pi)",
         ),
         _elementary_family("rot_x", rot.rot_x, _ld_rx, mp_rx, "x"),
         _elementary_family("rot_y", rot.rot_y, _ld_ry, mp_ry, "y"),

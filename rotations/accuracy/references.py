@@ -320,6 +320,14 @@ def qmul_ref(ctx: NumberContext, p: Vec, q: Vec) -> Vec:
     ])
 
 
+def quat_angle_ref(ctx: NumberContext, p: Vec, q: Vec) -> Num:
+    """``2 atan2(|vec d|, |d_w|)`` of ``d = p* q``: the angle of the rotation from ``p`` to ``q`` (any
+    non-zero ``p``, ``q``: ``d`` is that rotation times ``|p| |q|``)."""
+    pw, px, py, pz = ctx.parts(p)
+    d = qmul_ref(ctx, ctx.vec([pw, -px, -py, -pz]), q)
+    return 2 * ctx.atan2(ctx.norm(ctx.tail(d)), abs(ctx.parts(d)[0]))
+
+
 def rotvec_quat_ref(ctx: NumberContext, w: Vec) -> Vec:
     """(cos t/2, sin(t/2)/t w); for t <= pi this already has w >= 0."""
     t = ctx.norm(w)
@@ -396,6 +404,7 @@ mp_rx = partial(rot_ref, MP50, 0)
 mp_ry = partial(rot_ref, MP50, 1)
 mp_rz = partial(rot_ref, MP50, 2)
 mp_qmul = partial(qmul_ref, MP50)
+mp_quat_angle = partial(quat_angle_ref, MP50)
 mp_rotvec_quat = partial(rotvec_quat_ref, MP50)
 mp_euler_seq = partial(euler_seq_ref, MP50)
 mp_euler_seq_quat = partial(euler_seq_quat_ref, MP50)
@@ -544,6 +553,7 @@ def _ld(x: Any) -> LDArray:
 _ld_norm = LD80.norm
 _ld_hat = partial(hat_ref, LD80)
 _ld_qmul = partial(qmul_ref, LD80)
+_ld_quat_angle = partial(quat_angle_ref, LD80)
 _ld_rx = partial(rot_ref, LD80, 0)
 _ld_ry = partial(rot_ref, LD80, 1)
 _ld_rz = partial(rot_ref, LD80, 2)

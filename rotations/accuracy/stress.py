@@ -26,6 +26,7 @@ from .references import (
     mp_hat,
     mp_log,
     mp_qmul,
+    mp_quat_angle,
     mp_quat_matrix,
     mp_quat_rotvec,
     mp_rotvec_quat,
@@ -273,6 +274,16 @@ def measure() -> list[Measurement]:
     qm = [Case(f"random pair #{i}", (p, q)) for i, (p, q) in enumerate(zip(rp, random_quats()))]
     qm += [Case(f"q({a.label}) * q({b.label})", (a.args[0], b.args[0])) for a, b in zip(qin, qin[::-1])]
     out += _measure("quat_multiply", rot.quat_multiply, qm, {"quat": lambda c, o: err_eps(o[0], mp_qmul(_mpv(c.args[0]), _mpv(c.args[1])))})
+
+    # quat_angle_between: p = q(0.3, -1.2, 2.1) (and the identity), q = round(p q(w)) for the stress
+    # set's w; reference: the exact angle of the float64 pair (mp_quat_angle).
+    one = [mp.mpf(1), mp.mpf(0), mp.mpf(0), mp.mpf(0)]
+    qa = []
+    for c in rv:
+        for base, bl in ((mp_rotvec_quat(_mpv([0.3, -1.2, 2.1])), "p=q(0.3,-1.2,2.1)"), (one, "p=1")):
+            qa.append(Case(f"{c.label}, {bl}", (_round(base), _round(mp_qmul(base, mp_rotvec_quat(c.data["w"])))), c.theta))
+    out += _measure("quat_angle_between", rot.quat_angle_between, qa,
+                    {"angle": lambda c, o: err_eps([o[0]], [mp_quat_angle(_mpv(c.args[0]), _mpv(c.args[1]))])})
 
     # rot_x, rot_y, rot_z: forward on +-theta and random angles.
     rng = np.random.default_rng(SEED + 4)

@@ -10,7 +10,9 @@ Everything is built from the Hamilton product and ``q (0, v) q*`` of
 * the averaging matrix ``M = w q q^T`` and Davenport's matrix ``K(B)`` (Wahba's problem) are read
   off quadratic forms: ``a . R(q) b = q^T K q`` where ``K`` is half the Hessian in ``q``;
 * the polar factor ``U diag(1, 1, det(U V^T)) V^T`` of an SVD, Shoemake's uniform sampler and the
-  shortest arc taking one vector onto another.
+  shortest arc taking one vector onto another;
+* the angle between two rotations given as quaternions, ``2 atan2(|vec d|, |d_w|)`` of ``d = p* q``
+  (the public :func:`rotations.quat_angle_between`).
 
 The eigen-solver and the SVD are NumPy's; every formula around them is generated from here.
 """
@@ -20,9 +22,9 @@ import sympy as sp
 from sympy.algebras.quaternion import Quaternion
 
 from ..spec import VECTOR_MAGNITUDE, Finite, NonZero, Rescaled
-from .eft import fma, grid_split, sum_of_squares, unit_steps
-from .kernel import Branch, CopySign1, Input, Kernel, Let, kernel_factory
-from .quaternion import P, Q, X, hamilton, rotate
+from .eft import dot_steps, fma, grid_split, sum_of_squares, unit_steps
+from .kernel import Branch, CopySign1, Input, Kernel, Let, Maximum, kernel_factory
+from .quaternion import P, Q, X, _signed_products, hamilton, rotate
 from .series import even_taylor
 from .so3 import SMALL_T2, t2, theta
 
@@ -537,6 +539,49 @@ def shortest_arc_kernel() -> Kernel:
     )
 
 
+def relative_rotation_holds() -> bool:
+    """``p* (p r) = |p|^2 r``: for a unit ``p`` and ``q = p r``, ``d = p* q`` is the rotation ``r`` from
+    ``p`` to ``q``, ``(cos(theta/2), sin(theta/2) v)``, whose angle is ``2 atan2(|vec d|, |d_w|)``; for
+    any non-zero ``p``, ``q``, ``d`` is that rotation times ``|p| |q|`` (``|d|^2 = |p|^2 |q|^2``), which
+    the atan2 does not see."""
+    r = sp.symbols("r0 r1 r2 r3", real=True)
+    back = hamilton(conjugate(P), hamilton(P, r))
+    n2 = sum(c**2 for c in P)
+    d = hamilton(conjugate(P), Q)
+    norms = sp.expand(sum(c**2 for c in d) - n2 * sum(c**2 for c in Q))
+    return all(sp.expand(b - n2 * ri) == 0 for b, ri in zip(back, r)) and norms == 0
+
+
+@kernel_factory
+def angle_between_kernel() -> Kernel:
+    """``theta = 2 atan2(|vec d|, |d_w|)`` for ``d = p* q`` (each component a compensated dot product,
+    one rounding): no cancellation is left after ``d``, so the angle is accurate at 0 and at pi.  The
+    atan2's arguments are divided by the larger of ``|d_w|`` and ``max |vec d|``, so that no square
+    over- or underflows and the quotient stays finite, for any non-zero (rescaled) quaternions."""
+    d = sp.symbols("d0 d1 d2 d3")
+    u = sp.symbols("u1 u2 u3")
+    aw, mv, nv, num, den, ang = sp.symbols("aw mv nv num den ang")
+    steps = [st for i, comp in enumerate(hamilton(conjugate(P), Q)) for st in dot_steps(_signed_products(comp), d[i], f"h{i}")]
+    steps += [
+        Let(aw, sp.Abs(d[0])),
+        Let(mv, Maximum(Maximum(sp.Abs(d[1]), sp.Abs(d[2])), sp.Abs(d[3]))),
+        # the vector part over its largest component (zero where it is zero): its norm in [1, sqrt 3]
+        Branch(u, mv > 0, tuple(di / mv for di in d[1:]), (sp.Integer(0),) * 3, guard_then=((mv, sp.Integer(1)),)),
+        Let(nv, sp.sqrt(sum(ui**2 for ui in u))),
+        # atan2(nv mv, aw) with both arguments divided by the larger of mv and aw (at least one is > 0)
+        Branch((num, den), aw > mv, (nv * (mv / aw), sp.Integer(1)), (nv, aw / mv),
+               guard_then=((aw, sp.Integer(1)),), guard_else=((aw, sp.Integer(0)), (mv, sp.Integer(1)))),
+        Let(ang, 2 * sp.atan2(num, den)),
+    ]
+    return Kernel(
+        name="quat_angle_between",
+        summary="theta = 2 atan2(|vec d|, |d_w|), d = p* q (one rounding per component): the angle in [0, pi] of the rotation from p to q.",
+        inputs=(Input("p", (4,), P, (Rescaled(), Finite(), NonZero())), Input("q", (4,), Q, (Rescaled(), Finite(), NonZero()))),
+        steps=tuple(steps),
+        outputs=(("angle", (), (ang,)),),
+    )
+
+
 KERNELS = (
     compose_kernel,
     inverse_kernel,
@@ -553,4 +598,5 @@ KERNELS = (
     polar_kernel,
     uniform_kernel,
     shortest_arc_kernel,
+    angle_between_kernel,
 )

@@ -1,8 +1,8 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/ops.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 783c962e67ab710edf5a67928b2ec1f01757c28b8e1672579df63992dbac5032
-# sha256 of this file without this line: 206782d07aa3b4dc1bdaea1a95cf9f68252b57575654fb639f35fc73fc7881d4
-"""Generated kernels: quat_compose, quat_inverse, quat_apply, quat_apply_inverse, quat_slerp, quat_magnitude, quat_normalize, quat_mean_matrix, quat_mean_matrix_unweighted, attitude_profile, davenport_matrix, align_residual, polar_rotation, uniform_quat, shortest_arc."""
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): e990c381e784bd94a49e6a644cc17f6e680311f542caa6fd5112d38f40cf3ac5
+# sha256 of this file without this line: 2d5a90d571482f295fab9d9c47249da1024e5879846dd2bf4f458766d7e31e36
+"""Generated kernels: quat_compose, quat_inverse, quat_apply, quat_apply_inverse, quat_slerp, quat_magnitude, quat_normalize, quat_mean_matrix, quat_mean_matrix_unweighted, attitude_profile, davenport_matrix, align_residual, polar_rotation, uniform_quat, shortest_arc, quat_angle_between."""
 import math
 
 import numpy as np
@@ -1957,6 +1957,421 @@ def shortest_arc_single(a, b, atol, h):
     return True
 
 
+
+@jit
+def quat_angle_between(p, q, angle, atol=ATOL):
+    """theta = 2 atan2(|vec d|, |d_w|), d = p* q (one rounding per component): the angle in [0, pi] of the rotation from p to q.
+
+    Batch path. Inputs p (n, 4), q (n, 4) (rows flattened C-order); outputs angle (n,), written in place.
+    Returns the number of rows whose inputs fail their rules (p: Rescaled; q: Rescaled; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
+    Derived in ``rotations.derivations.ops.angle_between_kernel``.
+    """
+    rows = p.shape[0]
+    bad = 0
+    p_b = np.empty((4, BLOCK + 8))
+    q_b = np.empty((4, BLOCK + 8))
+    cross_b = np.empty((3, BLOCK + 8))
+    redo_b = np.empty(BLOCK, np.int64)
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(4):
+                p_b[col, j] = p[i, col]
+            for col in range(4):
+                q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(p_b[0, j]) <= 1e+150) & (abs(p_b[1, j]) <= 1e+150) & (abs(p_b[2, j]) <= 1e+150) & (abs(p_b[3, j]) <= 1e+150) & ((abs(p_b[0, j]) >= 1e-100) | (abs(p_b[1, j]) >= 1e-100) | (abs(p_b[2, j]) >= 1e-100) | (abs(p_b[3, j]) >= 1e-100)) & (abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
+        for j in range(block):
+            pw = p_b[0, j]
+            px = p_b[1, j]
+            py = p_b[2, j]
+            pz = p_b[3, j]
+            qw = q_b[0, j]
+            qx = q_b[1, j]
+            qy = q_b[2, j]
+            qz = q_b[3, j]
+            h00_p = pw*qw
+            h00_e = _trig.fma(pw, qw, -h00_p)
+            h01_p = px*qx
+            h01_e = _trig.fma(px, qx, -h01_p)
+            h0s1_s = h00_p + h01_p
+            h0s1_bb = -h00_p + h0s1_s
+            h0s1_t1 = -h0s1_bb + h0s1_s
+            h0s1_t2 = h00_p - h0s1_t1
+            h0s1_t3 = h01_p - h0s1_bb
+            h0s1_e = h0s1_t2 + h0s1_t3
+            h02_p = py*qy
+            h02_e = _trig.fma(py, qy, -h02_p)
+            h0s2_s = h02_p + h0s1_s
+            h0s2_bb = -h0s1_s + h0s2_s
+            h0s2_t1 = -h0s2_bb + h0s2_s
+            h0s2_t2 = h0s1_s - h0s2_t1
+            h0s2_t3 = h02_p - h0s2_bb
+            h0s2_e = h0s2_t2 + h0s2_t3
+            h03_p = pz*qz
+            h03_e = _trig.fma(pz, qz, -h03_p)
+            h0s3_s = h03_p + h0s2_s
+            h0s3_bb = -h0s2_s + h0s3_s
+            h0s3_t1 = -h0s3_bb + h0s3_s
+            h0s3_t2 = h0s2_s - h0s3_t1
+            h0s3_t3 = h03_p - h0s3_bb
+            h0s3_e = h0s3_t2 + h0s3_t3
+            h0_l0 = h00_e + h01_e
+            h0_l1 = h0_l0 + h0s1_e
+            h0_l2 = h02_e + h0_l1
+            h0_l3 = h0_l2 + h0s2_e
+            h0_l4 = h03_e + h0_l3
+            h0_l5 = h0_l4 + h0s3_e
+            d0 = h0_l5 + h0s3_s
+            h10_p = pw*qx
+            h10_e = _trig.fma(pw, qx, -h10_p)
+            h11_p = px*qw
+            h11_e = _trig.fma(px, qw, -h11_p)
+            h11_n = -h11_p
+            h11_ne = -h11_e
+            h1s1_s = h10_p + h11_n
+            h1s1_bb = -h10_p + h1s1_s
+            h1s1_t1 = -h1s1_bb + h1s1_s
+            h1s1_t2 = h10_p - h1s1_t1
+            h1s1_t3 = h11_n - h1s1_bb
+            h1s1_e = h1s1_t2 + h1s1_t3
+            h12_p = py*qz
+            h12_e = _trig.fma(py, qz, -h12_p)
+            h12_n = -h12_p
+            h12_ne = -h12_e
+            h1s2_s = h12_n + h1s1_s
+            h1s2_bb = -h1s1_s + h1s2_s
+            h1s2_t1 = -h1s2_bb + h1s2_s
+            h1s2_t2 = h1s1_s - h1s2_t1
+            h1s2_t3 = h12_n - h1s2_bb
+            h1s2_e = h1s2_t2 + h1s2_t3
+            h13_p = pz*qy
+            h13_e = _trig.fma(pz, qy, -h13_p)
+            h1s3_s = h13_p + h1s2_s
+            h1s3_bb = -h1s2_s + h1s3_s
+            h1s3_t1 = -h1s3_bb + h1s3_s
+            h1s3_t2 = h1s2_s - h1s3_t1
+            h1s3_t3 = h13_p - h1s3_bb
+            h1s3_e = h1s3_t2 + h1s3_t3
+            h1_l0 = h10_e + h11_ne
+            h1_l1 = h1_l0 + h1s1_e
+            h1_l2 = h12_ne + h1_l1
+            h1_l3 = h1_l2 + h1s2_e
+            h1_l4 = h13_e + h1_l3
+            h1_l5 = h1_l4 + h1s3_e
+            d1 = h1_l5 + h1s3_s
+            h20_p = pw*qy
+            h20_e = _trig.fma(pw, qy, -h20_p)
+            h21_p = px*qz
+            h21_e = _trig.fma(px, qz, -h21_p)
+            h2s1_s = h20_p + h21_p
+            h2s1_bb = -h20_p + h2s1_s
+            h2s1_t1 = -h2s1_bb + h2s1_s
+            h2s1_t2 = h20_p - h2s1_t1
+            h2s1_t3 = h21_p - h2s1_bb
+            h2s1_e = h2s1_t2 + h2s1_t3
+            h22_p = py*qw
+            h22_e = _trig.fma(py, qw, -h22_p)
+            h22_n = -h22_p
+            h22_ne = -h22_e
+            h2s2_s = h22_n + h2s1_s
+            h2s2_bb = -h2s1_s + h2s2_s
+            h2s2_t1 = -h2s2_bb + h2s2_s
+            h2s2_t2 = h2s1_s - h2s2_t1
+            h2s2_t3 = h22_n - h2s2_bb
+            h2s2_e = h2s2_t2 + h2s2_t3
+            h23_p = pz*qx
+            h23_e = _trig.fma(pz, qx, -h23_p)
+            h23_n = -h23_p
+            h23_ne = -h23_e
+            h2s3_s = h23_n + h2s2_s
+            h2s3_bb = -h2s2_s + h2s3_s
+            h2s3_t1 = -h2s3_bb + h2s3_s
+            h2s3_t2 = h2s2_s - h2s3_t1
+            h2s3_t3 = h23_n - h2s3_bb
+            h2s3_e = h2s3_t2 + h2s3_t3
+            h2_l0 = h20_e + h21_e
+            h2_l1 = h2_l0 + h2s1_e
+            h2_l2 = h22_ne + h2_l1
+            h2_l3 = h2_l2 + h2s2_e
+            h2_l4 = h23_ne + h2_l3
+            h2_l5 = h2_l4 + h2s3_e
+            d2 = h2_l5 + h2s3_s
+            h30_p = pw*qz
+            h30_e = _trig.fma(pw, qz, -h30_p)
+            h31_p = px*qy
+            h31_e = _trig.fma(px, qy, -h31_p)
+            h31_n = -h31_p
+            h31_ne = -h31_e
+            h3s1_s = h30_p + h31_n
+            h3s1_bb = -h30_p + h3s1_s
+            h3s1_t1 = -h3s1_bb + h3s1_s
+            h3s1_t2 = h30_p - h3s1_t1
+            h3s1_t3 = h31_n - h3s1_bb
+            h3s1_e = h3s1_t2 + h3s1_t3
+            h32_p = py*qx
+            h32_e = _trig.fma(py, qx, -h32_p)
+            h3s2_s = h32_p + h3s1_s
+            h3s2_bb = -h3s1_s + h3s2_s
+            h3s2_t1 = -h3s2_bb + h3s2_s
+            h3s2_t2 = h3s1_s - h3s2_t1
+            h3s2_t3 = h32_p - h3s2_bb
+            h3s2_e = h3s2_t2 + h3s2_t3
+            h33_p = pz*qw
+            h33_e = _trig.fma(pz, qw, -h33_p)
+            h33_n = -h33_p
+            h33_ne = -h33_e
+            h3s3_s = h33_n + h3s2_s
+            h3s3_bb = -h3s2_s + h3s3_s
+            h3s3_t1 = -h3s3_bb + h3s3_s
+            h3s3_t2 = h3s2_s - h3s3_t1
+            h3s3_t3 = h33_n - h3s3_bb
+            h3s3_e = h3s3_t2 + h3s3_t3
+            h3_l0 = h30_e + h31_ne
+            h3_l1 = h3_l0 + h3s1_e
+            h3_l2 = h32_e + h3_l1
+            h3_l3 = h3_l2 + h3s2_e
+            h3_l4 = h33_ne + h3_l3
+            h3_l5 = h3_l4 + h3s3_e
+            d3 = h3_l5 + h3s3_s
+            aw = abs(d0)
+            mv = max(max(abs(d1), abs(d2)), abs(d3))
+            _c1 = (mv > 0)
+            mv_t = mv if _c1 else 1
+            u1_then = d1/mv_t
+            u2_then = d2/mv_t
+            u3_then = d3/mv_t
+            u1_else = 0
+            u2_else = 0
+            u3_else = 0
+            u1 = u1_then if _c1 else u1_else
+            u2 = u2_then if _c1 else u2_else
+            u3 = u3_then if _c1 else u3_else
+            nv = math.sqrt(u1*u1 + u2*u2 + u3*u3)
+            _c2 = (aw > mv)
+            aw_t = aw if _c2 else 1
+            aw_e = 0 if _c2 else aw
+            mv_e = 1 if _c2 else mv
+            num_then = mv*nv/aw_t
+            den_then = 1
+            num_else = nv
+            den_else = aw_e/mv_e
+            num = num_then if _c2 else num_else
+            cross_b[0, j] = num
+            den = den_then if _c2 else den_else
+            cross_b[1, j] = den
+        for j in range(block):
+            num = cross_b[0, j]
+            den = cross_b[1, j]
+            _f1 = _trig.atan2_reduced(num, den)
+            cross_b[2, j] = _f1
+        n_redo = 0
+        for j in range(block):
+            num = cross_b[0, j]
+            den = cross_b[1, j]
+            redo_b[n_redo] = j
+            n_redo += not (_trig.atan2_in_range(num, den))
+        for r_redo in range(n_redo):
+            j = redo_b[r_redo]
+            num = cross_b[0, j]
+            den = cross_b[1, j]
+            if not _trig.atan2_in_range(num, den):
+                cross_b[2, j] = math.atan2(num, den)
+        for j in range(block):
+            i = lo + j
+            _f1 = cross_b[2, j]
+            ang = 2 * _f1
+            angle[i] = ang
+    return bad
+
+
+def quat_angle_between_scalar(pw, px, py, pz, qw, qx, qy, qz):
+    """theta = 2 atan2(|vec d|, |d_w|), d = p* q (one rounding per component): the angle in [0, pi] of the rotation from p to q. Single-input path (floats in, one tuple of floats per output)."""
+    h00_p = pw*qw
+    h00_e = _trig.fma(pw, qw, -h00_p)
+    h01_p = px*qx
+    h01_e = _trig.fma(px, qx, -h01_p)
+    h0s1_s = h00_p + h01_p
+    h0s1_bb = -h00_p + h0s1_s
+    h0s1_t1 = -h0s1_bb + h0s1_s
+    h0s1_t2 = h00_p - h0s1_t1
+    h0s1_t3 = h01_p - h0s1_bb
+    h0s1_e = h0s1_t2 + h0s1_t3
+    h02_p = py*qy
+    h02_e = _trig.fma(py, qy, -h02_p)
+    h0s2_s = h02_p + h0s1_s
+    h0s2_bb = -h0s1_s + h0s2_s
+    h0s2_t1 = -h0s2_bb + h0s2_s
+    h0s2_t2 = h0s1_s - h0s2_t1
+    h0s2_t3 = h02_p - h0s2_bb
+    h0s2_e = h0s2_t2 + h0s2_t3
+    h03_p = pz*qz
+    h03_e = _trig.fma(pz, qz, -h03_p)
+    h0s3_s = h03_p + h0s2_s
+    h0s3_bb = -h0s2_s + h0s3_s
+    h0s3_t1 = -h0s3_bb + h0s3_s
+    h0s3_t2 = h0s2_s - h0s3_t1
+    h0s3_t3 = h03_p - h0s3_bb
+    h0s3_e = h0s3_t2 + h0s3_t3
+    h0_l0 = h00_e + h01_e
+    h0_l1 = h0_l0 + h0s1_e
+    h0_l2 = h02_e + h0_l1
+    h0_l3 = h0_l2 + h0s2_e
+    h0_l4 = h03_e + h0_l3
+    h0_l5 = h0_l4 + h0s3_e
+    d0 = h0_l5 + h0s3_s
+    h10_p = pw*qx
+    h10_e = _trig.fma(pw, qx, -h10_p)
+    h11_p = px*qw
+    h11_e = _trig.fma(px, qw, -h11_p)
+    h11_n = -h11_p
+    h11_ne = -h11_e
+    h1s1_s = h10_p + h11_n
+    h1s1_bb = -h10_p + h1s1_s
+    h1s1_t1 = -h1s1_bb + h1s1_s
+    h1s1_t2 = h10_p - h1s1_t1
+    h1s1_t3 = h11_n - h1s1_bb
+    h1s1_e = h1s1_t2 + h1s1_t3
+    h12_p = py*qz
+    h12_e = _trig.fma(py, qz, -h12_p)
+    h12_n = -h12_p
+    h12_ne = -h12_e
+    h1s2_s = h12_n + h1s1_s
+    h1s2_bb = -h1s1_s + h1s2_s
+    h1s2_t1 = -h1s2_bb + h1s2_s
+    h1s2_t2 = h1s1_s - h1s2_t1
+    h1s2_t3 = h12_n - h1s2_bb
+    h1s2_e = h1s2_t2 + h1s2_t3
+    h13_p = pz*qy
+    h13_e = _trig.fma(pz, qy, -h13_p)
+    h1s3_s = h13_p + h1s2_s
+    h1s3_bb = -h1s2_s + h1s3_s
+    h1s3_t1 = -h1s3_bb + h1s3_s
+    h1s3_t2 = h1s2_s - h1s3_t1
+    h1s3_t3 = h13_p - h1s3_bb
+    h1s3_e = h1s3_t2 + h1s3_t3
+    h1_l0 = h10_e + h11_ne
+    h1_l1 = h1_l0 + h1s1_e
+    h1_l2 = h12_ne + h1_l1
+    h1_l3 = h1_l2 + h1s2_e
+    h1_l4 = h13_e + h1_l3
+    h1_l5 = h1_l4 + h1s3_e
+    d1 = h1_l5 + h1s3_s
+    h20_p = pw*qy
+    h20_e = _trig.fma(pw, qy, -h20_p)
+    h21_p = px*qz
+    h21_e = _trig.fma(px, qz, -h21_p)
+    h2s1_s = h20_p + h21_p
+    h2s1_bb = -h20_p + h2s1_s
+    h2s1_t1 = -h2s1_bb + h2s1_s
+    h2s1_t2 = h20_p - h2s1_t1
+    h2s1_t3 = h21_p - h2s1_bb
+    h2s1_e = h2s1_t2 + h2s1_t3
+    h22_p = py*qw
+    h22_e = _trig.fma(py, qw, -h22_p)
+    h22_n = -h22_p
+    h22_ne = -h22_e
+    h2s2_s = h22_n + h2s1_s
+    h2s2_bb = -h2s1_s + h2s2_s
+    h2s2_t1 = -h2s2_bb + h2s2_s
+    h2s2_t2 = h2s1_s - h2s2_t1
+    h2s2_t3 = h22_n - h2s2_bb
+    h2s2_e = h2s2_t2 + h2s2_t3
+    h23_p = pz*qx
+    h23_e = _trig.fma(pz, qx, -h23_p)
+    h23_n = -h23_p
+    h23_ne = -h23_e
+    h2s3_s = h23_n + h2s2_s
+    h2s3_bb = -h2s2_s + h2s3_s
+    h2s3_t1 = -h2s3_bb + h2s3_s
+    h2s3_t2 = h2s2_s - h2s3_t1
+    h2s3_t3 = h23_n - h2s3_bb
+    h2s3_e = h2s3_t2 + h2s3_t3
+    h2_l0 = h20_e + h21_e
+    h2_l1 = h2_l0 + h2s1_e
+    h2_l2 = h22_ne + h2_l1
+    h2_l3 = h2_l2 + h2s2_e
+    h2_l4 = h23_ne + h2_l3
+    h2_l5 = h2_l4 + h2s3_e
+    d2 = h2_l5 + h2s3_s
+    h30_p = pw*qz
+    h30_e = _trig.fma(pw, qz, -h30_p)
+    h31_p = px*qy
+    h31_e = _trig.fma(px, qy, -h31_p)
+    h31_n = -h31_p
+    h31_ne = -h31_e
+    h3s1_s = h30_p + h31_n
+    h3s1_bb = -h30_p + h3s1_s
+    h3s1_t1 = -h3s1_bb + h3s1_s
+    h3s1_t2 = h30_p - h3s1_t1
+    h3s1_t3 = h31_n - h3s1_bb
+    h3s1_e = h3s1_t2 + h3s1_t3
+    h32_p = py*qx
+    h32_e = _trig.fma(py, qx, -h32_p)
+    h3s2_s = h32_p + h3s1_s
+    h3s2_bb = -h3s1_s + h3s2_s
+    h3s2_t1 = -h3s2_bb + h3s2_s
+    h3s2_t2 = h3s1_s - h3s2_t1
+    h3s2_t3 = h32_p - h3s2_bb
+    h3s2_e = h3s2_t2 + h3s2_t3
+    h33_p = pz*qw
+    h33_e = _trig.fma(pz, qw, -h33_p)
+    h33_n = -h33_p
+    h33_ne = -h33_e
+    h3s3_s = h33_n + h3s2_s
+    h3s3_bb = -h3s2_s + h3s3_s
+    h3s3_t1 = -h3s3_bb + h3s3_s
+    h3s3_t2 = h3s2_s - h3s3_t1
+    h3s3_t3 = h33_n - h3s3_bb
+    h3s3_e = h3s3_t2 + h3s3_t3
+    h3_l0 = h30_e + h31_ne
+    h3_l1 = h3_l0 + h3s1_e
+    h3_l2 = h32_e + h3_l1
+    h3_l3 = h3_l2 + h3s2_e
+    h3_l4 = h33_ne + h3_l3
+    h3_l5 = h3_l4 + h3s3_e
+    d3 = h3_l5 + h3s3_s
+    aw = abs(d0)
+    mv = max(max(abs(d1), abs(d2)), abs(d3))
+    if (mv > 0):
+        u1 = d1/mv
+        u2 = d2/mv
+        u3 = d3/mv
+    else:
+        u1 = 0
+        u2 = 0
+        u3 = 0
+    nv = math.sqrt(u1*u1 + u2*u2 + u3*u3)
+    if (aw > mv):
+        num = mv*nv/aw
+        den = 1
+    else:
+        num = nv
+        den = aw/mv
+    ang = 2*_trig.atan2(num, den)
+    return (ang,),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_angle_between_scalar_jit = jit(quat_angle_between_scalar)
+
+
+@jit
+def quat_angle_between_single(p, q, atol, angle):
+    """theta = 2 atan2(|vec d|, |d_w|), d = p* q (one rounding per component): the angle in [0, pi] of the rotation from p to q.
+
+    Single-input path, compiled. Inputs p (4,), q (4,), screened by their rules; outputs angle (), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not ((abs(p[0]) <= 1e+150) & (abs(p[1]) <= 1e+150) & (abs(p[2]) <= 1e+150) & (abs(p[3]) <= 1e+150) & ((abs(p[0]) >= 1e-100) | (abs(p[1]) >= 1e-100) | (abs(p[2]) >= 1e-100) | (abs(p[3]) >= 1e-100)) & (abs(q[0]) <= 1e+150) & (abs(q[1]) <= 1e+150) & (abs(q[2]) <= 1e+150) & (abs(q[3]) <= 1e+150) & ((abs(q[0]) >= 1e-100) | (abs(q[1]) >= 1e-100) | (abs(q[2]) >= 1e-100) | (abs(q[3]) >= 1e-100))):
+        return False
+    res = quat_angle_between_scalar_jit(p[0], p[1], p[2], p[3], q[0], q[1], q[2], q[3])
+    angle[()] = res[0][0]
+    return True
+
+
 #: Each kernel's inputs (name, trailing shape, rules) and outputs, from its Kernel spec; read by rotations._api.
 SIGNATURES = {
     'quat_compose': Signature(inputs=(Arg(name='p', shape=(4,), rules=(Finite(),)), Arg(name='q', shape=(4,), rules=(Finite(),))), outputs=(('r', (4,)),)),
@@ -1974,4 +2389,5 @@ SIGNATURES = {
     'polar_rotation': Signature(inputs=(Arg(name='U', shape=(3, 3), rules=(Finite(),)), Arg(name='Vt', shape=(3, 3), rules=(Finite(),))), outputs=(('R', (3, 3)),)),
     'uniform_quat': Signature(inputs=(Arg(name='u', shape=(3,), rules=(Finite(),)),), outputs=(('q', (4,)),)),
     'shortest_arc': Signature(inputs=(Arg(name='a', shape=(3,), rules=(Finite(),)), Arg(name='b', shape=(3,), rules=(Finite(),))), outputs=(('h', (4,)),)),
+    'quat_angle_between': Signature(inputs=(Arg(name='p', shape=(4,), rules=(Rescaled(), Finite(), NonZero())), Arg(name='q', shape=(4,), rules=(Rescaled(), Finite(), NonZero()))), outputs=(('angle', ()),)),
 }
