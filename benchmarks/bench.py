@@ -53,6 +53,7 @@ from pathlib import Path
 
 import numpy as np
 import scipy
+from scipy.spatial.transform import RigidTransform as ScipyRigid
 from scipy.spatial.transform import Rotation
 from scipy.spatial.transform import Slerp as ScipySlerp
 
@@ -138,6 +139,7 @@ NOT_BENCHED = {
     "is_rotation": "no scipy operation (scipy's from_matrix orthogonalises instead of checking)",
     "Rotation": "the object: its operations are the object-API rows (OBJECT_CASES)",
     "Slerp": "the object-API row 'slerp' (OBJECT_CASES)",
+    "RigidTransform": "the object: its operations are the object-API rows 'rigid ...' (OBJECT_CASES)",
     "nearest_rotation": "scipy's from_matrix (its polar step): not yet a row",
 }
 
@@ -557,6 +559,25 @@ def _rotations(n: int, seed: int):
     return rot.Rotation.from_quat(q), Rotation.from_quat(q, scalar_first=True)
 
 
+def _rigid(n: int, seed: int):
+    """The same random rigid transforms as ours and scipy's objects (``n == 1``: single ones)."""
+    (ro, rt), t = _rotations(n, seed), np.random.default_rng(seed).normal(size=(max(n, 1), 3))
+    t = t[0] if n == 1 else t
+    return rot.RigidTransform.from_components(t, ro), ScipyRigid.from_components(t, rt)
+
+
+def _rigid_inputs(kind: str, n: int, rng):
+    ours, theirs = _rigid(n, 5)
+    if kind == "rigid":
+        return (ours,), (theirs,)
+    if kind == "rigid_two":
+        o2, t2 = _rigid(n, 6)
+        return (ours, o2), (theirs, t2)
+    v = rng.normal(size=(max(n, 1), 3))
+    v = v[0] if n == 1 else v
+    return (ours, v), (theirs, v)
+
+
 def _object_inputs(kind: str, n: int):
     """(our args, scipy's args) of an object-API case: rotations are built outside the timing."""
     rng = np.random.default_rng(7)
@@ -567,6 +588,12 @@ def _object_inputs(kind: str, n: int):
     if kind == "matrix":
         (R,) = make_inputs("matrix", n)
         return (R,), (R,)
+    if kind == "exp_coords":
+        xi = np.concatenate([make_inputs("rotvec", max(n, 1))[0].reshape(-1, 3), rng.normal(size=(m, 3))], axis=1)
+        xi = xi[0] if n == 1 else xi
+        return (xi,), (xi,)
+    if kind.startswith("rigid"):
+        return _rigid_inputs(kind, n, rng)
     ours, theirs = _rotations(n, 5)
     if kind == "one":
         return (ours,), (theirs,)
@@ -610,6 +637,16 @@ OBJECT_CASES = {
     "mean": (lambda r: r.mean(), lambda r: r.mean(), "one"),
     "align_vectors": (lambda a, b: rot.Rotation.align_vectors(a, b), lambda a, b: Rotation.align_vectors(a, b), "align"),
     "slerp": (lambda s, t: s(t), lambda s, t: s(t), "slerp"),
+    # RigidTransform (issue 29): its operations against scipy's RigidTransform
+    "rigid from_exp_coords.as_matrix": (
+        lambda xi: rot.RigidTransform.from_exp_coords(xi).as_matrix(),
+        lambda xi: ScipyRigid.from_exp_coords(xi).as_matrix(),
+        "exp_coords",
+    ),
+    "rigid as_exp_coords": (lambda T: T.as_exp_coords(), lambda T: T.as_exp_coords(), "rigid"),
+    "rigid compose p*q": (lambda p, q: p * q, lambda p, q: p * q, "rigid_two"),
+    "rigid apply": (lambda T, v: T.apply(v), lambda T, v: T.apply(v), "rigid_vectors"),
+    "rigid inv": (lambda T: T.inv(), lambda T: T.inv(), "rigid"),
 }
 
 
@@ -617,7 +654,7 @@ def _as_array(x):
     """A comparable array of a result: rotations as matrices, align_vectors' (rotation, rssd) flattened."""
     if isinstance(x, tuple):
         return np.concatenate([_as_array(e).ravel() for e in x])
-    if isinstance(x, (rot.Rotation, Rotation)):
+    if isinstance(x, (rot.Rotation, Rotation, rot.RigidTransform, ScipyRigid)):
         return x.as_matrix()
     return np.asarray(x, dtype=float)
 

@@ -51,6 +51,7 @@ from .functions import (
     rotvec_to_quat,
     vee,
 )
+from .rigid import RigidTransform
 from .rotation import Rotation, nearest_rotation
 from .slerp import Slerp
 from .spec import ATOL
@@ -84,6 +85,7 @@ __all__ = [
     "is_rotation",
     "Rotation",
     "Slerp",
+    "RigidTransform",
     "nearest_rotation",
 ]
 

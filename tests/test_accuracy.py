@@ -20,12 +20,12 @@ EPS = np.finfo(float).eps
 #: Public functions not in this module's fixed stress set (``accuracy.measure``): the Euler-sequence
 #: conversions (tests/test_euler_conventions.py) and the SO(3) calculus (tests/test_jacobians.py,
 #: ``rotations.accuracy.calculus.measure``) have their own; the object API is tested against scipy in
-#: tests/test_rotation.py.  The adversarial search below covers every one of them
+#: tests/test_rotation.py and tests/test_rigid.py (RigidTransform against 50-digit mpmath's expm there too).  The adversarial search below covers every one of them
 #: (test_search_covers_every_public_function).
 MEASURED_ELSEWHERE = (
     "euler_to_quat", "quat_to_euler",
     "left_jacobian", "right_jacobian", "left_jacobian_inv", "right_jacobian_inv", "euler_rates_matrix",
-    "Rotation", "Slerp", "nearest_rotation",
+    "Rotation", "Slerp", "nearest_rotation", "RigidTransform",
 )  # fmt: skip
 #: The Rotation operations that run kernels of their own (rotations/derivations/ops.py), searched as
 #: families of these names; the other methods call the public functions (from_euler -> euler_to_quat,
@@ -111,7 +111,7 @@ def rechecked():
 
 def test_search_covers_every_public_function():
     names = {f.function for f in accuracy.families()}
-    public = {n for n in rot.__all__ if n not in ("ATOL", "is_rotation", "vee", "Rotation", "Slerp", "nearest_rotation")}
+    public = {n for n in rot.__all__ if n not in ("ATOL", "is_rotation", "vee", "Rotation", "Slerp", "nearest_rotation", "RigidTransform")}
     assert public | set(ROTATION_OPERATIONS) == names
 
 

@@ -32,6 +32,7 @@ COMPOSITES = {
     "is_rotation": "the rotation_residual kernel",
     "Rotation": "the object over the kernels",
     "Slerp": "the object over the kernels",
+    "RigidTransform": "the object over Rotation's kernels and the SO(3) Jacobians (rotations.rigid)",
     "nearest_rotation": "NumPy's SVD and the quaternion kernels",
 }
 #: Public names without an accuracy family, and why (test_accuracy measures the rest).
@@ -41,6 +42,8 @@ NOT_SEARCHED = {
     "is_rotation": "a predicate (tested on its boundary in test_api)",
     "Rotation": "its operations are families of their own (accuracy.rotation_families)",
     "nearest_rotation": "NumPy's SVD (checked against mpmath's in test_rotation)",
+    "RigidTransform": "its rotation is Rotation's (searched); exp/log are exp_map/log and the SO(3) Jacobians, each searched; "
+    "no SE(3) family yet (tests/test_rigid.py checks it against scipy and mpmath's expm)",
 }
 
 

@@ -63,7 +63,7 @@ CASES = {
     "nearest_rotation": (lambda rng, n: (rng.normal(size=(n, 3, 3)),), {}),
 }
 #: Not batch functions: a constant and the object API's classes (built on the functions above).
-NOT_BATCH = {"ATOL", "Rotation", "Slerp"}
+NOT_BATCH = {"ATOL", "Rotation", "Slerp", "RigidTransform"}
 
 
 def _sizes():
