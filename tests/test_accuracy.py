@@ -20,8 +20,9 @@ EPS = np.finfo(float).eps
 #: Public functions not in this module's fixed stress set (``accuracy.measure``): the Euler-sequence
 #: conversions (tests/test_euler_conventions.py) and the SO(3) calculus (tests/test_jacobians.py,
 #: ``rotations.accuracy.calculus.measure``) have their own; the object API is tested against scipy in
-#: tests/test_rotation.py and tests/test_rigid.py (RigidTransform against 50-digit mpmath's expm there too).  The adversarial search below covers every one of them
-#: (test_search_covers_every_public_function).
+#: tests/test_rotation.py and tests/test_rigid.py (RigidTransform against 50-digit mpmath's expm there too).
+#: The adversarial search below covers every one of them (test_search_covers_every_public_function) but
+#: RigidTransform, which has no search family yet (its parts, exp_map and the SO(3) Jacobians, have theirs).
 MEASURED_ELSEWHERE = (
     "euler_to_quat", "quat_to_euler",
     "left_jacobian", "right_jacobian", "left_jacobian_inv", "right_jacobian_inv", "euler_rates_matrix",
