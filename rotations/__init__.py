@@ -29,6 +29,7 @@ if TYPE_CHECKING:  # what the names below are, for type checkers; at run time ea
     from ._threads import get_num_threads as get_num_threads
     from ._threads import set_num_threads as set_num_threads
     from .functions import *  # noqa: F403  (every public function: the names of __all__ not imported below)
+    from .rigid import RigidTransform
     from .rotation import Rotation, nearest_rotation
     from .slerp import Slerp
     from .spec import ATOL
@@ -63,13 +64,14 @@ __all__ = [
     "is_rotation",
     "Rotation",
     "Slerp",
+    "RigidTransform",
     "nearest_rotation",
 ]
 
 #: Where each public name that is not a function of :mod:`rotations.functions` lives.  ``import rotations``
 #: imports none of them: the generated kernels and numba load on the first use of a name, and
 #: ``python -m rotations.codegen`` runs even where the generated modules do not import.
-_HOME = {"Rotation": "rotation", "nearest_rotation": "rotation", "Slerp": "slerp", "ATOL": "spec",
+_HOME = {"RigidTransform": "rigid", "Rotation": "rotation", "nearest_rotation": "rotation", "Slerp": "slerp", "ATOL": "spec",
          "get_num_threads": "_threads", "set_num_threads": "_threads"}  # the thread count: public, not in __all__
 
 
