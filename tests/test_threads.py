@@ -52,6 +52,7 @@ CASES = {
     "matrix_to_quat": (lambda rng, n: (_matrices(rng, n),), {}),
     "angle_between": (lambda rng, n: (_matrices(rng, n), _matrices(rng, n)), {}),
     "quat_multiply": (lambda rng, n: (rng.normal(size=(n, 4)), rng.normal(size=(n, 4))), {}),
+    "quat_angle_between": (lambda rng, n: (rng.normal(size=(n, 4)), rng.normal(size=(n, 4))), {}),
     "rotvec_to_quat": (lambda rng, n: (_rotvecs(rng, n),), {}),
     "quat_to_rotvec": (lambda rng, n: (rng.normal(size=(n, 4)),), {}),
     "left_jacobian": (lambda rng, n: (_rotvecs(rng, n),), {}),
