@@ -518,11 +518,10 @@ class _Runners(dict[str, Runner]):
     ``python -m rotations.codegen`` still runs when the generated files are stale."""
 
     def __missing__(self, name: str) -> Runner:
-        for module in generated.MODULES:
-            if name in module.SIGNATURES:
-                runner = self[name] = _runner(module, name)
-                return runner
-        raise KeyError(f"no generated kernel is named {name!r}")
+        if name not in generated.KERNEL_MODULES:
+            raise KeyError(f"no generated kernel is named {name!r}")
+        runner = self[name] = _runner(generated.module_of(name), name)  # that kernel's module only
+        return runner
 
 
 #: One runner per generated kernel, by kernel name.

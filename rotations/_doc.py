@@ -21,11 +21,10 @@ _ATOL_DOC = "atol : float, optional\n        Tolerance of the rotation check (de
 
 def signature(kernel: str) -> Signature:
     """The generated kernel ``kernel``'s records (``KeyError`` if no generated module has it)."""
-    for module in generated.MODULES:
-        if kernel in module.SIGNATURES:
-            sig: Signature = module.SIGNATURES[kernel]
-            return sig
-    raise KeyError(f"no generated kernel is named {kernel!r}")
+    if kernel not in generated.KERNEL_MODULES:
+        raise KeyError(f"no generated kernel is named {kernel!r}")
+    sig: Signature = generated.SIGNATURES[kernel]  # the records only: no kernel is loaded
+    return sig
 
 
 def requirement(rule: Rule) -> str:

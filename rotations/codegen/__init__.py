@@ -13,12 +13,14 @@ import argparse
 import ast
 import difflib
 import hashlib
+import re
 import sys
 from collections.abc import Callable
 from pathlib import Path
 
 import sympy as sp
 
+from .. import spec
 from ..derivations.kernel import Kernel
 from ..spec import IsRotation
 from .emit import BLOCK, SUM_BLOCK, render_kernel
@@ -28,24 +30,17 @@ GENERATED = PACKAGE / "generated"
 
 
 def modules() -> dict[str, tuple[Callable[[], Kernel], ...]]:
-    """The registry: generated module name -> its derivation module's ``KERNELS`` (factories
-    decorated with :func:`~rotations.derivations.kernel.kernel_factory`), in output order.
+    """The registry (:data:`rotations.derivations.GENERATED`): generated module name -> its derivation
+    module's ``KERNELS`` (factories decorated with :func:`~rotations.derivations.kernel.kernel_factory`),
+    in output order.
 
     A kernel is registered by listing its factory in its derivation module's ``KERNELS``; a new
-    derivation module is registered by one line here.  Everything downstream (the generated module,
-    its ``SIGNATURES``, ``rotations.generated.MODULES``, the API's runners, conftest's checks)
-    follows from this table."""
-    from ..derivations import axis_angle, euler, euler_seq, jacobians, ops, quaternion, so3
+    derivation module by its name in ``rotations.derivations.GENERATED``.  Everything downstream (the
+    generated module, its ``SIGNATURES``, ``rotations.generated``'s index, the API's runners,
+    conftest's checks) follows from this table."""
+    from ..derivations import registry
 
-    return {
-        "so3": so3.KERNELS,
-        "euler": euler.KERNELS,
-        "euler_seq": euler_seq.KERNELS,
-        "axis_angle": axis_angle.KERNELS,
-        "quaternion": quaternion.KERNELS,
-        "ops": ops.KERNELS,
-        "jacobians": jacobians.KERNELS,
-    }
+    return registry()
 
 
 def find(name: str) -> tuple[str, Kernel]:
@@ -170,21 +165,55 @@ def render_module(name: str, factories: tuple[Callable[[], Kernel], ...]) -> str
     return "\n".join([*lines[:3], TEXT_HASH + _text_hash(lines), *lines[3:]])
 
 
-def _init_text(names: list[str]) -> str:
+def _init_text(kernels: dict[str, list[tuple[str, str]]]) -> str:
+    """``generated/__init__.py``: the modules, which holds each kernel and every kernel's argument
+    records (``SIGNATURES``, as each module prints them), each module imported on first use: the
+    public functions' docstrings are rendered from the records without loading a kernel."""
+    index = "".join(f"    {k!r}: {m!r},\n" for m, lines in kernels.items() for k, _ in lines)
+    records = "".join(f"{line}\n" for lines in kernels.values() for _, line in lines)
+    rules = sorted({r for lines in kernels.values() for _, line in lines for r in _RULE.findall(line)})
     return (
         "# GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).\n"
-        '"""Kernels printed from rotations.derivations; see rotations.codegen."""\n'
-        f"from . import {', '.join(sorted(names))}\n\n"
-        "#: Every generated module, in the registry's order (rotations._api builds the public functions from their SIGNATURES).\n"
-        f"MODULES = ({', '.join(names)},)\n"
+        '"""Kernels printed from rotations.derivations; see rotations.codegen.\n\n'
+        "Each module is imported on first use (a call needs its own kernel's module only): ``MODULES`` imports\n"
+        "them all, ``module_of(kernel)`` the one that holds a kernel; ``SIGNATURES`` holds every kernel's\n"
+        'records (its module\'s own), read without loading a kernel."""\n'
+        "import importlib\nfrom types import ModuleType\n\n"
+        f"from ..spec import Arg, {', '.join(rules)}, Signature\n\n"
+        "#: Every generated module, in the registry's order.\n"
+        f"NAMES = {tuple(kernels)!r}\n"
+        "#: Kernel name -> the generated module that holds it.\n"
+        f"KERNEL_MODULES = {{\n{index}}}\n"
+        "#: Every kernel's inputs (name, trailing shape, rules) and outputs: its module's SIGNATURES entry.\n"
+        f"SIGNATURES = {{\n{records}}}\n\n\n"
+        "def module_of(kernel: str) -> ModuleType:\n"
+        '    """The generated module that holds ``kernel`` (``KeyError`` if none)."""\n'
+        '    return importlib.import_module(f"{__name__}.{KERNEL_MODULES[kernel]}")\n\n\n'
+        "def __getattr__(name: str) -> tuple[ModuleType, ...]:\n"
+        "    # MODULES: every module (rotations._api builds the public functions from their SIGNATURES)\n"
+        '    if name == "MODULES":\n'
+        '        modules = globals()["MODULES"] = tuple(importlib.import_module(f"{__name__}.{m}") for m in NAMES)\n'
+        "        return modules\n"
+        '    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")\n'
     )
+
+
+#: A kernel's line in a generated module's ``SIGNATURES``: its name, and the line.
+_SIGNATURE_LINE = re.compile(r"^(    '(\w+)': Signature\(.*\),)$", re.M)
+#: A rule's constructor in such a line: every concrete rule class of :mod:`rotations.spec`.
+_RULES = [n for n in spec.__all__ if isinstance(c := getattr(spec, n), type) and issubclass(c, spec.Rule) and c not in (spec.Rule, spec.Check)]
+_RULE = re.compile(r"\b(" + "|".join(_RULES) + r")\(")
+
+
+def _kernel_lines(text: str) -> list[tuple[str, str]]:
+    return [(name, line) for line, name in _SIGNATURE_LINE.findall(text)]
 
 
 def generate() -> dict[str, str]:
     """File name -> text of every generated module."""
     registry = modules()
     files = {name + ".py": render_module(name, f) for name, f in registry.items()}
-    files["__init__.py"] = _init_text(list(registry))
+    files["__init__.py"] = _init_text({name: _kernel_lines(files[name + ".py"]) for name in registry})
     return files
 
 
@@ -196,9 +225,11 @@ def quick_check(directory: Path = GENERATED) -> list[str]:
     printing is a pure function of them (``make test`` proves it, regenerating and comparing)."""
     names = list(modules())
     problems = []
+    # each module's kernels as its text names them (a hand edit of that text is caught below)
+    kernels = {name: _kernel_lines(p.read_text(encoding="utf-8")) if (p := directory / f"{name}.py").exists() else [] for name in names}
     init = directory / "__init__.py"
-    if not init.exists() or init.read_text(encoding="utf-8") != _init_text(names):
-        problems.append("__init__.py: missing, or not the registry's module list")
+    if not init.exists() or init.read_text(encoding="utf-8") != _init_text(kernels):
+        problems.append("__init__.py: missing, or not the registry's module list and kernel index")
     for name in names:
         path = directory / f"{name}.py"
         if not path.exists():
@@ -209,9 +240,10 @@ def quick_check(directory: Path = GENERATED) -> list[str]:
             problems.append(f"{name}.py: no header hashes (printed by an older generator)")
             continue
         rest = lines[:3] + lines[4:]
+        body = "\n".join(rest)
         if lines[3].removeprefix(TEXT_HASH) != _text_hash(rest):
             problems.append(f"{name}.py: edited since it was printed (its text does not hash to its header's)")
-        elif lines[2] != f"# SymPy {sp.__version__}; {SOURCES_HASH}{source_hash(name, chr(10).join(rest))}":
+        elif lines[2] != f"# SymPy {sp.__version__}; {SOURCES_HASH}{source_hash(name, body)}":
             problems.append(f"{name}.py: its sources or the SymPy version changed since it was printed")
     return problems
 

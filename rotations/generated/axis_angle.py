@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/axis_angle.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): fcc0a0d7346c99becca7b21fba9e40dfae37d78a4faa0e2a5c96459548b0147a
-# sha256 of this file without this line: 3a7d45f3b5d645fcf2edd0e5d9bd2a6678aed4709b784657f38cad8d859907e1
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 777e5efc8231111aa48b212e94634f95c0a676b9cf1aabe6190f05cbcde6dc23
+# sha256 of this file without this line: e091935b2af367a09e986efbe05bfe33b35b9046f788a1a1bae566616db15970
 """Generated kernels: axis_angle_to_matrix, matrix_to_axis_angle."""
 import math
 

@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): e868e239f2c2f9df2c15622f551940d7fe65aec9795925f80de6ccb210d5ca78
-# sha256 of this file without this line: b38794f07441130fdf214bd8871bd8d02105e04263407ff1469188afcddd0b31
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): ab230cfa0f9a134558f5c82fee9f6d81562723b14557db416ef49d711c784951
+# sha256 of this file without this line: cba09bb6afc518bfcbaafcfdf02ad1701137f99691298b217756a91448712763
 """Generated kernels: rot_x, rot_y, rot_z, euler_to_matrix, matrix_to_euler."""
 import math
 

@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/jacobians.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): edace119abc2244f47ea795b91f1f4c0b63d2648647ae4a6ffef0429df602a42
-# sha256 of this file without this line: fe9812c781786098e54b9082223c5ad9486ae633db80e2f9bfac8757cf02f4b8
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): ff83d94376d2d457c54d44b6adf9b80b8eff614dfbb92c02f100cb473955efc3
+# sha256 of this file without this line: 6aa2da3ca8762dbe060e1b334d28637ce7b56caa724a845646a6c8920141ed62
 """Generated kernels: left_jacobian, right_jacobian, left_jacobian_inv, right_jacobian_inv, euler_rates_matrix."""
 import math
 

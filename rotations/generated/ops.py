@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/ops.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): e990c381e784bd94a49e6a644cc17f6e680311f542caa6fd5112d38f40cf3ac5
-# sha256 of this file without this line: 2d5a90d571482f295fab9d9c47249da1024e5879846dd2bf4f458766d7e31e36
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): b4ba90144c1df1383bc1c952bd550a4e765d4339a7df6aa8d79ea9110c34aebf
+# sha256 of this file without this line: 73f3499fb8f5cb7c759640b5cac5703d6525776ae464e08d083300e52ffea5de
 """Generated kernels: quat_compose, quat_inverse, quat_apply, quat_apply_inverse, quat_slerp, quat_magnitude, quat_normalize, quat_mean_matrix, quat_mean_matrix_unweighted, attitude_profile, davenport_matrix, align_residual, polar_rotation, uniform_quat, shortest_arc, quat_angle_between."""
 import math
 

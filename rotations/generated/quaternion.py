@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/quaternion.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 93e7cd6af6501f8e0feb9726fdb18457d97f6e829f3ee3feb1ec0ecc8fde66b8
-# sha256 of this file without this line: e3d5722b99b26f16b4153e65e513f59ed407e72a32cd5b1df30622fca9c8c4cf
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 809f1c8669ee466b610f71898761b38926462dbb593c0db07bb3f792a4e3f303
+# sha256 of this file without this line: d0b3c6bcdcc999bcc0557834f845963a3ec5a515722a53f75e32f24277b78413
 """Generated kernels: quat_multiply, quat_to_matrix, matrix_to_quat, rotvec_to_quat, quat_to_rotvec."""
 import math
 

@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/so3.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): f2701d0af6509843919bb9716408a499240264d773eac75951f64c238cc96e50
-# sha256 of this file without this line: dbe32ce548dd3f38d6bfdf8deee382088f2603b572478a56961c5ef6d30f0ce2
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): d22bbed0bb1e5e51571624fea43ec31e7c6ebf14ecdcfb2e56bd6ce263960069
+# sha256 of this file without this line: 38273f6ae9311766df6fc183f21e49205fb723cc765b234d358150d77b6c9b9b
 """Generated kernels: hat, exp_map, log_map, rotation_residual, angle_between."""
 import math
 
