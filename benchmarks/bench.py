@@ -118,6 +118,16 @@ CASES = {
         lambda p, q: (Rotation.from_quat(p, scalar_first=True) * Rotation.from_quat(q, scalar_first=True)).as_quat(scalar_first=True),
         "quat_pair",
     ),
+    "quat_to_mrp": (
+        lambda q: rot.quat_to_mrp(q),
+        lambda q: Rotation.from_quat(q, scalar_first=True).as_mrp(),
+        "quat",
+    ),
+    "mrp_to_quat": (
+        lambda p: rot.mrp_to_quat(p),
+        lambda p: Rotation.from_mrp(p).as_quat(scalar_first=True),
+        "mrp",
+    ),
     "angle_between": (
         lambda R1, R2: rot.angle_between(R1, R2),
         lambda R1, R2: (Rotation.from_matrix(R1).inv() * Rotation.from_matrix(R2)).magnitude(),
@@ -199,6 +209,8 @@ def make_inputs(kind: str, n: int, seed: int = 5):
         x = (r.as_euler(kind[len("euler:") :]),)
     elif kind == "quat":
         x = (q,)
+    elif kind == "mrp":
+        x = (r.as_mrp(),)
     elif kind == "quat_pair":
         x = (q, np.roll(q, 1, axis=0))
     elif kind == "matrix_pair":  # the second rotation's quaternion has its components rotated: another rotation

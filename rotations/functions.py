@@ -349,6 +349,37 @@ def quat_to_rotvec(q: ArrayLike) -> FloatArray:
     return cast(FloatArray, _K["quat_to_rotvec"](q))
 
 
+@_documented("quat_to_mrp", {"q": "Quaternions, scalar first (need not be unit)"})
+def quat_to_mrp(q: ArrayLike) -> FloatArray:
+    """Modified Rodrigues parameters ``p = v / (|q| + |w|) sign(w)`` of quaternions ``(w, x, y, z)``: the
+    stereographic projection of ``q / |q|`` from ``-1``, ``p = tan(t/4) u`` for the rotation by ``t`` about
+    ``u``.  The representative with ``|p| <= 1`` (angle at most pi), as scipy's ``as_mrp``.
+
+    Examples
+    --------
+    >>> np.round(quat_to_mrp([np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]), 12)  # 90 degrees about z
+    array([0.        , 0.        , 0.41421356])
+    """
+    return cast(FloatArray, _K["quat_to_mrp"](q))
+
+
+@_documented("mrp_to_quat", {"p": "Modified Rodrigues parameters; ``|p| > 1`` (the shadow set) is accepted"})
+def mrp_to_quat(p: ArrayLike) -> FloatArray:
+    """Unit quaternion ``(1 - |p|^2, 2 p) / (1 + |p|^2)`` of modified Rodrigues parameters, sign chosen so
+    that ``w >= 0``: ``p`` and its shadow ``-p / |p|^2`` give the same quaternion.
+
+    Examples
+    --------
+    >>> mrp_to_quat([0.0, 0.0, 1.0])  # 180 degrees about z
+    array([0., 0., 0., 1.])
+    >>> mrp_to_quat([0.0, 0.0, 0.5])
+    array([0.6, 0. , 0. , 0.8])
+    >>> bool(np.allclose(mrp_to_quat([0.0, 0.0, -2.0]), [0.6, 0.0, 0.0, 0.8]))  # its shadow -p/|p|^2
+    True
+    """
+    return cast(FloatArray, _K["mrp_to_quat"](p))
+
+
 @_documented("left_jacobian", {"w": "Rotation vectors (radians), any angle (``J_l`` is entire)"})
 def left_jacobian(w: ArrayLike) -> FloatArray:
     """Left Jacobian of SO(3), ``J_l(w) = sum_n hat(w)**n / (n+1)! = I + a S + b S^2``.

@@ -126,6 +126,8 @@ CASES = [
     ("quat_multiply", lambda r: (r.normal(size=4), r.normal(size=4))),
     ("rotvec_to_quat", lambda r: (r.normal(size=3),)),
     ("quat_to_rotvec", lambda r: (r.normal(size=4),)),
+    ("quat_to_mrp", lambda r: (r.normal(size=4),)),
+    ("mrp_to_quat", lambda r: (r.normal(size=3),)),
     ("angle_between", lambda r: (rot.exp_map(r.normal(size=3)), rot.exp_map(r.normal(size=3)))),
 ]
 
@@ -188,9 +190,9 @@ def test_accepts_lists_ints_float32_and_non_contiguous(rng):
 
 
 # ---------------------------------------------------------------- bad input
-VECTOR_FUNCS = ["hat", "exp_map", "euler_to_matrix", "rotvec_to_quat"]
+VECTOR_FUNCS = ["hat", "exp_map", "euler_to_matrix", "rotvec_to_quat", "mrp_to_quat"]
 MATRIX_FUNCS = ["log_map", "matrix_to_euler", "matrix_to_axis_angle", "matrix_to_quat", "vee"]
-QUAT_FUNCS = ["quat_to_matrix", "quat_to_rotvec"]
+QUAT_FUNCS = ["quat_to_matrix", "quat_to_rotvec", "quat_to_mrp"]
 ANGLE_FUNCS = ["rot_x", "rot_y", "rot_z"]
 #: Functions of two arguments: ``_call`` passes a valid second one.
 PAIR_FUNCS = ["axis_angle_to_matrix", "quat_multiply", "angle_between"]
@@ -291,7 +293,7 @@ def test_rotation_tolerance_is_a_keyword(name):
             getattr(rot, name)(np.eye(3), atol=bad_atol)
 
 
-@pytest.mark.parametrize("name", ["quat_to_matrix", "quat_to_rotvec", "quat_multiply"])
+@pytest.mark.parametrize("name", ["quat_to_matrix", "quat_to_rotvec", "quat_to_mrp", "quat_multiply"])
 @pytest.mark.parametrize("batched", [False, True])
 def test_zero_quaternion(name, batched):
     q = np.zeros(4)
@@ -422,6 +424,8 @@ def _valid_args(fn):
     import inspect
 
     params = [p for p in inspect.signature(fn).parameters.values() if p.default is inspect.Parameter.empty]
+    if fn.__name__ == "mrp_to_quat":  # its p is modified Rodrigues parameters, not a quaternion
+        valid["p"] = vec
     return [p.name for p in params], [valid[p.name] for p in params]
 
 

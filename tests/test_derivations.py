@@ -75,6 +75,16 @@ def test_axis_angle_forms_equal_rodrigues():
     assert axis_angle.antisymmetric_identity() == sp.zeros(3)
 
 
+def test_mrp_is_the_stereographic_projection():
+    """q(p) is unit and inverts p(q), |p| = tan(t/4), the shadow -p/|p|^2 gives -q; +p/|p|^2 does not."""
+    assert quaternion.mrp_round_trip_holds()
+    assert not quaternion.mrp_round_trip_holds(shadow_sign=1)
+    # the kernel's homogeneous form: p(c q) = p(q) for every c > 0 (no normalisation needed first)
+    q = quaternion.Q
+    c = sp.Symbol("c", positive=True)
+    assert all(sp.simplify(a - b) == 0 for a, b in zip(quaternion.mrp_of(tuple(c * x for x in q)), quaternion.mrp_of(q)))
+
+
 def test_quaternion_identities():
     assert quaternion.K_identity_holds()
     M = quaternion.quat_matrix()

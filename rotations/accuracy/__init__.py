@@ -53,6 +53,10 @@ References, precisely (error = max absolute entry difference / eps, eps = 2**-52
 * ``quat_to_rotvec`` takes its float64 ``q`` as exact too, unnormalised: the reference is the
   rotation vector with ``|w| <= pi`` of ``q/|q|``, ``2 atan2(|v|, |q_w|)/|v| sign(q_w) v`` (both
   signs accepted only where ``q_w`` is exactly zero);
+* ``quat_to_mrp`` likewise: the exact ``sg v / (|q| + |q_w|)`` of the float64 ``q``, ``sg = -1`` where
+  ``q_w < 0`` (both signs accepted only where ``q_w`` is exactly zero: a half turn, ``|p| = 1``);
+  ``mrp_to_quat`` takes its ``p`` as exact and is compared with ``(1 - |p|^2, 2 p) / (1 + |p|^2)``
+  with ``w >= 0`` (both signs within ``TOL_PI`` of ``w = 0``, where ``|p|`` rounds to 1);
 * inverse functions (``log_map``, ``matrix_to_axis_angle``, ``matrix_to_quat``,
   ``matrix_to_euler``) get the correctly rounded exact rotation ``round(exp(w))`` (or
   ``round(Rz Ry Rx)``) and are compared with the quantity it was built from, taken to the

@@ -32,9 +32,11 @@ from .references import (
     _ld_euler,
     _ld_exp,
     _ld_hat,
+    _ld_mrp_quat,
     _ld_norm,
     _ld_qmul,
     _ld_quat_matrix,
+    _ld_quat_mrp,
     _ld_quat_rotvec,
     _ld_rotvec_quat,
     _ld_rx,
@@ -59,14 +61,16 @@ from .references import (
     mp_euler,
     mp_exp,
     mp_hat,
+    mp_mrp_quat,
     mp_qmul,
     mp_quat_matrix,
+    mp_quat_mrp,
     mp_rotvec_quat,
     mp_rx,
     mp_ry,
     mp_rz,
 )
-from .sampling import _quats_of_magnitude, sample_axes, sample_magnitudes, sample_quats, sample_rotvecs, sample_scalar_angles
+from .sampling import _quats_of_magnitude, sample_axes, sample_magnitudes, sample_mrps, sample_quats, sample_rotvecs, sample_scalar_angles
 
 
 def _matrix_from_w(params: Params) -> tuple[Args, Ctx]:
@@ -196,6 +200,41 @@ def _qr_mp(args: Args, p: Params, outs: Outs) -> float:
     q = _mpv(p["q"])
     ref = _mp_unit_quat_rotvec(q)
     return _mp_err(outs[0], [ref, _mp_neg(ref)] if q[0] == 0 else [ref])
+
+
+def _qp_ld(ctx: Ctx, outs: Outs) -> F64Array:
+    q = ctx["q"]
+    ref = _ld_quat_mrp(q)
+    e = _abs_err(outs[0], ref)
+    alt = q[:, 0] == 0  # a half turn: p and -p (|p| = 1) are both the representative (the kernel reads w's sign bit)
+    if alt.any():
+        e[alt] = np.minimum(e[alt], _abs_err(outs[0][alt], -ref[alt]))
+    return e
+
+
+def _qp_mp(args: Args, p: Params, outs: Outs) -> float:
+    q = _mpv(p["q"])
+    ref = mp_quat_mrp(q)
+    return _mp_err(outs[0], [ref, _mp_neg(ref)] if q[0] == 0 else [ref])
+
+
+def _pq_ld(ctx: Ctx, outs: Outs) -> F64Array:
+    ref = _ld_mrp_quat(ctx["p"])
+    e = _abs_err(outs[0], ref)
+    alt = np.abs(ref[:, 0]) <= LD(TOL_PI)  # |p| ~ 1: w ~ 0, q and -q equally canonical after rounding
+    if alt.any():
+        e[alt] = np.minimum(e[alt], _abs_err(outs[0][alt], -ref[alt]))
+    return e
+
+
+def _pq_mp(args: Args, p: Params, outs: Outs) -> float:
+    q = mp_mrp_quat(_mpv(p["p"]))
+    return _mp_err(outs[0], [q, _mp_neg(q)] if abs(q[0]) <= TOL_PI else [q])
+
+
+def _scipy_canonical(q: Any) -> Any:
+    """scipy's quaternions (scalar first) with ``w >= 0``, as ours (its canonical form breaks the tie at ``w = 0`` otherwise)."""
+    return np.where(q[..., :1] < 0, -q, q)
 
 
 def _qm_scale(p: Any, q: Any) -> LDArray:
@@ -355,6 +394,19 @@ def families() -> list[Family]:
             {"rotvec": (_qr_ld, _qr_mp)},
             scipy=lambda args: (R().from_quat(_pow2_scaled(args[0]), scalar_first=True).as_rotvec(),),
             domain="as for quat_to_matrix; reference: the exact rotation vector of the float64 q",
+        ),
+        Family(
+            "quat_to_mrp", rot.quat_to_mrp, lambda rng, n: {"q": sample_quats(rng, n)}, lambda p: ((p["q"],), p),
+            {"mrp": (_qp_ld, _qp_mp)},
+            scipy=lambda args: (R().from_quat(_pow2_scaled(args[0]), scalar_first=True).as_mrp(),),
+            domain="as for quat_to_matrix; reference: the exact p = sg v / (|q| + |q_w|) of the float64 q (sg = -1 where q_w < 0; both signs where q_w = 0)",
+        ),
+        Family(
+            "mrp_to_quat", rot.mrp_to_quat, lambda rng, n: {"p": sample_mrps(rng, n)}, lambda p: ((p["p"],), p),
+            {"quat": (_pq_ld, _pq_mp)},
+            scipy=lambda args: (_scipy_canonical(R().from_mrp(args[0]).as_quat(scalar_first=True)),),
+            domain="axes times tan(t/4), |p| within ulps of 1, shadows 1/tan(t/4), 10**U(-300, 149); reference: the exact (1 - |p|^2, 2p)/(1 + |p|^2), w >= 0",
+            project=lambda p: {**p, "p": np.clip(p["p"], -1e149, 1e149)},
         ),
     ]
     return out + es[2:] + calculus.families() + rotation_families()

@@ -342,6 +342,21 @@ def quat_rotvec_ref(ctx: NumberContext, q: Vec) -> Vec:
     return ctx.ratio_scale(num, ctx.where(nz, s, 1), v)
 
 
+def quat_mrp_ref(ctx: NumberContext, q: Vec) -> Vec:
+    """Modified Rodrigues parameters ``sg v / (|q| + |q_w|)`` (``sg = -1`` where ``q_w < 0``): the
+    stereographic projection of ``q / |q|`` with ``|p| <= 1``, of a (not necessarily unit) quaternion."""
+    qw = ctx.parts(q)[0]
+    sg = ctx.where(qw < 0, -1, 1)
+    return ctx.ratio_scale(sg, ctx.norm(q) + abs(qw), ctx.tail(q))
+
+
+def mrp_quat_ref(ctx: NumberContext, p: Vec) -> Vec:
+    """The unit quaternion ``(1 - |p|^2, 2 p) / (1 + |p|^2)`` of modified Rodrigues parameters, ``w >= 0``."""
+    s = sum(x * x for x in ctx.parts(p))
+    d = 1 + s
+    return w_nonneg_ref(ctx, ctx.vec([(1 - s) / d, *(2 * x / d for x in ctx.parts(p))]))
+
+
 def euler_seq_ref(ctx: NumberContext, seq: str, ang: Vec) -> Mat:
     """The exact matrix of Euler angles: extrinsic 'ijk' is R_k(c) R_j(b) R_i(a), intrinsic 'IJK' is
     R_I(a) R_J(b) R_K(c) (rotations about fixed vs moving axes, scipy's definition)."""
@@ -421,6 +436,16 @@ def mp_axis_angle(axis: Vec, t: Num) -> Mat:
 def mp_quat_rotvec(q: Vec) -> Vec:
     """Rotation vector, |w| <= pi, of a (not necessarily unit) quaternion."""
     return quat_rotvec_ref(MP50, q)
+
+
+def mp_quat_mrp(q: Vec) -> Vec:
+    """Modified Rodrigues parameters (``|p| <= 1``) of a (not necessarily unit) quaternion."""
+    return quat_mrp_ref(MP50, q)
+
+
+def mp_mrp_quat(p: Vec) -> Vec:
+    """The unit quaternion (``w >= 0``) of modified Rodrigues parameters."""
+    return mrp_quat_ref(MP50, p)
 
 
 def _mp_unit_quat_rotvec(q: Vec) -> Vec:
@@ -593,6 +618,16 @@ def _ld_rotvec_quat(w: Any) -> LDArray:
 def _ld_quat_rotvec(q: Any) -> LDArray:
     """2 atan2(|v|, |q_w|)/|v| sign(q_w) v: |w| <= pi."""
     return cast(LDArray, quat_rotvec_ref(LD80, scaled_ref(LD80, _ld(q))))
+
+
+def _ld_quat_mrp(q: Any) -> LDArray:
+    """80-bit :func:`mp_quat_mrp` of the max-scaled ``q``."""
+    return cast(LDArray, quat_mrp_ref(LD80, scaled_ref(LD80, _ld(q))))
+
+
+def _ld_mrp_quat(p: Any) -> LDArray:
+    """80-bit :func:`mp_mrp_quat`."""
+    return cast(LDArray, mrp_quat_ref(LD80, _ld(p)))
 
 
 def _abs_err(out: Any, ref: Any) -> F64Array:

@@ -147,6 +147,22 @@ def sample_quats(rng: np.random.Generator, n: int, *, lo: float = -300, hi: floa
 
 
 @_no_fp_events
+def sample_mrps(rng: np.random.Generator, n: int) -> Array:
+    """Modified Rodrigues parameters: sampled axes times ``tan(t/4)`` of sampled angles (``|p| <= 1``,
+    up to 1 at pi), a few ulps from ``|p| = 1`` (where ``1 - |p|^2`` cancels), their shadows
+    ``1 / tan(t/4)``, and ``10**U(-300, 149)`` (tiny, and huge shadows below the 1e150 bound)."""
+    u = sample_axes(rng, n)
+    kind = _pick(rng, n, [40, 20, 20, 20])
+    t = sample_angles(rng, n, lo_exp=-300, beyond_pi=False)
+    m = np.tan(np.minimum(t, math.pi) / 4)
+    m = np.where(kind == 1, 1 + rng.integers(-40, 41, n) * EPS / 2, m)
+    with np.errstate(divide="ignore"):
+        m = np.where((kind == 2) & (m > 1e-140), 1 / np.where(m > 1e-140, m, 1.0), m)  # shadows below the bound
+    m = np.where(kind == 3, _p10(rng.uniform(-300, 149, n)), m)
+    return cast(Array, u * m[:, None])
+
+
+@_no_fp_events
 def sample_euler(rng: np.random.Generator, n: int) -> Array:
     """(alpha, beta, gamma): alpha, gamma uniform, near 0 and near +-pi; beta uniform, toward
     +-pi/2 from inside (and just outside), exactly the float64 +-pi/2, near 0."""

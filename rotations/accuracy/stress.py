@@ -25,8 +25,10 @@ from .references import (
     mp_exp,
     mp_hat,
     mp_log,
+    mp_mrp_quat,
     mp_qmul,
     mp_quat_matrix,
+    mp_quat_mrp,
     mp_quat_rotvec,
     mp_rotvec_quat,
     mp_rx,
@@ -250,6 +252,21 @@ def measure() -> list[Measurement]:
     out += _measure("quat_to_rotvec", rot.quat_to_rotvec, qin, {"rotvec (from q(w))": log_err})
     rq = [Case(f"random q #{i}", (q,)) for i, q in enumerate(random_quats(unit=False))]
     out += _measure("quat_to_rotvec", rot.quat_to_rotvec, rq, {"rotvec (random q)": lambda c, o: err_eps(o[0], mp_quat_rotvec(_mpv(c.args[0])))})
+
+    # quat_to_mrp: forward on the same quaternions; mrp_to_quat: forward on round(p(q(w))), the shadows
+    # -p/|p|^2 of those, p within ulps of |p| = 1 (w ~ 0: both signs accepted), tiny and huge p.
+    out += _measure("quat_to_mrp", rot.quat_to_mrp, qin + rq, {"mrp": lambda c, o: err_eps(o[0], mp_quat_mrp(_mpv(c.args[0])))})
+    pm = [Case(f"p(q({c.label}))", (_round(mp_quat_mrp(_mpv(c.args[0]))),), c.theta) for c in qin]
+    pm += [Case(f"shadow of {c.label}", (_round([-x / sum(y * y for y in _mpv(c.args[0])) for x in _mpv(c.args[0])]),)) for c in pm if np.any(c.args[0])]
+    pm += [Case(f"|p| = 1 {k:+d} ulp ({lbl})", (a * (1 + k * 2.0**-53),)) for k in (-3, -1, 0, 1, 3) for lbl, a in axes()[:4]]
+    pm += [Case(f"|p| = 1e{e} ({lbl})", (a * 10.0**e,)) for e in (-300, -160, -8, 8, 100, 149) for lbl, a in axes()[:4]]
+
+    def mq_err(c: Case, o: tuple[Any, ...]) -> float:
+        ref = mp_mrp_quat(_mpv(c.args[0]))
+        e = err_eps(o[0], ref)
+        return min(e, err_eps(o[0], [-x for x in ref])) if abs(ref[0]) <= 64 * 2.0**-52 else e
+
+    out += _measure("mrp_to_quat", rot.mrp_to_quat, pm, {"quat": mq_err})
 
     # quat_to_matrix: forward, from q(w) rounded and from random non-unit quaternions.
     out += _measure(

@@ -4,6 +4,11 @@
 written homogeneously (divided by ``|q|^2``) so that any non-zero ``q`` maps to a rotation.  The
 way back uses the symmetric 4x4 matrix ``K(R) = 4 q q^T``: its largest diagonal entry gives the
 best-conditioned column, which normalised is ``q`` (largest-pivot extraction).
+
+Modified Rodrigues parameters are the stereographic projection of the unit sphere from ``-1``:
+``p = v / (1 + w)`` (:func:`mrp_of`), ``|p| = tan(t/4)``, and back ``q = (1 - |p|^2, 2 p) / (1 + |p|^2)``
+(:func:`quat_of_mrp`).  ``q`` and ``-q`` project to ``p`` and its *shadow* ``-p / |p|^2``; choosing
+``w >= 0`` gives ``|p| <= 1`` (angle at most pi), as scipy does.
 """
 from __future__ import annotations
 
@@ -11,7 +16,7 @@ import sympy as sp
 from sympy.algebras.quaternion import Quaternion
 
 from ..spec import MAX_MAGNITUDE, ROTVEC_MAGNITUDE, ROTVEC_REASON, Finite, IsRotation, NonZero, Rescaled
-from .eft import angle_times_unit_steps, clamp_to_pi_steps, dot_steps, exact_sum, sqrt_dd, sum_of_squares, two_prod
+from .eft import angle_times_unit_steps, clamp_to_pi_steps, dot_steps, exact_sum, sqrt_dd, sum_of_squares, two_prod, two_sum
 from .kernel import Branch, CopySign1, Input, Kernel, Let, Pivot, kernel_factory
 from .series import even_taylor
 from .so3 import R_SYMBOLS, SMALL_T2, Rm, W, half_angle_quaternion_steps, t2, theta
@@ -203,4 +208,104 @@ def to_rotvec_kernel() -> Kernel:
     )
 
 
-KERNELS = (multiply_kernel, to_matrix_kernel, from_matrix_kernel, from_rotvec_kernel, to_rotvec_kernel)
+M = sp.symbols("m0 m1 m2", real=True)
+
+
+def mrp_of(q=Q, norm=None) -> tuple[sp.Expr, ...]:
+    """``p = v / (|q| + w)``: the stereographic projection of ``q / |q|`` from ``(-1, 0, 0, 0)`` onto the
+    plane ``w = 0``, written homogeneously (any non-zero ``q``; ``|q| + w > 0`` unless ``q / |q| = -1``).
+    ``norm``: ``|q|`` where it is known (1 on the unit sphere)."""
+    n = sp.sqrt(sum(c**2 for c in q)) if norm is None else norm
+    return tuple(c / (n + q[0]) for c in q[1:])
+
+
+def quat_of_mrp(p=M) -> tuple[sp.Expr, ...]:
+    """``q = (1 - |p|^2, 2 p) / (1 + |p|^2)``: the inverse projection, a unit quaternion for every ``p``."""
+    s = sum(c**2 for c in p)
+    return ((1 - s) / (1 + s), *(2 * c / (1 + s) for c in p))
+
+
+def mrp_round_trip_holds(shadow_sign: int = -1) -> bool:
+    """:func:`quat_of_mrp` is a unit quaternion and inverts :func:`mrp_of`; ``|p| = tan(t/4)`` for
+    ``q = (cos(t/2), sin(t/2), 0, 0)``; the shadow ``-p / |p|^2`` gives ``-q`` (``shadow_sign=+1``
+    asks whether ``+p / |p|^2`` does, which fails: the check can fail)."""
+    q = quat_of_mrp(M)
+    if sp.simplify(sum(c**2 for c in q) - 1) != 0:
+        return False
+    if any(sp.simplify(b - m) != 0 for b, m in zip(mrp_of(q, norm=1), M)):
+        return False
+    s = sum(c**2 for c in M)
+    shadow = quat_of_mrp(tuple(shadow_sign * c / s for c in M))
+    if any(sp.simplify(a + b) != 0 for a, b in zip(shadow, q)):
+        return False
+    t = sp.Symbol("t", positive=True)
+    p = mrp_of((sp.cos(t / 2), sp.sin(t / 2), sp.Integer(0), sp.Integer(0)), norm=1)[0]
+    return sp.simplify((p - sp.tan(t / 4)).rewrite(sp.tan)) == 0
+
+
+def _quotient_steps(num, D, Dl, sign, out, prefix: str, num_lo=None):
+    """``out = sign * (num + num_lo) / (D + Dl)`` with one rounding: the quotient ``e = num / D``
+    corrected by its exact residual ``(num - e D - e Dl + num_lo) / D`` (:func:`two_prod`)."""
+    e, r1, r2, r3, r4 = sp.symbols(f"{prefix}_e {prefix}_r1 {prefix}_r2 {prefix}_r3 {prefix}_r4")
+    dt, (d, de) = two_prod(e, D, f"{prefix}d")
+    steps = [Let(e, num / D), *dt, Let(r1, num - d), Let(r2, r1 - de), Let(r3, r2 - e * Dl)]
+    if num_lo is not None:
+        steps.append(Let(r4, r3 + num_lo))
+        r3 = r4
+    return [*steps, Let(out, sign * (e + r3 / D))]
+
+
+@kernel_factory
+def to_mrp_kernel() -> Kernel:
+    """``p = sg v / (|q| + |w|)``, ``sg`` the sign of ``w`` (so ``|p| <= 1``).  The denominator is a sum of
+    two non-negative terms: no cancellation anywhere.  ``|q|`` and ``|q| + |w|`` in double-double, each
+    component one rounding.  ``sg`` is read off the sign bit: a negative ``w`` that the input's rescaling
+    underflowed to ``-0.0`` keeps its sign (``+v/|q|`` would be the shadow, ``|p| > 1`` in exact terms);
+    at ``w = -0.0`` itself scipy's ``as_mrp`` gives ``+v/|q|``, the other ``|p| = 1`` representative of
+    the same half turn."""
+    sg, aw = sp.symbols("sg aw")
+    sq, (N, Nl) = sum_of_squares(Q, "mn")
+    rt, (n, nl) = sqrt_dd(N, Nl, "mr")
+    st, (D, De) = two_sum(n, aw, "md")
+    Dl = sp.Symbol("md_lo")
+    p = sp.symbols("p0 p1 p2")
+    steps = [Let(sg, CopySign1(Q[0])), Let(aw, sp.Abs(Q[0])), *sq, *rt, *st, Let(Dl, De + nl)]
+    for i in range(3):
+        steps += _quotient_steps(Q[i + 1], D, Dl, sg, p[i], f"mq{i}")
+    return Kernel(
+        name="quat_to_mrp",
+        summary="p = v / (|q| + |w|) sign(w) (the sign bit): modified Rodrigues parameters with |p| <= 1, |q| + |w| in double-double.",
+        inputs=(Input("q", (4,), Q, (Rescaled(), Finite(), NonZero())),),
+        steps=tuple(steps),
+        outputs=(("p", (3,), p),),
+    )
+
+
+@kernel_factory
+def from_mrp_kernel() -> Kernel:
+    """``q = +-(1 - |p|^2, 2 p) / (1 + |p|^2)``, sign chosen so that ``w >= 0`` (the shadow ``|p| > 1``
+    gives ``-q``).  ``|p|^2`` in double-double, so that ``1 - |p|^2`` near ``|p| = 1`` keeps its digits
+    (``1 - S`` is exact there by Sterbenz), and ``w`` is the quotient of two double-doubles rounded once:
+    for large ``|p|`` a numerator rounded on its own would put ``w`` an ulp above 1."""
+    sq, (S, Sl) = sum_of_squares(M, "ms")
+    negS, A_lo, Nw, sg, w = sp.symbols("ms_neg mw_lo mw_num sg mw")
+    st, (D, De) = two_sum(sp.Integer(1), S, "mden")
+    Dl = sp.Symbol("mden_lo")
+    at, (A, Ae) = two_sum(sp.Integer(1), negS, "mnum")
+    steps = [*sq, *st, Let(Dl, De + Sl), Let(negS, -S), *at, Let(A_lo, Ae - Sl), Let(Nw, A + A_lo),
+             Branch((sg,), Nw < 0, (sp.Integer(-1),), (sp.Integer(1),)),
+             *_quotient_steps(A, D, Dl, sg, w, "mw", num_lo=A_lo)]
+    q = sp.symbols("q1 q2 q3")
+    for i in range(3):
+        t = sp.Symbol(f"mt{i}")
+        steps += [Let(t, 2 * M[i]), *_quotient_steps(t, D, Dl, sg, q[i], f"mx{i}")]
+    return Kernel(
+        name="mrp_to_quat",
+        summary="q = (1 - |p|^2, 2 p) / (1 + |p|^2), sign chosen so that w >= 0; |p|^2 in double-double.",
+        inputs=(Input("p", (3,), M, (Finite(MAX_MAGNITUDE),)),),
+        steps=tuple(steps),
+        outputs=(("q", (4,), (w, *q)),),
+    )
+
+
+KERNELS = (multiply_kernel, to_matrix_kernel, from_matrix_kernel, from_rotvec_kernel, to_rotvec_kernel, to_mrp_kernel, from_mrp_kernel)

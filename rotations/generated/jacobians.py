@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/jacobians.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 276c95461c63f24c1d88d51db8285b4cf18824ba26cf9f209b002f1f7d8c28e5
-# sha256 of this file without this line: fce18f5baa7bd0a341cba823cf2a501a782aa45609250b10b937f501331e640e
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): a423907b0a9a887fb8ce2200e2fe0920bd71f5ca55a050b907a85abfe2463455
+# sha256 of this file without this line: 9f13e5b78437cb0ab18010055fd1006b7584a646c90098ba6ca395b17c915593
 """Generated kernels: left_jacobian, right_jacobian, left_jacobian_inv, right_jacobian_inv, euler_rates_matrix."""
 import math
 

@@ -1,8 +1,8 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/quaternion.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 57aa8dfb17a65a3edbcdde4846228e067c7348ba1674f3159aee4c55eaa16a5c
-# sha256 of this file without this line: c38bf0f8e8f270863a7e2f76733947bb4b6cf855b17d34bad844097560aed493
-"""Generated kernels: quat_multiply, quat_to_matrix, matrix_to_quat, rotvec_to_quat, quat_to_rotvec."""
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 021dd7a5121161351e07a9f30653b9692407f21ea59ea25e44929f246631fb44
+# sha256 of this file without this line: e3337f4e555983f54a2acc48b43bd770506989cd7ff28b36f6ecb53a47cfd450
+"""Generated kernels: quat_multiply, quat_to_matrix, matrix_to_quat, rotvec_to_quat, quat_to_rotvec, quat_to_mrp, mrp_to_quat."""
 import math
 
 import numpy as np
@@ -1799,6 +1799,421 @@ def quat_to_rotvec_single(q, atol, w):
     return True
 
 
+
+@jit
+def quat_to_mrp(q, p, atol=ATOL):
+    """p = v / (|q| + |w|) sign(w) (the sign bit): modified Rodrigues parameters with |p| <= 1, |q| + |w| in double-double.
+
+    Batch path. Inputs q (n, 4) (rows flattened C-order); outputs p (n, 3), written in place.
+    Returns the number of rows whose inputs fail their rules (q: Rescaled; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
+    Derived in ``rotations.derivations.quaternion.to_mrp_kernel``.
+    """
+    rows = q.shape[0]
+    bad = 0
+    q_b = np.empty((4, BLOCK + 8))
+    p_b = np.empty((3, BLOCK + 8))
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(4):
+                q_b[col, j] = q[i, col]
+        for j in range(block):
+            bad += not ((abs(q_b[0, j]) <= 1e+150) & (abs(q_b[1, j]) <= 1e+150) & (abs(q_b[2, j]) <= 1e+150) & (abs(q_b[3, j]) <= 1e+150) & ((abs(q_b[0, j]) >= 1e-100) | (abs(q_b[1, j]) >= 1e-100) | (abs(q_b[2, j]) >= 1e-100) | (abs(q_b[3, j]) >= 1e-100)))
+        for j in range(block):
+            qw = q_b[0, j]
+            qx = q_b[1, j]
+            qy = q_b[2, j]
+            qz = q_b[3, j]
+            sg = math.copysign(1.0, qw)
+            aw = abs(qw)
+            mn0_p = qw*qw
+            mn0_e = _trig.fma(qw, qw, -mn0_p)
+            mn1_p = qx*qx
+            mn1_e = _trig.fma(qx, qx, -mn1_p)
+            mn2_p = qy*qy
+            mn2_e = _trig.fma(qy, qy, -mn2_p)
+            mn3_p = qz*qz
+            mn3_e = _trig.fma(qz, qz, -mn3_p)
+            mns0_s = mn0_p + mn1_p
+            mns0_bb = -mn0_p + mns0_s
+            mns0_t1 = -mns0_bb + mns0_s
+            mns0_t2 = mn0_p - mns0_t1
+            mns0_t3 = mn1_p - mns0_bb
+            mns0_e = mns0_t2 + mns0_t3
+            mns1_s = mn2_p + mns0_s
+            mns1_bb = -mns0_s + mns1_s
+            mns1_t1 = -mns1_bb + mns1_s
+            mns1_t2 = mns0_s - mns1_t1
+            mns1_t3 = mn2_p - mns1_bb
+            mns1_e = mns1_t2 + mns1_t3
+            mns2_s = mn3_p + mns1_s
+            mns2_bb = -mns1_s + mns2_s
+            mns2_t1 = -mns2_bb + mns2_s
+            mns2_t2 = mns1_s - mns2_t1
+            mns2_t3 = mn3_p - mns2_bb
+            mns2_e = mns2_t2 + mns2_t3
+            mn_l0 = mn0_e + mn1_e
+            mn_l1 = mn2_e + mn_l0
+            mn_l2 = mn3_e + mn_l1
+            mn_l3 = mn_l2 + mns0_e
+            mn_l4 = mn_l3 + mns1_e
+            mn_lo = mn_l4 + mns2_e
+            mr_r = math.sqrt(mns2_s)
+            mrq_p = mr_r*mr_r
+            mrq_e = _trig.fma(mr_r, mr_r, -mrq_p)
+            mr_d1 = mns2_s - mrq_p
+            mr_d2 = mr_d1 - mrq_e
+            mr_d3 = mn_lo + mr_d2
+            mr_rl = (1/2)*mr_d3/mr_r
+            md_s = aw + mr_r
+            md_bb = md_s - mr_r
+            md_t1 = -md_bb + md_s
+            md_t2 = -md_t1 + mr_r
+            md_t3 = aw - md_bb
+            md_e = md_t2 + md_t3
+            md_lo = md_e + mr_rl
+            mq0_e = qx/md_s
+            mq0d_p = md_s*mq0_e
+            mq0d_e = _trig.fma(mq0_e, md_s, -mq0d_p)
+            mq0_r1 = -mq0d_p + qx
+            mq0_r2 = mq0_r1 - mq0d_e
+            mq0_r3 = -md_lo*mq0_e + mq0_r2
+            p0 = sg*(mq0_e + mq0_r3/md_s)
+            mq1_e = qy/md_s
+            mq1d_p = md_s*mq1_e
+            mq1d_e = _trig.fma(mq1_e, md_s, -mq1d_p)
+            mq1_r1 = -mq1d_p + qy
+            mq1_r2 = mq1_r1 - mq1d_e
+            mq1_r3 = -md_lo*mq1_e + mq1_r2
+            p1 = sg*(mq1_e + mq1_r3/md_s)
+            mq2_e = qz/md_s
+            mq2d_p = md_s*mq2_e
+            mq2d_e = _trig.fma(mq2_e, md_s, -mq2d_p)
+            mq2_r1 = -mq2d_p + qz
+            mq2_r2 = mq2_r1 - mq2d_e
+            mq2_r3 = -md_lo*mq2_e + mq2_r2
+            p2 = sg*(mq2_e + mq2_r3/md_s)
+            p_b[0, j] = p0
+            p_b[1, j] = p1
+            p_b[2, j] = p2
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                p[i, col] = p_b[col, j]
+    return bad
+
+
+def quat_to_mrp_scalar(qw, qx, qy, qz):
+    """p = v / (|q| + |w|) sign(w) (the sign bit): modified Rodrigues parameters with |p| <= 1, |q| + |w| in double-double. Single-input path (floats in, one tuple of floats per output)."""
+    sg = math.copysign(1.0, qw)
+    aw = abs(qw)
+    mn0_p = qw*qw
+    mn0_e = _trig.fma(qw, qw, -mn0_p)
+    mn1_p = qx*qx
+    mn1_e = _trig.fma(qx, qx, -mn1_p)
+    mn2_p = qy*qy
+    mn2_e = _trig.fma(qy, qy, -mn2_p)
+    mn3_p = qz*qz
+    mn3_e = _trig.fma(qz, qz, -mn3_p)
+    mns0_s = mn0_p + mn1_p
+    mns0_bb = -mn0_p + mns0_s
+    mns0_t1 = -mns0_bb + mns0_s
+    mns0_t2 = mn0_p - mns0_t1
+    mns0_t3 = mn1_p - mns0_bb
+    mns0_e = mns0_t2 + mns0_t3
+    mns1_s = mn2_p + mns0_s
+    mns1_bb = -mns0_s + mns1_s
+    mns1_t1 = -mns1_bb + mns1_s
+    mns1_t2 = mns0_s - mns1_t1
+    mns1_t3 = mn2_p - mns1_bb
+    mns1_e = mns1_t2 + mns1_t3
+    mns2_s = mn3_p + mns1_s
+    mns2_bb = -mns1_s + mns2_s
+    mns2_t1 = -mns2_bb + mns2_s
+    mns2_t2 = mns1_s - mns2_t1
+    mns2_t3 = mn3_p - mns2_bb
+    mns2_e = mns2_t2 + mns2_t3
+    mn_l0 = mn0_e + mn1_e
+    mn_l1 = mn2_e + mn_l0
+    mn_l2 = mn3_e + mn_l1
+    mn_l3 = mn_l2 + mns0_e
+    mn_l4 = mn_l3 + mns1_e
+    mn_lo = mn_l4 + mns2_e
+    mr_r = math.sqrt(mns2_s)
+    mrq_p = mr_r*mr_r
+    mrq_e = _trig.fma(mr_r, mr_r, -mrq_p)
+    mr_d1 = mns2_s - mrq_p
+    mr_d2 = mr_d1 - mrq_e
+    mr_d3 = mn_lo + mr_d2
+    mr_rl = (1/2)*mr_d3/mr_r
+    md_s = aw + mr_r
+    md_bb = md_s - mr_r
+    md_t1 = -md_bb + md_s
+    md_t2 = -md_t1 + mr_r
+    md_t3 = aw - md_bb
+    md_e = md_t2 + md_t3
+    md_lo = md_e + mr_rl
+    mq0_e = qx/md_s
+    mq0d_p = md_s*mq0_e
+    mq0d_e = _trig.fma(mq0_e, md_s, -mq0d_p)
+    mq0_r1 = -mq0d_p + qx
+    mq0_r2 = mq0_r1 - mq0d_e
+    mq0_r3 = -md_lo*mq0_e + mq0_r2
+    p0 = sg*(mq0_e + mq0_r3/md_s)
+    mq1_e = qy/md_s
+    mq1d_p = md_s*mq1_e
+    mq1d_e = _trig.fma(mq1_e, md_s, -mq1d_p)
+    mq1_r1 = -mq1d_p + qy
+    mq1_r2 = mq1_r1 - mq1d_e
+    mq1_r3 = -md_lo*mq1_e + mq1_r2
+    p1 = sg*(mq1_e + mq1_r3/md_s)
+    mq2_e = qz/md_s
+    mq2d_p = md_s*mq2_e
+    mq2d_e = _trig.fma(mq2_e, md_s, -mq2d_p)
+    mq2_r1 = -mq2d_p + qz
+    mq2_r2 = mq2_r1 - mq2d_e
+    mq2_r3 = -md_lo*mq2_e + mq2_r2
+    p2 = sg*(mq2_e + mq2_r3/md_s)
+    return (p0, p1, p2),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+quat_to_mrp_scalar_jit = jit(quat_to_mrp_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_quat_to_mrp_plan = ((np.array([4], np.int64), np.array([0.0], np.float64)),)
+
+
+@jit
+def quat_to_mrp_single(q, atol, p):
+    """p = v / (|q| + |w|) sign(w) (the sign bit): modified Rodrigues parameters with |p| <= 1, |q| + |w| in double-double.
+
+    Single-input path, compiled. Inputs q (4,), screened by their rules; outputs p (3,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(q, 4, _quat_to_mrp_plan[0], atol)):
+        return False
+    res = quat_to_mrp_scalar_jit(q[0], q[1], q[2], q[3])
+    p[0] = res[0][0]
+    p[1] = res[0][1]
+    p[2] = res[0][2]
+    return True
+
+
+
+@jit
+def mrp_to_quat(p, q, atol=ATOL):
+    """q = (1 - |p|^2, 2 p) / (1 + |p|^2), sign chosen so that w >= 0; |p|^2 in double-double.
+
+    Batch path. Inputs p (n, 3) (rows flattened C-order); outputs q (n, 4), written in place.
+    Returns the number of rows whose inputs fail their rules (p: Finite; ``atol`` the rotation
+    tolerance), screened in the same pass; those rows' outputs are meaningless.
+    Derived in ``rotations.derivations.quaternion.from_mrp_kernel``.
+    """
+    rows = p.shape[0]
+    bad = 0
+    p_b = np.empty((3, BLOCK + 8))
+    q_b = np.empty((4, BLOCK + 8))
+    for lo in range(0, rows, BLOCK):
+        block = min(BLOCK, rows - lo)
+        for j in range(block):
+            i = lo + j
+            for col in range(3):
+                p_b[col, j] = p[i, col]
+        for j in range(block):
+            bad += not ((abs(p_b[0, j]) < 1e+150) & (abs(p_b[1, j]) < 1e+150) & (abs(p_b[2, j]) < 1e+150))
+        for j in range(block):
+            m0 = p_b[0, j]
+            m1 = p_b[1, j]
+            m2 = p_b[2, j]
+            ms0_p = m0*m0
+            ms0_e = _trig.fma(m0, m0, -ms0_p)
+            ms1_p = m1*m1
+            ms1_e = _trig.fma(m1, m1, -ms1_p)
+            ms2_p = m2*m2
+            ms2_e = _trig.fma(m2, m2, -ms2_p)
+            mss0_s = ms0_p + ms1_p
+            mss0_bb = -ms0_p + mss0_s
+            mss0_t1 = -mss0_bb + mss0_s
+            mss0_t2 = ms0_p - mss0_t1
+            mss0_t3 = ms1_p - mss0_bb
+            mss0_e = mss0_t2 + mss0_t3
+            mss1_s = ms2_p + mss0_s
+            mss1_bb = -mss0_s + mss1_s
+            mss1_t1 = -mss1_bb + mss1_s
+            mss1_t2 = mss0_s - mss1_t1
+            mss1_t3 = ms2_p - mss1_bb
+            mss1_e = mss1_t2 + mss1_t3
+            ms_l0 = ms0_e + ms1_e
+            ms_l1 = ms2_e + ms_l0
+            ms_l2 = ms_l1 + mss0_e
+            ms_lo = ms_l2 + mss1_e
+            mden_s = mss1_s + 1
+            mden_bb = mden_s - 1
+            mden_t1 = -mden_bb + mden_s
+            mden_t2 = 1 - mden_t1
+            mden_t3 = -mden_bb + mss1_s
+            mden_e = mden_t2 + mden_t3
+            mden_lo = mden_e + ms_lo
+            ms_neg = -mss1_s
+            mnum_s = ms_neg + 1
+            mnum_bb = mnum_s - 1
+            mnum_t1 = -mnum_bb + mnum_s
+            mnum_t2 = 1 - mnum_t1
+            mnum_t3 = -mnum_bb + ms_neg
+            mnum_e = mnum_t2 + mnum_t3
+            mw_lo = mnum_e - ms_lo
+            mw_num = mnum_s + mw_lo
+            _c1 = (mw_num < 0)
+            sg_then = -1
+            sg_else = 1
+            sg = sg_then if _c1 else sg_else
+            mw_e = mnum_s/mden_s
+            mwd_p = mden_s*mw_e
+            mwd_e = _trig.fma(mw_e, mden_s, -mwd_p)
+            mw_r1 = mnum_s - mwd_p
+            mw_r2 = mw_r1 - mwd_e
+            mw_r3 = -mden_lo*mw_e + mw_r2
+            mw_r4 = mw_lo + mw_r3
+            mw = sg*(mw_e + mw_r4/mden_s)
+            mt0 = 2*m0
+            mx0_e = mt0/mden_s
+            mx0d_p = mden_s*mx0_e
+            mx0d_e = _trig.fma(mx0_e, mden_s, -mx0d_p)
+            mx0_r1 = mt0 - mx0d_p
+            mx0_r2 = mx0_r1 - mx0d_e
+            mx0_r3 = -mden_lo*mx0_e + mx0_r2
+            q1 = sg*(mx0_e + mx0_r3/mden_s)
+            mt1 = 2*m1
+            mx1_e = mt1/mden_s
+            mx1d_p = mden_s*mx1_e
+            mx1d_e = _trig.fma(mx1_e, mden_s, -mx1d_p)
+            mx1_r1 = mt1 - mx1d_p
+            mx1_r2 = mx1_r1 - mx1d_e
+            mx1_r3 = -mden_lo*mx1_e + mx1_r2
+            q2 = sg*(mx1_e + mx1_r3/mden_s)
+            mt2 = 2*m2
+            mx2_e = mt2/mden_s
+            mx2d_p = mden_s*mx2_e
+            mx2d_e = _trig.fma(mx2_e, mden_s, -mx2d_p)
+            mx2_r1 = mt2 - mx2d_p
+            mx2_r2 = mx2_r1 - mx2d_e
+            mx2_r3 = -mden_lo*mx2_e + mx2_r2
+            q3 = sg*(mx2_e + mx2_r3/mden_s)
+            q_b[0, j] = mw
+            q_b[1, j] = q1
+            q_b[2, j] = q2
+            q_b[3, j] = q3
+        for j in range(block):
+            i = lo + j
+            for col in range(4):
+                q[i, col] = q_b[col, j]
+    return bad
+
+
+def mrp_to_quat_scalar(m0, m1, m2):
+    """q = (1 - |p|^2, 2 p) / (1 + |p|^2), sign chosen so that w >= 0; |p|^2 in double-double. Single-input path (floats in, one tuple of floats per output)."""
+    ms0_p = m0*m0
+    ms0_e = _trig.fma(m0, m0, -ms0_p)
+    ms1_p = m1*m1
+    ms1_e = _trig.fma(m1, m1, -ms1_p)
+    ms2_p = m2*m2
+    ms2_e = _trig.fma(m2, m2, -ms2_p)
+    mss0_s = ms0_p + ms1_p
+    mss0_bb = -ms0_p + mss0_s
+    mss0_t1 = -mss0_bb + mss0_s
+    mss0_t2 = ms0_p - mss0_t1
+    mss0_t3 = ms1_p - mss0_bb
+    mss0_e = mss0_t2 + mss0_t3
+    mss1_s = ms2_p + mss0_s
+    mss1_bb = -mss0_s + mss1_s
+    mss1_t1 = -mss1_bb + mss1_s
+    mss1_t2 = mss0_s - mss1_t1
+    mss1_t3 = ms2_p - mss1_bb
+    mss1_e = mss1_t2 + mss1_t3
+    ms_l0 = ms0_e + ms1_e
+    ms_l1 = ms2_e + ms_l0
+    ms_l2 = ms_l1 + mss0_e
+    ms_lo = ms_l2 + mss1_e
+    mden_s = mss1_s + 1
+    mden_bb = mden_s - 1
+    mden_t1 = -mden_bb + mden_s
+    mden_t2 = 1 - mden_t1
+    mden_t3 = -mden_bb + mss1_s
+    mden_e = mden_t2 + mden_t3
+    mden_lo = mden_e + ms_lo
+    ms_neg = -mss1_s
+    mnum_s = ms_neg + 1
+    mnum_bb = mnum_s - 1
+    mnum_t1 = -mnum_bb + mnum_s
+    mnum_t2 = 1 - mnum_t1
+    mnum_t3 = -mnum_bb + ms_neg
+    mnum_e = mnum_t2 + mnum_t3
+    mw_lo = mnum_e - ms_lo
+    mw_num = mnum_s + mw_lo
+    if (mw_num < 0):
+        sg = -1
+    else:
+        sg = 1
+    mw_e = mnum_s/mden_s
+    mwd_p = mden_s*mw_e
+    mwd_e = _trig.fma(mw_e, mden_s, -mwd_p)
+    mw_r1 = mnum_s - mwd_p
+    mw_r2 = mw_r1 - mwd_e
+    mw_r3 = -mden_lo*mw_e + mw_r2
+    mw_r4 = mw_lo + mw_r3
+    mw = sg*(mw_e + mw_r4/mden_s)
+    mt0 = 2*m0
+    mx0_e = mt0/mden_s
+    mx0d_p = mden_s*mx0_e
+    mx0d_e = _trig.fma(mx0_e, mden_s, -mx0d_p)
+    mx0_r1 = mt0 - mx0d_p
+    mx0_r2 = mx0_r1 - mx0d_e
+    mx0_r3 = -mden_lo*mx0_e + mx0_r2
+    q1 = sg*(mx0_e + mx0_r3/mden_s)
+    mt1 = 2*m1
+    mx1_e = mt1/mden_s
+    mx1d_p = mden_s*mx1_e
+    mx1d_e = _trig.fma(mx1_e, mden_s, -mx1d_p)
+    mx1_r1 = mt1 - mx1d_p
+    mx1_r2 = mx1_r1 - mx1d_e
+    mx1_r3 = -mden_lo*mx1_e + mx1_r2
+    q2 = sg*(mx1_e + mx1_r3/mden_s)
+    mt2 = 2*m2
+    mx2_e = mt2/mden_s
+    mx2d_p = mden_s*mx2_e
+    mx2d_e = _trig.fma(mx2_e, mden_s, -mx2d_p)
+    mx2_r1 = mt2 - mx2d_p
+    mx2_r2 = mx2_r1 - mx2d_e
+    mx2_r3 = -mden_lo*mx2_e + mx2_r2
+    q3 = sg*(mx2_e + mx2_r3/mden_s)
+    return (mw, q1, q2, q3),
+
+
+#: The single-input path compiled: the raising path's kernel (rotations._api) and what the compiled single path calls.
+mrp_to_quat_scalar_jit = jit(mrp_to_quat_scalar)
+#: Each input's screen plan (spec.Arg.plan of SIGNATURES' record: rule codes, parameters), for the single path.
+_mrp_to_quat_plan = ((np.array([0], np.int64), np.array([1e+150], np.float64)),)
+
+
+@jit
+def mrp_to_quat_single(p, atol, q):
+    """q = (1 - |p|^2, 2 p) / (1 + |p|^2), sign chosen so that w >= 0; |p|^2 in double-double.
+
+    Single-input path, compiled. Inputs p (3,), screened by their rules; outputs q (4,), written in
+    place. False (outputs untouched) where a rule refuses or would transform an input.
+    """
+    if not (screen_one(p, 3, _mrp_to_quat_plan[0], atol)):
+        return False
+    res = mrp_to_quat_scalar_jit(p[0], p[1], p[2])
+    q[0] = res[0][0]
+    q[1] = res[0][1]
+    q[2] = res[0][2]
+    q[3] = res[0][3]
+    return True
+
+
 #: Each kernel's inputs (name, trailing shape, rules) and outputs, from its Kernel spec; read by rotations._api.
 SIGNATURES = {
     'quat_multiply': Signature(inputs=(Arg(name='p', shape=(4,), rules=(Finite(1e+150), NonZero())), Arg(name='q', shape=(4,), rules=(Finite(1e+150), NonZero()))), outputs=(('r', (4,)),)),
@@ -1806,4 +2221,6 @@ SIGNATURES = {
     'matrix_to_quat': Signature(inputs=(Arg(name='R', shape=(3, 3), rules=(Finite(), IsRotation())),), outputs=(('q', (4,)),)),
     'rotvec_to_quat': Signature(inputs=(Arg(name='w', shape=(3,), rules=(Finite(1e+16, 'rotation vectors are exact only below it: reduce the angle modulo 2 pi first'),)),), outputs=(('q', (4,)),)),
     'quat_to_rotvec': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Rescaled(), Finite(), NonZero())),), outputs=(('w', (3,)),)),
+    'quat_to_mrp': Signature(inputs=(Arg(name='q', shape=(4,), rules=(Rescaled(), Finite(), NonZero())),), outputs=(('p', (3,)),)),
+    'mrp_to_quat': Signature(inputs=(Arg(name='p', shape=(3,), rules=(Finite(1e+150),)),), outputs=(('q', (4,)),)),
 }
