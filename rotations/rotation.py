@@ -1,4 +1,4 @@
-"""``Rotation``: an immutable, batch-shaped rotation object over the generated kernels.
+"""``Rotation``: a batch-shaped rotation object over the generated kernels (its attributes fixed, its items assignable as in scipy).
 
 Method names and semantics follow :class:`scipy.spatial.transform.Rotation` where the two overlap,
 with one deliberate difference: **quaternions are scalar first** ``(w, x, y, z)`` everywhere, as in
@@ -28,10 +28,10 @@ from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
 
-from . import _api, conventions
+from . import _api, conventions, groups
 from .functions import euler_to_quat, matrix_to_quat, quat_to_euler
 from .rotation_math import aligned, chordal_mean, elementary_composed, nearest_rotation, rotvecs_of, unit_axes
-from .spec import ATOL, Arg
+from .spec import ATOL, Arg, Finite
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike, NDArray
@@ -48,7 +48,9 @@ _K = _api.Facade(
     exp=("exp_map", None), rotvec=("quat_to_rotvec", None), magnitude=("quat_magnitude", None),
     compose=("quat_compose", (Arg("self", (4,), ()), Arg("other", (4,), ()))), inverse=("quat_inverse", None),
     apply=("quat_apply", _VECTORS), apply_inverse=("quat_apply_inverse", _VECTORS), uniform=("uniform_quat", None),
-    axis_angle=("axis_angle_to_matrix", None),
+    axis_angle=("axis_angle_to_matrix", None), from_mrp=("mrp_to_quat", ("mrp",)), mrp=("quat_to_mrp", None),
+    # assume_valid: the matrices' shape and finiteness only (the kernel's largest pivot needs no more to run)
+    trusted_matrix=("matrix_to_quat", (Arg("R", (3, 3), (Finite(),)),)),
 )
 
 
@@ -74,10 +76,10 @@ def _from_rotvecs(w: FloatArray) -> Rotation:
 class Rotation:
     """Rotations in 3D, single or batched, stored as unit quaternions ``(w, x, y, z)`` with ``w >= 0``.
 
-    Build one with the ``from_*`` class methods, :meth:`identity`, :meth:`random`, :meth:`align_vectors`
-    or :meth:`concatenate`.  The object is immutable; its batch shape is :attr:`shape` (``()`` for a
-    single rotation).  ``p * q`` (or ``p @ q``) is the composition "first ``q``, then ``p``", as in
-    scipy; batch shapes broadcast.
+    Build one with the ``from_*`` class methods, :meth:`identity`, :meth:`random`, :meth:`align_vectors`,
+    :meth:`create_group` or :meth:`concatenate`.  Its attributes cannot be set, but a batch's items can
+    (``r[i] = other``, as in scipy).  Its batch shape is :attr:`shape` (``()`` for a single rotation).
+    ``p * q`` (or ``p @ q``) is the composition "first ``q``, then ``p``", as in scipy; batch shapes broadcast.
 
     ``Rotation(q, scalar_first=True)`` is :meth:`from_quat` (non-zero quaternions ``(..., 4)``, normalised).
 
@@ -161,11 +163,13 @@ class Rotation:
         return _from_rotvecs(_api.validated(rad, dataclasses.replace(arg, name="w (in radians)")))  # new: not copied
 
     @classmethod
-    def from_matrix(cls, R: ArrayLike, *, orthonormalize: bool = False, atol: float = ATOL) -> Rotation:
+    def from_matrix(cls, R: ArrayLike, *, orthonormalize: bool = False, atol: float = ATOL, assume_valid: bool = False) -> Rotation:
         """Rotations of rotation matrices ``R`` ``(..., 3, 3)``: ``|R R^T - I|_F <= atol`` (default 1e-6)
         and ``det R > 0``, unless ``orthonormalize``: then each matrix of rank at least 2 is projected
         onto the nearest rotation first (:func:`nearest_rotation`; scipy's ``from_matrix`` always
-        projects, ours refuses a non-rotation unless asked) and ``atol`` is ignored.
+        projects, ours refuses a non-rotation unless asked) and ``atol`` is ignored.  ``assume_valid``
+        (scipy's flag, for callers who know ``R`` are rotations): no check but shape and finiteness;
+        a matrix that is not a rotation then gives an unspecified unit quaternion.
 
         Examples
         --------
@@ -174,6 +178,8 @@ class Rotation:
         >>> bool(np.allclose(r.as_matrix(), nearest_rotation(noisy)))
         True
         """
+        if _api.check_flag(assume_valid, "assume_valid"):
+            return _new(_K["trusted_matrix"](R))
         if _api.check_flag(orthonormalize, "orthonormalize"):
             return _new(matrix_to_quat(nearest_rotation(R)))
         return _new(matrix_to_quat(R, atol=atol))
@@ -205,6 +211,31 @@ class Rotation:
             with np.errstate(all="ignore"):  # a tiny angle in radians may underflow
                 a = np.deg2rad(a)
         return _new(elementary_composed(a, axes, intrinsic))
+
+    @classmethod
+    def from_mrp(cls, mrp: ArrayLike) -> Rotation:
+        """Rotations of modified Rodrigues parameters ``mrp`` ``(..., 3)`` (:func:`rotations.mrp_to_quat`:
+        ``tan(t/4)`` times the axis; ``|mrp| > 1``, the shadow set, gives the same rotation as ``-mrp/|mrp|^2``).
+
+        Examples
+        --------
+        >>> np.round(Rotation.from_mrp([0.0, 0.0, 1.0]).as_rotvec(), 12)
+        array([0.        , 0.        , 3.14159265])
+        """
+        return _new(_K["from_mrp"](mrp))
+
+    @classmethod
+    def create_group(cls, group: str, axis: str = "Z") -> Rotation:
+        """The rotation group ``group``: ``'I'`` (icosahedral, 60), ``'O'`` (octahedral, 24), ``'T'``
+        (tetrahedral, 12), ``'Cn'`` (cyclic, ``n`` turns about ``axis``), ``'Dn'`` (dihedral, ``2n``), in
+        scipy's order (:mod:`rotations.groups`); ``axis`` ``'X'``, ``'Y'``, ``'Z'`` (or lowercase).
+
+        Examples
+        --------
+        >>> len(Rotation.create_group("O")), len(Rotation.create_group("D4", axis="x"))
+        (24, 8)
+        """
+        return _new(groups.group_quats(group, axis))
 
     @classmethod
     def from_axis_angle(cls, axis: ArrayLike, angle: ArrayLike) -> Rotation:
@@ -302,17 +333,20 @@ class Rotation:
 
     # ------------------------------------------------------------------ conversions
 
-    def as_quat(self, *, scalar_first: bool = True) -> FloatArray:
-        """Unit quaternions ``(..., 4)``, ``w >= 0``, **scalar first** unless ``scalar_first=False`` (scipy's default order).
+    def as_quat(self, canonical: bool = False, *, scalar_first: bool = True) -> FloatArray:
+        """Unit quaternions ``(..., 4)``, ``w >= 0``, **scalar first** unless ``scalar_first=False`` (scipy's
+        default order).  ``canonical`` (scipy's flag): where ``w = 0`` too, the first non-zero of ``x, y, z``
+        is positive (``w >= 0`` holds always).
 
         Examples
         --------
         >>> Rotation.identity().as_quat(scalar_first=False)
         array([0., 0., 0., 1.])
         """
-        if _api.check_flag(scalar_first, "scalar_first"):
-            return np.array(self._q)
-        return self._q[..., [1, 2, 3, 0]]
+        q = np.array(self._q)
+        if _api.check_flag(canonical, "canonical"):
+            q = groups.canonical(q)
+        return q if _api.check_flag(scalar_first, "scalar_first") else q[..., [1, 2, 3, 0]]
 
     def as_matrix(self) -> FloatArray:
         """Rotation matrices ``(..., 3, 3)``.
@@ -337,6 +371,16 @@ class Rotation:
         """
         w: FloatArray = _K["rotvec"].own(self._q)
         return np.rad2deg(w) if _api.check_flag(degrees, "degrees") else w
+
+    def as_mrp(self) -> FloatArray:
+        """Modified Rodrigues parameters ``(..., 3)``, ``|p| <= 1`` (:func:`rotations.quat_to_mrp`).
+
+        Examples
+        --------
+        >>> np.round(Rotation.from_rotvec([0.0, 0.0, np.pi / 2]).as_mrp(), 12)
+        array([0.        , 0.        , 0.41421356])
+        """
+        return cast("FloatArray", _K["mrp"].own(self._q))
 
     def as_euler(self, seq: str, *, degrees: bool = False) -> FloatArray:
         """Euler angles ``(..., 3)`` about the three axes of ``seq`` (see :meth:`from_euler`), straight from
@@ -458,6 +502,26 @@ class Rotation:
         m = chordal_mean(self._q, weights)
         return self if m is self._q else _new(m)
 
+    def reduce(self, left: Rotation | None = None, right: Rotation | None = None, return_indices: bool = False) -> Any:
+        """``l * self * r`` of smallest angle over ``l`` in ``left`` and ``r`` in ``right`` (None: the
+        identity), as scipy (:func:`rotations.groups.reduced`); with ``return_indices`` also the
+        indices chosen (of the batch shape, ``(1,)`` for a single rotation; None for an absent group).
+
+        Examples
+        --------
+        >>> r = Rotation.from_rotvec([0.0, 0.0, 1.7]).reduce(Rotation.create_group("C4"))
+        >>> round(float(r.magnitude()), 12)
+        0.129203673205
+        """
+        indices = _api.check_flag(return_indices, "return_indices")
+        for g, name in ((left, "left"), (right, "right")):
+            if g is not None and not isinstance(g, Rotation):
+                raise TypeError(f"{name} must be a Rotation or None, got {type(g).__name__}")
+        if left is None and right is None:
+            return (self, None, None) if indices else self
+        q, li, ri = groups.reduced(self._q, None if left is None else left._q, None if right is None else right._q)
+        return (_new(q), None if left is None else li, None if right is None else ri) if indices else _new(q)
+
     # ------------------------------------------------------------------ batch behaviour
 
     @property
@@ -486,6 +550,15 @@ class Rotation:
         if self._rv is not None:  # the rows keep their rotation vectors (and so their matrices)
             return _from_rotvecs(self._rv.reshape(-1, 3)[rows])
         return _new(q.reshape(-1, 4)[rows])
+
+    def __setitem__(self, index: Any, value: Rotation) -> None:
+        """``self[index] = value`` (NumPy's indexing over the batch axes, ``value`` broadcast), as scipy."""
+        if self.single:
+            raise TypeError("a single rotation does not support item assignment")
+        if not isinstance(value, Rotation):
+            raise TypeError(f"value must be a Rotation, got {type(value).__name__}")
+        object.__setattr__(self, "_qc", groups.assigned(self._q, index, value._q))
+        object.__setattr__(self, "_rv", None)
 
     def __iter__(self) -> Iterator[Rotation]:
         if self.single:

@@ -63,7 +63,7 @@ class Slerp:
             raise ValueError("times must be strictly increasing")
         self.times = np.array(t)
         self.times.flags.writeable = False
-        self.rotations = rotations
+        self.rotations = rotations[:]  # its own keys: a later r[i] = ... on the caller's batch does not move them
 
     def __call__(self, times: ArrayLike) -> Rotation:
         """The interpolated rotations at ``times`` (within ``[times[0], times[-1]]``); single for a scalar."""
