@@ -97,20 +97,20 @@ def group_quats(group: object, axis: object = "Z") -> FloatArray:
     """The unit quaternions ``(n, 4)`` (scalar first, ``w >= 0``) of the rotation group ``group``
     (``'I'``, ``'O'``, ``'T'``, ``'Dn'``, ``'Cn'``, ``n >= 1``) in scipy's order; ``axis`` (``'X'``, ``'Y'``,
     ``'Z'`` or lowercase) is the main axis of ``Cn`` and ``Dn``.  Refuses anything else with a
-    ``ValueError`` naming the argument, as scipy does."""
+    ``ValueError`` naming the argument, in scipy's words."""
     if not isinstance(group, str):
-        raise ValueError(f"group must be a string ('I', 'O', 'T', 'Dn' or 'Cn'), got {type(group).__name__}")
+        raise ValueError(f"`group` argument must be a string ('I', 'O', 'T', 'Dn' or 'Cn'), got {type(group).__name__}")
     if not isinstance(axis, str) or axis not in _AXES:
-        raise ValueError(f"axis must be one of {', '.join(_AXES)}, got {axis!r}")
+        raise ValueError(f"`axis` must be one of {', '.join(_AXES)}, got {axis!r}")
     ax = "xyz".index(axis.lower())
     if group in ("I", "O", "T"):
         return _scalar_last({"I": _icosahedral, "O": _octahedral, "T": _tetrahedral}[group]())
     digits = group[1:]
     if group[:1] not in ("C", "D") or not (digits.isascii() and digits.isdigit()):
-        raise ValueError(f"group must be one of 'I', 'O', 'T', 'Dn', 'Cn' (n a positive integer), got {group!r}")
+        raise ValueError(f"`group` must be one of 'I', 'O', 'T', 'Dn', 'Cn' (n a positive integer), got {group!r}")
     n = int(digits)
     if n < 1:
-        raise ValueError(f"group order must be positive, got {group!r}")
+        raise ValueError(f"Group order must be positive, got `group` {group!r}")
     rv = _cyclic_rotvecs(n, ax) if group[0] == "C" else _dicyclic_rotvecs(n, ax)
     return cast("FloatArray", _K["to_quat"](rv))
 

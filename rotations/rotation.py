@@ -554,9 +554,9 @@ class Rotation:
     def __setitem__(self, index: Any, value: Rotation) -> None:
         """``self[index] = value`` (NumPy's indexing over the batch axes, ``value`` broadcast), as scipy."""
         if self.single:
-            raise TypeError("a single rotation does not support item assignment")
+            raise TypeError("Single rotation is not subscriptable: no item assignment")
         if not isinstance(value, Rotation):
-            raise TypeError(f"value must be a Rotation, got {type(value).__name__}")
+            raise TypeError(f"value must be a Rotation object, got {type(value).__name__}")
         object.__setattr__(self, "_qc", groups.assigned(self._q, index, value._q))
         object.__setattr__(self, "_rv", None)
 

@@ -190,9 +190,9 @@ def test_setitem_after_slerp_leaves_its_keys():
 
 def test_setitem_refusals():
     r = Rotation.random(3, rng=2)
-    with pytest.raises(TypeError, match="single rotation"):
+    with pytest.raises(TypeError, match="Single rotation is not subscriptable"):
         Rotation.identity()[0] = Rotation.identity()
-    with pytest.raises(TypeError, match="value must be a Rotation"):
+    with pytest.raises(TypeError, match="value must be a Rotation object"):
         r[0] = np.array([1.0, 0, 0, 0])
     with pytest.raises(ValueError, match="value"):
         r[0:2] = Rotation.random(3, rng=3)
@@ -217,13 +217,13 @@ def test_create_group_matches_scipy(group, axis):
 
 
 @pytest.mark.parametrize("group,axis,match", [
-    (1, "Z", "group must be a string"), ("X", "Z", "group must be one of"), ("C0", "Z", "group order must be positive"),
-    ("D", "Z", "group must be one of"), ("C-2", "Z", "group must be one of"), ("T", "w", "axis must be one of"), ("O", 2, "axis must be one of"),
+    (1, "Z", "`group` argument must be a string"), ("X", "Z", "`group` must be one of"), ("C0", "Z", "Group order must be positive.*`group`"),
+    ("D", "Z", "`group` must be one of"), ("C-2", "Z", "`group` must be one of"), ("T", "w", "`axis` must be one of"), ("O", 2, "`axis` must be one of"),
 ])  # fmt: skip
 def test_create_group_refusals(group, axis, match):
     with pytest.raises(ValueError, match=match):
         Rotation.create_group(group, axis)
-    with pytest.raises(ValueError):  # scipy refuses them too
+    with pytest.raises(ValueError, match=match.split(".*")[0]):  # scipy refuses them too, in the same words
         S.create_group(group, axis)
 
 

@@ -257,7 +257,8 @@ def measure() -> list[Measurement]:
     # -p/|p|^2 of those, p within ulps of |p| = 1 (w ~ 0: both signs accepted), tiny and huge p.
     out += _measure("quat_to_mrp", rot.quat_to_mrp, qin + rq, {"mrp": lambda c, o: err_eps(o[0], mp_quat_mrp(_mpv(c.args[0])))})
     pm = [Case(f"p(q({c.label}))", (_round(mp_quat_mrp(_mpv(c.args[0]))),), c.theta) for c in qin]
-    pm += [Case(f"shadow of {c.label}", (_round([-x / sum(y * y for y in _mpv(c.args[0])) for x in _mpv(c.args[0])]),)) for c in pm if np.abs(c.args[0]).max() > 1e-140]  # shadows below the 1e150 bound
+    big = [c for c in pm if np.abs(c.args[0]).max() > 1e-140]  # their shadows lie below the 1e150 bound
+    pm += [Case(f"shadow of {c.label}", (_round([-x / sum(y * y for y in _mpv(c.args[0])) for x in _mpv(c.args[0])]),)) for c in big]
     pm += [Case(f"|p| = 1 {k:+d} ulp ({lbl})", (a * (1 + k * 2.0**-53),)) for k in (-3, -1, 0, 1, 3) for lbl, a in axes()[:4]]
     pm += [Case(f"|p| = 1e{e} ({lbl})", (a * 10.0**e,)) for e in (-300, -160, -8, 8, 100, 149) for lbl, a in axes()[:4]]
 
