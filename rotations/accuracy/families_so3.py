@@ -170,13 +170,17 @@ def _scipy_distance(args: Args) -> Outs:
     return ((R.from_matrix(args[0]).inv() * R.from_matrix(args[1])).magnitude(),)
 
 
+def _err_or_neg(out: F64Array, ref: LDArray, alt: Any) -> F64Array:
+    """The error against ``ref``, or against ``-ref`` where that is smaller on the rows ``alt`` (two right answers)."""
+    e = _abs_err(out, ref)
+    if alt.any():
+        e[alt] = np.minimum(e[alt], _abs_err(out[alt], -ref[alt]))
+    return e
+
+
 def _rq_ld(ctx: Ctx, outs: Outs) -> F64Array:
     ref = _ld_rotvec_quat(ctx["w"])
-    e = _abs_err(outs[0], ref)
-    alt = np.abs(ref[:, 0]) <= LD(TOL_PI)  # cos(t/2) ~ (pi - t)/2: the antipodal ambiguity
-    if alt.any():
-        e[alt] = np.minimum(e[alt], _abs_err(outs[0][alt], -ref[alt]))
-    return e
+    return _err_or_neg(outs[0], ref, np.abs(ref[:, 0]) <= LD(TOL_PI))  # cos(t/2) ~ (pi - t)/2: the antipodal ambiguity
 
 
 def _rq_mp(args: Args, p: Params, outs: Outs) -> float:
@@ -187,13 +191,7 @@ def _rq_mp(args: Args, p: Params, outs: Outs) -> float:
 
 
 def _qr_ld(ctx: Ctx, outs: Outs) -> F64Array:
-    q = ctx["q"]
-    ref = _ld_quat_rotvec(q)
-    e = _abs_err(outs[0], ref)
-    alt = q[:, 0] == 0
-    if alt.any():
-        e[alt] = np.minimum(e[alt], _abs_err(outs[0][alt], -ref[alt]))
-    return e
+    return _err_or_neg(outs[0], _ld_quat_rotvec(ctx["q"]), ctx["q"][:, 0] == 0)
 
 
 def _qr_mp(args: Args, p: Params, outs: Outs) -> float:
@@ -203,13 +201,8 @@ def _qr_mp(args: Args, p: Params, outs: Outs) -> float:
 
 
 def _qp_ld(ctx: Ctx, outs: Outs) -> F64Array:
-    q = ctx["q"]
-    ref = _ld_quat_mrp(q)
-    e = _abs_err(outs[0], ref)
-    alt = q[:, 0] == 0  # a half turn: p and -p (|p| = 1) are both the representative (the kernel reads w's sign bit)
-    if alt.any():
-        e[alt] = np.minimum(e[alt], _abs_err(outs[0][alt], -ref[alt]))
-    return e
+    # q_w = 0, a half turn: p and -p (|p| = 1) are both the representative (the kernel reads w's sign bit)
+    return _err_or_neg(outs[0], _ld_quat_mrp(ctx["q"]), ctx["q"][:, 0] == 0)
 
 
 def _qp_mp(args: Args, p: Params, outs: Outs) -> float:
@@ -220,11 +213,7 @@ def _qp_mp(args: Args, p: Params, outs: Outs) -> float:
 
 def _pq_ld(ctx: Ctx, outs: Outs) -> F64Array:
     ref = _ld_mrp_quat(ctx["p"])
-    e = _abs_err(outs[0], ref)
-    alt = np.abs(ref[:, 0]) <= LD(TOL_PI)  # |p| ~ 1: w ~ 0, q and -q equally canonical after rounding
-    if alt.any():
-        e[alt] = np.minimum(e[alt], _abs_err(outs[0][alt], -ref[alt]))
-    return e
+    return _err_or_neg(outs[0], ref, np.abs(ref[:, 0]) <= LD(TOL_PI))  # |p| ~ 1: w ~ 0, q and -q equally canonical
 
 
 def _pq_mp(args: Args, p: Params, outs: Outs) -> float:
