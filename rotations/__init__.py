@@ -56,6 +56,8 @@ __all__ = [
     "quat_angle_between",
     "rotvec_to_quat",
     "quat_to_rotvec",
+    "quat_to_mrp",
+    "mrp_to_quat",
     "left_jacobian",
     "right_jacobian",
     "left_jacobian_inv",

@@ -85,6 +85,16 @@ def test_relative_rotation_of_two_quaternions():
     assert any(sp.expand(b - n2 * ri) != 0 for b, ri in zip(wrong, r))
 
 
+def test_mrp_is_the_stereographic_projection():
+    """q(p) is unit and inverts p(q), |p| = tan(t/4), the shadow -p/|p|^2 gives -q; +p/|p|^2 does not."""
+    assert quaternion.mrp_round_trip_holds()
+    assert not quaternion.mrp_round_trip_holds(shadow_sign=1)
+    # the kernel's homogeneous form: p(c q) = p(q) for every c > 0 (no normalisation needed first)
+    q = quaternion.Q
+    c = sp.Symbol("c", positive=True)
+    assert all(sp.simplify(a - b) == 0 for a, b in zip(quaternion.mrp_of(tuple(c * x for x in q)), quaternion.mrp_of(q)))
+
+
 def test_quaternion_identities():
     assert quaternion.K_identity_holds()
     M = quaternion.quat_matrix()

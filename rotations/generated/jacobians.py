@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/jacobians.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): ff83d94376d2d457c54d44b6adf9b80b8eff614dfbb92c02f100cb473955efc3
-# sha256 of this file without this line: 6aa2da3ca8762dbe060e1b334d28637ce7b56caa724a845646a6c8920141ed62
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 5ae5e005d0b892e5113d3d3be762fc3a235fae862d062e060ec5de83dae9a551
+# sha256 of this file without this line: f0070cfa77b97f40f6ac279d701c1259a18ea86bf2a3e2d1880d095bd73cfef9
 """Generated kernels: left_jacobian, right_jacobian, left_jacobian_inv, right_jacobian_inv, euler_rates_matrix."""
 import math
 

@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/ops.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): b4ba90144c1df1383bc1c952bd550a4e765d4339a7df6aa8d79ea9110c34aebf
-# sha256 of this file without this line: 73f3499fb8f5cb7c759640b5cac5703d6525776ae464e08d083300e52ffea5de
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 5181daedbe28e1ed4922e8719cf48596cadf1b3fa5acde3d6cfe6c5af61cc267
+# sha256 of this file without this line: fb6f69bbb1a6eb217d0f936b6e8c503030c43197644b68f8ca80ac3a526c6495
 """Generated kernels: quat_compose, quat_inverse, quat_apply, quat_apply_inverse, quat_slerp, quat_magnitude, quat_normalize, quat_mean_matrix, quat_mean_matrix_unweighted, attitude_profile, davenport_matrix, align_residual, polar_rotation, uniform_quat, shortest_arc, quat_angle_between."""
 import math
 
