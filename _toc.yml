@@ -28,6 +28,7 @@ parts:
       - file: book/09_rotation_object
       - file: book/10_calculus_so3
       - file: book/11_rotation_averaging
+      - file: book/12_rigid_motions
   - numbered: false
     caption: Appendices
     chapters:
