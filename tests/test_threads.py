@@ -55,6 +55,8 @@ CASES = {
     "quat_angle_between": (lambda rng, n: (rng.normal(size=(n, 4)), rng.normal(size=(n, 4))), {}),
     "rotvec_to_quat": (lambda rng, n: (_rotvecs(rng, n),), {}),
     "quat_to_rotvec": (lambda rng, n: (rng.normal(size=(n, 4)),), {}),
+    "quat_to_mrp": (lambda rng, n: (rng.normal(size=(n, 4)),), {}),
+    "mrp_to_quat": (lambda rng, n: (rng.normal(size=(n, 3)),), {}),
     "left_jacobian": (lambda rng, n: (_rotvecs(rng, n),), {}),
     "right_jacobian": (lambda rng, n: (_rotvecs(rng, n),), {}),
     "left_jacobian_inv": (lambda rng, n: (_rotvecs(rng, n),), {}),
