@@ -53,7 +53,7 @@ from pathlib import Path
 
 import numpy as np
 import scipy
-from scipy.spatial.transform import Rotation
+from scipy.spatial.transform import RigidTransform, Rotation
 from scipy.spatial.transform import Slerp as ScipySlerp
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
@@ -123,6 +123,9 @@ CASES = {
         lambda R1, R2: (Rotation.from_matrix(R1).inv() * Rotation.from_matrix(R2)).magnitude(),
         "matrix_pair",
     ),
+    # issue 29: scipy's RigidTransform (exponential coordinates in the same (w, v) order)
+    "se3_exp": (lambda xi: rot.se3_exp(xi), lambda xi: RigidTransform.from_exp_coords(xi).as_matrix(), "twist"),
+    "se3_log": (lambda T: rot.se3_log(T), lambda T: RigidTransform.from_matrix(T).as_exp_coords(), "transform"),
 }
 #: Public names with no row above, and why (tests/test_registration.py requires a row or a reason here).
 NOT_BENCHED = {
@@ -139,6 +142,13 @@ NOT_BENCHED = {
     "Rotation": "the object: its operations are the object-API rows (OBJECT_CASES)",
     "Slerp": "the object-API row 'slerp' (OBJECT_CASES)",
     "nearest_rotation": "scipy's from_matrix (its polar step): not yet a row",
+    "se3_hat": "no scipy operation (a gather of six numbers)",
+    "se3_vee": "no scipy operation (a gather of six numbers)",
+    "se3_adjoint": "no scipy operation (RigidTransform has no adjoint)",
+    "se3_left_jacobian": "no scipy operation (RigidTransform has no Jacobians)",
+    "se3_right_jacobian": "no scipy operation (RigidTransform has no Jacobians)",
+    "se3_left_jacobian_inv": "no scipy operation (RigidTransform has no Jacobians)",
+    "se3_right_jacobian_inv": "no scipy operation (RigidTransform has no Jacobians)",
 }
 
 
@@ -203,6 +213,9 @@ def make_inputs(kind: str, n: int, seed: int = 5):
         x = (q, np.roll(q, 1, axis=0))
     elif kind == "matrix_pair":  # the second rotation's quaternion has its components rotated: another rotation
         x = (np.ascontiguousarray(r.as_matrix()), np.ascontiguousarray(Rotation.from_quat(np.roll(q, 1, axis=1), scalar_first=True).as_matrix()))
+    elif kind in ("twist", "transform"):  # twists with translations of size ~1; their transforms
+        xi = np.concatenate([r.as_rotvec(), rng.normal(size=(m, 3))], axis=1)
+        x = (xi,) if kind == "twist" else (np.ascontiguousarray(RigidTransform.from_exp_coords(xi).as_matrix()),)
     elif kind == "axis_angle":
         w = r.as_rotvec()
         t = np.linalg.norm(w, axis=1)

@@ -6,6 +6,7 @@ built from its generated kernel's argument records (:mod:`rotations.spec`), whic
 """
 from __future__ import annotations
 
+import math
 from typing import cast
 
 import numpy as np
@@ -19,8 +20,10 @@ from ._api import check_flag as _check_flag
 from ._api import run_rows as _run_rows
 from ._api import validated as _validated
 from ._doc import documented as _documented
+from .generated import se3 as _se3
 from .generated import so3 as _so3
-from .spec import ATOL, Arg, Finite
+from .spec import ATOL, Arg, Finite, NormBelow
+from .spec import index_text as _index_text
 
 #: A float64 array: what every function returns (a single input's scalar output is ``np.float64``).
 FloatArray = NDArray[np.float64]
@@ -475,3 +478,198 @@ def is_rotation(R: ArrayLike, atol: float = ATOL) -> bool | NDArray[np.bool_]:
     _run_rows(_so3.rotation_residual, [f], [err, det])  # one compiled type, whatever R's layout
     ok = (err <= tol) & (det > 0)
     return bool(ok[0]) if batch == () else ok.reshape(batch)
+
+
+# --- SE(3): twists xi = (w, v), rotation first (scipy's exponential coordinates) ---------------------
+#: The 4x4 arguments of the SE(3) functions that are not one kernel: checked here, then split into
+#: the rotation block and the translation column for the kernels (whose own rules check the block).
+_T_ARG = Arg("T", (4, 4), (Finite(),))
+_X_ARG = Arg("X", (4, 4), (Finite(),))
+_T_ATOL = "atol : float, optional\n        Tolerance of the rotation block's check, ``|R R^T - I|_F <= atol`` (default :data:`ATOL`)."
+_X_ATOL = "atol : float, optional\n        Tolerance of the skew-symmetry check of ``X[..., :3, :3]`` (default :data:`ATOL`)."
+_ATOL_ERRORS = ("``atol`` is negative or not finite", "``atol`` is not real numeric")
+_T_ERRORS = ("the bottom row of ``T`` is not exactly ``(0, 0, 0, 1)``",
+             "the rotation block ``T[..., :3, :3]`` is not a rotation within ``atol`` or has ``det <= 0``")
+#: The inverse Jacobians' domain, ``|w| < 2 pi``, checked on the rotation part before the kernel runs.
+_W_INV_ARG = Arg("xi[..., :3]", (3,), (_se3.SIGNATURES["se3_left_jacobian_inv"].inputs[0].rules[0], NormBelow(2 * math.pi)))
+
+
+def _bottom_row_checked(M: FloatArray, name: str) -> None:
+    """Refuse a 4x4 whose bottom row is not exactly ``(0, 0, 0, 1)`` (naming ``name`` and the first bad index)."""
+    bad = np.any(M[..., 3, :] != np.array([0.0, 0.0, 0.0, 1.0]), axis=-1)
+    if np.any(bad):
+        batch = M.shape[:-2]
+        i = int(np.argmax(bad.reshape(-1)))
+        row = M.reshape(-1, 4, 4)[i, 3].tolist()
+        raise ValueError(f"{name} must have the bottom row (0, 0, 0, 1), got {tuple(row)}" + (_index_text(i, batch) if batch else ""))
+
+
+def _on_blocks(kernel: str, T: ArrayLike, atol: float) -> FloatArray:
+    """``kernel(R, t, atol=atol)`` on the blocks of the rigid transforms ``T``; the rotation block's
+    errors name ``T[..., :3, :3]``."""
+    tol = _check_atol(atol)
+    M = _validated(T, _T_ARG)
+    _bottom_row_checked(M, "T")
+    try:
+        return cast(FloatArray, _K[kernel](M[..., :3, :3], M[..., :3, 3], atol=tol))
+    except ValueError as exc:
+        msg = str(exc)
+        if msg.startswith("R "):
+            raise ValueError("T[..., :3, :3]" + msg[1:]) from None
+        raise
+
+
+@_documented("se3_hat", {"xi": "Twists ``(w, v)``, rotation first"})
+def se3_hat(xi: ArrayLike) -> FloatArray:
+    """The 4x4 twist matrix ``[[hat(w), v], [0, 0]]`` of ``xi = (w, v)``.
+
+    Examples
+    --------
+    >>> se3_hat([1.0, 2.0, 3.0, 4.0, 5.0, 6.0])
+    array([[ 0., -3.,  2.,  4.],
+           [ 3.,  0., -1.,  5.],
+           [-2.,  1.,  0.,  6.],
+           [ 0.,  0.,  0.,  0.]])
+    """
+    return cast(FloatArray, _K["se3_hat"](xi))
+
+
+@_documented((_X_ARG,), {"X": "Twist matrices ``[[hat(w), v], [0, 0]]``"},
+             errors=("``X[..., :3, :3]`` is not skew-symmetric within ``atol``", "the bottom row of ``X`` is not exactly zero"),
+             returns="ndarray, shape (..., 6)", options=_X_ATOL, option_errors=_ATOL_ERRORS)
+def se3_vee(X: ArrayLike, *, atol: float = ATOL) -> FloatArray:
+    """Inverse of :func:`se3_hat`: ``(X[2,1], X[0,2], X[1,0], X[0,3], X[1,3], X[2,3])``.
+
+    Examples
+    --------
+    >>> se3_vee(se3_hat([1.0, 2.0, 3.0, 4.0, 5.0, 6.0]))
+    array([1., 2., 3., 4., 5., 6.])
+    """
+    tol = _check_atol(atol)
+    M = _validated(X, _X_ARG)
+    if np.any(M[..., 3, :] != 0):
+        batch = M.shape[:-2]
+        i = int(np.argmax(np.any(M[..., 3, :] != 0, axis=-1).reshape(-1)))
+        raise ValueError(f"X must have a zero bottom row, got {tuple(M.reshape(-1, 4, 4)[i, 3].tolist())}" + (_index_text(i, batch) if batch else ""))
+    S = M[..., :3, :3]
+    asym = np.abs(S + np.swapaxes(S, -1, -2)).max(axis=(-1, -2))
+    if np.any(asym > tol):
+        raise ValueError(f"X[..., :3, :3] is not skew-symmetric: max |S + S^T| = {float(np.max(asym)):.3g} exceeds atol = {tol:g}")
+    return np.stack([M[..., 2, 1], M[..., 0, 2], M[..., 1, 0], M[..., 0, 3], M[..., 1, 3], M[..., 2, 3]], axis=-1)
+
+
+@_documented("se3_exp", {"xi": "Twists (exponential coordinates) ``(w, v)``, rotation first, as scipy's ``[rx, ry, rz, vx, vy, vz]``"})
+def se3_exp(xi: ArrayLike) -> FloatArray:
+    """Rigid transform ``exp(se3_hat(xi)) = [[exp_map(w), J_l(w) v], [0, 1]]``.
+
+    The twist matrix ``X`` satisfies ``X^4 = -t^2 X^2`` (``t = |w|``), so the series closes to
+    ``I + X + (1 - cos t)/t^2 X^2 + (t - sin t)/t^3 X^3`` (derived in ``rotations.derivations.se3``):
+    the rotation block is :func:`exp_map`, the translation :func:`left_jacobian` of ``w`` times ``v``.
+
+    Examples
+    --------
+    >>> np.round(se3_exp([0.0, 0.0, np.pi / 2, 1.0, 0.0, 0.0]), 12)
+    array([[ 0.        , -1.        ,  0.        ,  0.63661977],
+           [ 1.        ,  0.        ,  0.        ,  0.63661977],
+           [ 0.        ,  0.        ,  1.        ,  0.        ],
+           [ 0.        ,  0.        ,  0.        ,  1.        ]])
+    """
+    return cast(FloatArray, _K["se3_exp"](xi))
+
+
+@_documented((_T_ARG,), {"T": "Rigid transforms ``[[R, t], [0, 1]]``"}, errors=_T_ERRORS,
+             returns="ndarray, shape (..., 6)", options=_T_ATOL, option_errors=_ATOL_ERRORS)
+def se3_log(T: ArrayLike, *, atol: float = ATOL) -> FloatArray:
+    """Twist ``xi = (w, v)`` with ``se3_exp(xi) == T``: ``w = log_map(R)`` (``|w| <= pi``), ``v = J_l(w)^-1 t``.
+
+    At ``|w| = pi`` both ``(w, J_l(w)^-1 t)`` and ``(-w, J_l(-w)^-1 t)`` are logarithms; either may be returned.
+
+    Examples
+    --------
+    >>> T = se3_exp([0.0, 0.0, 0.5, 1.0, 2.0, 3.0])
+    >>> np.round(se3_log(T), 12)
+    array([0. , 0. , 0.5, 1. , 2. , 3. ])
+    """
+    return _on_blocks("se3_log_rt", T, atol)
+
+
+@_documented((_T_ARG,), {"T": "Rigid transforms ``[[R, t], [0, 1]]``"}, errors=_T_ERRORS,
+             returns="ndarray, shape (..., 6, 6)", options=_T_ATOL, option_errors=_ATOL_ERRORS)
+def se3_adjoint(T: ArrayLike, *, atol: float = ATOL) -> FloatArray:
+    """Adjoint ``Ad(T) = [[R, 0], [hat(t) R, R]]`` in the (w, v) order: ``T se3_hat(xi) T^-1 = se3_hat(Ad(T) xi)``.
+
+    Examples
+    --------
+    >>> se3_adjoint(np.array([[1.0, 0, 0, 1], [0, 1, 0, 2], [0, 0, 1, 3], [0, 0, 0, 1]]))[3:, :3]
+    array([[ 0., -3.,  2.],
+           [ 3.,  0., -1.],
+           [-2.,  1.,  0.]])
+    """
+    return _on_blocks("se3_adjoint_rt", T, atol)
+
+
+@_documented("se3_left_jacobian", {"xi": "Twists ``(w, v)``, rotation first, any angle"})
+def se3_left_jacobian(xi: ArrayLike) -> FloatArray:
+    """Left Jacobian of SE(3), ``sum_n ad(xi)^n / (n+1)! = [[J_l(w), 0], [Q(w, v), J_l(w)]]``.
+
+    ``Q`` is Barfoot's closed form (``State Estimation for Robotics``, eq. 7.86, here in the (w, v)
+    order), reduced to ``a V + b (W V + V W) + e1 (w.v) W + e3 (w.v) W^2`` (``W = hat(w)``,
+    ``V = hat(v)``, Taylor polynomials below ``|w|^2 = 1``; derived in ``rotations.derivations.se3``).
+    ``se3_exp(xi + d) = se3_exp(J_l(xi) d) se3_exp(xi) + O(|d|^2)``.
+
+    Examples
+    --------
+    >>> se3_left_jacobian([0.0, 0.0, 0.0, 1.0, 0.0, 0.0])[3:, :3]
+    array([[ 0. ,  0. ,  0. ],
+           [ 0. ,  0. , -0.5],
+           [ 0. ,  0.5,  0. ]])
+    """
+    return cast(FloatArray, _K["se3_left_jacobian"](xi))
+
+
+@_documented("se3_right_jacobian", {"xi": "Twists ``(w, v)``, rotation first, any angle"})
+def se3_right_jacobian(xi: ArrayLike) -> FloatArray:
+    """Right Jacobian of SE(3), ``J_r(xi) = J_l(-xi)`` (see :func:`se3_left_jacobian`).
+
+    ``se3_exp(xi + d) = se3_exp(xi) se3_exp(J_r(xi) d) + O(|d|^2)``.
+
+    Examples
+    --------
+    >>> xi = np.array([0.3, -0.2, 0.9, 1.0, 2.0, -0.5])
+    >>> np.allclose(se3_right_jacobian(xi), se3_left_jacobian(-xi), rtol=0, atol=1e-15)
+    True
+    """
+    return cast(FloatArray, _K["se3_right_jacobian"](xi))
+
+
+def _inverse_domain(xi: ArrayLike) -> FloatArray:
+    a = _as_real(xi, "xi", (6,))
+    _validated(a[..., :3], _W_INV_ARG)
+    return a
+
+
+@_documented("se3_left_jacobian_inv", {"xi": "Twists ``(w, v)`` whose rotation part is inside the ball ``|w| < 2 pi``"},
+             errors=("the rotation part ``xi[..., :3]`` has norm ``>= 2 pi``",))
+def se3_left_jacobian_inv(xi: ArrayLike) -> FloatArray:
+    """Inverse of the SE(3) left Jacobian, ``[[J^-1, 0], [-J^-1 Q J^-1, J^-1]]`` with ``J^-1 = left_jacobian_inv(w)``, for ``|w| < 2 pi``.
+
+    Examples
+    --------
+    >>> xi = np.array([0.3, -0.2, 0.9, 1.0, 2.0, -0.5])
+    >>> np.allclose(se3_left_jacobian_inv(xi) @ se3_left_jacobian(xi), np.eye(6), rtol=0, atol=1e-15)
+    True
+    """
+    return cast(FloatArray, _K["se3_left_jacobian_inv"](_inverse_domain(xi)))
+
+
+@_documented("se3_right_jacobian_inv", {"xi": "Twists ``(w, v)`` whose rotation part is inside the ball ``|w| < 2 pi``"},
+             errors=("the rotation part ``xi[..., :3]`` has norm ``>= 2 pi``",))
+def se3_right_jacobian_inv(xi: ArrayLike) -> FloatArray:
+    """Inverse of the SE(3) right Jacobian, ``J_r(xi)^-1 = J_l(-xi)^-1``, for ``|w| < 2 pi`` (see :func:`se3_left_jacobian_inv`).
+
+    Examples
+    --------
+    >>> bool(np.all(se3_right_jacobian_inv(np.zeros(6)) == np.eye(6)))
+    True
+    """
+    return cast(FloatArray, _K["se3_right_jacobian_inv"](_inverse_domain(xi)))

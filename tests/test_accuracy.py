@@ -26,6 +26,9 @@ MEASURED_ELSEWHERE = (
     "euler_to_quat", "quat_to_euler",
     "left_jacobian", "right_jacobian", "left_jacobian_inv", "right_jacobian_inv", "euler_rates_matrix",
     "Rotation", "Slerp", "nearest_rotation",
+    # SE(3): the search families (accuracy.families_se3) and tests/test_se3.py's fixed singular set, both paths
+    "se3_hat", "se3_vee", "se3_exp", "se3_log", "se3_adjoint", "se3_left_jacobian", "se3_right_jacobian",
+    "se3_left_jacobian_inv", "se3_right_jacobian_inv",
 )  # fmt: skip
 #: The Rotation operations that run kernels of their own (rotations/derivations/ops.py), searched as
 #: families of these names; the other methods call the public functions (from_euler -> euler_to_quat,

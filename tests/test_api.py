@@ -418,7 +418,8 @@ def _public_functions():
 def _valid_args(fn):
     """Valid positional arguments of fn, by its parameter names."""
     vec, quat = [0.1, 0.2, 0.3], [1.0, 0, 0, 0]
-    valid = {"w": vec, "angles": vec, "axis": vec, "angle": 0.5, "R": np.eye(3), "R1": np.eye(3), "R2": np.eye(3), "S": np.zeros((3, 3)), "p": quat, "q": quat}
+    valid = {"w": vec, "angles": vec, "axis": vec, "angle": 0.5, "R": np.eye(3), "R1": np.eye(3), "R2": np.eye(3), "S": np.zeros((3, 3)), "p": quat, "q": quat,
+             "xi": [0.1, 0.2, 0.3, 1.0, 2.0, 3.0], "T": np.eye(4), "X": np.zeros((4, 4))}
     import inspect
 
     params = [p for p in inspect.signature(fn).parameters.values() if p.default is inspect.Parameter.empty]

@@ -33,6 +33,9 @@ COMPOSITES = {
     "Rotation": "the object over the kernels",
     "Slerp": "the object over the kernels",
     "nearest_rotation": "NumPy's SVD and the quaternion kernels",
+    "se3_vee": "a check, then a NumPy gather",
+    "se3_log": "the se3_log_rt kernel on T's rotation block and translation, after the bottom-row check",
+    "se3_adjoint": "the se3_adjoint_rt kernel on T's rotation block and translation, after the bottom-row check",
 }
 #: Public names without an accuracy family, and why (test_accuracy measures the rest).
 NOT_SEARCHED = {
@@ -41,6 +44,7 @@ NOT_SEARCHED = {
     "is_rotation": "a predicate (tested on its boundary in test_api)",
     "Rotation": "its operations are families of their own (accuracy.rotation_families)",
     "nearest_rotation": "NumPy's SVD (checked against mpmath's in test_rotation)",
+    "se3_vee": "exact (a gather)",
 }
 
 

@@ -66,7 +66,14 @@ References, precisely (error = max absolute entry difference / eps, eps = 2**-52
 * ``angle_between`` gets ``round(exp(w1))`` and ``round(exp(w1) exp(d))`` and is compared with the
   geodesic distance between the rotations nearest to those float64 matrices (their polar factors,
   by Newton's iteration in 50 digits): the rounding of the matrices moves the distance by up to
-  ~3 eps from ``|d|``, an error of the inputs, not of the function.
+  ~3 eps from ``|d|``, an error of the inputs, not of the function;
+* the SE(3) functions (:mod:`.families_se3`) divide the error by ``max(1, max |reference entry|)``:
+  ``se3_exp`` takes its twist as exact (``[[exp(hat(w)), J_l(w) v], [0, 1]]``, checked against
+  ``mpmath.expm`` in ``tests/test_se3.py``); ``se3_log`` gets ``round(exp(xi))`` and is compared with the
+  principal twist ``(w_p, J_l(w_p)^-1 t)`` of the exact transform (within ``TOL_PI`` of pi also with
+  ``(-w_p, J_l(-w_p)^-1 t)``); ``se3_adjoint`` with the exact ``[[R, 0], [hat(t) R, R]]`` of its float64
+  input; the Jacobians with ``[[J, 0], [Q, J]]``, ``Q`` in Barfoot's seven-term form (not the kernels'
+  reduced one), the inverses with mpmath's inverse of that 6x6 at 80 digits.
 
 What the search cannot do: it samples, so it proves nothing about the inputs it did not try; the
 80-bit screen only ranks (only mpmath figures are reported); and it measures the error of one
@@ -75,7 +82,7 @@ reference definition -- a function can be "exact" for a different one.
 Layout: :mod:`.references` (the mpmath and long-double formulas, written once), :mod:`.stress`
 (the fixed stress set and :func:`measure`), :mod:`.sampling`, :mod:`.family` and the families
 (:mod:`.families_so3`, :mod:`.families_euler`, :mod:`.families_object`, :mod:`.calculus` for the
-Jacobians and Euler rates), :mod:`.search` (the adversarial search and its regression file) and
+Jacobians and Euler rates, :mod:`.families_se3` for rigid motions), :mod:`.search` (the adversarial search and its regression file) and
 :mod:`.cli` (``python -m rotations.accuracy``).  This package re-exports their public names.
 """
 from __future__ import annotations

@@ -357,4 +357,6 @@ def families() -> list[Family]:
             domain="as for quat_to_matrix; reference: the exact rotation vector of the float64 q",
         ),
     ]
-    return out + es[2:] + calculus.families() + rotation_families()
+    from . import families_se3  # imports this module's siblings only: no cycle
+
+    return out + es[2:] + calculus.families() + families_se3.families() + rotation_families()

@@ -21,7 +21,17 @@ if TYPE_CHECKING:
 #: Functions the search finds above :data:`LIMIT_EPS`, with the reason and the fix that is pending
 #: outside this module (the CLI still fails on them; the tests expect the failure strictly, so they
 #: notice when the fix lands).
-ABOVE_LIMIT: dict[str, str] = {}
+_SE3_Q = (
+    "issue 29's SE(3) Jacobians (within its 8 eps, above this 4): the diagonal of Q = a V + b (W V + V W) + e1 (w.v"
+    ") W + e3 (w.v) W^2 is -2 b (w_j v_j + w_k v_k) - e3 (w.v) (w_j^2 + w_k^2), whose two terms cancel toward (a - "
+    "b) where v is near w's direction; the fix is that entry (or Q) in double-double (rotations.derivations.eft)"
+)
+ABOVE_LIMIT: dict[str, str] = {
+    "se3_left_jacobian": _SE3_Q,
+    "se3_right_jacobian": _SE3_Q,
+    "se3_left_jacobian_inv": _SE3_Q,
+    "se3_right_jacobian_inv": _SE3_Q,
+}
 #: Functions the search finds worse than scipy's worst (within :data:`LIMIT_EPS`), likewise pending.
 #: ``Rotation.apply`` was (2.48 eps against scipy's 2.28 on the 10**6 search of seed 3) until its
 #: kernel took ``|q|^2 - 1`` exactly (``rotations.derivations.ops._rotated``): 1.6-1.7 eps now.

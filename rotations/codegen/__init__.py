@@ -35,7 +35,7 @@ def modules() -> dict[str, tuple[Callable[[], Kernel], ...]]:
     derivation module is registered by one line here.  Everything downstream (the generated module,
     its ``SIGNATURES``, ``rotations.generated.MODULES``, the API's runners, conftest's checks)
     follows from this table."""
-    from ..derivations import axis_angle, euler, euler_seq, jacobians, ops, quaternion, so3
+    from ..derivations import axis_angle, euler, euler_seq, jacobians, ops, quaternion, se3, so3
 
     return {
         "so3": so3.KERNELS,
@@ -45,6 +45,7 @@ def modules() -> dict[str, tuple[Callable[[], Kernel], ...]]:
         "quaternion": quaternion.KERNELS,
         "ops": ops.KERNELS,
         "jacobians": jacobians.KERNELS,
+        "se3": se3.KERNELS,
     }
 
 

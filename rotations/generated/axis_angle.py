@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/axis_angle.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): de1b19f86b29885b4b683be626be26cc50ccc8586dc22e29d49f49fa83341da7
-# sha256 of this file without this line: 849ce162b9b20a58d9b782d4b2807ee922d69fb2eba0e4a156158680b3008a05
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): ed90eeeb172e10eaff20cafe1b734c4a200eefce96444f15cb9cbf243f86f721
+# sha256 of this file without this line: 90f29775b9c9f3e6ce35ce74103bafd5d6d8c2a787c52d375eb558b429922cc1
 """Generated kernels: axis_angle_to_matrix, matrix_to_axis_angle."""
 import math
 

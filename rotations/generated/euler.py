@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/euler.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 11a042d5a98ecb5c40783c13df6431a4243f7eee6dd486ada6fc432d15f214fa
-# sha256 of this file without this line: 08a36aeb7cc374056020c4d818cff994f53aea787f2ff949cfa91b477fd2288a
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): eb1ba1924715641f3bbd55ab40ec7369bb8a5cbbb9b393e24cf36c27819d2ded
+# sha256 of this file without this line: 854061e2189d067aa9732e8c8bfcee7487869b0dd3e5559aa9948be36a57cfff
 """Generated kernels: rot_x, rot_y, rot_z, euler_to_matrix, matrix_to_euler."""
 import math
 

@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/jacobians.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 276c95461c63f24c1d88d51db8285b4cf18824ba26cf9f209b002f1f7d8c28e5
-# sha256 of this file without this line: fce18f5baa7bd0a341cba823cf2a501a782aa45609250b10b937f501331e640e
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): b3dc846ae11610bedf9249838e37cf6bef5d599064679a6df56d534bee106e4f
+# sha256 of this file without this line: b505e56b9b71de2c57f1596f4e8d5e22e126562ca7d9a016b168af2c837c0942
 """Generated kernels: left_jacobian, right_jacobian, left_jacobian_inv, right_jacobian_inv, euler_rates_matrix."""
 import math
 

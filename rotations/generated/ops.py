@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/ops.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 82db4ec718a86b11cdd20783c80fdb0834985b42446cebbf07d351e00a60b4cc
-# sha256 of this file without this line: bc2008dcd58346b0860c931caaaccaa170795de73fd4c288411a3a9b89af01e8
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): be6b17d46568ca64b3cd72e52c7e827b9f571ec8c3b02809f9add262ac3245b8
+# sha256 of this file without this line: 6d8d03276143977ec33f230de5af78dbcc63bc51b0f93d5e82d928295d9e1d01
 """Generated kernels: quat_compose, quat_inverse, quat_apply, quat_apply_inverse, quat_slerp, quat_magnitude, quat_normalize, quat_mean_matrix, quat_mean_matrix_unweighted, attitude_profile, davenport_matrix, align_residual, polar_rotation, uniform_quat, shortest_arc."""
 import math
 

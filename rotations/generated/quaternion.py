@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/quaternion.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 57aa8dfb17a65a3edbcdde4846228e067c7348ba1674f3159aee4c55eaa16a5c
-# sha256 of this file without this line: c38bf0f8e8f270863a7e2f76733947bb4b6cf855b17d34bad844097560aed493
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 736d987de1953d3c7d4ea40c8831e1d40123e9e638d1f97071ff8c983a43b51e
+# sha256 of this file without this line: 5bd0ad153f9b39d157f3b34459b1d16e2fb7813a49f6e72aed18107a116f22f0
 """Generated kernels: quat_multiply, quat_to_matrix, matrix_to_quat, rotvec_to_quat, quat_to_rotvec."""
 import math
 

@@ -1,7 +1,7 @@
 # GENERATED FILE — do not edit by hand. Regenerate with `python -m rotations.codegen` (make regen).
 # Derived in rotations/derivations/so3.py; printed by rotations/codegen/emit.py.
-# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 125da5d3a4ca4cc1c2e6f0da6049bfd6782c1409c02ac4fa7d9d43f4f7d3c52e
-# sha256 of this file without this line: 6f1ae5b706f5874f971a62cb2c179fb1864fd379d1beedc3a52a8709a37f4067
+# SymPy 1.14.0; sha256 of its sources (its derivation and what that imports, codegen/*.py, spec.py, _trig.py): 9539a771ea5cc8ac54ab776eadc020d71ef91911a50a58187d4b380c6b6087be
+# sha256 of this file without this line: 4d7c4421a399d0e17de6444ae1343c157e3591a69d30711b7c44dccefb296296
 """Generated kernels: hat, exp_map, log_map, rotation_residual, angle_between."""
 import math
 
