@@ -619,7 +619,7 @@ def se3_left_jacobian(xi: ArrayLike) -> FloatArray:
 
     Examples
     --------
-    >>> se3_left_jacobian([0.0, 0.0, 0.0, 1.0, 0.0, 0.0])[3:, :3]
+    >>> se3_left_jacobian([0.0, 0.0, 0.0, 1.0, 0.0, 0.0])[3:, :3] + 0.0  # Q = V/2 at w = 0 (+ 0.0: no -0.)
     array([[ 0. ,  0. ,  0. ],
            [ 0. ,  0. , -0.5],
            [ 0. ,  0.5,  0. ]])

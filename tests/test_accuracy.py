@@ -114,7 +114,7 @@ def rechecked():
 
 def test_search_covers_every_public_function():
     names = {f.function for f in accuracy.families()}
-    public = {n for n in rot.__all__ if n not in ("ATOL", "is_rotation", "vee", "Rotation", "Slerp", "nearest_rotation")}
+    public = {n for n in rot.__all__ if n not in ("ATOL", "is_rotation", "vee", "se3_vee", "Rotation", "Slerp", "nearest_rotation")}
     assert public | set(ROTATION_OPERATIONS) == names
 
 

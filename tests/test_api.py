@@ -127,6 +127,15 @@ CASES = [
     ("rotvec_to_quat", lambda r: (r.normal(size=3),)),
     ("quat_to_rotvec", lambda r: (r.normal(size=4),)),
     ("angle_between", lambda r: (rot.exp_map(r.normal(size=3)), rot.exp_map(r.normal(size=3)))),
+    ("se3_hat", lambda r: (r.normal(size=6),)),
+    ("se3_vee", lambda r: (rot.se3_hat(r.normal(size=6)),)),
+    ("se3_exp", lambda r: (r.normal(size=6),)),
+    ("se3_log", lambda r: (rot.se3_exp(r.normal(size=6)),)),
+    ("se3_adjoint", lambda r: (rot.se3_exp(r.normal(size=6)),)),
+    ("se3_left_jacobian", lambda r: (r.normal(size=6),)),
+    ("se3_right_jacobian", lambda r: (r.normal(size=6),)),
+    ("se3_left_jacobian_inv", lambda r: (r.normal(size=6),)),
+    ("se3_right_jacobian_inv", lambda r: (r.normal(size=6),)),
 ]
 
 

@@ -132,7 +132,8 @@ def test_quick_check_passes_on_committed_files_and_fails_on_each_kind_of_stalene
     assert codegen.quick_check(out) == []
     with open(fake / "derivations" / "jacobians.py", "a") as fh:
         fh.write("\n# a change\n")
-    assert codegen.quick_check(out) == ["jacobians.py: its sources or the SymPy version changed since it was printed"]
+    # se3.py is printed from derivations/se3.py, which imports jacobians.py: both are stale
+    assert codegen.quick_check(out) == [f"{name}: its sources or the SymPy version changed since it was printed" for name in ("jacobians.py", "se3.py")]
 
 
 def test_header_names_sympy_version_and_source_hash():

@@ -45,7 +45,8 @@ def _scaled(out, ref) -> float:
 
 # ------------------------------------------------------------------- the derivation (SymPy)
 @pytest.mark.parametrize("identity", ["minimal_polynomial_holds", "exp_blocks_hold", "ad_holds", "barfoot_matches_series",
-                                      "reduced_matches_barfoot", "inverse_blocks_hold", "adjoint_holds"])
+                                      "reduced_matches_barfoot", "inverse_blocks_hold", "adjoint_holds",
+                                      "diagonal_holds", "jl_as_projection_holds"])
 def test_derivation_identities(identity):
     from rotations.derivations import se3
 
@@ -61,17 +62,23 @@ def test_barfoot_check_can_fail():
     assert not se3.barfoot_matches_series(6, (c1, c2, -c3))
 
 
-def test_taylor_branches_are_the_series_of_the_closed_forms():
+def test_taylor_branches_are_exact_to_rounding_at_their_threshold():
+    """The coupling block's Taylor polynomials (below t**2 = SMALL_T2_Q) against their closed forms in
+    50 digits at the threshold and inside: within a quarter of the unit roundoff, relative."""
     import sympy as sp
 
     from rotations.derivations import jacobians as jac
     from rotations.derivations import se3
 
     _, _, e1, e3 = se3.reduced_coefficients()
-    for f in (e1, e3):
-        poly = jac.jacobian_taylor(f)
-        ser = sp.series(f, se3.theta, 0, 8).removeO().subs(se3.theta, sp.sqrt(se3.t2))
-        assert sp.expand(sp.expand(poly) - sp.expand(ser)).as_poly(se3.t2).degree() >= 4  # agree below t2**4
+    _, b = jac.jacobian_coefficients()
+    for f in (b, e1, e3):
+        poly = sp.horner(se3.even_taylor(f, se3.theta, se3.t2, se3.SMALL_T2_Q), se3.t2)
+        for x in ("9", "4", "1", "0.01"):
+            t = sp.sqrt(sp.Rational(x))
+            exact = sp.N(f.subs(se3.theta, t), 50)
+            approx = sp.N(poly.subs(se3.t2, sp.Rational(x)), 50)
+            assert abs((approx - exact) / exact) < 2.0**-55, (f, x)
 
 
 # ------------------------------------------------------------------- the references (mpmath, independent checks)

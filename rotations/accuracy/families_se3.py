@@ -164,7 +164,8 @@ def _ld_adjoint(R: Any, t: Any) -> LDArray:
 def _mp_q_coefficients(t: Any) -> tuple[Any, Any, Any]:
     if t < 1:
         t2 = t * t
-        return tuple(mp.fsum(c * t2**n for n, c in enumerate(cs)) for cs in _MP_SERIES)  # type: ignore[return-value]
+        c1, c2, c3 = (mp.fsum(c * t2**n for n, c in enumerate(cs)) for cs in _MP_SERIES)
+        return c1, c2, c3
     with mp.workdps(mp.mp.dps + 20):
         s, c = mp.sin(t), mp.cos(t)
         return (t - s) / t**3, (t**2 + 2 * c - 2) / (2 * t**4), (2 * t - 3 * s + t * c) / (2 * t**5)

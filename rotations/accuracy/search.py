@@ -22,9 +22,10 @@ if TYPE_CHECKING:
 #: outside this module (the CLI still fails on them; the tests expect the failure strictly, so they
 #: notice when the fix lands).
 _SE3_Q = (
-    "issue 29's SE(3) Jacobians (within its 8 eps, above this 4): the diagonal of Q = a V + b (W V + V W) + e1 (w.v"
-    ") W + e3 (w.v) W^2 is -2 b (w_j v_j + w_k v_k) - e3 (w.v) (w_j^2 + w_k^2), whose two terms cancel toward (a - "
-    "b) where v is near w's direction; the fix is that entry (or Q) in double-double (rotations.derivations.eft)"
+    "issue 29's SE(3) Jacobians, within its 8 eps but above this 4 (10**6 searches, seeds 1-3: up to 6.6 eps "
+    "forward, 7.95 inverse): the coupling block Q's terms b (W V + V W), e1 (w.v) W and e3 (w.v) W^2 partly "
+    "cancel, and the inverses' -J^-1 Q J^-1 is a product of 3x3 matrices whose diagonal cancels; the fix is Q and "
+    "that product in double-double (rotations.derivations.eft) or a closed form of the inverse's block"
 )
 ABOVE_LIMIT: dict[str, str] = {
     "se3_left_jacobian": _SE3_Q,

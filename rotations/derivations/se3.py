@@ -30,6 +30,7 @@ from ..spec import ROTVEC_MAGNITUDE, ROTVEC_REASON, Finite, IsRotation
 from . import jacobians as jac
 from . import so3
 from .kernel import Branch, Input, Kernel, Let, Pivot, kernel_factory
+from .series import even_taylor
 from .so3 import R_SYMBOLS, W, hat, k, t2, theta
 
 V = sp.symbols("vx vy vz", real=True)
@@ -39,6 +40,11 @@ lam = sp.Symbol("lambda")
 #: Twists beyond this magnitude in an entry are refused by the Jacobian kernels: their coupling block
 #: multiplies three entries (``(w.v) hat(w)**2``), and its coefficients fall like ``theta**-4``.
 JACOBIAN_MAGNITUDE = 1e50
+#: Below this squared angle the coupling block's coefficients ``b``, ``e1`` and ``e3`` are their Taylor
+#: polynomials (:func:`~.series.even_taylor`: exact to rounding at the threshold), not SO(3)'s ``t**2 = 1``:
+#: ``e3 = (a - 3b)/t**2`` cancels to ``t**2/60``-ish and costs ~170 ulps at ``t = 1``, 17 at 2, 4.5 at 3
+#: (float64 against 50 digits), which the coupling block's terms (up to ``t**3 |v|``) carry into Q.
+SMALL_T2_Q = sp.Integer(9)
 #: The inverse Jacobians' domain: ``|w| < 2 pi`` (the SO(3) inverse's first pole), checked by the API.
 INVERSE_NORM_BOUND = jac.INVERSE_NORM_BOUND
 
@@ -301,8 +307,9 @@ def _on_copy(br: Branch, copy: sp.Symbol) -> list:
 
 
 def _small(fs, closed, names) -> Branch:
-    """``names = fs`` above ``t2 = SMALL_T2_CANCEL``, their Taylor polynomials (:func:`.jacobians.jacobian_taylor`) below."""
-    return Branch(sp.symbols(names), t2 < jac.SMALL_T2_CANCEL, tuple(jac.jacobian_taylor(c) for c in closed), tuple(fs),
+    """``names = fs`` above ``t2 = SMALL_T2_Q``, their Taylor polynomials (:func:`~.series.even_taylor`, Horner form) below."""
+    polys = tuple(sp.horner(even_taylor(c, theta, t2, SMALL_T2_Q), t2) for c in closed)
+    return Branch(sp.symbols(names), t2 < SMALL_T2_Q, polys, tuple(fs),
                   guard_then=((t2, sp.Integer(0)),), guard_else=((t2, sp.Integer(1)),))
 
 
@@ -322,8 +329,11 @@ def _coefficient_steps(inverse: bool):
     Kc, Cc = sp.sin(theta / 2) / theta, sp.cos(theta / 2)
     if not (jac.is_zero(e1_closed - 2 * Kc * (Cc - 2 * Kc) / theta**2) and jac.is_zero(e3_closed - (ja - 3 * jb) / theta**2)):
         raise AssertionError("e1 != 2 K (C - 2 K)/t2 or e3 != (a - 3b)/t2")
+    # bq: J_l's b once more, Taylor below SMALL_T2_Q (above it SO(3)'s b is the same closed form)
+    bq, amb = sp.symbols("bq amb")
     steps = [*steps, fwd[-2], fwd[-1],
-             *_on_copy(_small((2 * K * (C - 2 * K) / t2, (a - 3 * b) / t2), (e1_closed, e3_closed), "e1 e3"), sp.Symbol("t2_q"))]
+             *_on_copy(_small((b, 2 * K * (C - 2 * K) / t2, (a - 3 * b) / t2), (jb, e1_closed, e3_closed), "bq e1 e3"), sp.Symbol("t2_q")),
+             Let(amb, a - bq)]
     if inverse:
         cb = jac.left_jacobian_inv_kernel().steps[-1]
         if not (isinstance(cb, Branch) and cb.targets == (sp.Symbol("c"),)):
@@ -344,16 +354,41 @@ def jl_as_projection_holds() -> bool:
     return jac.is_zero(1 - theta**2 * b - sp.sin(theta) / theta)
 
 
+def diagonal_Q(i: int, coefficients=None) -> sp.Expr:
+    """``Q[i, i] = -(a - b) (w_j v_j + w_k v_k) + e3 w_i (w x (w x v))_i``: :func:`reduced_Q`'s diagonal,
+    ``-2 b (w_j v_j + w_k v_k) + e3 (w.v) (w_i**2 - t**2)``, regrouped with ``e3 t**2 = a - 3 b``.  Its two terms
+    do not cancel where ``v`` is along ``w`` (then ``w x v`` is small), where ``2 b`` and ``e3 t**2`` did."""
+    a, b, e3 = coefficients or sp.symbols("a bq e3")
+    j, k2 = (i + 1) % 3, (i + 2) % 3
+    u = _cross(W, _cross(W, V))
+    return -(a - b) * (W[j] * V[j] + W[k2] * V[k2]) + e3 * W[i] * u[i]
+
+
+def diagonal_holds() -> bool:
+    """:func:`diagonal_Q` equals :func:`reduced_Q`'s diagonal for coefficients with ``a = 3 b + e3 (w.w)``."""
+    b, e3 = sp.symbols("b e3")
+    tt = sum(x * x for x in W)
+    a = 3 * b + e3 * tt
+    Q = reduced_Q(XI, (a, b, sp.Symbol("e1"), e3))
+    return all(sp.expand(Q[i, i] - diagonal_Q(i, (a, b, e3))) == 0 for i in range(3))
+
+
 def _q_entries(sign: int, d) -> list[sp.Expr]:
-    """:func:`reduced_Q` of ``sign * xi`` (``J_r(xi) = J_l(-xi)``: odd terms change sign), row-major, with ``d = w.v`` bound."""
-    a, b, e1, e3 = sp.symbols("a b e1 e3")
+    """:func:`reduced_Q` of ``sign * xi`` (``J_r(xi) = J_l(-xi)``: odd terms change sign), row-major, with ``d = w.v``
+    bound; its diagonal is :func:`diagonal_Q` (even in ``xi``: the same for both signs)."""
+    a, b, e1, e3, amb = sp.symbols("a bq e1 e3 amb")
     f1, f3 = sp.symbols("f1 f3")
-    S2 = hat(W) ** 2  # diagonal -(w_j**2 + w_k**2): no cancellation
-    # W V + V W = v w^T + w v^T - 2 (w.v) I, entry by entry as SymPy expands it: its diagonal is
-    # -2 (w_j v_j + w_k v_k), where 2 w_i v_i - 2 (w.v) would cancel (v along w)
+    if not diagonal_holds():
+        raise AssertionError("diagonal_Q is not reduced_Q's diagonal")
+    S2 = hat(W) ** 2
     WV = sp.expand(hat(W) * hat(V) + hat(V) * hat(W))
-    Q = sign * a * hat(V) + b * WV + sign * f1 * hat(W) + f3 * S2
-    return [Let(f1, e1 * d), Let(f3, e3 * d)], list(Q)
+    Q = sp.Matrix(sign * a * hat(V) + b * WV + sign * f1 * hat(W) + f3 * S2)
+    wv, uu = sp.symbols("qc0:3"), sp.symbols("qu0:3")
+    steps = [Let(f1, e1 * d), Let(f3, e3 * d), *(Let(x, e) for x, e in zip(wv, _cross(W, V))), *(Let(x, e) for x, e in zip(uu, _cross(W, wv)))]
+    for i in range(3):
+        j, k2 = (i + 1) % 3, (i + 2) % 3
+        Q[i, i] = -amb * (W[j] * V[j] + W[k2] * V[k2]) + e3 * W[i] * uu[i]
+    return steps, list(Q)
 
 
 def _block(J3, Q3) -> tuple[sp.Expr, ...]:
