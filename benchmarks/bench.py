@@ -329,7 +329,8 @@ def scratch_bytes(name: str) -> int:
     arrays (the padding is ``emit.COLUMN_PAD``), at 1 byte per element of a bool array and 8 of
     any other.  A constant, independent of N."""
     name = EULER_ROWS.get(name, (name, ""))[0]
-    for module in (gen.so3, gen.euler, gen.euler_seq, gen.axis_angle, gen.quaternion, gen.jacobians):
+    name = {"se3_log": "se3_log_rt"}.get(name, name)  # the public function runs this kernel on T's blocks
+    for module in gen.MODULES:
         if hasattr(module, name):
             src = inspect.getsource(getattr(module, name).py_func)
             found = re.findall(r"np\.empty\((?:\((\d+), )?BLOCK(?: \+ (\d+))?\)?(, np\.bool_)?", src)
