@@ -96,6 +96,17 @@ def test_exp_reference_is_the_matrix_exponential(rng):
         assert max(abs(E[i, j] - ref[i, j]) for i in range(4) for j in range(4)) < mp.mpf(10) ** -40
 
 
+def test_log_reference_is_the_matrix_logarithm(rng):
+    """The log's reference, ``(w, J_l(w)^-1 t)`` of the exact transform, is ``mpmath.logm``'s twist below pi."""
+    for xi in _twists(rng, (1e-3, 0.5, 2.0, 3.0), per=1)[:4]:
+        T = families_se3.mp_se3_exp(_mpv(xi[:3]), _mpv(xi[3:]))
+        L = mp.logm(T)
+        twist = [L[2, 1], L[0, 2], L[1, 0], L[0, 3], L[1, 3], L[2, 3]]
+        w = refs._mp_principal(_mpv(xi[:3]))
+        v = calculus.mp_jacobian(w, "left", inverse=True) * mp.matrix([T[i, 3] for i in range(3)])
+        assert max(abs(a - b) for a, b in zip(twist, [*w, *v])) < mp.mpf(10) ** -35
+
+
 def _ad_series(w, v, terms=80):
     A = mp.zeros(6, 6)
     W, V = refs.mp_hat(w), refs.mp_hat(v)
