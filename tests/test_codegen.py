@@ -168,12 +168,12 @@ def test_source_hash_tracks_each_modules_own_sources(tmp_path, monkeypatch):
         before.update(now)
         return changed
 
-    # every derivation builds on so3's symbols: all change; the Jacobians import no other module's
-    # derivation, and the Euler table is read by euler_seq alone
+    # every derivation builds on so3's symbols: all change; the Jacobians are imported by se3's derivation
+    # alone, and the Euler table is read by euler_seq alone
     assert touch("derivations/so3.py") == set(modules)
-    assert touch("derivations/jacobians.py") == {"jacobians"}
+    assert touch("derivations/jacobians.py") == {"jacobians", "se3"}
     assert touch("conventions.py") == {"euler_seq"}
-    assert touch("derivations/quaternion.py") == {"quaternion", "euler_seq", "ops", "jacobians"}
+    assert touch("derivations/quaternion.py") == {"quaternion", "euler_seq", "ops", "jacobians", "se3"}
     # the compiled single paths embed spec.py's screen and every sine inlines _trig's: all change
     assert touch("spec.py") == set(modules)
     assert touch("_trig.py") == set(modules)
