@@ -61,6 +61,15 @@ CASES = {
     "euler_rates_matrix": (lambda rng, n: (_rotvecs(rng, n),), {}),
     "is_rotation": (lambda rng, n: (_matrices(rng, n),), {}),
     "nearest_rotation": (lambda rng, n: (rng.normal(size=(n, 3, 3)),), {}),
+    "se3_hat": (lambda rng, n: (rng.normal(size=(n, 6)),), {}),
+    "se3_vee": (lambda rng, n: (rot.se3_hat(rng.normal(size=(n, 6))),), {}),
+    "se3_exp": (lambda rng, n: (rng.normal(size=(n, 6)),), {}),
+    "se3_log": (lambda rng, n: (rot.se3_exp(rng.normal(size=(n, 6))),), {}),
+    "se3_adjoint": (lambda rng, n: (rot.se3_exp(rng.normal(size=(n, 6))),), {}),
+    "se3_left_jacobian": (lambda rng, n: (rng.normal(size=(n, 6)),), {}),
+    "se3_right_jacobian": (lambda rng, n: (rng.normal(size=(n, 6)),), {}),
+    "se3_left_jacobian_inv": (lambda rng, n: (rng.normal(size=(n, 6)),), {}),
+    "se3_right_jacobian_inv": (lambda rng, n: (rng.normal(size=(n, 6)),), {}),
 }
 #: Not batch functions: a constant and the object API's classes (built on the functions above).
 NOT_BATCH = {"ATOL", "Rotation", "Slerp"}
