@@ -139,6 +139,9 @@ CASES = {
         lambda p, q: (Rotation.from_quat(p, scalar_first=True).inv() * Rotation.from_quat(q, scalar_first=True)).magnitude(),
         "quat_pair",
     ),
+    # scipy's RigidTransform (exponential coordinates in the same (w, v) order)
+    "se3_exp": (lambda xi: rot.se3_exp(xi), lambda xi: ScipyRigid.from_exp_coords(xi).as_matrix(), "twist"),
+    "se3_log": (lambda T: rot.se3_log(T), lambda T: ScipyRigid.from_matrix(T).as_exp_coords(), "transform"),
 }
 #: Public names with no row above, and why (tests/test_registration.py requires a row or a reason here).
 NOT_BENCHED = {
@@ -156,6 +159,13 @@ NOT_BENCHED = {
     "Slerp": "the object-API row 'slerp' (OBJECT_CASES)",
     "RigidTransform": "the object: its operations are the object-API rows 'rigid ...' (OBJECT_CASES)",
     "nearest_rotation": "scipy's from_matrix (its polar step): not yet a row",
+    "se3_hat": "no scipy operation (a gather of six numbers)",
+    "se3_vee": "no scipy operation (a gather of six numbers)",
+    "se3_adjoint": "no scipy operation (RigidTransform has no adjoint)",
+    "se3_left_jacobian": "no scipy operation (RigidTransform has no Jacobians)",
+    "se3_right_jacobian": "no scipy operation (RigidTransform has no Jacobians)",
+    "se3_left_jacobian_inv": "no scipy operation (RigidTransform has no Jacobians)",
+    "se3_right_jacobian_inv": "no scipy operation (RigidTransform has no Jacobians)",
 }
 
 
@@ -222,6 +232,9 @@ def make_inputs(kind: str, n: int, seed: int = 5):
         x = (q, np.roll(q, 1, axis=0))
     elif kind == "matrix_pair":  # the second rotation's quaternion has its components rotated: another rotation
         x = (np.ascontiguousarray(r.as_matrix()), np.ascontiguousarray(Rotation.from_quat(np.roll(q, 1, axis=1), scalar_first=True).as_matrix()))
+    elif kind in ("twist", "transform"):  # twists with translations of size ~1; their transforms
+        xi = np.concatenate([r.as_rotvec(), rng.normal(size=(m, 3))], axis=1)
+        x = (xi,) if kind == "twist" else (np.ascontiguousarray(ScipyRigid.from_exp_coords(xi).as_matrix()),)
     elif kind == "axis_angle":
         w = r.as_rotvec()
         t = np.linalg.norm(w, axis=1)
@@ -335,6 +348,7 @@ def scratch_bytes(name: str) -> int:
     arrays (the padding is ``emit.COLUMN_PAD``), at 1 byte per element of a bool array and 8 of
     any other.  A constant, independent of N."""
     name = EULER_ROWS.get(name, (name, ""))[0]
+    name = {"se3_log": "se3_log_rt"}.get(name, name)  # the public function runs this kernel on T's blocks
     for module in gen.MODULES:
         if hasattr(module, name):
             src = inspect.getsource(getattr(module, name).py_func)

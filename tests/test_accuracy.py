@@ -27,6 +27,9 @@ MEASURED_ELSEWHERE = (
     "euler_to_quat", "quat_to_euler",
     "left_jacobian", "right_jacobian", "left_jacobian_inv", "right_jacobian_inv", "euler_rates_matrix",
     "Rotation", "Slerp", "nearest_rotation", "RigidTransform",
+    # SE(3): the search families (accuracy.families_se3) and tests/test_se3.py's fixed singular set, both paths
+    "se3_hat", "se3_vee", "se3_exp", "se3_log", "se3_adjoint", "se3_left_jacobian", "se3_right_jacobian",
+    "se3_left_jacobian_inv", "se3_right_jacobian_inv",
 )  # fmt: skip
 #: The Rotation operations that run kernels of their own (rotations/derivations/ops.py), searched as
 #: families of these names; the other methods call the public functions (from_euler -> euler_to_quat,
@@ -112,7 +115,7 @@ def rechecked():
 
 def test_search_covers_every_public_function():
     names = {f.function for f in accuracy.families()}
-    public = {n for n in rot.__all__ if n not in ("ATOL", "is_rotation", "vee", "Rotation", "Slerp", "nearest_rotation", "RigidTransform")}
+    public = {n for n in rot.__all__ if n not in ("ATOL", "is_rotation", "vee", "se3_vee", "Rotation", "Slerp", "nearest_rotation", "RigidTransform")}
     assert public | set(ROTATION_OPERATIONS) == names
 
 

@@ -130,6 +130,15 @@ CASES = [
     ("mrp_to_quat", lambda r: (r.normal(size=3),)),
     ("angle_between", lambda r: (rot.exp_map(r.normal(size=3)), rot.exp_map(r.normal(size=3)))),
     ("quat_angle_between", lambda r: (r.normal(size=4), r.normal(size=4))),
+    ("se3_hat", lambda r: (r.normal(size=6),)),
+    ("se3_vee", lambda r: (rot.se3_hat(r.normal(size=6)),)),
+    ("se3_exp", lambda r: (r.normal(size=6),)),
+    ("se3_log", lambda r: (rot.se3_exp(r.normal(size=6)),)),
+    ("se3_adjoint", lambda r: (rot.se3_exp(r.normal(size=6)),)),
+    ("se3_left_jacobian", lambda r: (r.normal(size=6),)),
+    ("se3_right_jacobian", lambda r: (r.normal(size=6),)),
+    ("se3_left_jacobian_inv", lambda r: (r.normal(size=6),)),
+    ("se3_right_jacobian_inv", lambda r: (r.normal(size=6),)),
 ]
 
 
@@ -421,7 +430,8 @@ def _public_functions():
 def _valid_args(fn):
     """Valid positional arguments of fn, by its parameter names."""
     vec, quat = [0.1, 0.2, 0.3], [1.0, 0, 0, 0]
-    valid = {"w": vec, "angles": vec, "axis": vec, "angle": 0.5, "R": np.eye(3), "R1": np.eye(3), "R2": np.eye(3), "S": np.zeros((3, 3)), "p": quat, "q": quat}
+    valid = {"w": vec, "angles": vec, "axis": vec, "angle": 0.5, "R": np.eye(3), "R1": np.eye(3), "R2": np.eye(3), "S": np.zeros((3, 3)), "p": quat, "q": quat,
+             "xi": [0.1, 0.2, 0.3, 1.0, 2.0, 3.0], "T": np.eye(4), "X": np.zeros((4, 4))}
     import inspect
 
     params = [p for p in inspect.signature(fn).parameters.values() if p.default is inspect.Parameter.empty]

@@ -132,7 +132,8 @@ def test_quick_check_passes_on_committed_files_and_fails_on_each_kind_of_stalene
     assert codegen.quick_check(out) == []
     with open(fake / "derivations" / "jacobians.py", "a") as fh:
         fh.write("\n# a change\n")
-    assert codegen.quick_check(out) == ["jacobians.py: its sources or the SymPy version changed since it was printed"]
+    # se3.py is printed from derivations/se3.py, which imports jacobians.py: both are stale
+    assert codegen.quick_check(out) == [f"{name}: its sources or the SymPy version changed since it was printed" for name in ("jacobians.py", "se3.py")]
 
 
 def test_header_names_sympy_version_and_source_hash():
@@ -167,12 +168,12 @@ def test_source_hash_tracks_each_modules_own_sources(tmp_path, monkeypatch):
         before.update(now)
         return changed
 
-    # every derivation builds on so3's symbols: all change; the Jacobians import no other module's
-    # derivation, and the Euler table is read by euler_seq alone
+    # every derivation builds on so3's symbols: all change; the Jacobians are imported by se3's derivation
+    # alone, and the Euler table is read by euler_seq alone
     assert touch("derivations/so3.py") == set(modules)
-    assert touch("derivations/jacobians.py") == {"jacobians"}
+    assert touch("derivations/jacobians.py") == {"jacobians", "se3"}
     assert touch("conventions.py") == {"euler_seq"}
-    assert touch("derivations/quaternion.py") == {"quaternion", "euler_seq", "ops", "jacobians"}
+    assert touch("derivations/quaternion.py") == {"quaternion", "euler_seq", "ops", "jacobians", "se3"}
     # the compiled single paths embed spec.py's screen and every sine inlines _trig's: all change
     assert touch("spec.py") == set(modules)
     assert touch("_trig.py") == set(modules)

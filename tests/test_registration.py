@@ -34,6 +34,9 @@ COMPOSITES = {
     "Slerp": "the object over the kernels",
     "RigidTransform": "the object over Rotation's kernels and the SO(3) Jacobians (rotations.rigid)",
     "nearest_rotation": "NumPy's SVD and the quaternion kernels",
+    "se3_vee": "a check, then a NumPy gather",
+    "se3_log": "the se3_log_rt kernel on T's rotation block and translation, after the bottom-row check",
+    "se3_adjoint": "the se3_adjoint_rt kernel on T's rotation block and translation, after the bottom-row check",
 }
 #: Public names without an accuracy family, and why (test_accuracy measures the rest).
 NOT_SEARCHED = {
@@ -44,6 +47,7 @@ NOT_SEARCHED = {
     "nearest_rotation": "NumPy's SVD (checked against mpmath's in test_rotation)",
     "RigidTransform": "its rotation is Rotation's (searched); exp/log are exp_map/log and the SO(3) Jacobians, each searched; "
     "no SE(3) family yet (tests/test_rigid.py checks it against scipy and mpmath's expm)",
+    "se3_vee": "exact (a gather)",
 }
 
 

@@ -430,4 +430,6 @@ def families() -> list[Family]:
             project=lambda p: {**p, "p": np.clip(p["p"], -1e149, 1e149)},
         ),
     ]
-    return out + es[2:] + calculus.families() + rotation_families()
+    from . import families_se3  # imports this module's siblings only: no cycle
+
+    return out + es[2:] + calculus.families() + families_se3.families() + rotation_families()

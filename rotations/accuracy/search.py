@@ -21,7 +21,18 @@ if TYPE_CHECKING:
 #: Functions the search finds above :data:`LIMIT_EPS`, with the reason and the fix that is pending
 #: outside this module (the CLI still fails on them; the tests expect the failure strictly, so they
 #: notice when the fix lands).
-ABOVE_LIMIT: dict[str, str] = {}
+_SE3_Q = (
+    "issue 29's SE(3) Jacobians, within its 8 eps but above this 4 (10**6 searches, seeds 1-3: up to 6.6 eps "
+    "forward, 7.95 inverse): the coupling block Q's terms b (W V + V W), e1 (w.v) W and e3 (w.v) W^2 partly "
+    "cancel, and the inverses' -J^-1 Q J^-1 is a product of 3x3 matrices whose diagonal cancels; the fix is Q and "
+    "that product in double-double (rotations.derivations.eft) or a closed form of the inverse's block"
+)
+ABOVE_LIMIT: dict[str, str] = {
+    "se3_left_jacobian": _SE3_Q,
+    "se3_right_jacobian": _SE3_Q,
+    "se3_left_jacobian_inv": _SE3_Q,
+    "se3_right_jacobian_inv": _SE3_Q,
+}
 #: Functions the search finds worse than scipy's worst (within :data:`LIMIT_EPS`), likewise pending.
 #: ``Rotation.apply`` was (2.48 eps against scipy's 2.28 on the 10**6 search of seed 3) until its
 #: kernel took ``|q|^2 - 1`` exactly (``rotations.derivations.ops._rotated``): 1.6-1.7 eps now.

@@ -18,7 +18,7 @@ if TYPE_CHECKING:
 #: The registry: the derivation modules printed into ``rotations/generated/``, in output order.  A new
 #: derivation module is one name here.  It is not a source of any generated file (their headers hash
 #: the generator and each module's own import closure), so adding a module prints that module alone.
-GENERATED = ("so3", "euler", "euler_seq", "axis_angle", "quaternion", "ops", "jacobians")
+GENERATED = ("so3", "euler", "euler_seq", "axis_angle", "quaternion", "ops", "jacobians", "se3")
 
 
 def registry() -> dict[str, tuple[Callable[[], Kernel], ...]]:

@@ -10,7 +10,7 @@ from types import ModuleType
 from ..spec import Arg, Finite, IsRotation, NonZero, NormBelow, Rescaled, Signature
 
 #: Every generated module, in the registry's order.
-NAMES = ('so3', 'euler', 'euler_seq', 'axis_angle', 'quaternion', 'ops', 'jacobians')
+NAMES = ('so3', 'euler', 'euler_seq', 'axis_angle', 'quaternion', 'ops', 'jacobians', 'se3')
 #: Kernel name -> the generated module that holds it.
 KERNEL_MODULES = {
     'hat': 'so3',
@@ -123,6 +123,14 @@ KERNEL_MODULES = {
     'left_jacobian_inv': 'jacobians',
     'right_jacobian_inv': 'jacobians',
     'euler_rates_matrix': 'jacobians',
+    'se3_hat': 'se3',
+    'se3_exp': 'se3',
+    'se3_log_rt': 'se3',
+    'se3_adjoint_rt': 'se3',
+    'se3_left_jacobian': 'se3',
+    'se3_right_jacobian': 'se3',
+    'se3_left_jacobian_inv': 'se3',
+    'se3_right_jacobian_inv': 'se3',
 }
 #: Every kernel's inputs (name, trailing shape, rules) and outputs: its module's SIGNATURES entry.
 SIGNATURES = {
@@ -236,6 +244,14 @@ SIGNATURES = {
     'left_jacobian_inv': Signature(inputs=(Arg(name='w', shape=(3,), rules=(Finite(1e+150), NormBelow(6.283185307179586))),), outputs=(('J', (3, 3)),)),
     'right_jacobian_inv': Signature(inputs=(Arg(name='w', shape=(3,), rules=(Finite(1e+150), NormBelow(6.283185307179586))),), outputs=(('J', (3, 3)),)),
     'euler_rates_matrix': Signature(inputs=(Arg(name='angles', shape=(3,), rules=(Finite(1e+150),)),), outputs=(('E', (3, 3)),)),
+    'se3_hat': Signature(inputs=(Arg(name='xi', shape=(6,), rules=(Finite(),)),), outputs=(('X', (4, 4)),)),
+    'se3_exp': Signature(inputs=(Arg(name='xi', shape=(6,), rules=(Finite(1e+16, 'rotation vectors are exact only below it: reduce the angle modulo 2 pi first'),)),), outputs=(('T', (4, 4)),)),
+    'se3_log_rt': Signature(inputs=(Arg(name='R', shape=(3, 3), rules=(Finite(), IsRotation())), Arg(name='t', shape=(3,), rules=(Finite(),))), outputs=(('xi', (6,)),)),
+    'se3_adjoint_rt': Signature(inputs=(Arg(name='R', shape=(3, 3), rules=(Finite(), IsRotation())), Arg(name='t', shape=(3,), rules=(Finite(),))), outputs=(('Ad', (6, 6)),)),
+    'se3_left_jacobian': Signature(inputs=(Arg(name='xi', shape=(6,), rules=(Finite(1e+50),)),), outputs=(('J', (6, 6)),)),
+    'se3_right_jacobian': Signature(inputs=(Arg(name='xi', shape=(6,), rules=(Finite(1e+50),)),), outputs=(('J', (6, 6)),)),
+    'se3_left_jacobian_inv': Signature(inputs=(Arg(name='xi', shape=(6,), rules=(Finite(1e+50),)),), outputs=(('J', (6, 6)),)),
+    'se3_right_jacobian_inv': Signature(inputs=(Arg(name='xi', shape=(6,), rules=(Finite(1e+50),)),), outputs=(('J', (6, 6)),)),
 }
 
 
