@@ -20,7 +20,7 @@ from ._api import check_flag as _check_flag
 from ._api import run_rows as _run_rows
 from ._api import validated as _validated
 from ._doc import documented as _documented
-from .generated import se3 as _se3
+from .generated import SIGNATURES as _SIGNATURES
 from .generated import so3 as _so3
 from .spec import ATOL, Arg, Finite, NormBelow
 from .spec import index_text as _index_text
@@ -542,7 +542,7 @@ _ATOL_ERRORS = ("``atol`` is negative or not finite", "``atol`` is not real nume
 _T_ERRORS = ("the bottom row of ``T`` is not exactly ``(0, 0, 0, 1)``",
              "the rotation block ``T[..., :3, :3]`` is not a rotation within ``atol`` or has ``det <= 0``")
 #: The inverse Jacobians' domain, ``|w| < 2 pi``, checked on the rotation part before the kernel runs.
-_W_INV_ARG = Arg("xi[..., :3]", (3,), (_se3.SIGNATURES["se3_left_jacobian_inv"].inputs[0].rules[0], NormBelow(2 * math.pi)))
+_W_INV_ARG = Arg("xi[..., :3]", (3,), (_SIGNATURES["se3_left_jacobian_inv"].inputs[0].rules[0], NormBelow(2 * math.pi)))
 
 
 def _bottom_row_checked(M: FloatArray, name: str) -> None:
