@@ -342,13 +342,17 @@ def peak_memory(fn, args) -> int:
     return peak
 
 
+#: Rows whose public function runs another kernel on parts of its input: that kernel, and the parts.
+ON_BLOCKS = {"se3_log": ("se3_log_rt", lambda T: (T[..., :3, :3], T[..., :3, 3]))}
+
+
 def scratch_bytes(name: str) -> int:
     """Bytes of scratch the compiled kernel ``name`` allocates per call (numba's allocator, which
     tracemalloc does not see): its ``np.empty(BLOCK, ...)`` and ``np.empty((k, BLOCK + pad), ...)``
     arrays (the padding is ``emit.COLUMN_PAD``), at 1 byte per element of a bool array and 8 of
     any other.  A constant, independent of N."""
     name = EULER_ROWS.get(name, (name, ""))[0]
-    name = {"se3_log": "se3_log_rt"}.get(name, name)  # the public function runs this kernel on T's blocks
+    name = ON_BLOCKS[name][0] if name in ON_BLOCKS else name
     for module in gen.MODULES:
         if hasattr(module, name):
             src = inspect.getsource(getattr(module, name).py_func)
@@ -520,6 +524,9 @@ def unscreened_kernel(kernel_name: str):
 def _kernel_only(name: str, args):
     """The row's generated kernel alone (printed without its screen) on the same inputs, outputs
     allocated, no conversion or check: the denominator of the validation share."""
+    if name in ON_BLOCKS:
+        name, parts = ON_BLOCKS[name]
+        args = parts(*args)
     runner = rot._api.RUNNERS[EULER_ROWS.get(name, (name, ""))[0]]
     n = int(np.prod(np.shape(args[0])[: np.ndim(args[0]) - len(runner.args[0].shape)]))
     flat = [rot._api._rows(np.asarray(a, dtype=np.float64), n, g) for a, g in zip(args, runner.args)]
